@@ -1,0 +1,90 @@
+#pragma once
+// The reflection/emission optics of a nebula (thesis 2.5, eqs. 2.6-2.9; Magnor et al. 2005),
+// as the GL ray caster (shaders/nebula_reflection.frag.glsl) and its CPU mirror
+// (reflection_integrator.h) both compute it. Everything is per band b in render order
+// (R, V, B; extinction.h), lengths in cube edges (texture space), as in illumination.h.
+//
+// Per voxel the data hold density rho, H-alpha emissivity e_Ha and [OIII] emissivity e_O3 and,
+// per illuminating star s, the transmitted fraction of its light
+//   T_s,b(x) = exp(-tau_opt,b(s -> x))          (illumination.h, swept per band)
+// sampled trilinearly like the density. At a point x of a view ray (unit direction d, camera
+// at the ray's origin):
+//
+//   sigma_sct,b = densityScale * rho * A_b/A_V                scattering coefficient (2.5.1)
+//   sigma_opt,b = sigma_sct,b / albedo                       extinction coefficient
+//   L_ill,s,b   = Phi_s,b / (4 pi max(r_s, r_min)^2) * T_s,b      eq. 2.6, r_s = |x - star s|
+//                 (r in parsecs: the cube-edge distance times the nebula's size_pc; Phi in
+//                 solar luminosities, so L_ill is in L_sun pc^-2; r_min is half a voxel of
+//                 the transmittance grid, illumination.h minimumStarDistance, in parsecs)
+//   cos theta_s = dot(normalize(x - star s), -d)               light direction vs toward eye
+//   j_b         = sum_s L_ill,s,b * P_b(tau_cell,b, theta_s) / cell       eq. 2.8, per length
+//               + haStrength * e_Ha * haColor_b + o3Strength * e_O3 * o3Color_b
+//   tau_cell,b  = sigma_sct,b * cell                           scattering depth of one cell
+//
+// and the ray integral is the one of the emission-absorption caster (compositing.h: exact per
+// segment, C += T j (1 - e^-x)/x len, T *= e^-x, x = sigma_opt len), times 2^bandExposure_b.
+//
+// The cell. P(tau, theta) (scattering_table.h) is what a sphere of scattering depth tau (along
+// its diameter) sends toward theta per unit power of a thin beam through it, all orders of
+// scattering inside it. Dividing by the cell's diameter makes it a coefficient per unit length:
+// as cell -> 0, P / cell -> sigma_sct p_HG(theta), exact single scattering (eq. 2.7/2.8), so
+// the image converges with resolution. `cell` is the voxel size of the level being rendered
+// (1 / resolution), so coarser levels see deeper cells with more in-cell multiple scattering:
+// the "density rescaled per level" of thesis 3.4.2.
+//
+// The band table. The three bands' tau_cell,b are fixed multiples of tau_cell,V, so one 2D
+// texture holds all three: at tau-row i (tau_i of the Monte-Carlo table) and theta-column j,
+//   Q_b(i, j) = P(tau_i * A_b/A_V, theta_j) / (tau_i * A_b/A_V)         (sr^-1)
+// with P from ScatteringTable::lookup. Q is smooth and finite as tau -> 0 (-> p_HG); below
+// tau_0 the lookup is linear in tau, so Q is constant there and clamping to row 0 is exact.
+// The shader then computes P_b / cell = Q_b(tau_cell,V, theta) * sigma_sct,b.
+
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "physics/scattering_table.h"
+
+namespace nebula {
+
+constexpr int kMaxIlluminatingStars = 4;
+
+struct ReflectionEmissionOptics {
+    double densityScale = 4.0;  // V-band scattering depth of one cube edge at density 1
+    double albedo = 0.6;        // Magnor et al. 2005; the table must be made with the same a, g
+    double g = 0.6;
+    double R_V = 3.1;
+    glm::dvec3 haColor{1.0, 0.12, 0.16};   // linear RGB of H-alpha (656 nm, with a little H-beta)
+    double haStrength = 1.0;
+    glm::dvec3 o3Color{0.10, 0.85, 0.75};  // linear RGB of [OIII] 496/501 nm
+    double o3Strength = 0.0;
+    glm::dvec3 bandExposure{0.0};          // stops per band (R, V, B)
+};
+
+// An illuminating star in texture space, with its light per band.
+struct IlluminatingStar {
+    glm::dvec3 positionTex{0.5};  // unit-cube coordinates of the nebula
+    glm::dvec3 luminosityRgb{0.0};  // Phi_b per band, L_sun (photometry.h starSpectrumRgb)
+};
+
+// Q_b on the Monte-Carlo table's grid, RGB interleaved, row-major: values[(i * thetaBins + j) *
+// 3 + b]. Same size and texture coordinates as the table itself (tauTexCoord, thetaTexCoord).
+struct BandScatteringTable {
+    int tauBins = 0, thetaBins = 0;
+    std::vector<float> values;
+    glm::dvec3 relativeExtinction{1.0};  // A_b / A_V it was made for
+};
+
+BandScatteringTable makeBandScatteringTable(const ScatteringTable& table,
+                                            const glm::dvec3& relativeExtinction);
+
+// GL_LINEAR / CLAMP_TO_EDGE lookup of Q at (tau_cell,V, cos theta), as the shader samples it
+// (texture coordinates from the Monte-Carlo table's tauTexCoord and thetaTexCoord).
+glm::dvec3 lookupBandScattering(const BandScatteringTable& bandTable, const ScatteringTable& table,
+                                double tauCellV, double cosTheta);
+
+// Eq. 2.6 with the r clamp: Phi_b / (4 pi max(r, rMin)^2) * T_b.
+glm::dvec3 illuminationFromTransmittance(const glm::dvec3& luminosityRgb, double rPc, double rMinPc,
+                                         const glm::dvec3& transmittance);
+
+}  // namespace nebula
