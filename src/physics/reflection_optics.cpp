@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace nebula {
 
@@ -12,6 +13,22 @@ constexpr double kPi = 3.14159265358979323846;
 BandScatteringTable makeBandScatteringTable(const ScatteringTable& table,
                                             const glm::dvec3& relativeExtinction)
 {
+    const ScatteringTable* perBand[3] = {&table, &table, &table};
+    return makeBandScatteringTable(perBand, relativeExtinction);
+}
+
+BandScatteringTable makeBandScatteringTable(const ScatteringTable* tablePerBand[3],
+                                            const glm::dvec3& relativeExtinction)
+{
+    const ScatteringTable& table = *tablePerBand[0];
+    for (int b = 1; b < 3; ++b) {
+        const ScatteringTableParams& p = tablePerBand[b]->params;
+        if (p.tauBins != table.params.tauBins || p.thetaBins != table.params.thetaBins ||
+            p.tauMin != table.params.tauMin || p.tauMax != table.params.tauMax ||
+            p.tauSpacing != table.params.tauSpacing)
+            throw std::invalid_argument(
+                "band scattering table: the per-band tables have different tau/theta axes");
+    }
     BandScatteringTable band;
     band.tauBins = table.tauBins();
     band.thetaBins = table.thetaBins();
@@ -26,7 +43,7 @@ BandScatteringTable makeBandScatteringTable(const ScatteringTable& table,
                 // Q = P / tau; tau > 0 always (log rows start at tauMin > 0, and a linear
                 // table's tau = 0 row is replaced by its single-scattering limit via lookup).
                 const double tauSafe = std::max(tau, 1e-12);
-                const double q = table.lookup(tauSafe, std::cos(theta)) / tauSafe;
+                const double q = tablePerBand[b]->lookup(tauSafe, std::cos(theta)) / tauSafe;
                 band.values[(size_t(i) * band.thetaBins + j) * 3 + b] = float(q);
             }
         }

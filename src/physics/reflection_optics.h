@@ -52,7 +52,7 @@ constexpr int kMaxIlluminatingStars = 4;
 struct ReflectionEmissionOptics {
     double densityScale = 4.0;  // V-band scattering depth of one cube edge at density 1
     double albedo = 0.6;        // Magnor et al. 2005; the table must be made with the same a, g
-    double g = 0.6;
+    glm::dvec3 g{0.6};          // Henyey-Greenstein asymmetry per band (R, V, B)
     double R_V = 3.1;
     glm::dvec3 haColor{1.0, 0.12, 0.16};   // linear RGB of H-alpha (656 nm, with a little H-beta)
     double haStrength = 1.0;
@@ -76,6 +76,10 @@ struct BandScatteringTable {
 };
 
 BandScatteringTable makeBandScatteringTable(const ScatteringTable& table,
+                                            const glm::dvec3& relativeExtinction);
+// The same with each band's Q from its own table (per-band g): the three tables must share
+// their tau and theta axes (tauBins, thetaBins, tauMin, tauMax, spacing); throws otherwise.
+BandScatteringTable makeBandScatteringTable(const ScatteringTable* tablePerBand[3],
                                             const glm::dvec3& relativeExtinction);
 
 // GL_LINEAR / CLAMP_TO_EDGE lookup of Q at (tau_cell,V, cos theta), as the shader samples it
