@@ -1,11 +1,26 @@
 #include "app/SceneRenderer.h"
 
+#include "app/ExitCodes.h"
 #include "scene/CameraPath.h"
 
 namespace nebula {
 
-SceneRenderer::SceneRenderer(const Scene& scene)
-    : _scene(scene), _built(buildSceneGraph(scene, preferredVolumeTextureFormat(), _shaders))
+ScatteringTableSource processTableCache()
+{
+    static ScatteringTableCache cache;
+    return [](double albedo, double g, const std::string& file) {
+        try {
+            return cache.table(albedo, g, file);
+        } catch (const InputError& e) {
+            throw SceneDataError(e.what());
+        }
+    };
+}
+
+SceneRenderer::SceneRenderer(const Scene& scene, ScatteringTableSource tables)
+    : _scene(scene),
+      _built(buildSceneGraph(scene, preferredVolumeTextureFormat(), _shaders,
+                             tables ? tables : processTableCache()))
 {
     _renderer = std::make_unique<OffscreenRenderer>(scene.render.width, scene.render.height,
                                                     scene.render.resolutionScale, _shaders);

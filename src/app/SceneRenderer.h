@@ -1,9 +1,11 @@
 #pragma once
 // A scene ready to render frames: its scene graph and an offscreen renderer sized to the
 // scene's [render] settings. Needs a current GL context (EglContext) on the calling thread.
+// Scattering tables come from ScatteringTableCache unless a source is given.
 
 #include <memory>
 
+#include "app/ScatteringTableCache.h"
 #include "render/FrameImages.h"
 #include "render/OffscreenRenderer.h"
 #include "render/SceneGraphBuilder.h"
@@ -14,7 +16,8 @@ namespace nebula {
 
 class SceneRenderer {
 public:
-    explicit SceneRenderer(const Scene& scene);
+    // Tables come from `tables` (a process-wide cache when null).
+    explicit SceneRenderer(const Scene& scene, ScatteringTableSource tables = {});
 
     // Renders animation frame `frame` (camera from cameraPoseAtFrame) without reading it back.
     void renderFrame(int frame);

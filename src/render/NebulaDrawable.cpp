@@ -77,16 +77,53 @@ osg::ref_ptr<osg::Texture3D> makeVolumeTexture(const VolumeLevel& level, VolumeT
     return texture;
 }
 
+osg::ref_ptr<osg::Texture3D> makeRgbTexture3D(int nx, int ny, int nz, const float* rgb,
+                                              VolumeTextureFormat format)
+{
+    const size_t count = size_t(nx) * ny * nz * 3;
+    osg::ref_ptr<osg::Image> image = new osg::Image;
+    if (format == VolumeTextureFormat::Half) {
+        image->allocateImage(nx, ny, nz, GL_RGB, GL_HALF_FLOAT);
+        image->setInternalTextureFormat(GL_RGB16F_ARB);
+        auto* texels = reinterpret_cast<uint16_t*>(image->data());
+        for (size_t i = 0; i < count; ++i) texels[i] = floatToHalfBits(rgb[i]);
+    } else {
+        image->allocateImage(nx, ny, nz, GL_RGB, GL_FLOAT);
+        image->setInternalTextureFormat(GL_RGB32F_ARB);
+        auto* texels = reinterpret_cast<float*>(image->data());
+        for (size_t i = 0; i < count; ++i) texels[i] = halfBitsToFloat(floatToHalfBits(rgb[i]));
+    }
+    // RGB rows of odd widths are not 4-byte aligned.
+    image->setPacking(1);
+    osg::ref_ptr<osg::Texture3D> texture = new osg::Texture3D(image.get());
+    texture->setFilter(osg::Texture::MIN_FILTER, osg::Texture::LINEAR);
+    texture->setFilter(osg::Texture::MAG_FILTER, osg::Texture::LINEAR);
+    texture->setWrap(osg::Texture::WRAP_S, osg::Texture::CLAMP_TO_EDGE);
+    texture->setWrap(osg::Texture::WRAP_T, osg::Texture::CLAMP_TO_EDGE);
+    texture->setWrap(osg::Texture::WRAP_R, osg::Texture::CLAMP_TO_EDGE);
+    texture->setResizeNonPowerOfTwoHint(false);
+    texture->setUnRefImageDataAfterApply(true);
+    return texture;
+}
+
 NebulaDrawable::NebulaDrawable(const VolumeLevel& level, VolumeTextureFormat format,
                                const ShaderLibrary& shaders)
-    : _texture(makeVolumeTexture(level, format)), _occupiedRadius(occupiedRadius(level))
+    : NebulaDrawable(makeVolumeTexture(level, format), occupiedRadius(level),
+                     shaders.program("nebula_raycast", "nebula_raycast.vert.glsl",
+                                     "nebula_raycast.frag.glsl"))
+{
+    setOptics(EmissionAbsorption{});
+}
+
+NebulaDrawable::NebulaDrawable(osg::ref_ptr<osg::Texture3D> volume, double occupiedRadius,
+                               osg::ref_ptr<osg::Program> program)
+    : _texture(std::move(volume)), _occupiedRadius(occupiedRadius)
 {
     setName("NebulaDrawable");
     setUseDisplayList(false);
     setUseVertexBufferObjects(true);
     buildCube();
-    buildState(shaders);
-    setOptics(EmissionAbsorption{});
+    buildState(program);
     setQuality(RayCastQuality{});
 }
 
@@ -101,11 +138,10 @@ void NebulaDrawable::buildCube()
     addPrimitiveSet(new osg::DrawElementsUByte(GL_TRIANGLES, 36, faces));
 }
 
-void NebulaDrawable::buildState(const ShaderLibrary& shaders)
+void NebulaDrawable::buildState(osg::ref_ptr<osg::Program> program)
 {
     osg::StateSet* state = getOrCreateStateSet();
-    state->setAttributeAndModes(
-        shaders.program("nebula_raycast", "nebula_raycast.vert.glsl", "nebula_raycast.frag.glsl"));
+    state->setAttributeAndModes(program.get());
     state->setTextureAttributeAndModes(0, _texture.get());
     state->addUniform(new osg::Uniform("u_volume", 0));
     state->addUniform(new osg::Uniform("u_occupiedRadius", float(_occupiedRadius)));

@@ -31,23 +31,32 @@ struct RayCastQuality {
     uint32_t jitterSeed = 0;
 };
 
+// The emission-absorption caster, and the base of every ray-cast cube (ReflectionNebulaDrawable):
+// the cube, the blend and depth state, the quality uniforms and the per-draw camera position.
 class NebulaDrawable : public osg::Geometry {
 public:
+    // Emission-absorption optics (shaders/nebula_raycast.*).
     NebulaDrawable(const VolumeLevel& level, VolumeTextureFormat format, const ShaderLibrary& shaders);
 
     void setOptics(const EmissionAbsorption& optics);
     void setQuality(const RayCastQuality& quality);
     void setJitterSeed(uint32_t seed);
 
+    // r = density in every kind of nebula (StarField samples it for the stars behind).
     osg::Texture3D* volumeTexture() const { return _texture.get(); }
 
     // Sets the camera position in texture space (computed in double precision from this
     // draw's model-view matrix, so it is right for every camera that draws it), then draws.
     void drawImplementation(osg::RenderInfo& renderInfo) const override;
 
+protected:
+    // A cube over `volume` (bound to unit 0 as u_volume) drawn with `program`.
+    NebulaDrawable(osg::ref_ptr<osg::Texture3D> volume, double occupiedRadius,
+                   osg::ref_ptr<osg::Program> program);
+
 private:
     void buildCube();
-    void buildState(const ShaderLibrary& shaders);
+    void buildState(osg::ref_ptr<osg::Program> program);
 
     osg::ref_ptr<osg::Texture3D> _texture;
     double _occupiedRadius;  // texture units; see data/VolumeBounds.h
@@ -56,5 +65,10 @@ private:
 // A 3D RG texture (r = density, g = emission) holding exactly the half-rounded values that
 // quantizeToHalf gives on the CPU.
 osg::ref_ptr<osg::Texture3D> makeVolumeTexture(const VolumeLevel& level, VolumeTextureFormat format);
+
+// A 3D RGB texture of n^3 texels from interleaved floats (rgb[i * 3 + c], x fastest), stored
+// half-rounded in either format like makeVolumeTexture; linear filtering, clamp to edge.
+osg::ref_ptr<osg::Texture3D> makeRgbTexture3D(int nx, int ny, int nz, const float* rgb,
+                                              VolumeTextureFormat format);
 
 }  // namespace nebula

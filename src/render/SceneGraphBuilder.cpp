@@ -9,6 +9,9 @@
 #include <glm/geometric.hpp>
 
 #include "data/NebulaGenerator.h"
+#include "physics/extinction.h"
+#include "render/ReflectionNebulaDrawable.h"
+#include "scene/NebulaOptics.h"
 #include "data/StarCatalog.h"
 #include "physics/photometry_stars.h"
 #include "scene/NebulaPlacement.h"
@@ -41,12 +44,56 @@ void addStarField(BuiltScene& built, const Scene& scene, const std::vector<StarS
     std::vector<StarFieldNebula> nebulae;
     for (size_t i = 0; i < built.nebulae.size(); ++i) {
         const NebulaSettings& settings = scene.nebulae[i];
+        const VolumeExtinction extinction = volumeExtinction(settings);
         nebulae.push_back({built.nebulae[i].drawable->volumeTexture(), worldFromTexture(settings),
-                           settings.optics.densityScale, settings.optics.extinctionRatio});
+                           extinction.densityScale, extinction.ratio});
     }
     field->setNebulae(std::move(nebulae));
     built.root->addChild(makeStarFieldNode(field.get()));
     built.starFields.push_back(field);
+}
+
+DensityGridView densityView(const VolumeLevel& level)
+{
+    const GridF& d = level.density;
+    return {d.nx(), d.ny(), d.nz(), d.values().data()};
+}
+
+// The reflection/emission drawable of one nebula: the star transmittance swept through its
+// finest level, the band table from the per-band Monte-Carlo tables.
+osg::ref_ptr<NebulaDrawable> makeReflectionNebula(NebulaNode& node, const Scene& scene,
+                                                  const NebulaSettings& settings,
+                                                  VolumeTextureFormat textureFormat,
+                                                  const ShaderLibrary& shaders,
+                                                  const ScatteringTableSource& tables)
+{
+    if (!tables)
+        throw std::logic_error("buildSceneGraph: reflection_emission needs a table source");
+    const ReflectionEmissionOptics optics = reflectionOptics(settings);
+    const glm::dvec3 relativeExtinction = relativeExtinctionRgb(optics.R_V);
+    const std::vector<IlluminatingStar> stars = illuminatingStars(settings);
+    const VolumeLevel& level = node.volume->finest();
+    for (const IlluminatingStar& star : stars)
+        node.transmittance.push_back(computeStarTransmittance(
+            densityView(level), star.positionTex, optics.densityScale, optics.albedo,
+            relativeExtinction));
+    const std::string tableFile = settings.dust.scatteringTable.empty()
+                                      ? std::string()
+                                      : resolveScenePath(scene, settings.dust.scatteringTable);
+    const ScatteringTable* perBand[3];
+    for (int b = 0; b < 3; ++b) {
+        // Bands with the same g share one table.
+        for (int c = 0; c < b && !node.tables[b]; ++c)
+            if (optics.g[c] == optics.g[b]) node.tables[b] = node.tables[c];
+        if (!node.tables[b])
+            node.tables[b] = tables(optics.albedo, optics.g[b], tableFile);
+        perBand[b] = node.tables[b].get();
+    }
+    const BandScatteringTable bandTable = makeBandScatteringTable(perBand, relativeExtinction);
+    osg::ref_ptr<ReflectionNebulaDrawable> drawable =
+        new ReflectionNebulaDrawable(level, node.transmittance, textureFormat, shaders);
+    drawable->setMedium(optics, *perBand[0], bandTable, settings.sizePc, stars);
+    return drawable;
 }
 
 }  // namespace
@@ -76,11 +123,22 @@ std::vector<StarSprite> sceneStarSprites(const Scene& scene)
     if (scene.stars.present && !scene.stars.enabled) return sprites;
     for (const StarSettings& star : scene.starList)
         sprites.push_back({star.position, star.absMag, starColourFromBv(star.bv)});
+    // A reflection nebula's illuminating stars shine where they are, inside or beside it.
+    for (const NebulaSettings& nebula : scene.nebulae) {
+        if (nebula.opticsModel != OpticsModel::ReflectionEmission) continue;
+        const glm::dmat4 toWorld = worldFromTexture(nebula);
+        for (const NebulaStarSettings& star : effectiveIlluminatingStars(nebula)) {
+            if (!star.visible) continue;
+            const glm::dvec3 world = glm::dvec3(toWorld * glm::dvec4(starPositionTex(nebula, star), 1.0));
+            sprites.push_back({world, absoluteMagnitudeFromLuminosity(star.luminosityLsun),
+                               blackbodyLinearSrgb(star.temperatureK)});
+        }
+    }
     return sprites;
 }
 
 BuiltScene buildSceneGraph(const Scene& scene, VolumeTextureFormat textureFormat,
-                           const ShaderLibrary& shaders)
+                           const ShaderLibrary& shaders, const ScatteringTableSource& tables)
 {
     BuiltScene built;
     built.root = new osg::Group;
@@ -98,9 +156,13 @@ BuiltScene buildSceneGraph(const Scene& scene, VolumeTextureFormat textureFormat
 
         NebulaNode node;
         node.volume = volume;
-        node.drawable = new NebulaDrawable(volume->finest(), textureFormat, shaders);
+        if (settings.opticsModel == OpticsModel::ReflectionEmission) {
+            node.drawable = makeReflectionNebula(node, scene, settings, textureFormat, shaders, tables);
+        } else {
+            node.drawable = new NebulaDrawable(volume->finest(), textureFormat, shaders);
+            node.drawable->setOptics(settings.optics);
+        }
         node.drawable->setName(settings.name);
-        node.drawable->setOptics(settings.optics);
         node.drawable->setQuality(quality);
         node.transform = new osg::MatrixTransform(toOsg(worldFromTexture(settings)));
         node.transform->setName(settings.name);

@@ -4,14 +4,18 @@
 // callers (tests, the CPU reference, `nebula info`) can use exactly what was uploaded. Adds the
 // star fields last, attenuated by every nebula.
 
+#include <functional>
 #include <memory>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <osg/Group>
 #include <osg/MatrixTransform>
 
 #include "data/NebulaVolume.h"
+#include "physics/scattering_table.h"
+#include "physics/star_transmittance.h"
 #include "render/NebulaDrawable.h"
 #include "render/StarField.h"
 #include "scene/Scene.h"
@@ -22,9 +26,20 @@ class ShaderLibrary;
 
 struct NebulaNode {
     osg::ref_ptr<osg::MatrixTransform> transform;  // texture space -> world (pc)
-    osg::ref_ptr<NebulaDrawable> drawable;
+    osg::ref_ptr<NebulaDrawable> drawable;  // a ReflectionNebulaDrawable for reflection_emission
     std::shared_ptr<const NebulaVolume> volume;
+    // reflection_emission only: per star, the transmittance at the finest level, and the
+    // Monte-Carlo table per band (R, V, B) the band table was made from.
+    std::vector<StarTransmittanceField> transmittance;
+    std::shared_ptr<const ScatteringTable> tables[3];
 };
+
+// Where the Monte-Carlo scattering tables come from: (albedo, g, file named by the scene or
+// "") -> table. The app reads the file or a cache and computes what is missing; tests build
+// small tables in memory. Throws SceneDataError for a bad or mismatched file.
+using ScatteringTableSource =
+    std::function<std::shared_ptr<const ScatteringTable>(double albedo, double g,
+                                                         const std::string& file)>;
 
 struct BuiltScene {
     osg::ref_ptr<osg::Group> root;
@@ -45,8 +60,9 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-// Throws SceneDataError for bad files the scene refers to.
+// Throws SceneDataError for bad files the scene refers to. A scene with reflection_emission
+// nebulae needs `tables` (std::logic_error without).
 BuiltScene buildSceneGraph(const Scene& scene, VolumeTextureFormat textureFormat,
-                           const ShaderLibrary& shaders);
+                           const ShaderLibrary& shaders, const ScatteringTableSource& tables = {});
 
 }  // namespace nebula

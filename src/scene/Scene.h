@@ -52,6 +52,40 @@ struct AnimationSettings {
     double orbitDegrees = 0.0;
 };
 
+// How a nebula's light is computed. ReflectionEmission is the physical model of Magnor et al.
+// 2005 (physics/reflection_optics.h): star light scattered by dust, ionised-gas emission,
+// extinction per band. EmissionAbsorption is the first-light model (emission_absorption.h):
+// no stars, a glow per unit density; cheaper, kept for tests and stylised looks.
+enum class OpticsModel { ReflectionEmission, EmissionAbsorption };
+
+// [nebula.dust]: the dust of the reflection/emission model.
+struct DustSettings {
+    double densityScale = 4.0;  // V-band scattering depth of one cube edge at density 1
+    double albedo = 0.6;        // Magnor et al. 2005
+    double g = 0.6;             // Henyey-Greenstein asymmetry, every band
+    std::optional<glm::dvec3> gPerBand;  // (R, V, B); replaces g when given
+    double R_V = 3.1;           // ratio of total to selective extinction (extinction.h)
+    bool multipleScattering = false;  // the multi-resolution approximation (thesis 3.4.2)
+    std::string scatteringTable;      // EXR from `nebula table`; "" = computed once and cached
+};
+
+// [nebula.emission]: the ionised gas's two lines.
+struct EmissionLineSettings {
+    glm::dvec3 haColor{1.0, 0.12, 0.16};
+    double haStrength = 1.0;
+    glm::dvec3 o3Color{0.10, 0.85, 0.75};
+    double o3Strength = 0.0;
+};
+
+// One [[nebula.star]]: a star that lights the nebula, placed in the nebula's own frame.
+struct NebulaStarSettings {
+    std::string name;
+    glm::dvec3 offsetPc{0.0};       // from the cube centre, along the nebula's own (unrotated) axes
+    double temperatureK = 20000.0;  // blackbody colour (photometry.h)
+    double luminosityLsun = 1.0e4;  // V-band luminosity, solar units
+    bool visible = true;            // also drawn as a star sprite
+};
+
 struct NebulaSettings {
     std::string name;
     glm::dvec3 position{0.0};        // pc, centre of the volume
@@ -60,7 +94,14 @@ struct NebulaSettings {
     std::string catalog;             // catalogue id the position came from; "" = none
     SkyPlacement sky;                // when the position was given on the sky
     GeneratorParams generator;
-    EmissionAbsorption optics;
+    OpticsModel opticsModel = OpticsModel::ReflectionEmission;
+    EmissionAbsorption optics;       // [nebula.optics], the emission-absorption model
+    DustSettings dust;               // [nebula.dust]
+    EmissionLineSettings emission;   // [nebula.emission]
+    glm::dvec3 bandExposure{0.0};    // stops per band (R, V, B) on this nebula's light
+    // [[nebula.star]]; a generated nebula without any is lit by one default star at its
+    // centre, where the generator blew its cavity.
+    std::vector<NebulaStarSettings> stars;
 };
 
 // The [stars] table: a star catalogue drawn as point sprites.

@@ -1,5 +1,7 @@
 #include "scene/SceneLoader.h"
 
+#include "physics/reflection_optics.h"
+
 #include <toml++/toml.h>
 
 #include <algorithm>
@@ -240,6 +242,20 @@ private:
                 else
                     report(placeOf(element), elementPath,
                            "expected a table, got " + describeFound(element));
+                continue;
+            }
+            if (child.section == SchemaSection::NebulaStar) {
+                nebula.stars.emplace_back();  // as [[star]]: keys store into stars.back()
+                if (const toml::table* t = element.as_table())
+                    readTable(*t, child.section, elementPath, nebula);
+                else
+                    report(placeOf(element), elementPath,
+                           "expected a table, got " + describeFound(element));
+                if (i == size_t(kMaxIlluminatingStars))
+                    report(placeOf(element), elementPath,
+                           "expected at most " + std::to_string(kMaxIlluminatingStars) +
+                               " [[nebula.star]] per nebula, got " +
+                               std::to_string(array->size()));
                 continue;
             }
             NebulaSettings settings;

@@ -43,6 +43,19 @@ EmissionAbsorption& partOf(Scene&, NebulaSettings& nebula) {
 }
 
 template <>
+DustSettings& partOf(Scene&, NebulaSettings& nebula) {
+    return nebula.dust;
+}
+template <>
+EmissionLineSettings& partOf(Scene&, NebulaSettings& nebula) {
+    return nebula.emission;
+}
+template <>
+NebulaStarSettings& partOf(Scene&, NebulaSettings& nebula) {
+    return nebula.stars.back();
+}
+
+template <>
 CatalogSettings& partOf(Scene& scene, NebulaSettings&) {
     return scene.catalogs;
 }
@@ -95,11 +108,25 @@ template <>
 constexpr SchemaSection sectionOf<EmissionAbsorption>() {
     return SchemaSection::Optics;
 }
+template <>
+constexpr SchemaSection sectionOf<DustSettings>() {
+    return SchemaSection::Dust;
+}
+template <>
+constexpr SchemaSection sectionOf<EmissionLineSettings>() {
+    return SchemaSection::Emission;
+}
+template <>
+constexpr SchemaSection sectionOf<NebulaStarSettings>() {
+    return SchemaSection::NebulaStar;
+}
 
 // ---- member <-> SchemaValue -----------------------------------------------------------------
 
 // Every tone curve, in enum order; physics owns the names (parseToneMap/toneMapName).
 constexpr ToneMap kToneMaps[] = {ToneMap::Linear, ToneMap::Reinhard, ToneMap::Aces};
+constexpr OpticsModel kOpticsModels[] = {OpticsModel::ReflectionEmission,
+                                         OpticsModel::EmissionAbsorption};
 
 SchemaValue toSchemaValue(int v) { return int64_t{v}; }
 SchemaValue toSchemaValue(uint32_t v) { return int64_t{v}; }
@@ -108,6 +135,8 @@ SchemaValue toSchemaValue(bool v) { return v; }
 SchemaValue toSchemaValue(const std::string& v) { return v; }
 SchemaValue toSchemaValue(const glm::dvec3& v) { return v; }
 SchemaValue toSchemaValue(ToneMap v) { return std::string(toneMapName(v)); }
+SchemaValue toSchemaValue(const std::optional<glm::dvec3>& v) { return v.value_or(glm::dvec3(0.0)); }
+SchemaValue toSchemaValue(OpticsModel v) { return std::string(opticsModelName(v)); }
 
 
 // The loader has checked type and range, so the narrowing conversions below cannot lose data.
@@ -123,6 +152,13 @@ void fromSchemaValue(const SchemaValue& v, std::string& out) { out = std::get<st
 void fromSchemaValue(const SchemaValue& v, glm::dvec3& out) { out = std::get<glm::dvec3>(v); }
 void fromSchemaValue(const SchemaValue& v, std::optional<double>& out) {
     out = std::get<double>(v);
+}
+void fromSchemaValue(const SchemaValue& v, std::optional<glm::dvec3>& out) {
+    out = std::get<glm::dvec3>(v);
+}
+void fromSchemaValue(const SchemaValue& v, OpticsModel& out) {
+    for (OpticsModel model : kOpticsModels)
+        if (std::get<std::string>(v) == opticsModelName(model)) out = model;
 }
 void fromSchemaValue(const SchemaValue& v, ToneMap& out) {
     parseToneMap(std::get<std::string>(v), out);
@@ -164,8 +200,15 @@ private:
         return scene;
     }
 
+    // One default [[nebula.star]] likewise.
+    static NebulaSettings defaultNebula() {
+        NebulaSettings nebula;
+        nebula.stars.emplace_back();
+        return nebula;
+    }
+
     Scene _defaultScene = defaultScene();
-    NebulaSettings _defaultNebula;
+    NebulaSettings _defaultNebula = defaultNebula();
     std::vector<SchemaKey> _keys;
 };
 
@@ -228,6 +271,63 @@ void addSkyKeys(KeyTable& t, SchemaSection section, SkyOf skyOf, const std::stri
                      " from the Sun; required with `ra`/`dec` or the galactic pair",
                  &SkyPlacement::distancePc),
              1e6);
+}
+
+// [nebula.dust], [nebula.emission] and [[nebula.star]]: the reflection/emission model.
+void addReflectionKeys(KeyTable& t) {
+    using T = SchemaType;
+    between(t.add(&DustSettings::densityScale, "density_scale", T::Number, "",
+                  "V-band scattering depth of one cube edge at density 1 (the extinction depth "
+                  "is this / albedo)"),
+            0, 1e4);
+    between(t.add(&DustSettings::albedo, "albedo", T::Number, "",
+                  "single-scattering albedo of the dust"),
+            0.01, 1);
+    between(t.add(&DustSettings::g, "g", T::Number, "",
+                  "Henyey-Greenstein asymmetry of the dust (0 isotropic, toward 1 forward), "
+                  "every band"),
+            -0.95, 0.95);
+    SchemaKey& gPerBand = between(
+        t.add(&DustSettings::gPerBand, "g_per_band", T::Vec3, "",
+              "asymmetry per band (R, V, B) instead of `g`: real grains scatter blue light more "
+              "forward than red (Draine 2003, ApJ 598, 1017)"),
+        -0.95, 0.95);
+    gPerBand.noDefault = true;
+    gPerBand.defaultValue.reset();
+    between(t.add(&DustSettings::R_V, "r_v", T::Number, "",
+                  "ratio of total to selective extinction; sets the extinction per band through "
+                  "Cardelli, Clayton & Mathis 1989 (3.1: diffuse medium, 5: dense clouds)"),
+            2, 6);
+    t.add(&DustSettings::multipleScattering, "multiple_scattering", T::Bool, "",
+          "add the multi-resolution approximation of multiple scattering (thesis 3.4.2; "
+          "docs/optics.md)");
+    t.add(&DustSettings::scatteringTable, "scattering_table", T::String, "path",
+          "scattering table EXR written by `nebula table` (its albedo and g must match); \"\" "
+          "computes it once per albedo and g and caches it");
+
+    t.add(&EmissionLineSettings::haColor, "halpha_color", T::Colour, "linear RGB",
+          "colour of the H-alpha line (656 nm)");
+    between(t.add(&EmissionLineSettings::haStrength, "halpha_strength", T::Number, "",
+                  "brightness of H-alpha per unit of the emission channel"),
+            0, 1e6);
+    t.add(&EmissionLineSettings::o3Color, "oiii_color", T::Colour, "linear RGB",
+          "colour of the [OIII] lines (496, 501 nm)");
+    between(t.add(&EmissionLineSettings::o3Strength, "oiii_strength", T::Number, "",
+                  "brightness of [OIII] per unit of the [OIII] channel (the emission channel "
+                  "where the data have none)"),
+            0, 1e6);
+
+    t.add(&NebulaStarSettings::name, "name", T::String, "", "names the star in messages");
+    t.add(&NebulaStarSettings::offsetPc, "offset_pc", T::Vec3, "pc",
+          "position from the nebula's centre along its own axes (rotated with it)");
+    between(t.add(&NebulaStarSettings::temperatureK, "temperature_k", T::Number, "K",
+                  "surface temperature: the colour of its light (blackbody)"),
+            1000, 100000);
+    positive(t.add(&NebulaStarSettings::luminosityLsun, "luminosity_lsun", T::Number, "L_sun",
+                   "V-band luminosity in solar luminosities"),
+             1e8);
+    t.add(&NebulaStarSettings::visible, "visible", T::Bool, "",
+          "also draw the star as a sprite at its position");
 }
 
 std::vector<SchemaKey> makeKeys() {
@@ -325,6 +425,17 @@ std::vector<SchemaKey> makeKeys() {
                    "edge length of the volume cube"),
              1e5);
 
+    t.add(&NebulaSettings::opticsModel, "optics_model", T::String, "",
+          "how the nebula's light is computed: \"reflection_emission\" (star light scattered by "
+          "dust, ionised-gas lines, extinction per band: [nebula.dust], [nebula.emission], "
+          "[[nebula.star]]) or \"emission_absorption\" (a glow per unit density, no stars: "
+          "[nebula.optics])")
+        .choices = opticsModelChoices();
+    between(t.add(&NebulaSettings::bandExposure, "band_exposure", T::Vec3, "stops",
+                  "per-band exposure (R, V, B) of this nebula's light, on top of [render] "
+                  "exposure"),
+            -20, 20);
+
     between(t.add(&GeneratorParams::seed, "seed", T::Int, "",
                   "noise seed; the same seed gives the same nebula on every machine"),
             0, 4294967295.0);
@@ -368,6 +479,8 @@ std::vector<SchemaKey> makeKeys() {
     between(t.add(&EmissionAbsorption::emissionStrength, "emission_strength", T::Number, "",
                   "brightness of the ionised gas"),
             0, 1e6);
+
+    addReflectionKeys(t);
 
     t.add(&StarFieldSettings::catalog, "catalog", T::String, "path",
           "star catalogue (KStars stars.dat or the CSV format of catalogs/stars/README.md), "
@@ -490,6 +603,20 @@ const std::vector<std::string>& toneMapChoices() {
     return names;
 }
 
+const std::vector<std::string>& opticsModelChoices() {
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> out;
+        for (OpticsModel model : kOpticsModels) out.emplace_back(opticsModelName(model));
+        return out;
+    }();
+    return names;
+}
+
+const char* opticsModelName(OpticsModel model) {
+    return model == OpticsModel::EmissionAbsorption ? "emission_absorption"
+                                                    : "reflection_emission";
+}
+
 const std::vector<SchemaSectionInfo>& sceneSchemaSections() {
     using S = SchemaSection;
     static const std::vector<SchemaSectionInfo> sections = {
@@ -504,7 +631,14 @@ const std::vector<SchemaSectionInfo>& sceneSchemaSections() {
         {S::Generator, S::Nebula, "generator", "[nebula.generator]", false, false,
          "parameters of the procedural nebula generator"},
         {S::Optics, S::Nebula, "optics", "[nebula.optics]", false, false,
-         "emission-absorption optics of the volume"},
+         "optics of the emission_absorption model (`optics_model`)"},
+        {S::Dust, S::Nebula, "dust", "[nebula.dust]", false, false,
+         "dust of the reflection_emission model: how it scatters and dims star light"},
+        {S::Emission, S::Nebula, "emission", "[nebula.emission]", false, false,
+         "ionised-gas lines of the reflection_emission model"},
+        {S::NebulaStar, S::Nebula, "star", "[[nebula.star]]", true, false,
+         "stars that light the nebula (reflection_emission), at most 4; a generated nebula "
+         "with none is lit by one star of 20000 K and 10^4 L_sun at its centre"},
         {S::Stars, S::Top, "stars", "[stars]", false, false,
          "the star catalogue, drawn as point sprites dimmed and reddened by the nebulae in "
          "front of each star"},

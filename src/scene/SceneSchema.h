@@ -36,7 +36,8 @@ enum class AngleKind { RightAscension, Declination };
 // Which table a key lives in; Nebula, Generator and Optics repeat once per [[nebula]].
 // Stars is [stars]; Star repeats once per [[star]].
 enum class SchemaSection {
-    Top, Render, Camera, Animation, Nebula, Generator, Optics, Stars, Star, Catalogs
+    Top, Render, Camera, Animation, Nebula, Generator, Optics, Dust, Emission, NebulaStar, Stars, Star,
+    Catalogs
 };
 
 struct SchemaSectionInfo {
@@ -108,6 +109,9 @@ std::string formatSchemaValue(const SchemaValue& value);
 
 // The accepted values of the `tone_map` key: physics' toneMapName of every ToneMap.
 const std::vector<std::string>& toneMapChoices();
+// The accepted values of `optics_model`.
+const std::vector<std::string>& opticsModelChoices();
+const char* opticsModelName(OpticsModel model);
 
 // A small complete scene, shown in the reference and loaded by its tests.
 std::string minimalSceneExample();

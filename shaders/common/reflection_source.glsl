@@ -1,0 +1,71 @@
+// Source and extinction of the reflection/emission model at one point (thesis eqs. 2.6-2.9;
+// src/physics/reflection_optics.h, which states every formula; the CPU mirror is
+// src/physics/reflection_integrator.cpp). Samplers come in as arguments so that the main pass
+// and the multiple-scattering difference pass can evaluate different resolution levels.
+
+uniform sampler2D u_bandTable;      // Q_b(tau_cell,V, theta), RGB = bands R, V, B
+uniform float u_tauBins;            // rows of the table
+uniform bool u_tauLog;              // row spacing: log (true) or linear
+uniform float u_tauMin;             // tau of row 0 (log spacing: > 0)
+uniform float u_tauSpan;            // log(tauMax / tauMin) or tauMax - tauMin
+uniform float u_densityScale;       // V-band scattering depth of one cube edge at density 1
+uniform vec3 u_relativeExtinction;  // A_b / A_V
+uniform float u_inverseAlbedo;      // tau_opt = tau_sct / a
+uniform vec3 u_haEmission;          // strength * colour of H-alpha
+uniform vec3 u_o3Emission;          // strength * colour of [OIII]
+uniform float u_sizePc;             // cube edge in parsecs: r in pc for the inverse-square law
+uniform int u_starCount;            // illuminating stars, 0..4
+uniform vec3 u_starTex[4];          // their positions in texture space
+uniform vec3 u_starLuminosity[4];   // their luminosity per band, L_sun
+
+const float kPi = 3.14159265358979;
+
+// Mirror of ScatteringTable::tauTexCoord: row centres at (i + 0.5) / n, clamped to the ends.
+float tauTexCoord(float tau)
+{
+    float f = u_tauLog ? log(max(tau, 1e-30) / u_tauMin) / u_tauSpan
+                       : (tau - u_tauMin) / u_tauSpan;
+    return (clamp(f, 0.0, 1.0) * (u_tauBins - 1.0) + 0.5) / u_tauBins;
+}
+
+// Light of one star scattered toward the eye per unit length: L_ill * Q * sigma_sct.
+vec3 scatteredStarLight(sampler3D transmittanceTex, vec3 starTex, vec3 luminosity, vec3 p,
+                        vec3 toEye, float tauRow, vec3 sigmaSct, float rMinPc)
+{
+    vec3 fromStar = p - starTex;
+    float rTex = length(fromStar);
+    float rPc = max(rTex * u_sizePc, rMinPc);
+    vec3 transmitted = texture(transmittanceTex, p).rgb;
+    vec3 illumination = luminosity * transmitted / (4.0 * kPi * rPc * rPc);
+    float cosTheta = rTex > 0.0 ? dot(fromStar / rTex, toEye) : 1.0;
+    float thetaCoord = acos(clamp(cosTheta, -1.0, 1.0)) / kPi;
+    vec3 q = texture(u_bandTable, vec2(thetaCoord, tauRow)).rgb;
+    return illumination * q * sigmaSct;
+}
+
+// source j_b and extinction sigma_opt,b at p for a level with voxel size `cell`.
+void reflectionSample(sampler3D volume, sampler3D t0, sampler3D t1, sampler3D t2, sampler3D t3,
+                      float cell, float rMinPc, vec3 p, vec3 toEye,
+                      out vec3 source, out vec3 sigma)
+{
+    vec3 s = texture(volume, p).rgb;  // rho, e_Ha, e_O3
+    float rho = max(s.r, 0.0);
+    source = u_haEmission * max(s.g, 0.0) + u_o3Emission * max(s.b, 0.0);
+    vec3 sigmaSct = u_densityScale * rho * u_relativeExtinction;
+    sigma = sigmaSct * u_inverseAlbedo;
+    // Dust-free gas scatters nothing: skip the star lookups (most of a generated cube).
+    if (rho <= 0.0) return;
+    float tauRow = tauTexCoord(u_densityScale * rho * cell);
+    if (u_starCount > 0)
+        source += scatteredStarLight(t0, u_starTex[0], u_starLuminosity[0], p, toEye, tauRow,
+                                     sigmaSct, rMinPc);
+    if (u_starCount > 1)
+        source += scatteredStarLight(t1, u_starTex[1], u_starLuminosity[1], p, toEye, tauRow,
+                                     sigmaSct, rMinPc);
+    if (u_starCount > 2)
+        source += scatteredStarLight(t2, u_starTex[2], u_starLuminosity[2], p, toEye, tauRow,
+                                     sigmaSct, rMinPc);
+    if (u_starCount > 3)
+        source += scatteredStarLight(t3, u_starTex[3], u_starLuminosity[3], p, toEye, tauRow,
+                                     sigmaSct, rMinPc);
+}

@@ -1,0 +1,68 @@
+#version 330 compatibility
+// Single-pass GPU ray casting of one reflection/emission nebula (thesis 3.4.1; Magnor et al.
+// 2005): star light scattered by dust through the Monte-Carlo band table, H-alpha and [OIII]
+// emission, extinction per band toward the eye. Same ray set-up, segment rule, jitter,
+// empty-space skip and output as nebula_raycast.frag.glsl (dual-source blending
+// dst = src0 + src1 * dst). With multiple scattering on, the up-sampled difference images of the
+// coarser levels (nebula_ms_difference.frag.glsl) are added to the radiance.
+#include "common/ray_box.glsl"
+#include "common/jitter.glsl"
+#include "common/compositing.glsl"
+#include "common/reflection_source.glsl"
+
+uniform sampler3D u_volume;           // rho, e_Ha, e_O3
+uniform sampler3D u_transmittance0;   // per star: exp(-tau_opt,b) from the star, RGB = bands
+uniform sampler3D u_transmittance1;
+uniform sampler3D u_transmittance2;
+uniform sampler3D u_transmittance3;
+uniform float u_cell;                 // voxel size of this level, cube edges
+uniform float u_rMinPc;               // inverse-square clamp: half a voxel, pc
+uniform vec3 u_bandGain;              // 2^band_exposure
+uniform bool u_multipleScattering;
+uniform sampler2D u_multipleScatteringImage;  // sum of up-sampled difference images
+uniform vec2 u_viewportSize;
+
+uniform vec3 u_cameraTex;
+uniform float u_stepLength;
+uniform bool u_jitterEnabled;
+uniform uint u_jitterSeed;
+uniform float u_occupiedRadius;
+
+in vec3 v_texPos;
+layout(location = 0, index = 0) out vec4 o_radiance;
+layout(location = 0, index = 1) out vec4 o_transmittance;
+
+const int kMaxSegments = 7100;
+
+void main()
+{
+    vec3 dir = normalize(v_texPos - u_cameraTex);
+    vec2 span = intersectUnitBox(u_cameraTex, dir);
+    if (span.y <= span.x) discard;
+    vec2 occupied = intersectCentredSphere(u_cameraTex, dir, u_occupiedRadius);
+    if (occupied.y <= max(occupied.x, span.x)) discard;
+    int firstSegment = max(0, int(floor((occupied.x - span.x) / u_stepLength)) - 1);
+    float stop = min(span.y, occupied.y);
+
+    float jitter = u_jitterEnabled ? pixelJitter(uvec2(gl_FragCoord.xy), u_jitterSeed) : 0.5;
+    vec3 toEye = -dir;
+    vec3 radiance = vec3(0.0);
+    vec3 transmittance = vec3(1.0);
+    for (int k = firstSegment; k < kMaxSegments; ++k) {
+        float start = span.x + float(k) * u_stepLength;
+        if (start >= stop) break;
+        float len = min(u_stepLength, span.y - start);
+        vec3 p = u_cameraTex + dir * (start + jitter * len);
+        vec3 source, sigma;
+        reflectionSample(u_volume, u_transmittance0, u_transmittance1, u_transmittance2,
+                         u_transmittance3, u_cell, u_rMinPc, p, toEye, source, sigma);
+        addSegment(radiance, transmittance, source, sigma, len);
+        if (all(lessThan(transmittance, vec3(kEarlyTerminationTransmittance)))) break;
+    }
+    radiance *= u_bandGain;
+    if (u_multipleScattering)
+        radiance += texture(u_multipleScatteringImage, gl_FragCoord.xy / u_viewportSize).rgb;
+    float meanTransmittance = dot(transmittance, vec3(1.0 / 3.0));
+    o_radiance = vec4(radiance, 1.0 - meanTransmittance);
+    o_transmittance = vec4(transmittance, meanTransmittance);
+}

@@ -1,0 +1,61 @@
+#pragma once
+// One reflection/emission nebula ray-cast on the GPU (shaders/nebula_reflection.frag.glsl;
+// the model is physics/reflection_optics.h). Owns its textures: the volume (rho, e_Ha, e_O3),
+// one transmittance volume per illuminating star and the band scattering table.
+
+#include <memory>
+#include <vector>
+
+#include <osg/Texture2D>
+
+#include "physics/reflection_optics.h"
+#include "physics/star_transmittance.h"
+#include "render/NebulaDrawable.h"
+
+namespace nebula {
+
+// Texture units of the reflection shaders (distinct per sampler type, as GL requires).
+enum ReflectionTextureUnit : int {
+    kUnitVolume = 0,
+    kUnitTransmittance0 = 1,  // .. kUnitTransmittance0 + 3
+    kUnitBandTable = 5,
+    kUnitMultipleScattering = 6,
+};
+
+// The [OIII] channel of a level: its own where the data have one, else the emission channel
+// (reflection_optics.h: e_O3 = e where the data hold a single ionised-gas channel).
+const GridF& oiiiChannel(const VolumeLevel& level);
+
+osg::ref_ptr<osg::Texture3D> makeReflectionVolumeTexture(const VolumeLevel& level,
+                                                         VolumeTextureFormat format);
+osg::ref_ptr<osg::Texture2D> makeBandTableTexture(const BandScatteringTable& table);
+
+// Binds the table, its axes and the medium's uniforms shared by every reflection program.
+void applyReflectionUniforms(osg::StateSet& state, const ReflectionEmissionOptics& optics,
+                             const ScatteringTable& axes, double sizePc,
+                             const std::vector<IlluminatingStar>& stars);
+
+class ReflectionNebulaDrawable : public NebulaDrawable {
+public:
+    // transmittance[s] belongs to star s of setMedium's list, all at the level's resolution.
+    ReflectionNebulaDrawable(const VolumeLevel& level,
+                             const std::vector<StarTransmittanceField>& transmittance,
+                             VolumeTextureFormat format, const ShaderLibrary& shaders);
+
+    // Optics, the table (axes of `axes`, values of `bandTable`), the cube's size and the stars.
+    void setMedium(const ReflectionEmissionOptics& optics, const ScatteringTable& axes,
+                   const BandScatteringTable& bandTable, double sizePc,
+                   const std::vector<IlluminatingStar>& stars);
+
+    // Adds `image` (screen-space, the viewport's size) to the radiance: the multiple-scattering
+    // term (MultipleScatteringPasses). nullptr turns it off.
+    void setMultipleScatteringImage(osg::Texture2D* image);
+
+    int resolution() const { return _resolution; }
+
+private:
+    int _resolution;
+    std::vector<osg::ref_ptr<osg::Texture3D>> _transmittance;
+};
+
+}  // namespace nebula
