@@ -1,0 +1,158 @@
+// The band scattering table Q_b = P(tau A_b/A_V, theta) / (tau A_b/A_V) of reflection_optics.h:
+// its single-scattering limit, that its rows are the Monte-Carlo table's lookups, and that the
+// GL_LINEAR lookup returns texel values at texel centres and clamps as the shader does.
+#include "physics/reflection_optics.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+
+#include "physics/extinction.h"
+#include "physics/phase.h"
+
+using namespace nebula;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Small enough to build in ~0.1 s; row 0 at tau = 1e-3 is the thin limit.
+ScatteringTable smallTable() {
+    ScatteringTableParams p;
+    p.g = 0.6;
+    p.albedo = 0.6;
+    p.tauBins = 8;
+    p.thetaBins = 36;
+    p.tauMin = 1e-3;
+    p.tauMax = 1.0;
+    p.photonsPerTau = uint64_t(1) << 16;
+    p.seed = 7;
+    p.threads = 1;
+    return buildScatteringTable(p);
+}
+
+const ScatteringTable& table() {
+    static const ScatteringTable t = smallTable();
+    return t;
+}
+
+double columnCentre(const ScatteringTable& t, int j) { return (j + 0.5) * kPi / t.thetaBins(); }
+
+double q(const BandScatteringTable& band, int i, int j, int b) {
+    return band.values[(size_t(i) * band.thetaBins + j) * 3 + b];
+}
+
+}  // namespace
+
+TEST(ReflectionOpticsTest, ThinLimitIsTheBinAveragedPhaseFunction) {
+    const ScatteringTable& t = table();
+    const BandScatteringTable band = makeBandScatteringTable(t, relativeExtinctionRgb());
+    const double tau0 = t.tau[0];
+    double worstZ = 0.0, integral = 0.0;
+    for (int j = 0; j < t.thetaBins(); ++j) {
+        // The table holds bin averages, so the limit is the bin average of p_HG:
+        // (CDF difference over the bin) / (bin solid angle).
+        const double lo = t.thetaEdge(j), hi = t.thetaEdge(j + 1);
+        const double pBin = (henyeyGreensteinCdf(std::cos(lo), t.params.g) -
+                             henyeyGreensteinCdf(std::cos(hi), t.params.g)) /
+                            t.solidAngle(j);
+        const double se = t.standardError[j] / tau0;  // 1-sigma MC error of Q_V(0, j)
+        // 4 sigma of MC noise (36 bins: a false alarm has probability ~2e-3 over all of them,
+        // and the seed is fixed) plus the deterministic O(tau_0 / a) = 0.2 % the thin cell
+        // still absorbs and attenuates (beam and exit path each ~ tau_opt / 2 = 8e-4).
+        const double tol = 4.0 * se + 3e-3 * pBin;
+        EXPECT_NEAR(q(band, 0, j, 1), pBin, tol) << "V band, column " << j;
+        // R: tau_0 * 0.75 lies below row 0, where P is linear in tau, so Q is row 0's exactly.
+        EXPECT_NEAR(q(band, 0, j, 0), q(band, 0, j, 1), 1e-6 * q(band, 0, j, 1)) << "column " << j;
+        worstZ = std::max(worstZ, std::fabs(q(band, 0, j, 1) - pBin) / se);
+        integral += q(band, 0, j, 1) * t.solidAngle(j);
+    }
+    // Integral of Q over the sphere: the scattered fraction per unit tau, 1 - O(tau_0 / a); the
+    // first interaction is forced, so its MC error is far below 1e-3 (only roulette and later
+    // absorption are random). 3e-3 is the O(tau_0) loss above.
+    EXPECT_NEAR(integral, 1.0, 3e-3);
+    std::cout << "[ReflectionOpticsTest] thin limit: worst |Q - p_bin| / se = " << worstZ
+              << ", integral of Q dOmega = " << integral << "\n";
+}
+
+TEST(ReflectionOpticsTest, BandRowsAreTableLookupsOverTau) {
+    const ScatteringTable& t = table();
+    const glm::dvec3 relExt = relativeExtinctionRgb(3.1);
+    const BandScatteringTable band = makeBandScatteringTable(t, relExt);
+    ASSERT_EQ(band.tauBins, t.tauBins());
+    ASSERT_EQ(band.thetaBins, t.thetaBins());
+    ASSERT_EQ(band.values.size(), size_t(t.tauBins()) * t.thetaBins() * 3);
+    EXPECT_EQ(band.relativeExtinction, relExt);
+    for (int i = 0; i < t.tauBins(); ++i) {
+        for (int j = 0; j < t.thetaBins(); ++j) {
+            const double cosTheta = std::cos(columnCentre(t, j));
+            for (int b = 0; b < 3; ++b) {
+                const double tau = t.tau[i] * relExt[b];
+                const double want = t.lookup(tau, cosTheta) / tau;
+                // Stored as float: 1e-6 relative is a few float ulps.
+                EXPECT_NEAR(q(band, i, j, b), want, 1e-6 * std::fabs(want))
+                    << "row " << i << " column " << j << " band " << b;
+            }
+            // Independently of lookup: the V band is the table entry itself over tau_i
+            // (A_V/A_V = 1 and the column centre is a texel centre).
+            const double direct = t.at(i, j) / t.tau[i];
+            EXPECT_NEAR(q(band, i, j, 1), direct, 1e-6 * std::fabs(direct))
+                << "row " << i << " column " << j;
+        }
+    }
+}
+
+TEST(ReflectionOpticsTest, LookupIsExactAtTexelCentresAndClampsLikeGl) {
+    const ScatteringTable& t = table();
+    const BandScatteringTable band = makeBandScatteringTable(t, relativeExtinctionRgb());
+    // The tau and theta texture coordinates pass through log/acos, so a texel centre comes
+    // back as i +- 1e-15 texels: 1e-9 relative is rounding, any interpolation would be >> that.
+    auto near = [](double got, double want) {
+        return std::fabs(got - want) <= 1e-9 * std::fabs(want);
+    };
+    for (int i = 0; i < t.tauBins(); ++i) {
+        for (int j = 0; j < t.thetaBins(); ++j) {
+            const glm::dvec3 got =
+                lookupBandScattering(band, t, t.tau[i], std::cos(columnCentre(t, j)));
+            for (int b = 0; b < 3; ++b)
+                EXPECT_PRED2(near, got[b], q(band, i, j, b)) << i << ", " << j << ", " << b;
+        }
+    }
+    // Half way between rows 1 and 2 in the texture coordinate (geometric mean, log spacing)
+    // and between columns 4 and 5: the bilinear mean of the four texels.
+    const double tauMid = std::sqrt(t.tau[1] * t.tau[2]);
+    const double thetaMid = 5.0 * kPi / t.thetaBins();
+    const glm::dvec3 mid = lookupBandScattering(band, t, tauMid, std::cos(thetaMid));
+    for (int b = 0; b < 3; ++b) {
+        const double want =
+            0.25 * (q(band, 1, 4, b) + q(band, 1, 5, b) + q(band, 2, 4, b) + q(band, 2, 5, b));
+        EXPECT_NEAR(mid[b], want, 1e-9 * want) << "band " << b;
+    }
+    // Clamp-to-edge: below tau_0 row 0 (Q is constant there), above tau_max the last row,
+    // theta = 0 and pi the edge columns.
+    const glm::dvec3 below = lookupBandScattering(band, t, 1e-7, std::cos(columnCentre(t, 3)));
+    const glm::dvec3 above = lookupBandScattering(band, t, 50.0, std::cos(columnCentre(t, 3)));
+    const glm::dvec3 forward = lookupBandScattering(band, t, t.tau[0], 1.0);
+    const glm::dvec3 backward = lookupBandScattering(band, t, t.tau[0], -1.0);
+    for (int b = 0; b < 3; ++b) {
+        EXPECT_PRED2(near, below[b], q(band, 0, 3, b));
+        EXPECT_PRED2(near, above[b], q(band, t.tauBins() - 1, 3, b));
+        EXPECT_PRED2(near, forward[b], q(band, 0, 0, b));
+        EXPECT_PRED2(near, backward[b], q(band, 0, t.thetaBins() - 1, b));
+    }
+}
+
+TEST(ReflectionOpticsTest, IlluminationIsInverseSquareWithTheClamp) {
+    const glm::dvec3 phi(2.0, 3.0, 5.0), transmittance(0.5, 0.25, 0.125);
+    const glm::dvec3 far = illuminationFromTransmittance(phi, 2.0, 0.1, transmittance);
+    const glm::dvec3 atStar = illuminationFromTransmittance(phi, 0.0, 0.1, transmittance);
+    const glm::dvec3 atClamp = illuminationFromTransmittance(phi, 0.1, 0.1, transmittance);
+    for (int b = 0; b < 3; ++b) {
+        // Plain arithmetic: only rounding separates these.
+        EXPECT_NEAR(far[b], phi[b] / (4.0 * kPi * 4.0) * transmittance[b], 1e-15);
+        EXPECT_DOUBLE_EQ(atStar[b], atClamp[b]);
+        EXPECT_NEAR(atClamp[b], phi[b] / (4.0 * kPi * 0.01) * transmittance[b], 1e-12);
+    }
+}
