@@ -25,27 +25,52 @@ BandScatteringTable makeBandScatteringTable(const ScatteringTable* tablePerBand[
         const ScatteringTableParams& p = tablePerBand[b]->params;
         if (p.tauBins != table.params.tauBins || p.thetaBins != table.params.thetaBins ||
             p.tauMin != table.params.tauMin || p.tauMax != table.params.tauMax ||
-            p.tauSpacing != table.params.tauSpacing)
+            p.tauSpacing != table.params.tauSpacing || p.albedo != table.params.albedo)
             throw std::invalid_argument(
-                "band scattering table: the per-band tables have different tau/theta axes");
+                "band scattering table: the per-band tables have different axes or albedo");
     }
     BandScatteringTable band;
     band.tauBins = table.tauBins();
     band.thetaBins = table.thetaBins();
     band.relativeExtinction = relativeExtinction;
-    band.values.resize(size_t(band.tauBins) * band.thetaBins * 3);
-    for (int i = 0; i < band.tauBins; ++i) {
-        for (int j = 0; j < band.thetaBins; ++j) {
-            // The column's centre angle, so lookup hits column j exactly.
-            const double theta = (j + 0.5) * kPi / band.thetaBins;
-            for (int b = 0; b < 3; ++b) {
-                const double tau = table.tau[i] * relativeExtinction[b];
-                // Q = P / tau; tau > 0 always (log rows start at tauMin > 0, and a linear
-                // table's tau = 0 row is replaced by its single-scattering limit via lookup).
-                const double tauSafe = std::max(tau, 1e-12);
-                const double q = tablePerBand[b]->lookup(tauSafe, std::cos(theta)) / tauSafe;
-                band.values[(size_t(i) * band.thetaBins + j) * 3 + b] = float(q);
+    band.albedo = table.params.albedo;
+    const int n = band.tauBins, m = band.thetaBins;
+    band.values.resize(size_t(n) * m * 3);
+    for (int b = 0; b < 3; ++b) {
+        const ScatteringTable& t = *tablePerBand[b];
+        band.g[b] = t.params.g;
+        // Q at the table's own rows: P / S_1 (first-order escape, order index 0). A table
+        // without escape fractions (made by hand, P = tau p: no in-cell extinction) has
+        // S_1 = tau. A row with S_1 = 0 (tau = 0 on a linear axis) takes the nearest row's Q:
+        // Q is continuous in tau and its tau -> 0 limit is the phase function.
+        const bool hasOrders = t.escapedByOrder.size() >= size_t(n) * kTrackedOrders;
+        std::vector<double> qRows(size_t(n) * m, 0.0);
+        std::vector<bool> defined(n, false);
+        for (int i = 0; i < n; ++i) {
+            const double s1 = hasOrders ? t.escapedByOrder[size_t(i) * kTrackedOrders] : t.tau[i];
+            if (!(s1 > 0.0)) continue;
+            defined[i] = true;
+            for (int j = 0; j < m; ++j) qRows[size_t(i) * m + j] = double(t.at(i, j)) / s1;
+        }
+        for (int i = 0; i < n; ++i) {
+            if (defined[i]) continue;
+            for (int d = 1; d < n; ++d) {
+                const int k = i + d < n && defined[i + d] ? i + d : (i - d >= 0 && defined[i - d] ? i - d : -1);
+                if (k < 0) continue;
+                std::copy_n(&qRows[size_t(k) * m], m, &qRows[size_t(i) * m]);
+                break;
             }
+        }
+        auto qRow = [&](int i, int j) { return qRows[size_t(i) * m + j]; };
+        for (int i = 0; i < n; ++i) {
+            // Row coordinate of tau_i * A_b / A_V in the table, clamped to the end rows.
+            const double fr = std::clamp(
+                t.tauTexCoord(t.tau[i] * relativeExtinction[b]) * n - 0.5, 0.0, double(n - 1));
+            const int r0 = std::min(int(fr), n - 1), r1 = std::min(r0 + 1, n - 1);
+            const double w = fr - r0;
+            for (int j = 0; j < m; ++j)
+                band.values[(size_t(i) * m + j) * 3 + b] =
+                    float((1.0 - w) * qRow(r0, j) + w * qRow(r1, j));
         }
     }
     return band;

@@ -17,7 +17,8 @@
 //                 solar luminosities, so L_ill is in L_sun pc^-2; r_min is half a voxel of
 //                 the transmittance grid, illumination.h minimumStarDistance, in parsecs)
 //   cos theta_s = dot(normalize(x - star s), -d)               light direction vs toward eye
-//   j_b         = sum_s L_ill,s,b * P_b(tau_cell,b, theta_s) / cell       eq. 2.8, per length
+//                 (0 at the star itself, where the direction is undefined)
+//   j_b         = sum_s L_ill,s,b * Q_b(tau_cell,V, theta_s) * sigma_sct,b   eq. 2.8, per length
 //               + haStrength * e_Ha * haColor_b + o3Strength * e_O3 * o3Color_b
 //   tau_cell,b  = sigma_sct,b * cell                           scattering depth of one cell
 //
@@ -26,18 +27,34 @@
 //
 // The cell. P(tau, theta) (scattering_table.h) is what a sphere of scattering depth tau (along
 // its diameter) sends toward theta per unit power of a thin beam through it, all orders of
-// scattering inside it. Dividing by the cell's diameter makes it a coefficient per unit length:
-// as cell -> 0, P / cell -> sigma_sct p_HG(theta), exact single scattering (eq. 2.7/2.8), so
-// the image converges with resolution. `cell` is the voxel size of the level being rendered
+// scattering inside it. Q (below) turns it into a phase function, and Q * sigma_sct is a
+// coefficient per unit length: as cell -> 0 it tends to sigma_sct p_HG(theta), exact single
+// scattering (eq. 2.7/2.8), so the image converges with resolution. `cell` is the voxel size of the level being rendered
 // (1 / resolution), so coarser levels see deeper cells with more in-cell multiple scattering:
 // the "density rescaled per level" of thesis 3.4.2.
 //
+// The in-cell attenuation. P(tau) already includes the extinction of the beam and of the
+// scattered light inside the cell, and the caster applies the same dust's extinction again
+// along the star's path (T_s) and the view ray: dividing P by tau would make the image darker
+// by ~0.8 tau_opt,cell (measured). So Q divides by the first-order escape fraction S_1(tau)
+// (ScatteringTable::escapedByOrder, order 1: light scattered once and leaving the cell)
+// instead:
+//   Q(tau, theta) = P(tau, theta) / S_1(tau)                                (sr^-1)
+// As tau -> 0, S_1 -> tau and P -> tau p_HG, so Q -> p_HG: exact single scattering. For deep
+// cells Q = p_eff(theta) * (all orders escaping / first order escaping): the phase function of
+// the cell's light times its multiple-scattering gain, without the cell's own extinction,
+// which the caster supplies. Coarser levels (deeper cells) so gain more: the multi-resolution
+// approximation of multiple scattering adds exactly that gain (docs/optics.md).
+//
 // The band table. The three bands' tau_cell,b are fixed multiples of tau_cell,V, so one 2D
-// texture holds all three: at tau-row i (tau_i of the Monte-Carlo table) and theta-column j,
-//   Q_b(i, j) = P(tau_i * A_b/A_V, theta_j) / (tau_i * A_b/A_V)         (sr^-1)
-// with P from ScatteringTable::lookup. Q is smooth and finite as tau -> 0 (-> p_HG); below
-// tau_0 the lookup is linear in tau, so Q is constant there and clamping to row 0 is exact.
-// The shader then computes P_b / cell = Q_b(tau_cell,V, theta) * sigma_sct,b.
+// texture holds all three. Q is computed at the Monte-Carlo table's own rows (no interpolation
+// of P, which is ~linear in tau and would be biased by interpolating it in log tau), then
+// interpolated linearly in the table's tau coordinate to tau_i * A_b/A_V:
+//   Q_b(i, j) = Q_rows(tau_i * A_b/A_V, theta_j)
+// clamped to the first row below tau_0 (Q is constant there: single scattering) and to the last
+// row above tau_max (Q, a ratio, varies slowly there). Emission and scattered light share one
+// unit: L_sun pc^-2 sr^-1 per cube edge of path for the source j, so emission strengths are
+// radiances per cube edge at e = 1 in that unit.
 
 #include <vector>
 
@@ -73,6 +90,8 @@ struct BandScatteringTable {
     int tauBins = 0, thetaBins = 0;
     std::vector<float> values;
     glm::dvec3 relativeExtinction{1.0};  // A_b / A_V it was made for
+    double albedo = 0.0;                 // of the Monte-Carlo tables
+    glm::dvec3 g{0.0};                   // of each band's table
 };
 
 BandScatteringTable makeBandScatteringTable(const ScatteringTable& table,

@@ -430,12 +430,14 @@ TEST(ReflectionIntegratorTest, RejectsInputsTheCasterWouldMisrender) {
                  std::invalid_argument);
 }
 
-TEST(ReflectionIntegratorTest, RealTableThinSphereLosesTheCellsOwnExtinction) {
-    // With a Monte-Carlo table, Q(tau_cell) is what a cell of depth tau_cell scatters, after
-    // the beam and the scattered light have crossed part of that cell. The caster attenuates
-    // the view ray and the star's light through the same dust again, so in the thin limit
-    // the image is low by ~ tau_opt,cell (the cell's extinction depth), a discretisation error
-    // of the model that vanishes as cell -> 0 (reflection_optics.h "The cell").
+TEST(ReflectionIntegratorTest, RealTableThinSphereKeepsTheCellsExtinctionOutOfQ) {
+    // With a Monte-Carlo table, P(tau_cell) is what a cell of depth tau_cell scatters after the
+    // beam and the scattered light have crossed part of that cell. The caster attenuates the
+    // view ray and the star's light through the same dust itself, so Q divides P by the
+    // first-order escape S_1 (reflection_optics.h "The in-cell attenuation"): the thin-sphere
+    // image must then match exact single scattering up to the cell's own multiple-scattering
+    // gain (second order, ~a tau_cell / 2 ~ 1 %) and MC noise, where P / tau would be low by
+    // ~0.8 tau_opt,cell (2-3 %, measured before the fix).
     ThinSphere s;
     ScatteringTableParams p;
     p.g = 0.6;
@@ -478,14 +480,11 @@ TEST(ReflectionIntegratorTest, RealTableThinSphereLosesTheCellsOwnExtinction) {
               << "; tau_opt,cell = " << tauOptCell.r << ", " << tauOptCell.g << ", " << tauOptCell.b
               << " (" << n << " pixels)\n";
     for (int c = 0; c < 3; ++c) {
-        // Expected deficit: the beam is attenuated by ~ tau_opt,cell / 2 before it scatters
-        // (mean depth of the interaction, half the diameter) and the scattered light by about
-        // as much again on its way out, minus what escapes sideways sooner: ~0.8 tau_opt,cell.
-        // [0.3, 1.2] leaves room for the table's MC noise (2^16 photons per row, averaged over
-        // ~170 pixels: ~0.5 %, i.e. 0.2-0.3 tau_opt,cell) and nothing else: a deficit of 0 (no
-        // in-cell loss) or of 2 tau_opt,cell (the cell counted twice more) fails.
-        const double deficit = (1.0 - ratio[c]) / tauOptCell[c];
-        EXPECT_GT(deficit, 0.3) << "band " << c;
-        EXPECT_LT(deficit, 1.2) << "band " << c;
+        // Above 1 by at most tau_opt,cell / 2 (the in-cell gain is a fraction of a tau_cell,
+        // measured +0.4 .. +0.9 %) and no lower than 1 - 0.5 % (the table's MC noise, 2^16
+        // photons per row averaged over ~170 pixels): the old deficit of ~0.8 tau_opt,cell
+        // (-1.6 .. -2.8 %) fails the lower bound.
+        EXPECT_GT(ratio[c], 1.0 - 0.005) << "band " << c;
+        EXPECT_LT(ratio[c], 1.0 + 0.5 * tauOptCell[c]) << "band " << c;
     }
 }

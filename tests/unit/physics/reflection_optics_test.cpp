@@ -77,7 +77,9 @@ TEST(ReflectionOpticsTest, ThinLimitIsTheBinAveragedPhaseFunction) {
               << ", integral of Q dOmega = " << integral << "\n";
 }
 
-TEST(ReflectionOpticsTest, BandRowsAreTableLookupsOverTau) {
+TEST(ReflectionOpticsTest, BandRowsAreFirstOrderNormalisedRowsInterpolatedOverTau) {
+    // reflection_optics.h "The in-cell attenuation": Q = P / S_1 at the Monte-Carlo rows, then
+    // interpolated (linearly in the table's tau coordinate) to tau_i * A_b / A_V.
     const ScatteringTable& t = table();
     const glm::dvec3 relExt = relativeExtinctionRgb(3.1);
     const BandScatteringTable band = makeBandScatteringTable(t, relExt);
@@ -85,20 +87,24 @@ TEST(ReflectionOpticsTest, BandRowsAreTableLookupsOverTau) {
     ASSERT_EQ(band.thetaBins, t.thetaBins());
     ASSERT_EQ(band.values.size(), size_t(t.tauBins()) * t.thetaBins() * 3);
     EXPECT_EQ(band.relativeExtinction, relExt);
-    for (int i = 0; i < t.tauBins(); ++i) {
+    EXPECT_EQ(band.albedo, t.params.albedo);
+    const int n = t.tauBins();
+    auto qRow = [&](int i, int j) {
+        return double(t.at(i, j)) / t.escapedByOrder[size_t(i) * kTrackedOrders];
+    };
+    for (int i = 0; i < n; ++i) {
         for (int j = 0; j < t.thetaBins(); ++j) {
-            const double cosTheta = std::cos(columnCentre(t, j));
             for (int b = 0; b < 3; ++b) {
-                const double tau = t.tau[i] * relExt[b];
-                const double want = t.lookup(tau, cosTheta) / tau;
+                const double fr = std::clamp(t.tauTexCoord(t.tau[i] * relExt[b]) * n - 0.5, 0.0,
+                                             double(n - 1));
+                const int r0 = std::min(int(fr), n - 1), r1 = std::min(r0 + 1, n - 1);
+                const double want = (1.0 - (fr - r0)) * qRow(r0, j) + (fr - r0) * qRow(r1, j);
                 // Stored as float: 1e-6 relative is a few float ulps.
                 EXPECT_NEAR(q(band, i, j, b), want, 1e-6 * std::fabs(want))
                     << "row " << i << " column " << j << " band " << b;
             }
-            // Independently of lookup: the V band is the table entry itself over tau_i
-            // (A_V/A_V = 1 and the column centre is a texel centre).
-            const double direct = t.at(i, j) / t.tau[i];
-            EXPECT_NEAR(q(band, i, j, 1), direct, 1e-6 * std::fabs(direct))
+            // The V band (A_V/A_V = 1) is the row's own P / S_1, no interpolation.
+            EXPECT_NEAR(q(band, i, j, 1), qRow(i, j), 1e-6 * std::fabs(qRow(i, j)))
                 << "row " << i << " column " << j;
         }
     }
