@@ -37,7 +37,8 @@ vec3 scatteredStarLight(sampler3D transmittanceTex, vec3 starTex, vec3 luminosit
     float rPc = max(rTex * u_sizePc, rMinPc);
     vec3 transmitted = texture(transmittanceTex, p).rgb;
     vec3 illumination = luminosity * transmitted / (4.0 * kPi * rPc * rPc);
-    float cosTheta = rTex > 0.0 ? dot(fromStar / rTex, toEye) : 1.0;
+    // At the star itself the direction is undefined; 0 as in the CPU mirror.
+    float cosTheta = rTex > 0.0 ? dot(fromStar / rTex, toEye) : 0.0;
     float thetaCoord = acos(clamp(cosTheta, -1.0, 1.0)) / kPi;
     vec3 q = texture(u_bandTable, vec2(thetaCoord, tauRow)).rgb;
     return illumination * q * sigmaSct;
