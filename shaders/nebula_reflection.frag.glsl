@@ -18,8 +18,10 @@ uniform sampler3D u_transmittance3;
 uniform float u_cell;                 // voxel size of this level, cube edges
 uniform float u_rMinPc;               // inverse-square clamp: half a voxel, pc
 uniform vec3 u_bandGain;              // 2^band_exposure
-uniform bool u_multipleScattering;
-uniform sampler2D u_multipleScatteringImage;  // sum of up-sampled difference images
+uniform int u_multipleScatteringLevels;  // 0: off; else difference images 1 .. this
+uniform sampler2D u_multipleScattering1;  // level 1 - level 0, at 1/2 of the render size
+uniform sampler2D u_multipleScattering2;  // level 2 - level 1, at 1/4
+uniform sampler2D u_multipleScattering3;  // level 3 - level 2, at 1/8
 uniform vec2 u_viewportSize;
 
 uniform vec3 u_cameraTex;
@@ -60,8 +62,11 @@ void main()
         if (all(lessThan(transmittance, vec3(kEarlyTerminationTransmittance)))) break;
     }
     radiance *= u_bandGain;
-    if (u_multipleScattering)
-        radiance += texture(u_multipleScatteringImage, gl_FragCoord.xy / u_viewportSize).rgb;
+    // Bilinear up-sampling of each difference image to this pixel (thesis 3.4.2).
+    vec2 screen = gl_FragCoord.xy / u_viewportSize;
+    if (u_multipleScatteringLevels > 0) radiance += texture(u_multipleScattering1, screen).rgb;
+    if (u_multipleScatteringLevels > 1) radiance += texture(u_multipleScattering2, screen).rgb;
+    if (u_multipleScatteringLevels > 2) radiance += texture(u_multipleScattering3, screen).rgb;
     float meanTransmittance = dot(transmittance, vec3(1.0 / 3.0));
     o_radiance = vec4(radiance, 1.0 - meanTransmittance);
     o_transmittance = vec4(transmittance, meanTransmittance);

@@ -1,6 +1,7 @@
 #include "app/SceneRenderer.h"
 
 #include "app/ExitCodes.h"
+#include "render/MultipleScatteringPasses.h"
 #include "scene/CameraPath.h"
 
 namespace nebula {
@@ -24,6 +25,8 @@ SceneRenderer::SceneRenderer(const Scene& scene, ScatteringTableSource tables)
 {
     _renderer = std::make_unique<OffscreenRenderer>(scene.render.width, scene.render.height,
                                                     scene.render.resolutionScale, _shaders);
+    attachMultipleScattering(_built, _scene, _renderer->renderWidth(), _renderer->renderHeight(),
+                             preferredVolumeTextureFormat(), _shaders);
     _renderer->setSceneContent(_built.root.get());
     _renderer->setBackground(scene.render.background);
     _renderer->setToneMapping(scene.render.exposure, scene.render.toneMap);

@@ -145,4 +145,7 @@ LdrImage OffscreenRenderer::readLdr() const
     return image;
 }
 
+int OffscreenRenderer::renderWidth() const { return _hdr->getTextureWidth(); }
+int OffscreenRenderer::renderHeight() const { return _hdr->getTextureHeight(); }
+
 }  // namespace nebula

@@ -39,6 +39,9 @@ public:
 
     int width() const { return _width; }
     int height() const { return _height; }
+    // The size the scene is drawn at (width, height times resolution_scale).
+    int renderWidth() const;
+    int renderHeight() const;
     osgViewer::Viewer* viewer() const { return _viewer.get(); }
 
     // Near and far planes (pc). No depth test is used between volumes, so a wide range costs

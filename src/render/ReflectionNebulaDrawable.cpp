@@ -110,8 +110,11 @@ ReflectionNebulaDrawable::ReflectionNebulaDrawable(
         _transmittance.push_back(makeRgbTexture3D(t.nx, t.ny, t.nz, t.values.data(), format));
         state->setTextureAttributeAndModes(kUnitTransmittance0 + int(s), _transmittance.back().get());
     }
-    state->addUniform(new osg::Uniform("u_multipleScatteringImage", int(kUnitMultipleScattering)));
-    state->getOrCreateUniform("u_multipleScattering", osg::Uniform::BOOL)->set(false);
+    const char* msNames[] = {"u_multipleScattering1", "u_multipleScattering2",
+                             "u_multipleScattering3"};
+    for (int k = 0; k < 3; ++k)
+        state->addUniform(new osg::Uniform(msNames[k], int(kUnitMultipleScattering + k)));
+    state->getOrCreateUniform("u_multipleScatteringLevels", osg::Uniform::INT)->set(0);
     state->getOrCreateUniform("u_cell", osg::Uniform::FLOAT)->set(float(1.0 / _resolution));
 }
 
@@ -128,14 +131,20 @@ void ReflectionNebulaDrawable::setMedium(const ReflectionEmissionOptics& optics,
         ->set(float(0.5 / _resolution * sizePc));
 }
 
-void ReflectionNebulaDrawable::setMultipleScatteringImage(osg::Texture2D* image)
+void ReflectionNebulaDrawable::setMultipleScatteringImages(
+    const std::vector<osg::ref_ptr<osg::Texture2D>>& images, int viewportWidth, int viewportHeight)
 {
+    if (images.size() > 3) throw std::invalid_argument("at most 3 multiple-scattering levels");
     osg::StateSet* state = getOrCreateStateSet();
-    state->getOrCreateUniform("u_multipleScattering", osg::Uniform::BOOL)->set(image != nullptr);
-    if (image)
-        state->setTextureAttributeAndModes(kUnitMultipleScattering, image);
-    else
-        state->removeTextureAttribute(kUnitMultipleScattering, osg::StateAttribute::TEXTURE);
+    state->getOrCreateUniform("u_multipleScatteringLevels", osg::Uniform::INT)->set(int(images.size()));
+    state->getOrCreateUniform("u_viewportSize", osg::Uniform::FLOAT_VEC2)
+        ->set(osg::Vec2(float(viewportWidth), float(viewportHeight)));
+    for (int k = 0; k < 3; ++k) {
+        if (k < int(images.size()))
+            state->setTextureAttributeAndModes(kUnitMultipleScattering + k, images[k].get());
+        else
+            state->removeTextureAttribute(kUnitMultipleScattering + k, osg::StateAttribute::TEXTURE);
+    }
 }
 
 }  // namespace nebula

@@ -19,7 +19,9 @@ enum ReflectionTextureUnit : int {
     kUnitVolume = 0,
     kUnitTransmittance0 = 1,  // .. kUnitTransmittance0 + 3
     kUnitBandTable = 5,
-    kUnitMultipleScattering = 6,
+    kUnitMultipleScattering = 6,  // .. + 2: the difference images of levels 1 .. 3
+    kUnitCoarseVolume = 7,        // the difference pass's second level (its own program)
+    kUnitCoarseTransmittance0 = 8,  // .. + 3
 };
 
 // The [OIII] channel of a level: its own where the data have one, else the emission channel
@@ -47,9 +49,11 @@ public:
                    const BandScatteringTable& bandTable, double sizePc,
                    const std::vector<IlluminatingStar>& stars);
 
-    // Adds `image` (screen-space, the viewport's size) to the radiance: the multiple-scattering
-    // term (MultipleScatteringPasses). nullptr turns it off.
-    void setMultipleScatteringImage(osg::Texture2D* image);
+    // Adds the difference images (screen-space, up-sampled to the viewport of viewportWidth x
+    // viewportHeight) to the radiance: the multiple-scattering term (MultipleScatteringPasses).
+    // An empty list turns it off.
+    void setMultipleScatteringImages(const std::vector<osg::ref_ptr<osg::Texture2D>>& images,
+                                     int viewportWidth, int viewportHeight);
 
     int resolution() const { return _resolution; }
 

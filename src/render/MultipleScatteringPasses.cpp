@@ -1,0 +1,170 @@
+#include "render/MultipleScatteringPasses.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <osg/BlendFunc>
+#include <osg/MatrixTransform>
+
+#include "physics/extinction.h"
+#include "render/ReflectionNebulaDrawable.h"
+#include "render/ShaderLibrary.h"
+#include "scene/NebulaOptics.h"
+#include "scene/NebulaPlacement.h"
+
+namespace nebula {
+
+namespace {
+
+DensityGridView densityView(const VolumeLevel& level)
+{
+    const GridF& d = level.density;
+    return {d.nx(), d.ny(), d.nz(), d.values().data()};
+}
+
+// Ray casts level k with the cells of level k and of level k - 1 and writes the difference.
+class DifferenceDrawable : public NebulaDrawable {
+public:
+    DifferenceDrawable(const VolumeLevel& level, const std::vector<StarTransmittanceField>& transmittance,
+                       int finerResolution, VolumeTextureFormat format, const ShaderLibrary& shaders)
+        : NebulaDrawable(makeReflectionVolumeTexture(level, format), 1.0,
+                         shaders.program("nebula_ms_difference", "nebula_raycast.vert.glsl",
+                                         "nebula_ms_difference.frag.glsl")),
+          _resolution(level.resolution())
+    {
+        osg::StateSet* state = getOrCreateStateSet();
+        // One output, written once per pixel: no blending (the base blends dual-source).
+        state->setMode(GL_BLEND, osg::StateAttribute::OFF | osg::StateAttribute::OVERRIDE);
+        const char* names[] = {"u_transmittance0", "u_transmittance1", "u_transmittance2",
+                               "u_transmittance3"};
+        for (int s = 0; s < kMaxIlluminatingStars; ++s)
+            state->addUniform(new osg::Uniform(names[s], int(kUnitTransmittance0 + s)));
+        for (size_t s = 0; s < transmittance.size(); ++s) {
+            const StarTransmittanceField& t = transmittance[s];
+            state->setTextureAttributeAndModes(
+                kUnitTransmittance0 + int(s),
+                makeRgbTexture3D(t.nx, t.ny, t.nz, t.values.data(), format).get());
+        }
+        state->getOrCreateUniform("u_cell", osg::Uniform::FLOAT)->set(float(1.0 / finerResolution));
+        state->getOrCreateUniform("u_coarseCell", osg::Uniform::FLOAT)
+            ->set(float(1.0 / _resolution));
+    }
+
+    void setMedium(const ReflectionEmissionOptics& optics, const ScatteringTable& axes,
+                   osg::Texture2D* bandTable, double sizePc,
+                   const std::vector<IlluminatingStar>& stars)
+    {
+        osg::StateSet* state = getOrCreateStateSet();
+        applyReflectionUniforms(*state, optics, axes, sizePc, stars);
+        state->setTextureAttributeAndModes(kUnitBandTable, bandTable);
+        state->getOrCreateUniform("u_rMinPc", osg::Uniform::FLOAT)
+            ->set(float(0.5 / _resolution * sizePc));
+    }
+
+private:
+    int _resolution;
+};
+
+osg::ref_ptr<osg::Texture2D> makeDifferenceTarget(int width, int height)
+{
+    osg::ref_ptr<osg::Texture2D> texture = new osg::Texture2D;
+    texture->setTextureSize(width, height);
+    texture->setInternalFormat(GL_RGBA32F_ARB);
+    texture->setSourceFormat(GL_RGBA);
+    texture->setSourceType(GL_FLOAT);
+    texture->setFilter(osg::Texture::MIN_FILTER, osg::Texture::LINEAR);
+    texture->setFilter(osg::Texture::MAG_FILTER, osg::Texture::LINEAR);
+    texture->setWrap(osg::Texture::WRAP_S, osg::Texture::CLAMP_TO_EDGE);
+    texture->setWrap(osg::Texture::WRAP_T, osg::Texture::CLAMP_TO_EDGE);
+    texture->setResizeNonPowerOfTwoHint(false);
+    return texture;
+}
+
+osg::ref_ptr<osg::Camera> makePassCamera(osg::Texture2D* target)
+{
+    osg::ref_ptr<osg::Camera> camera = new osg::Camera;
+    // Relative to the main camera with identity matrices: exactly its view and projection.
+    camera->setReferenceFrame(osg::Transform::RELATIVE_RF);
+    camera->setViewMatrix(osg::Matrixd::identity());
+    camera->setProjectionMatrix(osg::Matrixd::identity());
+    camera->setRenderOrder(osg::Camera::PRE_RENDER);
+    camera->setRenderTargetImplementation(osg::Camera::FRAME_BUFFER_OBJECT);
+    camera->setViewport(0, 0, target->getTextureWidth(), target->getTextureHeight());
+    camera->attach(osg::Camera::COLOR_BUFFER, target);
+    camera->setClearColor(osg::Vec4(0.0f, 0.0f, 0.0f, 0.0f));
+    camera->setClearMask(GL_COLOR_BUFFER_BIT);
+    camera->setComputeNearFarMode(osg::CullSettings::DO_NOT_COMPUTE_NEAR_FAR);
+    return camera;
+}
+
+}  // namespace
+
+int multipleScatteringLevels(int finestResolution)
+{
+    int levels = 0;
+    for (int n = finestResolution; n > 16 && levels < 3; n /= 2) ++levels;
+    return levels;
+}
+
+int attachMultipleScattering(BuiltScene& built, const Scene& scene, int renderWidth,
+                             int renderHeight, VolumeTextureFormat format,
+                             const ShaderLibrary& shaders)
+{
+    int passes = 0;
+    for (size_t i = 0; i < built.nebulae.size() && i < scene.nebulae.size(); ++i) {
+        const NebulaSettings& settings = scene.nebulae[i];
+        NebulaNode& node = built.nebulae[i];
+        auto* main = dynamic_cast<ReflectionNebulaDrawable*>(node.drawable.get());
+        if (!main || !settings.dust.multipleScattering) continue;
+        const int levels = std::min(multipleScatteringLevels(main->resolution()),
+                                    int(node.volume->levels.size()) - 1);
+        if (levels <= 0) continue;
+
+        const ReflectionEmissionOptics optics = reflectionOptics(settings);
+        const glm::dvec3 relativeExtinction = relativeExtinctionRgb(optics.R_V);
+        const std::vector<IlluminatingStar> stars = illuminatingStars(settings);
+        const ScatteringTable* perBand[3] = {node.tables[0].get(), node.tables[1].get(),
+                                             node.tables[2].get()};
+        osg::ref_ptr<osg::Texture2D> bandTable =
+            makeBandTableTexture(makeBandScatteringTable(perBand, relativeExtinction));
+
+        // Star transmittance at every coarse level used.
+        std::vector<std::vector<StarTransmittanceField>> transmittance(levels + 1);
+        for (int k = 1; k <= levels; ++k)
+            for (const IlluminatingStar& star : stars)
+                transmittance[k].push_back(computeStarTransmittance(
+                    densityView(node.volume->levels[k]), star.positionTex, optics.densityScale,
+                    optics.albedo, relativeExtinction));
+
+        std::vector<osg::ref_ptr<osg::Texture2D>> images;
+        for (int k = 1; k <= levels; ++k) {
+            const int scale = 1 << k;
+            osg::ref_ptr<osg::Texture2D> target =
+                makeDifferenceTarget(std::max(1, (renderWidth + scale - 1) / scale),
+                                     std::max(1, (renderHeight + scale - 1) / scale));
+            osg::ref_ptr<DifferenceDrawable> difference = new DifferenceDrawable(
+                node.volume->levels[k], transmittance[k], node.volume->levels[k - 1].resolution(),
+                format, shaders);
+            difference->setName(settings.name + " multiple scattering " + std::to_string(k));
+            difference->setMedium(optics, *perBand[0], bandTable.get(), settings.sizePc, stars);
+            RayCastQuality quality;
+            quality.steps = std::max(1, scene.render.steps >> k);
+            quality.jitter = scene.render.jitter;
+            quality.jitterSeed = scene.render.jitterSeed;
+            difference->setQuality(quality);
+
+            osg::ref_ptr<osg::MatrixTransform> transform =
+                new osg::MatrixTransform(node.transform->getMatrix());
+            transform->addChild(difference.get());
+            osg::ref_ptr<osg::Camera> camera = makePassCamera(target.get());
+            camera->addChild(transform.get());
+            built.root->insertChild(0, camera.get());
+            images.push_back(target);
+            ++passes;
+        }
+        main->setMultipleScatteringImages(images, renderWidth, renderHeight);
+    }
+    return passes;
+}
+
+}  // namespace nebula

@@ -1,0 +1,45 @@
+#pragma once
+// The multi-resolution approximation of multiple scattering (thesis 2.5.5 and 3.4.2; Magnor et
+// al. 2005), as a quality option of a reflection/emission nebula. docs/optics.md says exactly
+// what is computed; in short, for levels k = 1 .. K of the nebula's mip pyramid (K <= 3, the
+// coarsest 16^3):
+//
+//   D_k = I(level k, cells of level k) - I(level k, cells of level k - 1), ray cast at the same
+//         sample points into an image of 1 / 2^k of the render size, with 1 / 2^k of the steps
+//         (level k's own sampling);
+//   final radiance = I(level 0) + sum_k bilinear up-sampling of D_k.
+//
+// A level's cells enter only through tau_cell = sigma_sct * cell, the band-table row: deeper
+// cells hold more of their own multiple-scattering gain (reflection_optics.h, Q = P / S_1).
+// Density per unit length is the same physical medium at every level (box averages), so
+// emission, star light and extinction cancel in D_k: it is only the extra light scattered
+// within cells of size 2^k voxels instead of 2^(k-1). The thesis's variant subtracts renders of
+// two different levels, which also subtracts the coarser level's lost detail (a blur that is
+// not multiple scattering); docs/optics.md compares both with the path tracer.
+//
+// Each D_k is drawn by a pre-render camera (relative to the main one, so it sees the same view)
+// into a float texture; the nebula's main pass samples them. Cost per pass ~ 1/4^k of the
+// pixels x 1/2^k of the steps x 2 table lookups: ~ 1/4 of the single-scattering pass in all.
+
+#include <vector>
+
+#include <osg/Camera>
+#include <osg/Texture2D>
+
+#include "render/SceneGraphBuilder.h"
+
+namespace nebula {
+
+class ShaderLibrary;
+
+// Adds the passes for every reflection/emission nebula whose scene settings ask for multiple
+// scattering; renderWidth x renderHeight is the size the scene is drawn at. Pass cameras are
+// added to built.root. Returns the number of difference passes added.
+int attachMultipleScattering(BuiltScene& built, const Scene& scene, int renderWidth,
+                             int renderHeight, VolumeTextureFormat format,
+                             const ShaderLibrary& shaders);
+
+// The levels multiple scattering uses for a finest resolution n: min(3, log2(n / 16)).
+int multipleScatteringLevels(int finestResolution);
+
+}  // namespace nebula
