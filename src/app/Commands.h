@@ -10,5 +10,6 @@ void addInfoCommand(CLI::App& app, int& exitCode);
 void addBenchCommand(CLI::App& app, int& exitCode);
 void addGenCommand(CLI::App& app, int& exitCode);
 void addTableCommand(CLI::App& app, int& exitCode);
+void addPrepCommand(CLI::App& app, int& exitCode);
 
 }  // namespace nebula

@@ -37,15 +37,29 @@ int runInfo(const InfoOptions& options)
             std::cerr << read.error << "\n";
             return kExitBadInput;
         }
-        std::cout << "nebula file " << options.path << " (format version " << read.info.formatVersion
-                  << ")\n  creator: " << read.info.creator << "\n  provenance: " << read.info.provenance
-                  << "\n  time steps: " << read.info.timeSteps << "\n  channels: " << read.info.channels
-                  << "\n  levels:";
+        const NebulaFileInfo& info = read.info;
+        std::cout << "nebula file " << options.path << " (format version " << info.formatVersion
+                  << ")\n  creator: " << info.creator << "\n  provenance: " << info.provenance;
+        if (!info.source.empty()) std::cout << "\n  source: " << info.source;
+        if (!info.commandLine.empty()) std::cout << "\n  command line: " << info.commandLine;
+        std::cout << "\n  time steps: " << info.timeSteps << "\n  channels: " << info.channels
+                  << (info.hasOiii ? "" : " (no oiii)") << "\n  levels:";
+        auto stats = [](const GridF& grid, double& mean, double& peak) {
+            double sum = 0.0;
+            peak = 0.0;
+            for (float v : grid.values()) sum += v, peak = std::max(peak, double(v));
+            mean = sum / double(grid.voxelCount());
+        };
         for (const VolumeLevel& level : read.volume.levels) {
-            double sum = 0.0, peak = 0.0;
-            for (float v : level.density.values()) sum += v, peak = std::max(peak, double(v));
-            std::cout << "\n    " << level.resolution() << "^3: density mean " << sum / level.density.voxelCount()
-                      << ", max " << peak;
+            double mean = 0.0, peak = 0.0;
+            stats(level.density, mean, peak);
+            std::cout << "\n    " << level.resolution() << "^3: density mean " << mean << ", max " << peak;
+            stats(level.emission, mean, peak);
+            std::cout << "; emission mean " << mean << ", max " << peak;
+            if (level.hasOiii()) {
+                stats(level.oiii, mean, peak);
+                std::cout << "; oiii mean " << mean << ", max " << peak;
+            }
         }
         std::cout << "\n";
         return kExitOk;

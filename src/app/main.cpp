@@ -16,6 +16,7 @@ int main(int argc, char** argv)
     nebula::addRenderCommand(app, exitCode);
     nebula::addInfoCommand(app, exitCode);
     nebula::addGenCommand(app, exitCode);
+    nebula::addPrepCommand(app, exitCode);
     nebula::addTableCommand(app, exitCode);
     nebula::addBenchCommand(app, exitCode);
     try {

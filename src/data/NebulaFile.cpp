@@ -1,47 +1,28 @@
 #include "data/NebulaFile.h"
 
-#include <hdf5.h>
-
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include <unistd.h>
+
+#include "data/Hdf5Handle.h"
 
 namespace nebula {
 
 namespace {
 
-// Owns one HDF5 identifier and closes it with the matching function.
-class Handle {
-public:
-    Handle(hid_t id, herr_t (*close)(hid_t)) : _id(id), _close(close) {}
-    ~Handle()
-    {
-        if (_id >= 0) _close(_id);
-    }
-    Handle(const Handle&) = delete;
-    Handle& operator=(const Handle&) = delete;
-    hid_t get() const { return _id; }
-    bool valid() const { return _id >= 0; }
-
-private:
-    hid_t _id;
-    herr_t (*_close)(hid_t);
-};
+using Handle = Hdf5Handle;
 
 // Thrown inside the reader and writer; carries the message users see.
 struct FileProblem : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
-
-void silenceHdf5Errors()
-{
-    // HDF5 prints its error stack to stderr by default; we report our own one-line messages.
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-}
 
 // IEEE 754 binary16, little-endian: HDF5 1.10 has no predefined half type, so derive it.
 Handle halfType()
@@ -107,30 +88,24 @@ long long readIntAttribute(hid_t object, const std::string& where, const char* n
     return value;
 }
 
-const char* const kChannelNames[2] = {"density", "emission"};
-const char* const kChannelUnits[2] = {"relative dust/gas density (1 ~ dense gas), >= 0",
-                                      "relative ionised-gas emissivity, >= 0"};
-
-void writeChannel(hid_t group, int channel, const GridF& grid, hid_t half)
+// Optional string attribute (version 2's command_line, source): empty when absent.
+std::string readOptionalStringAttribute(hid_t object, const std::string& where, const char* name)
 {
-    const hsize_t n = grid.nx();
-    const hsize_t dims[4] = {1, n, n, n};
-    const hsize_t c = std::min<hsize_t>(n, 32);
-    const hsize_t chunk[4] = {1, c, c, c};
-    Handle space(H5Screate_simple(4, dims, nullptr), H5Sclose);
-    Handle properties(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
-    H5Pset_chunk(properties.get(), 4, chunk);
-    Handle dataset(H5Dcreate2(group, kChannelNames[channel], half, space.get(), H5P_DEFAULT,
-                              properties.get(), H5P_DEFAULT),
-                   H5Dclose);
-    // Rounded here (to nearest even, as the GPU texture is) rather than by HDF5's conversion,
-    // so the file holds exactly what the renderer uploads.
-    std::vector<uint16_t> bits(grid.values().size());
-    for (size_t i = 0; i < bits.size(); ++i) bits[i] = floatToHalfBits(grid.values()[i]);
-    if (!dataset.valid() ||
-        H5Dwrite(dataset.get(), half, H5S_ALL, H5S_ALL, H5P_DEFAULT, bits.data()) < 0)
-        throw FileProblem(std::string("cannot write dataset ") + kChannelNames[channel]);
-    writeStringAttribute(dataset.get(), "units", kChannelUnits[channel]);
+    if (H5Aexists(object, name) <= 0) return std::string();
+    return readStringAttribute(object, where, name);
+}
+
+enum Channel { Density, Emission, Oiii, ChannelCount };
+const char* const kChannelNames[ChannelCount] = {"density", "emission", "oiii"};
+const char* const kChannelUnits[ChannelCount] = {
+    "relative dust/gas density (1 ~ dense gas), >= 0", "relative ionised-gas emissivity, >= 0",
+    "relative [OIII] 500.7 nm emissivity (the inner, highly ionised zone), >= 0"};
+const char* const kChannelsWithoutOiii = "density,emission";
+const char* const kChannelsWithOiii = "density,emission,oiii";
+
+const GridF& channelGrid(const VolumeLevel& level, int channel)
+{
+    return channel == Density ? level.density : channel == Emission ? level.emission : level.oiii;
 }
 
 GridF readChannel(hid_t group, const std::string& where, int channel, int n, int timeSteps)
@@ -139,8 +114,9 @@ GridF readChannel(hid_t group, const std::string& where, int channel, int n, int
     if (H5Lexists(group, kChannelNames[channel], H5P_DEFAULT) <= 0)
         throw FileProblem(name + ": missing dataset");
     Handle dataset(H5Dopen2(group, kChannelNames[channel], H5P_DEFAULT), H5Dclose);
+    if (!dataset.valid()) throw FileProblem(name + ": not a dataset");
     Handle type(H5Dget_type(dataset.get()), H5Tclose);
-    if (!dataset.valid() || H5Tget_class(type.get()) != H5T_FLOAT)
+    if (H5Tget_class(type.get()) != H5T_FLOAT)
         throw FileProblem(name + ": expected a floating-point dataset");
     Handle space(H5Dget_space(dataset.get()), H5Sclose);
     hsize_t dims[4] = {0, 0, 0, 0};
@@ -191,20 +167,32 @@ NebulaFileReadResult read(const std::string& path, bool voxels)
             throw FileProblem("/: attribute 'format' is '" + format + "', expected '" +
                               kNebulaFileFormat + "'");
         NebulaFileInfo& info = result.info;
-        info.formatVersion = int(readIntAttribute(file.get(), "/", "format_version"));
-        if (info.formatVersion != kNebulaFileVersion)
-            throw FileProblem("/: format_version " + std::to_string(info.formatVersion) +
-                              " is not supported; this build reads version " +
+        const long long version = readIntAttribute(file.get(), "/", "format_version");
+        if (version < kNebulaFileOldestVersion || version > kNebulaFileVersion)
+            throw FileProblem("/: format_version " + std::to_string(version) +
+                              " is not supported; this build reads versions " +
+                              std::to_string(kNebulaFileOldestVersion) + ".." +
                               std::to_string(kNebulaFileVersion));
+        info.formatVersion = int(version);
         const long long steps = readIntAttribute(file.get(), "/", "time_steps");
-        if (steps < 1 || steps > 100000)
-            throw FileProblem("/: time_steps " + std::to_string(steps) + ", expected 1..100000");
+        if (steps < 1 || steps > kNebulaFileMaxTimeSteps)
+            throw FileProblem("/: time_steps " + std::to_string(steps) + ", expected 1.." +
+                              std::to_string(kNebulaFileMaxTimeSteps));
         info.timeSteps = int(steps);
         info.channels = readStringAttribute(file.get(), "/", "channels");
-        if (info.channels != "density,emission")
-            throw FileProblem("/: channels '" + info.channels + "', expected 'density,emission'");
+        if (info.formatVersion == 1 && info.channels != kChannelsWithoutOiii)
+            throw FileProblem("/: channels '" + info.channels + "', expected '" +
+                              kChannelsWithoutOiii + "' in format version 1");
+        if (info.channels != kChannelsWithoutOiii && info.channels != kChannelsWithOiii)
+            throw FileProblem("/: channels '" + info.channels + "', expected '" +
+                              kChannelsWithoutOiii + "' or '" + kChannelsWithOiii + "'");
+        info.hasOiii = info.channels == kChannelsWithOiii;
         info.creator = readStringAttribute(file.get(), "/", "creator");
         info.provenance = readStringAttribute(file.get(), "/", "provenance");
+        if (info.formatVersion >= 2) {
+            info.commandLine = readOptionalStringAttribute(file.get(), "/", "command_line");
+            info.source = readOptionalStringAttribute(file.get(), "/", "source");
+        }
 
         // Levels: level_<n> for n = finest, finest/2, ... 16; the finest is the largest present.
         int finest = 0;
@@ -224,11 +212,15 @@ NebulaFileReadResult read(const std::string& path, bool voxels)
             if (!group.valid()) throw FileProblem(where + ": not a group");
             if (readIntAttribute(group.get(), where, "resolution") != n)
                 throw FileProblem(where + ": attribute 'resolution' does not match the name");
+            // A dataset the channel list does not name is a file that says two things.
+            if (!info.hasOiii && H5Lexists(group.get(), kChannelNames[Oiii], H5P_DEFAULT) > 0)
+                throw FileProblem(where + "/oiii: present, but /channels is '" + info.channels + "'");
             info.resolutions.push_back(n);
             if (!voxels) continue;
             VolumeLevel level;
-            level.density = readChannel(group.get(), where, 0, n, info.timeSteps);
-            level.emission = readChannel(group.get(), where, 1, n, info.timeSteps);
+            level.density = readChannel(group.get(), where, Density, n, info.timeSteps);
+            level.emission = readChannel(group.get(), where, Emission, n, info.timeSteps);
+            if (info.hasOiii) level.oiii = readChannel(group.get(), where, Oiii, n, info.timeSteps);
             result.volume.levels.push_back(std::move(level));
         }
     } catch (const FileProblem& problem) {
@@ -252,40 +244,181 @@ NebulaFileReadResult readNebulaFile(const std::string& path) { return read(path,
 
 NebulaFileReadResult readNebulaFileInfo(const std::string& path) { return read(path, false); }
 
+struct NebulaFileWriter::State {
+    std::string path, tmp;
+    NebulaFileMetadata metadata;
+    int timeSteps = 1;
+    std::vector<bool> written;
+    bool committed = false;
+    // The layout fixed by the first step: resolutions finest first, and whether oiii is there.
+    std::vector<int> resolutions;
+    bool hasOiii = false;
+    hid_t file = -1;
+
+    std::runtime_error failure(const std::string& what) const
+    {
+        return std::runtime_error(path + ": " + what);
+    }
+};
+
+NebulaFileWriter::NebulaFileWriter(const std::string& path, const NebulaFileMetadata& metadata,
+                                   int timeSteps)
+    : _state(std::make_unique<State>())
+{
+    silenceHdf5Errors();
+    State& s = *_state;
+    s.path = path;
+    s.tmp = path + ".partial-" + std::to_string(::getpid());
+    s.metadata = metadata;
+    if (timeSteps < 1 || timeSteps > kNebulaFileMaxTimeSteps)
+        throw s.failure("time steps " + std::to_string(timeSteps) + ", expected 1.." +
+                        std::to_string(kNebulaFileMaxTimeSteps));
+    s.timeSteps = timeSteps;
+    s.written.assign(size_t(timeSteps), false);
+    s.file = H5Fcreate(s.tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (s.file < 0) throw s.failure(std::string("cannot create: ") + std::strerror(errno));
+}
+
+NebulaFileWriter::~NebulaFileWriter()
+{
+    if (_state->file >= 0) H5Fclose(_state->file);
+    if (!_state->committed) std::remove(_state->tmp.c_str());
+}
+
+namespace {
+
+// The file's attributes, groups and empty datasets, shaped after the first step's volume.
+void createLayout(hid_t file, const NebulaFileMetadata& metadata, int timeSteps,
+                  const NebulaVolume& volume, bool hasOiii)
+{
+    writeStringAttribute(file, "format", kNebulaFileFormat);
+    writeIntAttribute(file, "format_version", kNebulaFileVersion);
+    writeIntAttribute(file, "time_steps", timeSteps);
+    writeStringAttribute(file, "channels", hasOiii ? kChannelsWithOiii : kChannelsWithoutOiii);
+    writeStringAttribute(file, "creator", metadata.creator);
+    writeStringAttribute(file, "provenance", metadata.description);
+    if (!metadata.commandLine.empty()) writeStringAttribute(file, "command_line", metadata.commandLine);
+    if (!metadata.source.empty()) writeStringAttribute(file, "source", metadata.source);
+    Handle half = halfType();
+    for (const VolumeLevel& level : volume.levels) {
+        const int n = level.resolution();
+        const std::string name = "level_" + std::to_string(n);
+        Handle group(H5Gcreate2(file, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+        if (!group.valid()) throw FileProblem("cannot create group " + name);
+        writeIntAttribute(group.get(), "resolution", n);
+        const hsize_t dims[4] = {hsize_t(timeSteps), hsize_t(n), hsize_t(n), hsize_t(n)};
+        const hsize_t c = std::min<hsize_t>(hsize_t(n), 32);
+        const hsize_t chunk[4] = {1, c, c, c};
+        Handle space(H5Screate_simple(4, dims, nullptr), H5Sclose);
+        Handle properties(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+        H5Pset_chunk(properties.get(), 4, chunk);
+        for (int channel = 0; channel < (hasOiii ? 3 : 2); ++channel) {
+            Handle dataset(H5Dcreate2(group.get(), kChannelNames[channel], half.get(), space.get(),
+                                      H5P_DEFAULT, properties.get(), H5P_DEFAULT),
+                           H5Dclose);
+            if (!dataset.valid())
+                throw FileProblem("cannot create dataset " + name + "/" + kChannelNames[channel]);
+            writeStringAttribute(dataset.get(), "units", kChannelUnits[channel]);
+        }
+    }
+}
+
+void writeChannelStep(hid_t file, const std::string& name, int step, const GridF& grid, hid_t half)
+{
+    Handle dataset(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose);
+    Handle space(dataset.valid() ? H5Dget_space(dataset.get()) : -1, H5Sclose);
+    const hsize_t n = hsize_t(grid.nx());
+    const hsize_t start[4] = {hsize_t(step), 0, 0, 0};
+    const hsize_t count[4] = {1, n, n, n};
+    if (!space.valid() ||
+        H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr) < 0)
+        throw FileProblem("cannot select time step " + std::to_string(step) + " of " + name);
+    Handle memory(H5Screate_simple(4, count, nullptr), H5Sclose);
+    // Rounded here (to nearest even, as the GPU texture is) rather than by HDF5's conversion,
+    // so the file holds exactly what the renderer uploads.
+    std::vector<uint16_t> bits(grid.values().size());
+    for (size_t i = 0; i < bits.size(); ++i) bits[i] = floatToHalfBits(grid.values()[i]);
+    if (H5Dwrite(dataset.get(), half, memory.get(), space.get(), H5P_DEFAULT, bits.data()) < 0)
+        throw FileProblem("cannot write dataset " + name);
+}
+
+}  // namespace
+
+void NebulaFileWriter::writeTimeStep(int step, const NebulaVolume& volume)
+{
+    State& s = *_state;
+    if (s.committed || s.file < 0) throw s.failure("writeTimeStep after commit");
+    if (step < 0 || step >= s.timeSteps)
+        throw s.failure("time step " + std::to_string(step) + " outside 0.." +
+                        std::to_string(s.timeSteps - 1));
+    if (volume.levels.empty()) throw s.failure("no levels to write");
+    std::vector<int> resolutions;
+    for (const VolumeLevel& level : volume.levels) {
+        const int n = level.resolution();
+        const bool cubic = level.density.ny() == n && level.density.nz() == n;
+        auto sameShape = [&](const GridF& g) {
+            return g.nx() == n && g.ny() == n && g.nz() == n;
+        };
+        if (!cubic || !sameShape(level.emission) || (level.hasOiii() && !sameShape(level.oiii)) ||
+            level.hasOiii() != volume.levels.front().hasOiii())
+            throw s.failure("level " + std::to_string(n) +
+                            ": channels must be cubes of one size, oiii on every level or none");
+        resolutions.push_back(n);
+    }
+    try {
+        if (s.resolutions.empty()) {
+            s.hasOiii = volume.finest().hasOiii();
+            createLayout(s.file, s.metadata, s.timeSteps, volume, s.hasOiii);
+            s.resolutions = resolutions;
+        } else if (resolutions != s.resolutions || volume.finest().hasOiii() != s.hasOiii) {
+            throw FileProblem("time step " + std::to_string(step) +
+                              " has other levels or channels than the first");
+        }
+        Handle half = halfType();
+        for (const VolumeLevel& level : volume.levels) {
+            const std::string group = "level_" + std::to_string(level.resolution()) + "/";
+            for (int channel = 0; channel < (s.hasOiii ? 3 : 2); ++channel)
+                writeChannelStep(s.file, group + kChannelNames[channel], step,
+                                 channelGrid(level, channel), half.get());
+        }
+    } catch (const FileProblem& problem) {
+        throw s.failure(problem.what());
+    }
+    s.written[size_t(step)] = true;
+}
+
+void NebulaFileWriter::commit()
+{
+    State& s = *_state;
+    if (s.committed) return;
+    for (int t = 0; t < s.timeSteps; ++t)
+        if (!s.written[size_t(t)])
+            throw s.failure("time step " + std::to_string(t) + " was never written");
+    const bool flushed = H5Fflush(s.file, H5F_SCOPE_GLOBAL) >= 0;
+    const bool closed = H5Fclose(s.file) >= 0;
+    s.file = -1;
+    if (!flushed || !closed) throw s.failure("cannot flush the file");
+    if (std::rename(s.tmp.c_str(), s.path.c_str()) != 0)
+        throw s.failure(std::string("cannot rename into place: ") + std::strerror(errno));
+    s.committed = true;
+}
+
+void writeNebulaFile(const std::string& path, const NebulaVolume& volume,
+                     const NebulaFileMetadata& metadata)
+{
+    if (volume.levels.empty()) throw std::runtime_error(path + ": no levels to write");
+    NebulaFileWriter writer(path, metadata, 1);
+    writer.writeTimeStep(0, volume);
+    writer.commit();
+}
+
 void writeNebulaFile(const std::string& path, const NebulaVolume& volume,
                      const std::string& creator, const std::string& provenance)
 {
-    silenceHdf5Errors();
-    if (volume.levels.empty()) throw std::runtime_error(path + ": no levels to write");
-    const std::string tmp = path + ".partial-" + std::to_string(::getpid());
-    try {
-        {
-            Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
-            if (!file.valid()) throw FileProblem(std::string("cannot create: ") + std::strerror(errno));
-            writeStringAttribute(file.get(), "format", kNebulaFileFormat);
-            writeIntAttribute(file.get(), "format_version", kNebulaFileVersion);
-            writeIntAttribute(file.get(), "time_steps", 1);
-            writeStringAttribute(file.get(), "channels", "density,emission");
-            writeStringAttribute(file.get(), "creator", creator);
-            writeStringAttribute(file.get(), "provenance", provenance);
-            Handle half = halfType();
-            for (const VolumeLevel& level : volume.levels) {
-                const std::string name = "level_" + std::to_string(level.resolution());
-                Handle group(H5Gcreate2(file.get(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                             H5Gclose);
-                if (!group.valid()) throw FileProblem("cannot create group " + name);
-                writeIntAttribute(group.get(), "resolution", level.resolution());
-                writeChannel(group.get(), 0, level.density, half.get());
-                writeChannel(group.get(), 1, level.emission, half.get());
-            }
-            if (H5Fflush(file.get(), H5F_SCOPE_GLOBAL) < 0) throw FileProblem("cannot flush");
-        }
-        if (std::rename(tmp.c_str(), path.c_str()) != 0)
-            throw FileProblem(std::string("cannot rename into place: ") + std::strerror(errno));
-    } catch (const FileProblem& problem) {
-        std::remove(tmp.c_str());
-        throw std::runtime_error(path + ": " + problem.what());
-    }
+    NebulaFileMetadata metadata;
+    metadata.creator = creator;
+    metadata.description = provenance;
+    writeNebulaFile(path, volume, metadata);
 }
 
 }  // namespace nebula

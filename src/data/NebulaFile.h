@@ -1,29 +1,43 @@
 #pragma once
-// The nebula file: HDF5 holding a nebula's volume at several resolutions. Layout (version 1),
+// The nebula file: HDF5 holding a nebula's volume at several resolutions. Layout (version 2),
 // documented for users in docs/nebula-file.md and readable by h5py as plain arrays:
 //
-//   /                  attributes: format = "nebula-sandbox nebula", format_version = 1,
-//                      time_steps, channels = "density,emission", creator, provenance
+//   /                  attributes: format = "nebula-sandbox nebula", format_version = 2,
+//                      time_steps, channels = "density,emission" or "density,emission,oiii",
+//                      creator, provenance, and (optional) command_line, source
 //   /level_<n>/        one group per resolution n (finest first: 128, 64, 32, 16), attribute
 //                      resolution = n
-//   /level_<n>/density, /level_<n>/emission
+//   /level_<n>/density, /level_<n>/emission, /level_<n>/oiii (when channels lists it)
 //                      IEEE 754 binary16 little-endian, shape [time_steps][n][n][n] (t, z, y,
 //                      x: x varies fastest), chunked [1][c][c][c] with c = min(n, 32),
 //                      attribute units
 //
+// Version 1 is version 2 without oiii, command_line and source; both are read.
 // Reading validates everything (format, version, levels, shapes, types, values) and rejects a
 // bad file with a message naming the file and the dataset or attribute; it never crashes.
 
+#include <memory>
 #include <string>
 
 #include "data/NebulaVolume.h"
 
 namespace nebula {
 
-constexpr int kNebulaFileVersion = 1;
+constexpr int kNebulaFileVersion = 2;        // the version written
+constexpr int kNebulaFileOldestVersion = 1;  // the oldest version read
 constexpr const char* kNebulaFileFormat = "nebula-sandbox nebula";
-// Largest finest level accepted on reading (2 channels x 4 bytes x 1024^3 = 8 GiB in memory).
+// Largest finest level accepted on reading (3 channels x 4 bytes x 1024^3 = 12 GiB in memory).
 constexpr int kNebulaFileMaxResolution = 1024;
+constexpr int kNebulaFileMaxTimeSteps = 100000;
+
+// Where a file came from. creator and description exist since version 1 (description is the
+// `provenance` attribute); commandLine and source since version 2 (empty: not written).
+struct NebulaFileMetadata {
+    std::string creator;      // program and version, "nebula 0.1.0"
+    std::string description;  // how the data was made: generator or prep parameters
+    std::string commandLine;  // the command that wrote the file, as typed
+    std::string source;       // the input data: file (and dataset) it was prepared from
+};
 
 struct NebulaFileInfo {
     int formatVersion = 0;
@@ -31,16 +45,40 @@ struct NebulaFileInfo {
     std::string channels;
     std::string creator;
     std::string provenance;
+    std::string commandLine;  // empty when the file has none (version 1, or not recorded)
+    std::string source;       // likewise
+    bool hasOiii = false;
     std::vector<int> resolutions;  // finest first
 };
 
-// Writes atomically (a temporary beside `path`, then rename). Throws std::runtime_error with
-// the path on failure; nothing is left under `path` then.
+// Writes a file of `timeSteps` steps, one step at a time (a long series never has to fit in
+// memory), to a temporary beside `path` that commit() renames into place. Destroyed without
+// commit() (an error, an exception), it removes the temporary: nothing is left under `path`.
+// Every step must have the levels and channels of the first. Throws std::runtime_error naming
+// the path on failure.
+class NebulaFileWriter {
+public:
+    NebulaFileWriter(const std::string& path, const NebulaFileMetadata& metadata, int timeSteps = 1);
+    ~NebulaFileWriter();
+    NebulaFileWriter(const NebulaFileWriter&) = delete;
+    NebulaFileWriter& operator=(const NebulaFileWriter&) = delete;
+
+    void writeTimeStep(int step, const NebulaVolume& volume);
+    void commit();  // every step must have been written
+
+private:
+    struct State;
+    std::unique_ptr<State> _state;
+};
+
+// One time step, written atomically (see NebulaFileWriter).
+void writeNebulaFile(const std::string& path, const NebulaVolume& volume,
+                     const NebulaFileMetadata& metadata);
 void writeNebulaFile(const std::string& path, const NebulaVolume& volume,
                      const std::string& creator, const std::string& provenance);
 
 struct NebulaFileReadResult {
-    NebulaVolume volume;  // time step 0, all levels
+    NebulaVolume volume;  // time step 0, all levels (oiii filled when the file has it)
     NebulaFileInfo info;
     std::string error;    // empty on success: "file: what is wrong"
     bool ok() const { return error.empty(); }

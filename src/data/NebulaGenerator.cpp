@@ -12,6 +12,7 @@
 #include <glm/geometric.hpp>
 
 #include "data/DirectionMap.h"
+#include "data/IonizedEmission.h"
 #include "data/Noise.h"
 
 namespace nebula {
@@ -257,6 +258,7 @@ NebulaVolume generateNebula(const GeneratorParams& params)
     VolumeLevel level;
     level.density = GridF(n, n, n);
     level.emission = GridF(n, n, n);
+    level.oiii = GridF(n, n, n);
     // The front's soft edge: fixed in cube units where voxels resolve it, widened to about a
     // voxel on coarse grids, where a sharper step would alias (as a box filter would blur it).
     const double edge = std::max(0.006, 1.0 / n);
@@ -270,8 +272,10 @@ NebulaVolume generateNebula(const GeneratorParams& params)
                 const double r = glm::length(q);
                 const double ionised = 1.0 - smoothstep(frontR - edge, frontR + edge, r);
                 level.density.at(x, y, z) = float(rho);
-                level.emission.at(x, y, z) =
-                    float(params.emissionStrength * kEmissionScale * ionised * rho * rho);
+                const float e = float(params.emissionStrength * kEmissionScale * ionised * rho * rho);
+                level.emission.at(x, y, z) = e;
+                // The star sits at the cube centre: the inner, highly ionised zone glows in [OIII].
+                level.oiii.at(x, y, z) = float(e * oiiiWeight(r, kDefaultOiiiRadius));
             }
         }
     });

@@ -34,6 +34,7 @@ void buildMipPyramid(NebulaVolume& volume, int minResolution)
         VolumeLevel next;
         next.density = downsample2x(last.density);
         next.emission = downsample2x(last.emission);
+        if (last.hasOiii()) next.oiii = downsample2x(last.oiii);
         volume.levels.push_back(std::move(next));
     }
 }

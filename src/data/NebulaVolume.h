@@ -11,6 +11,10 @@ namespace nebula {
 struct VolumeLevel {
     GridF density;   // rho: relative dust/gas density, >= 0 (1 ~ densest typical gas)
     GridF emission;  // e: ionised-gas emissivity, >= 0
+    // e_O3: [OIII] 500.7 nm emissivity, >= 0, same shape as emission; empty when the volume
+    // has no such channel (nebula files of format version 1, or prep with --no-oiii).
+    GridF oiii;
+    bool hasOiii() const { return !oiii.empty(); }
     int resolution() const { return density.nx(); }
 };
 
@@ -24,7 +28,8 @@ public:
     const VolumeLevel& levelAtMost(int maxResolution) const;
 };
 
-// Builds levels finest/2, finest/4, ... down to minResolution by 2x box filtering.
+// Builds levels finest/2, finest/4, ... down to minResolution by 2x box filtering (of every
+// channel the finest level has, oiii included when present).
 void buildMipPyramid(NebulaVolume& volume, int minResolution = 16);
 
 }  // namespace nebula

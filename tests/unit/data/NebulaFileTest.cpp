@@ -22,9 +22,13 @@ std::string out(const std::string& name) { return std::string(NEBULA_TEST_OUTPUT
 
 NebulaVolume smallNebula()
 {
-    GeneratorParams params;
-    params.resolution = 32;
-    return generateNebula(params);
+    // Generated once: every damaged-file test starts from it, and the generator is the slow part.
+    static const NebulaVolume volume = [] {
+        GeneratorParams params;
+        params.resolution = 32;
+        return generateNebula(params);
+    }();
+    return volume;
 }
 
 TEST(NebulaFile, RoundTripHoldsTheHalfRoundedVoxels)
@@ -45,6 +49,7 @@ TEST(NebulaFile, RoundTripHoldsTheHalfRoundedVoxels)
         // Exactly equal: the file stores binary16, as the GPU texture does.
         EXPECT_EQ(read.volume.levels[l].density.values(), density.values());
         EXPECT_EQ(read.volume.levels[l].emission.values(), emission.values());
+        EXPECT_TRUE(read.volume.levels[l].hasOiii());
     }
     EXPECT_FALSE(fs::exists(path + ".partial-" + std::to_string(::getpid())));
 }
@@ -147,6 +152,168 @@ TEST(NebulaFile, RejectsWrongShapeAndBadValues)
                                    H5Sclose(s);
                                }),
                    "expected a floating-point dataset");
+}
+
+
+// Format version 2: the oiii channel, provenance, several time steps, and version 1 still read.
+
+NebulaFileMetadata prepMetadata()
+{
+    NebulaFileMetadata m;
+    m.creator = "test";
+    m.description = "prep parameters";
+    m.commandLine = "nebula prep 'in put.raw' --raw-dims 8,8,8 -o out.h5";
+    m.source = "/data/in put.raw (raw float32)";
+    return m;
+}
+
+TEST(NebulaFile, Version2RoundTripsOiiiAndProvenance)
+{
+    const NebulaVolume volume = smallNebula();
+    ASSERT_TRUE(volume.finest().hasOiii());
+    const std::string path = out("v2.nebula.h5");
+    writeNebulaFile(path, volume, prepMetadata());
+    const NebulaFileReadResult read = readNebulaFile(path);
+    ASSERT_TRUE(read.ok()) << read.error;
+    EXPECT_EQ(read.info.formatVersion, 2);
+    EXPECT_EQ(read.info.channels, "density,emission,oiii");
+    EXPECT_TRUE(read.info.hasOiii);
+    EXPECT_EQ(read.info.commandLine, prepMetadata().commandLine);
+    EXPECT_EQ(read.info.source, prepMetadata().source);
+    EXPECT_EQ(read.info.provenance, "prep parameters");
+    ASSERT_EQ(read.volume.levels.size(), volume.levels.size());
+    for (size_t l = 0; l < volume.levels.size(); ++l) {
+        GridF oiii = volume.levels[l].oiii;
+        quantizeToHalf(oiii);
+        EXPECT_EQ(read.volume.levels[l].oiii.values(), oiii.values()) << l;
+    }
+    // Without oiii the file says so, and reads back without it.
+    NebulaVolume plain = volume;
+    for (VolumeLevel& level : plain.levels) level.oiii = GridF();
+    writeNebulaFile(path, plain, "test", "no oiii");
+    const NebulaFileReadResult read2 = readNebulaFile(path);
+    ASSERT_TRUE(read2.ok()) << read2.error;
+    EXPECT_EQ(read2.info.channels, "density,emission");
+    EXPECT_FALSE(read2.volume.finest().hasOiii());
+    EXPECT_TRUE(read2.info.commandLine.empty());
+}
+
+// Makes a genuine version-1 file from a version-2 one: the layout v1 writers produced.
+void downgradeToVersion1(hid_t f)
+{
+    long long v = 1;
+    hid_t a = H5Aopen(f, "format_version", H5P_DEFAULT);
+    H5Awrite(a, H5T_NATIVE_LLONG, &v);
+    H5Aclose(a);
+    H5Adelete(f, "channels");
+    hid_t type = H5Tcopy(H5T_C_S1);
+    H5Tset_size(type, 16);
+    hid_t space = H5Screate(H5S_SCALAR);
+    a = H5Acreate2(f, "channels", type, space, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(a, type, "density,emission");
+    H5Aclose(a);
+    H5Sclose(space);
+    H5Tclose(type);
+    H5Ldelete(f, "level_32/oiii", H5P_DEFAULT);
+    H5Ldelete(f, "level_16/oiii", H5P_DEFAULT);
+}
+
+TEST(NebulaFile, Version1FilesStillRead)
+{
+    const std::string path = damagedFile("v1.nebula.h5", downgradeToVersion1);
+    const NebulaFileReadResult read = readNebulaFile(path);
+    ASSERT_TRUE(read.ok()) << read.error;
+    EXPECT_EQ(read.info.formatVersion, 1);
+    EXPECT_FALSE(read.info.hasOiii);
+    ASSERT_EQ(read.volume.levels.size(), 2u);
+    EXPECT_FALSE(read.volume.finest().hasOiii());
+    GridF density = smallNebula().finest().density;
+    quantizeToHalf(density);
+    EXPECT_EQ(read.volume.finest().density.values(), density.values());
+    // Version 1 never had oiii: a v1 file claiming it is corrupt.
+    expectRejected(damagedFile("v1-oiii.h5", [](hid_t f) {
+                       long long v = 1;
+                       hid_t a = H5Aopen(f, "format_version", H5P_DEFAULT);
+                       H5Awrite(a, H5T_NATIVE_LLONG, &v);
+                       H5Aclose(a);
+                   }),
+                   "expected 'density,emission' in format version 1");
+}
+
+TEST(NebulaFile, RejectsCorruptOiii)
+{
+    expectRejected(damagedFile("oiii-missing.h5", [](hid_t f) { H5Ldelete(f, "level_16/oiii", H5P_DEFAULT); }),
+                   "/level_16/oiii: missing dataset");
+    expectRejected(damagedFile("oiii-nan.h5",
+                               [](hid_t f) {
+                                   hid_t d = H5Dopen2(f, "level_32/oiii", H5P_DEFAULT);
+                                   std::vector<float> v(32 * 32 * 32, 0.0f);
+                                   v[32 * 32 + 3] = -1.0f;
+                                   H5Dwrite(d, H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+                                   H5Dclose(d);
+                               }),
+                   "/level_32/oiii: voxel [0][1][0][3] is -1");
+    expectRejected(damagedFile("oiii-shape.h5",
+                               [](hid_t f) {
+                                   H5Ldelete(f, "level_16/oiii", H5P_DEFAULT);
+                                   const hsize_t dims[4] = {1, 16, 8, 16};
+                                   hid_t s = H5Screate_simple(4, dims, nullptr);
+                                   hid_t d = H5Dcreate2(f, "level_16/oiii", H5T_IEEE_F32LE, s,
+                                                        H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+                                   H5Dclose(d);
+                                   H5Sclose(s);
+                               }),
+                   "/level_16/oiii: expected shape [1][16][16][16], got [1][16][8][16]");
+    // Present but not listed: the file contradicts itself.
+    expectRejected(damagedFile("oiii-unlisted.h5",
+                               [](hid_t f) {
+                                   downgradeToVersion1(f);
+                                   long long v = 2;
+                                   hid_t a = H5Aopen(f, "format_version", H5P_DEFAULT);
+                                   H5Awrite(a, H5T_NATIVE_LLONG, &v);
+                                   H5Aclose(a);
+                                   const hsize_t dims[4] = {1, 16, 16, 16};
+                                   hid_t s = H5Screate_simple(4, dims, nullptr);
+                                   hid_t d = H5Dcreate2(f, "level_16/oiii", H5T_IEEE_F32LE, s,
+                                                        H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+                                   H5Dclose(d);
+                                   H5Sclose(s);
+                               }),
+                   "/level_16/oiii: present, but /channels is 'density,emission'");
+}
+
+TEST(NebulaFile, WriterStoresTimeStepsAndLeavesNothingWhenUnfinished)
+{
+    NebulaVolume a = smallNebula(), b = a;
+    for (VolumeLevel& level : b.levels)
+        for (float& v : level.density.values()) v *= 0.5f;
+    const std::string path = out("steps.nebula.h5");
+    std::remove(path.c_str());
+    {
+        NebulaFileWriter writer(path, prepMetadata(), 2);
+        writer.writeTimeStep(1, b);
+        writer.writeTimeStep(0, a);
+        writer.commit();
+    }
+    const NebulaFileReadResult read = readNebulaFile(path);
+    ASSERT_TRUE(read.ok()) << read.error;
+    EXPECT_EQ(read.info.timeSteps, 2);
+    GridF density = a.finest().density;
+    quantizeToHalf(density);
+    EXPECT_EQ(read.volume.finest().density.values(), density.values());  // step 0 is a, not b
+
+    const std::string unfinished = out("unfinished.nebula.h5");
+    std::remove(unfinished.c_str());
+    {
+        NebulaFileWriter writer(unfinished, prepMetadata(), 2);
+        writer.writeTimeStep(0, a);
+        EXPECT_THROW(writer.commit(), std::runtime_error);  // step 1 never written
+        NebulaVolume other = a;
+        other.levels.pop_back();
+        EXPECT_THROW(writer.writeTimeStep(1, other), std::runtime_error);  // other levels
+    }
+    EXPECT_FALSE(fs::exists(unfinished));
+    EXPECT_FALSE(fs::exists(unfinished + ".partial-" + std::to_string(::getpid())));
 }
 
 }  // namespace
