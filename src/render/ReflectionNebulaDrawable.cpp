@@ -13,7 +13,7 @@ namespace nebula {
 
 const GridF& oiiiChannel(const VolumeLevel& level)
 {
-    return level.emission;
+    return level.oiii.values().empty() ? level.emission : level.oiii;
 }
 
 osg::ref_ptr<osg::Texture3D> makeReflectionVolumeTexture(const VolumeLevel& level,

@@ -8,6 +8,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "data/NebulaFile.h"
 #include "data/NebulaGenerator.h"
 #include "physics/extinction.h"
 #include "render/ReflectionNebulaDrawable.h"
@@ -145,14 +146,29 @@ BuiltScene buildSceneGraph(const Scene& scene, VolumeTextureFormat textureFormat
     built.root->setName("NebulaScene");
 
     std::map<decltype(generatorKey(GeneratorParams{})), std::shared_ptr<const NebulaVolume>> cache;
+    std::map<std::string, std::shared_ptr<const NebulaVolume>> files;
     RayCastQuality quality;
     quality.steps = scene.render.steps;
     quality.jitter = scene.render.jitter;
     quality.jitterSeed = scene.render.jitterSeed;
 
     for (const NebulaSettings& settings : scene.nebulae) {
-        auto& volume = cache[generatorKey(settings.generator)];
-        if (!volume) volume = std::make_shared<const NebulaVolume>(generateNebula(settings.generator));
+        std::shared_ptr<const NebulaVolume> volume;
+        if (!settings.dataFile.empty()) {
+            const std::string path = resolveScenePath(scene, settings.dataFile);
+            auto& loaded = files[path];
+            if (!loaded) {
+                NebulaFileReadResult read = readNebulaFile(path);
+                if (!read.ok()) throw SceneDataError(read.error);
+                loaded = std::make_shared<const NebulaVolume>(std::move(read.volume));
+            }
+            volume = loaded;
+        } else {
+            auto& generated = cache[generatorKey(settings.generator)];
+            if (!generated)
+                generated = std::make_shared<const NebulaVolume>(generateNebula(settings.generator));
+            volume = generated;
+        }
 
         NebulaNode node;
         node.volume = volume;

@@ -94,6 +94,7 @@ struct NebulaSettings {
     std::string catalog;             // catalogue id the position came from; "" = none
     SkyPlacement sky;                // when the position was given on the sky
     GeneratorParams generator;
+    std::string dataFile;            // nebula file (.h5) instead of the generator; "" = generate
     OpticsModel opticsModel = OpticsModel::ReflectionEmission;
     EmissionAbsorption optics;       // [nebula.optics], the emission-absorption model
     DustSettings dust;               // [nebula.dust]

@@ -425,6 +425,10 @@ std::vector<SchemaKey> makeKeys() {
                    "edge length of the volume cube"),
              1e5);
 
+    t.add(&NebulaSettings::dataFile, "data", T::String, "path",
+          "nebula file (HDF5, docs/nebula-file.md: `nebula gen`, `nebula prep`) relative to the "
+          "scene file's folder; its first time step is drawn instead of [nebula.generator]; "
+          "\"\" generates the volume");
     t.add(&NebulaSettings::opticsModel, "optics_model", T::String, "",
           "how the nebula's light is computed: \"reflection_emission\" (star light scattered by "
           "dust, ionised-gas lines, extinction per band: [nebula.dust], [nebula.emission], "
