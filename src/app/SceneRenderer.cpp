@@ -30,6 +30,10 @@ void SceneRenderer::renderFrame(int frame)
             if (auto* program = dynamic_cast<const osg::Program*>(
                     field->getStateSet()->getAttribute(osg::StateAttribute::PROGRAM)))
                 ShaderLibrary::requireLinked(*program, state);
+        if (_built.milkyWay)
+            if (auto* program = dynamic_cast<const osg::Program*>(
+                    _built.milkyWay->getStateSet()->getAttribute(osg::StateAttribute::PROGRAM)))
+                ShaderLibrary::requireLinked(*program, state);
         _renderer->requireLinkedPrograms();
         _checkedPrograms = true;
     }

@@ -11,6 +11,7 @@
 #include "data/NebulaGenerator.h"
 #include "data/StarCatalog.h"
 #include "physics/photometry_stars.h"
+#include "scene/MilkyWayImagePath.h"
 #include "scene/NebulaPlacement.h"
 #include "scene/ScenePaths.h"
 
@@ -49,6 +50,21 @@ void addStarField(BuiltScene& built, const Scene& scene, const std::vector<StarS
     built.starFields.push_back(field);
 }
 
+// The sky first in the graph and in its own bin before everything (MilkyWayBackground.h).
+void addMilkyWay(BuiltScene& built, const Scene& scene, const ShaderLibrary& shaders)
+{
+    const MilkyWaySettings& settings = scene.milkyWay;
+    if (!settings.present || !settings.enabled) return;
+    const MilkyWayImageLookup lookup = findMilkyWayImage(scene);
+    if (lookup.path.empty()) throw SceneDataError(scene.sourcePath + ": milky_way.image: " + lookup.error);
+    std::string error;
+    osg::ref_ptr<osg::Image> image = readMilkyWayImage(lookup.path, error);
+    if (!image) throw SceneDataError(error);
+    built.milkyWay = new MilkyWayBackground(image.get(), shaders);
+    built.milkyWay->setBrightness(settings.brightness);
+    built.root->addChild(built.milkyWay.get());
+}
+
 }  // namespace
 
 std::vector<StarSprite> catalogStarSprites(const Scene& scene)
@@ -85,6 +101,7 @@ BuiltScene buildSceneGraph(const Scene& scene, VolumeTextureFormat textureFormat
     BuiltScene built;
     built.root = new osg::Group;
     built.root->setName("NebulaScene");
+    addMilkyWay(built, scene, shaders);
 
     std::map<decltype(generatorKey(GeneratorParams{})), std::shared_ptr<const NebulaVolume>> cache;
     RayCastQuality quality;

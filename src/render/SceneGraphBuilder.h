@@ -12,6 +12,7 @@
 #include <osg/MatrixTransform>
 
 #include "data/NebulaVolume.h"
+#include "render/MilkyWayBackground.h"
 #include "render/NebulaDrawable.h"
 #include "render/StarField.h"
 #include "scene/Scene.h"
@@ -32,6 +33,8 @@ struct BuiltScene {
     // The [stars] catalogue (origin the Sun) and the [[star]] entries (origin their mean), each
     // attenuated by the nebulae; empty without stars or with [stars] enabled = false.
     std::vector<osg::ref_ptr<StarField>> starFields;
+    // The [milky_way] background; null without [milky_way] or with enabled = false.
+    osg::ref_ptr<MilkyWayBackground> milkyWay;
 };
 
 // The sprites of a scene: catalogue stars no fainter than mag_limit (from the Sun), then the

@@ -72,6 +72,17 @@ struct StarFieldSettings {
     bool enabled = true;     // false hides the catalogue and every [[star]]
 };
 
+// The [milky_way] table: an all-sky panorama drawn behind everything, as HDR radiance that the
+// nebulae in front dim through their transmittance. The image is equatorial equirectangular
+// (catalogs/sky/README.md): column 0 at RA 90 deg, RA falling to the right, top row Dec +90.
+struct MilkyWaySettings {
+    bool present = false;     // the file has a [milky_way] table
+    std::string image;        // as written (relative to Scene::baseDirectory); "" = the fetched
+                              // catalogs/sky/milkyway.png, searched upward (MilkyWayImagePath.h)
+    double brightness = -2.5; // stops: the image's linear (sRGB-decoded) values times 2^brightness
+    bool enabled = true;      // false draws no background
+};
+
 // One [[star]]: a star given directly in the scene (a nebula's illuminating star, tests).
 struct StarSettings {
     std::string name;
@@ -98,6 +109,7 @@ struct Scene {
     StarFieldSettings stars;
     CatalogSettings catalogs;
     std::vector<StarSettings> starList;  // the [[star]] entries, in file order
+    MilkyWaySettings milkyWay;           // [milky_way]
 };
 
 }  // namespace nebula

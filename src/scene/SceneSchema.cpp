@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "physics/photometry_stars.h"
+#include "scene/MilkyWayImagePath.h"
 #include "scene/ScenePaths.h"
 #include "scene/SceneText.h"
 
@@ -94,6 +95,16 @@ constexpr SchemaSection sectionOf<GeneratorParams>() {
 template <>
 constexpr SchemaSection sectionOf<EmissionAbsorption>() {
     return SchemaSection::Optics;
+}
+
+// [milky_way]
+template <>
+MilkyWaySettings& partOf(Scene& scene, NebulaSettings&) {
+    return scene.milkyWay;
+}
+template <>
+constexpr SchemaSection sectionOf<MilkyWaySettings>() {
+    return SchemaSection::MilkyWay;
 }
 
 // ---- member <-> SchemaValue -----------------------------------------------------------------
@@ -228,6 +239,21 @@ void addSkyKeys(KeyTable& t, SchemaSection section, SkyOf skyOf, const std::stri
                      " from the Sun; required with `ra`/`dec` or the galactic pair",
                  &SkyPlacement::distancePc),
              1e6);
+}
+
+void addMilkyWayKeys(KeyTable& t) {
+    using T = SchemaType;
+    t.add(&MilkyWaySettings::image, "image", T::String, "path",
+          "all-sky panorama (PNG or JPEG), equatorial equirectangular: column 0 at RA 90 deg, "
+          "RA falling to the right, top row at Dec +90 (Stellarium's milkyway.png; "
+          "catalogs/sky/README.md); relative to the scene file's folder; \"\" uses "
+          "catalogs/sky/milkyway.png (tools/fetch-milky-way) from the scene file's folder or a "
+          "folder above it");
+    between(t.add(&MilkyWaySettings::brightness, "brightness", T::Number, "stops",
+                  "the image's linear radiance (sRGB decoded) is scaled by 2^brightness; the "
+                  "default is a dim night sky under exposures near 0"),
+            -30, 10);
+    t.add(&MilkyWaySettings::enabled, "enabled", T::Bool, "", "false draws no background");
 }
 
 std::vector<SchemaKey> makeKeys() {
@@ -396,6 +422,8 @@ std::vector<SchemaKey> makeKeys() {
                   "B-V colour index; sets the colour through a blackbody"),
             kBvMin, kBvMax);
 
+    addMilkyWayKeys(t);
+
     t.add(&CatalogSettings::nebulae, "nebulae", T::String, "path",
           "nebula catalogue (CSV, see catalogs/README.md), relative to the scene file's folder; "
           "\"\" looks for catalogs/nebulae.csv in the scene file's folder and then in each "
@@ -459,6 +487,15 @@ std::vector<SchemaRule> makeRules() {
                                 quoteForMessage(catalog) + " (looked for " +
                                 quoteForMessage(path) + ")";
                      }});
+    rules.push_back({SchemaSection::MilkyWay,
+                     {"image", "enabled"},
+                     "`image` names an existing file (relative paths from the scene file's "
+                     "folder; when \"\", catalogs/sky/milkyway.png is found in the scene file's "
+                     "folder or a folder above it)",
+                     [](const Scene& scene, const NebulaSettings&) -> std::string {
+                         if (!scene.milkyWay.enabled) return {};
+                         return findMilkyWayImage(scene).error;
+                     }});
     return rules;
 }
 
@@ -511,6 +548,9 @@ const std::vector<SchemaSectionInfo>& sceneSchemaSections() {
         {S::Catalogs, S::Top, "catalogs", "[catalogs]", false, false,
          "catalogue files that names in the scene (`catalog`, `look_at_catalog`) are looked "
          "up in"},
+        {S::MilkyWay, S::Top, "milky_way", "[milky_way]", false, false,
+         "an all-sky Milky Way panorama drawn dim behind everything, as HDR radiance that the "
+         "nebulae in front dim and redden"},
         {S::Star, S::Top, "star", "[[star]]", true, false,
          "one table per star given directly in the scene, zero or more (drawn whether or not "
          "[stars] names a catalogue)"},

@@ -36,7 +36,8 @@ enum class AngleKind { RightAscension, Declination };
 // Which table a key lives in; Nebula, Generator and Optics repeat once per [[nebula]].
 // Stars is [stars]; Star repeats once per [[star]].
 enum class SchemaSection {
-    Top, Render, Camera, Animation, Nebula, Generator, Optics, Stars, Star, Catalogs
+    Top, Render, Camera, Animation, Nebula, Generator, Optics, Stars, Star, Catalogs,
+    MilkyWay,  // [milky_way]
 };
 
 struct SchemaSectionInfo {

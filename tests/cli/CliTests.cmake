@@ -57,8 +57,96 @@ add_cli_test(info_not_hdf5_nor_toml 2 "invalid TOML|expected" info ${CMAKE_CURRE
 add_cli_test(info_nebula_file 0 "16\\^3: density mean" info ${O}/gen16.h5)
 set_tests_properties(cli.info_nebula_file PROPERTIES DEPENDS cli.gen_small)
 add_cli_test(render_bad_star_catalog 2 "garbage-stars.dat" render ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/cli/bad_catalog_content.toml --out ${O})
+add_cli_test(render_bad_milky_way_image 2 "garbage-sky.png: cannot read the Milky Way image" render ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/cli/bad_milky_way_image.toml --out ${O})
 
 # nebula table: the scattering table tool.
 add_cli_test(table_help 0 "--albedo" table --help)
 add_cli_test(table_small 0 "wrote .*table.exr" table --tau-bins 4 --theta-bins 16 --photons 16384 --out ${O}/table.exr)
 add_cli_test(table_bad_g 2 "--g: expected" table --g 1.5 --out ${O}/t.exr)
+
+# nebula prep: simulation data to nebula files. The raw inputs are written by a fixture test
+# (tests/cli/make_prep_inputs.py, standard-library Python); the HDF5 input is gen_small's file,
+# whose /level_16/density is a 4D [1][16][16][16] float16 dataset as any HDF5 writer makes.
+set(P ${O}/prep)
+set(PREP_NO_OUTPUT ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_no_output.sh)
+add_test(NAME cli.prep_inputs COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/make_prep_inputs.py ${P})
+set_tests_properties(cli.prep_inputs PROPERTIES LABELS cli TIMEOUT 60 FIXTURES_SETUP prep_inputs)
+set_tests_properties(cli.gen_small PROPERTIES FIXTURES_SETUP gen16)
+# add_prep_test(NAME EXIT REGEX ARGS...): a prep test that needs the raw inputs and gen16.h5.
+function(add_prep_test name expected_exit regex)
+    add_cli_test(${name} ${expected_exit} "${regex}" ${ARGN})
+    set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED "prep_inputs;gen16")
+endfunction()
+# add_prep_failure_test(NAME OUTPUT REGEX ARGS...): exit 2 with REGEX, and nothing left at OUTPUT.
+function(add_prep_failure_test name output regex)
+    add_test(NAME cli.${name}
+             COMMAND bash ${PREP_NO_OUTPUT} ${output} 2 "${regex}" $<TARGET_FILE:nebula> ${ARGN}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(cli.${name} PROPERTIES LABELS cli TIMEOUT 120
+                         FIXTURES_REQUIRED "prep_inputs;gen16")
+endfunction()
+set(RAW_DIMS --raw-dims 24,20,16)
+
+add_cli_test(prep_help 0 "--edge-fade FLOAT=0.08 .*fraction of the cube edge" prep --help)
+add_cli_test(prep_help_raw 0 "--raw-endian TEXT=little" prep --help)
+add_prep_test(prep_raw 0 "wrote .*prep/raw.h5 \\(32\\^3, 1 time step, channels density,emission,oiii\\)"
+              prep ${P}/cloud-f32le.raw ${RAW_DIMS} -o ${P}/raw.h5)
+# expect.sh matches line by line: one test per line of `nebula info` that matters.
+add_prep_test(info_prep_raw 0 "32\\^3: density mean .*; emission mean .*; oiii mean" info ${P}/raw.h5)
+add_prep_test(info_prep_raw_source 0 "source: .*cloud-f32le.raw \\(raw float32 little-endian, 24x20x16, header 0 bytes\\)" info ${P}/raw.h5)
+add_prep_test(info_prep_raw_command 0 "command line: .*nebula prep .*cloud-f32le.raw --raw-dims 24,20,16 -o" info ${P}/raw.h5)
+set_tests_properties(cli.info_prep_raw cli.info_prep_raw_source cli.info_prep_raw_command PROPERTIES DEPENDS cli.prep_raw)
+add_prep_test(prep_raw_int16_big_endian_header 0 "wrote .*raw-i16.h5 \\(64\\^3"
+              prep ${P}/cloud-i16be-h32.raw ${RAW_DIMS} --raw-type int16 --raw-endian big --raw-offset 32
+              --resolution 64 --lowpass 1 --edge-fade 0.1 --star 0.6,0.5,0.5 --oiii-radius 0.1 --ionized-radius 0.4 -o ${P}/raw-i16.h5)
+add_prep_test(prep_raw_no_oiii 0 "channels density,emission\\)" prep ${P}/cloud-f32le.raw ${RAW_DIMS} --no-oiii --normalize max -o ${P}/raw-no-oiii.h5)
+add_prep_failure_test(prep_raw_wrong_dims ${P}/bad.h5 "cloud-f32le.raw: file is 30720 bytes; expected 28800 = 0 header \\+ 24x20x15 x 4 bytes \\(float32\\)"
+                      prep ${P}/cloud-f32le.raw --raw-dims 24,20,15 -o ${P}/bad.h5)
+add_prep_failure_test(prep_raw_truncated ${P}/bad.h5 "cloud-truncated.raw: file is 30716 bytes; expected 30720"
+                      prep ${P}/cloud-truncated.raw ${RAW_DIMS} -o ${P}/bad.h5)
+add_prep_failure_test(prep_raw_wrong_type ${P}/bad.h5 "expected 61440 .*float64"
+                      prep ${P}/cloud-f32le.raw ${RAW_DIMS} --raw-type float64 -o ${P}/bad.h5)
+add_prep_failure_test(prep_raw_nan ${P}/bad.h5 "cloud-nan.raw \\(density\\): voxel \\(x 5, y 0, z 0\\) is nan"
+                      prep ${P}/cloud-nan.raw ${RAW_DIMS} -o ${P}/bad.h5)
+add_prep_failure_test(prep_raw_negative ${P}/bad.h5 "cloud-negative.raw \\(density\\): voxel \\(x 5, y 0, z 0\\) is -1.*--negative clamp"
+                      prep ${P}/cloud-negative.raw ${RAW_DIMS} -o ${P}/bad.h5)
+add_prep_test(prep_raw_negative_clamped 0 "wrote" prep ${P}/cloud-negative.raw ${RAW_DIMS} --negative clamp -o ${P}/clamped.h5)
+add_prep_failure_test(prep_raw_all_zero ${P}/bad.h5 "zeros.raw: the density is 0 everywhere"
+                      prep ${P}/zeros.raw ${RAW_DIMS} -o ${P}/bad.h5)
+add_prep_failure_test(prep_raw_absurd_dims ${P}/bad.h5 "--raw-dims: x size 4096 is outside 1..1024"
+                      prep ${P}/cloud-f32le.raw --raw-dims 4096,20,16 -o ${P}/bad.h5)
+add_prep_failure_test(prep_raw_bad_dims_text ${P}/bad.h5 "--raw-dims: expected three comma-separated numbers, got '24x20x16'"
+                      prep ${P}/cloud-f32le.raw --raw-dims 24x20x16 -o ${P}/bad.h5)
+add_prep_failure_test(prep_raw_bad_type ${P}/bad.h5 "--raw-type: expected uint8, uint16, int16, float32 or float64, got 'double'"
+                      prep ${P}/cloud-f32le.raw ${RAW_DIMS} --raw-type double -o ${P}/bad.h5)
+add_prep_failure_test(prep_not_hdf5_without_dims ${P}/bad.h5 "cloud-f32le.raw: not an HDF5 file; for a raw file give --raw-dims"
+                      prep ${P}/cloud-f32le.raw -o ${P}/bad.h5)
+add_prep_failure_test(prep_missing_input ${P}/bad.h5 "no-such.h5: cannot open" prep ${P}/no-such.h5 -o ${P}/bad.h5)
+add_prep_failure_test(prep_bad_resolution ${P}/bad.h5 "resolution must be a power of two in 16..512, got 100"
+                      prep ${P}/cloud-f32le.raw ${RAW_DIMS} --resolution 100 -o ${P}/bad.h5)
+add_prep_failure_test(prep_bad_edge_fade ${P}/bad.h5 "edge fade must be in \\[0, 0.5\\)"
+                      prep ${P}/cloud-f32le.raw ${RAW_DIMS} --edge-fade 0.7 -o ${P}/bad.h5)
+add_prep_failure_test(prep_bad_star ${P}/bad.h5 "--star: expected three comma-separated numbers"
+                      prep ${P}/cloud-f32le.raw ${RAW_DIMS} --star 0.5,0.5 -o ${P}/bad.h5)
+add_prep_failure_test(prep_bad_normalize ${P}/bad.h5 "--normalize: expected percentile, max or none"
+                      prep ${P}/cloud-f32le.raw ${RAW_DIMS} --normalize median -o ${P}/bad.h5)
+add_prep_test(prep_unwritable 2 "output folder|cannot create" prep ${P}/cloud-f32le.raw ${RAW_DIMS} -o /proc/nebula-x/a.h5)
+
+# From HDF5 (gen_small's nebula file): a 4D dataset, time step 0, with a given emission.
+add_prep_test(prep_hdf5 0 "wrote .*from-gen.h5 \\(16\\^3"
+              prep ${O}/gen16.h5 --dataset /level_16/density --emission-dataset level_16/emission -o ${P}/from-gen.h5)
+add_prep_test(info_prep_hdf5 0 "source: .*gen16.h5:/level_16/density \\(density\\), level_16/emission \\(emission\\)" info ${P}/from-gen.h5)
+set_tests_properties(cli.info_prep_hdf5 PROPERTIES DEPENDS cli.prep_hdf5)
+add_prep_test(prep_hdf5_all_time_steps 0 "1 time step" prep ${O}/gen16.h5 --dataset /level_16/density --time-step all -o ${P}/all.h5)
+add_prep_failure_test(prep_hdf5_missing_dataset ${P}/bad.h5 "gen16.h5: no dataset '/rho'; the file has: /level_16/density \\[1\\]\\[16\\]\\[16\\]\\[16\\] float16"
+                      prep ${O}/gen16.h5 --dataset /rho -o ${P}/bad.h5)
+add_prep_failure_test(prep_hdf5_ambiguous ${P}/bad.h5 "several volume datasets, name one with --dataset"
+                      prep ${O}/gen16.h5 -o ${P}/bad.h5)
+add_prep_failure_test(prep_hdf5_group_not_dataset ${P}/bad.h5 "gen16.h5:/level_16: not a dataset"
+                      prep ${O}/gen16.h5 --dataset /level_16 -o ${P}/bad.h5)
+add_prep_failure_test(prep_hdf5_bad_time_step ${P}/bad.h5 "--time-step 3 does not exist; the input has 1 time step"
+                      prep ${O}/gen16.h5 --dataset /level_16/density --time-step 3 -o ${P}/bad.h5)
+add_prep_failure_test(prep_hdf5_with_raw_options ${P}/bad.h5 "--dataset and --emission-dataset are for HDF5 input"
+                      prep ${P}/cloud-f32le.raw ${RAW_DIMS} --dataset /rho -o ${P}/bad.h5)
+add_prep_test(prep_output_is_input 2 "gen16.h5: is the input file"
+                      prep ${O}/gen16.h5 --dataset /level_16/density -o ${O}/gen16.h5)

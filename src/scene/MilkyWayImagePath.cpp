@@ -1,0 +1,33 @@
+#include "scene/MilkyWayImagePath.h"
+
+#include <filesystem>
+
+#include "scene/ScenePaths.h"
+#include "scene/SceneText.h"
+
+namespace nebula {
+
+MilkyWayImageLookup findMilkyWayImage(const Scene& scene)
+{
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const std::string& written = scene.milkyWay.image;
+    if (!written.empty()) {
+        const std::string path = resolveScenePath(scene, written);
+        if (fs::is_regular_file(path, ec)) return {path, ""};
+        return {"", "expected an existing image file, got " + quoteForMessage(written) +
+                        " (looked for " + quoteForMessage(path, 200) + ")"};
+    }
+    const fs::path start = fs::absolute(scene.baseDirectory.empty() ? "." : scene.baseDirectory, ec);
+    for (fs::path dir = start.lexically_normal(); !dir.empty(); dir = dir.parent_path()) {
+        const fs::path candidate = dir / kDefaultMilkyWayImage;
+        if (fs::is_regular_file(candidate, ec)) return {candidate.string(), ""};
+        if (dir == dir.parent_path()) break;
+    }
+    return {"", std::string("no Milky Way image found: expected ") + kDefaultMilkyWayImage +
+                    " in " + quoteForMessage(start.string(), 120) +
+                    " or a folder above it (run tools/fetch-milky-way, or name one in "
+                    "[milky_way] image)"};
+}
+
+}  // namespace nebula
