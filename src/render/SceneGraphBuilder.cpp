@@ -15,6 +15,7 @@
 #include "scene/NebulaOptics.h"
 #include "data/StarCatalog.h"
 #include "physics/photometry_stars.h"
+#include "scene/MilkyWayImagePath.h"
 #include "scene/NebulaPlacement.h"
 #include "scene/ScenePaths.h"
 
@@ -97,6 +98,21 @@ osg::ref_ptr<NebulaDrawable> makeReflectionNebula(NebulaNode& node, const Scene&
     return drawable;
 }
 
+// The sky first in the graph and in its own bin before everything (MilkyWayBackground.h).
+void addMilkyWay(BuiltScene& built, const Scene& scene, const ShaderLibrary& shaders)
+{
+    const MilkyWaySettings& settings = scene.milkyWay;
+    if (!settings.present || !settings.enabled) return;
+    const MilkyWayImageLookup lookup = findMilkyWayImage(scene);
+    if (lookup.path.empty()) throw SceneDataError(scene.sourcePath + ": milky_way.image: " + lookup.error);
+    std::string error;
+    osg::ref_ptr<osg::Image> image = readMilkyWayImage(lookup.path, error);
+    if (!image) throw SceneDataError(error);
+    built.milkyWay = new MilkyWayBackground(image.get(), shaders);
+    built.milkyWay->setBrightness(settings.brightness);
+    built.root->addChild(built.milkyWay.get());
+}
+
 }  // namespace
 
 std::vector<StarSprite> catalogStarSprites(const Scene& scene)
@@ -144,6 +160,7 @@ BuiltScene buildSceneGraph(const Scene& scene, VolumeTextureFormat textureFormat
     BuiltScene built;
     built.root = new osg::Group;
     built.root->setName("NebulaScene");
+    addMilkyWay(built, scene, shaders);
 
     std::map<decltype(generatorKey(GeneratorParams{})), std::shared_ptr<const NebulaVolume>> cache;
     std::map<std::string, std::shared_ptr<const NebulaVolume>> files;

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "physics/photometry_stars.h"
+#include "scene/MilkyWayImagePath.h"
 #include "scene/ScenePaths.h"
 #include "scene/SceneText.h"
 
@@ -119,6 +120,16 @@ constexpr SchemaSection sectionOf<EmissionLineSettings>() {
 template <>
 constexpr SchemaSection sectionOf<NebulaStarSettings>() {
     return SchemaSection::NebulaStar;
+}
+
+// [milky_way]
+template <>
+MilkyWaySettings& partOf(Scene& scene, NebulaSettings&) {
+    return scene.milkyWay;
+}
+template <>
+constexpr SchemaSection sectionOf<MilkyWaySettings>() {
+    return SchemaSection::MilkyWay;
 }
 
 // ---- member <-> SchemaValue -----------------------------------------------------------------
@@ -330,6 +341,21 @@ void addReflectionKeys(KeyTable& t) {
           "also draw the star as a sprite at its position");
 }
 
+void addMilkyWayKeys(KeyTable& t) {
+    using T = SchemaType;
+    t.add(&MilkyWaySettings::image, "image", T::String, "path",
+          "all-sky panorama (PNG or JPEG), equatorial equirectangular: column 0 at RA 90 deg, "
+          "RA falling to the right, top row at Dec +90 (Stellarium's milkyway.png; "
+          "catalogs/sky/README.md); relative to the scene file's folder; \"\" uses "
+          "catalogs/sky/milkyway.png (tools/fetch-milky-way) from the scene file's folder or a "
+          "folder above it");
+    between(t.add(&MilkyWaySettings::brightness, "brightness", T::Number, "stops",
+                  "the image's linear radiance (sRGB decoded) is scaled by 2^brightness; the "
+                  "default is a dim night sky under exposures near 0"),
+            -30, 10);
+    t.add(&MilkyWaySettings::enabled, "enabled", T::Bool, "", "false draws no background");
+}
+
 std::vector<SchemaKey> makeKeys() {
     using T = SchemaType;
     KeyTable t;
@@ -513,6 +539,8 @@ std::vector<SchemaKey> makeKeys() {
                   "B-V colour index; sets the colour through a blackbody"),
             kBvMin, kBvMax);
 
+    addMilkyWayKeys(t);
+
     t.add(&CatalogSettings::nebulae, "nebulae", T::String, "path",
           "nebula catalogue (CSV, see catalogs/README.md), relative to the scene file's folder; "
           "\"\" looks for catalogs/nebulae.csv in the scene file's folder and then in each "
@@ -575,6 +603,15 @@ std::vector<SchemaRule> makeRules() {
                          return "expected an existing star catalogue file, got " +
                                 quoteForMessage(catalog) + " (looked for " +
                                 quoteForMessage(path) + ")";
+                     }});
+    rules.push_back({SchemaSection::MilkyWay,
+                     {"image", "enabled"},
+                     "`image` names an existing file (relative paths from the scene file's "
+                     "folder; when \"\", catalogs/sky/milkyway.png is found in the scene file's "
+                     "folder or a folder above it)",
+                     [](const Scene& scene, const NebulaSettings&) -> std::string {
+                         if (!scene.milkyWay.enabled) return {};
+                         return findMilkyWayImage(scene).error;
                      }});
     return rules;
 }
@@ -649,6 +686,9 @@ const std::vector<SchemaSectionInfo>& sceneSchemaSections() {
         {S::Catalogs, S::Top, "catalogs", "[catalogs]", false, false,
          "catalogue files that names in the scene (`catalog`, `look_at_catalog`) are looked "
          "up in"},
+        {S::MilkyWay, S::Top, "milky_way", "[milky_way]", false, false,
+         "an all-sky Milky Way panorama drawn dim behind everything, as HDR radiance that the "
+         "nebulae in front dim and redden"},
         {S::Star, S::Top, "star", "[[star]]", true, false,
          "one table per star given directly in the scene, zero or more (drawn whether or not "
          "[stars] names a catalogue)"},

@@ -37,7 +37,8 @@ enum class AngleKind { RightAscension, Declination };
 // Stars is [stars]; Star repeats once per [[star]].
 enum class SchemaSection {
     Top, Render, Camera, Animation, Nebula, Generator, Optics, Dust, Emission, NebulaStar, Stars, Star,
-    Catalogs
+    Catalogs,
+    MilkyWay,  // [milky_way]
 };
 
 struct SchemaSectionInfo {
