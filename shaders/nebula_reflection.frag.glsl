@@ -19,9 +19,12 @@ uniform float u_cell;                 // voxel size of this level, cube edges
 uniform float u_rMinPc;               // inverse-square clamp: half a voxel, pc
 uniform vec3 u_bandGain;              // 2^band_exposure
 uniform int u_multipleScatteringLevels;  // 0: off; else difference images 1 .. this
-uniform sampler2D u_multipleScattering1;  // level 1 - level 0, at 1/2 of the render size
-uniform sampler2D u_multipleScattering2;  // level 2 - level 1, at 1/4
-uniform sampler2D u_multipleScattering3;  // level 3 - level 2, at 1/8
+uniform sampler2D u_multipleScattering1;  // level 1's, at 1/2 of the render size
+uniform sampler2D u_multipleScattering2;  // level 2's, at 1/4
+uniform sampler2D u_multipleScattering3;  // ...
+uniform sampler2D u_multipleScattering4;
+uniform sampler2D u_multipleScattering5;
+uniform sampler2D u_multipleScattering6;
 uniform vec2 u_viewportSize;
 
 uniform vec3 u_cameraTex;
@@ -67,6 +70,9 @@ void main()
     if (u_multipleScatteringLevels > 0) radiance += texture(u_multipleScattering1, screen).rgb;
     if (u_multipleScatteringLevels > 1) radiance += texture(u_multipleScattering2, screen).rgb;
     if (u_multipleScatteringLevels > 2) radiance += texture(u_multipleScattering3, screen).rgb;
+    if (u_multipleScatteringLevels > 3) radiance += texture(u_multipleScattering4, screen).rgb;
+    if (u_multipleScatteringLevels > 4) radiance += texture(u_multipleScattering5, screen).rgb;
+    if (u_multipleScatteringLevels > 5) radiance += texture(u_multipleScattering6, screen).rgb;
     float meanTransmittance = dot(transmittance, vec3(1.0 / 3.0));
     o_radiance = vec4(radiance, 1.0 - meanTransmittance);
     o_transmittance = vec4(transmittance, meanTransmittance);

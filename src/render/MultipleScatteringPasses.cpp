@@ -102,7 +102,10 @@ osg::ref_ptr<osg::Camera> makePassCamera(osg::Texture2D* target)
 int multipleScatteringLevels(int finestResolution)
 {
     int levels = 0;
-    for (int n = finestResolution; n > 16 && levels < 3; n /= 2) ++levels;
+    for (int n = finestResolution; n > kCoarsestMultipleScatteringResolution &&
+                                   levels < kMaxMultipleScatteringLevels;
+         n /= 2)
+        ++levels;
     return levels;
 }
 
@@ -116,9 +119,19 @@ int attachMultipleScattering(BuiltScene& built, const Scene& scene, int renderWi
         NebulaNode& node = built.nebulae[i];
         auto* main = dynamic_cast<ReflectionNebulaDrawable*>(node.drawable.get());
         if (!main || !settings.dust.multipleScattering) continue;
-        const int levels = std::min(multipleScatteringLevels(main->resolution()),
-                                    int(node.volume->levels.size()) - 1);
+        const int levels = multipleScatteringLevels(main->resolution());
         if (levels <= 0) continue;
+        // The pyramid stops at 16^3; the passes go on to cells of a few per cube edge, where
+        // the light of a dense nebula as a whole scatters many times.
+        std::vector<VolumeLevel> pyramid(node.volume->levels.begin(), node.volume->levels.end());
+        while (int(pyramid.size()) <= levels) {
+            const VolumeLevel& finer = pyramid.back();
+            VolumeLevel coarser;
+            coarser.density = downsample2x(finer.density);
+            coarser.emission = downsample2x(finer.emission);
+            if (!finer.oiii.empty()) coarser.oiii = downsample2x(finer.oiii);
+            pyramid.push_back(std::move(coarser));
+        }
 
         const ReflectionEmissionOptics optics = reflectionOptics(settings);
         const glm::dvec3 relativeExtinction = relativeExtinctionRgb(optics.R_V);
@@ -133,7 +146,7 @@ int attachMultipleScattering(BuiltScene& built, const Scene& scene, int renderWi
         for (int k = 1; k <= levels; ++k)
             for (const IlluminatingStar& star : stars)
                 transmittance[k].push_back(computeStarTransmittance(
-                    densityView(node.volume->levels[k]), star.positionTex, optics.densityScale,
+                    densityView(pyramid[k]), star.positionTex, optics.densityScale,
                     optics.albedo, relativeExtinction));
 
         std::vector<osg::ref_ptr<osg::Texture2D>> images;
@@ -143,7 +156,7 @@ int attachMultipleScattering(BuiltScene& built, const Scene& scene, int renderWi
                 makeDifferenceTarget(std::max(1, (renderWidth + scale - 1) / scale),
                                      std::max(1, (renderHeight + scale - 1) / scale));
             osg::ref_ptr<DifferenceDrawable> difference = new DifferenceDrawable(
-                node.volume->levels[k], transmittance[k], node.volume->levels[k - 1].resolution(),
+                pyramid[k], transmittance[k], pyramid[k - 1].resolution(),
                 format, shaders);
             difference->setName(settings.name + " multiple scattering " + std::to_string(k));
             difference->setMedium(optics, *perBand[0], bandTable.get(), settings.sizePc, stars);

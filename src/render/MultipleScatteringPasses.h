@@ -39,7 +39,11 @@ int attachMultipleScattering(BuiltScene& built, const Scene& scene, int renderWi
                              int renderHeight, VolumeTextureFormat format,
                              const ShaderLibrary& shaders);
 
-// The levels multiple scattering uses for a finest resolution n: min(3, log2(n / 16)).
+// Cells of the coarsest pass: half the cube edge (tested against the path tracer: the thesis's
+// 16^3 leaves most of a dense nebula's multiple scattering out, docs/optics.md).
+constexpr int kCoarsestMultipleScatteringResolution = 2;
+
+// The levels multiple scattering uses for a finest resolution n: log2(n / 2), at most 6.
 int multipleScatteringLevels(int finestResolution);
 
 }  // namespace nebula

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include <osg/Image>
 
@@ -110,10 +111,9 @@ ReflectionNebulaDrawable::ReflectionNebulaDrawable(
         _transmittance.push_back(makeRgbTexture3D(t.nx, t.ny, t.nz, t.values.data(), format));
         state->setTextureAttributeAndModes(kUnitTransmittance0 + int(s), _transmittance.back().get());
     }
-    const char* msNames[] = {"u_multipleScattering1", "u_multipleScattering2",
-                             "u_multipleScattering3"};
-    for (int k = 0; k < 3; ++k)
-        state->addUniform(new osg::Uniform(msNames[k], int(kUnitMultipleScattering + k)));
+    for (int k = 0; k < kMaxMultipleScatteringLevels; ++k)
+        state->addUniform(new osg::Uniform(("u_multipleScattering" + std::to_string(k + 1)).c_str(),
+                                           int(kUnitMultipleScattering + k)));
     state->getOrCreateUniform("u_multipleScatteringLevels", osg::Uniform::INT)->set(0);
     state->getOrCreateUniform("u_cell", osg::Uniform::FLOAT)->set(float(1.0 / _resolution));
 }
@@ -134,12 +134,13 @@ void ReflectionNebulaDrawable::setMedium(const ReflectionEmissionOptics& optics,
 void ReflectionNebulaDrawable::setMultipleScatteringImages(
     const std::vector<osg::ref_ptr<osg::Texture2D>>& images, int viewportWidth, int viewportHeight)
 {
-    if (images.size() > 3) throw std::invalid_argument("at most 3 multiple-scattering levels");
+    if (images.size() > size_t(kMaxMultipleScatteringLevels))
+        throw std::invalid_argument("too many multiple-scattering levels");
     osg::StateSet* state = getOrCreateStateSet();
     state->getOrCreateUniform("u_multipleScatteringLevels", osg::Uniform::INT)->set(int(images.size()));
     state->getOrCreateUniform("u_viewportSize", osg::Uniform::FLOAT_VEC2)
         ->set(osg::Vec2(float(viewportWidth), float(viewportHeight)));
-    for (int k = 0; k < 3; ++k) {
+    for (int k = 0; k < kMaxMultipleScatteringLevels; ++k) {
         if (k < int(images.size()))
             state->setTextureAttributeAndModes(kUnitMultipleScattering + k, images[k].get());
         else

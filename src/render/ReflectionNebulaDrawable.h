@@ -19,10 +19,10 @@ enum ReflectionTextureUnit : int {
     kUnitVolume = 0,
     kUnitTransmittance0 = 1,  // .. kUnitTransmittance0 + 3
     kUnitBandTable = 5,
-    kUnitMultipleScattering = 6,  // .. + 2: the difference images of levels 1 .. 3
-    kUnitCoarseVolume = 7,        // the difference pass's second level (its own program)
-    kUnitCoarseTransmittance0 = 8,  // .. + 3
+    kUnitMultipleScattering = 6,  // .. + 5: the difference images of levels 1 .. 6
 };
+
+constexpr int kMaxMultipleScatteringLevels = 6;
 
 // The [OIII] channel of a level: its own where the data have one, else the emission channel
 // (reflection_optics.h: e_O3 = e where the data hold a single ionised-gas channel).

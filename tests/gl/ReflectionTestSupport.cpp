@@ -1,0 +1,72 @@
+#include "ReflectionTestSupport.h"
+
+#include <map>
+#include <mutex>
+
+#include <gtest/gtest.h>
+
+#include "data/NebulaFile.h"
+#include "scene/CameraPath.h"
+#include "scene/SceneLoader.h"
+
+namespace nebula::test {
+
+ScatteringTableSource testTableSource()
+{
+    return [](double albedo, double g, const std::string&) {
+        static std::mutex mutex;
+        static std::map<std::pair<double, double>, std::shared_ptr<const ScatteringTable>> tables;
+        std::lock_guard<std::mutex> lock(mutex);
+        auto& slot = tables[{albedo, g}];
+        if (!slot) {
+            ScatteringTableParams p;
+            p.albedo = albedo;
+            p.g = g;
+            p.tauBins = 32;
+            p.thetaBins = 90;
+            p.photonsPerTau = uint64_t(1) << 17;
+            slot = std::make_shared<const ScatteringTable>(buildScatteringTable(p));
+        }
+        return slot;
+    };
+}
+
+void writeNebulaLevel(const std::string& path, const GridF& density)
+{
+    NebulaVolume volume;
+    VolumeLevel level;
+    level.density = density;
+    level.emission = GridF(density.nx(), density.ny(), density.nz(), 0.0f);
+    volume.levels.push_back(std::move(level));
+    buildMipPyramid(volume);
+    writeNebulaFile(path, volume, "nebula gl tests", "analytic test volume");
+}
+
+Scene sceneFromText(const std::string& text)
+{
+    SceneLoadResult result = loadSceneString(text, outputPath("scene.toml"));
+    for (const SceneError& e : result.errors) ADD_FAILURE() << e.format();
+    result.scene.baseDirectory = outputPath("");
+    return result.scene;
+}
+
+PinholeCamera sceneCamera(const Scene& scene)
+{
+    const CameraPose pose = cameraPoseAtFrame(scene, 0);
+    PinholeCamera camera;
+    camera.eye = pose.eye;
+    camera.forward = pose.forward();
+    camera.up = pose.trueUp();
+    camera.fovYDegrees = scene.camera.fovDegrees;
+    camera.width = scene.render.width;
+    camera.height = scene.render.height;
+    return camera;
+}
+
+HdrImage renderHdr(const Scene& scene)
+{
+    SceneRenderer renderer(scene, testTableSource());
+    return renderer.render(0).hdr;
+}
+
+}  // namespace nebula::test
