@@ -93,12 +93,14 @@ TEST(SceneSchema, EveryKeyRefusesAWrongType) {
         std::string text = section == SchemaSection::Camera ? "" : "[camera]\n";
         std::string keyPath = key.name;
         if (section == SchemaSection::Nebula || section == SchemaSection::Generator ||
-            section == SchemaSection::Optics) {
+            section == SchemaSection::Optics || section == SchemaSection::Dust ||
+            section == SchemaSection::Emission || section == SchemaSection::NebulaStar) {
             text += "[[nebula]]\n";
             if (key.name != "name" || section != SchemaSection::Nebula) text += "name = \"n\"\n";
             keyPath = "nebula[0]." +
-                      std::string(section == SchemaSection::Nebula
-                                      ? ""
+                      std::string(section == SchemaSection::Nebula ? ""
+                                  : section == SchemaSection::NebulaStar
+                                      ? "star[0]."
                                       : schemaSectionInfo(section).name + ".") +
                       key.name;
         } else if (section == SchemaSection::Star) {
