@@ -42,7 +42,10 @@ int runInfo(const InfoOptions& options)
                   << ")\n  creator: " << info.creator << "\n  provenance: " << info.provenance;
         if (!info.source.empty()) std::cout << "\n  source: " << info.source;
         if (!info.commandLine.empty()) std::cout << "\n  command line: " << info.commandLine;
-        std::cout << "\n  time steps: " << info.timeSteps << "\n  channels: " << info.channels
+        std::cout << "\n  time steps: " << info.timeSteps;
+        if (!info.timesMyr.empty())
+            std::cout << " (" << info.timesMyr.front() << " .. " << info.timesMyr.back() << " Myr)";
+        std::cout << "\n  channels: " << info.channels
                   << (info.hasOiii ? "" : " (no oiii)") << "\n  levels:";
         auto stats = [](const GridF& grid, double& mean, double& peak) {
             double sum = 0.0;

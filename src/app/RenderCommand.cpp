@@ -10,9 +10,11 @@
 #include "app/Commands.h"
 #include "app/EglContext.h"
 #include "app/ExitCodes.h"
+#include "app/HistogramCsv.h"
 #include "app/ImageWriter.h"
 #include "app/ProgressLine.h"
 #include "app/SceneRenderer.h"
+#include "render/HistogramCache.h"
 #include "scene/SceneLoader.h"
 
 namespace nebula {
@@ -28,6 +30,7 @@ struct RenderOptions {
     int steps = 0;
     bool stepsGiven = false;
     bool quiet = false;
+    std::string histogramCsv;  // --histogram: "" writes none
 };
 
 struct FrameRange {
@@ -88,6 +91,20 @@ Formats parseFormats(const std::string& text)
     return formats;
 }
 
+// Fails before any rendering when the CSV could not be written afterwards.
+void checkHistogramPath(const std::string& path)
+{
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw InputError("--histogram: " + path + " is a folder; name a .csv file");
+    const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+    try {
+        ensureWritableDirectory(parent.empty() ? "." : parent.string());
+    } catch (const InputError& e) {
+        throw InputError(std::string("--histogram: ") + e.what());
+    }
+}
+
 std::string framePath(const std::string& dir, const std::string& stem, int frame, const char* ext)
 {
     char name[32];
@@ -113,6 +130,7 @@ int runRender(const RenderOptions& options)
         const FrameRange range = parseFrames(options.frames, scene.animation.frames);
         const Formats formats = parseFormats(options.formats);
         ensureWritableDirectory(options.outDir);
+        if (!options.histogramCsv.empty()) checkHistogramPath(options.histogramCsv);
 
         std::string glError;
         std::unique_ptr<EglContext> context = EglContext::create(glError);
@@ -133,12 +151,19 @@ int runRender(const RenderOptions& options)
         const int total = range.last - range.first + 1;
         ProgressLine progress("render", total, options.quiet);
         std::string lastWritten;
+        HistogramCsv histogramCsv;
+        HistogramCache& histogram = renderer.renderer().histogramCache();
+        // Data for every frame; the normalisation range still changes only when asked.
+        if (!options.histogramCsv.empty()) histogram.setMeasureEveryFrame(true);
         for (int frame = range.first; frame <= range.last; ++frame) {
             const FrameImages images = renderer.render(frame);
+            if (!options.histogramCsv.empty())
+                histogramCsv.addFrame(frame, histogram.histogram(), histogram.range());
             if (formats.png) writePng(lastWritten = framePath(options.outDir, stem, frame, "png"), images.ldr);
             if (formats.exr) writeExr(lastWritten = framePath(options.outDir, stem, frame, "exr"), images.hdr);
             progress.update(frame - range.first + 1, lastWritten);
         }
+        if (!options.histogramCsv.empty()) histogramCsv.write(options.histogramCsv);
         progress.finish("wrote " + std::to_string(total) + " frame(s) of " +
                         std::to_string(scene.render.width) + "x" + std::to_string(scene.render.height) +
                         " to " + options.outDir);
@@ -171,6 +196,9 @@ void addRenderCommand(CLI::App& app, int& exitCode)
         ->capture_default_str();
     CLI::Option* steps =
         cmd->add_option("--steps", options->steps, "Ray segments per volume edge, overriding [render].steps");
+    cmd->add_option("--histogram", options->histogramCsv,
+                    "Write each frame's histogram (bin edges, counts per band, K_min/K_max) to "
+                    "this CSV file");
     cmd->add_flag("--quiet,-q", options->quiet, "No progress output");
     cmd->callback([options, steps, &exitCode] {
         options->stepsGiven = steps->count() > 0;

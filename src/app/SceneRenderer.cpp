@@ -1,6 +1,7 @@
 #include "app/SceneRenderer.h"
 
 #include "app/ExitCodes.h"
+#include "render/ImpostorManager.h"
 #include "render/MultipleScatteringPasses.h"
 #include "scene/CameraPath.h"
 
@@ -27,9 +28,12 @@ SceneRenderer::SceneRenderer(const Scene& scene, ScatteringTableSource tables)
                                                     scene.render.resolutionScale, _shaders);
     attachMultipleScattering(_built, _scene, _renderer->renderWidth(), _renderer->renderHeight(),
                              preferredVolumeTextureFormat(), _shaders);
+    // [lod]: small nebulae as impostors (ImpostorManager.h); before the graph is handed over.
+    _impostors = attachImpostors(_built, _scene, preferredVolumeTextureFormat(), _shaders);
     _renderer->setSceneContent(_built.root.get());
     _renderer->setBackground(scene.render.background);
     _renderer->setToneMapping(scene.render.exposure, scene.render.toneMap);
+    _renderer->setPostGrading(postGradingFrom(scene.render));
 }
 
 void SceneRenderer::renderFrame(int frame)
@@ -42,8 +46,11 @@ void SceneRenderer::renderFrame(int frame)
         osg::State& state = *_renderer->viewer()->getCamera()->getGraphicsContext()->getState();
         for (const NebulaNode& node : _built.nebulae)
             if (auto* program = dynamic_cast<const osg::Program*>(
-                    node.drawable->getStateSet()->getAttribute(osg::StateAttribute::PROGRAM)))
+                    node.drawable->getStateSet()->getAttribute(osg::StateAttribute::PROGRAM))) {
+                // With [lod] a nebula drawn only as an impostor never compiles its full program.
+                if (_impostors && !program->getPCP(state)) continue;
                 ShaderLibrary::requireLinked(*program, state);
+            }
         for (const osg::ref_ptr<StarField>& field : _built.starFields)
             if (auto* program = dynamic_cast<const osg::Program*>(
                     field->getStateSet()->getAttribute(osg::StateAttribute::PROGRAM)))

@@ -7,6 +7,7 @@
 
 #include "app/ScatteringTableCache.h"
 #include "render/FrameImages.h"
+#include "render/ImpostorManager.h"
 #include "render/OffscreenRenderer.h"
 #include "render/SceneGraphBuilder.h"
 #include "render/ShaderLibrary.h"
@@ -27,6 +28,8 @@ public:
     const Scene& scene() const { return _scene; }
     const BuiltScene& built() const { return _built; }
     OffscreenRenderer& renderer() { return *_renderer; }
+    // The [lod] manager; null without [lod] (or with enabled = false).
+    ImpostorManager* impostors() const { return _impostors.get(); }
 
 private:
     Scene _scene;
@@ -34,6 +37,7 @@ private:
     BuiltScene _built;
     std::unique_ptr<OffscreenRenderer> _renderer;
     bool _checkedPrograms = false;
+    osg::ref_ptr<ImpostorManager> _impostors;
 };
 
 }  // namespace nebula

@@ -108,7 +108,8 @@ const GridF& channelGrid(const VolumeLevel& level, int channel)
     return channel == Density ? level.density : channel == Emission ? level.emission : level.oiii;
 }
 
-GridF readChannel(hid_t group, const std::string& where, int channel, int n, int timeSteps)
+GridF readChannel(hid_t group, const std::string& where, int channel, int n, int timeSteps,
+                  int step = 0)
 {
     const std::string name = where + "/" + kChannelNames[channel];
     if (H5Lexists(group, kChannelNames[channel], H5P_DEFAULT) <= 0)
@@ -129,8 +130,8 @@ GridF readChannel(hid_t group, const std::string& where, int channel, int n, int
                           std::to_string(n) + "][" + std::to_string(n) + "][" + std::to_string(n) +
                           "], got [" + std::to_string(dims[0]) + "][" + std::to_string(dims[1]) +
                           "][" + std::to_string(dims[2]) + "][" + std::to_string(dims[3]) + "]");
-    // Time step 0 only (streaming of further steps reads hyperslabs the same way).
-    const hsize_t start[4] = {0, 0, 0, 0};
+    // One time step: a hyperslab [step][..][..][..].
+    const hsize_t start[4] = {hsize_t(step), 0, 0, 0};
     const hsize_t count[4] = {1, hsize_t(n), hsize_t(n), hsize_t(n)};
     H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr);
     Handle memory(H5Screate_simple(4, count, nullptr), H5Sclose);
@@ -142,7 +143,7 @@ GridF readChannel(hid_t group, const std::string& where, int channel, int n, int
         const float v = grid.values()[i];
         if (!std::isfinite(v) || v < 0.0f) {
             const size_t x = i % n, y = (i / n) % n, z = i / (size_t(n) * n);
-            throw FileProblem(name + ": voxel [0][" + std::to_string(z) + "][" + std::to_string(y) +
+            throw FileProblem(name + ": voxel [" + std::to_string(step) + "][" + std::to_string(z) + "][" + std::to_string(y) +
                               "][" + std::to_string(x) + "] is " + std::to_string(v) +
                               "; expected a finite value >= 0");
         }
@@ -150,7 +151,31 @@ GridF readChannel(hid_t group, const std::string& where, int channel, int n, int
     return grid;
 }
 
-NebulaFileReadResult read(const std::string& path, bool voxels)
+// The optional /time_myr dataset: empty when absent; a wrong one is an error like any other.
+std::vector<double> readTimes(hid_t file, int timeSteps)
+{
+    const char* name = "time_myr";
+    if (H5Lexists(file, name, H5P_DEFAULT) <= 0) return {};
+    Handle dataset(H5Dopen2(file, name, H5P_DEFAULT), H5Dclose);
+    if (!dataset.valid()) throw FileProblem("/time_myr: not a dataset");
+    Handle type(H5Dget_type(dataset.get()), H5Tclose);
+    Handle space(H5Dget_space(dataset.get()), H5Sclose);
+    hsize_t dims[1] = {0};
+    if (H5Tget_class(type.get()) != H5T_FLOAT || H5Sget_simple_extent_ndims(space.get()) != 1 ||
+        H5Sget_simple_extent_dims(space.get(), dims, nullptr) != 1 || dims[0] != hsize_t(timeSteps))
+        throw FileProblem("/time_myr: expected floats of shape [" + std::to_string(timeSteps) +
+                          "] (one per time step)");
+    std::vector<double> times(static_cast<size_t>(timeSteps), 0.0);
+    if (H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, times.data()) < 0)
+        throw FileProblem("/time_myr: cannot read");
+    for (size_t i = 0; i < times.size(); ++i)
+        if (!std::isfinite(times[i]) || (i > 0 && !(times[i] > times[i - 1])))
+            throw FileProblem("/time_myr: value [" + std::to_string(i) + "] is " +
+                              std::to_string(times[i]) + "; expected finite and strictly increasing");
+    return times;
+}
+
+NebulaFileReadResult read(const std::string& path, bool voxels, int step = 0)
 {
     NebulaFileReadResult result;
     silenceHdf5Errors();
@@ -179,6 +204,11 @@ NebulaFileReadResult read(const std::string& path, bool voxels)
             throw FileProblem("/: time_steps " + std::to_string(steps) + ", expected 1.." +
                               std::to_string(kNebulaFileMaxTimeSteps));
         info.timeSteps = int(steps);
+        if (step < 0 || step >= info.timeSteps)
+            throw FileProblem("time step " + std::to_string(step) + " requested, the file has " +
+                              std::to_string(info.timeSteps) + " (0.." +
+                              std::to_string(info.timeSteps - 1) + ")");
+        info.timesMyr = readTimes(file.get(), info.timeSteps);
         info.channels = readStringAttribute(file.get(), "/", "channels");
         if (info.formatVersion == 1 && info.channels != kChannelsWithoutOiii)
             throw FileProblem("/: channels '" + info.channels + "', expected '" +
@@ -218,9 +248,10 @@ NebulaFileReadResult read(const std::string& path, bool voxels)
             info.resolutions.push_back(n);
             if (!voxels) continue;
             VolumeLevel level;
-            level.density = readChannel(group.get(), where, Density, n, info.timeSteps);
-            level.emission = readChannel(group.get(), where, Emission, n, info.timeSteps);
-            if (info.hasOiii) level.oiii = readChannel(group.get(), where, Oiii, n, info.timeSteps);
+            level.density = readChannel(group.get(), where, Density, n, info.timeSteps, step);
+            level.emission = readChannel(group.get(), where, Emission, n, info.timeSteps, step);
+            if (info.hasOiii)
+                level.oiii = readChannel(group.get(), where, Oiii, n, info.timeSteps, step);
             result.volume.levels.push_back(std::move(level));
         }
     } catch (const FileProblem& problem) {
@@ -243,6 +274,11 @@ bool looksLikeHdf5(const std::string& path)
 NebulaFileReadResult readNebulaFile(const std::string& path) { return read(path, true); }
 
 NebulaFileReadResult readNebulaFileInfo(const std::string& path) { return read(path, false); }
+
+NebulaFileReadResult readNebulaFileTimeStep(const std::string& path, int timeStep)
+{
+    return read(path, true, timeStep);
+}
 
 struct NebulaFileWriter::State {
     std::string path, tmp;
@@ -274,6 +310,15 @@ NebulaFileWriter::NebulaFileWriter(const std::string& path, const NebulaFileMeta
         throw s.failure("time steps " + std::to_string(timeSteps) + ", expected 1.." +
                         std::to_string(kNebulaFileMaxTimeSteps));
     s.timeSteps = timeSteps;
+    if (!metadata.timesMyr.empty()) {
+        bool valid = metadata.timesMyr.size() == size_t(timeSteps);
+        for (size_t i = 0; valid && i < metadata.timesMyr.size(); ++i)
+            valid = std::isfinite(metadata.timesMyr[i]) &&
+                    (i == 0 || metadata.timesMyr[i] > metadata.timesMyr[i - 1]);
+        if (!valid)
+            throw s.failure("times: expected " + std::to_string(timeSteps) +
+                            " finite, strictly increasing values (one per step)");
+    }
     s.written.assign(size_t(timeSteps), false);
     s.file = H5Fcreate(s.tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
     if (s.file < 0) throw s.failure(std::string("cannot create: ") + std::strerror(errno));
@@ -299,6 +344,17 @@ void createLayout(hid_t file, const NebulaFileMetadata& metadata, int timeSteps,
     writeStringAttribute(file, "provenance", metadata.description);
     if (!metadata.commandLine.empty()) writeStringAttribute(file, "command_line", metadata.commandLine);
     if (!metadata.source.empty()) writeStringAttribute(file, "source", metadata.source);
+    if (!metadata.timesMyr.empty()) {
+        const hsize_t dims[1] = {hsize_t(metadata.timesMyr.size())};
+        Handle space(H5Screate_simple(1, dims, nullptr), H5Sclose);
+        Handle times(H5Dcreate2(file, "time_myr", H5T_IEEE_F64LE, space.get(), H5P_DEFAULT,
+                                H5P_DEFAULT, H5P_DEFAULT),
+                     H5Dclose);
+        if (!times.valid() || H5Dwrite(times.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL,
+                                       H5P_DEFAULT, metadata.timesMyr.data()) < 0)
+            throw FileProblem("cannot write dataset time_myr");
+        writeStringAttribute(times.get(), "units", "Myr");
+    }
     Handle half = halfType();
     for (const VolumeLevel& level : volume.levels) {
         const int n = level.resolution();

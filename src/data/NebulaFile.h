@@ -11,6 +11,8 @@
 //                      IEEE 754 binary16 little-endian, shape [time_steps][n][n][n] (t, z, y,
 //                      x: x varies fastest), chunked [1][c][c][c] with c = min(n, 32),
 //                      attribute units
+//   /time_myr          optional: float64 [time_steps], the time of each step in Myr since the
+//                      star switched on (nebula gen --time-steps), strictly increasing
 //
 // Version 1 is version 2 without oiii, command_line and source; both are read.
 // Reading validates everything (format, version, levels, shapes, types, values) and rejects a
@@ -18,6 +20,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "data/NebulaVolume.h"
 
@@ -37,6 +40,9 @@ struct NebulaFileMetadata {
     std::string description;  // how the data was made: generator or prep parameters
     std::string commandLine;  // the command that wrote the file, as typed
     std::string source;       // the input data: file (and dataset) it was prepared from
+    // The time of each step in Myr (the optional /time_myr dataset): empty, or one value per
+    // step, finite and strictly increasing.
+    std::vector<double> timesMyr;
 };
 
 struct NebulaFileInfo {
@@ -49,6 +55,7 @@ struct NebulaFileInfo {
     std::string source;       // likewise
     bool hasOiii = false;
     std::vector<int> resolutions;  // finest first
+    std::vector<double> timesMyr;  // one per step from /time_myr; empty when the file has none
 };
 
 // Writes a file of `timeSteps` steps, one step at a time (a long series never has to fit in
@@ -85,6 +92,9 @@ struct NebulaFileReadResult {
 };
 
 NebulaFileReadResult readNebulaFile(const std::string& path);
+// Time step `timeStep` (0-based) instead of 0: the volume of that step, validated the same way;
+// an error when the file has fewer steps.
+NebulaFileReadResult readNebulaFileTimeStep(const std::string& path, int timeStep);
 // Attributes and levels only, no voxel data (what `nebula info` needs).
 NebulaFileReadResult readNebulaFileInfo(const std::string& path);
 

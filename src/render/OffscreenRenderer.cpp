@@ -6,6 +6,7 @@
 #include <osg/GL>
 #include <osgViewer/GraphicsWindow>
 
+#include "render/HistogramCache.h"
 #include "render/PostProcess.h"
 
 #ifndef GL_RGBA32F_ARB
@@ -76,9 +77,16 @@ OffscreenRenderer::OffscreenRenderer(int width, int height, double resolutionSca
     camera->setCullingMode(camera->getCullingMode() & ~osg::CullSettings::SMALL_FEATURE_CULLING);
 
     _post = std::make_unique<PostProcess>(_hdr.get(), width, height, scaled, shaders);
+    _histogram = std::make_unique<HistogramCache>(_hdr.get(), shaders);
+    PostProcess* post = _post.get();
+    _histogram->setListener([post](const ImageHistogram& measured, const NormalizationRange& inUse) {
+        post->setNormalizationRange(inUse);
+        post->setOverlayHistogram(measured, inUse);
+    });
     _content = new osg::Group;
     _root = new osg::Group;
     _root->addChild(_content.get());
+    _root->addChild(_histogram->camera());
     _root->addChild(_post->camera());
     _viewer->setSceneData(_root.get());
     setBackground(glm::dvec3(0.0));
@@ -113,8 +121,19 @@ void OffscreenRenderer::setToneMapping(double exposureStops, ToneMap op)
     _post->setToneMap(op);
 }
 
+void OffscreenRenderer::setPostGrading(const PostGrading& grading)
+{
+    _post->setBandExposure(grading.bandExposureStops);
+    _post->setNormalization(grading.normalization);
+    _post->setOverlay(grading.overlay);
+    _histogram->setBandScale(bandExposureScale(grading.bandExposureStops));
+    _histogram->setSettings(grading.histogram);
+    _histogram->setActive(grading.normalization != HistogramNormalization::Off || grading.overlay);
+}
+
 void OffscreenRenderer::renderFrame()
 {
+    _histogram->beforeFrame();
     _viewer->frame();
     glFinish();
 }
@@ -123,6 +142,7 @@ void OffscreenRenderer::requireLinkedPrograms() const
 {
     osg::State& state = *_viewer->getCamera()->getGraphicsContext()->getState();
     _post->requireLinkedProgram(state);
+    _histogram->requireLinkedProgram(state);
 }
 
 HdrImage OffscreenRenderer::readHdr() const

@@ -11,10 +11,12 @@
 
 #include "physics/tone_mapping.h"
 #include "render/FrameImages.h"
+#include "render/PostGrading.h"
 #include "scene/CameraPath.h"
 
 namespace nebula {
 
+class HistogramCache;
 class PostProcess;
 class ShaderLibrary;
 
@@ -29,6 +31,10 @@ public:
     void setCamera(const CameraPose& pose, double fovYDegrees);
     void setBackground(const glm::dvec3& radiance);
     void setToneMapping(double exposureStops, ToneMap op);
+    // Band exposure, histogram normalisation and overlay (thesis 3.4.3).
+    void setPostGrading(const PostGrading& grading);
+    // The on-demand histogram measurement: requestHistogramUpdate(), the data, readback counts.
+    HistogramCache& histogramCache() { return *_histogram; }
 
     // Renders one frame and waits for the GPU (glFinish) so timings are honest.
     void renderFrame();
@@ -55,6 +61,7 @@ private:
     osg::ref_ptr<osgViewer::Viewer> _viewer;
     osg::ref_ptr<osg::Texture2D> _hdr;  // at the scaled render size
     std::unique_ptr<PostProcess> _post;
+    std::unique_ptr<HistogramCache> _histogram;  // after _post: its listener uses _post
     osg::ref_ptr<osg::Group> _root;
     osg::ref_ptr<osg::Group> _content;
 };

@@ -3,6 +3,7 @@
 #include <osg/Depth>
 #include <osg/Geometry>
 
+#include "render/HistogramOverlay.h"
 #include "render/ShaderLibrary.h"
 
 namespace nebula {
@@ -74,6 +75,16 @@ PostProcess::PostProcess(osg::Texture2D* hdrInput, int width, int height, bool u
     state->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
     setExposure(0.0);
     setToneMap(ToneMap::Aces);
+
+    // The overlay's rectangle in GL pixels (origin bottom left; HistogramOverlay.h is top down).
+    const PixelRect rect = histogramOverlayRect(width, height);
+    state->addUniform(new osg::Uniform("u_overlayRect", rect.x, height - rect.y - rect.height,
+                                       rect.width, rect.height));
+    state->addUniform(new osg::Uniform(osg::Uniform::FLOAT, "u_overlayBars", kHistogramBins));
+    state->addUniform(new osg::Uniform("u_overlayMarkers", osg::Vec2(0, 1)));
+    setOverlay(false);
+    setBandExposure(glm::dvec3(0.0));
+    uploadNormalization();
 }
 
 void PostProcess::requireLinkedProgram(osg::State& state) const
@@ -95,6 +106,60 @@ void PostProcess::setToneMap(ToneMap op)
     // Matches the kToneMap* constants in shaders/common/tone_mapping.glsl.
     const int code = op == ToneMap::Linear ? 0 : op == ToneMap::Reinhard ? 1 : 2;
     _camera->getOrCreateStateSet()->getOrCreateUniform("u_toneMap", osg::Uniform::INT)->set(code);
+}
+
+void PostProcess::setBandExposure(const glm::dvec3& stops)
+{
+    const glm::dvec3 scale = bandExposureScale(stops);
+    _camera->getOrCreateStateSet()
+        ->getOrCreateUniform("u_bandScale", osg::Uniform::FLOAT_VEC3)
+        ->set(osg::Vec3(scale.r, scale.g, scale.b));
+}
+
+void PostProcess::setNormalization(HistogramNormalization mode)
+{
+    _normalization = mode;
+    uploadNormalization();
+}
+
+void PostProcess::setNormalizationRange(const NormalizationRange& range)
+{
+    _range = range;
+    uploadNormalization();
+}
+
+void PostProcess::uploadNormalization()
+{
+    // Matches the kNormalization* constants in shaders/common/histogram_normalization.glsl.
+    const int code = _normalization == HistogramNormalization::Luminance ? 1
+                     : _normalization == HistogramNormalization::PerBand ? 2
+                                                                          : 0;
+    osg::StateSet* state = _camera->getOrCreateStateSet();
+    state->getOrCreateUniform("u_normalization", osg::Uniform::INT)->set(code);
+    const auto& m = _range.maps;
+    const bool luminance = _normalization == HistogramNormalization::Luminance;
+    const osg::Vec3 offset = luminance ? osg::Vec3(m[kChannelLuminance].offset, 0, 0)
+                                       : osg::Vec3(m[kChannelR].offset, m[kChannelV].offset,
+                                                   m[kChannelB].offset);
+    const osg::Vec3 scale = luminance ? osg::Vec3(m[kChannelLuminance].scale, 1, 1)
+                                      : osg::Vec3(m[kChannelR].scale, m[kChannelV].scale,
+                                                  m[kChannelB].scale);
+    state->getOrCreateUniform("u_normOffset", osg::Uniform::FLOAT_VEC3)->set(offset);
+    state->getOrCreateUniform("u_normScale", osg::Uniform::FLOAT_VEC3)->set(scale);
+}
+
+void PostProcess::setOverlay(bool enabled)
+{
+    _camera->getOrCreateStateSet()->getOrCreateUniform("u_overlay", osg::Uniform::BOOL)->set(enabled);
+}
+
+void PostProcess::setOverlayHistogram(const ImageHistogram& histogram, const NormalizationRange& range)
+{
+    const OverlayGraph graph = histogramOverlayGraph(histogram, range);
+    osg::StateSet* state = _camera->getOrCreateStateSet();
+    osg::Uniform* bars = state->getUniform("u_overlayBars");
+    for (int b = 0; b < kHistogramBins; ++b) bars->setElement(b, graph.bars[b]);
+    state->getUniform("u_overlayMarkers")->set(osg::Vec2(graph.markerMin, graph.markerMax));
 }
 
 }  // namespace nebula

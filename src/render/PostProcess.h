@@ -6,6 +6,9 @@
 #include <osg/Camera>
 #include <osg/Texture2D>
 
+#include <glm/vec3.hpp>
+
+#include "physics/histogram.h"
 #include "physics/tone_mapping.h"
 
 namespace nebula {
@@ -27,7 +30,21 @@ public:
     void setExposure(double exposureStops);
     void setToneMap(ToneMap op);
 
+    // Grading before exposure (thesis 3.4.3; PostGrading.h): per-band exposure, then eq. 3.1
+    // with a range HistogramCache measured. Both reach the HDR (EXR) output too; the scene
+    // exposure, tone curve and overlay do not.
+    void setBandExposure(const glm::dvec3& stops);
+    void setNormalization(HistogramNormalization mode);
+    void setNormalizationRange(const NormalizationRange& range);
+    // The histogram graph in the LDR image's corner (HistogramOverlay.h).
+    void setOverlay(bool enabled);
+    void setOverlayHistogram(const ImageHistogram& histogram, const NormalizationRange& range);
+
 private:
+    void uploadNormalization();
+
+    HistogramNormalization _normalization = HistogramNormalization::Off;
+    NormalizationRange _range;
     osg::ref_ptr<osg::Camera> _camera;
     osg::ref_ptr<osg::Texture2D> _ldr;
     osg::ref_ptr<osg::Texture2D> _hdr;

@@ -12,7 +12,9 @@
 #include "data/NebulaGenerator.h"
 #include "physics/emission_absorption.h"
 #include "physics/photometry_stars.h"
+#include "physics/histogram.h"
 #include "physics/tone_mapping.h"
+#include "scene/LodSettings.h"
 
 namespace nebula {
 
@@ -26,6 +28,13 @@ struct RenderSettings {
     bool jitter = true;          // per-pixel ray start offset (hides wood-grain banding)
     uint32_t jitterSeed = 0;     // a fixed seed gives identical frames (tests)
     glm::dvec3 background{0.0};  // linear radiance behind everything
+    // Post-processing (thesis 3.4.3; src/render/PostGrading.h): per-band exposure, histogram
+    // normalisation between two percentiles of the non-black pixels, the histogram graph.
+    glm::dvec3 bandExposure{0.0};  // stops per band (R, V, B), on top of exposure
+    HistogramNormalization histogramNormalization = HistogramNormalization::Off;
+    double histogramLowPercentile = 0.1;    // percent: K_min
+    double histogramHighPercentile = 99.9;  // percent: K_max
+    bool histogramOverlay = false;
 };
 
 // A place given on the sky instead of as a Cartesian position: RA/Dec or galactic l/b, and a
@@ -152,6 +161,7 @@ struct Scene {
     CatalogSettings catalogs;
     std::vector<StarSettings> starList;  // the [[star]] entries, in file order
     MilkyWaySettings milkyWay;           // [milky_way]
+    LodSettings lod;                     // [lod]: impostors for small nebulae
 };
 
 }  // namespace nebula

@@ -215,6 +215,7 @@ private:
             if (const toml::table* t = node.as_table()) {
                 if (child.section == SchemaSection::Stars) _result.scene.stars.present = true;
                 if (child.section == SchemaSection::MilkyWay) _result.scene.milkyWay.present = true;
+                if (child.section == SchemaSection::Lod) _result.scene.lod.present = true;
                 readTable(*t, child.section, keyPath, nebula);
             }
             else

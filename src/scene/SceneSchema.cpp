@@ -132,6 +132,16 @@ constexpr SchemaSection sectionOf<MilkyWaySettings>() {
     return SchemaSection::MilkyWay;
 }
 
+// [lod]
+template <>
+LodSettings& partOf(Scene& scene, NebulaSettings&) {
+    return scene.lod;
+}
+template <>
+constexpr SchemaSection sectionOf<LodSettings>() {
+    return SchemaSection::Lod;
+}
+
 // ---- member <-> SchemaValue -----------------------------------------------------------------
 
 // Every tone curve, in enum order; physics owns the names (parseToneMap/toneMapName).
@@ -148,6 +158,9 @@ SchemaValue toSchemaValue(const glm::dvec3& v) { return v; }
 SchemaValue toSchemaValue(ToneMap v) { return std::string(toneMapName(v)); }
 SchemaValue toSchemaValue(const std::optional<glm::dvec3>& v) { return v.value_or(glm::dvec3(0.0)); }
 SchemaValue toSchemaValue(OpticsModel v) { return std::string(opticsModelName(v)); }
+SchemaValue toSchemaValue(HistogramNormalization v) {
+    return std::string(histogramNormalizationName(v));
+}
 
 
 // The loader has checked type and range, so the narrowing conversions below cannot lose data.
@@ -174,6 +187,20 @@ void fromSchemaValue(const SchemaValue& v, OpticsModel& out) {
 void fromSchemaValue(const SchemaValue& v, ToneMap& out) {
     parseToneMap(std::get<std::string>(v), out);
 }
+void fromSchemaValue(const SchemaValue& v, HistogramNormalization& out) {
+    parseHistogramNormalization(std::get<std::string>(v), out);
+}
+
+// The accepted values of `histogram_normalization`; physics owns the names.
+std::vector<std::string> histogramNormalizationChoices() {
+    std::vector<std::string> out;
+    for (HistogramNormalization mode : {HistogramNormalization::Off,
+                                        HistogramNormalization::Luminance,
+                                        HistogramNormalization::PerBand})
+        out.emplace_back(histogramNormalizationName(mode));
+    return out;
+}
+
 
 // ---- building the table ---------------------------------------------------------------------
 
@@ -284,6 +311,30 @@ void addSkyKeys(KeyTable& t, SchemaSection section, SkyOf skyOf, const std::stri
              1e6);
 }
 
+// [render] post-processing (thesis 3.4.3): src/physics/histogram.h, src/render/PostGrading.h.
+void addPostProcessingKeys(KeyTable& t) {
+    using T = SchemaType;
+    between(t.add(&RenderSettings::bandExposure, "band_exposure", T::Vec3, "stops",
+                  "per-band exposure (R, V, B) of the whole frame: each band is scaled by "
+                  "2^stops before normalisation, on top of `exposure`; reaches the EXR too"),
+            -20, 20);
+    t.add(&RenderSettings::histogramNormalization, "histogram_normalization", T::String, "",
+          "thesis eq. 3.1, K_out = (K - K_min) / (K_max - K_min), with K_min and K_max the "
+          "percentiles below: \"luminance\" stretches each pixel's luminance and keeps its "
+          "colour; \"per_band\" stretches each band on its own (a white balance: colours "
+          "shift); measured on the first frame and kept until asked again; reaches the EXR too")
+        .choices = histogramNormalizationChoices();
+    between(t.add(&RenderSettings::histogramLowPercentile, "histogram_low_percentile", T::Number,
+                  "%", "K_min: this percentage of the non-black pixels is darker"),
+            0, 100);
+    between(t.add(&RenderSettings::histogramHighPercentile, "histogram_high_percentile",
+                  T::Number, "%", "K_max: this percentage of the non-black pixels is darker"),
+            0, 100);
+    t.add(&RenderSettings::histogramOverlay, "histogram_overlay", T::Bool, "",
+          "draw the luminance histogram (log counts over log radiance, K_min and K_max marked) "
+          "in the bottom-left corner of the PNG; never in the EXR");
+}
+
 // [nebula.dust], [nebula.emission] and [[nebula.star]]: the reflection/emission model.
 void addReflectionKeys(KeyTable& t) {
     using T = SchemaType;
@@ -356,6 +407,47 @@ void addMilkyWayKeys(KeyTable& t) {
     t.add(&MilkyWaySettings::enabled, "enabled", T::Bool, "", "false draws no background");
 }
 
+// [lod]: ImpostorPolicy.h says how the keys act together.
+void addLodKeys(KeyTable& t) {
+    using T = SchemaType;
+    t.add(&LodSettings::enabled, "enabled", T::Bool, "",
+          "false ray-casts every nebula in full, as without [lod]");
+    positive(t.add(&LodSettings::impostorBelowPx, "impostor_below_px", T::Number, "px",
+                   "a nebula whose projected diameter (of the sphere holding its non-zero "
+                   "voxels) shrinks below this is drawn as an impostor only"),
+             16384);
+    between(t.add(&LodSettings::fadePx, "fade_px", T::Number, "px",
+                  "above `impostor_below_px` the impostor cross-fades into the full ray cast "
+                  "over this range of sizes (0: a hard switch)"),
+            0, 16384);
+    between(t.add(&LodSettings::hysteresisPx, "hysteresis_px", T::Number, "px",
+                  "a growing nebula follows the same fade this many pixels later, so a size "
+                  "jittering by less changes nothing"),
+            0, 16384);
+    between(t.add(&LodSettings::impostorSize, "impostor_size", T::Int, "px",
+                  "texels per edge of an impostor's images (radiance and transmittance)"),
+            8, 1024)
+        .powerOfTwo = true;
+    between(t.add(&LodSettings::impostorLevel, "impostor_level", T::Int, "voxels",
+                  "the impostor ray-casts the nebula's finest level of at most this many voxels "
+                  "per edge (16 when the volume has none that small)"),
+            16, 512)
+        .powerOfTwo = true;
+    positive(t.add(&LodSettings::refreshAngleDeg, "refresh_angle_deg", T::Number, "deg",
+                   "an impostor is re-made when the direction from the camera to the nebula "
+                   "has turned by more than this since it was made"),
+             180);
+    positive(t.add(&LodSettings::refreshDistanceFraction, "refresh_distance_fraction",
+                   T::Number, "",
+                   "an impostor is re-made when the camera's distance to the nebula changed by "
+                   "more than this fraction since it was made"),
+             10);
+    between(t.add(&LodSettings::refreshesPerFrame, "refreshes_per_frame", T::Int, "",
+                  "at most this many impostors are re-made per frame, those made longest ago "
+                  "first (a nebula without an impostor always gets one)"),
+            0, 1000000);
+}
+
 std::vector<SchemaKey> makeKeys() {
     using T = SchemaType;
     KeyTable t;
@@ -396,6 +488,7 @@ std::vector<SchemaKey> makeKeys() {
             0, 4294967295.0);
     t.add(&RenderSettings::background, "background", T::Colour, "linear RGB",
           "radiance behind everything");
+    addPostProcessingKeys(t);
 
     t.add(&CameraSettings::position, "position", T::Vec3, "pc",
           "camera position (ICRS Cartesian from the Sun: x toward RA 0 Dec 0, z toward the "
@@ -540,6 +633,7 @@ std::vector<SchemaKey> makeKeys() {
             kBvMin, kBvMax);
 
     addMilkyWayKeys(t);
+    addLodKeys(t);
 
     t.add(&CatalogSettings::nebulae, "nebulae", T::String, "path",
           "nebula catalogue (CSV, see catalogs/README.md), relative to the scene file's folder; "
@@ -580,6 +674,16 @@ std::vector<SchemaRule> makeRules() {
                          return "expected up not parallel to the view direction, got up " +
                                 formatVec3(c.up) +
                                 " along look_at - position = " + formatVec3(view);
+                     }});
+    rules.push_back({SchemaSection::Render,
+                     {"histogram_low_percentile", "histogram_high_percentile"},
+                     "`histogram_low_percentile` < `histogram_high_percentile`",
+                     [](const Scene& scene, const NebulaSettings&) -> std::string {
+                         const RenderSettings& r = scene.render;
+                         if (r.histogramLowPercentile < r.histogramHighPercentile) return {};
+                         return "expected histogram_low_percentile < histogram_high_percentile, "
+                                "got " + formatNumber(r.histogramLowPercentile) + " >= " +
+                                formatNumber(r.histogramHighPercentile);
                      }});
     rules.push_back({SchemaSection::Generator,
                      {"cavity_radius", "shell_radius"},
@@ -689,6 +793,10 @@ const std::vector<SchemaSectionInfo>& sceneSchemaSections() {
         {S::MilkyWay, S::Top, "milky_way", "[milky_way]", false, false,
          "an all-sky Milky Way panorama drawn dim behind everything, as HDR radiance that the "
          "nebulae in front dim and redden"},
+        {S::Lod, S::Top, "lod", "[lod]", false, false,
+         "level of detail: small nebulae are drawn as impostors (a small HDR image of a coarse "
+         "level with its per-band transmittance, on a camera-facing quad), re-made as the camera "
+         "moves; without this table every nebula is ray-cast in full"},
         {S::Star, S::Top, "star", "[[star]]", true, false,
          "one table per star given directly in the scene, zero or more (drawn whether or not "
          "[stars] names a catalogue)"},

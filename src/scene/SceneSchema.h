@@ -39,6 +39,7 @@ enum class SchemaSection {
     Top, Render, Camera, Animation, Nebula, Generator, Optics, Dust, Emission, NebulaStar, Stars, Star,
     Catalogs,
     MilkyWay,  // [milky_way]
+    Lod,       // [lod]
 };
 
 struct SchemaSectionInfo {

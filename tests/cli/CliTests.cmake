@@ -56,6 +56,16 @@ add_cli_test(info_not_hdf5_nor_toml 2 "invalid TOML|expected" info ${CMAKE_CURRE
 # Depends on gen_small's output.
 add_cli_test(info_nebula_file 0 "16\\^3: density mean" info ${O}/gen16.h5)
 set_tests_properties(cli.info_nebula_file PROPERTIES DEPENDS cli.gen_small)
+# nebula gen --time-steps: the HII region growing over time, one file of N steps.
+add_cli_test(gen_help_time_steps 0 "--photon-rate.*s\\^-1" gen --help)
+add_cli_test(gen_time_steps 0 "wrote .*gen-hii16.h5 \\(3 time steps" gen --time-steps 3 --time-span-myr 0.2 --resolution 16 --out ${O}/gen-hii16.h5)
+add_cli_test(info_time_steps 0 "time steps: 3 \\(0 \\.\\. 0.2 Myr\\)" info ${O}/gen-hii16.h5)
+set_tests_properties(cli.info_time_steps PROPERTIES DEPENDS cli.gen_time_steps)
+add_cli_test(gen_time_steps_static_option 2 "--shell-radius is an option of the static generator" gen --time-steps 2 --shell-radius 0.3 --resolution 16 --out ${O}/bad-hii.h5)
+add_cli_test(gen_physics_without_time_steps 2 "--mach needs --time-steps" gen --mach 3 --resolution 16 --out ${O}/bad-hii.h5)
+add_cli_test(gen_time_steps_bad_density 2 "cloud density n0 must be in" gen --time-steps 2 --cloud-density -5 --resolution 16 --out ${O}/bad-hii.h5)
+add_cli_test(gen_time_steps_zero_span 2 "--time-span-myr must be > 0" gen --time-steps 2 --time-span-myr 0 --resolution 16 --out ${O}/bad-hii.h5)
+add_cli_test(gen_zero_time_steps 2 "time steps must be in \\[1, 100000\\]" gen --time-steps 0 --resolution 16 --out ${O}/bad-hii.h5)
 add_cli_test(render_bad_star_catalog 2 "garbage-stars.dat" render ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/cli/bad_catalog_content.toml --out ${O})
 add_cli_test(render_bad_milky_way_image 2 "garbage-sky.png: cannot read the Milky Way image" render ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/cli/bad_milky_way_image.toml --out ${O})
 
@@ -150,3 +160,14 @@ add_prep_failure_test(prep_hdf5_with_raw_options ${P}/bad.h5 "--dataset and --em
                       prep ${P}/cloud-f32le.raw ${RAW_DIMS} --dataset /rho -o ${P}/bad.h5)
 add_prep_test(prep_output_is_input 2 "gen16.h5: is the input file"
                       prep ${O}/gen16.h5 --dataset /level_16/density -o ${O}/gen16.h5)
+
+# nebula render --histogram: per-frame histogram CSV (thesis 3.4.3 post-processing keys in the
+# scene), and a path that cannot be written refused before rendering.
+add_test(NAME cli.render_histogram_csv
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_histogram_csv.sh ${O}/histogram.csv 2
+                 $<TARGET_FILE:nebula> render ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/cli/histogram.toml
+                 --out ${O}/histogram --format png --quiet --histogram ${O}/histogram.csv)
+set_tests_properties(cli.render_histogram_csv PROPERTIES LABELS cli TIMEOUT 120)
+add_cli_test(render_histogram_unwritable 2 "--histogram: .*(cannot create|output folder)" render ${S}/outside.toml --size 32x32 --steps 16 --out ${O} --histogram /proc/nebula-x/h.csv)
+add_cli_test(render_histogram_folder 2 "--histogram: .* is a folder" render ${S}/outside.toml --size 32x32 --steps 16 --out ${O} --histogram ${O})
+add_cli_test(render_bad_histogram_normalization 2 "bad_histogram_normalization.toml:3:27: render.histogram_normalization" render ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/cli/bad_histogram_normalization.toml --out ${O})

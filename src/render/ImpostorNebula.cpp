@@ -1,0 +1,73 @@
+#include "render/ImpostorNebula.h"
+
+#include <algorithm>
+
+#include "physics/extinction.h"
+#include "physics/reflection_optics.h"
+#include "render/ReflectionNebulaDrawable.h"
+#include "scene/NebulaOptics.h"
+
+namespace nebula {
+
+namespace {
+
+osg::ref_ptr<NebulaDrawable> makeReflectionImpostor(const NebulaNode& node,
+                                                    const NebulaSettings& settings,
+                                                    const VolumeLevel& level,
+                                                    VolumeTextureFormat format,
+                                                    const ShaderLibrary& shaders)
+{
+    // As SceneGraphBuilder's full drawable, on the coarse level; the tables are the node's.
+    const ReflectionEmissionOptics optics = reflectionOptics(settings);
+    const glm::dvec3 relativeExtinction = relativeExtinctionRgb(optics.R_V);
+    const std::vector<IlluminatingStar> stars = illuminatingStars(settings);
+    const GridF& d = level.density;
+    const DensityGridView density{d.nx(), d.ny(), d.nz(), d.values().data()};
+    std::vector<StarTransmittanceField> transmittance;
+    for (const IlluminatingStar& star : stars)
+        transmittance.push_back(computeStarTransmittance(density, star.positionTex,
+                                                         optics.densityScale, optics.albedo,
+                                                         relativeExtinction));
+    const ScatteringTable* perBand[3] = {node.tables[0].get(), node.tables[1].get(),
+                                         node.tables[2].get()};
+    osg::ref_ptr<ReflectionNebulaDrawable> drawable =
+        new ReflectionNebulaDrawable(level, transmittance, format, shaders);
+    drawable->setMedium(optics, *perBand[0], makeBandScatteringTable(perBand, relativeExtinction),
+                        settings.sizePc, stars);
+    return drawable;
+}
+
+}  // namespace
+
+const VolumeLevel& impostorLevel(const NebulaNode& node, const LodSettings& lod)
+{
+    return node.volume->levelAtMost(lod.impostorLevel);
+}
+
+osg::ref_ptr<osg::MatrixTransform> makeImpostorNebula(const NebulaNode& node,
+                                                      const NebulaSettings& settings,
+                                                      const Scene& scene,
+                                                      VolumeTextureFormat format,
+                                                      const ShaderLibrary& shaders)
+{
+    const VolumeLevel& level = impostorLevel(node, scene.lod);
+    osg::ref_ptr<NebulaDrawable> drawable;
+    if (settings.opticsModel == OpticsModel::ReflectionEmission) {
+        drawable = makeReflectionImpostor(node, settings, level, format, shaders);
+    } else {
+        drawable = new NebulaDrawable(level, format, shaders);
+        drawable->setOptics(settings.optics);
+    }
+    RayCastQuality quality;
+    // Two segments per voxel of the coarse level sample it fully; more only costs time.
+    quality.steps = std::min(scene.render.steps, 2 * level.resolution());
+    quality.jitter = scene.render.jitter;
+    quality.jitterSeed = scene.render.jitterSeed;
+    drawable->setQuality(quality);
+    drawable->setName(settings.name + " (impostor)");
+    osg::ref_ptr<osg::MatrixTransform> transform = new osg::MatrixTransform(node.transform->getMatrix());
+    transform->addChild(drawable.get());
+    return transform;
+}
+
+}  // namespace nebula
