@@ -12,11 +12,8 @@
 #include "common/compositing.glsl"
 #include "common/reflection_source.glsl"
 
-uniform sampler3D u_volume;          // level k: rho, e_Ha, e_O3
-uniform sampler3D u_transmittance0;  // per star, swept through level k
-uniform sampler3D u_transmittance1;
-uniform sampler3D u_transmittance2;
-uniform sampler3D u_transmittance3;
+uniform sampler3D u_volume;          // level k: rho, e_Ha, e_O3, tau of star 0
+uniform sampler3D u_starDepths;      // tau of stars 1..3 (with two or more)
 uniform float u_cell;                // voxel size of level k - 1
 uniform float u_coarseCell;          // voxel size of level k
 uniform float u_rMinPc;              // half a voxel of level k, pc
@@ -47,10 +44,8 @@ void main()
         float len = min(u_stepLength, span.y - start);
         vec3 p = u_cameraTex + dir * (start + jitter * len);
         vec3 sourceFine, sourceCoarse, sigma;
-        reflectionSample(u_volume, u_transmittance0, u_transmittance1, u_transmittance2,
-                         u_transmittance3, u_cell, u_rMinPc, p, toEye, sourceFine, sigma);
-        reflectionSample(u_volume, u_transmittance0, u_transmittance1, u_transmittance2,
-                         u_transmittance3, u_coarseCell, u_rMinPc, p, toEye, sourceCoarse, sigma);
+        reflectionSample(u_volume, u_starDepths, u_cell, u_rMinPc, p, toEye, sourceFine, sigma);
+        reflectionSample(u_volume, u_starDepths, u_coarseCell, u_rMinPc, p, toEye, sourceCoarse, sigma);
         vec3 before = transmittance;
         addSegment(coarse, transmittance, sourceCoarse, sigma, len);
         addSegment(fine, before, sourceFine, sigma, len);

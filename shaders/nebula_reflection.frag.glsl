@@ -10,11 +10,8 @@
 #include "common/compositing.glsl"
 #include "common/reflection_source.glsl"
 
-uniform sampler3D u_volume;           // rho, e_Ha, e_O3
-uniform sampler3D u_transmittance0;   // per star: exp(-tau_opt,b) from the star, RGB = bands
-uniform sampler3D u_transmittance1;
-uniform sampler3D u_transmittance2;
-uniform sampler3D u_transmittance3;
+uniform sampler3D u_volume;           // rho, e_Ha, e_O3, tau of star 0
+uniform sampler3D u_starDepths;      // tau of stars 1..3 (with two or more)
 uniform float u_cell;                 // voxel size of this level, cube edges
 uniform float u_rMinPc;               // inverse-square clamp: half a voxel, pc
 uniform vec3 u_bandGain;              // 2^band_exposure
@@ -59,8 +56,7 @@ void main()
         float len = min(u_stepLength, span.y - start);
         vec3 p = u_cameraTex + dir * (start + jitter * len);
         vec3 source, sigma;
-        reflectionSample(u_volume, u_transmittance0, u_transmittance1, u_transmittance2,
-                         u_transmittance3, u_cell, u_rMinPc, p, toEye, source, sigma);
+        reflectionSample(u_volume, u_starDepths, u_cell, u_rMinPc, p, toEye, source, sigma);
         addSegment(radiance, transmittance, source, sigma, len);
         if (all(lessThan(transmittance, vec3(kEarlyTerminationTransmittance)))) break;
     }

@@ -2,6 +2,9 @@
 // src/physics/reflection_optics.h, which states every formula; the CPU mirror is
 // src/physics/reflection_integrator.cpp). Samplers come in as arguments so that the main pass
 // and the multiple-scattering difference pass can evaluate different resolution levels.
+// The volume texture holds rho, e_Ha, e_O3 and the first star's V-band optical depth tau_0;
+// a second texture the other stars' tau_1..3 (star_transmittance.h): one or two fetches a
+// sample, which is what a software rasteriser's time goes into.
 
 uniform sampler2D u_bandTable;      // Q_b(tau_cell,V, theta), RGB = bands R, V, B
 uniform float u_tauBins;            // rows of the table
@@ -14,7 +17,12 @@ uniform float u_inverseAlbedo;      // tau_opt = tau_sct / a
 uniform vec3 u_haEmission;          // strength * colour of H-alpha
 uniform vec3 u_o3Emission;          // strength * colour of [OIII]
 uniform float u_sizePc;             // cube edge in parsecs: r in pc for the inverse-square law
-uniform int u_starCount;            // illuminating stars, 0..4
+// NEBULA_STAR_COUNT (0..4, defined by the program, ReflectionNebulaDrawable.cpp): the number of
+// illuminating stars, a compile-time constant because llvmpipe runs the code of a uniform branch
+// it cannot prove dead (measured: four guarded star terms cost twice one).
+#ifndef NEBULA_STAR_COUNT
+#define NEBULA_STAR_COUNT 4
+#endif
 uniform vec3 u_starTex[4];          // their positions in texture space
 uniform vec3 u_starLuminosity[4];   // their luminosity per band, L_sun
 
@@ -28,14 +36,15 @@ float tauTexCoord(float tau)
     return (clamp(f, 0.0, 1.0) * (u_tauBins - 1.0) + 0.5) / u_tauBins;
 }
 
-// Light of one star scattered toward the eye per unit length: L_ill * Q * sigma_sct.
-vec3 scatteredStarLight(sampler3D transmittanceTex, vec3 starTex, vec3 luminosity, vec3 p,
-                        vec3 toEye, float tauRow, vec3 sigmaSct, float rMinPc)
+// Light of one star scattered toward the eye per unit length: L_ill * Q * sigma_sct, with
+// tauV the optical depth from the star at p.
+vec3 scatteredStarLight(float tauV, vec3 starTex, vec3 luminosity, vec3 p, vec3 toEye,
+                        float tauRow, vec3 sigmaSct, float rMinPc)
 {
     vec3 fromStar = p - starTex;
     float rTex = length(fromStar);
     float rPc = max(rTex * u_sizePc, rMinPc);
-    vec3 transmitted = texture(transmittanceTex, p).rgb;
+    vec3 transmitted = exp(-tauV * u_relativeExtinction);
     vec3 illumination = luminosity * transmitted / (4.0 * kPi * rPc * rPc);
     // At the star itself the direction is undefined; 0 as in the CPU mirror.
     float cosTheta = rTex > 0.0 ? dot(fromStar / rTex, toEye) : 0.0;
@@ -45,28 +54,32 @@ vec3 scatteredStarLight(sampler3D transmittanceTex, vec3 starTex, vec3 luminosit
 }
 
 // source j_b and extinction sigma_opt,b at p for a level with voxel size `cell`.
-void reflectionSample(sampler3D volume, sampler3D t0, sampler3D t1, sampler3D t2, sampler3D t3,
-                      float cell, float rMinPc, vec3 p, vec3 toEye,
-                      out vec3 source, out vec3 sigma)
+void reflectionSample(sampler3D volume, sampler3D starDepths, float cell, float rMinPc, vec3 p,
+                      vec3 toEye, out vec3 source, out vec3 sigma)
 {
-    vec3 s = texture(volume, p).rgb;  // rho, e_Ha, e_O3
+    vec4 s = texture(volume, p);  // rho, e_Ha, e_O3, tau_0
     float rho = max(s.r, 0.0);
     source = u_haEmission * max(s.g, 0.0) + u_o3Emission * max(s.b, 0.0);
     vec3 sigmaSct = u_densityScale * rho * u_relativeExtinction;
     sigma = sigmaSct * u_inverseAlbedo;
-    // Dust-free gas scatters nothing: skip the star lookups (most of a generated cube).
+    // Dust-free gas scatters nothing: skip the star terms (most of a generated cube).
     if (rho <= 0.0) return;
     float tauRow = tauTexCoord(u_densityScale * rho * cell);
-    if (u_starCount > 0)
-        source += scatteredStarLight(t0, u_starTex[0], u_starLuminosity[0], p, toEye, tauRow,
-                                     sigmaSct, rMinPc);
-    if (u_starCount > 1)
-        source += scatteredStarLight(t1, u_starTex[1], u_starLuminosity[1], p, toEye, tauRow,
-                                     sigmaSct, rMinPc);
-    if (u_starCount > 2)
-        source += scatteredStarLight(t2, u_starTex[2], u_starLuminosity[2], p, toEye, tauRow,
-                                     sigmaSct, rMinPc);
-    if (u_starCount > 3)
-        source += scatteredStarLight(t3, u_starTex[3], u_starLuminosity[3], p, toEye, tauRow,
-                                     sigmaSct, rMinPc);
+#if NEBULA_STAR_COUNT > 0
+    source += scatteredStarLight(s.a, u_starTex[0], u_starLuminosity[0], p, toEye, tauRow,
+                                 sigmaSct, rMinPc);
+#endif
+#if NEBULA_STAR_COUNT > 1
+    vec3 t = texture(starDepths, p).rgb;  // tau_1, tau_2, tau_3
+    source += scatteredStarLight(t.r, u_starTex[1], u_starLuminosity[1], p, toEye, tauRow,
+                                 sigmaSct, rMinPc);
+#endif
+#if NEBULA_STAR_COUNT > 2
+    source += scatteredStarLight(t.g, u_starTex[2], u_starLuminosity[2], p, toEye, tauRow,
+                                 sigmaSct, rMinPc);
+#endif
+#if NEBULA_STAR_COUNT > 3
+    source += scatteredStarLight(t.b, u_starTex[3], u_starLuminosity[3], p, toEye, tauRow,
+                                 sigmaSct, rMinPc);
+#endif
 }

@@ -1,7 +1,10 @@
 // `nebula bench`: median frame time of one generated nebula ray-cast at a given size, steps and
 // resolution. tools/bench runs it beside VTK's GPU ray caster on the same volume. With --stars the
 // whole catalogue is drawn too (every star, attenuated by the nebula); --no-nebula leaves the
-// nebula out, so the star pass and the nebula pass can be timed apart.
+// nebula out, so the star pass and the nebula pass can be timed apart. --optics picks the
+// nebula's light: the reflection/emission model with single scattering (default) or with the
+// multi-resolution multiple scattering, or the emission-absorption model. Each frame is timed
+// with glFinish; scene set-up (illumination, tables) is timed apart as setup_ms.
 
 #include <algorithm>
 #include <chrono>
@@ -9,12 +12,15 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <thread>
 #include <vector>
 
 #include "app/Commands.h"
 #include "app/EglContext.h"
 #include "app/ExitCodes.h"
 #include "app/SceneRenderer.h"
+#include "physics/extinction.h"
+#include "physics/star_transmittance.h"
 
 namespace nebula {
 
@@ -30,6 +36,8 @@ struct BenchOptions {
     std::string stars;       // star catalogue drawn with every star; "" none
     bool noNebula = false;
     std::string dumpVolume;  // raw float32 density, x fastest, for the VTK peer
+    std::string optics = "single";  // single | multiple | emission-absorption
+    bool timeIllumination = false;  // also time the star-transmittance sweep of the volume
 };
 
 // The benchmark view: a 10 pc nebula at the origin seen from -y at 22 pc through a 30 degree
@@ -50,6 +58,8 @@ Scene benchScene(const BenchOptions& options)
     nebula.name = "bench";
     nebula.sizePc = 10.0;
     nebula.generator.resolution = options.resolution;
+    if (options.optics == "emission-absorption") nebula.opticsModel = OpticsModel::EmissionAbsorption;
+    nebula.dust.multipleScattering = options.optics == "multiple";
     if (!options.noNebula) scene.nebulae.push_back(nebula);
     if (!options.stars.empty()) {
         scene.stars.present = true;
@@ -75,8 +85,11 @@ int runBench(const BenchOptions& options)
 {
     if (options.size < 16 || options.size > 16384 || options.steps < 1 || options.steps > 4096 ||
         options.frames < 1 || options.warmup < 0 || options.height < 0 || options.height > 16384 ||
-        (options.noNebula && !options.dumpVolume.empty())) {
-        std::cerr << "nebula bench: need size 16..16384, steps 1..4096, frames >= 1, warmup >= 0\n";
+        (options.noNebula && !options.dumpVolume.empty()) ||
+        (options.optics != "single" && options.optics != "multiple" &&
+         options.optics != "emission-absorption")) {
+        std::cerr << "nebula bench: need size 16..16384, steps 1..4096, frames >= 1, warmup >= 0, "
+                     "--optics single, multiple or emission-absorption\n";
         return kExitBadInput;
     }
     std::string glError;
@@ -87,7 +100,11 @@ int runBench(const BenchOptions& options)
     }
     try {
         const Scene scene = benchScene(options);
+        using Clock = std::chrono::steady_clock;
+        const auto setupStart = Clock::now();
         SceneRenderer renderer(scene);
+        const double setupMs =
+            std::chrono::duration<double, std::milli>(Clock::now() - setupStart).count();
         if (!options.stars.empty())
             std::printf("stars: %u\n", renderer.built().starFields.front()->starCount());
         if (!options.dumpVolume.empty()) {
@@ -96,7 +113,6 @@ int runBench(const BenchOptions& options)
             out.write(reinterpret_cast<const char*>(density.data()), density.size() * sizeof(float));
             if (!out) throw InputError("cannot write " + options.dumpVolume);
         }
-        using Clock = std::chrono::steady_clock;
         std::vector<double> times;
         double firstFrame = 0.0;
         for (int i = 0; i < options.warmup + options.frames; ++i) {
@@ -107,9 +123,28 @@ int runBench(const BenchOptions& options)
             if (i >= options.warmup) times.push_back(ms);
         }
         std::printf("renderer: %s\n", context->description().c_str());
-        std::printf("workload: %d^3 volume, %dx%d, %d steps per edge, %d frames after %d warm-up\n",
-                    options.resolution, scene.render.width, scene.render.height, options.steps, options.frames,
-                    options.warmup);
+        std::printf("workload: %d^3 volume, %dx%d, %d steps per edge, optics %s, %d frames after %d "
+                    "warm-up\n",
+                    options.resolution, scene.render.width, scene.render.height, options.steps,
+                    options.optics.c_str(), options.frames, options.warmup);
+        std::printf("setup_ms %.2f\n", setupMs);
+        if (options.timeIllumination && !scene.nebulae.empty()) {
+            // The sweep the renderer runs when a star or the dust changes (one star, 3 bands,
+            // every core), on the bench volume's finest level.
+            const GridF& d = renderer.built().nebulae.front().volume->finest().density;
+            const DensityGridView view{d.nx(), d.ny(), d.nz(), d.values().data()};
+            std::vector<double> sweeps;
+            for (int i = 0; i < 3; ++i) {
+                const auto start = Clock::now();
+                const StarTransmittanceField field = computeStarTransmittance(
+                    view, glm::dvec3(0.5), 4.0, 0.6, relativeExtinctionRgb());
+                sweeps.push_back(
+                    std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+                if (field.opticalDepthV.empty()) throw std::runtime_error("empty illumination");
+            }
+            std::printf("illumination_ms %.2f (median of 3; %d^3, 1 star, 3 bands, %u threads)\n",
+                        median(sweeps), d.nx(), std::thread::hardware_concurrency());
+        }
         std::printf("first_frame_ms %.2f\n", firstFrame);
         std::printf("median_ms %.2f\n", median(times));
         std::printf("p95_ms %.2f\n", percentile(times, 0.95));
@@ -140,6 +175,12 @@ void addBenchCommand(CLI::App& app, int& exitCode)
         ->capture_default_str();
     cmd->add_option("--stars", options->stars, "Also draw every star of this catalogue");
     cmd->add_flag("--no-nebula", options->noNebula, "Leave the nebula out (time the stars alone)");
+    cmd->add_flag("--time-illumination", options->timeIllumination,
+                  "Also time the illumination sweep of the volume for one star");
+    cmd->add_option("--optics", options->optics,
+                    "single: reflection/emission, single scattering; multiple: with the "
+                    "multi-resolution multiple scattering; emission-absorption: the simple model")
+        ->capture_default_str();
     cmd->add_option("--dump-volume", options->dumpVolume,
                     "Also write the density as raw float32 (x fastest) for a peer renderer");
     cmd->callback([options, &exitCode] { exitCode = runBench(*options); });

@@ -40,13 +40,15 @@ glm::dvec3 sampleStarTransmittance(const StarTransmittanceField& field, const gl
         i1[a] = std::min(i0[a] + 1, n[a] - 1);
         f[a] = q - i0[a];
     }
-    auto lerp = [](const glm::dvec3& a, const glm::dvec3& b, double t) { return a + t * (b - a); };
+    // tau is interpolated, then exponentiated per band: what the shader does with the
+    // texture's tau channel (star_transmittance.h).
+    auto lerp = [](double a, double b, double t) { return a + t * (b - a); };
     auto row = [&](int y, int z) {
-        return lerp(field.at(i0[0], y, z), field.at(i1[0], y, z), f[0]);
+        return lerp(field.tauAt(i0[0], y, z), field.tauAt(i1[0], y, z), f[0]);
     };
-    const glm::dvec3 c0 = lerp(row(i0[1], i0[2]), row(i1[1], i0[2]), f[1]);
-    const glm::dvec3 c1 = lerp(row(i0[1], i1[2]), row(i1[1], i1[2]), f[1]);
-    return lerp(c0, c1, f[2]);
+    const double c0 = lerp(row(i0[1], i0[2]), row(i1[1], i0[2]), f[1]);
+    const double c1 = lerp(row(i0[1], i1[2]), row(i1[1], i1[2]), f[1]);
+    return field.transmittanceFromTau(lerp(c0, c1, f[2]));
 }
 
 namespace {

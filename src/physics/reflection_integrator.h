@@ -6,7 +6,7 @@
 //
 // Per sample x of a view ray (unit direction d, texture space):
 //   rho, e_Ha, e_O3                     from the volume's sample function (trilinear)
-//   T_s,b                               trilinear from star s's transmittance grid, GL_LINEAR
+//   T_s,b                               exp(-tau_s A_b/A_V), tau_s trilinear (GL_LINEAR) from the grid
 //                                       with clamp-to-edge (voxel centres at (i + 0.5) / n)
 //   L_ill,s,b = Phi_s,b / (4 pi max(r, r_min)^2) T_s,b       eq. 2.6, r and r_min in parsecs
 //   Q_b       = bandTable(tau_cell,V, cos theta_s),  tau_cell,V = densityScale rho cell
@@ -43,7 +43,8 @@ ReflectionSampleFunction trilinearReflectionSampler(const DensityGridView& densi
                                                     const DensityGridView& eHa = {},
                                                     const DensityGridView& eO3 = {});
 
-// Trilinear, clamp-to-edge RGB transmittance of a star at uvw (the texture the caster samples).
+// Per-band transmittance of a star at uvw: its tau trilinear (clamp to edge), then
+// exp(-tau A_b / A_V), as the caster samples its texture.
 glm::dvec3 sampleStarTransmittance(const StarTransmittanceField& field, const glm::dvec3& uvw);
 
 struct ReflectionVolume {

@@ -1,10 +1,13 @@
 #pragma once
-// The part of eq. 2.6 that depends on the dust: the fraction of a star's light that reaches
-// every voxel centre, per band, T_b = exp(-tau_opt,V * A_b / A_V) (illumination.h sweep).
-// The ray caster stores it (values in [0, 1], exact in 16-bit floats to 1e-3 relative) and
-// applies Phi / (4 pi r^2) analytically per sample (reflection_optics.h), so changing a star's
-// luminosity needs no recomputation and the 1 / r^2 peak is not smeared by trilinear filtering.
+// The part of eq. 2.6 that depends on the dust: how much of a star's light reaches every voxel
+// centre. Stored as the V-band optical depth from the star, tau_opt,V (illumination.h sweep);
+// every band's transmittance follows from it, T_b = exp(-tau_opt,V * A_b / A_V) (extinction.h:
+// bands differ only by the factor A_b / A_V). The ray caster keeps tau in the volume texture's
+// fourth channel (one channel per star instead of three), interpolates it trilinearly and takes
+// the exponentials per sample; Phi / (4 pi r^2) is applied analytically (reflection_optics.h),
+// so a star's luminosity changes without a recomputation and its 1 / r^2 peak is not smeared.
 
+#include <cmath>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -13,14 +16,17 @@
 
 namespace nebula {
 
-// Per-voxel RGB transmittance, values[voxelIndex * 3 + b], voxelIndex x fastest, bands in
-// render order (R, V, B).
 struct StarTransmittanceField {
     int nx = 0, ny = 0, nz = 0;
-    std::vector<float> values;
-    glm::dvec3 at(int x, int y, int z) const {
-        const size_t i = ((size_t(z) * ny + y) * nx + x) * 3;
-        return {values[i], values[i + 1], values[i + 2]};
+    std::vector<float> opticalDepthV;    // tau_opt,V per voxel, x fastest
+    glm::dvec3 relativeExtinction{1.0};  // A_b / A_V, render order (R, V, B)
+
+    float tauAt(int x, int y, int z) const { return opticalDepthV[(size_t(z) * ny + y) * nx + x]; }
+    // Per-band transmittance at a voxel centre.
+    glm::dvec3 at(int x, int y, int z) const { return transmittanceFromTau(tauAt(x, y, z)); }
+    glm::dvec3 transmittanceFromTau(double tauV) const {
+        return {std::exp(-tauV * relativeExtinction.x), std::exp(-tauV * relativeExtinction.y),
+                std::exp(-tauV * relativeExtinction.z)};
     }
 };
 

@@ -27,24 +27,15 @@ class DifferenceDrawable : public NebulaDrawable {
 public:
     DifferenceDrawable(const VolumeLevel& level, const std::vector<StarTransmittanceField>& transmittance,
                        int finerResolution, VolumeTextureFormat format, const ShaderLibrary& shaders)
-        : NebulaDrawable(makeReflectionVolumeTexture(level, format), 1.0,
-                         shaders.program("nebula_ms_difference", "nebula_raycast.vert.glsl",
-                                         "nebula_ms_difference.frag.glsl")),
+        : NebulaDrawable(makeReflectionVolumeTexture(level, transmittance, format), 1.0,
+                         reflectionProgram(shaders, "nebula_ms_difference",
+                                           int(transmittance.size()))),
           _resolution(level.resolution())
     {
         osg::StateSet* state = getOrCreateStateSet();
         // One output, written once per pixel: no blending (the base blends dual-source).
         state->setMode(GL_BLEND, osg::StateAttribute::OFF | osg::StateAttribute::OVERRIDE);
-        const char* names[] = {"u_transmittance0", "u_transmittance1", "u_transmittance2",
-                               "u_transmittance3"};
-        for (int s = 0; s < kMaxIlluminatingStars; ++s)
-            state->addUniform(new osg::Uniform(names[s], int(kUnitTransmittance0 + s)));
-        for (size_t s = 0; s < transmittance.size(); ++s) {
-            const StarTransmittanceField& t = transmittance[s];
-            state->setTextureAttributeAndModes(
-                kUnitTransmittance0 + int(s),
-                makeRgbTexture3D(t.nx, t.ny, t.nz, t.values.data(), format).get());
-        }
+        bindStarDepths(*state, transmittance, format);
         state->getOrCreateUniform("u_cell", osg::Uniform::FLOAT)->set(float(1.0 / finerResolution));
         state->getOrCreateUniform("u_coarseCell", osg::Uniform::FLOAT)
             ->set(float(1.0 / _resolution));

@@ -6,6 +6,7 @@
 #include <osg/GLExtensions>
 #include <osg/Image>
 
+#include <stdexcept>
 #include <string>
 
 #include "data/VolumeBounds.h"
@@ -77,21 +78,24 @@ osg::ref_ptr<osg::Texture3D> makeVolumeTexture(const VolumeLevel& level, VolumeT
     return texture;
 }
 
-osg::ref_ptr<osg::Texture3D> makeRgbTexture3D(int nx, int ny, int nz, const float* rgb,
-                                              VolumeTextureFormat format)
+osg::ref_ptr<osg::Texture3D> makeTexture3D(int nx, int ny, int nz, int channels,
+                                           const float* texelValues, VolumeTextureFormat format)
 {
-    const size_t count = size_t(nx) * ny * nz * 3;
+    if (channels != 3 && channels != 4) throw std::invalid_argument("makeTexture3D: 3 or 4 channels");
+    const size_t count = size_t(nx) * ny * nz * channels;
+    const GLenum layout = channels == 3 ? GL_RGB : GL_RGBA;
     osg::ref_ptr<osg::Image> image = new osg::Image;
     if (format == VolumeTextureFormat::Half) {
-        image->allocateImage(nx, ny, nz, GL_RGB, GL_HALF_FLOAT);
-        image->setInternalTextureFormat(GL_RGB16F_ARB);
+        image->allocateImage(nx, ny, nz, layout, GL_HALF_FLOAT);
+        image->setInternalTextureFormat(channels == 3 ? GL_RGB16F_ARB : GL_RGBA16F_ARB);
         auto* texels = reinterpret_cast<uint16_t*>(image->data());
-        for (size_t i = 0; i < count; ++i) texels[i] = floatToHalfBits(rgb[i]);
+        for (size_t i = 0; i < count; ++i) texels[i] = floatToHalfBits(texelValues[i]);
     } else {
-        image->allocateImage(nx, ny, nz, GL_RGB, GL_FLOAT);
-        image->setInternalTextureFormat(GL_RGB32F_ARB);
+        image->allocateImage(nx, ny, nz, layout, GL_FLOAT);
+        image->setInternalTextureFormat(channels == 3 ? GL_RGB32F_ARB : GL_RGBA32F_ARB);
         auto* texels = reinterpret_cast<float*>(image->data());
-        for (size_t i = 0; i < count; ++i) texels[i] = halfBitsToFloat(floatToHalfBits(rgb[i]));
+        for (size_t i = 0; i < count; ++i)
+            texels[i] = halfBitsToFloat(floatToHalfBits(texelValues[i]));
     }
     // RGB rows of odd widths are not 4-byte aligned.
     image->setPacking(1);

@@ -66,9 +66,9 @@ private:
 // quantizeToHalf gives on the CPU.
 osg::ref_ptr<osg::Texture3D> makeVolumeTexture(const VolumeLevel& level, VolumeTextureFormat format);
 
-// A 3D RGB texture of n^3 texels from interleaved floats (rgb[i * 3 + c], x fastest), stored
-// half-rounded in either format like makeVolumeTexture; linear filtering, clamp to edge.
-osg::ref_ptr<osg::Texture3D> makeRgbTexture3D(int nx, int ny, int nz, const float* rgb,
-                                              VolumeTextureFormat format);
+// A 3D RGB or RGBA texture from interleaved floats (values[i * channels + c], x fastest),
+// stored half-rounded in either format like makeVolumeTexture; linear filtering, clamp to edge.
+osg::ref_ptr<osg::Texture3D> makeTexture3D(int nx, int ny, int nz, int channels,
+                                           const float* texelValues, VolumeTextureFormat format);
 
 }  // namespace nebula

@@ -12,25 +12,60 @@
 
 namespace nebula {
 
+osg::ref_ptr<osg::Program> reflectionProgram(const ShaderLibrary& shaders, const std::string& name,
+                                             int starCount)
+{
+    if (starCount < 0 || starCount > kMaxIlluminatingStars)
+        throw std::invalid_argument("a nebula has at most 4 illuminating stars");
+    return shaders.program(name + "_" + std::to_string(starCount) + "_stars",
+                           "nebula_raycast.vert.glsl", name + ".frag.glsl",
+                           "#define NEBULA_STAR_COUNT " + std::to_string(starCount) + "\n");
+}
+
 const GridF& oiiiChannel(const VolumeLevel& level)
 {
     return level.oiii.values().empty() ? level.emission : level.oiii;
 }
 
-osg::ref_ptr<osg::Texture3D> makeReflectionVolumeTexture(const VolumeLevel& level,
-                                                         VolumeTextureFormat format)
+osg::ref_ptr<osg::Texture3D> makeReflectionVolumeTexture(
+    const VolumeLevel& level, const std::vector<StarTransmittanceField>& stars,
+    VolumeTextureFormat format)
 {
     const int n = level.resolution();
     const auto& density = level.density.values();
     const auto& emission = level.emission.values();
     const auto& oiii = oiiiChannel(level).values();
-    std::vector<float> rgb(density.size() * 3);
+    for (const StarTransmittanceField& star : stars)
+        if (star.opticalDepthV.size() != density.size())
+            throw std::invalid_argument("star optical depth not at the level's resolution");
+    std::vector<float> rgba(density.size() * 4);
     for (size_t i = 0; i < density.size(); ++i) {
-        rgb[3 * i] = density[i];
-        rgb[3 * i + 1] = emission[i];
-        rgb[3 * i + 2] = oiii[i];
+        rgba[4 * i] = density[i];
+        rgba[4 * i + 1] = emission[i];
+        rgba[4 * i + 2] = oiii[i];
+        rgba[4 * i + 3] = stars.empty() ? 0.0f : stars[0].opticalDepthV[i];
     }
-    return makeRgbTexture3D(n, n, n, rgb.data(), format);
+    return makeTexture3D(n, n, n, 4, rgba.data(), format);
+}
+
+osg::ref_ptr<osg::Texture3D> makeStarDepthsTexture(const std::vector<StarTransmittanceField>& stars,
+                                                   VolumeTextureFormat format)
+{
+    if (stars.size() < 2) return nullptr;
+    const StarTransmittanceField& first = stars[0];
+    const size_t count = first.opticalDepthV.size();
+    std::vector<float> rgb(count * 3, 0.0f);
+    for (size_t s = 1; s < stars.size() && s < 4; ++s)
+        for (size_t i = 0; i < count; ++i) rgb[3 * i + (s - 1)] = stars[s].opticalDepthV[i];
+    return makeTexture3D(first.nx, first.ny, first.nz, 3, rgb.data(), format);
+}
+
+void bindStarDepths(osg::StateSet& state, const std::vector<StarTransmittanceField>& stars,
+                    VolumeTextureFormat format)
+{
+    state.addUniform(new osg::Uniform("u_starDepths", int(kUnitStarDepths)));
+    if (osg::ref_ptr<osg::Texture3D> depths = makeStarDepthsTexture(stars, format))
+        state.setTextureAttributeAndModes(kUnitStarDepths, depths.get());
 }
 
 osg::ref_ptr<osg::Texture2D> makeBandTableTexture(const BandScatteringTable& table)
@@ -78,7 +113,6 @@ void applyReflectionUniforms(osg::StateSet& state, const ReflectionEmissionOptic
     setVec3("u_bandGain", glm::dvec3(std::exp2(optics.bandExposure.x),
                                      std::exp2(optics.bandExposure.y),
                                      std::exp2(optics.bandExposure.z)));
-    state.getOrCreateUniform("u_starCount", osg::Uniform::INT)->set(int(stars.size()));
     osg::Uniform* positions = state.getOrCreateUniform("u_starTex", osg::Uniform::FLOAT_VEC3,
                                                        kMaxIlluminatingStars);
     osg::Uniform* luminosities = state.getOrCreateUniform(
@@ -94,23 +128,14 @@ void applyReflectionUniforms(osg::StateSet& state, const ReflectionEmissionOptic
 ReflectionNebulaDrawable::ReflectionNebulaDrawable(
     const VolumeLevel& level, const std::vector<StarTransmittanceField>& transmittance,
     VolumeTextureFormat format, const ShaderLibrary& shaders)
-    : NebulaDrawable(makeReflectionVolumeTexture(level, format), occupiedRadius(level),
-                     shaders.program("nebula_reflection", "nebula_raycast.vert.glsl",
-                                     "nebula_reflection.frag.glsl")),
-      _resolution(level.resolution())
+    : NebulaDrawable(makeReflectionVolumeTexture(level, transmittance, format),
+                     occupiedRadius(level),
+                     reflectionProgram(shaders, "nebula_reflection", int(transmittance.size()))),
+      _resolution(level.resolution()),
+      _starCount(transmittance.size())
 {
-    if (transmittance.size() > size_t(kMaxIlluminatingStars))
-        throw std::invalid_argument("a nebula has at most 4 illuminating stars");
     osg::StateSet* state = getOrCreateStateSet();
-    const char* names[] = {"u_transmittance0", "u_transmittance1", "u_transmittance2",
-                           "u_transmittance3"};
-    for (int s = 0; s < kMaxIlluminatingStars; ++s)
-        state->addUniform(new osg::Uniform(names[s], int(kUnitTransmittance0 + s)));
-    for (size_t s = 0; s < transmittance.size(); ++s) {
-        const StarTransmittanceField& t = transmittance[s];
-        _transmittance.push_back(makeRgbTexture3D(t.nx, t.ny, t.nz, t.values.data(), format));
-        state->setTextureAttributeAndModes(kUnitTransmittance0 + int(s), _transmittance.back().get());
-    }
+    bindStarDepths(*state, transmittance, format);
     for (int k = 0; k < kMaxMultipleScatteringLevels; ++k)
         state->addUniform(new osg::Uniform(("u_multipleScattering" + std::to_string(k + 1)).c_str(),
                                            int(kUnitMultipleScattering + k)));
@@ -123,6 +148,8 @@ void ReflectionNebulaDrawable::setMedium(const ReflectionEmissionOptics& optics,
                                          const BandScatteringTable& bandTable, double sizePc,
                                          const std::vector<IlluminatingStar>& stars)
 {
+    if (stars.size() != _starCount)
+        throw std::invalid_argument("setMedium: one transmittance volume per star expected");
     osg::StateSet* state = getOrCreateStateSet();
     applyReflectionUniforms(*state, optics, axes, sizePc, stars);
     state->setTextureAttributeAndModes(kUnitBandTable, makeBandTableTexture(bandTable).get());

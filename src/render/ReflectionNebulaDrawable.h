@@ -1,9 +1,11 @@
 #pragma once
 // One reflection/emission nebula ray-cast on the GPU (shaders/nebula_reflection.frag.glsl;
-// the model is physics/reflection_optics.h). Owns its textures: the volume (rho, e_Ha, e_O3),
-// one transmittance volume per illuminating star and the band scattering table.
+// the model is physics/reflection_optics.h). Owns its textures: the volume (rho, e_Ha, e_O3 and
+// the first illuminating star's optical depth tau_0), the other stars' tau_1..3 when there are
+// any, and the band scattering table.
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <osg/Texture2D>
@@ -17,7 +19,7 @@ namespace nebula {
 // Texture units of the reflection shaders (distinct per sampler type, as GL requires).
 enum ReflectionTextureUnit : int {
     kUnitVolume = 0,
-    kUnitTransmittance0 = 1,  // .. kUnitTransmittance0 + 3
+    kUnitStarDepths = 1,  // tau of stars 1..3
     kUnitBandTable = 5,
     kUnitMultipleScattering = 6,  // .. + 5: the difference images of levels 1 .. 6
 };
@@ -28,8 +30,22 @@ constexpr int kMaxMultipleScatteringLevels = 6;
 // (reflection_optics.h: e_O3 = e where the data hold a single ionised-gas channel).
 const GridF& oiiiChannel(const VolumeLevel& level);
 
-osg::ref_ptr<osg::Texture3D> makeReflectionVolumeTexture(const VolumeLevel& level,
-                                                         VolumeTextureFormat format);
+// The program `name` (.frag.glsl, with the ray-cast vertex shader) compiled for starCount
+// illuminating stars (NEBULA_STAR_COUNT in shaders/common/reflection_source.glsl).
+osg::ref_ptr<osg::Program> reflectionProgram(const ShaderLibrary& shaders, const std::string& name,
+                                             int starCount);
+
+// RGBA: rho, e_Ha, e_O3 and tau of the first star (0 without stars), all at the level's
+// resolution; and RGB: tau of stars 1, 2, 3 (0 where there are fewer).
+osg::ref_ptr<osg::Texture3D> makeReflectionVolumeTexture(
+    const VolumeLevel& level, const std::vector<StarTransmittanceField>& stars,
+    VolumeTextureFormat format);
+osg::ref_ptr<osg::Texture3D> makeStarDepthsTexture(const std::vector<StarTransmittanceField>& stars,
+                                                   VolumeTextureFormat format);
+
+// Binds the star-depth texture (two or more stars) and its sampler to a reflection program.
+void bindStarDepths(osg::StateSet& state, const std::vector<StarTransmittanceField>& stars,
+                    VolumeTextureFormat format);
 osg::ref_ptr<osg::Texture2D> makeBandTableTexture(const BandScatteringTable& table);
 
 // Binds the table, its axes and the medium's uniforms shared by every reflection program.
@@ -59,7 +75,7 @@ public:
 
 private:
     int _resolution;
-    std::vector<osg::ref_ptr<osg::Texture3D>> _transmittance;
+    size_t _starCount;
 };
 
 }  // namespace nebula

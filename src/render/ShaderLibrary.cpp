@@ -79,12 +79,20 @@ std::string ShaderLibrary::source(const std::string& name) const { return expand
 
 osg::ref_ptr<osg::Program> ShaderLibrary::program(const std::string& programName,
                                                   const std::string& vertexName,
-                                                  const std::string& fragmentName) const
+                                                  const std::string& fragmentName,
+                                                  const std::string& defines) const
 {
+    // Defines go right after the #version line, which must stay first.
+    auto withDefines = [&](std::string text) {
+        if (defines.empty()) return text;
+        const size_t lineEnd = text.rfind("#version", 0) == 0 ? text.find('\n') : std::string::npos;
+        if (lineEnd == std::string::npos) return defines + text;
+        return text.insert(lineEnd + 1, defines);
+    };
     osg::ref_ptr<osg::Program> program = new osg::Program;
     program->setName(programName);
-    program->addShader(new osg::Shader(osg::Shader::VERTEX, source(vertexName)));
-    program->addShader(new osg::Shader(osg::Shader::FRAGMENT, source(fragmentName)));
+    program->addShader(new osg::Shader(osg::Shader::VERTEX, withDefines(source(vertexName))));
+    program->addShader(new osg::Shader(osg::Shader::FRAGMENT, withDefines(source(fragmentName))));
     return program;
 }
 

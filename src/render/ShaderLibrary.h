@@ -20,9 +20,12 @@ public:
     // or an include cycle.
     std::string source(const std::string& name) const;
 
+    // `defines` ("#define X 1\n" lines) are inserted after each shader's #version line: a
+    // compile-time variant (llvmpipe executes uniform branches it cannot prove dead).
     osg::ref_ptr<osg::Program> program(const std::string& programName,
                                        const std::string& vertexName,
-                                       const std::string& fragmentName) const;
+                                       const std::string& fragmentName,
+                                       const std::string& defines = "") const;
 
     // Throws std::runtime_error naming the program when it did not compile or link in the
     // state's context (OSG only logs it and draws nothing). Call after the first frame.

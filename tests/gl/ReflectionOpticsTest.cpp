@@ -136,7 +136,7 @@ TEST(ReflectionOptics, GlMatchesTheCpuMirrorOnTheUploadedVolume)
     volume.stars = illuminatingStars(scene.nebulae[0]);
     volume.transmittance = node.transmittance;
     for (StarTransmittanceField& t : volume.transmittance)
-        for (float& v : t.values) v = halfBitsToFloat(floatToHalfBits(v));
+        for (float& v : t.opticalDepthV) v = halfBitsToFloat(floatToHalfBits(v));
     const ScatteringTable* perBand[3] = {node.tables[0].get(), node.tables[1].get(),
                                          node.tables[2].get()};
     const BandScatteringTable band =

@@ -101,17 +101,15 @@ struct ThinSphere {
         volume.stars = {IlluminatingStar{glm::dvec3(0.5), scene.luminosityRgb}};
         StarTransmittanceField field;
         field.nx = field.ny = field.nz = kGrid;
-        field.values.resize(size_t(kGrid) * kGrid * kGrid * 3);
-        const glm::dvec3 sigmaOpt =
-            scene.optics.densityScale * relativeExtinctionRgb() / scene.optics.albedo;
+        field.opticalDepthV.resize(size_t(kGrid) * kGrid * kGrid);
+        field.relativeExtinction = relativeExtinctionRgb();
+        const double sigmaOptV = scene.optics.densityScale / scene.optics.albedo;
         for (int z = 0; z < kGrid; ++z)
             for (int y = 0; y < kGrid; ++y)
                 for (int x = 0; x < kGrid; ++x) {
                     const glm::dvec3 c = (glm::dvec3(x, y, z) + 0.5) / double(kGrid);
                     const double r = std::min(glm::length(c - glm::dvec3(0.5)), radius);
-                    for (int b = 0; b < 3; ++b)
-                        field.values[((size_t(z) * kGrid + y) * kGrid + x) * 3 + b] =
-                            float(std::exp(-sigmaOpt[b] * r));
+                    field.opticalDepthV[(size_t(z) * kGrid + y) * kGrid + x] = float(sigmaOptV * r);
                 }
         volume.transmittance = {field};
     }
@@ -309,7 +307,7 @@ TEST(ReflectionIntegratorTest, StarTransmittanceIsExactInAHomogeneousMedium) {
          {glm::dvec3(0.37, 0.52, 0.61), glm::dvec3(0.5), glm::dvec3(1.6, 0.4, 0.7)}) {
         const StarTransmittanceField f =
             computeStarTransmittance(grid, star, sigmaSctScale, albedo, relExt);
-        ASSERT_EQ(f.values.size(), rho.size() * 3);
+        ASSERT_EQ(f.opticalDepthV.size(), rho.size());
         for (int z = 0; z < n; ++z)
             for (int y = 0; y < n; ++y)
                 for (int x = 0; x < n; ++x) {
