@@ -158,6 +158,12 @@ void NebulaDrawable::buildState(osg::ref_ptr<osg::Program> program)
     state->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
 }
 
+void NebulaDrawable::setVolumeTexture(osg::ref_ptr<osg::Texture3D> volume)
+{
+    _texture = std::move(volume);
+    getOrCreateStateSet()->setTextureAttributeAndModes(0, _texture.get());
+}
+
 void NebulaDrawable::setOptics(const EmissionAbsorption& optics)
 {
     osg::StateSet* state = getOrCreateStateSet();

@@ -50,6 +50,9 @@ public:
     void drawImplementation(osg::RenderInfo& renderInfo) const override;
 
 protected:
+    // Replaces the volume texture (same unit and sampler): a new illumination swapped in.
+    void setVolumeTexture(osg::ref_ptr<osg::Texture3D> volume);
+
     // A cube over `volume` (bound to unit 0 as u_volume) drawn with `program`.
     NebulaDrawable(osg::ref_ptr<osg::Texture3D> volume, double occupiedRadius,
                    osg::ref_ptr<osg::Program> program);

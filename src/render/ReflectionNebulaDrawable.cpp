@@ -158,6 +158,16 @@ void ReflectionNebulaDrawable::setMedium(const ReflectionEmissionOptics& optics,
         ->set(float(0.5 / _resolution * sizePc));
 }
 
+void ReflectionNebulaDrawable::setIllumination(
+    const VolumeLevel& level, const std::vector<StarTransmittanceField>& transmittance,
+    VolumeTextureFormat format)
+{
+    if (transmittance.size() != _starCount || level.resolution() != _resolution)
+        throw std::invalid_argument("setIllumination: same level and star count expected");
+    setVolumeTexture(makeReflectionVolumeTexture(level, transmittance, format));
+    bindStarDepths(*getOrCreateStateSet(), transmittance, format);
+}
+
 void ReflectionNebulaDrawable::setMultipleScatteringImages(
     const std::vector<osg::ref_ptr<osg::Texture2D>>& images, int viewportWidth, int viewportHeight)
 {

@@ -71,7 +71,14 @@ public:
     void setMultipleScatteringImages(const std::vector<osg::ref_ptr<osg::Texture2D>>& images,
                                      int viewportWidth, int viewportHeight);
 
+    // Swaps in new star light for the same level and the same number of stars (what
+    // IlluminationUpdater computed in the background); setMedium then sets the new medium.
+    void setIllumination(const VolumeLevel& level,
+                         const std::vector<StarTransmittanceField>& transmittance,
+                         VolumeTextureFormat format);
+
     int resolution() const { return _resolution; }
+    size_t starCount() const { return _starCount; }
 
 private:
     int _resolution;

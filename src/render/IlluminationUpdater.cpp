@@ -1,0 +1,133 @@
+#include "render/IlluminationUpdater.h"
+
+#include <stdexcept>
+
+#include "physics/extinction.h"
+
+namespace nebula {
+
+namespace {
+
+bool sameDust(const ReflectionEmissionOptics& a, const ReflectionEmissionOptics& b)
+{
+    return a.densityScale == b.densityScale && a.albedo == b.albedo && a.g == b.g && a.R_V == b.R_V;
+}
+
+bool samePositions(const std::vector<IlluminatingStar>& a, const std::vector<IlluminatingStar>& b)
+{
+    if (a.size() != b.size()) return false;
+    for (size_t i = 0; i < a.size(); ++i)
+        if (a[i].positionTex != b[i].positionTex) return false;
+    return true;
+}
+
+}  // namespace
+
+IlluminationUpdater::IlluminationUpdater(NebulaNode& node, const ReflectionEmissionOptics& optics,
+                                         const std::vector<IlluminatingStar>& stars,
+                                         double sizePc, VolumeTextureFormat format,
+                                         ScatteringTableSource tables)
+    : _node(node),
+      _drawable(dynamic_cast<ReflectionNebulaDrawable*>(node.drawable.get())),
+      _sizePc(sizePc),
+      _format(format),
+      _tables(std::move(tables)),
+      _current{optics, stars}
+{
+    if (!_drawable) throw std::invalid_argument("IlluminationUpdater: not a reflection nebula");
+}
+
+IlluminationUpdater::~IlluminationUpdater()
+{
+    if (_running.valid()) _running.wait();
+}
+
+bool IlluminationUpdater::request(const ReflectionEmissionOptics& optics,
+                                  const std::vector<IlluminatingStar>& stars)
+{
+    if (stars.size() != _drawable->starCount())
+        throw std::invalid_argument("IlluminationUpdater: the number of stars is fixed");
+    const Request next{optics, stars};
+    const Request& reference = _running.valid() ? (_queued ? *_queued : _runningRequest) : _current;
+    if (sameDust(optics, reference.optics) && samePositions(stars, reference.stars) &&
+        !_running.valid()) {
+        // Luminosity, colours, emission, exposure: uniforms only.
+        _current = next;
+        _drawable->setMedium(optics, *_node.tables[0],
+                             makeBandScatteringTable(
+                                 std::array<const ScatteringTable*, 3>{
+                                     _node.tables[0].get(), _node.tables[1].get(),
+                                     _node.tables[2].get()}
+                                     .data(),
+                                 relativeExtinctionRgb(optics.R_V)),
+                             _sizePc, stars);
+        return false;
+    }
+    if (_running.valid())
+        _queued = next;
+    else
+        start(next);
+    return true;
+}
+
+void IlluminationUpdater::start(const Request& request)
+{
+    _runningRequest = request;
+    auto volume = _node.volume;  // kept alive by the task
+    auto tables = _tables;
+    _running = std::async(std::launch::async, [volume, tables, request]() {
+        Result result;
+        const VolumeLevel& level = volume->finest();
+        const DensityGridView view{level.density.nx(), level.density.ny(), level.density.nz(),
+                                   level.density.values().data()};
+        const glm::dvec3 relExt = relativeExtinctionRgb(request.optics.R_V);
+        for (const IlluminatingStar& star : request.stars)
+            result.transmittance.push_back(computeStarTransmittance(
+                view, star.positionTex, request.optics.densityScale, request.optics.albedo,
+                relExt));
+        for (int b = 0; b < 3; ++b) {
+            for (int c = 0; c < b && !result.tables[b]; ++c)
+                if (request.optics.g[c] == request.optics.g[b]) result.tables[b] = result.tables[c];
+            if (!result.tables[b])
+                result.tables[b] = tables(request.optics.albedo, request.optics.g[b], "");
+        }
+        return result;
+    });
+}
+
+void IlluminationUpdater::apply(const Request& request, Result result)
+{
+    _node.transmittance = std::move(result.transmittance);
+    for (int b = 0; b < 3; ++b) _node.tables[b] = result.tables[b];
+    _drawable->setIllumination(_node.volume->finest(), _node.transmittance, _format);
+    const ScatteringTable* perBand[3] = {_node.tables[0].get(), _node.tables[1].get(),
+                                         _node.tables[2].get()};
+    _drawable->setMedium(request.optics, *perBand[0],
+                         makeBandScatteringTable(perBand, relativeExtinctionRgb(request.optics.R_V)),
+                         _sizePc, request.stars);
+    _current = request;
+}
+
+bool IlluminationUpdater::poll()
+{
+    if (!_running.valid() ||
+        _running.wait_for(std::chrono::seconds(0)) != std::future_status::ready)
+        return false;
+    apply(_runningRequest, _running.get());
+    if (_queued) {
+        const Request next = *_queued;
+        _queued.reset();
+        start(next);
+    }
+    return true;
+}
+
+void IlluminationUpdater::finish()
+{
+    while (_running.valid()) {
+        _running.wait();
+        poll();
+    }
+}
+
+}  // namespace nebula

@@ -1,0 +1,67 @@
+#pragma once
+// Interactive physics: when a reflection nebula's dust (density scale, albedo, g, R_V) or a
+// star's position changes, its illumination is swept again on a background thread while frames
+// keep drawing the old one, and swapped in on the first frame after it is ready (thesis 3.3.1
+// precomputed it once; the sandbox lets a user move the star). Changes that need no new sweep
+// (a star's luminosity or temperature, emission colours and strengths, band exposure) apply at
+// once. One request in flight at a time; a newer request made meanwhile replaces the queued one.
+//
+// Cost: one O(N^3) sweep per star on every core (128^3, one star: ~0.2-0.5 s on 2 cores, see
+// `nebula bench --time-illumination`) plus the upload of the new volume texture.
+
+#include <array>
+#include <future>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "physics/reflection_optics.h"
+#include "render/ReflectionNebulaDrawable.h"
+#include "render/SceneGraphBuilder.h"
+
+namespace nebula {
+
+class IlluminationUpdater {
+public:
+    // node: a reflection/emission nebula of a BuiltScene; optics and stars as it was built.
+    IlluminationUpdater(NebulaNode& node, const ReflectionEmissionOptics& optics,
+                        const std::vector<IlluminatingStar>& stars, double sizePc,
+                        VolumeTextureFormat format, ScatteringTableSource tables);
+    ~IlluminationUpdater();
+
+    // Asks for new optics and stars (same number of stars). Returns true when a background
+    // sweep was started or queued, false when the change was applied at once.
+    bool request(const ReflectionEmissionOptics& optics, const std::vector<IlluminatingStar>& stars);
+
+    // Call once per frame (before drawing): swaps in a finished sweep and starts a queued one.
+    // True when new illumination was swapped in this call.
+    bool poll();
+
+    bool busy() const { return _running.valid(); }
+    // Blocks until nothing is running or queued (tests, and before writing a final frame).
+    void finish();
+
+private:
+    struct Result {
+        std::vector<StarTransmittanceField> transmittance;
+        std::shared_ptr<const ScatteringTable> tables[3];
+    };
+    struct Request {
+        ReflectionEmissionOptics optics;
+        std::vector<IlluminatingStar> stars;
+    };
+    void start(const Request& request);
+    void apply(const Request& request, Result result);
+
+    NebulaNode& _node;
+    ReflectionNebulaDrawable* _drawable;
+    double _sizePc;
+    VolumeTextureFormat _format;
+    ScatteringTableSource _tables;
+    Request _current;                 // what is drawn (or being computed for)
+    std::future<Result> _running;
+    Request _runningRequest;
+    std::optional<Request> _queued;
+};
+
+}  // namespace nebula

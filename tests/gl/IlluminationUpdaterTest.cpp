@@ -1,0 +1,91 @@
+// Interactive physics: a moved star or changed dust is swept again in the background while
+// frames keep drawing the old light, then swapped in; the result equals a scene built from
+// scratch with the new settings. Luminosity changes apply at once.
+
+#include <gtest/gtest.h>
+
+#include "GlTestSupport.h"
+#include "ReflectionTestSupport.h"
+#include "render/IlluminationUpdater.h"
+#include "scene/NebulaOptics.h"
+
+namespace nebula::test {
+namespace {
+
+const char* kScene =
+    "[render]\nwidth = 48\nheight = 32\nsteps = 64\njitter = false\n"
+    "[camera]\nposition = [0.0, -20.0, 2.0]\nlook_at = [0.0, 0.0, 0.0]\nfov_deg = 35.0\n"
+    "[[nebula]]\nname = \"n\"\nsize_pc = 10.0\n[nebula.generator]\nseed = 5\nresolution = 64\n"
+    "[nebula.dust]\ndensity_scale = 5.0\n"
+    "[[nebula.star]]\noffset_pc = [0.0, 0.0, 0.0]\nvisible = false\n";
+
+double maxDifference(const HdrImage& a, const HdrImage& b)
+{
+    double worst = 0.0;
+    for (size_t i = 0; i < a.rgba.size(); ++i)
+        worst = std::max(worst, double(std::fabs(a.rgba[i] - b.rgba[i])));
+    return worst;
+}
+
+TEST(IlluminationUpdater, MovedStarIsSweptInTheBackgroundAndSwappedIn)
+{
+    ASSERT_TRUE(haveGlContext());
+    const Scene scene = sceneFromText(kScene);
+    SceneRenderer renderer(scene, testTableSource());
+    const HdrImage before = renderer.render(0).hdr;
+
+    Scene moved = scene;
+    moved.nebulae[0].stars[0].offsetPc = {2.0, -1.5, 1.0};
+    NebulaNode& node = const_cast<NebulaNode&>(renderer.built().nebulae[0]);
+    IlluminationUpdater updater(node, reflectionOptics(scene.nebulae[0]),
+                                illuminatingStars(scene.nebulae[0]), scene.nebulae[0].sizePc,
+                                preferredVolumeTextureFormat(), testTableSource());
+    EXPECT_TRUE(updater.request(reflectionOptics(moved.nebulae[0]),
+                                illuminatingStars(moved.nebulae[0])));
+    // Until poll() swaps it in, frames draw the old light (nothing waits for the sweep).
+    EXPECT_EQ(maxDifference(renderer.render(0).hdr, before), 0.0);
+    updater.finish();
+    EXPECT_FALSE(updater.busy());
+    const HdrImage after = renderer.render(0).hdr;
+    EXPECT_GT(maxDifference(after, before), 1e-3);  // the star really moved
+
+    const HdrImage fresh = SceneRenderer(moved, testTableSource()).render(0).hdr;
+    // The same sweep, textures and uniforms as a scene built with the star there: exact.
+    EXPECT_EQ(maxDifference(after, fresh), 0.0);
+}
+
+TEST(IlluminationUpdater, LuminosityAndDustChangesReachTheImage)
+{
+    ASSERT_TRUE(haveGlContext());
+    const Scene scene = sceneFromText(kScene);
+    SceneRenderer renderer(scene, testTableSource());
+    NebulaNode& node = const_cast<NebulaNode&>(renderer.built().nebulae[0]);
+    IlluminationUpdater updater(node, reflectionOptics(scene.nebulae[0]),
+                                illuminatingStars(scene.nebulae[0]), scene.nebulae[0].sizePc,
+                                preferredVolumeTextureFormat(), testTableSource());
+
+    Scene brighter = scene;
+    brighter.nebulae[0].stars[0].luminosityLsun *= 4.0;
+    // No sweep for a luminosity: applied at once.
+    EXPECT_FALSE(updater.request(reflectionOptics(brighter.nebulae[0]),
+                                 illuminatingStars(brighter.nebulae[0])));
+    EXPECT_EQ(maxDifference(renderer.render(0).hdr,
+                            SceneRenderer(brighter, testTableSource()).render(0).hdr),
+              0.0);
+
+    // Albedo and R_V: a new sweep and new tables; two requests in a row keep only the last.
+    Scene dusty = brighter;
+    dusty.nebulae[0].dust.albedo = 0.45;
+    EXPECT_TRUE(updater.request(reflectionOptics(dusty.nebulae[0]),
+                                illuminatingStars(dusty.nebulae[0])));
+    dusty.nebulae[0].dust.R_V = 5.0;
+    EXPECT_TRUE(updater.request(reflectionOptics(dusty.nebulae[0]),
+                                illuminatingStars(dusty.nebulae[0])));
+    updater.finish();
+    EXPECT_EQ(maxDifference(renderer.render(0).hdr,
+                            SceneRenderer(dusty, testTableSource()).render(0).hdr),
+              0.0);
+}
+
+}  // namespace
+}  // namespace nebula::test
