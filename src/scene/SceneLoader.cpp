@@ -615,7 +615,8 @@ private:
         const bool equatorial = given("ra") || given("dec");
         const bool galactic = given("galactic_l_deg") || given("galactic_b_deg");
         if (!equatorial && !galactic) {
-            if (given("distance_pc")) {
+            // With `catalog`, distance_pc overrides the catalogue's distance (resolveNebula).
+            if (given("distance_pc") && !table.contains("catalog")) {
                 report(placeOf(*table.get("distance_pc")), joinPath(path, "distance_pc"),
                        "expected 'distance_pc' only with 'ra'/'dec' or "
                        "'galactic_l_deg'/'galactic_b_deg', got it without either");
@@ -682,9 +683,11 @@ private:
         const CatalogNebula* found =
             findInCatalog(root, table, "catalog", nebula.catalog, joinPath(path, "catalog"));
         if (!found) return;
-        nebula.position = found->positionPc();
+        CatalogNebula placed = *found;
+        if (nebula.sky.distancePc) placed.distancePc = *nebula.sky.distancePc;  // an override
+        nebula.position = placed.positionPc();
         // The cube's edge spans the major axis so that the whole nebula fits inside it.
-        if (!table.contains("size_pc")) nebula.sizePc = found->majorSizePc();
+        if (!table.contains("size_pc")) nebula.sizePc = placed.majorSizePc();
         if (!hasName) {
             nebula.name = found->name;
             _names.push_back({nebula.name, placeOf(*table.get("catalog")), index});

@@ -279,7 +279,10 @@ void addSkyKeys(KeyTable& t, SchemaSection section, SkyOf skyOf, const std::stri
             -90, 90);
     positive(add("distance_pc", SchemaType::Number, "pc",
                  "distance of the " + what +
-                     " from the Sun; required with `ra`/`dec` or the galactic pair",
+                     " from the Sun; required with `ra`/`dec` or the galactic pair" +
+                     (section == SchemaSection::Nebula
+                          ? "; with `catalog`, replaces the catalogue's distance"
+                          : ""),
                  &SkyPlacement::distancePc),
              1e6);
 }
@@ -438,7 +441,8 @@ std::vector<SchemaKey> makeKeys() {
     SchemaKey& catalog = t.add(&NebulaSettings::catalog, "catalog", T::String, "",
           "place the nebula as the nebula catalogue ([catalogs]) says, by any of its ids "
           "(\"M42\", \"NGC 1976\", \"Orion Nebula\"): position from its RA/Dec and "
-          "distance, `size_pc` (unless given) from its major angular size");
+          "distance (or `distance_pc`, which overrides the catalogue's), `size_pc` (unless "
+          "given) from its major angular size");
     catalog.nonEmpty = true;
     catalog.noDefault = true;
     catalog.defaultValue.reset();

@@ -2,6 +2,7 @@
 // optics_model, band_exposure and data, read into the structs and refused when wrong.
 
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 #include "scene/NebulaOptics.h"
 #include "scene/SceneLoader.h"
@@ -95,6 +96,29 @@ TEST(ReflectionKeys, RefusesWrongValuesWithTheirPlace)
         EXPECT_NE(firstError(r).find(c.fragment), std::string::npos)
             << c.body << "\n got: " << firstError(r);
     }
+}
+
+}  // namespace
+}  // namespace nebula
+
+namespace nebula {
+namespace {
+
+TEST(CatalogPlacement, DistanceOverridesTheCataloguesDistance)
+{
+    // M42 at 414 pc in catalogs/nebulae.csv; at 389 pc (an older estimate) along the same line.
+    const std::string base = std::string("[catalogs]\nnebulae = \"") + NEBULA_TESTS_DIR +
+                             "/../catalogs/nebulae.csv\"\n[camera]\n[[nebula]]\ncatalog = \"M42\"\n";
+    const SceneLoadResult atCatalogue = loadSceneString(base, "m42.toml");
+    const SceneLoadResult nearer = loadSceneString(base + "distance_pc = 389.0\n", "m42.toml");
+    ASSERT_TRUE(atCatalogue.errors.empty()) << atCatalogue.errors[0].format();
+    ASSERT_TRUE(nearer.errors.empty()) << nearer.errors[0].format();
+    const NebulaSettings& a = atCatalogue.scene.nebulae[0];
+    const NebulaSettings& b = nearer.scene.nebulae[0];
+    EXPECT_NEAR(glm::length(a.position), 414.0, 1e-6);
+    EXPECT_NEAR(glm::length(b.position), 389.0, 1e-6);
+    EXPECT_NEAR(glm::dot(a.position / 414.0, b.position / 389.0), 1.0, 1e-12);  // same direction
+    EXPECT_NEAR(b.sizePc / a.sizePc, 389.0 / 414.0, 1e-9);  // same angular size
 }
 
 }  // namespace
