@@ -5,6 +5,7 @@
 #include <glm/geometric.hpp>
 #include <sstream>
 
+#include "scene/NebulaOptics.h"
 #include "scene/SceneLoader.h"
 #include "scene/SceneText.h"
 
@@ -64,10 +65,25 @@ std::string describeScene(const Scene& scene) {
     out << "nebulae: " << scene.nebulae.size() << "\n";
     for (const NebulaSettings& n : scene.nebulae) {
         out << "  " << (n.name.empty() ? std::string("(unnamed)") : escapeForMessage(n.name, 80))
-            << ": position " << plain(n.position) << " pc, size " << plain(n.sizePc)
-            << " pc, generator seed " << n.generator.seed << " resolution "
-            << n.generator.resolution << "^3, density_scale " << plain(n.optics.densityScale)
+            << ": position " << plain(n.position) << " pc, size " << plain(n.sizePc) << " pc, ";
+        if (!n.dataFile.empty())
+            out << "data " << escapeForMessage(n.dataFile, 120);
+        else
+            out << "generator seed " << n.generator.seed << " resolution "
+                << n.generator.resolution << "^3";
+        if (n.opticsModel == OpticsModel::EmissionAbsorption) {
+            out << ", emission_absorption, density_scale " << plain(n.optics.densityScale) << "\n";
+            continue;
+        }
+        out << ", reflection_emission: density_scale " << plain(n.dust.densityScale)
+            << ", albedo " << plain(n.dust.albedo) << ", g "
+            << (n.dust.gPerBand ? plain(*n.dust.gPerBand) : plain(n.dust.g)) << ", R_V "
+            << plain(n.dust.R_V) << (n.dust.multipleScattering ? ", multiple scattering" : "")
             << "\n";
+        for (const NebulaStarSettings& star : effectiveIlluminatingStars(n))
+            out << "    lit by " << (star.name.empty() ? std::string("a star") : escapeForMessage(star.name, 80))
+                << ": " << plain(star.temperatureK) << " K, " << plain(star.luminosityLsun)
+                << " L_sun, offset " << plain(star.offsetPc) << " pc\n";
     }
     return out.str();
 }
