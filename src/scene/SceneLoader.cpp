@@ -662,6 +662,32 @@ private:
         if (const toml::table* camera = root["camera"].as_table()) resolveCamera(root, *camera);
     }
 
+    // Tables of the other optics model would be silently ignored: refuse them instead.
+    void checkOpticsTables(const toml::table& table, const std::string& path, OpticsModel model) {
+        const bool reflection = model == OpticsModel::ReflectionEmission;
+        const char* const others[] = {"optics"};
+        const char* const reflectionOnly[] = {"dust", "emission", "star"};
+        auto refuse = [&](const char* key, const char* header) {
+            const toml::node* node = table.get(key);
+            if (!node) return;
+            report(placeOf(*node), joinPath(path, key),
+                   std::string("expected no ") + header + " with optics_model = \"" +
+                       opticsModelName(model) + "\" (it belongs to \"" +
+                       (reflection ? "emission_absorption" : "reflection_emission") +
+                       "\"), got one" +
+                       (reflection ? "; the reflection model reads [nebula.dust], "
+                                     "[nebula.emission] and [[nebula.star]]"
+                                   : "; set optics_model = \"reflection_emission\" to use it"));
+        };
+        if (reflection) {
+            for (const char* key : others) refuse(key, "[nebula.optics]");
+        } else {
+            for (const char* key : reflectionOnly)
+                refuse(key, std::string(key) == "star" ? "[[nebula.star]]"
+                            : std::string(key) == "dust" ? "[nebula.dust]" : "[nebula.emission]");
+        }
+    }
+
     void resolveNebula(const toml::table& root, const toml::table& table, size_t index) {
         NebulaSettings& nebula = _result.scene.nebulae[index];
         const std::string path = "nebula[" + std::to_string(index) + "]";
@@ -669,6 +695,8 @@ private:
         const bool hasCatalog = table.contains("catalog");
         if (!hasName && !hasCatalog)
             report(placeOf(table), path, "missing required key 'name' in [[nebula]]");
+
+        checkOpticsTables(table, path, nebula.opticsModel);
 
         glm::dvec3 position{0.0};
         bool onSky = false;

@@ -792,8 +792,12 @@ std::string minimalSceneExample() {
            "seed = 7\n"
            "resolution = 64\n"
            "\n"
-           "[nebula.optics]\n"
-           "density_scale = 6.0\n";
+           "[nebula.dust]\n"
+           "density_scale = 6.0\n"
+           "\n"
+           "[[nebula.star]]\n"
+           "temperature_k = 25000.0\n"
+           "luminosity_lsun = 20000.0\n";
 }
 
 }  // namespace nebula

@@ -123,3 +123,28 @@ TEST(CatalogPlacement, DistanceOverridesTheCataloguesDistance)
 
 }  // namespace
 }  // namespace nebula
+
+namespace nebula {
+namespace {
+
+TEST(ReflectionKeys, TablesOfTheOtherModelAreRefused)
+{
+    const SceneLoadResult a = loadSceneString(
+        "[camera]\n[[nebula]]\nname = \"n\"\n[nebula.optics]\ndensity_scale = 2.0\n", "m.toml");
+    ASSERT_EQ(a.errors.size(), 1u);
+    EXPECT_NE(a.errors[0].format().find("m.toml:4:1: nebula[0].optics: expected no [nebula.optics] "
+                                        "with optics_model = \"reflection_emission\""),
+              std::string::npos)
+        << a.errors[0].format();
+    const SceneLoadResult b = loadSceneString(
+        "[camera]\n[[nebula]]\nname = \"n\"\noptics_model = \"emission_absorption\"\n"
+        "[[nebula.star]]\n", "m.toml");
+    ASSERT_EQ(b.errors.size(), 1u);
+    EXPECT_NE(b.errors[0].format().find("expected no [[nebula.star]] with optics_model = "
+                                        "\"emission_absorption\""),
+              std::string::npos)
+        << b.errors[0].format();
+}
+
+}  // namespace
+}  // namespace nebula

@@ -168,7 +168,7 @@ TEST(SceneLoaderGood, DescribeSceneSummarisesTheScene) {
     EXPECT_NE(text.find("24 frames, orbit 90 deg"), std::string::npos) << text;
     EXPECT_NE(text.find("nebulae: 2"), std::string::npos) << text;
     EXPECT_NE(text.find("orion: position (3, 4, 5) pc, size 12.5 pc, generator seed 42 "
-                        "resolution 64^3, density_scale 8"),
+                        "resolution 64^3, emission_absorption, density_scale 8"),
               std::string::npos)
         << text;
     EXPECT_NE(text.find("rosette:"), std::string::npos) << text;

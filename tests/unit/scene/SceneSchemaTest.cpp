@@ -28,10 +28,12 @@ std::string requiredStarKeysExcept(const std::string& except) {
     return text;
 }
 
-// A scene file with the schema's own default for every key (and a name, which has none).
+// A scene file with the schema's own default for every key (and a name, which has none). The
+// [nebula.optics] table belongs to the other optics model than the default and is left out.
 std::string sceneOfDefaults() {
     std::string text;
     for (const SchemaSectionInfo& info : sceneSchemaSections()) {
+        if (info.section == SchemaSection::Optics) continue;
         text += headerLine(info.section);
         if (info.section == SchemaSection::Nebula) text += "name = \"defaults\"\n";
         if (info.section == SchemaSection::Star) text += requiredStarKeysExcept("");
@@ -97,6 +99,8 @@ TEST(SceneSchema, EveryKeyRefusesAWrongType) {
             section == SchemaSection::Emission || section == SchemaSection::NebulaStar) {
             text += "[[nebula]]\n";
             if (key.name != "name" || section != SchemaSection::Nebula) text += "name = \"n\"\n";
+            // [nebula.optics] is read only with the emission-absorption model.
+            if (section == SchemaSection::Optics) text += "optics_model = \"emission_absorption\"\n";
             keyPath = "nebula[0]." +
                       std::string(section == SchemaSection::Nebula ? ""
                                   : section == SchemaSection::NebulaStar
