@@ -13,6 +13,7 @@
 #include <sstream>
 #include <vector>
 
+#include "app/CommandLine.h"
 #include "app/Commands.h"
 #include "app/ExitCodes.h"
 #include "app/ImageWriter.h"
@@ -65,30 +66,6 @@ std::string describeHii(const GenOptions& o)
     return s.str();
 }
 
-// The command line as typed (shell-quoted where needed), for the file's command_line attribute.
-std::string commandLine()
-{
-    std::ifstream in("/proc/self/cmdline", std::ios::binary);
-    std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    std::string line, arg;
-    auto flush = [&] {
-        const bool plain = !arg.empty() && arg.find_first_not_of(
-            "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-+=./,:@%") == std::string::npos;
-        std::string quoted = plain ? arg : "'";
-        if (!plain) {
-            for (char c : arg) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-            quoted += "'";
-        }
-        line += (line.empty() ? "" : " ") + quoted;
-        arg.clear();
-    };
-    for (char c : all) {
-        if (c == '\0') flush();
-        else arg += c;
-    }
-    if (!arg.empty()) flush();
-    return line;
-}
 
 double secondsSince(std::chrono::steady_clock::time_point start)
 {
@@ -133,7 +110,7 @@ void runHii(const GenOptions& options)
     NebulaFileMetadata metadata;
     metadata.creator = std::string("nebula ") + NEBULA_VERSION;
     metadata.description = describeHii(options);
-    metadata.commandLine = commandLine();
+    metadata.commandLine = currentCommandLine();
     metadata.timesMyr = times;
     NebulaFileWriter writer(options.out, metadata, options.timeSteps);
     size_t levels = 0;

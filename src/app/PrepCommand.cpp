@@ -10,6 +10,7 @@
 #include <memory>
 #include <sstream>
 
+#include "app/CommandLine.h"
 #include "app/Commands.h"
 #include "app/ExitCodes.h"
 #include "app/ImageWriter.h"
@@ -49,30 +50,6 @@ std::array<T, 3> parseTriple(const std::string& text, const char* option)
     return values;
 }
 
-// The command line as typed (shell-quoted where needed), for the file's provenance.
-std::string commandLine()
-{
-    std::ifstream in("/proc/self/cmdline", std::ios::binary);
-    std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    std::string line, arg;
-    auto flush = [&] {
-        const bool plain = !arg.empty() && arg.find_first_not_of(
-            "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-+=./,:@%") == std::string::npos;
-        std::string quoted = plain ? arg : "'";
-        if (!plain) {
-            for (char c : arg) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-            quoted += "'";
-        }
-        line += (line.empty() ? "" : " ") + quoted;
-        arg.clear();
-    };
-    for (char c : all) {
-        if (c == '\0') flush();
-        else arg += c;
-    }
-    if (!arg.empty()) flush();
-    return line;
-}
 
 std::string absolutePath(const std::string& path)
 {
@@ -227,7 +204,7 @@ int runPrep(PrepOptions options)
 
         NebulaFileMetadata metadata;
         metadata.creator = std::string("nebula ") + NEBULA_VERSION;
-        metadata.commandLine = commandLine();
+        metadata.commandLine = currentCommandLine();
         metadata.source = reader.describeSource();
         std::unique_ptr<NebulaFileWriter> writer;
         PrepReport report;

@@ -1,5 +1,7 @@
 #include "data/NebulaGenerator.h"
 
+#include "data/ParallelFor.h"
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -22,21 +24,6 @@ namespace {
 // Independent noise streams of one seed; the numbers only need to differ.
 enum Stream : uint32_t { Warp = 1, Dust, Lanes, ShellShape, CavityShape, EnvelopeShape, CloudSide };
 
-// Runs body(i) for i in [0, count) on all cores. Every i must write only its own outputs, so
-// the result cannot depend on the number of threads or on their timing.
-template <class Body>
-void parallelFor(int count, Body body)
-{
-    std::atomic<int> next{0};
-    auto work = [&]() {
-        for (int i = next++; i < count; i = next++) body(i);
-    };
-    const int threadCount = int(std::clamp(std::thread::hardware_concurrency(), 1u, 16u));
-    std::vector<std::thread> threads;
-    for (int t = 1; t < std::min(threadCount, count); ++t) threads.emplace_back(work);
-    work();
-    for (std::thread& t : threads) t.join();
-}
 
 // Large-scale shapes, as functions of direction, normalised to unit rms (fbm's rms is ~0.17)
 // so that amplitudes in the generator read directly as fractions of a radius.
@@ -53,7 +40,7 @@ ShapeMap buildShapeMap(uint32_t seed)
     const Fbm fields[ShapeCount] = {
         Fbm(deriveSeed(seed, ShellShape), low), Fbm(deriveSeed(seed, CavityShape), low),
         Fbm(deriveSeed(seed, EnvelopeShape), low), Fbm(deriveSeed(seed, CloudSide), veryLow)};
-    parallelFor(map.nodeCount(), [&](int k) {
+    parallelForEach(map.nodeCount(), [&](int k) {
         const glm::vec3 d = glm::normalize(map.direction(k));
         for (int f = 0; f < ShapeCount; ++f) map.node(k)[f] = toUnit * fields[f](d);
     });
@@ -191,7 +178,7 @@ FrontMap buildFrontMap(const GeneratorParams& params, const ShapeMap& shapes)
     // Steps of 1/128 resolve the band-limited density (4 steps per shortest wavelength); the
     // crossing is interpolated within a step so the front moves smoothly between rays.
     const double step = 1.0 / 128.0, rMax = 0.5;
-    parallelFor(map.nodeCount(), [&](int k) {
+    parallelForEach(map.nodeCount(), [&](int k) {
         const glm::vec3 d = glm::normalize(map.direction(k));
         double used = 0.0, r = 0.0, frontR = rMax;
         for (; r < rMax; r += step) {
@@ -262,7 +249,7 @@ NebulaVolume generateNebula(const GeneratorParams& params)
     // The front's soft edge: fixed in cube units where voxels resolve it, widened to about a
     // voxel on coarse grids, where a sharper step would alias (as a box filter would blur it).
     const double edge = std::max(0.006, 1.0 / n);
-    parallelFor(n, [&](int z) {
+    parallelForEach(n, [&](int z) {
         for (int y = 0; y < n; ++y) {
             for (int x = 0; x < n; ++x) {
                 const glm::vec3 p((x + 0.5f) / n, (y + 0.5f) / n, (z + 0.5f) / n);

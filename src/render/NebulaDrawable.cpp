@@ -40,6 +40,21 @@ void interleave(const VolumeLevel& level, Texel* texels, Convert convert)
     }
 }
 
+// Linear filtering, clamp to edge (what the CPU references mirror), no mipmaps.
+osg::ref_ptr<osg::Texture3D> volumeTextureOf(osg::ref_ptr<osg::Image> image)
+{
+    osg::ref_ptr<osg::Texture3D> texture = new osg::Texture3D(image.get());
+    texture->setFilter(osg::Texture::MIN_FILTER, osg::Texture::LINEAR);
+    texture->setFilter(osg::Texture::MAG_FILTER, osg::Texture::LINEAR);
+    texture->setWrap(osg::Texture::WRAP_S, osg::Texture::CLAMP_TO_EDGE);
+    texture->setWrap(osg::Texture::WRAP_T, osg::Texture::CLAMP_TO_EDGE);
+    texture->setWrap(osg::Texture::WRAP_R, osg::Texture::CLAMP_TO_EDGE);
+    texture->setResizeNonPowerOfTwoHint(false);
+    // The CPU copy is needed again only if the context is lost; keep memory bounded.
+    texture->setUnRefImageDataAfterApply(true);
+    return texture;
+}
+
 }  // namespace
 
 VolumeTextureFormat preferredVolumeTextureFormat()
@@ -66,16 +81,7 @@ osg::ref_ptr<osg::Texture3D> makeVolumeTexture(const VolumeLevel& level, VolumeT
                    [](float v) { return halfBitsToFloat(floatToHalfBits(v)); });
     }
 
-    osg::ref_ptr<osg::Texture3D> texture = new osg::Texture3D(image.get());
-    texture->setFilter(osg::Texture::MIN_FILTER, osg::Texture::LINEAR);
-    texture->setFilter(osg::Texture::MAG_FILTER, osg::Texture::LINEAR);
-    texture->setWrap(osg::Texture::WRAP_S, osg::Texture::CLAMP_TO_EDGE);
-    texture->setWrap(osg::Texture::WRAP_T, osg::Texture::CLAMP_TO_EDGE);
-    texture->setWrap(osg::Texture::WRAP_R, osg::Texture::CLAMP_TO_EDGE);
-    texture->setResizeNonPowerOfTwoHint(false);
-    // The CPU copy is needed again only if the context is lost; keep memory bounded.
-    texture->setUnRefImageDataAfterApply(true);
-    return texture;
+    return volumeTextureOf(image);
 }
 
 osg::ref_ptr<osg::Texture3D> makeTexture3D(int nx, int ny, int nz, int channels,
@@ -99,15 +105,7 @@ osg::ref_ptr<osg::Texture3D> makeTexture3D(int nx, int ny, int nz, int channels,
     }
     // RGB rows of odd widths are not 4-byte aligned.
     image->setPacking(1);
-    osg::ref_ptr<osg::Texture3D> texture = new osg::Texture3D(image.get());
-    texture->setFilter(osg::Texture::MIN_FILTER, osg::Texture::LINEAR);
-    texture->setFilter(osg::Texture::MAG_FILTER, osg::Texture::LINEAR);
-    texture->setWrap(osg::Texture::WRAP_S, osg::Texture::CLAMP_TO_EDGE);
-    texture->setWrap(osg::Texture::WRAP_T, osg::Texture::CLAMP_TO_EDGE);
-    texture->setWrap(osg::Texture::WRAP_R, osg::Texture::CLAMP_TO_EDGE);
-    texture->setResizeNonPowerOfTwoHint(false);
-    texture->setUnRefImageDataAfterApply(true);
-    return texture;
+    return volumeTextureOf(image);
 }
 
 NebulaDrawable::NebulaDrawable(const VolumeLevel& level, VolumeTextureFormat format,

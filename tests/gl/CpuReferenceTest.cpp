@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "GlTestSupport.h"
+#include "ReflectionTestSupport.h"
 #include "app/SceneRenderer.h"
 #include "physics/reference_integrator.h"
 #include "scene/CameraPath.h"
@@ -36,14 +37,7 @@ HdrImage cpuReference(const SceneRenderer& renderer, int stepsPerUnit)
         volumes.push_back({halfSampler(renderer.built().nebulae[i].volume->finest()),
                            worldFromTexture(settings), settings.optics});
     }
-    const CameraPose pose = cameraPoseAtFrame(scene, 0);
-    PinholeCamera camera;
-    camera.eye = pose.eye;
-    camera.forward = pose.forward();
-    camera.up = pose.trueUp();
-    camera.fovYDegrees = scene.camera.fovDegrees;
-    camera.width = scene.render.width;
-    camera.height = scene.render.height;
+    const PinholeCamera camera = sceneCamera(scene);
     IntegratorOptions options;
     options.stepsPerUnit = stepsPerUnit;
     options.jitter = scene.render.jitter;
