@@ -8,8 +8,7 @@
 
 uniform sampler2D u_bandTable;      // Q_b(tau_cell,V, theta), RGB = bands R, V, B
 uniform float u_tauBins;            // rows of the table
-uniform bool u_tauLog;              // row spacing: log (true) or linear
-uniform float u_tauMin;             // tau of row 0 (log spacing: > 0)
+uniform float u_tauMin;             // tau of row 0 (log spacing, the default: > 0)
 uniform float u_tauSpan;            // log(tauMax / tauMin) or tauMax - tauMin
 uniform float u_densityScale;       // V-band scattering depth of one cube edge at density 1
 uniform vec3 u_relativeExtinction;  // A_b / A_V
@@ -29,10 +28,15 @@ uniform vec3 u_starLuminosity[4];   // their luminosity per band, L_sun
 const float kPi = 3.14159265358979;
 
 // Mirror of ScatteringTable::tauTexCoord: row centres at (i + 0.5) / n, clamped to the ends.
+// The spacing is a branch on a uniform that llvmpipe would evaluate both ways, so the log form
+// (every table the renderer makes) is written branch-free and the linear one only when asked.
 float tauTexCoord(float tau)
 {
-    float f = u_tauLog ? log(max(tau, 1e-30) / u_tauMin) / u_tauSpan
-                       : (tau - u_tauMin) / u_tauSpan;
+#ifdef NEBULA_LINEAR_TAU_ROWS
+    float f = (tau - u_tauMin) / u_tauSpan;
+#else
+    float f = (log2(max(tau, 1e-30)) - log2(u_tauMin)) * (0.69314718 / u_tauSpan);
+#endif
     return (clamp(f, 0.0, 1.0) * (u_tauBins - 1.0) + 0.5) / u_tauBins;
 }
 
@@ -44,10 +48,10 @@ vec3 scatteredStarLight(float tauV, vec3 starTex, vec3 luminosity, vec3 p, vec3 
     vec3 fromStar = p - starTex;
     float rTex = length(fromStar);
     float rPc = max(rTex * u_sizePc, rMinPc);
-    vec3 transmitted = exp(-tauV * u_relativeExtinction);
-    vec3 illumination = luminosity * transmitted / (4.0 * kPi * rPc * rPc);
+    vec3 transmitted = exp2(tauV * (-1.44269504 * u_relativeExtinction));
+    vec3 illumination = luminosity * transmitted * ((0.25 / kPi) / (rPc * rPc));
     // At the star itself the direction is undefined; 0 as in the CPU mirror.
-    float cosTheta = rTex > 0.0 ? dot(fromStar / rTex, toEye) : 0.0;
+    float cosTheta = rTex > 0.0 ? dot(fromStar, toEye) / rTex : 0.0;
     float thetaCoord = acos(clamp(cosTheta, -1.0, 1.0)) / kPi;
     vec3 q = texture(u_bandTable, vec2(thetaCoord, tauRow)).rgb;
     return illumination * q * sigmaSct;

@@ -31,7 +31,8 @@ osg::ref_ptr<NebulaDrawable> makeReflectionImpostor(const NebulaNode& node,
     const ScatteringTable* perBand[3] = {node.tables[0].get(), node.tables[1].get(),
                                          node.tables[2].get()};
     osg::ref_ptr<ReflectionNebulaDrawable> drawable =
-        new ReflectionNebulaDrawable(level, transmittance, format, shaders);
+        new ReflectionNebulaDrawable(level, transmittance, format, shaders,
+                                     perBand[0]->params.tauSpacing);
     drawable->setMedium(optics, *perBand[0], makeBandScatteringTable(perBand, relativeExtinction),
                         settings.sizePc, stars);
     return drawable;

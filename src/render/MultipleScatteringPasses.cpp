@@ -26,10 +26,11 @@ DensityGridView densityView(const VolumeLevel& level)
 class DifferenceDrawable : public NebulaDrawable {
 public:
     DifferenceDrawable(const VolumeLevel& level, const std::vector<StarTransmittanceField>& transmittance,
-                       int finerResolution, VolumeTextureFormat format, const ShaderLibrary& shaders)
+                       int finerResolution, VolumeTextureFormat format, const ShaderLibrary& shaders,
+                       TauSpacing tauSpacing)
         : NebulaDrawable(makeReflectionVolumeTexture(level, transmittance, format), 1.0,
                          reflectionProgram(shaders, "nebula_ms_difference",
-                                           int(transmittance.size()))),
+                                           int(transmittance.size()), tauSpacing)),
           _resolution(level.resolution())
     {
         osg::StateSet* state = getOrCreateStateSet();
@@ -148,7 +149,7 @@ int attachMultipleScattering(BuiltScene& built, const Scene& scene, int renderWi
                                      std::max(1, (renderHeight + scale - 1) / scale));
             osg::ref_ptr<DifferenceDrawable> difference = new DifferenceDrawable(
                 pyramid[k], transmittance[k], pyramid[k - 1].resolution(),
-                format, shaders);
+                format, shaders, perBand[0]->params.tauSpacing);
             difference->setName(settings.name + " multiple scattering " + std::to_string(k));
             difference->setMedium(optics, *perBand[0], bandTable.get(), settings.sizePc, stars);
             RayCastQuality quality;

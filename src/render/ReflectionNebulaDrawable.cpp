@@ -13,13 +13,16 @@
 namespace nebula {
 
 osg::ref_ptr<osg::Program> reflectionProgram(const ShaderLibrary& shaders, const std::string& name,
-                                             int starCount)
+                                             int starCount, TauSpacing tauSpacing)
 {
     if (starCount < 0 || starCount > kMaxIlluminatingStars)
         throw std::invalid_argument("a nebula has at most 4 illuminating stars");
-    return shaders.program(name + "_" + std::to_string(starCount) + "_stars",
+    const bool linear = tauSpacing == TauSpacing::Linear;
+    return shaders.program(name + "_" + std::to_string(starCount) + "_stars" +
+                               (linear ? "_linear_tau" : ""),
                            "nebula_raycast.vert.glsl", name + ".frag.glsl",
-                           "#define NEBULA_STAR_COUNT " + std::to_string(starCount) + "\n");
+                           "#define NEBULA_STAR_COUNT " + std::to_string(starCount) + "\n" +
+                               (linear ? "#define NEBULA_LINEAR_TAU_ROWS 1\n" : ""));
 }
 
 const GridF& oiiiChannel(const VolumeLevel& level)
@@ -101,7 +104,6 @@ void applyReflectionUniforms(osg::StateSet& state, const ReflectionEmissionOptic
     const ScatteringTableParams& p = axes.params;
     const bool logSpacing = p.tauSpacing == TauSpacing::Log;
     setFloat("u_tauBins", p.tauBins);
-    state.getOrCreateUniform("u_tauLog", osg::Uniform::BOOL)->set(logSpacing);
     setFloat("u_tauMin", p.tauMin);
     setFloat("u_tauSpan", logSpacing ? std::log(p.tauMax / p.tauMin) : p.tauMax - p.tauMin);
     setFloat("u_densityScale", optics.densityScale);
@@ -127,12 +129,14 @@ void applyReflectionUniforms(osg::StateSet& state, const ReflectionEmissionOptic
 
 ReflectionNebulaDrawable::ReflectionNebulaDrawable(
     const VolumeLevel& level, const std::vector<StarTransmittanceField>& transmittance,
-    VolumeTextureFormat format, const ShaderLibrary& shaders)
+    VolumeTextureFormat format, const ShaderLibrary& shaders, TauSpacing tauSpacing)
     : NebulaDrawable(makeReflectionVolumeTexture(level, transmittance, format),
                      occupiedRadius(level),
-                     reflectionProgram(shaders, "nebula_reflection", int(transmittance.size()))),
+                     reflectionProgram(shaders, "nebula_reflection", int(transmittance.size()),
+                                       tauSpacing)),
       _resolution(level.resolution()),
-      _starCount(transmittance.size())
+      _starCount(transmittance.size()),
+      _tauSpacing(tauSpacing)
 {
     osg::StateSet* state = getOrCreateStateSet();
     bindStarDepths(*state, transmittance, format);
@@ -150,6 +154,8 @@ void ReflectionNebulaDrawable::setMedium(const ReflectionEmissionOptics& optics,
 {
     if (stars.size() != _starCount)
         throw std::invalid_argument("setMedium: one transmittance volume per star expected");
+    if (axes.params.tauSpacing != _tauSpacing)
+        throw std::invalid_argument("setMedium: the table's tau spacing differs from the program's");
     osg::StateSet* state = getOrCreateStateSet();
     applyReflectionUniforms(*state, optics, axes, sizePc, stars);
     state->setTextureAttributeAndModes(kUnitBandTable, makeBandTableTexture(bandTable).get());

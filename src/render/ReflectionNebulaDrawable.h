@@ -32,8 +32,10 @@ const GridF& oiiiChannel(const VolumeLevel& level);
 
 // The program `name` (.frag.glsl, with the ray-cast vertex shader) compiled for starCount
 // illuminating stars (NEBULA_STAR_COUNT in shaders/common/reflection_source.glsl).
+// The table's tau spacing is compiled in too (NEBULA_LINEAR_TAU_ROWS); the renderer's own tables
+// are log-spaced.
 osg::ref_ptr<osg::Program> reflectionProgram(const ShaderLibrary& shaders, const std::string& name,
-                                             int starCount);
+                                             int starCount, TauSpacing tauSpacing = TauSpacing::Log);
 
 // RGBA: rho, e_Ha, e_O3 and tau of the first star (0 without stars), all at the level's
 // resolution; and RGB: tau of stars 1, 2, 3 (0 where there are fewer).
@@ -56,9 +58,11 @@ void applyReflectionUniforms(osg::StateSet& state, const ReflectionEmissionOptic
 class ReflectionNebulaDrawable : public NebulaDrawable {
 public:
     // transmittance[s] belongs to star s of setMedium's list, all at the level's resolution.
+    // tauSpacing: that of the scattering tables setMedium will be given.
     ReflectionNebulaDrawable(const VolumeLevel& level,
                              const std::vector<StarTransmittanceField>& transmittance,
-                             VolumeTextureFormat format, const ShaderLibrary& shaders);
+                             VolumeTextureFormat format, const ShaderLibrary& shaders,
+                             TauSpacing tauSpacing = TauSpacing::Log);
 
     // Optics, the table (axes of `axes`, values of `bandTable`), the cube's size and the stars.
     void setMedium(const ReflectionEmissionOptics& optics, const ScatteringTable& axes,
@@ -83,6 +87,7 @@ public:
 private:
     int _resolution;
     size_t _starCount;
+    TauSpacing _tauSpacing;
 };
 
 }  // namespace nebula

@@ -93,7 +93,8 @@ osg::ref_ptr<NebulaDrawable> makeReflectionNebula(NebulaNode& node, const Scene&
     }
     const BandScatteringTable bandTable = makeBandScatteringTable(perBand, relativeExtinction);
     osg::ref_ptr<ReflectionNebulaDrawable> drawable =
-        new ReflectionNebulaDrawable(level, node.transmittance, textureFormat, shaders);
+        new ReflectionNebulaDrawable(level, node.transmittance, textureFormat, shaders,
+                                     perBand[0]->params.tauSpacing);
     drawable->setMedium(optics, *perBand[0], bandTable, settings.sizePc, stars);
     return drawable;
 }
