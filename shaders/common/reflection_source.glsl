@@ -52,7 +52,8 @@ vec3 scatteredStarLight(float tauV, vec3 starTex, vec3 luminosity, vec3 p, vec3 
     vec3 illumination = luminosity * transmitted * ((0.25 / kPi) / (rPc * rPc));
     // At the star itself the direction is undefined; 0 as in the CPU mirror.
     float cosTheta = rTex > 0.0 ? dot(fromStar, toEye) / rTex : 0.0;
-    float thetaCoord = acos(clamp(cosTheta, -1.0, 1.0)) / kPi;
+    // Columns are uniform in sin(theta / 2) (reflection_optics.h: BandScatteringTable).
+    float thetaCoord = sqrt(max(0.5 - 0.5 * cosTheta, 0.0));
     vec3 q = texture(u_bandTable, vec2(thetaCoord, tauRow)).rgb;
     return illumination * q * sigmaSct;
 }

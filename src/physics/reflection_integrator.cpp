@@ -62,7 +62,8 @@ void validate(const ReflectionVolume& v, const ReflectionTables& t) {
                                     std::to_string(kMaxIlluminatingStars) + " stars");
     if (v.stars.size() != v.transmittance.size())
         throw std::invalid_argument("reflection integrator: one transmittance field per star");
-    if (t.band->tauBins != t.table->tauBins() || t.band->thetaBins != t.table->thetaBins())
+    if (t.band->tauBins != t.table->tauBins() ||
+        t.band->thetaBins != t.table->thetaBins() * kBandColumnsPerTableColumn)
         throw std::invalid_argument("reflection integrator: band table not made from table");
     const glm::dvec3 relExt = relativeExtinctionRgb(v.optics.R_V);
     for (int b = 0; b < 3; ++b) {

@@ -10,6 +10,16 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 }
 
+double bandThetaTexCoord(double cosTheta)
+{
+    return std::sqrt(std::max(0.0, 0.5 - 0.5 * cosTheta));
+}
+
+double bandColumnTheta(int column, int columns)
+{
+    return 2.0 * std::asin(std::min(1.0, (column + 0.5) / columns));
+}
+
 BandScatteringTable makeBandScatteringTable(const ScatteringTable& table,
                                             const glm::dvec3& relativeExtinction)
 {
@@ -31,11 +41,11 @@ BandScatteringTable makeBandScatteringTable(const ScatteringTable* tablePerBand[
     }
     BandScatteringTable band;
     band.tauBins = table.tauBins();
-    band.thetaBins = table.thetaBins();
+    band.thetaBins = table.thetaBins() * kBandColumnsPerTableColumn;
     band.relativeExtinction = relativeExtinction;
     band.albedo = table.params.albedo;
-    const int n = band.tauBins, m = band.thetaBins;
-    band.values.resize(size_t(n) * m * 3);
+    const int n = band.tauBins, m = table.thetaBins(), columns = band.thetaBins;
+    band.values.resize(size_t(n) * columns * 3);
     for (int b = 0; b < 3; ++b) {
         const ScatteringTable& t = *tablePerBand[b];
         band.g[b] = t.params.g;
@@ -61,16 +71,24 @@ BandScatteringTable makeBandScatteringTable(const ScatteringTable* tablePerBand[
                 break;
             }
         }
-        auto qRow = [&](int i, int j) { return qRows[size_t(i) * m + j]; };
+        // Q of row i at theta, linear between the Monte-Carlo column centres, clamped.
+        auto qAt = [&](int i, double theta) {
+            const double fc = std::clamp(theta * m / kPi - 0.5, 0.0, double(m - 1));
+            const int c0 = std::min(int(fc), m - 1), c1 = std::min(c0 + 1, m - 1);
+            const double w = fc - c0;
+            return (1.0 - w) * qRows[size_t(i) * m + c0] + w * qRows[size_t(i) * m + c1];
+        };
         for (int i = 0; i < n; ++i) {
             // Row coordinate of tau_i * A_b / A_V in the table, clamped to the end rows.
             const double fr = std::clamp(
                 t.tauTexCoord(t.tau[i] * relativeExtinction[b]) * n - 0.5, 0.0, double(n - 1));
             const int r0 = std::min(int(fr), n - 1), r1 = std::min(r0 + 1, n - 1);
             const double w = fr - r0;
-            for (int j = 0; j < m; ++j)
-                band.values[(size_t(i) * m + j) * 3 + b] =
-                    float((1.0 - w) * qRow(r0, j) + w * qRow(r1, j));
+            for (int j = 0; j < columns; ++j) {
+                const double theta = bandColumnTheta(j, columns);
+                band.values[(size_t(i) * columns + j) * 3 + b] =
+                    float((1.0 - w) * qAt(r0, theta) + w * qAt(r1, theta));
+            }
         }
     }
     return band;
@@ -81,7 +99,7 @@ glm::dvec3 lookupBandScattering(const BandScatteringTable& bandTable, const Scat
 {
     const int n = bandTable.tauBins, m = bandTable.thetaBins;
     const double fr = std::clamp(table.tauTexCoord(tauCellV) * n - 0.5, 0.0, double(n - 1));
-    const double fc = std::clamp(table.thetaTexCoord(cosTheta) * m - 0.5, 0.0, double(m - 1));
+    const double fc = std::clamp(bandThetaTexCoord(cosTheta) * m - 0.5, 0.0, double(m - 1));
     const int r0 = std::min(int(fr), n - 1), r1 = std::min(r0 + 1, n - 1);
     const int c0 = std::min(int(fc), m - 1), c1 = std::min(c0 + 1, m - 1);
     const double wr = fr - r0, wc = fc - c0;

@@ -84,8 +84,12 @@ struct IlluminatingStar {
     glm::dvec3 luminosityRgb{0.0};  // Phi_b per band, L_sun (photometry.h starSpectrumRgb)
 };
 
-// Q_b on the Monte-Carlo table's grid, RGB interleaved, row-major: values[(i * thetaBins + j) *
-// 3 + b]. Same size and texture coordinates as the table itself (tauTexCoord, thetaTexCoord).
+// Q_b, RGB interleaved, row-major: values[(i * thetaBins + j) * 3 + b]. Rows are the
+// Monte-Carlo table's (tauTexCoord). Columns are uniform in u = sin(theta / 2) =
+// sqrt((1 - cos theta) / 2), column j at u = (j + 0.5) / thetaBins, twice as many as the table
+// has: near the forward peak of HG u ~ theta / 2, so the resolution is where the phase function
+// changes fastest, and the shader needs a sqrt where theta itself would need an acos per sample
+// (measured ~3 % of a frame on llvmpipe). Q between the table's own columns is linear in theta.
 struct BandScatteringTable {
     int tauBins = 0, thetaBins = 0;
     std::vector<float> values;
@@ -93,6 +97,13 @@ struct BandScatteringTable {
     double albedo = 0.0;                 // of the Monte-Carlo tables
     glm::dvec3 g{0.0};                   // of each band's table
 };
+
+constexpr int kBandColumnsPerTableColumn = 2;
+
+// The band table's column coordinate of a scattering angle, sqrt((1 - cos theta) / 2), and the
+// angle at the centre of column j of `columns`.
+double bandThetaTexCoord(double cosTheta);
+double bandColumnTheta(int column, int columns);
 
 BandScatteringTable makeBandScatteringTable(const ScatteringTable& table,
                                             const glm::dvec3& relativeExtinction);
@@ -102,7 +113,7 @@ BandScatteringTable makeBandScatteringTable(const ScatteringTable* tablePerBand[
                                             const glm::dvec3& relativeExtinction);
 
 // GL_LINEAR / CLAMP_TO_EDGE lookup of Q at (tau_cell,V, cos theta), as the shader samples it
-// (texture coordinates from the Monte-Carlo table's tauTexCoord and thetaTexCoord).
+// (texture coordinates from the Monte-Carlo table's tauTexCoord and bandThetaTexCoord).
 glm::dvec3 lookupBandScattering(const BandScatteringTable& bandTable, const ScatteringTable& table,
                                 double tauCellV, double cosTheta);
 

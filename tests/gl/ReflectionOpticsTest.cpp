@@ -157,12 +157,13 @@ TEST(ReflectionOptics, GlMatchesTheCpuMirrorOnTheUploadedVolume)
     ASSERT_GT(ref2, 0.0);
     const double relativeRmse = std::sqrt(diff2 / ref2);
     std::cout << "[ReflectionOptics] GL vs CPU mirror: relative RMSE " << relativeRmse << "\n";
-    // Same data, formulas, sample points and jitter; what differs is float vs double (acos of
-    // the phase angle, log of the table row, exp per segment) and, on GPUs, the filtering
-    // weights of the hardware (8-bit fractions on many). llvmpipe filters in float: 5e-4 is
-    // 10x what was measured there (5.0e-5); 2e-2 allows hardware filtering. A wrong angle,
-    // star, band or level is > 10 % (a sprite of an illuminating star left in: 16 %).
-    EXPECT_LT(relativeRmse, isLlvmpipe() ? 5e-4 : 2e-2);
+    // Same data, formulas, sample points and jitter; what differs is float vs double (the sqrt
+    // of the phase-angle coordinate, log of the table row, exp per segment) and, on GPUs, the
+    // filtering weights of the hardware (8-bit fractions on many). llvmpipe filters in float:
+    // 5e-5 is 10x what was measured there (4.8e-6; 5.0e-5 while the shader used acos); 2e-2
+    // allows hardware filtering. A wrong angle, star, band or level is > 10 % (a sprite of an
+    // illuminating star left in: 16 %).
+    EXPECT_LT(relativeRmse, isLlvmpipe() ? 5e-5 : 2e-2);
 }
 
 // Sum of HDR radiance per band over the image.
