@@ -19,6 +19,7 @@
 #include "app/EglContext.h"
 #include "app/ExitCodes.h"
 #include "app/SceneRenderer.h"
+#include "scene/SceneLoader.h"
 #include "physics/extinction.h"
 #include "physics/star_transmittance.h"
 
@@ -38,6 +39,9 @@ struct BenchOptions {
     std::string dumpVolume;  // raw float32 density, x fastest, for the VTK peer
     std::string optics = "single";  // single | multiple | emission-absorption
     bool timeIllumination = false;  // also time the star-transmittance sweep of the volume
+    std::string scene;              // a scene file instead of the generated bench nebula
+    double orbitDegPerFrame = 0.0;  // the camera orbits look_at by this much each frame
+    bool sizeGiven = false;
 };
 
 // The benchmark view: a 10 pc nebula at the origin seen from -y at 22 pc through a 30 degree
@@ -86,6 +90,7 @@ int runBench(const BenchOptions& options)
     if (options.size < 16 || options.size > 16384 || options.steps < 1 || options.steps > 4096 ||
         options.frames < 1 || options.warmup < 0 || options.height < 0 || options.height > 16384 ||
         (options.noNebula && !options.dumpVolume.empty()) ||
+        (!options.scene.empty() && (options.noNebula || !options.dumpVolume.empty())) ||
         (options.optics != "single" && options.optics != "multiple" &&
          options.optics != "emission-absorption")) {
         std::cerr << "nebula bench: need size 16..16384, steps 1..4096, frames >= 1, warmup >= 0, "
@@ -99,7 +104,20 @@ int runBench(const BenchOptions& options)
         return kExitInternal;
     }
     try {
-        const Scene scene = benchScene(options);
+        Scene scene = benchScene(options);
+        if (!options.scene.empty()) {
+            SceneLoadResult load = loadSceneFile(options.scene);
+            if (!load.ok()) throw InputError(load.errors.front().format());
+            scene = load.scene;
+            if (options.sizeGiven) {
+                scene.render.width = options.size;
+                scene.render.height = options.height > 0 ? options.height : options.size;
+            }
+        }
+        // Frame i of an orbit of orbitDegPerFrame a frame (frame 0 when standing still).
+        const int totalFrames = options.warmup + options.frames;
+        scene.animation.frames = totalFrames;
+        scene.animation.orbitDegrees = options.orbitDegPerFrame * totalFrames;
         using Clock = std::chrono::steady_clock;
         const auto setupStart = Clock::now();
         SceneRenderer renderer(scene);
@@ -117,16 +135,23 @@ int runBench(const BenchOptions& options)
         double firstFrame = 0.0;
         for (int i = 0; i < options.warmup + options.frames; ++i) {
             const auto start = Clock::now();
-            renderer.renderFrame(0);
+            renderer.renderFrame(options.orbitDegPerFrame != 0.0 ? i : 0);
             const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
             if (i == 0) firstFrame = ms;
             if (i >= options.warmup) times.push_back(ms);
         }
         std::printf("renderer: %s\n", context->description().c_str());
-        std::printf("workload: %d^3 volume, %dx%d, %d steps per edge, optics %s, %d frames after %d "
-                    "warm-up\n",
-                    options.resolution, scene.render.width, scene.render.height, options.steps,
-                    options.optics.c_str(), options.frames, options.warmup);
+        if (options.scene.empty())
+            std::printf("workload: %d^3 volume, %dx%d, %d steps per edge, optics %s, %d frames after "
+                        "%d warm-up\n",
+                        options.resolution, scene.render.width, scene.render.height, options.steps,
+                        options.optics.c_str(), options.frames, options.warmup);
+        else
+            std::printf("workload: %s, %zu nebulae, %dx%d, %d steps per edge, orbit %g deg/frame, "
+                        "%d frames after %d warm-up\n",
+                        options.scene.c_str(), scene.nebulae.size(), scene.render.width,
+                        scene.render.height, scene.render.steps, options.orbitDegPerFrame,
+                        options.frames, options.warmup);
         std::printf("setup_ms %.2f\n", setupMs);
         if (options.timeIllumination && !scene.nebulae.empty()) {
             // The sweep the renderer runs when a star or the dust changes (one star, 3 bands,
@@ -175,6 +200,12 @@ void addBenchCommand(CLI::App& app, int& exitCode)
         ->capture_default_str();
     cmd->add_option("--stars", options->stars, "Also draw every star of this catalogue");
     cmd->add_flag("--no-nebula", options->noNebula, "Leave the nebula out (time the stars alone)");
+    cmd->add_option("--scene", options->scene,
+                    "Time this scene file instead of the generated nebula (its own size unless "
+                    "--size is given)");
+    cmd->add_option("--orbit-deg", options->orbitDegPerFrame,
+                    "Orbit the camera about look_at by this many degrees every frame (0: still)")
+        ->capture_default_str();
     cmd->add_flag("--time-illumination", options->timeIllumination,
                   "Also time the illumination sweep of the volume for one star");
     cmd->add_option("--optics", options->optics,
@@ -183,7 +214,11 @@ void addBenchCommand(CLI::App& app, int& exitCode)
         ->capture_default_str();
     cmd->add_option("--dump-volume", options->dumpVolume,
                     "Also write the density as raw float32 (x fastest) for a peer renderer");
-    cmd->callback([options, &exitCode] { exitCode = runBench(*options); });
+    CLI::Option* sizeOption = cmd->get_option("--size");
+    cmd->callback([options, sizeOption, &exitCode] {
+        options->sizeGiven = sizeOption->count() > 0;
+        exitCode = runBench(*options);
+    });
 }
 
 }  // namespace nebula
