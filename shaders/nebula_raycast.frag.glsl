@@ -6,6 +6,7 @@
 #include "common/ray_box.glsl"
 #include "common/jitter.glsl"
 #include "common/compositing.glsl"
+#include "common/ray_segments.glsl"
 
 uniform sampler3D u_volume;       // r: density rho, g: emission e
 uniform vec3 u_cameraTex;         // eye in texture space, computed per draw in double precision
@@ -28,22 +29,17 @@ const int kMaxSegments = 7100;
 
 void main()
 {
-    vec3 dir = normalize(v_texPos - u_cameraTex);
-    vec2 span = intersectUnitBox(u_cameraTex, dir);
-    if (span.y <= span.x) discard;
-
-    // Empty-space skipping that changes no sample: segments wholly before the occupied sphere
-    // and those starting after it would add exactly nothing, so the loop runs over the
-    // segments between, on the same grid a_k = tEnter + k D as without skipping.
-    vec2 occupied = intersectCentredSphere(u_cameraTex, dir, u_occupiedRadius);
-    if (occupied.y <= max(occupied.x, span.x)) discard;
-    int firstSegment = max(0, int(floor((occupied.x - span.x) / u_stepLength)) - 1);
-    float stop = min(span.y, occupied.y);
-
-    float jitter = u_jitterEnabled ? pixelJitter(uvec2(gl_FragCoord.xy), u_jitterSeed) : 0.5;
+    RaySegments ray;
+    if (!beginRay(u_cameraTex, v_texPos, u_stepLength, u_occupiedRadius, u_jitterEnabled,
+                  u_jitterSeed, ray))
+        discard;
+    vec3 dir = ray.dir;
+    vec2 span = ray.span;
+    float stop = ray.stop;
+    float jitter = ray.jitter;
     vec3 radiance = vec3(0.0);
     vec3 transmittance = vec3(1.0);
-    for (int k = firstSegment; k < kMaxSegments; ++k) {
+    for (int k = ray.firstSegment; k < kMaxSegments; ++k) {
         // a_k = tEnter + k D, not a running sum, so float error does not drift along the ray.
         float start = span.x + float(k) * u_stepLength;
         if (start >= stop) break;

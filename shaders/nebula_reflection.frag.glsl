@@ -8,6 +8,7 @@
 #include "common/ray_box.glsl"
 #include "common/jitter.glsl"
 #include "common/compositing.glsl"
+#include "common/ray_segments.glsl"
 #include "common/reflection_source.glsl"
 
 uniform sampler3D u_volume;           // rho, e_Ha, e_O3, tau of star 0
@@ -38,19 +39,18 @@ const int kMaxSegments = 7100;
 
 void main()
 {
-    vec3 dir = normalize(v_texPos - u_cameraTex);
-    vec2 span = intersectUnitBox(u_cameraTex, dir);
-    if (span.y <= span.x) discard;
-    vec2 occupied = intersectCentredSphere(u_cameraTex, dir, u_occupiedRadius);
-    if (occupied.y <= max(occupied.x, span.x)) discard;
-    int firstSegment = max(0, int(floor((occupied.x - span.x) / u_stepLength)) - 1);
-    float stop = min(span.y, occupied.y);
-
-    float jitter = u_jitterEnabled ? pixelJitter(uvec2(gl_FragCoord.xy), u_jitterSeed) : 0.5;
+    RaySegments ray;
+    if (!beginRay(u_cameraTex, v_texPos, u_stepLength, u_occupiedRadius, u_jitterEnabled,
+                  u_jitterSeed, ray))
+        discard;
+    vec3 dir = ray.dir;
+    vec2 span = ray.span;
+    float stop = ray.stop;
+    float jitter = ray.jitter;
     vec3 toEye = -dir;
     vec3 radiance = vec3(0.0);
     vec3 transmittance = vec3(1.0);
-    for (int k = firstSegment; k < kMaxSegments; ++k) {
+    for (int k = ray.firstSegment; k < kMaxSegments; ++k) {
         float start = span.x + float(k) * u_stepLength;
         if (start >= stop) break;
         float len = min(u_stepLength, span.y - start);

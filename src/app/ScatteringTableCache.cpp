@@ -30,8 +30,8 @@ bool matches(const ScatteringTable& table, const ScatteringTableParams& wanted)
     return sameParameter(p.albedo, wanted.albedo) && sameParameter(p.g, wanted.g) &&
            p.tauBins == wanted.tauBins && p.thetaBins == wanted.thetaBins &&
            sameParameter(p.tauMin, wanted.tauMin) && sameParameter(p.tauMax, wanted.tauMax) &&
-           p.tauSpacing == wanted.tauSpacing && p.photonsPerTau <= wanted.photonsPerTau * 64 &&
-           p.photonsPerTau >= wanted.photonsPerTau && p.maxOrder == wanted.maxOrder;
+           p.tauSpacing == wanted.tauSpacing && p.photonsPerTau >= wanted.photonsPerTau &&
+           p.maxOrder == wanted.maxOrder;
 }
 
 }  // namespace

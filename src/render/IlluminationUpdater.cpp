@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "physics/extinction.h"
+#include "render/ReflectionMedium.h"
 
 namespace nebula {
 
@@ -51,16 +51,11 @@ bool IlluminationUpdater::request(const ReflectionEmissionOptics& optics,
     const Request& reference = _running.valid() ? (_queued ? *_queued : _runningRequest) : _current;
     if (sameDust(optics, reference.optics) && samePositions(stars, reference.stars) &&
         !_running.valid()) {
-        // Luminosity, colours, emission, exposure: uniforms only.
+        // Luminosity, colours, emission, exposure: uniforms only (the band table depends on the
+        // dust alone, which is unchanged).
         _current = next;
-        _drawable->setMedium(optics, *_node.tables[0],
-                             makeBandScatteringTable(
-                                 std::array<const ScatteringTable*, 3>{
-                                     _node.tables[0].get(), _node.tables[1].get(),
-                                     _node.tables[2].get()}
-                                     .data(),
-                                 relativeExtinctionRgb(optics.R_V)),
-                             _sizePc, stars);
+        applyReflectionUniforms(*_drawable->getOrCreateStateSet(), optics, *_node.tables[0],
+                                _sizePc, stars);
         return false;
     }
     if (_running.valid())
@@ -77,20 +72,9 @@ void IlluminationUpdater::start(const Request& request)
     auto tables = _tables;
     _running = std::async(std::launch::async, [volume, tables, request]() {
         Result result;
-        const VolumeLevel& level = volume->finest();
-        const DensityGridView view{level.density.nx(), level.density.ny(), level.density.nz(),
-                                   level.density.values().data()};
-        const glm::dvec3 relExt = relativeExtinctionRgb(request.optics.R_V);
-        for (const IlluminatingStar& star : request.stars)
-            result.transmittance.push_back(computeStarTransmittance(
-                view, star.positionTex, request.optics.densityScale, request.optics.albedo,
-                relExt));
-        for (int b = 0; b < 3; ++b) {
-            for (int c = 0; c < b && !result.tables[b]; ++c)
-                if (request.optics.g[c] == request.optics.g[b]) result.tables[b] = result.tables[c];
-            if (!result.tables[b])
-                result.tables[b] = tables(request.optics.albedo, request.optics.g[b], "");
-        }
+        result.transmittance = sweepStars(volume->finest(), request.stars, request.optics);
+        result.tables = fetchBandTables(request.optics, tables, "");
+        result.bandTable = bandTableOf(result.tables, request.optics.R_V);
         return result;
     });
 }
@@ -98,13 +82,10 @@ void IlluminationUpdater::start(const Request& request)
 void IlluminationUpdater::apply(const Request& request, Result result)
 {
     _node.transmittance = std::move(result.transmittance);
-    for (int b = 0; b < 3; ++b) _node.tables[b] = result.tables[b];
+    _node.tables = result.tables;
     _drawable->setIllumination(_node.volume->finest(), _node.transmittance, _format);
-    const ScatteringTable* perBand[3] = {_node.tables[0].get(), _node.tables[1].get(),
-                                         _node.tables[2].get()};
-    _drawable->setMedium(request.optics, *perBand[0],
-                         makeBandScatteringTable(perBand, relativeExtinctionRgb(request.optics.R_V)),
-                         _sizePc, request.stars);
+    _drawable->setMedium(request.optics, *_node.tables[0], result.bandTable, _sizePc,
+                         request.stars);
     _current = request;
 }
 

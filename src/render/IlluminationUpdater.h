@@ -9,7 +9,6 @@
 // Cost: one O(N^3) sweep per star on every core (128^3, one star: ~0.2-0.5 s on 2 cores, see
 // `nebula bench --time-illumination`) plus the upload of the new volume texture.
 
-#include <array>
 #include <future>
 #include <memory>
 #include <optional>
@@ -44,7 +43,8 @@ public:
 private:
     struct Result {
         std::vector<StarTransmittanceField> transmittance;
-        std::shared_ptr<const ScatteringTable> tables[3];
+        BandTables tables;
+        BandScatteringTable bandTable;  // made in the background too
     };
     struct Request {
         ReflectionEmissionOptics optics;

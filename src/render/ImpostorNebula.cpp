@@ -4,6 +4,7 @@
 
 #include "physics/extinction.h"
 #include "physics/reflection_optics.h"
+#include "render/ReflectionMedium.h"
 #include "render/ReflectionNebulaDrawable.h"
 #include "scene/NebulaOptics.h"
 
@@ -19,21 +20,11 @@ osg::ref_ptr<NebulaDrawable> makeReflectionImpostor(const NebulaNode& node,
 {
     // As SceneGraphBuilder's full drawable, on the coarse level; the tables are the node's.
     const ReflectionEmissionOptics optics = reflectionOptics(settings);
-    const glm::dvec3 relativeExtinction = relativeExtinctionRgb(optics.R_V);
     const std::vector<IlluminatingStar> stars = illuminatingStars(settings);
-    const GridF& d = level.density;
-    const DensityGridView density{d.nx(), d.ny(), d.nz(), d.values().data()};
-    std::vector<StarTransmittanceField> transmittance;
-    for (const IlluminatingStar& star : stars)
-        transmittance.push_back(computeStarTransmittance(density, star.positionTex,
-                                                         optics.densityScale, optics.albedo,
-                                                         relativeExtinction));
-    const ScatteringTable* perBand[3] = {node.tables[0].get(), node.tables[1].get(),
-                                         node.tables[2].get()};
     osg::ref_ptr<ReflectionNebulaDrawable> drawable =
-        new ReflectionNebulaDrawable(level, transmittance, format, shaders,
-                                     perBand[0]->params.tauSpacing);
-    drawable->setMedium(optics, *perBand[0], makeBandScatteringTable(perBand, relativeExtinction),
+        new ReflectionNebulaDrawable(level, sweepStars(level, stars, optics), format, shaders,
+                                     node.tables[0]->params.tauSpacing);
+    drawable->setMedium(optics, *node.tables[0], bandTableOf(node.tables, optics.R_V),
                         settings.sizePc, stars);
     return drawable;
 }

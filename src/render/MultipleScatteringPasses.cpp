@@ -7,6 +7,7 @@
 #include <osg/MatrixTransform>
 
 #include "physics/extinction.h"
+#include "render/ReflectionMedium.h"
 #include "render/ReflectionNebulaDrawable.h"
 #include "render/ShaderLibrary.h"
 #include "scene/NebulaOptics.h"
@@ -15,12 +16,6 @@
 namespace nebula {
 
 namespace {
-
-DensityGridView densityView(const VolumeLevel& level)
-{
-    const GridF& d = level.density;
-    return {d.nx(), d.ny(), d.nz(), d.values().data()};
-}
 
 // Ray casts level k with the cells of level k and of level k - 1 and writes the difference.
 class DifferenceDrawable : public NebulaDrawable {
@@ -126,20 +121,14 @@ int attachMultipleScattering(BuiltScene& built, const Scene& scene, int renderWi
         }
 
         const ReflectionEmissionOptics optics = reflectionOptics(settings);
-        const glm::dvec3 relativeExtinction = relativeExtinctionRgb(optics.R_V);
         const std::vector<IlluminatingStar> stars = illuminatingStars(settings);
-        const ScatteringTable* perBand[3] = {node.tables[0].get(), node.tables[1].get(),
-                                             node.tables[2].get()};
+        const ScatteringTable& axes = *node.tables[0];
         osg::ref_ptr<osg::Texture2D> bandTable =
-            makeBandTableTexture(makeBandScatteringTable(perBand, relativeExtinction));
+            makeBandTableTexture(bandTableOf(node.tables, optics.R_V));
 
         // Star transmittance at every coarse level used.
         std::vector<std::vector<StarTransmittanceField>> transmittance(levels + 1);
-        for (int k = 1; k <= levels; ++k)
-            for (const IlluminatingStar& star : stars)
-                transmittance[k].push_back(computeStarTransmittance(
-                    densityView(pyramid[k]), star.positionTex, optics.densityScale,
-                    optics.albedo, relativeExtinction));
+        for (int k = 1; k <= levels; ++k) transmittance[k] = sweepStars(pyramid[k], stars, optics);
 
         std::vector<osg::ref_ptr<osg::Texture2D>> images;
         for (int k = 1; k <= levels; ++k) {
@@ -149,9 +138,9 @@ int attachMultipleScattering(BuiltScene& built, const Scene& scene, int renderWi
                                      std::max(1, (renderHeight + scale - 1) / scale));
             osg::ref_ptr<DifferenceDrawable> difference = new DifferenceDrawable(
                 pyramid[k], transmittance[k], pyramid[k - 1].resolution(),
-                format, shaders, perBand[0]->params.tauSpacing);
+                format, shaders, axes.params.tauSpacing);
             difference->setName(settings.name + " multiple scattering " + std::to_string(k));
-            difference->setMedium(optics, *perBand[0], bandTable.get(), settings.sizePc, stars);
+            difference->setMedium(optics, axes, bandTable.get(), settings.sizePc, stars);
             RayCastQuality quality;
             quality.steps = std::max(1, scene.render.steps >> k);
             quality.jitter = scene.render.jitter;

@@ -11,6 +11,7 @@
 #include "data/NebulaFile.h"
 #include "data/NebulaGenerator.h"
 #include "physics/extinction.h"
+#include "render/ReflectionMedium.h"
 #include "render/ReflectionNebulaDrawable.h"
 #include "scene/NebulaOptics.h"
 #include "data/StarCatalog.h"
@@ -55,12 +56,6 @@ void addStarField(BuiltScene& built, const Scene& scene, const std::vector<StarS
     built.starFields.push_back(field);
 }
 
-DensityGridView densityView(const VolumeLevel& level)
-{
-    const GridF& d = level.density;
-    return {d.nx(), d.ny(), d.nz(), d.values().data()};
-}
-
 // The reflection/emission drawable of one nebula: the star transmittance swept through its
 // finest level, the band table from the per-band Monte-Carlo tables.
 osg::ref_ptr<NebulaDrawable> makeReflectionNebula(NebulaNode& node, const Scene& scene,
@@ -72,30 +67,18 @@ osg::ref_ptr<NebulaDrawable> makeReflectionNebula(NebulaNode& node, const Scene&
     if (!tables)
         throw std::logic_error("buildSceneGraph: reflection_emission needs a table source");
     const ReflectionEmissionOptics optics = reflectionOptics(settings);
-    const glm::dvec3 relativeExtinction = relativeExtinctionRgb(optics.R_V);
     const std::vector<IlluminatingStar> stars = illuminatingStars(settings);
     const VolumeLevel& level = node.volume->finest();
-    for (const IlluminatingStar& star : stars)
-        node.transmittance.push_back(computeStarTransmittance(
-            densityView(level), star.positionTex, optics.densityScale, optics.albedo,
-            relativeExtinction));
+    node.transmittance = sweepStars(level, stars, optics);
     const std::string tableFile = settings.dust.scatteringTable.empty()
                                       ? std::string()
                                       : resolveScenePath(scene, settings.dust.scatteringTable);
-    const ScatteringTable* perBand[3];
-    for (int b = 0; b < 3; ++b) {
-        // Bands with the same g share one table.
-        for (int c = 0; c < b && !node.tables[b]; ++c)
-            if (optics.g[c] == optics.g[b]) node.tables[b] = node.tables[c];
-        if (!node.tables[b])
-            node.tables[b] = tables(optics.albedo, optics.g[b], tableFile);
-        perBand[b] = node.tables[b].get();
-    }
-    const BandScatteringTable bandTable = makeBandScatteringTable(perBand, relativeExtinction);
+    node.tables = fetchBandTables(optics, tables, tableFile);
     osg::ref_ptr<ReflectionNebulaDrawable> drawable =
         new ReflectionNebulaDrawable(level, node.transmittance, textureFormat, shaders,
-                                     perBand[0]->params.tauSpacing);
-    drawable->setMedium(optics, *perBand[0], bandTable, settings.sizePc, stars);
+                                     node.tables[0]->params.tauSpacing);
+    drawable->setMedium(optics, *node.tables[0], bandTableOf(node.tables, optics.R_V),
+                        settings.sizePc, stars);
     return drawable;
 }
 

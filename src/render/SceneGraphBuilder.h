@@ -4,6 +4,7 @@
 // callers (tests, the CPU reference, `nebula info`) can use exactly what was uploaded. Adds the
 // star fields last, attenuated by every nebula.
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <stdexcept>
@@ -25,6 +26,9 @@ namespace nebula {
 
 class ShaderLibrary;
 
+// The Monte-Carlo scattering table of each band (R, V, B).
+using BandTables = std::array<std::shared_ptr<const ScatteringTable>, 3>;
+
 struct NebulaNode {
     osg::ref_ptr<osg::MatrixTransform> transform;  // texture space -> world (pc)
     osg::ref_ptr<NebulaDrawable> drawable;  // a ReflectionNebulaDrawable for reflection_emission
@@ -32,7 +36,7 @@ struct NebulaNode {
     // reflection_emission only: per star, the transmittance at the finest level, and the
     // Monte-Carlo table per band (R, V, B) the band table was made from.
     std::vector<StarTransmittanceField> transmittance;
-    std::shared_ptr<const ScatteringTable> tables[3];
+    BandTables tables;
 };
 
 // Where the Monte-Carlo scattering tables come from: (albedo, g, file named by the scene or

@@ -139,6 +139,7 @@ TEST(ReflectionOptics, GlMatchesTheCpuMirrorOnTheUploadedVolume)
         for (float& v : t.opticalDepthV) v = halfBitsToFloat(floatToHalfBits(v));
     const ScatteringTable* perBand[3] = {node.tables[0].get(), node.tables[1].get(),
                                          node.tables[2].get()};
+    // Made here from the tables, independently of the renderer's bandTableOf.
     const BandScatteringTable band =
         makeBandScatteringTable(perBand, relativeExtinctionRgb(volume.optics.R_V));
     IntegratorOptions options;

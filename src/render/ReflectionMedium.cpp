@@ -1,0 +1,39 @@
+#include "render/ReflectionMedium.h"
+
+#include "physics/extinction.h"
+
+namespace nebula {
+
+std::vector<StarTransmittanceField> sweepStars(const VolumeLevel& level,
+                                               const std::vector<IlluminatingStar>& stars,
+                                               const ReflectionEmissionOptics& optics)
+{
+    const GridF& d = level.density;
+    const DensityGridView density{d.nx(), d.ny(), d.nz(), d.values().data()};
+    const glm::dvec3 relativeExtinction = relativeExtinctionRgb(optics.R_V);
+    std::vector<StarTransmittanceField> fields;
+    for (const IlluminatingStar& star : stars)
+        fields.push_back(computeStarTransmittance(density, star.positionTex, optics.densityScale,
+                                                  optics.albedo, relativeExtinction));
+    return fields;
+}
+
+BandTables fetchBandTables(const ReflectionEmissionOptics& optics,
+                           const ScatteringTableSource& source, const std::string& file)
+{
+    BandTables tables;
+    for (int b = 0; b < 3; ++b) {
+        for (int c = 0; c < b && !tables[b]; ++c)
+            if (optics.g[c] == optics.g[b]) tables[b] = tables[c];
+        if (!tables[b]) tables[b] = source(optics.albedo, optics.g[b], file);
+    }
+    return tables;
+}
+
+BandScatteringTable bandTableOf(const BandTables& tables, double R_V)
+{
+    const ScatteringTable* perBand[3] = {tables[0].get(), tables[1].get(), tables[2].get()};
+    return makeBandScatteringTable(perBand, relativeExtinctionRgb(R_V));
+}
+
+}  // namespace nebula
