@@ -7,6 +7,7 @@
 #include "common/jitter.glsl"
 #include "common/compositing.glsl"
 #include "common/ray_segments.glsl"
+#include "common/time_blend.glsl"
 
 uniform sampler3D u_volume;       // r: density rho, g: emission e
 uniform vec3 u_cameraTex;         // eye in texture space, computed per draw in double precision
@@ -45,7 +46,7 @@ void main()
         if (start >= stop) break;
         float len = min(u_stepLength, span.y - start);
         vec3 p = u_cameraTex + dir * (start + jitter * len);
-        vec2 s = texture(u_volume, p).rg;
+        vec2 s = volumeAt(u_volume, p).rg;
         float rho = max(s.r, 0.0);
         vec3 sigma = u_densityScale * rho * u_extinctionRatio;
         vec3 source = u_densityScale * rho * u_dustColor +

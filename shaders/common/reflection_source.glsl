@@ -4,7 +4,9 @@
 // and the multiple-scattering difference pass can evaluate different resolution levels.
 // The volume texture holds rho, e_Ha, e_O3 and the first star's V-band optical depth tau_0;
 // a second texture the other stars' tau_1..3 (star_transmittance.h): one or two fetches a
-// sample, which is what a software rasteriser's time goes into.
+// sample, which is what a software rasteriser's time goes into (twice that between two time
+// steps, common/time_blend.glsl).
+#include "common/time_blend.glsl"
 
 uniform sampler2D u_bandTable;      // Q_b(tau_cell,V, theta), RGB = bands R, V, B
 uniform float u_tauBins;            // rows of the table
@@ -62,7 +64,7 @@ vec3 scatteredStarLight(float tauV, vec3 starTex, vec3 luminosity, vec3 p, vec3 
 void reflectionSample(sampler3D volume, sampler3D starDepths, float cell, float rMinPc, vec3 p,
                       vec3 toEye, out vec3 source, out vec3 sigma)
 {
-    vec4 s = texture(volume, p);  // rho, e_Ha, e_O3, tau_0
+    vec4 s = volumeAt(volume, p);  // rho, e_Ha, e_O3, tau_0
     float rho = max(s.r, 0.0);
     source = u_haEmission * max(s.g, 0.0) + u_o3Emission * max(s.b, 0.0);
     vec3 sigmaSct = u_densityScale * rho * u_relativeExtinction;
@@ -75,7 +77,7 @@ void reflectionSample(sampler3D volume, sampler3D starDepths, float cell, float 
                                  sigmaSct, rMinPc);
 #endif
 #if NEBULA_STAR_COUNT > 1
-    vec3 t = texture(starDepths, p).rgb;  // tau_1, tau_2, tau_3
+    vec3 t = starDepthsAt(starDepths, p).rgb;  // tau_1, tau_2, tau_3
     source += scatteredStarLight(t.r, u_starTex[1], u_starLuminosity[1], p, toEye, tauRow,
                                  sigmaSct, rMinPc);
 #endif

@@ -28,6 +28,7 @@ SceneRenderer::SceneRenderer(const Scene& scene, ScatteringTableSource tables)
                                                     scene.render.resolutionScale, _shaders);
     attachMultipleScattering(_built, _scene, _renderer->renderWidth(), _renderer->renderHeight(),
                              preferredVolumeTextureFormat(), _shaders);
+    _playback = std::make_unique<ScenePlayback>(_built, _scene, preferredVolumeTextureFormat());
     // [lod]: small nebulae as impostors (ImpostorManager.h); before the graph is handed over.
     _impostors = attachImpostors(_built, _scene, preferredVolumeTextureFormat(), _shaders);
     _renderer->setSceneContent(_built.root.get());
@@ -39,6 +40,14 @@ SceneRenderer::SceneRenderer(const Scene& scene, ScatteringTableSource tables)
 void SceneRenderer::renderFrame(int frame)
 {
     _renderer->setCamera(cameraPoseAtFrame(_scene, frame), _scene.camera.fovDegrees);
+    if (!_playback->empty()) {
+        const double clock = _fixedClockTime ? *_fixedClockTime : _playback->clockTimeAtFrame(frame);
+        try {
+            _playback->setClockTime(clock, _exactTime);
+        } catch (const std::runtime_error& e) {
+            throw SceneDataError(e.what());  // a step of a nebula file that cannot be read
+        }
+    }
     _renderer->renderFrame();
     if (!_checkedPrograms) {
         // Programs are compiled during the first frame; a broken (live-edited) shader must be

@@ -4,12 +4,14 @@
 // Scattering tables come from ScatteringTableCache unless a source is given.
 
 #include <memory>
+#include <optional>
 
 #include "app/ScatteringTableCache.h"
 #include "render/FrameImages.h"
 #include "render/ImpostorManager.h"
 #include "render/OffscreenRenderer.h"
 #include "render/SceneGraphBuilder.h"
+#include "render/ScenePlayback.h"
 #include "render/ShaderLibrary.h"
 #include "scene/Scene.h"
 
@@ -20,7 +22,8 @@ public:
     // Tables come from `tables` (a process-wide cache when null).
     explicit SceneRenderer(const Scene& scene, ScatteringTableSource tables = {});
 
-    // Renders animation frame `frame` (camera from cameraPoseAtFrame) without reading it back.
+    // Renders animation frame `frame` (camera from cameraPoseAtFrame; nebula time from the
+    // scene clock, ScenePlayback) without reading it back.
     void renderFrame(int frame);
     FrameImages readFrame() const;
     FrameImages render(int frame);
@@ -31,6 +34,14 @@ public:
     // The [lod] manager; null without [lod] (or with enabled = false).
     ImpostorManager* impostors() const { return _impostors.get(); }
 
+    // Time-evolving nebulae; empty() when none evolves.
+    ScenePlayback& playback() { return *_playback; }
+    // Frames show the clock at exactly their time (waiting for steps; the default, for image
+    // sequences) or stream without ever waiting (interactive use, benchmarks).
+    void setExactTime(bool exact) { _exactTime = exact; }
+    // Every frame at this clock time instead of the scene clock's (`nebula render --time`).
+    void setFixedClockTime(std::optional<double> clockMyr) { _fixedClockTime = clockMyr; }
+
 private:
     Scene _scene;
     ShaderLibrary _shaders;
@@ -38,6 +49,9 @@ private:
     std::unique_ptr<OffscreenRenderer> _renderer;
     bool _checkedPrograms = false;
     osg::ref_ptr<ImpostorManager> _impostors;
+    std::unique_ptr<ScenePlayback> _playback;
+    bool _exactTime = true;
+    std::optional<double> _fixedClockTime;
 };
 
 }  // namespace nebula

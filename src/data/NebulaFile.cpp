@@ -175,7 +175,10 @@ std::vector<double> readTimes(hid_t file, int timeSteps)
     return times;
 }
 
-NebulaFileReadResult read(const std::string& path, bool voxels, int step = 0)
+// voxels: read voxel data; onlyResolution > 0: of that level alone (every level is still
+// checked for its structure).
+NebulaFileReadResult read(const std::string& path, bool voxels, int step = 0,
+                          int onlyResolution = 0)
 {
     NebulaFileReadResult result;
     silenceHdf5Errors();
@@ -246,7 +249,7 @@ NebulaFileReadResult read(const std::string& path, bool voxels, int step = 0)
             if (!info.hasOiii && H5Lexists(group.get(), kChannelNames[Oiii], H5P_DEFAULT) > 0)
                 throw FileProblem(where + "/oiii: present, but /channels is '" + info.channels + "'");
             info.resolutions.push_back(n);
-            if (!voxels) continue;
+            if (!voxels || (onlyResolution > 0 && n != onlyResolution)) continue;
             VolumeLevel level;
             level.density = readChannel(group.get(), where, Density, n, info.timeSteps, step);
             level.emission = readChannel(group.get(), where, Emission, n, info.timeSteps, step);
@@ -254,6 +257,9 @@ NebulaFileReadResult read(const std::string& path, bool voxels, int step = 0)
                 level.oiii = readChannel(group.get(), where, Oiii, n, info.timeSteps, step);
             result.volume.levels.push_back(std::move(level));
         }
+        if (voxels && onlyResolution > 0 && result.volume.levels.empty())
+            throw FileProblem("no level " + std::to_string(onlyResolution) + " (the file has " +
+                              std::to_string(finest) + " down to 16)");
     } catch (const FileProblem& problem) {
         result.error = path + ": " + problem.what();
         result.volume.levels.clear();
@@ -278,6 +284,16 @@ NebulaFileReadResult readNebulaFileInfo(const std::string& path) { return read(p
 NebulaFileReadResult readNebulaFileTimeStep(const std::string& path, int timeStep)
 {
     return read(path, true, timeStep);
+}
+
+NebulaFileReadResult readNebulaFileLevel(const std::string& path, int timeStep, int resolution)
+{
+    if (resolution <= 0) {
+        NebulaFileReadResult result;
+        result.error = path + ": level resolution " + std::to_string(resolution) + " requested";
+        return result;
+    }
+    return read(path, true, timeStep, resolution);
 }
 
 struct NebulaFileWriter::State {

@@ -95,6 +95,9 @@ NebulaFileReadResult readNebulaFile(const std::string& path);
 // Time step `timeStep` (0-based) instead of 0: the volume of that step, validated the same way;
 // an error when the file has fewer steps.
 NebulaFileReadResult readNebulaFileTimeStep(const std::string& path, int timeStep);
+// One level (resolution n) of one time step: volume.levels holds that level alone. What playback
+// streams: a step's finest level, without reading the coarser ones.
+NebulaFileReadResult readNebulaFileLevel(const std::string& path, int timeStep, int resolution);
 // Attributes and levels only, no voxel data (what `nebula info` needs).
 NebulaFileReadResult readNebulaFileInfo(const std::string& path);
 

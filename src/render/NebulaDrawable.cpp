@@ -6,6 +6,7 @@
 #include <osg/GLExtensions>
 #include <osg/Image>
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -29,21 +30,10 @@ namespace nebula {
 
 namespace {
 
-template <class Texel, class Convert>
-void interleave(const VolumeLevel& level, Texel* texels, Convert convert)
-{
-    const auto& density = level.density.values();
-    const auto& emission = level.emission.values();
-    for (size_t i = 0; i < density.size(); ++i) {
-        texels[2 * i] = convert(density[i]);
-        texels[2 * i + 1] = convert(emission[i]);
-    }
-}
-
 // Linear filtering, clamp to edge (what the CPU references mirror), no mipmaps.
 osg::ref_ptr<osg::Texture3D> volumeTextureOf(osg::ref_ptr<osg::Image> image)
 {
-    osg::ref_ptr<osg::Texture3D> texture = new osg::Texture3D(image.get());
+    osg::ref_ptr<osg::Texture3D> texture = image ? new osg::Texture3D(image.get()) : new osg::Texture3D;
     texture->setFilter(osg::Texture::MIN_FILTER, osg::Texture::LINEAR);
     texture->setFilter(osg::Texture::MAG_FILTER, osg::Texture::LINEAR);
     texture->setWrap(osg::Texture::WRAP_S, osg::Texture::CLAMP_TO_EDGE);
@@ -66,60 +56,116 @@ VolumeTextureFormat preferredVolumeTextureFormat()
     return VolumeTextureFormat::Half;
 }
 
+std::vector<float> packDensityEmission(const VolumeLevel& level)
+{
+    const auto& density = level.density.values();
+    const auto& emission = level.emission.values();
+    std::vector<float> texels(density.size() * 2);
+    for (size_t i = 0; i < density.size(); ++i) {
+        texels[2 * i] = density[i];
+        texels[2 * i + 1] = emission[i];
+    }
+    return texels;
+}
+
 osg::ref_ptr<osg::Texture3D> makeVolumeTexture(const VolumeLevel& level, VolumeTextureFormat format)
 {
     const int n = level.resolution();
-    osg::ref_ptr<osg::Image> image = new osg::Image;
-    if (format == VolumeTextureFormat::Half) {
-        image->allocateImage(n, n, n, GL_RG, GL_HALF_FLOAT);
-        image->setInternalTextureFormat(GL_RG16F);
-        interleave(level, reinterpret_cast<uint16_t*>(image->data()), floatToHalfBits);
-    } else {
-        image->allocateImage(n, n, n, GL_RG, GL_FLOAT);
-        image->setInternalTextureFormat(GL_RG32F);
-        interleave(level, reinterpret_cast<float*>(image->data()),
-                   [](float v) { return halfBitsToFloat(floatToHalfBits(v)); });
-    }
+    return makeTexture3D(n, n, n, 2, packDensityEmission(level).data(), format);
+}
 
-    return volumeTextureOf(image);
+namespace {
+
+GLenum pixelLayout(int channels)
+{
+    if (channels < 2 || channels > 4) throw std::invalid_argument("3D textures: 2 to 4 channels");
+    return channels == 2 ? GL_RG : channels == 3 ? GL_RGB : GL_RGBA;
+}
+
+GLenum internalFormatOf(int channels, VolumeTextureFormat format)
+{
+    const bool half = format == VolumeTextureFormat::Half;
+    if (channels == 2) return half ? GL_RG16F : GL_RG32F;
+    if (channels == 3) return half ? GL_RGB16F_ARB : GL_RGB32F_ARB;
+    return half ? GL_RGBA16F_ARB : GL_RGBA32F_ARB;
+}
+
+}  // namespace
+
+TexelUpload texelUploadOf(const std::vector<float>& texelValues, VolumeTextureFormat format)
+{
+    TexelUpload upload;
+    if (format == VolumeTextureFormat::Half) {
+        upload.half.resize(texelValues.size());
+        for (size_t i = 0; i < texelValues.size(); ++i) upload.half[i] = floatToHalfBits(texelValues[i]);
+    } else {
+        upload.full.resize(texelValues.size());
+        for (size_t i = 0; i < texelValues.size(); ++i)
+            upload.full[i] = halfBitsToFloat(floatToHalfBits(texelValues[i]));
+    }
+    return upload;
 }
 
 osg::ref_ptr<osg::Texture3D> makeTexture3D(int nx, int ny, int nz, int channels,
                                            const float* texelValues, VolumeTextureFormat format)
 {
-    if (channels != 3 && channels != 4) throw std::invalid_argument("makeTexture3D: 3 or 4 channels");
     const size_t count = size_t(nx) * ny * nz * channels;
-    const GLenum layout = channels == 3 ? GL_RGB : GL_RGBA;
+    const GLenum layout = pixelLayout(channels);
     osg::ref_ptr<osg::Image> image = new osg::Image;
     if (format == VolumeTextureFormat::Half) {
         image->allocateImage(nx, ny, nz, layout, GL_HALF_FLOAT);
-        image->setInternalTextureFormat(channels == 3 ? GL_RGB16F_ARB : GL_RGBA16F_ARB);
         auto* texels = reinterpret_cast<uint16_t*>(image->data());
         for (size_t i = 0; i < count; ++i) texels[i] = floatToHalfBits(texelValues[i]);
     } else {
         image->allocateImage(nx, ny, nz, layout, GL_FLOAT);
-        image->setInternalTextureFormat(channels == 3 ? GL_RGB32F_ARB : GL_RGBA32F_ARB);
         auto* texels = reinterpret_cast<float*>(image->data());
         for (size_t i = 0; i < count; ++i)
             texels[i] = halfBitsToFloat(floatToHalfBits(texelValues[i]));
     }
+    image->setInternalTextureFormat(internalFormatOf(channels, format));
     // RGB rows of odd widths are not 4-byte aligned.
     image->setPacking(1);
-    return volumeTextureOf(image);
+    osg::ref_ptr<osg::Texture3D> texture = volumeTextureOf(image);
+    // What later sub-loads into it (a streamed time step, TimeStepUploader) are given in.
+    texture->setSourceFormat(layout);
+    texture->setSourceType(format == VolumeTextureFormat::Half ? GL_HALF_FLOAT : GL_FLOAT);
+    return texture;
+}
+
+osg::ref_ptr<osg::Texture3D> makeEmptyTexture3D(int n, int channels, VolumeTextureFormat format)
+{
+    osg::ref_ptr<osg::Texture3D> texture = volumeTextureOf(nullptr);
+    texture->setTextureSize(n, n, n);
+    texture->setInternalFormat(internalFormatOf(channels, format));
+    texture->setSourceFormat(pixelLayout(channels));
+    texture->setSourceType(format == VolumeTextureFormat::Half ? GL_HALF_FLOAT : GL_FLOAT);
+    return texture;
+}
+
+size_t texture3DBytes(int n, int channels, VolumeTextureFormat format)
+{
+    return size_t(n) * n * n * channels * (format == VolumeTextureFormat::Half ? 2 : 4);
+}
+
+std::string timeBlendDefine(bool timeBlend)
+{
+    return timeBlend ? "#define NEBULA_TIME_BLEND 1\n" : "";
 }
 
 NebulaDrawable::NebulaDrawable(const VolumeLevel& level, VolumeTextureFormat format,
-                               const ShaderLibrary& shaders)
+                               const ShaderLibrary& shaders, bool timeBlend)
     : NebulaDrawable(makeVolumeTexture(level, format), occupiedRadius(level),
-                     shaders.program("nebula_raycast", "nebula_raycast.vert.glsl",
-                                     "nebula_raycast.frag.glsl"))
+                     shaders.program(timeBlend ? "nebula_raycast_time_blend" : "nebula_raycast",
+                                     "nebula_raycast.vert.glsl", "nebula_raycast.frag.glsl",
+                                     timeBlendDefine(timeBlend)),
+                     timeBlend)
 {
     setOptics(EmissionAbsorption{});
 }
 
 NebulaDrawable::NebulaDrawable(osg::ref_ptr<osg::Texture3D> volume, double occupiedRadius,
-                               osg::ref_ptr<osg::Program> program)
-    : _texture(std::move(volume)), _occupiedRadius(occupiedRadius)
+                               osg::ref_ptr<osg::Program> program, bool timeBlend)
+    : _texture(std::move(volume)), _occupiedRadius(occupiedRadius), _timeBlend(timeBlend)
 {
     setName("NebulaDrawable");
     setUseDisplayList(false);
@@ -145,7 +191,13 @@ void NebulaDrawable::buildState(osg::ref_ptr<osg::Program> program)
     osg::StateSet* state = getOrCreateStateSet();
     state->setAttributeAndModes(program.get());
     state->setTextureAttributeAndModes(0, _texture.get());
-    state->addUniform(new osg::Uniform("u_volume", 0));
+    state->addUniform(new osg::Uniform("u_volume", int(kUnitVolume)));
+    if (_timeBlend) {
+        // Until setTimeSteps says otherwise: the one volume, blended with itself.
+        state->setTextureAttributeAndModes(kUnitVolumeNext, _texture.get());
+        state->addUniform(new osg::Uniform("u_volumeNext", int(kUnitVolumeNext)));
+        state->getOrCreateUniform("u_timeBlend", osg::Uniform::FLOAT)->set(0.0f);
+    }
     state->addUniform(new osg::Uniform("u_occupiedRadius", float(_occupiedRadius)));
     // Back faces only: they exist for every pixel the volume covers, camera inside or not.
     state->setAttributeAndModes(new osg::CullFace(osg::CullFace::FRONT));
@@ -160,6 +212,19 @@ void NebulaDrawable::setVolumeTexture(osg::ref_ptr<osg::Texture3D> volume)
 {
     _texture = std::move(volume);
     getOrCreateStateSet()->setTextureAttributeAndModes(0, _texture.get());
+}
+
+void NebulaDrawable::setTimeSteps(const TimeStepTextures& earlier, const TimeStepTextures& later,
+                                  float blend)
+{
+    if (!_timeBlend) throw std::logic_error("setTimeSteps: drawable not compiled to blend time steps");
+    if (!earlier.volume || !later.volume) throw std::invalid_argument("setTimeSteps: no volume");
+    osg::StateSet* state = getOrCreateStateSet();
+    setVolumeTexture(earlier.volume);
+    state->setTextureAttributeAndModes(kUnitVolumeNext, later.volume.get());
+    state->getOrCreateUniform("u_timeBlend", osg::Uniform::FLOAT)->set(std::clamp(blend, 0.0f, 1.0f));
+    _occupiedRadius = std::max(earlier.occupiedRadius, later.occupiedRadius);
+    state->getOrCreateUniform("u_occupiedRadius", osg::Uniform::FLOAT)->set(float(_occupiedRadius));
 }
 
 void NebulaDrawable::setOptics(const EmissionAbsorption& optics)

@@ -4,6 +4,8 @@
 // Lives in texture space: a parent transform maps the unit cube to world space.
 
 #include <cstdint>
+#include <string>
+#include <vector>
 
 #include <osg/Geometry>
 #include <osg/Texture3D>
@@ -31,12 +33,28 @@ struct RayCastQuality {
     uint32_t jitterSeed = 0;
 };
 
+// Texture units every caster shares. Time-evolving nebulae (NebulaPlayback) draw a blend of
+// two time steps: the later one's volume sits at kUnitVolumeNext.
+enum NebulaTextureUnit : int {
+    kUnitVolume = 0,
+    kUnitVolumeNext = 2,
+};
+
+// The textures of one time step as a time-blending drawable samples them.
+struct TimeStepTextures {
+    osg::ref_ptr<osg::Texture3D> volume;
+    osg::ref_ptr<osg::Texture3D> starDepths;  // reflection with two or more stars; else null
+    double occupiedRadius = 0.0;              // data/VolumeBounds.h, texture units
+};
+
 // The emission-absorption caster, and the base of every ray-cast cube (ReflectionNebulaDrawable):
 // the cube, the blend and depth state, the quality uniforms and the per-draw camera position.
 class NebulaDrawable : public osg::Geometry {
 public:
-    // Emission-absorption optics (shaders/nebula_raycast.*).
-    NebulaDrawable(const VolumeLevel& level, VolumeTextureFormat format, const ShaderLibrary& shaders);
+    // Emission-absorption optics (shaders/nebula_raycast.*). timeBlend: compiled to blend two
+    // time steps (setTimeSteps), the program time-evolving data need.
+    NebulaDrawable(const VolumeLevel& level, VolumeTextureFormat format, const ShaderLibrary& shaders,
+                   bool timeBlend = false);
 
     void setOptics(const EmissionAbsorption& optics);
     void setQuality(const RayCastQuality& quality);
@@ -44,6 +62,13 @@ public:
 
     // r = density in every kind of nebula (StarField samples it for the stars behind).
     osg::Texture3D* volumeTexture() const { return _texture.get(); }
+
+    // Draws (1 - blend) * earlier + blend * later (thesis eq. 3.2), blend in [0, 1]; the empty-
+    // space skip uses the larger occupied sphere of the two. Only for a drawable compiled with
+    // timeBlend (std::logic_error otherwise). `earlier` becomes volumeTexture().
+    virtual void setTimeSteps(const TimeStepTextures& earlier, const TimeStepTextures& later,
+                              float blend);
+    bool blendsTimeSteps() const { return _timeBlend; }
 
     // Sets the camera position in texture space (computed in double precision from this
     // draw's model-view matrix, so it is right for every camera that draws it), then draws.
@@ -53,9 +78,10 @@ protected:
     // Replaces the volume texture (same unit and sampler): a new illumination swapped in.
     void setVolumeTexture(osg::ref_ptr<osg::Texture3D> volume);
 
-    // A cube over `volume` (bound to unit 0 as u_volume) drawn with `program`.
+    // A cube over `volume` (bound to unit 0 as u_volume) drawn with `program`; timeBlend: the
+    // program samples u_volumeNext and u_timeBlend too (shaders/common/time_blend.glsl).
     NebulaDrawable(osg::ref_ptr<osg::Texture3D> volume, double occupiedRadius,
-                   osg::ref_ptr<osg::Program> program);
+                   osg::ref_ptr<osg::Program> program, bool timeBlend = false);
 
 private:
     void buildCube();
@@ -63,15 +89,36 @@ private:
 
     osg::ref_ptr<osg::Texture3D> _texture;
     double _occupiedRadius;  // texture units; see data/VolumeBounds.h
+    bool _timeBlend;
 };
+
+// The #define line that compiles a caster's time-step blend in ("" without).
+std::string timeBlendDefine(bool timeBlend);
 
 // A 3D RG texture (r = density, g = emission) holding exactly the half-rounded values that
 // quantizeToHalf gives on the CPU.
 osg::ref_ptr<osg::Texture3D> makeVolumeTexture(const VolumeLevel& level, VolumeTextureFormat format);
+// Its texels as interleaved floats (rho, e per voxel, x fastest), before rounding.
+std::vector<float> packDensityEmission(const VolumeLevel& level);
 
-// A 3D RGB or RGBA texture from interleaved floats (values[i * channels + c], x fastest),
+// A 3D RG, RGB or RGBA texture from interleaved floats (values[i * channels + c], x fastest),
 // stored half-rounded in either format like makeVolumeTexture; linear filtering, clamp to edge.
 osg::ref_ptr<osg::Texture3D> makeTexture3D(int nx, int ny, int nz, int channels,
                                            const float* texelValues, VolumeTextureFormat format);
+
+// An n^3 texture of `channels` (2..4) allocated on first use with no data: what streamed time
+// steps are uploaded into, slice by slice (TimeStepUploader). Same filtering as makeTexture3D.
+osg::ref_ptr<osg::Texture3D> makeEmptyTexture3D(int n, int channels, VolumeTextureFormat format);
+// Bytes the GPU holds for such a texture (what makeEmptyTexture3D allocates).
+size_t texture3DBytes(int n, int channels, VolumeTextureFormat format);
+// What texels uploaded into a makeEmptyTexture3D texture must be: the half-rounded values
+// makeTexture3D stores, in the format's own type (uint16 bits for Half, float for Float).
+struct TexelUpload {
+    std::vector<uint16_t> half;
+    std::vector<float> full;
+    const void* data() const { return half.empty() ? static_cast<const void*>(full.data()) : half.data(); }
+    size_t bytes() const { return half.size() * 2 + full.size() * 4; }
+};
+TexelUpload texelUploadOf(const std::vector<float>& texelValues, VolumeTextureFormat format);
 
 }  // namespace nebula

@@ -13,16 +13,17 @@
 namespace nebula {
 
 osg::ref_ptr<osg::Program> reflectionProgram(const ShaderLibrary& shaders, const std::string& name,
-                                             int starCount, TauSpacing tauSpacing)
+                                             int starCount, TauSpacing tauSpacing, bool timeBlend)
 {
     if (starCount < 0 || starCount > kMaxIlluminatingStars)
         throw std::invalid_argument("a nebula has at most 4 illuminating stars");
     const bool linear = tauSpacing == TauSpacing::Linear;
     return shaders.program(name + "_" + std::to_string(starCount) + "_stars" +
-                               (linear ? "_linear_tau" : ""),
+                               (linear ? "_linear_tau" : "") + (timeBlend ? "_time_blend" : ""),
                            "nebula_raycast.vert.glsl", name + ".frag.glsl",
                            "#define NEBULA_STAR_COUNT " + std::to_string(starCount) + "\n" +
-                               (linear ? "#define NEBULA_LINEAR_TAU_ROWS 1\n" : ""));
+                               (linear ? "#define NEBULA_LINEAR_TAU_ROWS 1\n" : "") +
+                               timeBlendDefine(timeBlend));
 }
 
 const GridF& oiiiChannel(const VolumeLevel& level)
@@ -30,11 +31,9 @@ const GridF& oiiiChannel(const VolumeLevel& level)
     return level.oiii.values().empty() ? level.emission : level.oiii;
 }
 
-osg::ref_ptr<osg::Texture3D> makeReflectionVolumeTexture(
-    const VolumeLevel& level, const std::vector<StarTransmittanceField>& stars,
-    VolumeTextureFormat format)
+std::vector<float> packReflectionVolume(const VolumeLevel& level,
+                                        const std::vector<StarTransmittanceField>& stars)
 {
-    const int n = level.resolution();
     const auto& density = level.density.values();
     const auto& emission = level.emission.values();
     const auto& oiii = oiiiChannel(level).values();
@@ -48,7 +47,25 @@ osg::ref_ptr<osg::Texture3D> makeReflectionVolumeTexture(
         rgba[4 * i + 2] = oiii[i];
         rgba[4 * i + 3] = stars.empty() ? 0.0f : stars[0].opticalDepthV[i];
     }
-    return makeTexture3D(n, n, n, 4, rgba.data(), format);
+    return rgba;
+}
+
+osg::ref_ptr<osg::Texture3D> makeReflectionVolumeTexture(
+    const VolumeLevel& level, const std::vector<StarTransmittanceField>& stars,
+    VolumeTextureFormat format)
+{
+    const int n = level.resolution();
+    return makeTexture3D(n, n, n, 4, packReflectionVolume(level, stars).data(), format);
+}
+
+std::vector<float> packStarDepths(const std::vector<StarTransmittanceField>& stars)
+{
+    if (stars.size() < 2) return {};
+    const size_t count = stars[0].opticalDepthV.size();
+    std::vector<float> rgb(count * 3, 0.0f);
+    for (size_t s = 1; s < stars.size() && s < 4; ++s)
+        for (size_t i = 0; i < count; ++i) rgb[3 * i + (s - 1)] = stars[s].opticalDepthV[i];
+    return rgb;
 }
 
 osg::ref_ptr<osg::Texture3D> makeStarDepthsTexture(const std::vector<StarTransmittanceField>& stars,
@@ -56,11 +73,7 @@ osg::ref_ptr<osg::Texture3D> makeStarDepthsTexture(const std::vector<StarTransmi
 {
     if (stars.size() < 2) return nullptr;
     const StarTransmittanceField& first = stars[0];
-    const size_t count = first.opticalDepthV.size();
-    std::vector<float> rgb(count * 3, 0.0f);
-    for (size_t s = 1; s < stars.size() && s < 4; ++s)
-        for (size_t i = 0; i < count; ++i) rgb[3 * i + (s - 1)] = stars[s].opticalDepthV[i];
-    return makeTexture3D(first.nx, first.ny, first.nz, 3, rgb.data(), format);
+    return makeTexture3D(first.nx, first.ny, first.nz, 3, packStarDepths(stars).data(), format);
 }
 
 void bindStarDepths(osg::StateSet& state, const std::vector<StarTransmittanceField>& stars,
@@ -129,11 +142,12 @@ void applyReflectionUniforms(osg::StateSet& state, const ReflectionEmissionOptic
 
 ReflectionNebulaDrawable::ReflectionNebulaDrawable(
     const VolumeLevel& level, const std::vector<StarTransmittanceField>& transmittance,
-    VolumeTextureFormat format, const ShaderLibrary& shaders, TauSpacing tauSpacing)
+    VolumeTextureFormat format, const ShaderLibrary& shaders, TauSpacing tauSpacing, bool timeBlend)
     : NebulaDrawable(makeReflectionVolumeTexture(level, transmittance, format),
                      occupiedRadius(level),
                      reflectionProgram(shaders, "nebula_reflection", int(transmittance.size()),
-                                       tauSpacing)),
+                                       tauSpacing, timeBlend),
+                     timeBlend),
       _resolution(level.resolution()),
       _starCount(transmittance.size()),
       _tauSpacing(tauSpacing)
@@ -145,6 +159,24 @@ ReflectionNebulaDrawable::ReflectionNebulaDrawable(
                                            int(kUnitMultipleScattering + k)));
     state->getOrCreateUniform("u_multipleScatteringLevels", osg::Uniform::INT)->set(0);
     state->getOrCreateUniform("u_cell", osg::Uniform::FLOAT)->set(float(1.0 / _resolution));
+    if (timeBlend) {
+        state->addUniform(new osg::Uniform("u_starDepthsNext", int(kUnitStarDepthsNext)));
+        if (osg::StateAttribute* depths =
+                state->getTextureAttribute(kUnitStarDepths, osg::StateAttribute::TEXTURE))
+            state->setTextureAttributeAndModes(kUnitStarDepthsNext, depths);
+    }
+}
+
+void ReflectionNebulaDrawable::setTimeSteps(const TimeStepTextures& earlier,
+                                            const TimeStepTextures& later, float blend)
+{
+    NebulaDrawable::setTimeSteps(earlier, later, blend);
+    if (_starCount < 2) return;
+    if (!earlier.starDepths || !later.starDepths)
+        throw std::invalid_argument("setTimeSteps: star depths expected for two or more stars");
+    osg::StateSet* state = getOrCreateStateSet();
+    state->setTextureAttributeAndModes(kUnitStarDepths, earlier.starDepths.get());
+    state->setTextureAttributeAndModes(kUnitStarDepthsNext, later.starDepths.get());
 }
 
 void ReflectionNebulaDrawable::setMedium(const ReflectionEmissionOptics& optics,

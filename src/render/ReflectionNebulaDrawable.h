@@ -17,9 +17,10 @@
 namespace nebula {
 
 // Texture units of the reflection shaders (distinct per sampler type, as GL requires).
+// (Units 0 and 2 are NebulaTextureUnit's volume and next volume.)
 enum ReflectionTextureUnit : int {
-    kUnitVolume = 0,
-    kUnitStarDepths = 1,  // tau of stars 1..3
+    kUnitStarDepths = 1,      // tau of stars 1..3
+    kUnitStarDepthsNext = 3,  // the same for the later of two time steps (time blend)
     kUnitBandTable = 5,
     kUnitMultipleScattering = 6,  // .. + 5: the difference images of levels 1 .. 6
 };
@@ -34,11 +35,18 @@ const GridF& oiiiChannel(const VolumeLevel& level);
 // illuminating stars (NEBULA_STAR_COUNT in shaders/common/reflection_source.glsl).
 // The table's tau spacing is compiled in too (NEBULA_LINEAR_TAU_ROWS); the renderer's own tables
 // are log-spaced.
+// timeBlend: compiled to blend two time steps (NEBULA_TIME_BLEND, common/time_blend.glsl).
 osg::ref_ptr<osg::Program> reflectionProgram(const ShaderLibrary& shaders, const std::string& name,
-                                             int starCount, TauSpacing tauSpacing = TauSpacing::Log);
+                                             int starCount, TauSpacing tauSpacing = TauSpacing::Log,
+                                             bool timeBlend = false);
 
 // RGBA: rho, e_Ha, e_O3 and tau of the first star (0 without stars), all at the level's
-// resolution; and RGB: tau of stars 1, 2, 3 (0 where there are fewer).
+// resolution; and RGB: tau of stars 1, 2, 3 (0 where there are fewer). The pack* functions give
+// the texels as interleaved floats before rounding (what a streamed time step uploads);
+// packStarDepths is empty with fewer than two stars.
+std::vector<float> packReflectionVolume(const VolumeLevel& level,
+                                        const std::vector<StarTransmittanceField>& stars);
+std::vector<float> packStarDepths(const std::vector<StarTransmittanceField>& stars);
 osg::ref_ptr<osg::Texture3D> makeReflectionVolumeTexture(
     const VolumeLevel& level, const std::vector<StarTransmittanceField>& stars,
     VolumeTextureFormat format);
@@ -59,10 +67,15 @@ class ReflectionNebulaDrawable : public NebulaDrawable {
 public:
     // transmittance[s] belongs to star s of setMedium's list, all at the level's resolution.
     // tauSpacing: that of the scattering tables setMedium will be given.
+    // timeBlend: compiled to blend two time steps (setTimeSteps), for time-evolving data.
     ReflectionNebulaDrawable(const VolumeLevel& level,
                              const std::vector<StarTransmittanceField>& transmittance,
                              VolumeTextureFormat format, const ShaderLibrary& shaders,
-                             TauSpacing tauSpacing = TauSpacing::Log);
+                             TauSpacing tauSpacing = TauSpacing::Log, bool timeBlend = false);
+
+    // Also the star depths (units 1 and 3) when there are two or more stars.
+    void setTimeSteps(const TimeStepTextures& earlier, const TimeStepTextures& later,
+                      float blend) override;
 
     // Optics, the table (axes of `axes`, values of `bandTable`), the cube's size and the stars.
     void setMedium(const ReflectionEmissionOptics& optics, const ScatteringTable& axes,

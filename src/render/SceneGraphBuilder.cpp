@@ -10,6 +10,7 @@
 
 #include "data/NebulaFile.h"
 #include "data/NebulaGenerator.h"
+#include "data/TimeSteps.h"
 #include "physics/extinction.h"
 #include "render/ReflectionMedium.h"
 #include "render/ReflectionNebulaDrawable.h"
@@ -62,7 +63,8 @@ osg::ref_ptr<NebulaDrawable> makeReflectionNebula(NebulaNode& node, const Scene&
                                                   const NebulaSettings& settings,
                                                   VolumeTextureFormat textureFormat,
                                                   const ShaderLibrary& shaders,
-                                                  const ScatteringTableSource& tables)
+                                                  const ScatteringTableSource& tables,
+                                                  bool timeBlend)
 {
     if (!tables)
         throw std::logic_error("buildSceneGraph: reflection_emission needs a table source");
@@ -76,7 +78,7 @@ osg::ref_ptr<NebulaDrawable> makeReflectionNebula(NebulaNode& node, const Scene&
     node.tables = fetchBandTables(optics, tables, tableFile);
     osg::ref_ptr<ReflectionNebulaDrawable> drawable =
         new ReflectionNebulaDrawable(level, node.transmittance, textureFormat, shaders,
-                                     node.tables[0]->params.tauSpacing);
+                                     node.tables[0]->params.tauSpacing, timeBlend);
     drawable->setMedium(optics, *node.tables[0], bandTableOf(node.tables, optics.R_V),
                         settings.sizePc, stars);
     return drawable;
@@ -147,7 +149,11 @@ BuiltScene buildSceneGraph(const Scene& scene, VolumeTextureFormat textureFormat
     addMilkyWay(built, scene, shaders);
 
     std::map<decltype(generatorKey(GeneratorParams{})), std::shared_ptr<const NebulaVolume>> cache;
-    std::map<std::string, std::shared_ptr<const NebulaVolume>> files;
+    struct LoadedFile {
+        std::shared_ptr<const NebulaVolume> volume;  // step 0
+        std::vector<double> stepTimesMyr;
+    };
+    std::map<std::string, LoadedFile> files;
     RayCastQuality quality;
     quality.steps = scene.render.steps;
     quality.jitter = scene.render.jitter;
@@ -155,15 +161,19 @@ BuiltScene buildSceneGraph(const Scene& scene, VolumeTextureFormat textureFormat
 
     for (const NebulaSettings& settings : scene.nebulae) {
         std::shared_ptr<const NebulaVolume> volume;
+        NebulaNode node;
         if (!settings.dataFile.empty()) {
             const std::string path = resolveScenePath(scene, settings.dataFile);
-            auto& loaded = files[path];
-            if (!loaded) {
+            LoadedFile& loaded = files[path];
+            if (!loaded.volume) {
                 NebulaFileReadResult read = readNebulaFile(path);
                 if (!read.ok()) throw SceneDataError(read.error);
-                loaded = std::make_shared<const NebulaVolume>(std::move(read.volume));
+                loaded.volume = std::make_shared<const NebulaVolume>(std::move(read.volume));
+                loaded.stepTimesMyr = stepTimesMyr(read.info.timesMyr, read.info.timeSteps);
             }
-            volume = loaded;
+            volume = loaded.volume;
+            node.dataPath = path;
+            node.stepTimesMyr = loaded.stepTimesMyr;
         } else {
             auto& generated = cache[generatorKey(settings.generator)];
             if (!generated)
@@ -171,12 +181,12 @@ BuiltScene buildSceneGraph(const Scene& scene, VolumeTextureFormat textureFormat
             volume = generated;
         }
 
-        NebulaNode node;
         node.volume = volume;
         if (settings.opticsModel == OpticsModel::ReflectionEmission) {
-            node.drawable = makeReflectionNebula(node, scene, settings, textureFormat, shaders, tables);
+            node.drawable = makeReflectionNebula(node, scene, settings, textureFormat, shaders,
+                                                 tables, node.evolves());
         } else {
-            node.drawable = new NebulaDrawable(volume->finest(), textureFormat, shaders);
+            node.drawable = new NebulaDrawable(volume->finest(), textureFormat, shaders, node.evolves());
             node.drawable->setOptics(settings.optics);
         }
         node.drawable->setName(settings.name);

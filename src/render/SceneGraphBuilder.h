@@ -37,6 +37,12 @@ struct NebulaNode {
     // Monte-Carlo table per band (R, V, B) the band table was made from.
     std::vector<StarTransmittanceField> transmittance;
     BandTables tables;
+    // A nebula file of several time steps (ScenePlayback streams them): its path and the time
+    // of each step; the drawable is then compiled to blend two steps and volume holds step 0.
+    // Empty for generated and single-step nebulae.
+    std::string dataPath;
+    std::vector<double> stepTimesMyr;
+    bool evolves() const { return stepTimesMyr.size() > 1; }
 };
 
 // Where the Monte-Carlo scattering tables come from: (albedo, g, file named by the scene or

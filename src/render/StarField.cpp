@@ -1,7 +1,10 @@
 #include "render/StarField.h"
 
+#include <stdexcept>
+
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include <glm/geometric.hpp>
@@ -76,6 +79,12 @@ StarField::StarField(const std::vector<StarSprite>& stars, const glm::dvec3& ori
 void StarField::setBrightness(double stops) { _brightness = stops; }
 
 void StarField::setNebulae(std::vector<StarFieldNebula> nebulae) { _nebulae = std::move(nebulae); }
+
+void StarField::setNebulaVolume(size_t index, osg::ref_ptr<osg::Texture3D> volume)
+{
+    if (index >= _nebulae.size()) throw std::out_of_range("StarField::setNebulaVolume: no such nebula");
+    _nebulae[index].volume = std::move(volume);
+}
 
 void StarField::drawImplementation(osg::RenderInfo& renderInfo) const
 {

@@ -49,6 +49,8 @@ public:
     // nearest the camera: the nebulae that can hide the most sky and whose dust lies in front
     // of the most stars; a far nebula left out leaves its stars undimmed.
     void setNebulae(std::vector<StarFieldNebula> nebulae);
+    // Nebula `index` of that list now has this density texture (a time step streamed in).
+    void setNebulaVolume(size_t index, osg::ref_ptr<osg::Texture3D> volume);
 
     const glm::dvec3& origin() const { return _origin; }
     unsigned starCount() const { return _count; }

@@ -59,6 +59,20 @@ struct CameraSettings {
 struct AnimationSettings {
     int frames = 1;
     double orbitDegrees = 0.0;
+    double framesPerSecond = 30.0;  // frame f is at f / framesPerSecond seconds of animation
+};
+
+// How the scene clock runs past the end of the range it plays.
+enum class ClockMode { Loop, Once, Bounce };
+
+// [clock]: nebula time (Myr) as a function of animation time (frame / frames_per_second).
+// SceneClock (same folder) turns it into a time per frame.
+struct ClockSettings {
+    bool present = false;               // the file has a [clock] table
+    std::optional<double> startMyr;     // time at frame 0; default: begin of the range
+    double rateMyrPerSecond = 0.0;      // nebula Myr per second of animation; < 0 plays backward
+    ClockMode mode = ClockMode::Loop;
+    std::optional<double> beginMyr, endMyr;  // range played; default: the data's time span
 };
 
 // How a nebula's light is computed. ReflectionEmission is the physical model of Magnor et al.
@@ -112,6 +126,9 @@ struct NebulaSettings {
     // [[nebula.star]]; a generated nebula without any is lit by one default star at its
     // centre, where the generator blew its cavity.
     std::vector<NebulaStarSettings> stars;
+    // This nebula's time is the scene clock's plus this, so that two nebulae drawn from one
+    // file can be at different ages.
+    double timeOffsetMyr = 0.0;
 };
 
 // The [stars] table: a star catalogue drawn as point sprites.
@@ -156,6 +173,7 @@ struct Scene {
     RenderSettings render;
     CameraSettings camera;
     AnimationSettings animation;
+    ClockSettings clock;                 // [clock]: the nebulae's time per frame
     std::vector<NebulaSettings> nebulae;
     StarFieldSettings stars;
     CatalogSettings catalogs;

@@ -216,6 +216,7 @@ private:
                 if (child.section == SchemaSection::Stars) _result.scene.stars.present = true;
                 if (child.section == SchemaSection::MilkyWay) _result.scene.milkyWay.present = true;
                 if (child.section == SchemaSection::Lod) _result.scene.lod.present = true;
+                if (child.section == SchemaSection::Clock) _result.scene.clock.present = true;
                 readTable(*t, child.section, keyPath, nebula);
             }
             else

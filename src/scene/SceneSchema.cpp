@@ -142,12 +142,23 @@ constexpr SchemaSection sectionOf<LodSettings>() {
     return SchemaSection::Lod;
 }
 
+// [clock]
+template <>
+ClockSettings& partOf(Scene& scene, NebulaSettings&) {
+    return scene.clock;
+}
+template <>
+constexpr SchemaSection sectionOf<ClockSettings>() {
+    return SchemaSection::Clock;
+}
+
 // ---- member <-> SchemaValue -----------------------------------------------------------------
 
 // Every tone curve, in enum order; physics owns the names (parseToneMap/toneMapName).
 constexpr ToneMap kToneMaps[] = {ToneMap::Linear, ToneMap::Reinhard, ToneMap::Aces};
 constexpr OpticsModel kOpticsModels[] = {OpticsModel::ReflectionEmission,
                                          OpticsModel::EmissionAbsorption};
+constexpr ClockMode kClockModes[] = {ClockMode::Loop, ClockMode::Once, ClockMode::Bounce};
 
 SchemaValue toSchemaValue(int v) { return int64_t{v}; }
 SchemaValue toSchemaValue(uint32_t v) { return int64_t{v}; }
@@ -158,6 +169,9 @@ SchemaValue toSchemaValue(const glm::dvec3& v) { return v; }
 SchemaValue toSchemaValue(ToneMap v) { return std::string(toneMapName(v)); }
 SchemaValue toSchemaValue(const std::optional<glm::dvec3>& v) { return v.value_or(glm::dvec3(0.0)); }
 SchemaValue toSchemaValue(OpticsModel v) { return std::string(opticsModelName(v)); }
+SchemaValue toSchemaValue(ClockMode v) { return std::string(clockModeName(v)); }
+// Only for keys without a default (noDefault): the value is never shown.
+SchemaValue toSchemaValue(const std::optional<double>& v) { return v.value_or(0.0); }
 SchemaValue toSchemaValue(HistogramNormalization v) {
     return std::string(histogramNormalizationName(v));
 }
@@ -183,6 +197,10 @@ void fromSchemaValue(const SchemaValue& v, std::optional<glm::dvec3>& out) {
 void fromSchemaValue(const SchemaValue& v, OpticsModel& out) {
     for (OpticsModel model : kOpticsModels)
         if (std::get<std::string>(v) == opticsModelName(model)) out = model;
+}
+void fromSchemaValue(const SchemaValue& v, ClockMode& out) {
+    for (ClockMode mode : kClockModes)
+        if (std::get<std::string>(v) == clockModeName(mode)) out = mode;
 }
 void fromSchemaValue(const SchemaValue& v, ToneMap& out) {
     parseToneMap(std::get<std::string>(v), out);
@@ -451,6 +469,34 @@ void addLodKeys(KeyTable& t) {
             0, 1000000);
 }
 
+// [clock]: SceneClock.h says how the keys act together.
+void addClockKeys(KeyTable& t) {
+    using T = SchemaType;
+    // Optional keys whose absence means "from the data", which no number can stand for.
+    auto noDefault = [](SchemaKey& key) {
+        key.noDefault = true;
+        key.defaultValue.reset();
+    };
+    noDefault(t.add(&ClockSettings::startMyr, "start_myr", T::Number, "Myr",
+                    "nebula time at frame 0 (it may lie outside the range: `loop` and `bounce` "
+                    "fold it in, `once` clamps it); not given: `begin_myr`"));
+    t.add(&ClockSettings::rateMyrPerSecond, "rate_myr_per_s", T::Number, "Myr/s",
+          "nebula time that passes per second of animation (frame / `frames_per_second` of "
+          "[animation]); 0 holds the nebulae at `start_myr`, < 0 plays backward (with "
+          "`mode = \"once\"` give `start_myr`, or it stays at `begin_myr`)");
+    t.add(&ClockSettings::mode, "mode", T::String, "",
+          "past the end of the range: \"loop\" jumps back to the other end, \"once\" stops "
+          "at the end reached, \"bounce\" turns round (begin, end, begin, ...)")
+        .choices = clockModeChoices();
+    noDefault(t.add(&ClockSettings::beginMyr, "begin_myr", T::Number, "Myr",
+                    "start of the range played; not given: the earliest time step of the "
+                    "nebulae (their files' `/time_myr`, else step k at k Myr)"));
+    noDefault(t.add(&ClockSettings::endMyr, "end_myr", T::Number, "Myr",
+                    "end of the range played; not given: the latest time step of the nebulae; "
+                    "where only one of `begin_myr` and `end_myr` is given and the data's other "
+                    "end lies on its wrong side, the range shrinks to the time given"));
+}
+
 std::vector<SchemaKey> makeKeys() {
     using T = SchemaType;
     KeyTable t;
@@ -520,6 +566,11 @@ std::vector<SchemaKey> makeKeys() {
             100000);
     t.add(&AnimationSettings::orbitDegrees, "orbit_deg", T::Number, "deg",
           "the camera orbits look_at about up by this angle over all frames");
+    positive(t.add(&AnimationSettings::framesPerSecond, "frames_per_second", T::Number, "1/s",
+                   "frame f is at f / frames_per_second seconds of animation, the time [clock] "
+                   "runs on"),
+             1000);
+    addClockKeys(t);
 
     SchemaKey& name = t.add(&NebulaSettings::name, "name", T::String, "",
                             "names the nebula in messages and in the viewer; required unless "
@@ -550,8 +601,8 @@ std::vector<SchemaKey> makeKeys() {
 
     t.add(&NebulaSettings::dataFile, "data", T::String, "path",
           "nebula file (HDF5, docs/nebula-file.md: `nebula gen`, `nebula prep`) relative to the "
-          "scene file's folder; its first time step is drawn instead of [nebula.generator]; "
-          "\"\" generates the volume");
+          "scene file's folder, drawn instead of [nebula.generator] at the nebula's time ([clock] "
+          "plus `time_offset_myr`; between two time steps, blended); \"\" generates the volume");
     t.add(&NebulaSettings::opticsModel, "optics_model", T::String, "",
           "how the nebula's light is computed: \"reflection_emission\" (star light scattered by "
           "dust, ionised-gas lines, extinction per band: [nebula.dust], [nebula.emission], "
@@ -562,6 +613,9 @@ std::vector<SchemaKey> makeKeys() {
                   "per-band exposure (R, V, B) of this nebula's light, on top of [render] "
                   "exposure"),
             -20, 20);
+    t.add(&NebulaSettings::timeOffsetMyr, "time_offset_myr", T::Number, "Myr",
+          "this nebula's time is the [clock] time plus this (two nebulae from one file at "
+          "different ages); a time outside the file's steps shows its first or last step");
 
     between(t.add(&GeneratorParams::seed, "seed", T::Int, "",
                   "noise seed; the same seed gives the same nebula on every machine"),
@@ -689,6 +743,15 @@ std::vector<SchemaRule> makeRules() {
                                 "got " + formatNumber(r.histogramLowPercentile) + " >= " +
                                 formatNumber(r.histogramHighPercentile);
                      }});
+    rules.push_back({SchemaSection::Clock,
+                     {"begin_myr", "end_myr"},
+                     "`begin_myr` < `end_myr` when both are given",
+                     [](const Scene& scene, const NebulaSettings&) -> std::string {
+                         const ClockSettings& c = scene.clock;
+                         if (!c.beginMyr || !c.endMyr || *c.beginMyr < *c.endMyr) return {};
+                         return "expected begin_myr < end_myr, got " + formatNumber(*c.beginMyr) +
+                                " >= " + formatNumber(*c.endMyr);
+                     }});
     rules.push_back({SchemaSection::Generator,
                      {"cavity_radius", "shell_radius"},
                      "`cavity_radius` < `shell_radius` (the cavity lies inside the shell)",
@@ -766,6 +829,27 @@ const char* opticsModelName(OpticsModel model) {
                                                     : "reflection_emission";
 }
 
+const std::vector<std::string>& clockModeChoices() {
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> out;
+        for (ClockMode mode : kClockModes) out.emplace_back(clockModeName(mode));
+        return out;
+    }();
+    return names;
+}
+
+const char* clockModeName(ClockMode mode) {
+    switch (mode) {
+        case ClockMode::Loop:
+            return "loop";
+        case ClockMode::Once:
+            return "once";
+        case ClockMode::Bounce:
+            return "bounce";
+    }
+    return "loop";
+}
+
 const std::vector<SchemaSectionInfo>& sceneSchemaSections() {
     using S = SchemaSection;
     static const std::vector<SchemaSectionInfo> sections = {
@@ -775,6 +859,11 @@ const std::vector<SchemaSectionInfo>& sceneSchemaSections() {
          "where the camera is and where it looks; required (it may be empty)"},
         {S::Animation, S::Top, "animation", "[animation]", false, false,
          "frames of a camera orbit"},
+        {S::Clock, S::Top, "clock", "[clock]", false, false,
+         "the scene clock of time-evolving nebulae (files with several time steps): nebula "
+         "time in Myr as start_myr + rate_myr_per_s * (frame / frames_per_second), kept in the "
+         "range played; between two time steps a nebula is blended linearly (thesis eq. 3.2); "
+         "without this table the clock stands at the earliest time step"},
         {S::Nebula, S::Top, "nebula", "[[nebula]]", true, false,
          "one table per nebula, zero or more; a procedural volume placed in the scene"},
         {S::Generator, S::Nebula, "generator", "[nebula.generator]", false, false,

@@ -40,6 +40,7 @@ enum class SchemaSection {
     Catalogs,
     MilkyWay,  // [milky_way]
     Lod,       // [lod]
+    Clock,     // [clock]
 };
 
 struct SchemaSectionInfo {
@@ -114,6 +115,9 @@ const std::vector<std::string>& toneMapChoices();
 // The accepted values of `optics_model`.
 const std::vector<std::string>& opticsModelChoices();
 const char* opticsModelName(OpticsModel model);
+// The accepted values of [clock] `mode`: "loop", "once", "bounce".
+const std::vector<std::string>& clockModeChoices();
+const char* clockModeName(ClockMode mode);
 
 // A small complete scene, shown in the reference and loaded by its tests.
 std::string minimalSceneExample();

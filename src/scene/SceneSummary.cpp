@@ -7,6 +7,7 @@
 
 #include "scene/NebulaOptics.h"
 #include "scene/SceneLoader.h"
+#include "scene/SceneSchema.h"
 #include "scene/SceneText.h"
 
 namespace nebula {
@@ -19,6 +20,9 @@ std::string plain(double v) {
     std::snprintf(text, sizeof text, "%.6g", v);
     return text;
 }
+
+// With its sign: offsets and rates read better as +2 / -2.
+std::string signedPlain(double v) { return (v > 0 ? "+" : "") + plain(v); }
 
 std::string plain(const glm::dvec3& v) {
     return "(" + plain(v.x) + ", " + plain(v.y) + ", " + plain(v.z) + ")";
@@ -46,6 +50,20 @@ std::string describeScene(const Scene& scene) {
     if (a.orbitDegrees != 0.0) out << ", orbit " << plain(a.orbitDegrees) << " deg about look_at";
     out << "\n";
 
+    // The range is shown as written: where it comes from the data, only the renderer knows it.
+    const ClockSettings& clock = scene.clock;
+    if (clock.present) {
+        auto myrOr = [](const std::optional<double>& v, const char* otherwise) {
+            return v ? plain(*v) + " Myr" : std::string(otherwise);
+        };
+        out << "clock: " << clockModeName(clock.mode) << ", " << signedPlain(clock.rateMyrPerSecond)
+            << " Myr/s (" << signedPlain(clock.rateMyrPerSecond / a.framesPerSecond)
+            << " Myr per frame at " << plain(a.framesPerSecond) << " frames/s), from "
+            << myrOr(clock.startMyr, "the range's begin") << ", over "
+            << myrOr(clock.beginMyr, "first time step") << " .. "
+            << myrOr(clock.endMyr, "last time step") << "\n";
+    }
+
     const StarFieldSettings& stars = scene.stars;
     if (stars.present && !stars.enabled) {
         out << "stars: disabled\n";
@@ -71,6 +89,8 @@ std::string describeScene(const Scene& scene) {
         else
             out << "generator seed " << n.generator.seed << " resolution "
                 << n.generator.resolution << "^3";
+        if (n.timeOffsetMyr != 0.0)
+            out << ", time offset " << signedPlain(n.timeOffsetMyr) << " Myr";
         if (n.opticsModel == OpticsModel::EmissionAbsorption) {
             out << ", emission_absorption, density_scale " << plain(n.optics.densityScale) << "\n";
             continue;

@@ -1,0 +1,107 @@
+#include "render/ScenePlayback.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "data/NebulaFile.h"
+#include "data/VolumeBounds.h"
+#include "render/ReflectionMedium.h"
+#include "render/ReflectionNebulaDrawable.h"
+#include "scene/NebulaOptics.h"
+
+namespace nebula {
+
+namespace {
+
+ClockRange dataRangeOf(const BuiltScene& built, const Scene& scene)
+{
+    bool any = false;
+    ClockRange range;
+    for (size_t i = 0; i < built.nebulae.size(); ++i) {
+        const NebulaNode& node = built.nebulae[i];
+        if (!node.evolves()) continue;
+        const double offset = scene.nebulae[i].timeOffsetMyr;
+        const double begin = node.stepTimesMyr.front() - offset;
+        const double end = node.stepTimesMyr.back() - offset;
+        range.beginMyr = any ? std::min(range.beginMyr, begin) : begin;
+        range.endMyr = any ? std::max(range.endMyr, end) : end;
+        any = true;
+    }
+    return range;
+}
+
+}  // namespace
+
+PrepareTimeStep nebulaFileTimeSteps(const std::string& path, int resolution,
+                                    const NebulaSettings& settings, VolumeTextureFormat format)
+{
+    const bool reflection = settings.opticsModel == OpticsModel::ReflectionEmission;
+    const ReflectionEmissionOptics optics = reflection ? reflectionOptics(settings)
+                                                       : ReflectionEmissionOptics{};
+    const std::vector<IlluminatingStar> stars =
+        reflection ? illuminatingStars(settings) : std::vector<IlluminatingStar>{};
+    return [=](int step) {
+        NebulaFileReadResult read = readNebulaFileLevel(path, step, resolution);
+        if (!read.ok()) throw std::runtime_error(read.error);
+        const VolumeLevel& level = read.volume.levels.front();
+        PreparedTimeStep prepared;
+        prepared.step = step;
+        prepared.occupiedRadius = occupiedRadius(level);
+        if (!reflection) {
+            prepared.volume = texelUploadOf(packDensityEmission(level), format);
+            return prepared;
+        }
+        const std::vector<StarTransmittanceField> transmittance = sweepStars(level, stars, optics);
+        prepared.volume = texelUploadOf(packReflectionVolume(level, transmittance), format);
+        if (transmittance.size() >= 2)
+            prepared.starDepths = texelUploadOf(packStarDepths(transmittance), format);
+        return prepared;
+    };
+}
+
+ScenePlayback::ScenePlayback(BuiltScene& built, const Scene& scene, VolumeTextureFormat format,
+                             size_t uploadBytesPerFrame)
+    : _uploader(new TimeStepUploader(uploadBytesPerFrame)),
+      _dataRange(dataRangeOf(built, scene)),
+      _clock(scene.clock, _dataRange),
+      _framesPerSecond(scene.animation.framesPerSecond)
+{
+    for (size_t i = 0; i < built.nebulae.size(); ++i) {
+        NebulaNode& node = built.nebulae[i];
+        if (!node.evolves()) continue;
+        const NebulaSettings& settings = scene.nebulae[i];
+        PlaybackSource source;
+        source.name = settings.name;
+        source.timesMyr = node.stepTimesMyr;
+        source.resolution = node.volume->finest().resolution();
+        const bool reflection = settings.opticsModel == OpticsModel::ReflectionEmission;
+        source.volumeChannels = reflection ? 4 : 2;
+        source.starDepths = reflection && node.transmittance.size() >= 2;
+        source.format = format;
+        source.prepare = nebulaFileTimeSteps(node.dataPath, source.resolution, settings, format);
+        source.initialStep = 0;
+        auto playback = std::make_unique<NebulaPlayback>(std::move(source), node.drawable, _uploader);
+        for (const osg::ref_ptr<StarField>& field : built.starFields) playback->addStarField(field, i);
+        _nebulae.push_back(std::move(playback));
+        _offsetsMyr.push_back(settings.timeOffsetMyr);
+    }
+    if (!_nebulae.empty()) built.root->insertChild(0, _uploader.get());
+}
+
+double ScenePlayback::clockTimeAtFrame(int frame) const
+{
+    return _clock.timeAtFrame(frame, _framesPerSecond);
+}
+
+void ScenePlayback::setClockTime(double clockMyr, bool exact)
+{
+    for (size_t i = 0; i < _nebulae.size(); ++i) {
+        const double t = clockMyr + _offsetsMyr[i];
+        if (exact)
+            _nebulae[i]->updateExact(t);
+        else
+            _nebulae[i]->update(t);
+    }
+}
+
+}  // namespace nebula

@@ -1,0 +1,58 @@
+#pragma once
+// Time in a scene: the scene clock ([clock], scene/SceneClock.h) drives every time-evolving
+// nebula (a nebula file with several steps), each at clock time + its time_offset_myr, through
+// one NebulaPlayback per nebula and one TimeStepUploader shared by all (its budget is per
+// frame, for the whole scene). Nothing here for scenes whose nebulae do not evolve: empty().
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "render/NebulaPlayback.h"
+#include "render/SceneGraphBuilder.h"
+#include "scene/SceneClock.h"
+
+namespace nebula {
+
+// Per frame for the whole scene: a 128^3 RGBA float step (32 MiB) in four frames, half-float
+// (the GPU format) in two. A software rasteriser's glTexSubImage3D moves ~2-4 GB/s, so a frame
+// spends a few ms on it.
+constexpr size_t kDefaultUploadBytesPerFrame = size_t(8) << 20;
+
+class ScenePlayback {
+public:
+    // Adds the uploader to built.root when a nebula evolves.
+    ScenePlayback(BuiltScene& built, const Scene& scene, VolumeTextureFormat format,
+                  size_t uploadBytesPerFrame = kDefaultUploadBytesPerFrame);
+
+    bool empty() const { return _nebulae.empty(); }
+    // The clock's default range: the union over evolving nebulae of their steps' times, each
+    // less its offset; {0, 0} without any.
+    ClockRange dataRange() const { return _dataRange; }
+    const SceneClock& clock() const { return _clock; }
+    double clockTimeAtFrame(int frame) const;
+
+    // Every evolving nebula at clockMyr + its offset. exact: wait for the steps (offline
+    // rendering, NebulaPlayback::updateExact; throws std::runtime_error for an unreadable step),
+    // else stream (update: never blocks).
+    void setClockTime(double clockMyr, bool exact);
+
+    const std::vector<std::unique_ptr<NebulaPlayback>>& nebulae() const { return _nebulae; }
+    TimeStepUploader* uploader() const { return _uploader.get(); }
+
+private:
+    std::vector<std::unique_ptr<NebulaPlayback>> _nebulae;
+    std::vector<double> _offsetsMyr;  // per entry of _nebulae
+    osg::ref_ptr<TimeStepUploader> _uploader;
+    ClockRange _dataRange;
+    SceneClock _clock;
+    double _framesPerSecond;
+};
+
+// How one step of a nebula file becomes texels for `settings`'s drawable: the level of
+// `resolution` read, the star light swept through it (reflection/emission), packed and rounded
+// as the drawable's own textures are. Runs on the prefetch thread.
+PrepareTimeStep nebulaFileTimeSteps(const std::string& path, int resolution,
+                                    const NebulaSettings& settings, VolumeTextureFormat format);
+
+}  // namespace nebula

@@ -1,0 +1,67 @@
+#pragma once
+// Background preparation of a time-evolving nebula's steps (NebulaPlayback): one worker thread
+// reads a step from its nebula file, sweeps the star light through it and packs the texels,
+// ahead of the frame that needs it. The worker runs at a lower CPU priority (nice 10, inherited
+// by the sweep's threads) so that on a machine whose cores the renderer also uses (llvmpipe) the
+// frames keep them. Memory stays bounded: only steps still wanted are kept once prepared.
+
+#include <condition_variable>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "render/NebulaDrawable.h"
+
+namespace nebula {
+
+// One step, ready to upload into the slot textures of NebulaPlayback.
+struct PreparedTimeStep {
+    int step = -1;
+    TexelUpload volume;      // the drawable's volume texture layout
+    TexelUpload starDepths;  // reflection with two or more stars; else empty
+    double occupiedRadius = 0.0;
+};
+
+// Makes one step; throws std::runtime_error (naming the file) for a bad one.
+using PrepareTimeStep = std::function<PreparedTimeStep(int step)>;
+
+class TimeStepPrefetcher {
+public:
+    explicit TimeStepPrefetcher(PrepareTimeStep prepare);
+    ~TimeStepPrefetcher();  // stops the worker after the step in progress
+    TimeStepPrefetcher(const TimeStepPrefetcher&) = delete;
+    TimeStepPrefetcher& operator=(const TimeStepPrefetcher&) = delete;
+
+    // The steps wanted now, most urgent first; replaces the previous list. Prepared steps not in
+    // it are dropped, so at most steps.size() prepared steps are held.
+    void want(const std::vector<int>& steps);
+    // A prepared step, taken out; null while it is not ready (or was not wanted).
+    std::shared_ptr<PreparedTimeStep> take(int step);
+    // Blocks until `step` (which must be wanted) is prepared, then takes it; throws
+    // std::runtime_error with the failure when it could not be prepared.
+    std::shared_ptr<PreparedTimeStep> wait(int step);
+
+    // The first failure ("" when none): a step the worker could not prepare is not retried.
+    std::string error() const;
+    int preparedCount() const;  // steps prepared since construction (statistics)
+
+private:
+    void run();
+
+    PrepareTimeStep _prepare;
+    mutable std::mutex _mutex;
+    std::condition_variable _changed;
+    std::vector<int> _wanted;
+    std::map<int, std::shared_ptr<PreparedTimeStep>> _ready;
+    std::map<int, std::string> _failed;
+    int _inProgress = -1;
+    int _preparedCount = 0;
+    bool _stop = false;
+    std::thread _worker;  // last: started once everything above exists
+};
+
+}  // namespace nebula
