@@ -1,0 +1,283 @@
+// Time-evolving nebulae (issue 6): the scene clock's time is drawn as the blend of the two time
+// steps around it (thesis eq. 3.2), streamed into three texture slots per nebula whatever the
+// number of steps. Each test renders through SceneRenderer, as `nebula render` does.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <thread>
+
+#include <osg/ContextData>
+#include <osg/Texture>
+
+#include "GlTestSupport.h"
+#include "ReflectionTestSupport.h"
+#include "data/NebulaFile.h"
+#include "data/NebulaGenerator.h"
+
+namespace nebula::test {
+namespace {
+
+// Steps that differ everywhere: generator volumes of different seeds, one per step.
+NebulaVolume stepVolume(int step)
+{
+    GeneratorParams params;
+    params.seed = uint32_t(11 + step % 5);
+    params.resolution = 32;
+    params.octaves = 4;
+    params.emissionStrength = 1.0 + 0.25 * step;
+    return generateNebula(params);
+}
+
+// A file of `steps` steps at times 0, 1, 2, ... Myr; returns its path.
+std::string writeEvolvingFile(const std::string& name, int steps)
+{
+    const std::string path = outputPath(name);
+    NebulaFileMetadata metadata;
+    metadata.creator = "PlaybackTest";
+    for (int t = 0; t < steps; ++t) metadata.timesMyr.push_back(double(t));
+    NebulaFileWriter writer(path, metadata, steps);
+    for (int t = 0; t < steps; ++t) writer.writeTimeStep(t, stepVolume(t));
+    writer.commit();
+    return path;
+}
+
+// One step, or the voxel mean of two steps, as a single-step file (what a still nebula of that
+// volume would load): from the values read back, so the only rounding is the file's own.
+std::string writeStillFile(const std::string& name, const std::string& evolving, int a, int b)
+{
+    NebulaFileReadResult first = readNebulaFileTimeStep(evolving, a);
+    NebulaFileReadResult second = readNebulaFileTimeStep(evolving, b);
+    EXPECT_TRUE(first.ok() && second.ok()) << first.error << second.error;
+    NebulaVolume mean = first.volume;
+    for (size_t l = 0; l < mean.levels.size(); ++l) {
+        auto average = [](GridF& into, const GridF& other) {
+            for (size_t i = 0; i < into.values().size(); ++i)
+                into.values()[i] = 0.5f * (into.values()[i] + other.values()[i]);
+        };
+        average(mean.levels[l].density, second.volume.levels[l].density);
+        average(mean.levels[l].emission, second.volume.levels[l].emission);
+        average(mean.levels[l].oiii, second.volume.levels[l].oiii);
+    }
+    const std::string path = outputPath(name);
+    writeNebulaFile(path, mean, "PlaybackTest", "mean of two steps");
+    return path;
+}
+
+// Two stars, so both the volume and the star-depth textures are blended.
+std::string sceneText(const std::string& file)
+{
+    return "[render]\nwidth = 48\nheight = 40\nsteps = 48\njitter = false\n"
+           "[camera]\nposition = [3.0, -22.0, 4.0]\nlook_at = [0.0, 0.0, 0.0]\nfov_deg = 35.0\n"
+           "[[nebula]]\nname = \"evolving\"\nsize_pc = 10.0\ndata = \"" +
+           file +
+           "\"\n[nebula.dust]\ndensity_scale = 4.0\n[nebula.emission]\noiii_strength = 0.5\n"
+           "[[nebula.star]]\noffset_pc = [0.0, 0.0, 0.0]\nvisible = false\n"
+           "[[nebula.star]]\noffset_pc = [2.0, -1.0, 1.5]\nluminosity_lsun = 3000.0\n"
+           "visible = false\n";
+}
+
+double peak(const HdrImage& image)
+{
+    double p = 0.0;
+    for (size_t i = 0; i < image.rgba.size(); ++i)
+        if (i % 4 != 3) p = std::max(p, double(image.rgba[i]));
+    return p;
+}
+
+double maxDifference(const HdrImage& a, const HdrImage& b)
+{
+    double worst = 0.0;
+    for (size_t i = 0; i < a.rgba.size(); ++i)
+        worst = std::max(worst, double(std::fabs(a.rgba[i] - b.rgba[i])));
+    return worst;
+}
+
+double relativeRmse(const HdrImage& a, const HdrImage& reference)
+{
+    double error = 0.0, norm = 0.0;
+    for (size_t i = 0; i < a.rgba.size(); ++i) {
+        if (i % 4 == 3) continue;
+        error += (a.rgba[i] - reference.rgba[i]) * double(a.rgba[i] - reference.rgba[i]);
+        norm += reference.rgba[i] * double(reference.rgba[i]);
+    }
+    return std::sqrt(error / norm);
+}
+
+HdrImage renderAt(SceneRenderer& renderer, double timeMyr)
+{
+    renderer.setFixedClockTime(timeMyr);
+    return renderer.render(0).hdr;
+}
+
+// Streams (never waits) until the frame shows `timeMyr`'s own steps; at most `frames` frames.
+HdrImage streamUntilShown(SceneRenderer& renderer, double timeMyr, int frames, int& used)
+{
+    renderer.setExactTime(false);
+    renderer.setFixedClockTime(timeMyr);
+    const NebulaPlayback& playback = *renderer.playback().nebulae().front();
+    for (used = 1; used <= frames; ++used) {
+        renderer.renderFrame(0);
+        const TimeBracket shown = playback.shown();
+        const double t = shown.lower + shown.blend * (shown.upper - shown.lower);
+        if (std::fabs(t - timeMyr) < 1e-9 && playback.stats().framesHeld == 0) break;
+        if (std::fabs(t - timeMyr) < 1e-9) {
+            // Shown now; one more frame so that the image is drawn with it.
+            renderer.renderFrame(0);
+            break;
+        }
+    }
+    return renderer.readFrame().hdr;
+}
+
+TEST(Playback, OnAStepTheFrameIsThatStepsStillRender)
+{
+    ASSERT_TRUE(haveGlContext());
+    const std::string evolving = writeEvolvingFile("evolving4.h5", 4);
+    SceneRenderer playing(sceneFromText(sceneText(evolving)), testTableSource());
+    ASSERT_FALSE(playing.playback().empty());
+    for (int step : {0, 2, 3}) {
+        const HdrImage played = renderAt(playing, double(step));
+        const std::string still = writeStillFile("still_step.h5", evolving, step, step);
+        const HdrImage reference = renderHdr(sceneFromText(sceneText(still)));
+        // Blend 0 is mix(a, b, 0) = a exactly, the textures hold the same rounded texels and the
+        // sweep is the same code: only the blending program differs from the still one, and
+        // its compiled arithmetic may differ in the last bit.
+        EXPECT_LE(maxDifference(played, reference), 1e-6 * peak(reference)) << "step " << step;
+    }
+}
+
+TEST(Playback, HalfwayTheFrameIsTheRenderOfTheAveragedVolume)
+{
+    ASSERT_TRUE(haveGlContext());
+    const std::string evolving = writeEvolvingFile("evolving4.h5", 4);
+    SceneRenderer playing(sceneFromText(sceneText(evolving)), testTableSource());
+    const HdrImage played = renderAt(playing, 1.5);
+    const std::string mean = writeStillFile("still_mean.h5", evolving, 1, 2);
+    const HdrImage reference = renderHdr(sceneFromText(sceneText(mean)));
+    const HdrImage step1 = renderAt(playing, 1.0);
+    const double error = relativeRmse(played, reference);
+    // Where the blend can differ from the averaged volume: (1) the mean file rounds the mean
+    // to half precision again (2^-11 relative), (2) the star light: the blend mixes the two
+    // steps' optical depths tau, the reference sweeps the mean density. tau is a line integral
+    // of density, linear in it, and so is the sweep except where its interpolation clamps to
+    // the neighbours' range (illumination.h); (3) the emission, rho and tau blends are exact.
+    // Measured 1.1e-4 on llvmpipe; the bound leaves 9x for other rasterisers. A step itself
+    // differs from the mean by 26 % (the check below), so the bound is 250x tighter than the
+    // change it measures.
+    EXPECT_LE(error, 1e-3);
+    EXPECT_GT(relativeRmse(step1, reference), 0.1);
+    std::cout << "[ PLAYBACK ] halfway vs averaged volume: relative RMSE " << error
+              << "; step 1 vs averaged " << relativeRmse(step1, reference) << "\n";
+}
+
+// GPU bytes of every texture OSG has allocated in the test context.
+size_t texturePoolBytes()
+{
+    return osg::get<osg::TextureObjectManager>(0)->getCurrTexturePoolSize();
+}
+
+// Plays all steps forward at one step per two frames, streaming; returns the pool's growth
+// once the three slots exist.
+struct PlayedThrough {
+    size_t poolGrowth = 0;
+    size_t residentBytes = 0;
+    int stepsUploaded = 0;
+    int framesHeld = 0;
+};
+
+PlayedThrough playThrough(const std::string& file, int steps)
+{
+    SceneRenderer renderer(sceneFromText(sceneText(file)), testTableSource());
+    renderer.setExactTime(false);
+    const NebulaPlayback& playback = *renderer.playback().nebulae().front();
+    size_t afterWarmUp = 0;
+    const int frames = 2 * steps + 8;
+    for (int frame = 0; frame < frames; ++frame) {
+        const double t = std::min(double(steps - 1), 0.5 * frame);
+        renderer.setFixedClockTime(t);
+        renderer.renderFrame(0);
+        // Give the prefetcher time to read ahead, as a real frame (tens of ms) would.
+        const int due = std::min(steps - 1, frame / 2 + 2);  // step 0 is never uploaded
+        for (int wait = 0; wait < 500 && playback.stats().stepsUploaded < due; ++wait) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(2));
+            renderer.renderFrame(0);  // frames move uploads on and take in what is prepared
+        }
+        if (frame == 4) afterWarmUp = texturePoolBytes();
+    }
+    PlayedThrough result;
+    result.poolGrowth = texturePoolBytes() - afterWarmUp;
+    result.residentBytes = playback.stats().residentBytes;
+    result.stepsUploaded = playback.stats().stepsUploaded;
+    result.framesHeld = playback.stats().framesHeld;
+    return result;
+}
+
+TEST(Playback, GpuMemoryDoesNotGrowWithTheNumberOfSteps)
+{
+    ASSERT_TRUE(haveGlContext());
+    const PlayedThrough many = playThrough(writeEvolvingFile("evolving40.h5", 40), 40);
+    const PlayedThrough two = playThrough(writeEvolvingFile("evolving2.h5", 2), 2);
+    // Every step went through the slots (step 0 is in the drawable's own textures).
+    EXPECT_GE(many.stepsUploaded, 39);
+    // OSG's count of allocated texture bytes in the context did not move while 40 steps
+    // streamed through: the slots are reused, not reallocated.
+    EXPECT_EQ(many.poolGrowth, 0u);
+    EXPECT_EQ(two.poolGrowth, 0u);
+    // Same footprint for 40 steps as for 2: three slots of a 32^3 RGBA volume and RGB star
+    // depths.
+    EXPECT_EQ(many.residentBytes, two.residentBytes);
+    const size_t texel = preferredVolumeTextureFormat() == VolumeTextureFormat::Half ? 2 : 4;
+    EXPECT_EQ(many.residentBytes, 3u * 32 * 32 * 32 * (4 + 3) * texel);
+    std::cout << "[ PLAYBACK ] 40 steps: " << many.stepsUploaded << " uploaded, "
+              << many.framesHeld << " frames held, resident " << many.residentBytes << " bytes\n";
+}
+
+TEST(Playback, StreamingForwardBackwardAndScrubbingEndsOnTheExactFrame)
+{
+    ASSERT_TRUE(haveGlContext());
+    const std::string evolving = writeEvolvingFile("evolving8.h5", 8);
+    const Scene scene = sceneFromText(sceneText(evolving));
+    SceneRenderer exact(scene, testTableSource());
+    SceneRenderer streaming(scene, testTableSource());
+    // Forward, then backward, then jumps both ways (scrubbing).
+    for (double t : {0.5, 1.25, 2.0, 1.5, 0.75, 6.5, 3.25, 7.0, 0.0}) {
+        int frames = 0;
+        const HdrImage streamed = streamUntilShown(streaming, t, 400, frames);
+        ASSERT_LE(frames, 400) << "time " << t << " never became resident";
+        // The streamed slots hold the same texels as the waited-for ones.
+        EXPECT_EQ(maxDifference(streamed, renderAt(exact, t)), 0.0) << "time " << t;
+    }
+}
+
+TEST(Playback, AFrameNeverShowsAStepThatIsStillUploading)
+{
+    ASSERT_TRUE(haveGlContext());
+    const std::string evolving = writeEvolvingFile("evolving8.h5", 8);
+    SceneRenderer renderer(sceneFromText(sceneText(evolving)), testTableSource());
+    // A budget of one slice a frame: a 32^3 step takes 32 frames to upload.
+    renderer.playback().uploader()->setBytesPerFrame(1);
+    const HdrImage before = renderAt(renderer, 0.0);
+    renderer.setExactTime(false);
+    renderer.setFixedClockTime(5.5);  // a scrub to steps 5 and 6: nothing of them is resident
+    const NebulaPlayback& playback = *renderer.playback().nebulae().front();
+    int frames = 0;
+    for (; frames < 2000 && !(playback.shown().lower == 5 && playback.shown().upper == 6); ++frames) {
+        const HdrImage frame = renderer.render(0).hdr;
+        // Until both are in, frames show step 0 (still resident), then step 5 alone (held).
+        const TimeBracket shown = playback.shown();
+        if (shown.lower == 5 && shown.upper == 6) break;
+        if (shown.lower == 0) EXPECT_EQ(maxDifference(frame, before), 0.0) << "frame " << frames;
+        else EXPECT_EQ(shown.lower, shown.upper) << "frame " << frames;
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    EXPECT_LT(frames, 2000);
+    EXPECT_GE(frames, 32);  // the budget really spread the upload over frames
+    EXPECT_GT(playback.stats().framesHeld, 0);
+}
+
+}  // namespace
+}  // namespace nebula::test
