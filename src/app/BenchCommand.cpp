@@ -4,7 +4,10 @@
 // nebula out, so the star pass and the nebula pass can be timed apart. --optics picks the
 // nebula's light: the reflection/emission model with single scattering (default) or with the
 // multi-resolution multiple scattering, or the emission-absorption model. Each frame is timed
-// with glFinish; scene set-up (illumination, tables) is timed apart as setup_ms.
+// with glFinish; scene set-up (illumination, tables) is timed apart as setup_ms. With --play a
+// scene's clock runs (frame i at the clock's time of frame i) and time-evolving nebulae stream
+// their steps as an interactive viewer would, never waiting: the worst frame, the frames that
+// had to hold an older step and the GPU bytes resident per nebula are reported too.
 
 #include <algorithm>
 #include <chrono>
@@ -41,6 +44,7 @@ struct BenchOptions {
     bool timeIllumination = false;  // also time the star-transmittance sweep of the volume
     std::string scene;              // a scene file instead of the generated bench nebula
     double orbitDegPerFrame = 0.0;  // the camera orbits look_at by this much each frame
+    bool play = false;              // run the scene clock, streaming time steps
     bool sizeGiven = false;
 };
 
@@ -131,11 +135,17 @@ int runBench(const BenchOptions& options)
             out.write(reinterpret_cast<const char*>(density.data()), density.size() * sizeof(float));
             if (!out) throw InputError("cannot write " + options.dumpVolume);
         }
+        if (options.play) {
+            if (options.scene.empty()) throw InputError("--play needs --scene FILE");
+            if (renderer.playback().empty())
+                throw InputError("--play: no nebula of " + options.scene + " has time steps");
+            renderer.setExactTime(false);
+        }
         std::vector<double> times;
         double firstFrame = 0.0;
         for (int i = 0; i < options.warmup + options.frames; ++i) {
             const auto start = Clock::now();
-            renderer.renderFrame(options.orbitDegPerFrame != 0.0 ? i : 0);
+            renderer.renderFrame(options.orbitDegPerFrame != 0.0 || options.play ? i : 0);
             const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
             if (i == 0) firstFrame = ms;
             if (i >= options.warmup) times.push_back(ms);
@@ -174,6 +184,23 @@ int runBench(const BenchOptions& options)
         std::printf("median_ms %.2f\n", median(times));
         std::printf("p95_ms %.2f\n", percentile(times, 0.95));
         std::printf("min_ms %.2f\n", *std::min_element(times.begin(), times.end()));
+        std::printf("max_ms %.2f\n", *std::max_element(times.begin(), times.end()));
+        if (!renderer.playback().empty()) {
+            const ScenePlayback& playback = renderer.playback();
+            std::printf("clock: %.4g .. %.4g Myr over frames 0..%d\n", playback.clockTimeAtFrame(0),
+                        playback.clockTimeAtFrame(totalFrames - 1), totalFrames - 1);
+            for (const auto& nebula : playback.nebulae()) {
+                const PlaybackStats& stats = nebula->stats();
+                std::printf("playback %s: %zu steps of %d^3, resident_gpu_bytes %zu, steps_uploaded "
+                            "%d, frames_held %d of %d\n",
+                            nebula->source().name.c_str(), nebula->source().timesMyr.size(),
+                            nebula->source().resolution, stats.residentBytes, stats.stepsUploaded,
+                            stats.framesHeld, stats.framesShown);
+                if (!nebula->error().empty())
+                    std::printf("playback error: %s\n", nebula->error().c_str());
+            }
+            std::printf("upload_budget_bytes_per_frame %zu\n", playback.uploader()->bytesPerFrame());
+        }
         return kExitOk;
     } catch (const InputError& e) {
         std::cerr << "nebula bench: " << e.what() << "\n";
@@ -206,6 +233,9 @@ void addBenchCommand(CLI::App& app, int& exitCode)
     cmd->add_option("--orbit-deg", options->orbitDegPerFrame,
                     "Orbit the camera about look_at by this many degrees every frame (0: still)")
         ->capture_default_str();
+    cmd->add_flag("--play", options->play,
+                  "Run the scene's clock, one frame a frame, streaming time steps without waiting "
+                  "(with --scene)");
     cmd->add_flag("--time-illumination", options->timeIllumination,
                   "Also time the illumination sweep of the volume for one star");
     cmd->add_option("--optics", options->optics,

@@ -136,9 +136,21 @@ GridF readChannel(hid_t group, const std::string& where, int channel, int n, int
     H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr);
     Handle memory(H5Screate_simple(4, count, nullptr), H5Sclose);
     GridF grid(n, n, n);
-    if (H5Dread(dataset.get(), H5T_NATIVE_FLOAT, memory.get(), space.get(), H5P_DEFAULT,
-                grid.values().data()) < 0)
+    // Our own binary16 (what every writer of ours stores) is read as its bits and widened here:
+    // HDF5's soft half-to-float conversion costs ~5x the whole read, which streaming time steps
+    // pay on every step. Other float types go through HDF5's conversion.
+    Handle half = halfType();
+    if (H5Tequal(type.get(), half.get()) > 0) {
+        std::vector<uint16_t> bits(grid.values().size());
+        if (H5Dread(dataset.get(), half.get(), memory.get(), space.get(), H5P_DEFAULT,
+                    bits.data()) < 0)
+            throw FileProblem(name + ": cannot read the voxels (truncated or corrupt file?)");
+        float* values = grid.values().data();
+        for (size_t i = 0; i < bits.size(); ++i) values[i] = halfBitsToFloat(bits[i]);
+    } else if (H5Dread(dataset.get(), H5T_NATIVE_FLOAT, memory.get(), space.get(), H5P_DEFAULT,
+                       grid.values().data()) < 0) {
         throw FileProblem(name + ": cannot read the voxels (truncated or corrupt file?)");
+    }
     for (size_t i = 0; i < grid.values().size(); ++i) {
         const float v = grid.values()[i];
         if (!std::isfinite(v) || v < 0.0f) {

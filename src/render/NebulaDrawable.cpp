@@ -7,6 +7,7 @@
 #include <osg/Image>
 
 #include <algorithm>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -92,6 +93,24 @@ GLenum internalFormatOf(int channels, VolumeTextureFormat format)
 
 }  // namespace
 
+float roundedToHalf(float value)
+{
+    uint32_t bits;
+    std::memcpy(&bits, &value, 4);
+    const uint32_t magnitude = bits & 0x7fffffffu;
+    // Normal halves, [2^-14, 65504): round to nearest even on the 13 mantissa bits a half drops
+    // (a carry moves into the exponent, as it should). Zero, subnormals, the top of the range,
+    // inf and NaN take the general path.
+    if (magnitude >= 0x38800000u && magnitude < 0x477fe000u) {
+        bits += 0x0fffu + ((bits >> 13) & 1u);
+        bits &= ~0x1fffu;
+        float rounded;
+        std::memcpy(&rounded, &bits, 4);
+        return rounded;
+    }
+    return halfBitsToFloat(floatToHalfBits(value));
+}
+
 TexelUpload texelUploadOf(const std::vector<float>& texelValues, VolumeTextureFormat format)
 {
     TexelUpload upload;
@@ -100,8 +119,26 @@ TexelUpload texelUploadOf(const std::vector<float>& texelValues, VolumeTextureFo
         for (size_t i = 0; i < texelValues.size(); ++i) upload.half[i] = floatToHalfBits(texelValues[i]);
     } else {
         upload.full.resize(texelValues.size());
-        for (size_t i = 0; i < texelValues.size(); ++i)
-            upload.full[i] = halfBitsToFloat(floatToHalfBits(texelValues[i]));
+        for (size_t i = 0; i < texelValues.size(); ++i) upload.full[i] = roundedToHalf(texelValues[i]);
+    }
+    return upload;
+}
+
+TexelUpload interleavedTexelUpload(const std::vector<const float*>& channels, size_t count,
+                                   VolumeTextureFormat format)
+{
+    const size_t n = channels.size();
+    TexelUpload upload;
+    if (format == VolumeTextureFormat::Half) {
+        upload.half.resize(count * n);
+        for (size_t c = 0; c < n; ++c)
+            for (size_t i = 0; i < count; ++i)
+                upload.half[i * n + c] = channels[c] ? floatToHalfBits(channels[c][i]) : 0;
+    } else {
+        upload.full.resize(count * n);
+        for (size_t c = 0; c < n; ++c)
+            for (size_t i = 0; i < count; ++i)
+                upload.full[i * n + c] = channels[c] ? roundedToHalf(channels[c][i]) : 0.0f;
     }
     return upload;
 }
@@ -119,8 +156,7 @@ osg::ref_ptr<osg::Texture3D> makeTexture3D(int nx, int ny, int nz, int channels,
     } else {
         image->allocateImage(nx, ny, nz, layout, GL_FLOAT);
         auto* texels = reinterpret_cast<float*>(image->data());
-        for (size_t i = 0; i < count; ++i)
-            texels[i] = halfBitsToFloat(floatToHalfBits(texelValues[i]));
+        for (size_t i = 0; i < count; ++i) texels[i] = roundedToHalf(texelValues[i]);
     }
     image->setInternalTextureFormat(internalFormatOf(channels, format));
     // RGB rows of odd widths are not 4-byte aligned.

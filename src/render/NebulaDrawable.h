@@ -120,5 +120,12 @@ struct TexelUpload {
     size_t bytes() const { return half.size() * 2 + full.size() * 4; }
 };
 TexelUpload texelUploadOf(const std::vector<float>& texelValues, VolumeTextureFormat format);
+// The same from separate channels (channels[c][i], each `count` long), interleaved in one pass:
+// texel i channel c is channels[c][i] (a null channel is 0). What a streamed step packs.
+TexelUpload interleavedTexelUpload(const std::vector<const float*>& channels, size_t count,
+                                   VolumeTextureFormat format);
+// halfBitsToFloat(floatToHalfBits(value)) bit for bit, fast for normal halves (streamed steps
+// round millions of texels each).
+float roundedToHalf(float value);
 
 }  // namespace nebula

@@ -112,10 +112,12 @@ void NebulaPlayback::startUpload(int index, const PreparedTimeStep& prepared)
     slot.textures.occupiedRadius = prepared.occupiedRadius;
     for (const auto& task : slot.tasks) task->cancelled = true;
     slot.tasks.clear();
-    auto queue = [&](const osg::ref_ptr<osg::Texture3D>& texture, const TexelUpload& texels) {
+    auto queue = [&](const osg::ref_ptr<osg::Texture3D>& texture,
+                     const std::shared_ptr<const TexelUpload>& texels) {
+        if (!texels) throw std::logic_error("NebulaPlayback: a prepared step lacks texels");
         auto task = std::make_shared<TextureUploadTask>();
         task->texture = texture;
-        task->texels = std::make_shared<const TexelUpload>(texels);
+        task->texels = texels;
         task->n = _source.resolution;
         _uploader->enqueue(task);
         slot.tasks.push_back(task);

@@ -44,17 +44,26 @@ PrepareTimeStep nebulaFileTimeSteps(const std::string& path, int resolution,
         NebulaFileReadResult read = readNebulaFileLevel(path, step, resolution);
         if (!read.ok()) throw std::runtime_error(read.error);
         const VolumeLevel& level = read.volume.levels.front();
+        const size_t count = level.density.values().size();
         PreparedTimeStep prepared;
         prepared.step = step;
         prepared.occupiedRadius = occupiedRadius(level);
+        // The layouts of packDensityEmission / packReflectionVolume / packStarDepths, made in one
+        // pass each (millions of texels a step).
+        const float* rho = level.density.values().data();
+        const float* e = level.emission.values().data();
         if (!reflection) {
-            prepared.volume = texelUploadOf(packDensityEmission(level), format);
+            prepared.volume = std::make_shared<const TexelUpload>(
+                interleavedTexelUpload({rho, e}, count, format));
             return prepared;
         }
-        const std::vector<StarTransmittanceField> transmittance = sweepStars(level, stars, optics);
-        prepared.volume = texelUploadOf(packReflectionVolume(level, transmittance), format);
-        if (transmittance.size() >= 2)
-            prepared.starDepths = texelUploadOf(packStarDepths(transmittance), format);
+        const std::vector<StarTransmittanceField> tau = sweepStars(level, stars, optics);
+        auto tauOf = [&](size_t s) { return s < tau.size() ? tau[s].opticalDepthV.data() : nullptr; };
+        prepared.volume = std::make_shared<const TexelUpload>(interleavedTexelUpload(
+            {rho, e, oiiiChannel(level).values().data(), tauOf(0)}, count, format));
+        if (tau.size() >= 2)
+            prepared.starDepths = std::make_shared<const TexelUpload>(
+                interleavedTexelUpload({tauOf(1), tauOf(2), tauOf(3)}, count, format));
         return prepared;
     };
 }

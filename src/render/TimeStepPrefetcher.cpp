@@ -9,6 +9,14 @@
 
 namespace nebula {
 
+namespace {
+
+// The lowest priority but one: measured on llvmpipe (2 cores, both rasterising), a busy nice-19
+// thread costs the frames ~8 %, a nice-0 one ~70 %. The rest of the CPU time goes to the steps.
+constexpr int kPrefetchNice = 19;
+
+}  // namespace
+
 TimeStepPrefetcher::TimeStepPrefetcher(PrepareTimeStep prepare)
     : _prepare(std::move(prepare)), _worker([this] { run(); })
 {
@@ -43,6 +51,8 @@ std::shared_ptr<PreparedTimeStep> TimeStepPrefetcher::take(int step)
     if (it == _ready.end()) return nullptr;
     std::shared_ptr<PreparedTimeStep> prepared = it->second;
     _ready.erase(it);
+    // Taken means done: the worker must not make it again while the list still names it.
+    _wanted.erase(std::remove(_wanted.begin(), _wanted.end(), step), _wanted.end());
     return prepared;
 }
 
@@ -57,6 +67,7 @@ std::shared_ptr<PreparedTimeStep> TimeStepPrefetcher::wait(int step)
     if (failed != _failed.end()) throw std::runtime_error(failed->second);
     std::shared_ptr<PreparedTimeStep> prepared = _ready[step];
     _ready.erase(step);
+    _wanted.erase(std::remove(_wanted.begin(), _wanted.end(), step), _wanted.end());
     return prepared;
 }
 
@@ -75,7 +86,7 @@ int TimeStepPrefetcher::preparedCount() const
 void TimeStepPrefetcher::run()
 {
     // Linux nice values are per thread; threads started from here inherit it.
-    setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
+    setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), kPrefetchNice);
     std::unique_lock<std::mutex> lock(_mutex);
     for (;;) {
         int next = -1;

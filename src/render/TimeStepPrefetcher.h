@@ -1,9 +1,9 @@
 #pragma once
 // Background preparation of a time-evolving nebula's steps (NebulaPlayback): one worker thread
 // reads a step from its nebula file, sweeps the star light through it and packs the texels,
-// ahead of the frame that needs it. The worker runs at a lower CPU priority (nice 10, inherited
-// by the sweep's threads) so that on a machine whose cores the renderer also uses (llvmpipe) the
-// frames keep them. Memory stays bounded: only steps still wanted are kept once prepared.
+// ahead of the frame that needs it. The worker runs at the lowest priority but one (nice 19,
+// inherited by the sweep's threads) so that on a machine whose cores the renderer also uses
+// (llvmpipe) the frames keep them; on a GPU machine the cores are free and it runs at full speed. Memory stays bounded: only steps still wanted are kept once prepared.
 
 #include <condition_variable>
 #include <functional>
@@ -21,8 +21,10 @@ namespace nebula {
 // One step, ready to upload into the slot textures of NebulaPlayback.
 struct PreparedTimeStep {
     int step = -1;
-    TexelUpload volume;      // the drawable's volume texture layout
-    TexelUpload starDepths;  // reflection with two or more stars; else empty
+    // Shared, not copied, into the upload tasks: a copy of 32 MiB on the frame's thread would be
+    // the hitch streaming is there to avoid.
+    std::shared_ptr<const TexelUpload> volume;      // the drawable's volume texture layout
+    std::shared_ptr<const TexelUpload> starDepths;  // reflection with two or more stars; else null
     double occupiedRadius = 0.0;
 };
 

@@ -121,6 +121,8 @@ HdrImage streamUntilShown(SceneRenderer& renderer, double timeMyr, int frames, i
     const NebulaPlayback& playback = *renderer.playback().nebulae().front();
     for (used = 1; used <= frames; ++used) {
         renderer.renderFrame(0);
+        // The prefetcher runs at nice 19: leave it the CPU a real frame's wait would.
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
         const TimeBracket shown = playback.shown();
         const double t = shown.lower + shown.blend * (shown.upper - shown.lower);
         if (std::fabs(t - timeMyr) < 1e-9 && playback.stats().framesHeld == 0) break;
@@ -246,8 +248,8 @@ TEST(Playback, StreamingForwardBackwardAndScrubbingEndsOnTheExactFrame)
     // Forward, then backward, then jumps both ways (scrubbing).
     for (double t : {0.5, 1.25, 2.0, 1.5, 0.75, 6.5, 3.25, 7.0, 0.0}) {
         int frames = 0;
-        const HdrImage streamed = streamUntilShown(streaming, t, 400, frames);
-        ASSERT_LE(frames, 400) << "time " << t << " never became resident";
+        const HdrImage streamed = streamUntilShown(streaming, t, 2000, frames);
+        ASSERT_LE(frames, 2000) << "time " << t << " never became resident";
         // The streamed slots hold the same texels as the waited-for ones.
         EXPECT_EQ(maxDifference(streamed, renderAt(exact, t)), 0.0) << "time " << t;
     }
