@@ -1,10 +1,12 @@
 // `nebula render SCENE`: renders a scene file's frames headless into PNG and/or EXR files.
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <regex>
 
 #include "app/Commands.h"
@@ -31,6 +33,7 @@ struct RenderOptions {
     bool stepsGiven = false;
     bool quiet = false;
     std::string histogramCsv;  // --histogram: "" writes none
+    std::optional<double> timeMyr;  // --time: every frame at this clock time
 };
 
 struct FrameRange {
@@ -142,6 +145,17 @@ int runRender(const RenderOptions& options)
 
         const auto setupStart = std::chrono::steady_clock::now();
         SceneRenderer renderer(scene);
+        if (options.timeMyr) {
+            if (!std::isfinite(*options.timeMyr))
+                throw InputError("--time: expected a finite time in Myr");
+            renderer.setFixedClockTime(options.timeMyr);
+        }
+        if (!options.quiet && !renderer.playback().empty()) {
+            const ClockRange range = renderer.playback().clock().range();
+            std::cerr << "[render] " << renderer.playback().nebulae().size()
+                      << " time-evolving nebula(e); clock " << range.beginMyr << " .. "
+                      << range.endMyr << " Myr\n";
+        }
         if (!options.quiet)
             std::cerr << "[render] scene ready in "
                       << std::chrono::duration<double>(std::chrono::steady_clock::now() - setupStart).count()
@@ -199,6 +213,9 @@ void addRenderCommand(CLI::App& app, int& exitCode)
     cmd->add_option("--histogram", options->histogramCsv,
                     "Write each frame's histogram (bin edges, counts per band, K_min/K_max) to "
                     "this CSV file");
+    cmd->add_option("--time", options->timeMyr,
+                    "Every frame at this scene-clock time in Myr (time-evolving nebulae), "
+                    "instead of the [clock]'s");
     cmd->add_flag("--quiet,-q", options->quiet, "No progress output");
     cmd->callback([options, steps, &exitCode] {
         options->stepsGiven = steps->count() > 0;

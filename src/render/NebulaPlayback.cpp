@@ -139,19 +139,27 @@ void NebulaPlayback::show(int earlierSlot, int laterSlot, float blend)
     ++_stats.framesShown;
 }
 
-void NebulaPlayback::update(double timeMyr)
+NebulaPlayback::FrameRequest NebulaPlayback::beginFrame(double timeMyr)
 {
-    const TimeBracket bracket = bracketTime(_source.timesMyr, timeMyr);
+    FrameRequest request;
+    request.bracket = bracketTime(_source.timesMyr, timeMyr);
     const int direction = _hasLastTime && timeMyr < _lastTime ? -1 : 1;
     _lastTime = timeMyr;
     _hasLastTime = true;
     finishUploads();
+    request.wanted = wantedSteps(request.bracket, direction);
+    for (int step : request.wanted)
+        if (slotHolding(step) < 0 && slotLoading(step) < 0) request.missing.push_back(step);
+    _prefetcher.want(request.missing);
+    return request;
+}
 
-    const std::vector<int> wanted = wantedSteps(bracket, direction);
-    std::vector<int> missing;
-    for (int step : wanted)
-        if (slotHolding(step) < 0 && slotLoading(step) < 0) missing.push_back(step);
-    _prefetcher.want(missing);
+void NebulaPlayback::update(double timeMyr)
+{
+    const FrameRequest request = beginFrame(timeMyr);
+    const TimeBracket& bracket = request.bracket;
+    const std::vector<int>& wanted = request.wanted;
+    const std::vector<int>& missing = request.missing;
     // The pair on screen stays until the new one is resident: never show a half-written slot.
     std::vector<int> keep = wanted;
     for (int shown : _shownSlots) keep.push_back(_slots[shown].step);
@@ -180,16 +188,7 @@ void NebulaPlayback::update(double timeMyr)
 
 void NebulaPlayback::updateExact(double timeMyr)
 {
-    const TimeBracket bracket = bracketTime(_source.timesMyr, timeMyr);
-    const int direction = _hasLastTime && timeMyr < _lastTime ? -1 : 1;
-    _lastTime = timeMyr;
-    _hasLastTime = true;
-    finishUploads();
-    const std::vector<int> wanted = wantedSteps(bracket, direction);
-    std::vector<int> missing;
-    for (int step : wanted)
-        if (slotHolding(step) < 0 && slotLoading(step) < 0) missing.push_back(step);
-    _prefetcher.want(missing);
+    const TimeBracket bracket = beginFrame(timeMyr).bracket;
     const std::vector<int> needed{bracket.lower, bracket.upper};
     for (int step : needed) {
         if (slotHolding(step) >= 0 || slotLoading(step) >= 0) continue;

@@ -74,6 +74,13 @@ private:
         std::vector<std::shared_ptr<TextureUploadTask>> tasks;
     };
 
+    // What every frame does first: the bracket of timeMyr, the steps wanted (the bracket, then
+    // ahead in the direction of play), those neither resident nor loading, asked of the prefetcher.
+    struct FrameRequest {
+        TimeBracket bracket;
+        std::vector<int> wanted, missing;
+    };
+    FrameRequest beginFrame(double timeMyr);
     std::vector<int> wantedSteps(const TimeBracket& bracket, int direction) const;
     int slotHolding(int step) const;   // resident
     int slotLoading(int step) const;

@@ -173,3 +173,9 @@ add_cli_test(render_histogram_folder 2 "--histogram: .* is a folder" render ${S}
 add_cli_test(render_bad_histogram_normalization 2 "bad_histogram_normalization.toml:3:27: render.histogram_normalization" render ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/cli/bad_histogram_normalization.toml --out ${O})
 add_cli_test(bench_missing_scene 2 "cannot open" bench --scene ${S}/does-not-exist.toml --frames 1 --warmup 0)
 add_cli_test(bench_scene_small 0 "median_ms" bench --scene ${S}/outside.toml --size 32 --frames 1 --warmup 0 --orbit-deg 1)
+
+# A time-evolving nebula rendered on its scene clock, and at one --time.
+add_test(NAME cli.render_time_evolving
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_playback.sh $<TARGET_FILE:nebula>
+                 ${O}/playback)
+set_tests_properties(cli.render_time_evolving PROPERTIES LABELS cli TIMEOUT 120)

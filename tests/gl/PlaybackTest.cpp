@@ -281,5 +281,49 @@ TEST(Playback, AFrameNeverShowsAStepThatIsStillUploading)
     EXPECT_GT(playback.stats().framesHeld, 0);
 }
 
+TEST(Playback, AStepThatCannotBeReadIsAnErrorNamingTheFileNotACrash)
+{
+    ASSERT_TRUE(haveGlContext());
+    // Step 2 holds a NaN: the file opens (its layout is fine) and steps 0, 1 and 3 play.
+    const std::string path = outputPath("evolving_bad_step.h5");
+    {
+        NebulaFileMetadata metadata;
+        metadata.creator = "PlaybackTest";
+        metadata.timesMyr = {0.0, 1.0, 2.0, 3.0};
+        NebulaFileWriter writer(path, metadata, 4);
+        for (int t = 0; t < 4; ++t) {
+            NebulaVolume volume = stepVolume(t);
+            if (t == 2) volume.levels.front().density.values()[100] = std::nanf("");
+            writer.writeTimeStep(t, volume);
+        }
+        writer.commit();
+    }
+    SceneRenderer renderer(sceneFromText(sceneText(path)), testTableSource());
+    EXPECT_NO_THROW(renderAt(renderer, 1.0));
+    try {
+        renderAt(renderer, 2.5);
+        ADD_FAILURE() << "no error for the bad step";
+    } catch (const SceneDataError& e) {
+        const std::string message = e.what();
+        EXPECT_NE(message.find("evolving_bad_step.h5"), std::string::npos) << message;
+        EXPECT_NE(message.find("/level_32/density"), std::string::npos) << message;
+        EXPECT_NE(message.find("nan"), std::string::npos) << message;
+    }
+    // Streaming never throws: the error is reported and the frames keep the last good steps.
+    SceneRenderer streaming(sceneFromText(sceneText(path)), testTableSource());
+    int frames = 0;
+    streamUntilShown(streaming, 1.0, 2000, frames);
+    streaming.setFixedClockTime(2.5);
+    const NebulaPlayback& playback = *streaming.playback().nebulae().front();
+    for (int i = 0; i < 400 && playback.error().empty(); ++i) {
+        EXPECT_NO_THROW(streaming.renderFrame(0));
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    EXPECT_NE(playback.error().find("evolving_bad_step.h5"), std::string::npos);
+    EXPECT_NO_THROW(streaming.renderFrame(0));
+    EXPECT_NE(playback.shown().lower, 2);
+    EXPECT_NE(playback.shown().upper, 2);
+}
+
 }  // namespace
 }  // namespace nebula::test
