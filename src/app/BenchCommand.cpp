@@ -45,6 +45,7 @@ struct BenchOptions {
     std::string scene;              // a scene file instead of the generated bench nebula
     double orbitDegPerFrame = 0.0;  // the camera orbits look_at by this much each frame
     bool play = false;              // run the scene clock, streaming time steps
+    double paceMs = 0.0;            // each frame starts at least this long after the last
     bool sizeGiven = false;
 };
 
@@ -149,6 +150,10 @@ int runBench(const BenchOptions& options)
             const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
             if (i == 0) firstFrame = ms;
             if (i >= options.warmup) times.push_back(ms);
+            // A presentation rate (a dome recorder, a display's refresh): the rest of the period is
+            // idle, time the background work (streaming) can use. Not counted in the frame time.
+            if (options.paceMs > ms)
+                std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(options.paceMs - ms));
         }
         std::printf("renderer: %s\n", context->description().c_str());
         if (options.scene.empty())
@@ -191,10 +196,11 @@ int runBench(const BenchOptions& options)
                         playback.clockTimeAtFrame(totalFrames - 1), totalFrames - 1);
             for (const auto& nebula : playback.nebulae()) {
                 const PlaybackStats& stats = nebula->stats();
-                std::printf("playback %s: %zu steps of %d^3, resident_gpu_bytes %zu, steps_uploaded "
-                            "%d, frames_held %d of %d\n",
+                std::printf("playback %s: %zu steps of %d^3, resident_gpu_bytes %zu, steps_prepared "
+                            "%d, steps_uploaded %d, frames_held %d of %d\n",
                             nebula->source().name.c_str(), nebula->source().timesMyr.size(),
-                            nebula->source().resolution, stats.residentBytes, stats.stepsUploaded,
+                            nebula->source().resolution, stats.residentBytes,
+                            nebula->stepsPrepared(), stats.stepsUploaded,
                             stats.framesHeld, stats.framesShown);
                 if (!nebula->error().empty())
                     std::printf("playback error: %s\n", nebula->error().c_str());
@@ -236,6 +242,10 @@ void addBenchCommand(CLI::App& app, int& exitCode)
     cmd->add_flag("--play", options->play,
                   "Run the scene's clock, one frame a frame, streaming time steps without waiting "
                   "(with --scene)");
+    cmd->add_option("--pace-ms", options->paceMs,
+                    "Start frames at most every this many ms (an output rate; idle time left to "
+                    "background work); frame times exclude the wait")
+        ->capture_default_str();
     cmd->add_flag("--time-illumination", options->timeIllumination,
                   "Also time the illumination sweep of the volume for one star");
     cmd->add_option("--optics", options->optics,

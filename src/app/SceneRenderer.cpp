@@ -31,6 +31,8 @@ SceneRenderer::SceneRenderer(const Scene& scene, ScatteringTableSource tables)
     _playback = std::make_unique<ScenePlayback>(_built, _scene, preferredVolumeTextureFormat());
     // [lod]: small nebulae as impostors (ImpostorManager.h); before the graph is handed over.
     _impostors = attachImpostors(_built, _scene, preferredVolumeTextureFormat(), _shaders);
+    if (_impostors && !_playback->empty())
+        _playback->followImpostors(_built, _scene, *_impostors, preferredVolumeTextureFormat());
     _renderer->setSceneContent(_built.root.get());
     _renderer->setBackground(scene.render.background);
     _renderer->setToneMapping(scene.render.exposure, scene.render.toneMap);

@@ -23,7 +23,7 @@ osg::ref_ptr<NebulaDrawable> makeReflectionImpostor(const NebulaNode& node,
     const std::vector<IlluminatingStar> stars = illuminatingStars(settings);
     osg::ref_ptr<ReflectionNebulaDrawable> drawable =
         new ReflectionNebulaDrawable(level, sweepStars(level, stars, optics), format, shaders,
-                                     node.tables[0]->params.tauSpacing);
+                                     node.tables[0]->params.tauSpacing, node.evolves());
     drawable->setMedium(optics, *node.tables[0], bandTableOf(node.tables, optics.R_V),
                         settings.sizePc, stars);
     return drawable;
@@ -47,7 +47,7 @@ osg::ref_ptr<osg::MatrixTransform> makeImpostorNebula(const NebulaNode& node,
     if (settings.opticsModel == OpticsModel::ReflectionEmission) {
         drawable = makeReflectionImpostor(node, settings, level, format, shaders);
     } else {
-        drawable = new NebulaDrawable(level, format, shaders);
+        drawable = new NebulaDrawable(level, format, shaders, node.evolves());
         drawable->setOptics(settings.optics);
     }
     RayCastQuality quality;

@@ -18,7 +18,8 @@ class ShaderLibrary;
 // The level an impostor uses: the finest of at most lod.impostorLevel voxels per edge.
 const VolumeLevel& impostorLevel(const NebulaNode& node, const LodSettings& lod);
 
-// The coarse drawable under its own copy of the nebula's texture -> world transform.
+// The coarse drawable under its own copy of the nebula's texture -> world transform. For an
+// evolving nebula it blends time steps too (ScenePlayback streams its coarse level).
 osg::ref_ptr<osg::MatrixTransform> makeImpostorNebula(const NebulaNode& node,
                                                       const NebulaSettings& settings,
                                                       const Scene& scene,

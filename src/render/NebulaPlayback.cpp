@@ -1,6 +1,8 @@
 #include "render/NebulaPlayback.h"
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <iostream>
 #include <stdexcept>
 
@@ -76,14 +78,18 @@ int NebulaPlayback::slotLoading(int step) const
     return -1;
 }
 
-// A slot whose step is not in `keep`, neither resident nor loading; empty ones first.
-int NebulaPlayback::freeSlot(const std::vector<int>& keep) const
+// A slot whose step is not in `keep`, neither resident nor loading; empty ones first. A slot
+// still uploading is taken only when `interruptUploads` (exact frames): while streaming, an
+// upload the clock has overtaken is finished anyway, or with a clock faster than the upload
+// budget every upload would be cut short by the next and no step would ever arrive.
+int NebulaPlayback::freeSlot(const std::vector<int>& keep, bool interruptUploads) const
 {
     auto kept = [&](int step) { return step >= 0 && std::count(keep.begin(), keep.end(), step); };
     int candidate = -1;
     for (int s = 0; s < kSlots; ++s) {
         const Slot& slot = _slots[s];
         if (kept(slot.step) || kept(slot.loading)) continue;
+        if (slot.loading >= 0 && !interruptUploads) continue;
         if (slot.step < 0 && slot.loading < 0) return s;
         if (candidate < 0) candidate = s;
     }
@@ -144,46 +150,114 @@ NebulaPlayback::FrameRequest NebulaPlayback::beginFrame(double timeMyr)
     FrameRequest request;
     request.bracket = bracketTime(_source.timesMyr, timeMyr);
     const int direction = _hasLastTime && timeMyr < _lastTime ? -1 : 1;
-    _lastTime = timeMyr;
-    _hasLastTime = true;
+    trackClockRate(timeMyr);
     finishUploads();
     request.wanted = wantedSteps(request.bracket, direction);
+    // Behind the clock (the last frame had to hold): ask for the steps where the clock will be
+    // once they are made, not where it is, or every step would be late when it arrives.
+    if (_stats.framesHeld > 0 && _heldLastFrame && _clockRateMyrPerSecond != 0.0) {
+        const double lead = _clockRateMyrPerSecond * 1.5 * _prefetcher.lastPrepareSeconds();
+        request.wanted = wantedSteps(bracketTime(_source.timesMyr, timeMyr + lead), direction);
+    }
     for (int step : request.wanted)
         if (slotHolding(step) < 0 && slotLoading(step) < 0) request.missing.push_back(step);
     _prefetcher.want(request.missing);
     return request;
 }
 
+// How fast the clock runs against the wall clock (smoothed), from frame to frame; a jump of more
+// than two steps is a scrub, not a speed.
+void NebulaPlayback::trackClockRate(double timeMyr)
+{
+    const auto now = std::chrono::steady_clock::now();
+    if (_hasLastTime) {
+        const double wall = std::chrono::duration<double>(now - _lastWall).count();
+        const double dt = timeMyr - _lastTime;
+        const std::vector<double>& times = _source.timesMyr;
+        const double spacing = times.size() > 1 ? (times.back() - times.front()) / double(times.size() - 1) : 0.0;
+        if (wall > 0.0) _frameSeconds = _frameSeconds > 0.0 ? 0.8 * _frameSeconds + 0.2 * wall : wall;
+        if (wall > 0.0 && std::fabs(dt) <= 2.0 * spacing)
+            _clockRateMyrPerSecond = 0.8 * _clockRateMyrPerSecond + 0.2 * (dt / wall);
+        else
+            _clockRateMyrPerSecond = 0.0;
+    }
+    _lastTime = timeMyr;
+    _lastWall = now;
+    _hasLastTime = true;
+}
+
+int NebulaPlayback::nearestResidentSlot(double timeMyr) const
+{
+    int nearest = -1;
+    for (int s = 0; s < kSlots; ++s)
+        if (_slots[s].step >= 0 &&
+            (nearest < 0 || distanceTo(_slots[s].step, timeMyr) < distanceTo(_slots[nearest].step, timeMyr)))
+            nearest = s;
+    return nearest;
+}
+
+double NebulaPlayback::distanceTo(int step, double timeMyr) const
+{
+    return std::fabs(_source.timesMyr[size_t(step)] - timeMyr);
+}
+
 void NebulaPlayback::update(double timeMyr)
 {
     const FrameRequest request = beginFrame(timeMyr);
     const TimeBracket& bracket = request.bracket;
-    const std::vector<int>& wanted = request.wanted;
-    const std::vector<int>& missing = request.missing;
-    // The pair on screen stays until the new one is resident: never show a half-written slot.
-    std::vector<int> keep = wanted;
+    requestUploadBudget();
+    // Kept: the steps wanted, the pair on screen (it stays until the new one is resident: never
+    // show a half-written slot) and the resident step nearest the time (what a held frame shows:
+    // a step that arrived after the clock passed it is still the best there is).
+    std::vector<int> keep = request.wanted;
     for (int shown : _shownSlots) keep.push_back(_slots[shown].step);
-    for (int step : missing) {
+    int nearest = nearestResidentSlot(timeMyr);
+    if (nearest >= 0) keep.push_back(_slots[nearest].step);
+    for (int step : request.missing) {
         const int slot = freeSlot(keep);
         if (slot < 0) break;
-        std::shared_ptr<PreparedTimeStep> prepared = _prefetcher.take(step);
-        if (!prepared) continue;
-        startUpload(slot, *prepared);
+        if (std::shared_ptr<PreparedTimeStep> prepared = _prefetcher.take(step))
+            startUpload(slot, *prepared);
     }
 
     const int lower = slotHolding(bracket.lower);
     const int upper = slotHolding(bracket.upper);
-    if (lower >= 0 && upper >= 0) {
+    _heldLastFrame = lower < 0 || upper < 0;
+    if (!_heldLastFrame) {
         show(lower, upper, float(bracket.blend));
         return;
     }
     ++_stats.framesHeld;
-    if (lower >= 0 || upper >= 0) {
-        const int nearest = lower >= 0 ? lower : upper;
-        show(nearest, nearest, 0.0f);
-    } else {
-        show(_shownSlots[0], _shownSlots[1], float(_shown.blend));
+    // Behind the clock: a step finished after the clock had passed it (TimeStepPrefetcher keeps
+    // the latest) may still be nearer than anything resident; upload it for the frames to come,
+    // so that a machine too slow for the rate plays at the rate it can instead of standing still.
+    int late = -1;
+    for (int step : _prefetcher.readySteps())
+        if (slotHolding(step) < 0 && slotLoading(step) < 0 &&
+            (late < 0 || distanceTo(step, timeMyr) < distanceTo(late, timeMyr)))
+            late = step;
+    if (late >= 0 && (nearest < 0 || distanceTo(late, timeMyr) < distanceTo(_slots[nearest].step, timeMyr))) {
+        const int slot = freeSlot(keep);
+        if (slot >= 0)
+            if (std::shared_ptr<PreparedTimeStep> prepared = _prefetcher.take(late))
+                startUpload(slot, *prepared);
     }
+    if (nearest >= 0)
+        show(nearest, nearest, 0.0f);
+    else
+        show(_shownSlots[0], _shownSlots[1], float(_shown.blend));
+}
+
+// The uploader's budget is per frame; a clock that moves more than a step's bytes per budget
+// would outrun every upload. Ask for what this nebula's rate needs (with a quarter to spare).
+void NebulaPlayback::requestUploadBudget()
+{
+    const std::vector<double>& times = _source.timesMyr;
+    if (times.size() < 2 || _clockRateMyrPerSecond == 0.0 || !(_frameSeconds > 0.0)) return;
+    const double spacing = (times.back() - times.front()) / double(times.size() - 1);
+    const double stepsPerFrame = std::fabs(_clockRateMyrPerSecond) * _frameSeconds / spacing;
+    const size_t stepBytes = _stats.residentBytes / kSlots;
+    _uploader->requestBytesThisFrame(size_t(1.25 * stepsPerFrame * double(stepBytes)));
 }
 
 void NebulaPlayback::updateExact(double timeMyr)
@@ -192,7 +266,7 @@ void NebulaPlayback::updateExact(double timeMyr)
     const std::vector<int> needed{bracket.lower, bracket.upper};
     for (int step : needed) {
         if (slotHolding(step) >= 0 || slotLoading(step) >= 0) continue;
-        const int slot = freeSlot(needed);
+        const int slot = freeSlot(needed, true);
         std::shared_ptr<PreparedTimeStep> prepared = _prefetcher.wait(step);
         startUpload(slot, *prepared);
     }

@@ -13,6 +13,7 @@
 // uploaded before the next frame is drawn, so every frame shows exactly its time.
 
 #include <array>
+#include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
@@ -64,6 +65,7 @@ public:
     const PlaybackStats& stats() const { return _stats; }
     // The first failure of the background reader ("" when none).
     std::string error() const { return _prefetcher.error(); }
+    int stepsPrepared() const { return _prefetcher.preparedCount(); }
     const PlaybackSource& source() const { return _source; }
 
 private:
@@ -84,7 +86,7 @@ private:
     std::vector<int> wantedSteps(const TimeBracket& bracket, int direction) const;
     int slotHolding(int step) const;   // resident
     int slotLoading(int step) const;
-    int freeSlot(const std::vector<int>& keep) const;
+    int freeSlot(const std::vector<int>& keep, bool interruptUploads = false) const;
     void finishUploads();
     void startUpload(int slot, const PreparedTimeStep& prepared);
     void show(int earlierSlot, int laterSlot, float blend);
@@ -96,8 +98,17 @@ private:
     std::array<Slot, kSlots> _slots;
     int _shownSlots[2] = {0, 0};
     TimeBracket _shown;
+    void trackClockRate(double timeMyr);
+    void requestUploadBudget();
+    int nearestResidentSlot(double timeMyr) const;
+    double distanceTo(int step, double timeMyr) const;
+
     double _lastTime = 0.0;
     bool _hasLastTime = false;
+    std::chrono::steady_clock::time_point _lastWall;
+    double _clockRateMyrPerSecond = 0.0;
+    double _frameSeconds = 0.0;  // wall time between updates, smoothed
+    bool _heldLastFrame = false;
     PlaybackStats _stats;
     TimeStepPrefetcher _prefetcher;  // last: its thread stops before the rest goes
 };

@@ -93,6 +93,7 @@ ScenePlayback::ScenePlayback(BuiltScene& built, const Scene& scene, VolumeTextur
         for (const osg::ref_ptr<StarField>& field : built.starFields) playback->addStarField(field, i);
         _nebulae.push_back(std::move(playback));
         _offsetsMyr.push_back(settings.timeOffsetMyr);
+        _sceneIndex.push_back(i);
     }
     if (!_nebulae.empty()) built.root->insertChild(0, _uploader.get());
 }
@@ -100,6 +101,33 @@ ScenePlayback::ScenePlayback(BuiltScene& built, const Scene& scene, VolumeTextur
 double ScenePlayback::clockTimeAtFrame(int frame) const
 {
     return _clock.timeAtFrame(frame, _framesPerSecond);
+}
+
+void ScenePlayback::followImpostors(const BuiltScene& built, const Scene& scene,
+                                    ImpostorManager& impostors, VolumeTextureFormat format)
+{
+    _impostors = &impostors;
+    for (size_t k = 0; k < _nebulae.size(); ++k) {
+        const size_t i = _sceneIndex[k];
+        const NebulaNode& node = built.nebulae[i];
+        auto* transform = dynamic_cast<osg::Group*>(impostors.nebula(i).coarse.get());
+        osg::ref_ptr<NebulaDrawable> drawable =
+            transform && transform->getNumChildren() > 0
+                ? dynamic_cast<NebulaDrawable*>(transform->getChild(0))
+                : nullptr;
+        if (!drawable || !drawable->blendsTimeSteps())
+            throw std::logic_error("ScenePlayback: an evolving nebula's impostor does not blend steps");
+        PlaybackSource source = _nebulae[k]->source();
+        source.name += " (impostor)";
+        source.resolution = impostorLevel(node, scene.lod).resolution();
+        source.prepare = nebulaFileTimeSteps(node.dataPath, source.resolution, scene.nebulae[i], format);
+        FollowedImpostor followed;
+        followed.coarse = std::make_unique<NebulaPlayback>(std::move(source), drawable, _uploader);
+        followed.sceneIndex = i;
+        followed.offsetMyr = _offsetsMyr[k];
+        followed.shown = followed.coarse->shown();
+        _impostorPlaybacks.push_back(std::move(followed));
+    }
 }
 
 void ScenePlayback::setClockTime(double clockMyr, bool exact)
@@ -110,6 +138,19 @@ void ScenePlayback::setClockTime(double clockMyr, bool exact)
             _nebulae[i]->updateExact(t);
         else
             _nebulae[i]->update(t);
+    }
+    for (FollowedImpostor& followed : _impostorPlaybacks) {
+        const double t = clockMyr + followed.offsetMyr;
+        if (exact)
+            followed.coarse->updateExact(t);
+        else
+            followed.coarse->update(t);
+        const TimeBracket& now = followed.coarse->shown();
+        if (now.lower != followed.shown.lower || now.upper != followed.shown.upper ||
+            now.blend != followed.shown.blend) {
+            _impostors->invalidate(followed.sceneIndex);
+            followed.shown = now;
+        }
     }
 }
 

@@ -8,6 +8,8 @@
 #include <optional>
 #include <vector>
 
+#include "render/ImpostorManager.h"
+#include "render/ImpostorNebula.h"
 #include "render/NebulaPlayback.h"
 #include "render/SceneGraphBuilder.h"
 #include "scene/SceneClock.h"
@@ -37,12 +39,28 @@ public:
     // else stream (update: never blocks).
     void setClockTime(double clockMyr, bool exact);
 
+    // With [lod]: the impostors of evolving nebulae follow their time too. Their coarse level is
+    // streamed like the full one (its own three small slots), and an impostor is re-made
+    // (ImpostorManager::invalidate, budgeted like any refresh) whenever the steps or the blend it
+    // shows change. Call once, after attachImpostors.
+    void followImpostors(const BuiltScene& built, const Scene& scene, ImpostorManager& impostors,
+                         VolumeTextureFormat format);
+
     const std::vector<std::unique_ptr<NebulaPlayback>>& nebulae() const { return _nebulae; }
     TimeStepUploader* uploader() const { return _uploader.get(); }
 
 private:
     std::vector<std::unique_ptr<NebulaPlayback>> _nebulae;
     std::vector<double> _offsetsMyr;  // per entry of _nebulae
+    std::vector<size_t> _sceneIndex;  // per entry of _nebulae: its index in the scene
+    struct FollowedImpostor {
+        std::unique_ptr<NebulaPlayback> coarse;
+        size_t sceneIndex = 0;
+        double offsetMyr = 0.0;
+        TimeBracket shown;
+    };
+    std::vector<FollowedImpostor> _impostorPlaybacks;
+    ImpostorManager* _impostors = nullptr;
     osg::ref_ptr<TimeStepUploader> _uploader;
     ClockRange _dataRange;
     SceneClock _clock;

@@ -1,6 +1,7 @@
 #include "render/TimeStepPrefetcher.h"
 
 #include <algorithm>
+#include <chrono>
 #include <stdexcept>
 
 #include <sys/resource.h>
@@ -37,9 +38,12 @@ void TimeStepPrefetcher::want(const std::vector<int>& steps)
     {
         std::lock_guard<std::mutex> lock(_mutex);
         _wanted = steps;
-        for (auto it = _ready.begin(); it != _ready.end();)
-            it = std::find(steps.begin(), steps.end(), it->first) == steps.end() ? _ready.erase(it)
-                                                                                 : std::next(it);
+        // Unwanted steps go, except the latest one finished: a player that has fallen behind
+        // (steps take longer to make than to play) still has it to show instead of nothing.
+        for (auto it = _ready.begin(); it != _ready.end();) {
+            const bool wanted = std::find(steps.begin(), steps.end(), it->first) != steps.end();
+            it = wanted || it->first == _latest ? std::next(it) : _ready.erase(it);
+        }
     }
     _changed.notify_all();
 }
@@ -71,10 +75,24 @@ std::shared_ptr<PreparedTimeStep> TimeStepPrefetcher::wait(int step)
     return prepared;
 }
 
+std::vector<int> TimeStepPrefetcher::readySteps() const
+{
+    std::lock_guard<std::mutex> lock(_mutex);
+    std::vector<int> steps;
+    for (const auto& entry : _ready) steps.push_back(entry.first);
+    return steps;
+}
+
 std::string TimeStepPrefetcher::error() const
 {
     std::lock_guard<std::mutex> lock(_mutex);
     return _failed.empty() ? std::string() : _failed.begin()->second;
+}
+
+double TimeStepPrefetcher::lastPrepareSeconds() const
+{
+    std::lock_guard<std::mutex> lock(_mutex);
+    return _lastPrepareSeconds;
 }
 
 int TimeStepPrefetcher::preparedCount() const
@@ -104,21 +122,29 @@ void TimeStepPrefetcher::run()
         lock.unlock();
         std::shared_ptr<PreparedTimeStep> prepared;
         std::string failure;
+        const auto start = std::chrono::steady_clock::now();
         try {
             prepared = std::make_shared<PreparedTimeStep>(_prepare(next));
             prepared->step = next;
         } catch (const std::exception& e) {
             failure = e.what();
         }
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         lock.lock();
+        _lastPrepareSeconds = seconds;
         _inProgress = -1;
         if (!failure.empty()) {
             _failed[next] = failure;
         } else {
             ++_preparedCount;
-            // Kept only while still wanted: a scrub may have moved on meanwhile.
-            if (std::find(_wanted.begin(), _wanted.end(), next) != _wanted.end())
-                _ready[next] = prepared;
+            // Kept even when no longer wanted (the clock moved on meanwhile): as the latest, until
+            // the next one is finished or the player takes it.
+            if (_latest >= 0 && _latest != next &&
+                std::find(_wanted.begin(), _wanted.end(), _latest) == _wanted.end())
+                _ready.erase(_latest);
+            _ready[next] = prepared;
+            _latest = next;
         }
         _changed.notify_all();
     }

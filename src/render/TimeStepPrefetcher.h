@@ -39,7 +39,7 @@ public:
     TimeStepPrefetcher& operator=(const TimeStepPrefetcher&) = delete;
 
     // The steps wanted now, most urgent first; replaces the previous list. Prepared steps not in
-    // it are dropped, so at most steps.size() prepared steps are held.
+    // it are dropped but for the latest finished, so at most steps.size() + 1 are held.
     void want(const std::vector<int>& steps);
     // A prepared step, taken out; null while it is not ready (or was not wanted).
     std::shared_ptr<PreparedTimeStep> take(int step);
@@ -47,9 +47,13 @@ public:
     // std::runtime_error with the failure when it could not be prepared.
     std::shared_ptr<PreparedTimeStep> wait(int step);
 
+    // Steps prepared and not taken yet (wanted ones, and perhaps the latest finished).
+    std::vector<int> readySteps() const;
     // The first failure ("" when none): a step the worker could not prepare is not retried.
     std::string error() const;
     int preparedCount() const;  // steps prepared since construction (statistics)
+    // Wall time the last step took to prepare (0 before the first): how far ahead to aim.
+    double lastPrepareSeconds() const;
 
 private:
     void run();
@@ -61,7 +65,9 @@ private:
     std::map<int, std::shared_ptr<PreparedTimeStep>> _ready;
     std::map<int, std::string> _failed;
     int _inProgress = -1;
+    int _latest = -1;  // the step finished last
     int _preparedCount = 0;
+    double _lastPrepareSeconds = 0.0;
     bool _stop = false;
     std::thread _worker;  // last: started once everything above exists
 };

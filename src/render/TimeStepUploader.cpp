@@ -50,11 +50,13 @@ void TimeStepUploader::drawImplementation(osg::RenderInfo& renderInfo) const
     if (frame == _lastFrameNumber) return;
     _lastFrameNumber = frame;
     _bytesLastFrame = 0;
+    const size_t requested = _requested;
+    _requested = 0;
     if (_tasks.empty()) return;
     osg::GLExtensions* gl = state.get<osg::GLExtensions>();
     const bool unlimited = _finishAll || _bytesPerFrame == 0;
     _finishAll = false;
-    size_t budget = _bytesPerFrame;
+    size_t budget = std::max(_bytesPerFrame, requested);
     state.setActiveTextureUnit(kUploadUnit);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     for (const std::shared_ptr<TextureUploadTask>& task : _tasks) {

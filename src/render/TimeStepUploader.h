@@ -7,6 +7,7 @@
 // frame already see the slices it wrote. Single-threaded viewer (OffscreenRenderer) assumed:
 // tasks are queued and read between frames, uploaded during the draw of the same thread.
 
+#include <algorithm>
 #include <deque>
 #include <memory>
 
@@ -38,6 +39,9 @@ public:
     explicit TimeStepUploader(size_t bytesPerFrame);
 
     void setBytesPerFrame(size_t bytes) { _bytesPerFrame = bytes; }
+    // Raises the next frame's budget to at least `bytes` (a playback whose clock needs more);
+    // the largest request of the frame wins, then the budget falls back.
+    void requestBytesThisFrame(size_t bytes) { _requested = std::max(_requested, bytes); }
     size_t bytesPerFrame() const { return _bytesPerFrame; }
     // The next frame uploads every queued task completely, whatever the budget (offline
     // rendering, which must show exactly the asked time).
@@ -52,6 +56,7 @@ public:
 
 private:
     size_t _bytesPerFrame;
+    mutable size_t _requested = 0;
     mutable bool _finishAll = false;
     mutable size_t _bytesLastFrame = 0;
     mutable std::deque<std::shared_ptr<TextureUploadTask>> _tasks;

@@ -281,6 +281,28 @@ TEST(Playback, AFrameNeverShowsAStepThatIsStillUploading)
     EXPECT_GT(playback.stats().framesHeld, 0);
 }
 
+TEST(Playback, AnImpostorFollowsTheNebulasTime)
+{
+    ASSERT_TRUE(haveGlContext());
+    const std::string evolving = writeEvolvingFile("evolving4.h5", 4);
+    // 25 px across at this distance: below [lod]'s default 48 px, drawn as an impostor only.
+    const Scene scene = sceneFromText(sceneText(evolving) + "[lod]\n");
+    SceneRenderer playing(scene, testTableSource());
+    const HdrImage atStart = renderAt(playing, 0.0);
+    ASSERT_EQ(playing.impostors()->lastFrame().impostor, 1);
+    ASSERT_EQ(playing.impostors()->lastFrame().full, 0);
+    const HdrImage later = renderAt(playing, 2.5);
+    EXPECT_GE(playing.impostors()->lastFrame().captures, 1);  // re-made for the new time
+    EXPECT_GT(maxDifference(later, atStart), 0.05 * peak(atStart));
+    // The same as an impostor made at that time from the start: the coarse level streamed and
+    // blended like the full one, nothing left of the first capture.
+    SceneRenderer fresh(scene, testTableSource());
+    EXPECT_EQ(maxDifference(later, renderAt(fresh, 2.5)), 0.0);
+    // The same time again: nothing to re-make.
+    renderAt(playing, 2.5);
+    EXPECT_EQ(playing.impostors()->lastFrame().captures, 0);
+}
+
 TEST(Playback, AStepThatCannotBeReadIsAnErrorNamingTheFileNotACrash)
 {
     ASSERT_TRUE(haveGlContext());
