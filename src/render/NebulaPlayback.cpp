@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <iostream>
 #include <stdexcept>
 
 #include <osg/StateSet>
@@ -40,6 +39,8 @@ NebulaPlayback::NebulaPlayback(PlaybackSource source, osg::ref_ptr<NebulaDrawabl
         _slots[s].textures.volume = makeEmptyTexture3D(n, _source.volumeChannels, _source.format);
         if (_source.starDepths)
             _slots[s].textures.starDepths = makeEmptyTexture3D(n, 3, _source.format);
+        _uploader->allocate(_slots[s].textures.volume);
+        if (_source.starDepths) _uploader->allocate(_slots[s].textures.starDepths);
     }
     _stats.residentBytes =
         kSlots * (texture3DBytes(n, _source.volumeChannels, _source.format) +

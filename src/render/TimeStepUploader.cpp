@@ -52,6 +52,14 @@ void TimeStepUploader::drawImplementation(osg::RenderInfo& renderInfo) const
     _bytesLastFrame = 0;
     const size_t requested = _requested;
     _requested = 0;
+    // Storage first: allocating a 32 MiB texture costs ~0.1 s on llvmpipe (its pages are
+    // touched), a stall better taken in the first frame than in the middle of playback.
+    for (const osg::ref_ptr<osg::Texture3D>& texture : _toAllocate) {
+        state.setActiveTextureUnit(kUploadUnit);
+        texture->apply(state);
+        state.haveAppliedTextureAttribute(kUploadUnit, texture.get());
+    }
+    _toAllocate.clear();
     if (_tasks.empty()) return;
     osg::GLExtensions* gl = state.get<osg::GLExtensions>();
     const bool unlimited = _finishAll || _bytesPerFrame == 0;

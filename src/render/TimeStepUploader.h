@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <deque>
 #include <memory>
+#include <vector>
 
 #include <osg/Drawable>
 #include <osg/Texture3D>
@@ -48,6 +49,8 @@ public:
     void finishAllNextFrame() { _finishAll = true; }
 
     void enqueue(std::shared_ptr<TextureUploadTask> task);
+    // Allocates the texture's storage in the next frame, whatever the budget.
+    void allocate(osg::ref_ptr<osg::Texture3D> texture) { _toAllocate.push_back(std::move(texture)); }
     size_t pendingTasks() const { return _tasks.size(); }
     size_t bytesLastFrame() const { return _bytesLastFrame; }
 
@@ -60,6 +63,7 @@ private:
     mutable bool _finishAll = false;
     mutable size_t _bytesLastFrame = 0;
     mutable std::deque<std::shared_ptr<TextureUploadTask>> _tasks;
+    mutable std::vector<osg::ref_ptr<osg::Texture3D>> _toAllocate;
     mutable unsigned _lastFrameNumber = ~0u;
 };
 
