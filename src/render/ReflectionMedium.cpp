@@ -6,15 +6,18 @@ namespace nebula {
 
 std::vector<StarTransmittanceField> sweepStars(const VolumeLevel& level,
                                                const std::vector<IlluminatingStar>& stars,
-                                               const ReflectionEmissionOptics& optics)
+                                               const ReflectionEmissionOptics& optics,
+                                               int threads)
 {
+    IlluminationOptions options;
+    options.threads = threads;
     const GridF& d = level.density;
     const DensityGridView density{d.nx(), d.ny(), d.nz(), d.values().data()};
     const glm::dvec3 relativeExtinction = relativeExtinctionRgb(optics.R_V);
     std::vector<StarTransmittanceField> fields;
     for (const IlluminatingStar& star : stars)
         fields.push_back(computeStarTransmittance(density, star.positionTex, optics.densityScale,
-                                                  optics.albedo, relativeExtinction));
+                                                  optics.albedo, relativeExtinction, options));
     return fields;
 }
 

@@ -16,9 +16,11 @@
 namespace nebula {
 
 // One sweep per star through `level`'s density (illumination.h), per-band extinction from R_V.
+// threads <= 0: every core (illumination.h).
 std::vector<StarTransmittanceField> sweepStars(const VolumeLevel& level,
                                                const std::vector<IlluminatingStar>& stars,
-                                               const ReflectionEmissionOptics& optics);
+                                               const ReflectionEmissionOptics& optics,
+                                               int threads = 0);
 
 // The table of each band (R, V, B) from `source`; bands with the same g share one.
 BandTables fetchBandTables(const ReflectionEmissionOptics& optics,

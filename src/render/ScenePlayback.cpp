@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <thread>
 
 #include "data/NebulaFile.h"
 #include "data/VolumeBounds.h"
@@ -28,6 +29,15 @@ ClockRange dataRangeOf(const BuiltScene& built, const Scene& scene)
         any = true;
     }
     return range;
+}
+
+// The prefetch leaves two cores to the renderer (its thread and the driver's; a software
+// rasteriser draws with every core): one sweep thread on this 2-core machine, where a sweep on
+// both cores, even at nice 19, made the worst frame 1.8x slower instead of 1.4x.
+int prefetchSweepThreads()
+{
+    const int cores = int(std::thread::hardware_concurrency());
+    return std::max(1, cores - 2);
 }
 
 }  // namespace
@@ -57,7 +67,7 @@ PrepareTimeStep nebulaFileTimeSteps(const std::string& path, int resolution,
                 interleavedTexelUpload({rho, e}, count, format));
             return prepared;
         }
-        const std::vector<StarTransmittanceField> tau = sweepStars(level, stars, optics);
+        const std::vector<StarTransmittanceField> tau = sweepStars(level, stars, optics, prefetchSweepThreads());
         auto tauOf = [&](size_t s) { return s < tau.size() ? tau[s].opticalDepthV.data() : nullptr; };
         prepared.volume = std::make_shared<const TexelUpload>(interleavedTexelUpload(
             {rho, e, oiiiChannel(level).values().data(), tauOf(0)}, count, format));
