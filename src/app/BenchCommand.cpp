@@ -45,6 +45,7 @@ struct BenchOptions {
     std::string scene;              // a scene file instead of the generated bench nebula
     double orbitDegPerFrame = 0.0;  // the camera orbits look_at by this much each frame
     bool play = false;              // run the scene clock, streaming time steps
+    bool playExact = false;         // run it with each frame's steps resident first (untimed)
     double paceMs = 0.0;            // each frame starts at least this long after the last
     bool sizeGiven = false;
 };
@@ -136,17 +137,25 @@ int runBench(const BenchOptions& options)
             out.write(reinterpret_cast<const char*>(density.data()), density.size() * sizeof(float));
             if (!out) throw InputError("cannot write " + options.dumpVolume);
         }
-        if (options.play) {
+        if (options.play && options.playExact)
+            throw InputError("--play and --play-exact: one or the other");
+        if (options.play || options.playExact) {
             if (options.scene.empty()) throw InputError("--play needs --scene FILE");
             if (renderer.playback().empty())
                 throw InputError("--play: no nebula of " + options.scene + " has time steps");
-            renderer.setExactTime(false);
+            renderer.setExactTime(options.playExact);
         }
         std::vector<double> times;
         double firstFrame = 0.0;
         for (int i = 0; i < options.warmup + options.frames; ++i) {
+            // --play-exact: the frame's steps read, lit and uploaded before the clock starts, so
+            // the time is the frame's with its data in place: the static reference of streaming.
+            if (options.playExact) {
+                renderer.playback().setClockTime(renderer.playback().clockTimeAtFrame(i), true);
+                renderer.renderFrame(i);  // the upload of what was just made resident
+            }
             const auto start = Clock::now();
-            renderer.renderFrame(options.orbitDegPerFrame != 0.0 || options.play ? i : 0);
+            renderer.renderFrame(options.orbitDegPerFrame != 0.0 || options.play || options.playExact ? i : 0);
             const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
             if (i == 0) firstFrame = ms;
             if (i >= options.warmup) times.push_back(ms);
@@ -242,6 +251,9 @@ void addBenchCommand(CLI::App& app, int& exitCode)
     cmd->add_flag("--play", options->play,
                   "Run the scene's clock, one frame a frame, streaming time steps without waiting "
                   "(with --scene)");
+    cmd->add_flag("--play-exact", options->playExact,
+                  "Run the scene's clock with every frame's steps in place before it is timed "
+                  "(the reference --play is compared with)");
     cmd->add_option("--pace-ms", options->paceMs,
                     "Start frames at most every this many ms (an output rate; idle time left to "
                     "background work); frame times exclude the wait")

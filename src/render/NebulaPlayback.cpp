@@ -263,8 +263,16 @@ void NebulaPlayback::requestUploadBudget()
 
 void NebulaPlayback::updateExact(double timeMyr)
 {
-    const TimeBracket bracket = beginFrame(timeMyr).bracket;
+    const FrameRequest request = beginFrame(timeMyr);
+    const TimeBracket& bracket = request.bracket;
     const std::vector<int> needed{bracket.lower, bracket.upper};
+    // The pair itself first, whatever beginFrame aimed at after held frames.
+    std::vector<int> wanted;
+    for (int step : needed)
+        if (slotHolding(step) < 0 && slotLoading(step) < 0) wanted.push_back(step);
+    wanted.insert(wanted.end(), request.missing.begin(), request.missing.end());
+    _prefetcher.want(wanted);
+    _heldLastFrame = false;
     for (int step : needed) {
         if (slotHolding(step) >= 0 || slotLoading(step) >= 0) continue;
         const int slot = freeSlot(needed, true);
