@@ -9,22 +9,17 @@
 uniform sampler3D u_volumeNext;      // the later step of u_volume's texture layout
 uniform sampler3D u_starDepthsNext;  // the later step's tau of stars 1..3 (two or more stars)
 uniform float u_timeBlend;           // b in [0, 1]
+#define NEBULA_WITH_NEXT_STEP(earlier, next, p) mix(earlier, texture(next, p), u_timeBlend)
+#else
+#define NEBULA_WITH_NEXT_STEP(earlier, next, p) (earlier)
 #endif
 
 vec4 volumeAt(sampler3D volume, vec3 p)
 {
-    vec4 s = texture(volume, p);
-#ifdef NEBULA_TIME_BLEND
-    s = mix(s, texture(u_volumeNext, p), u_timeBlend);
-#endif
-    return s;
+    return NEBULA_WITH_NEXT_STEP(texture(volume, p), u_volumeNext, p);
 }
 
 vec4 starDepthsAt(sampler3D starDepths, vec3 p)
 {
-    vec4 t = texture(starDepths, p);
-#ifdef NEBULA_TIME_BLEND
-    t = mix(t, texture(u_starDepthsNext, p), u_timeBlend);
-#endif
-    return t;
+    return NEBULA_WITH_NEXT_STEP(texture(starDepths, p), u_starDepthsNext, p);
 }
