@@ -96,6 +96,9 @@ std::shared_ptr<const ScatteringTable> ScatteringTableCache::table(double albedo
     try {
         std::filesystem::create_directories(path.parent_path());
         writeScatteringTableExr(path.string(), *built);
+        // The file holds the axis in float and no per-order tallies: use what every later run
+        // will read, so that the first render and the next are the same image.
+        return slot = std::make_shared<ScatteringTable>(readScatteringTableExr(path.string()));
     } catch (const std::exception& e) {
         if (!_quiet)
             std::cerr << "[table] warning: could not cache it (" << e.what()
