@@ -89,7 +89,11 @@ osg::ref_ptr<osg::Program> ShaderLibrary::program(const std::string& programName
         if (lineEnd == std::string::npos) return defines + text;
         return text.insert(lineEnd + 1, defines);
     };
-    osg::ref_ptr<osg::Program> program = new osg::Program;
+    const std::string key = programName + '\n' + vertexName + '\n' + fragmentName + '\n' + defines;
+    std::lock_guard<std::mutex> lock(_programsMutex);
+    osg::ref_ptr<osg::Program>& program = _programs[key];
+    if (program) return program;
+    program = new osg::Program;
     program->setName(programName);
     program->addShader(new osg::Shader(osg::Shader::VERTEX, withDefines(source(vertexName))));
     program->addShader(new osg::Shader(osg::Shader::FRAGMENT, withDefines(source(fragmentName))));

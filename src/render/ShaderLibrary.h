@@ -3,6 +3,8 @@
 // folder makes files there win, so shaders stay live-editable without a rebuild.
 // `#include "common/x.glsl"` lines are resolved here (GLSL 3.30 has no include).
 
+#include <map>
+#include <mutex>
 #include <string>
 
 #include <osg/Program>
@@ -21,7 +23,9 @@ public:
     std::string source(const std::string& name) const;
 
     // `defines` ("#define X 1\n" lines) are inserted after each shader's #version line: a
-    // compile-time variant (llvmpipe executes uniform branches it cannot prove dead).
+    // compile-time variant (llvmpipe executes uniform branches it cannot prove dead). The same
+    // arguments give the same Program object, so that a thousand nebulae of one kind compile and
+    // link it once (uniforms live in each drawable's StateSet, not in the program).
     osg::ref_ptr<osg::Program> program(const std::string& programName,
                                        const std::string& vertexName,
                                        const std::string& fragmentName,
@@ -36,6 +40,8 @@ private:
     std::string expand(const std::string& name, int depth) const;
 
     std::string _overrideDirectory;
+    mutable std::mutex _programsMutex;
+    mutable std::map<std::string, osg::ref_ptr<osg::Program>> _programs;  // by all four arguments
 };
 
 }  // namespace nebula
