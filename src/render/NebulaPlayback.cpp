@@ -22,7 +22,7 @@ NebulaPlayback::NebulaPlayback(PlaybackSource source, osg::ref_ptr<NebulaDrawabl
         throw std::logic_error("NebulaPlayback: the drawable must be compiled to blend time steps");
     if (_source.timesMyr.empty()) throw std::invalid_argument("NebulaPlayback: no time steps");
     const int n = _source.resolution;
-    // Slot 0 is what the drawable was built with; 1 and 2 are allocated on their first upload.
+    // Slot 0 is what the drawable was built with; 1 and 2 are allocated in the first frame.
     osg::StateSet* state = _drawable->getOrCreateStateSet();
     _slots[0].textures.volume = _drawable->volumeTexture();
     if (_source.starDepths)
