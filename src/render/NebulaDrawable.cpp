@@ -57,22 +57,17 @@ VolumeTextureFormat preferredVolumeTextureFormat()
     return VolumeTextureFormat::Half;
 }
 
-std::vector<float> packDensityEmission(const VolumeLevel& level)
+TexelChannels densityEmissionChannels(const VolumeLevel& level)
 {
-    const auto& density = level.density.values();
-    const auto& emission = level.emission.values();
-    std::vector<float> texels(density.size() * 2);
-    for (size_t i = 0; i < density.size(); ++i) {
-        texels[2 * i] = density[i];
-        texels[2 * i + 1] = emission[i];
-    }
-    return texels;
+    return {level.density.values().data(), level.emission.values().data()};
 }
 
 osg::ref_ptr<osg::Texture3D> makeVolumeTexture(const VolumeLevel& level, VolumeTextureFormat format)
 {
     const int n = level.resolution();
-    return makeTexture3D(n, n, n, 2, packDensityEmission(level).data(), format);
+    return makeTexture3D(n, n, n, 2, interleavedTexelUpload(densityEmissionChannels(level),
+                                                            level.density.values().size(), format),
+                         format);
 }
 
 namespace {
@@ -111,20 +106,7 @@ float roundedToHalf(float value)
     return halfBitsToFloat(floatToHalfBits(value));
 }
 
-TexelUpload texelUploadOf(const std::vector<float>& texelValues, VolumeTextureFormat format)
-{
-    TexelUpload upload;
-    if (format == VolumeTextureFormat::Half) {
-        upload.half.resize(texelValues.size());
-        for (size_t i = 0; i < texelValues.size(); ++i) upload.half[i] = floatToHalfBits(texelValues[i]);
-    } else {
-        upload.full.resize(texelValues.size());
-        for (size_t i = 0; i < texelValues.size(); ++i) upload.full[i] = roundedToHalf(texelValues[i]);
-    }
-    return upload;
-}
-
-TexelUpload interleavedTexelUpload(const std::vector<const float*>& channels, size_t count,
+TexelUpload interleavedTexelUpload(const TexelChannels& channels, size_t count,
                                    VolumeTextureFormat format)
 {
     const size_t n = channels.size();
@@ -144,27 +126,23 @@ TexelUpload interleavedTexelUpload(const std::vector<const float*>& channels, si
 }
 
 osg::ref_ptr<osg::Texture3D> makeTexture3D(int nx, int ny, int nz, int channels,
-                                           const float* texelValues, VolumeTextureFormat format)
+                                           const TexelUpload& texels, VolumeTextureFormat format)
 {
-    const size_t count = size_t(nx) * ny * nz * channels;
     const GLenum layout = pixelLayout(channels);
+    const GLenum type = format == VolumeTextureFormat::Half ? GL_HALF_FLOAT : GL_FLOAT;
     osg::ref_ptr<osg::Image> image = new osg::Image;
-    if (format == VolumeTextureFormat::Half) {
-        image->allocateImage(nx, ny, nz, layout, GL_HALF_FLOAT);
-        auto* texels = reinterpret_cast<uint16_t*>(image->data());
-        for (size_t i = 0; i < count; ++i) texels[i] = floatToHalfBits(texelValues[i]);
-    } else {
-        image->allocateImage(nx, ny, nz, layout, GL_FLOAT);
-        auto* texels = reinterpret_cast<float*>(image->data());
-        for (size_t i = 0; i < count; ++i) texels[i] = roundedToHalf(texelValues[i]);
-    }
+    image->allocateImage(nx, ny, nz, layout, type);
+    if (texels.bytes() != image->getTotalSizeInBytes() ||
+        (format == VolumeTextureFormat::Half) != !texels.half.empty())
+        throw std::invalid_argument("makeTexture3D: texels do not fill the texture in its format");
+    std::memcpy(image->data(), texels.data(), texels.bytes());
     image->setInternalTextureFormat(internalFormatOf(channels, format));
     // RGB rows of odd widths are not 4-byte aligned.
     image->setPacking(1);
     osg::ref_ptr<osg::Texture3D> texture = volumeTextureOf(image);
     // What later sub-loads into it (a streamed time step, TimeStepUploader) are given in.
     texture->setSourceFormat(layout);
-    texture->setSourceType(format == VolumeTextureFormat::Half ? GL_HALF_FLOAT : GL_FLOAT);
+    texture->setSourceType(type);
     return texture;
 }
 
@@ -190,7 +168,7 @@ std::string timeBlendDefine(bool timeBlend)
 
 NebulaDrawable::NebulaDrawable(const VolumeLevel& level, VolumeTextureFormat format,
                                const ShaderLibrary& shaders, bool timeBlend)
-    : NebulaDrawable(makeVolumeTexture(level, format), occupiedRadius(level),
+    : NebulaDrawable(makeVolumeTexture(level, format), nebula::occupiedRadius(level),
                      shaders.program(timeBlend ? "nebula_raycast_time_blend" : "nebula_raycast",
                                      "nebula_raycast.vert.glsl", "nebula_raycast.frag.glsl",
                                      timeBlendDefine(timeBlend)),

@@ -69,6 +69,8 @@ public:
     virtual void setTimeSteps(const TimeStepTextures& earlier, const TimeStepTextures& later,
                               float blend);
     bool blendsTimeSteps() const { return _timeBlend; }
+    // Radius (texture units) outside which the data it draws is zero (data/VolumeBounds.h).
+    double occupiedRadius() const { return _occupiedRadius; }
 
     // Sets the camera position in texture space (computed in double precision from this
     // draw's model-view matrix, so it is right for every camera that draws it), then draws.
@@ -95,37 +97,38 @@ private:
 // The #define line that compiles a caster's time-step blend in ("" without).
 std::string timeBlendDefine(bool timeBlend);
 
-// A 3D RG texture (r = density, g = emission) holding exactly the half-rounded values that
-// quantizeToHalf gives on the CPU.
-osg::ref_ptr<osg::Texture3D> makeVolumeTexture(const VolumeLevel& level, VolumeTextureFormat format);
-// Its texels as interleaved floats (rho, e per voxel, x fastest), before rounding.
-std::vector<float> packDensityEmission(const VolumeLevel& level);
-
-// A 3D RG, RGB or RGBA texture from interleaved floats (values[i * channels + c], x fastest),
-// stored half-rounded in either format like makeVolumeTexture; linear filtering, clamp to edge.
-osg::ref_ptr<osg::Texture3D> makeTexture3D(int nx, int ny, int nz, int channels,
-                                           const float* texelValues, VolumeTextureFormat format);
-
-// An n^3 texture of `channels` (2..4) allocated on first use with no data: what streamed time
-// steps are uploaded into, slice by slice (TimeStepUploader). Same filtering as makeTexture3D.
-osg::ref_ptr<osg::Texture3D> makeEmptyTexture3D(int n, int channels, VolumeTextureFormat format);
-// Bytes the GPU holds for such a texture (what makeEmptyTexture3D allocates).
-size_t texture3DBytes(int n, int channels, VolumeTextureFormat format);
-// What texels uploaded into a makeEmptyTexture3D texture must be: the half-rounded values
-// makeTexture3D stores, in the format's own type (uint16 bits for Half, float for Float).
+// What a texture holds, and what a streamed time step uploads into one: texels rounded to half
+// precision (quantizeToHalf), in the format's own type (uint16 bits for Half, float for Float).
 struct TexelUpload {
     std::vector<uint16_t> half;
     std::vector<float> full;
     const void* data() const { return half.empty() ? static_cast<const void*>(full.data()) : half.data(); }
     size_t bytes() const { return half.size() * 2 + full.size() * 4; }
 };
-TexelUpload texelUploadOf(const std::vector<float>& texelValues, VolumeTextureFormat format);
-// The same from separate channels (channels[c][i], each `count` long), interleaved in one pass:
-// texel i channel c is channels[c][i] (a null channel is 0). What a streamed step packs.
-TexelUpload interleavedTexelUpload(const std::vector<const float*>& channels, size_t count,
+
+// The channels of a texture, one array each (channels[c][i], voxel i, x fastest); null is 0.
+using TexelChannels = std::vector<const float*>;
+
+// Texel i channel c = channels[c][i], interleaved and rounded in one pass. Every volume texture,
+// still or streamed, is made through this.
+TexelUpload interleavedTexelUpload(const TexelChannels& channels, size_t count,
                                    VolumeTextureFormat format);
 // halfBitsToFloat(floatToHalfBits(value)) bit for bit, fast for normal halves (streamed steps
 // round millions of texels each).
 float roundedToHalf(float value);
+
+// The emission-absorption caster's RG layout: r = density, g = emission.
+TexelChannels densityEmissionChannels(const VolumeLevel& level);
+osg::ref_ptr<osg::Texture3D> makeVolumeTexture(const VolumeLevel& level, VolumeTextureFormat format);
+
+// A 3D RG, RGB or RGBA texture of `texels` (made in `format`); linear filtering, clamp to edge.
+osg::ref_ptr<osg::Texture3D> makeTexture3D(int nx, int ny, int nz, int channels,
+                                           const TexelUpload& texels, VolumeTextureFormat format);
+
+// An n^3 texture of `channels` (2..4) allocated on first use with no data: what streamed time
+// steps are uploaded into, slice by slice (TimeStepUploader). Same filtering as makeTexture3D.
+osg::ref_ptr<osg::Texture3D> makeEmptyTexture3D(int n, int channels, VolumeTextureFormat format);
+// Bytes the GPU holds for such a texture (what makeEmptyTexture3D allocates).
+size_t texture3DBytes(int n, int channels, VolumeTextureFormat format);
 
 }  // namespace nebula

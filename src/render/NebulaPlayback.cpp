@@ -30,10 +30,7 @@ NebulaPlayback::NebulaPlayback(PlaybackSource source, osg::ref_ptr<NebulaDrawabl
             state->getTextureAttribute(kUnitStarDepths, osg::StateAttribute::TEXTURE));
     if (_source.starDepths && !_slots[0].textures.starDepths)
         throw std::logic_error("NebulaPlayback: the drawable has no star-depth texture");
-    const osg::Uniform* radius = state->getUniform("u_occupiedRadius");
-    float r = 0.0f;
-    if (radius) radius->get(r);
-    _slots[0].textures.occupiedRadius = r;
+    _slots[0].textures.occupiedRadius = _drawable->occupiedRadius();
     _slots[0].step = _source.initialStep;
     for (int s = 1; s < kSlots; ++s) {
         _slots[s].textures.volume = makeEmptyTexture3D(n, _source.volumeChannels, _source.format);

@@ -31,23 +31,23 @@ const GridF& oiiiChannel(const VolumeLevel& level)
     return level.oiii.values().empty() ? level.emission : level.oiii;
 }
 
-std::vector<float> packReflectionVolume(const VolumeLevel& level,
-                                        const std::vector<StarTransmittanceField>& stars)
+TexelChannels reflectionVolumeChannels(const VolumeLevel& level,
+                                       const std::vector<StarTransmittanceField>& stars)
 {
-    const auto& density = level.density.values();
-    const auto& emission = level.emission.values();
-    const auto& oiii = oiiiChannel(level).values();
     for (const StarTransmittanceField& star : stars)
-        if (star.opticalDepthV.size() != density.size())
+        if (star.opticalDepthV.size() != level.density.values().size())
             throw std::invalid_argument("star optical depth not at the level's resolution");
-    std::vector<float> rgba(density.size() * 4);
-    for (size_t i = 0; i < density.size(); ++i) {
-        rgba[4 * i] = density[i];
-        rgba[4 * i + 1] = emission[i];
-        rgba[4 * i + 2] = oiii[i];
-        rgba[4 * i + 3] = stars.empty() ? 0.0f : stars[0].opticalDepthV[i];
-    }
-    return rgba;
+    return {level.density.values().data(), level.emission.values().data(),
+            oiiiChannel(level).values().data(),
+            stars.empty() ? nullptr : stars[0].opticalDepthV.data()};
+}
+
+TexelChannels starDepthChannels(const std::vector<StarTransmittanceField>& stars)
+{
+    if (stars.size() < 2) return {};
+    TexelChannels channels(3, nullptr);
+    for (size_t s = 1; s < stars.size() && s < 4; ++s) channels[s - 1] = stars[s].opticalDepthV.data();
+    return channels;
 }
 
 osg::ref_ptr<osg::Texture3D> makeReflectionVolumeTexture(
@@ -55,17 +55,10 @@ osg::ref_ptr<osg::Texture3D> makeReflectionVolumeTexture(
     VolumeTextureFormat format)
 {
     const int n = level.resolution();
-    return makeTexture3D(n, n, n, 4, packReflectionVolume(level, stars).data(), format);
-}
-
-std::vector<float> packStarDepths(const std::vector<StarTransmittanceField>& stars)
-{
-    if (stars.size() < 2) return {};
-    const size_t count = stars[0].opticalDepthV.size();
-    std::vector<float> rgb(count * 3, 0.0f);
-    for (size_t s = 1; s < stars.size() && s < 4; ++s)
-        for (size_t i = 0; i < count; ++i) rgb[3 * i + (s - 1)] = stars[s].opticalDepthV[i];
-    return rgb;
+    return makeTexture3D(n, n, n, 4,
+                         interleavedTexelUpload(reflectionVolumeChannels(level, stars),
+                                                level.density.values().size(), format),
+                         format);
 }
 
 osg::ref_ptr<osg::Texture3D> makeStarDepthsTexture(const std::vector<StarTransmittanceField>& stars,
@@ -73,7 +66,10 @@ osg::ref_ptr<osg::Texture3D> makeStarDepthsTexture(const std::vector<StarTransmi
 {
     if (stars.size() < 2) return nullptr;
     const StarTransmittanceField& first = stars[0];
-    return makeTexture3D(first.nx, first.ny, first.nz, 3, packStarDepths(stars).data(), format);
+    return makeTexture3D(first.nx, first.ny, first.nz, 3,
+                         interleavedTexelUpload(starDepthChannels(stars),
+                                                first.opticalDepthV.size(), format),
+                         format);
 }
 
 void bindStarDepths(osg::StateSet& state, const std::vector<StarTransmittanceField>& stars,
@@ -144,7 +140,7 @@ ReflectionNebulaDrawable::ReflectionNebulaDrawable(
     const VolumeLevel& level, const std::vector<StarTransmittanceField>& transmittance,
     VolumeTextureFormat format, const ShaderLibrary& shaders, TauSpacing tauSpacing, bool timeBlend)
     : NebulaDrawable(makeReflectionVolumeTexture(level, transmittance, format),
-                     occupiedRadius(level),
+                     nebula::occupiedRadius(level),
                      reflectionProgram(shaders, "nebula_reflection", int(transmittance.size()),
                                        tauSpacing, timeBlend),
                      timeBlend),

@@ -41,12 +41,12 @@ osg::ref_ptr<osg::Program> reflectionProgram(const ShaderLibrary& shaders, const
                                              bool timeBlend = false);
 
 // RGBA: rho, e_Ha, e_O3 and tau of the first star (0 without stars), all at the level's
-// resolution; and RGB: tau of stars 1, 2, 3 (0 where there are fewer). The pack* functions give
-// the texels as interleaved floats before rounding (what a streamed time step uploads);
-// packStarDepths is empty with fewer than two stars.
-std::vector<float> packReflectionVolume(const VolumeLevel& level,
-                                        const std::vector<StarTransmittanceField>& stars);
-std::vector<float> packStarDepths(const std::vector<StarTransmittanceField>& stars);
+// resolution; and RGB: tau of stars 1, 2, 3 (0 where there are fewer). The *Channels functions
+// give those layouts (interleavedTexelUpload), the still textures' and a streamed step's;
+// starDepthChannels is empty with fewer than two stars.
+TexelChannels reflectionVolumeChannels(const VolumeLevel& level,
+                                       const std::vector<StarTransmittanceField>& stars);
+TexelChannels starDepthChannels(const std::vector<StarTransmittanceField>& stars);
 osg::ref_ptr<osg::Texture3D> makeReflectionVolumeTexture(
     const VolumeLevel& level, const std::vector<StarTransmittanceField>& stars,
     VolumeTextureFormat format);

@@ -58,22 +58,19 @@ PrepareTimeStep nebulaFileTimeSteps(const std::string& path, int resolution,
         PreparedTimeStep prepared;
         prepared.step = step;
         prepared.occupiedRadius = occupiedRadius(level);
-        // The layouts of packDensityEmission / packReflectionVolume / packStarDepths, made in one
-        // pass each (millions of texels a step).
-        const float* rho = level.density.values().data();
-        const float* e = level.emission.values().data();
+        // The same layouts and rounding as the drawable's own textures.
         if (!reflection) {
             prepared.volume = std::make_shared<const TexelUpload>(
-                interleavedTexelUpload({rho, e}, count, format));
+                interleavedTexelUpload(densityEmissionChannels(level), count, format));
             return prepared;
         }
-        const std::vector<StarTransmittanceField> tau = sweepStars(level, stars, optics, prefetchSweepThreads());
-        auto tauOf = [&](size_t s) { return s < tau.size() ? tau[s].opticalDepthV.data() : nullptr; };
-        prepared.volume = std::make_shared<const TexelUpload>(interleavedTexelUpload(
-            {rho, e, oiiiChannel(level).values().data(), tauOf(0)}, count, format));
+        const std::vector<StarTransmittanceField> tau =
+            sweepStars(level, stars, optics, prefetchSweepThreads());
+        prepared.volume = std::make_shared<const TexelUpload>(
+            interleavedTexelUpload(reflectionVolumeChannels(level, tau), count, format));
         if (tau.size() >= 2)
             prepared.starDepths = std::make_shared<const TexelUpload>(
-                interleavedTexelUpload({tauOf(1), tauOf(2), tauOf(3)}, count, format));
+                interleavedTexelUpload(starDepthChannels(tau), count, format));
         return prepared;
     };
 }
@@ -142,19 +139,15 @@ void ScenePlayback::followImpostors(const BuiltScene& built, const Scene& scene,
 
 void ScenePlayback::setClockTime(double clockMyr, bool exact)
 {
-    for (size_t i = 0; i < _nebulae.size(); ++i) {
-        const double t = clockMyr + _offsetsMyr[i];
+    auto advance = [exact](NebulaPlayback& playback, double timeMyr) {
         if (exact)
-            _nebulae[i]->updateExact(t);
+            playback.updateExact(timeMyr);
         else
-            _nebulae[i]->update(t);
-    }
+            playback.update(timeMyr);
+    };
+    for (size_t i = 0; i < _nebulae.size(); ++i) advance(*_nebulae[i], clockMyr + _offsetsMyr[i]);
     for (FollowedImpostor& followed : _impostorPlaybacks) {
-        const double t = clockMyr + followed.offsetMyr;
-        if (exact)
-            followed.coarse->updateExact(t);
-        else
-            followed.coarse->update(t);
+        advance(*followed.coarse, clockMyr + followed.offsetMyr);
         const TimeBracket& now = followed.coarse->shown();
         if (now.lower != followed.shown.lower || now.upper != followed.shown.upper ||
             now.blend != followed.shown.blend) {

@@ -118,7 +118,6 @@ void TimeStepPrefetcher::run()
             return false;
         });
         if (_stop) return;
-        _inProgress = next;
         lock.unlock();
         std::shared_ptr<PreparedTimeStep> prepared;
         std::string failure;
@@ -133,7 +132,6 @@ void TimeStepPrefetcher::run()
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         lock.lock();
         _lastPrepareSeconds = seconds;
-        _inProgress = -1;
         if (!failure.empty()) {
             _failed[next] = failure;
         } else {

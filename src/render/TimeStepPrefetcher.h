@@ -64,7 +64,6 @@ private:
     std::vector<int> _wanted;
     std::map<int, std::shared_ptr<PreparedTimeStep>> _ready;
     std::map<int, std::string> _failed;
-    int _inProgress = -1;
     int _latest = -1;  // the step finished last
     int _preparedCount = 0;
     double _lastPrepareSeconds = 0.0;
