@@ -31,12 +31,22 @@ SceneRenderer::SceneRenderer(const Scene& scene, ScatteringTableSource tables)
     _playback = std::make_unique<ScenePlayback>(_built, _scene, preferredVolumeTextureFormat());
     // [lod]: small nebulae as impostors (ImpostorManager.h); before the graph is handed over.
     _impostors = attachImpostors(_built, _scene, preferredVolumeTextureFormat(), _shaders);
+    if (_impostors)
+        _residency = attachFullResolutionResidency(_built, _scene, *_impostors,
+                                                   preferredVolumeTextureFormat());
+    setExactTime(_exactTime);
     if (_impostors && !_playback->empty())
         _playback->followImpostors(_built, _scene, *_impostors, preferredVolumeTextureFormat());
     _renderer->setSceneContent(_built.root.get());
     _renderer->setBackground(scene.render.background);
     _renderer->setToneMapping(scene.render.exposure, scene.render.toneMap);
     _renderer->setPostGrading(postGradingFrom(scene.render));
+}
+
+void SceneRenderer::setExactTime(bool exact)
+{
+    _exactTime = exact;
+    if (_residency) _residency->setWaitForData(exact);
 }
 
 void SceneRenderer::renderFrame(int frame)

@@ -8,6 +8,7 @@
 
 #include "app/ScatteringTableCache.h"
 #include "render/FrameImages.h"
+#include "render/FullResolutionResidency.h"
 #include "render/ImpostorManager.h"
 #include "render/OffscreenRenderer.h"
 #include "render/SceneGraphBuilder.h"
@@ -33,12 +34,17 @@ public:
     OffscreenRenderer& renderer() { return *_renderer; }
     // The [lod] manager; null without [lod] (or with enabled = false).
     ImpostorManager* impostors() const { return _impostors.get(); }
+    // What [lod] loads of the full resolution; null without [lod] or with nothing to defer.
+    FullResolutionResidency* residency() const { return _residency.get(); }
 
     // Time-evolving nebulae; empty() when none evolves.
     ScenePlayback& playback() { return *_playback; }
     // Frames show the clock at exactly their time (waiting for steps; the default, for image
     // sequences) or stream without ever waiting (interactive use, benchmarks).
-    void setExactTime(bool exact) { _exactTime = exact; }
+    // The same choice for full-resolution data under [lod] (FullResolutionResidency): exact
+    // frames load what they draw in full first, streaming ones draw the impostor level until it
+    // is resident.
+    void setExactTime(bool exact);
     // Every frame at this clock time instead of the scene clock's (`nebula render --time`).
     void setFixedClockTime(std::optional<double> clockMyr) { _fixedClockTime = clockMyr; }
 
@@ -49,6 +55,7 @@ private:
     std::unique_ptr<OffscreenRenderer> _renderer;
     bool _checkedPrograms = false;
     osg::ref_ptr<ImpostorManager> _impostors;
+    std::shared_ptr<FullResolutionResidency> _residency;
     std::unique_ptr<ScenePlayback> _playback;
     bool _exactTime = true;
     std::optional<double> _fixedClockTime;

@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/geometric.hpp>
+
 #include <osg/BlendFunc>
 #include <osgUtil/CullVisitor>
 
 #include "data/VolumeBounds.h"
+#include "render/FullResolutionResidency.h"
 #include "render/ImpostorNebula.h"
 
 #ifndef GL_SRC1_COLOR
@@ -68,11 +71,29 @@ void ImpostorManager::operator()(osg::Node* node, osg::NodeVisitor* nv)
         v.version = n.version;
     }
     const std::vector<LodDecision> decisions = _policy.decideFrame(views, camera.states, camera.frame++);
+    if (_residency) requestFullResolution(*cv, views, decisions);
 
     _lastFrame = FrameCounts{};
     for (size_t i = 0; i < _nebulae.size(); ++i) {
         if (!views[i].visible) continue;
         cullNebula(*cv, i, decisions[i], camera.nebulae[i], eye, up);
+    }
+}
+
+void ImpostorManager::requestFullResolution(const osgUtil::CullVisitor& cv,
+                                            const std::vector<ImpostorView>& views,
+                                            const std::vector<LodDecision>& decisions)
+{
+    if (const osg::FrameStamp* stamp = cv.getFrameStamp())
+        _residency->beginFrame(stamp->getFrameNumber());
+    const LodSettings& lod = _policy.settings();
+    const double preloadAbovePx = lod.impostorBelowPx - lod.preloadPx;
+    for (size_t i = 0; i < views.size(); ++i) {
+        const ImpostorView& v = views[i];
+        const double sizePx = projectedDiameterPx(glm::distance(v.eye, v.centre), v.radius, v.focalPx);
+        const bool drawnFull = v.visible && decisions[i].mode != LodMode::Impostor;
+        // Out of view too: a camera that turns around finds it ready.
+        if (drawnFull || sizePx >= preloadAbovePx) _residency->request(i, sizePx, drawnFull);
     }
 }
 

@@ -16,13 +16,16 @@
 // pixel in the square's pass; the step it leaves is |T_impostor - T_full| times what lies
 // behind, which tests/gl/ImpostorTest measures.
 //
-// Memory (GPU, per nebula): the full drawable's textures as before (dropping them for nebulae
-// that stay impostors is left to do), plus the coarse level (32^3 RG float: 256 KiB), plus per
-// camera two impostor images of impostor_size^2 half-float RGBA (64^2: 64 KiB), made only once
-// the nebula is first drawn as an impostor.
+// Memory (GPU, per nebula): the coarse level (32^3 RG float: 256 KiB; shared by the nebulae of
+// one volume), which the impostor and, until its full resolution is resident, the full drawable
+// ray-cast; per camera two impostor images of impostor_size^2 half-float RGBA (64^2: 64 KiB),
+// made only once the nebula is first drawn as an impostor; and the full resolution only while
+// FullResolutionResidency holds it, within its budget (it is told here, per frame, which
+// nebulae are drawn in full and which come near).
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <vector>
 
 #include <osg/BlendColor>
@@ -35,6 +38,7 @@
 
 namespace nebula {
 
+class FullResolutionResidency;
 class ShaderLibrary;
 
 class ImpostorManager : public osg::NodeCallback {
@@ -61,6 +65,10 @@ public:
     // The nebula's parameters or time step changed: its impostors are re-made (budgeted).
     void invalidate(size_t nebula) { ++_nebulae.at(nebula).version; }
 
+    // Requests full resolution from `residency` each frame (attachFullResolutionResidency).
+    void setResidency(std::shared_ptr<FullResolutionResidency> residency) { _residency = std::move(residency); }
+    FullResolutionResidency* residency() const { return _residency.get(); }
+
     const FrameCounts& lastFrame() const { return _lastFrame; }
     // The impostor weights of the last frame of `camera` (empty before its first).
     std::vector<double> weights(const osg::Camera* camera) const;
@@ -80,6 +88,8 @@ private:
         int64_t frame = 0;
     };
 
+    void requestFullResolution(const osgUtil::CullVisitor& cv, const std::vector<ImpostorView>& views,
+                               const std::vector<LodDecision>& decisions);
     void cullNebula(osgUtil::CullVisitor& cv, size_t i, const LodDecision& decision,
                     CameraNebula& mine, const osg::Vec3d& eye, const osg::Vec3d& up);
     void addQuad(osgUtil::CullVisitor& cv, const Nebula& nebula, ImpostorQuad& quad);
@@ -91,6 +101,7 @@ private:
     // Keyed by the camera; cameras outlive their cull traversals (the viewer owns them).
     std::map<const osg::Camera*, PerCamera> _cameras;
     FrameCounts _lastFrame;
+    std::shared_ptr<FullResolutionResidency> _residency;
 };
 
 // With scene.lod present and enabled: moves the nebulae's transforms of `built` under one group,

@@ -44,7 +44,9 @@ osg::ref_ptr<osg::MatrixTransform> makeImpostorNebula(const NebulaNode& node,
 {
     const VolumeLevel& level = impostorLevel(node, scene.lod);
     osg::ref_ptr<NebulaDrawable> drawable;
-    if (settings.opticsModel == OpticsModel::ReflectionEmission) {
+    if (node.defersFullResolution()) {
+        drawable = makeCoarseDrawable(node, settings, shaders);  // the level's shared textures
+    } else if (settings.opticsModel == OpticsModel::ReflectionEmission) {
         drawable = makeReflectionImpostor(node, settings, level, format, shaders);
     } else {
         drawable = new NebulaDrawable(level, format, shaders, node.evolves());

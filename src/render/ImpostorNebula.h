@@ -2,7 +2,9 @@
 // The drawable an impostor ray-casts: a second drawable of the nebula's own kind (emission-
 // absorption or reflection/emission) on a coarse level of its volume, with its own small
 // textures (the level, and for reflection/emission the star transmittance swept through that
-// level), so that an impostor never needs the full-resolution data on the GPU.
+// level), so that an impostor never needs the full-resolution data on the GPU. Those textures
+// are NebulaNode::coarse where the builder deferred the full resolution (shared with the full
+// drawable until that is resident), else made here.
 
 #include <osg/MatrixTransform>
 

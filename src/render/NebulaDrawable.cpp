@@ -177,6 +177,15 @@ NebulaDrawable::NebulaDrawable(const VolumeLevel& level, VolumeTextureFormat for
     setOptics(EmissionAbsorption{});
 }
 
+NebulaDrawable::NebulaDrawable(const TimeStepTextures& textures, const ShaderLibrary& shaders)
+    : NebulaDrawable(textures.volume, textures.occupiedRadius,
+                     shaders.program("nebula_raycast", "nebula_raycast.vert.glsl",
+                                     "nebula_raycast.frag.glsl", timeBlendDefine(false)),
+                     false)
+{
+    setOptics(EmissionAbsorption{});
+}
+
 NebulaDrawable::NebulaDrawable(osg::ref_ptr<osg::Texture3D> volume, double occupiedRadius,
                                osg::ref_ptr<osg::Program> program, bool timeBlend)
     : _texture(std::move(volume)), _occupiedRadius(occupiedRadius), _timeBlend(timeBlend)
@@ -239,6 +248,16 @@ void NebulaDrawable::setTimeSteps(const TimeStepTextures& earlier, const TimeSte
     state->getOrCreateUniform("u_timeBlend", osg::Uniform::FLOAT)->set(std::clamp(blend, 0.0f, 1.0f));
     _occupiedRadius = std::max(earlier.occupiedRadius, later.occupiedRadius);
     state->getOrCreateUniform("u_occupiedRadius", osg::Uniform::FLOAT)->set(float(_occupiedRadius));
+}
+
+void NebulaDrawable::setResidentTextures(const TimeStepTextures& textures, int /*resolution*/)
+{
+    if (_timeBlend) throw std::logic_error("setResidentTextures: the drawable blends time steps");
+    if (!textures.volume) throw std::invalid_argument("setResidentTextures: no volume");
+    setVolumeTexture(textures.volume);
+    _occupiedRadius = textures.occupiedRadius;
+    getOrCreateStateSet()->getOrCreateUniform("u_occupiedRadius", osg::Uniform::FLOAT)
+        ->set(float(_occupiedRadius));
 }
 
 void NebulaDrawable::setOptics(const EmissionAbsorption& optics)

@@ -55,6 +55,9 @@ public:
     // time steps (setTimeSteps), the program time-evolving data need.
     NebulaDrawable(const VolumeLevel& level, VolumeTextureFormat format, const ShaderLibrary& shaders,
                    bool timeBlend = false);
+    // The same over textures made elsewhere (a level several drawables share: the impostor's
+    // and, until its full resolution is resident, the full drawable's).
+    NebulaDrawable(const TimeStepTextures& textures, const ShaderLibrary& shaders);
 
     void setOptics(const EmissionAbsorption& optics);
     void setQuality(const RayCastQuality& quality);
@@ -69,6 +72,10 @@ public:
     virtual void setTimeSteps(const TimeStepTextures& earlier, const TimeStepTextures& later,
                               float blend);
     bool blendsTimeSteps() const { return _timeBlend; }
+    // Draws `textures`, a level of `resolution` voxels per edge in this drawable's layout, from
+    // now on: the full resolution swapped in once resident, the impostor level back when it is
+    // dropped (FullResolutionResidency). Not for a drawable that blends time steps.
+    virtual void setResidentTextures(const TimeStepTextures& textures, int resolution);
     // Radius (texture units) outside which the data it draws is zero (data/VolumeBounds.h).
     double occupiedRadius() const { return _occupiedRadius; }
 

@@ -148,19 +148,62 @@ ReflectionNebulaDrawable::ReflectionNebulaDrawable(
       _starCount(transmittance.size()),
       _tauSpacing(tauSpacing)
 {
+    bindStarDepths(*getOrCreateStateSet(), transmittance, format);
+    initState(timeBlend);
+}
+
+ReflectionNebulaDrawable::ReflectionNebulaDrawable(const TimeStepTextures& textures, int resolution,
+                                                   size_t starCount, const ShaderLibrary& shaders,
+                                                   TauSpacing tauSpacing)
+    : NebulaDrawable(textures.volume, textures.occupiedRadius,
+                     reflectionProgram(shaders, "nebula_reflection", int(starCount), tauSpacing, false),
+                     false),
+      _resolution(resolution),
+      _starCount(starCount),
+      _tauSpacing(tauSpacing)
+{
+    if ((starCount >= 2) != bool(textures.starDepths))
+        throw std::invalid_argument("ReflectionNebulaDrawable: star depths are for two or more stars");
     osg::StateSet* state = getOrCreateStateSet();
-    bindStarDepths(*state, transmittance, format);
+    state->addUniform(new osg::Uniform("u_starDepths", int(kUnitStarDepths)));
+    if (textures.starDepths) state->setTextureAttributeAndModes(kUnitStarDepths, textures.starDepths.get());
+    initState(false);
+}
+
+void ReflectionNebulaDrawable::initState(bool timeBlend)
+{
+    osg::StateSet* state = getOrCreateStateSet();
     for (int k = 0; k < kMaxMultipleScatteringLevels; ++k)
         state->addUniform(new osg::Uniform(("u_multipleScattering" + std::to_string(k + 1)).c_str(),
                                            int(kUnitMultipleScattering + k)));
     state->getOrCreateUniform("u_multipleScatteringLevels", osg::Uniform::INT)->set(0);
-    state->getOrCreateUniform("u_cell", osg::Uniform::FLOAT)->set(float(1.0 / _resolution));
+    setResolutionUniforms();
     if (timeBlend) {
         state->addUniform(new osg::Uniform("u_starDepthsNext", int(kUnitStarDepthsNext)));
         if (osg::StateAttribute* depths =
                 state->getTextureAttribute(kUnitStarDepths, osg::StateAttribute::TEXTURE))
             state->setTextureAttributeAndModes(kUnitStarDepthsNext, depths);
     }
+}
+
+void ReflectionNebulaDrawable::setResolutionUniforms()
+{
+    osg::StateSet* state = getOrCreateStateSet();
+    state->getOrCreateUniform("u_cell", osg::Uniform::FLOAT)->set(float(1.0 / _resolution));
+    // Half the finest voxel, as illumination.h minimumStarDistance.
+    state->getOrCreateUniform("u_rMinPc", osg::Uniform::FLOAT)
+        ->set(float(0.5 / _resolution * _sizePc));
+}
+
+void ReflectionNebulaDrawable::setResidentTextures(const TimeStepTextures& textures, int resolution)
+{
+    if ((_starCount >= 2) != bool(textures.starDepths))
+        throw std::invalid_argument("setResidentTextures: star depths are for two or more stars");
+    NebulaDrawable::setResidentTextures(textures, resolution);
+    if (textures.starDepths)
+        getOrCreateStateSet()->setTextureAttributeAndModes(kUnitStarDepths, textures.starDepths.get());
+    _resolution = resolution;
+    setResolutionUniforms();
 }
 
 void ReflectionNebulaDrawable::setTimeSteps(const TimeStepTextures& earlier,
@@ -187,9 +230,8 @@ void ReflectionNebulaDrawable::setMedium(const ReflectionEmissionOptics& optics,
     osg::StateSet* state = getOrCreateStateSet();
     applyReflectionUniforms(*state, optics, axes, sizePc, stars);
     state->setTextureAttributeAndModes(kUnitBandTable, makeBandTableTexture(bandTable).get());
-    // Half the finest voxel, as illumination.h minimumStarDistance.
-    state->getOrCreateUniform("u_rMinPc", osg::Uniform::FLOAT)
-        ->set(float(0.5 / _resolution * sizePc));
+    _sizePc = sizePc;
+    setResolutionUniforms();
 }
 
 void ReflectionNebulaDrawable::setIllumination(

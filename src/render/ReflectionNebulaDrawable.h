@@ -73,6 +73,11 @@ public:
                              VolumeTextureFormat format, const ShaderLibrary& shaders,
                              TauSpacing tauSpacing = TauSpacing::Log, bool timeBlend = false);
 
+    // Over textures made elsewhere (NebulaDrawable's twin constructor): a level of `resolution`
+    // voxels per edge for starCount stars (its star depths with two or more), not blending.
+    ReflectionNebulaDrawable(const TimeStepTextures& textures, int resolution, size_t starCount,
+                             const ShaderLibrary& shaders, TauSpacing tauSpacing = TauSpacing::Log);
+
     // Also the star depths (units 1 and 3) when there are two or more stars.
     void setTimeSteps(const TimeStepTextures& earlier, const TimeStepTextures& later,
                       float blend) override;
@@ -85,6 +90,10 @@ public:
     // Adds the difference images (screen-space, up-sampled to the viewport of viewportWidth x
     // viewportHeight) to the radiance: the multiple-scattering term (MultipleScatteringPasses).
     // An empty list turns it off.
+    // Also the star depths and the uniforms that follow the resolution (the cell the table's
+    // tau is looked up for, the star's minimum distance).
+    void setResidentTextures(const TimeStepTextures& textures, int resolution) override;
+
     void setMultipleScatteringImages(const std::vector<osg::ref_ptr<osg::Texture2D>>& images,
                                      int viewportWidth, int viewportHeight);
 
@@ -98,9 +107,13 @@ public:
     size_t starCount() const { return _starCount; }
 
 private:
+    void initState(bool timeBlend);
+    void setResolutionUniforms();
+
     int _resolution;
     size_t _starCount;
     TauSpacing _tauSpacing;
+    double _sizePc = 1.0;  // setMedium's
 };
 
 }  // namespace nebula

@@ -12,6 +12,7 @@
 #include "data/NebulaGenerator.h"
 #include "data/TimeSteps.h"
 #include "physics/extinction.h"
+#include "render/LevelTexels.h"
 #include "render/ReflectionMedium.h"
 #include "render/ReflectionNebulaDrawable.h"
 #include "scene/NebulaOptics.h"
@@ -57,25 +58,29 @@ void addStarField(BuiltScene& built, const Scene& scene, const std::vector<StarS
     built.starFields.push_back(field);
 }
 
-// The reflection/emission drawable of one nebula: the star transmittance swept through its
-// finest level, the band table from the per-band Monte-Carlo tables.
-osg::ref_ptr<NebulaDrawable> makeReflectionNebula(NebulaNode& node, const Scene& scene,
-                                                  const NebulaSettings& settings,
-                                                  VolumeTextureFormat textureFormat,
-                                                  const ShaderLibrary& shaders,
-                                                  const ScatteringTableSource& tables,
-                                                  bool timeBlend)
+// The Monte-Carlo tables of a reflection/emission nebula's bands, from the scene's file or
+// the source.
+BandTables reflectionTables(const Scene& scene, const NebulaSettings& settings,
+                            const ScatteringTableSource& tables)
 {
     if (!tables)
         throw std::logic_error("buildSceneGraph: reflection_emission needs a table source");
+    const std::string tableFile = settings.dust.scatteringTable.empty()
+                                      ? std::string()
+                                      : resolveScenePath(scene, settings.dust.scatteringTable);
+    return fetchBandTables(reflectionOptics(settings), tables, tableFile);
+}
+
+// The reflection/emission drawable of one nebula: the star transmittance swept through its
+// finest level, the band table from the per-band Monte-Carlo tables.
+osg::ref_ptr<NebulaDrawable> makeReflectionNebula(NebulaNode& node, const NebulaSettings& settings,
+                                                  VolumeTextureFormat textureFormat,
+                                                  const ShaderLibrary& shaders, bool timeBlend)
+{
     const ReflectionEmissionOptics optics = reflectionOptics(settings);
     const std::vector<IlluminatingStar> stars = illuminatingStars(settings);
     const VolumeLevel& level = node.volume->finest();
     node.transmittance = sweepStars(level, stars, optics);
-    const std::string tableFile = settings.dust.scatteringTable.empty()
-                                      ? std::string()
-                                      : resolveScenePath(scene, settings.dust.scatteringTable);
-    node.tables = fetchBandTables(optics, tables, tableFile);
     osg::ref_ptr<ReflectionNebulaDrawable> drawable =
         new ReflectionNebulaDrawable(level, node.transmittance, textureFormat, shaders,
                                      node.tables[0]->params.tauSpacing, timeBlend);
@@ -100,6 +105,28 @@ void addMilkyWay(BuiltScene& built, const Scene& scene, const ShaderLibrary& sha
 }
 
 }  // namespace
+
+bool defersFullResolution(const Scene& scene)
+{
+    return scene.lod.present && scene.lod.enabled;
+}
+
+osg::ref_ptr<NebulaDrawable> makeCoarseDrawable(const NebulaNode& node, const NebulaSettings& settings,
+                                                const ShaderLibrary& shaders)
+{
+    if (settings.opticsModel != OpticsModel::ReflectionEmission) {
+        osg::ref_ptr<NebulaDrawable> drawable = new NebulaDrawable(node.coarse, shaders);
+        drawable->setOptics(settings.optics);
+        return drawable;
+    }
+    const ReflectionEmissionOptics optics = reflectionOptics(settings);
+    const std::vector<IlluminatingStar> stars = illuminatingStars(settings);
+    osg::ref_ptr<ReflectionNebulaDrawable> drawable = new ReflectionNebulaDrawable(
+        node.coarse, node.coarseResolution, stars.size(), shaders, node.tables[0]->params.tauSpacing);
+    drawable->setMedium(optics, *node.tables[0], bandTableOf(node.tables, optics.R_V),
+                        settings.sizePc, stars);
+    return drawable;
+}
 
 std::vector<StarSprite> catalogStarSprites(const Scene& scene)
 {
@@ -154,6 +181,7 @@ BuiltScene buildSceneGraph(const Scene& scene, VolumeTextureFormat textureFormat
         std::vector<double> stepTimesMyr;
     };
     std::map<std::string, LoadedFile> files;
+    std::map<const VolumeLevel*, TimeStepTextures> coarseTextures;
     RayCastQuality quality;
     quality.steps = scene.render.steps;
     quality.jitter = scene.render.jitter;
@@ -182,9 +210,24 @@ BuiltScene buildSceneGraph(const Scene& scene, VolumeTextureFormat textureFormat
         }
 
         node.volume = volume;
-        if (settings.opticsModel == OpticsModel::ReflectionEmission) {
-            node.drawable = makeReflectionNebula(node, scene, settings, textureFormat, shaders,
-                                                 tables, node.evolves());
+        const bool reflection = settings.opticsModel == OpticsModel::ReflectionEmission;
+        if (reflection) node.tables = reflectionTables(scene, settings, tables);
+        if (defersFullResolution(scene) && !node.evolves()) {
+            // Only the impostor level now; its textures are shared by every emission-absorption
+            // nebula of the same volume (reflection ones differ by their stars' light).
+            const VolumeLevel& level = volume->levelAtMost(scene.lod.impostorLevel);
+            TimeStepTextures& shared = coarseTextures[&level];
+            node.coarseResolution = level.resolution();
+            if (!reflection && shared.volume) {
+                node.coarse = shared;
+            } else {
+                node.coarse = texturesOf(levelTexels(level, settings, textureFormat, 0),
+                                         level.resolution(), volumeChannelsOf(settings), textureFormat);
+                if (!reflection) shared = node.coarse;
+            }
+            node.drawable = makeCoarseDrawable(node, settings, shaders);
+        } else if (reflection) {
+            node.drawable = makeReflectionNebula(node, settings, textureFormat, shaders, node.evolves());
         } else {
             node.drawable = new NebulaDrawable(volume->finest(), textureFormat, shaders, node.evolves());
             node.drawable->setOptics(settings.optics);

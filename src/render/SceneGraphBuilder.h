@@ -43,6 +43,14 @@ struct NebulaNode {
     std::string dataPath;
     std::vector<double> stepTimesMyr;
     bool evolves() const { return stepTimesMyr.size() > 1; }
+    // With [lod], for a nebula that does not evolve: the textures of its impostor level
+    // (LodSettings::impostorLevel), shared by the impostor and by the full drawable, which draws
+    // them until its full resolution is resident (FullResolutionResidency sweeps and uploads it
+    // in the background); transmittance then stays empty. Null volume otherwise: the drawable
+    // holds the finest level from the start.
+    TimeStepTextures coarse;
+    int coarseResolution = 0;
+    bool defersFullResolution() const { return coarse.volume.valid(); }
 };
 
 // Where the Monte-Carlo scattering tables come from: (albedo, g, file named by the scene or
@@ -72,6 +80,14 @@ class SceneDataError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
 };
+
+// Whether buildSceneGraph defers full resolution (NebulaNode::coarse): with [lod] enabled.
+bool defersFullResolution(const Scene& scene);
+
+// A drawable of the nebula's kind over node.coarse: what a nebula whose full resolution is
+// deferred draws first, and what its impostor draws.
+osg::ref_ptr<NebulaDrawable> makeCoarseDrawable(const NebulaNode& node, const NebulaSettings& settings,
+                                                const ShaderLibrary& shaders);
 
 // Throws SceneDataError for bad files the scene refers to. A scene with reflection_emission
 // nebulae needs `tables` (std::logic_error without).

@@ -2,12 +2,9 @@
 
 #include <algorithm>
 #include <stdexcept>
-#include <thread>
 
 #include "data/NebulaFile.h"
-#include "data/VolumeBounds.h"
-#include "render/ReflectionMedium.h"
-#include "render/ReflectionNebulaDrawable.h"
+#include "render/LevelTexels.h"
 #include "scene/NebulaOptics.h"
 
 namespace nebula {
@@ -31,46 +28,17 @@ ClockRange dataRangeOf(const BuiltScene& built, const Scene& scene)
     return range;
 }
 
-// The prefetch leaves two cores to the renderer (its thread and the driver's; a software
-// rasteriser draws with every core): one sweep thread on this 2-core machine, where a sweep on
-// both cores, even at nice 19, made the worst frame 1.8x slower instead of 1.4x.
-int prefetchSweepThreads()
-{
-    const int cores = int(std::thread::hardware_concurrency());
-    return std::max(1, cores - 2);
-}
-
 }  // namespace
 
 PrepareTimeStep nebulaFileTimeSteps(const std::string& path, int resolution,
                                     const NebulaSettings& settings, VolumeTextureFormat format)
 {
-    const bool reflection = settings.opticsModel == OpticsModel::ReflectionEmission;
-    const ReflectionEmissionOptics optics = reflection ? reflectionOptics(settings)
-                                                       : ReflectionEmissionOptics{};
-    const std::vector<IlluminatingStar> stars =
-        reflection ? illuminatingStars(settings) : std::vector<IlluminatingStar>{};
     return [=](int step) {
         NebulaFileReadResult read = readNebulaFileLevel(path, step, resolution);
         if (!read.ok()) throw std::runtime_error(read.error);
-        const VolumeLevel& level = read.volume.levels.front();
-        const size_t count = level.density.values().size();
-        PreparedTimeStep prepared;
+        PreparedTimeStep prepared =
+            levelTexels(read.volume.levels.front(), settings, format, backgroundSweepThreads());
         prepared.step = step;
-        prepared.occupiedRadius = occupiedRadius(level);
-        // The same layouts and rounding as the drawable's own textures.
-        if (!reflection) {
-            prepared.volume = std::make_shared<const TexelUpload>(
-                interleavedTexelUpload(densityEmissionChannels(level), count, format));
-            return prepared;
-        }
-        const std::vector<StarTransmittanceField> tau =
-            sweepStars(level, stars, optics, prefetchSweepThreads());
-        prepared.volume = std::make_shared<const TexelUpload>(
-            interleavedTexelUpload(reflectionVolumeChannels(level, tau), count, format));
-        if (tau.size() >= 2)
-            prepared.starDepths = std::make_shared<const TexelUpload>(
-                interleavedTexelUpload(starDepthChannels(tau), count, format));
         return prepared;
     };
 }

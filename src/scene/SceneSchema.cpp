@@ -467,6 +467,18 @@ void addLodKeys(KeyTable& t) {
                   "at most this many impostors are re-made per frame, those made longest ago "
                   "first (a nebula without an impostor always gets one)"),
             0, 1000000);
+    between(t.add(&LodSettings::fullResolutionBudgetMib, "full_resolution_budget_mib",
+                  T::Number, "MiB",
+                  "GPU memory for the full-resolution textures of all nebulae together; a "
+                  "nebula far away holds only its impostor level, and what no longer fits is "
+                  "dropped, least recently needed first (0: every nebula ray-casts its impostor "
+                  "level)"),
+            0, 1048576);
+    between(t.add(&LodSettings::preloadPx, "preload_px", T::Number, "px",
+                  "a nebula's full-resolution data is prepared in the background once its "
+                  "projected size comes within this many pixels of `impostor_below_px`, so that "
+                  "it is resident before the fade begins"),
+            0, 16384);
 }
 
 // [clock]: SceneClock.h says how the keys act together.
