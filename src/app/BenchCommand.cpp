@@ -7,7 +7,9 @@
 // with glFinish; scene set-up (illumination, tables) is timed apart as setup_ms. With --play a
 // scene's clock runs (frame i at the clock's time of frame i) and time-evolving nebulae stream
 // their steps as an interactive viewer would, never waiting: the worst frame, the frames that
-// had to hold an older step and the GPU bytes resident per nebula are reported too.
+// had to hold an older step and the GPU bytes resident per nebula are reported too. A scene is
+// drawn as an interactive viewer draws it (nothing waits for data); with [lod] what the
+// full-resolution residency loaded and dropped is reported; --dolly moves the camera in.
 
 #include <algorithm>
 #include <chrono>
@@ -18,10 +20,13 @@
 #include <thread>
 #include <vector>
 
+#include <glm/common.hpp>
+
 #include "app/Commands.h"
 #include "app/EglContext.h"
 #include "app/ExitCodes.h"
 #include "app/SceneRenderer.h"
+#include "scene/CameraPath.h"
 #include "scene/SceneLoader.h"
 #include "physics/extinction.h"
 #include "physics/star_transmittance.h"
@@ -44,6 +49,7 @@ struct BenchOptions {
     bool timeIllumination = false;  // also time the star-transmittance sweep of the volume
     std::string scene;              // a scene file instead of the generated bench nebula
     double orbitDegPerFrame = 0.0;  // the camera orbits look_at by this much each frame
+    double dolly = 0.0;             // the camera moves this fraction of the way to look_at
     bool play = false;              // run the scene clock, streaming time steps
     bool playExact = false;         // run it with each frame's steps resident first (untimed)
     double paceMs = 0.0;            // each frame starts at least this long after the last
@@ -143,8 +149,12 @@ int runBench(const BenchOptions& options)
             if (options.scene.empty()) throw InputError("--play needs --scene FILE");
             if (renderer.playback().empty())
                 throw InputError("--play: no nebula of " + options.scene + " has time steps");
-            renderer.setExactTime(options.playExact);
         }
+        if (!(options.dolly >= 0.0 && options.dolly < 1.0))
+            throw InputError("--dolly: expected a fraction from 0 to below 1");
+        // A scene is timed as an interactive viewer draws it: nothing waits for data (time
+        // steps, full resolution) but --play-exact's time steps.
+        if (!options.scene.empty()) renderer.setExactTime(options.playExact);
         std::vector<double> times;
         double firstFrame = 0.0;
         for (int i = 0; i < options.warmup + options.frames; ++i) {
@@ -154,8 +164,11 @@ int runBench(const BenchOptions& options)
                 renderer.playback().setClockTime(renderer.playback().clockTimeAtFrame(i), true);
                 renderer.renderFrame(i);  // the upload of what was just made resident
             }
+            const int frame = options.orbitDegPerFrame != 0.0 || options.play || options.playExact ? i : 0;
+            CameraPose camera = cameraPoseAtFrame(scene, frame);
+            camera.eye = glm::mix(camera.eye, camera.lookAt, options.dolly * i / std::max(1, totalFrames - 1));
             const auto start = Clock::now();
-            renderer.renderFrame(options.orbitDegPerFrame != 0.0 || options.play || options.playExact ? i : 0);
+            renderer.renderFrame(frame, camera);
             const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
             if (i == 0) firstFrame = ms;
             if (i >= options.warmup) times.push_back(ms);
@@ -172,10 +185,10 @@ int runBench(const BenchOptions& options)
                         options.optics.c_str(), options.frames, options.warmup);
         else
             std::printf("workload: %s, %zu nebulae, %dx%d, %d steps per edge, orbit %g deg/frame, "
-                        "%d frames after %d warm-up\n",
+                        "dolly %g, %d frames after %d warm-up\n",
                         options.scene.c_str(), scene.nebulae.size(), scene.render.width,
                         scene.render.height, scene.render.steps, options.orbitDegPerFrame,
-                        options.frames, options.warmup);
+                        options.dolly, options.frames, options.warmup);
         std::printf("setup_ms %.2f\n", setupMs);
         if (options.timeIllumination && !scene.nebulae.empty()) {
             // The sweep the renderer runs when a star or the dust changes (one star, 3 bands,
@@ -199,6 +212,13 @@ int runBench(const BenchOptions& options)
         std::printf("p95_ms %.2f\n", percentile(times, 0.95));
         std::printf("min_ms %.2f\n", *std::min_element(times.begin(), times.end()));
         std::printf("max_ms %.2f\n", *std::max_element(times.begin(), times.end()));
+        if (const FullResolutionResidency* residency = renderer.residency()) {
+            const ResidencyStats& r = residency->stats();
+            std::printf("full_resolution: budget_bytes %zu, resident_bytes %zu, peak_bytes %zu, "
+                        "resident %d, loads %d, drops %d, coarse_frames %d\n",
+                        residency->budgetBytes(), r.residentBytes, r.peakResidentBytes, r.resident,
+                        r.loads, r.drops, r.coarseFrames);
+        }
         if (!renderer.playback().empty()) {
             const ScenePlayback& playback = renderer.playback();
             std::printf("clock: %.4g .. %.4g Myr over frames 0..%d\n", playback.clockTimeAtFrame(0),
@@ -247,6 +267,10 @@ void addBenchCommand(CLI::App& app, int& exitCode)
                     "--size is given)");
     cmd->add_option("--orbit-deg", options->orbitDegPerFrame,
                     "Orbit the camera about look_at by this many degrees every frame (0: still)")
+        ->capture_default_str();
+    cmd->add_option("--dolly", options->dolly,
+                    "Move the camera toward look_at over the frames, ending this fraction of the "
+                    "way there (with --scene: nebulae come near, switch to full and load)")
         ->capture_default_str();
     cmd->add_flag("--play", options->play,
                   "Run the scene's clock, one frame a frame, streaming time steps without waiting "

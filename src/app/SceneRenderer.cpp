@@ -51,7 +51,12 @@ void SceneRenderer::setExactTime(bool exact)
 
 void SceneRenderer::renderFrame(int frame)
 {
-    _renderer->setCamera(cameraPoseAtFrame(_scene, frame), _scene.camera.fovDegrees);
+    renderFrame(frame, cameraPoseAtFrame(_scene, frame));
+}
+
+void SceneRenderer::renderFrame(int frame, const CameraPose& camera)
+{
+    _renderer->setCamera(camera, _scene.camera.fovDegrees);
     if (!_playback->empty()) {
         const double clock = _fixedClockTime ? *_fixedClockTime : _playback->clockTimeAtFrame(frame);
         try {

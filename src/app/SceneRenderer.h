@@ -14,6 +14,7 @@
 #include "render/SceneGraphBuilder.h"
 #include "render/ScenePlayback.h"
 #include "render/ShaderLibrary.h"
+#include "scene/CameraPath.h"
 #include "scene/Scene.h"
 
 namespace nebula {
@@ -26,6 +27,8 @@ public:
     // Renders animation frame `frame` (camera from cameraPoseAtFrame; nebula time from the
     // scene clock, ScenePlayback) without reading it back.
     void renderFrame(int frame);
+    // The same seen from `camera` instead (a benchmark's own path).
+    void renderFrame(int frame, const CameraPose& camera);
     FrameImages readFrame() const;
     FrameImages render(int frame);
 
