@@ -13,6 +13,7 @@ uniform sampler3D u_volume;       // r: density rho, g: emission e
 uniform vec3 u_cameraTex;         // eye in texture space, computed per draw in double precision
 uniform float u_stepLength;       // texture-space length of one segment (1 / steps)
 uniform float u_densityScale;
+uniform float u_viewOpacity;  // [render] opacity: here simply a factor on the density (no light is swept)
 uniform vec3 u_extinctionRatio;
 uniform vec3 u_dustColor;
 uniform vec3 u_emissionColor;
@@ -47,7 +48,7 @@ void main()
         float len = min(u_stepLength, span.y - start);
         vec3 p = u_cameraTex + dir * (start + jitter * len);
         vec2 s = volumeAt(u_volume, p).rg;
-        float rho = max(s.r, 0.0);
+        float rho = max(s.r, 0.0) * u_viewOpacity;
         vec3 sigma = u_densityScale * rho * u_extinctionRatio;
         vec3 source = u_densityScale * rho * u_dustColor +
                       u_emissionStrength * max(s.g, 0.0) * u_emissionColor;

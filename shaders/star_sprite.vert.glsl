@@ -16,7 +16,7 @@ const int kMaxNebulae = 4;
 uniform int u_nebulaCount;
 uniform mat4 u_texFromLocal[kMaxNebulae];  // field frame -> nebula texture space
 uniform vec3 u_cameraTex[kMaxNebulae];     // camera in each nebula's texture space (double on CPU)
-uniform float u_densityScale[kMaxNebulae];
+uniform float u_densityScale[kMaxNebulae];  // times [render] opacity: the column the eye sees
 uniform vec3 u_extinctionRatio[kMaxNebulae];
 uniform sampler3D u_nebulaVolume0;         // separate samplers: GLSL 3.30 indexes sampler
 uniform sampler3D u_nebulaVolume1;         // arrays with constants only

@@ -13,6 +13,7 @@ uniform float u_tauBins;            // rows of the table
 uniform float u_tauMin;             // tau of row 0 (log spacing, the default: > 0)
 uniform float u_tauSpan;            // log(tauMax / tauMin) or tauMax - tauMin
 uniform float u_densityScale;       // V-band scattering depth of one cube edge at density 1
+uniform float u_viewOpacity;        // [render] opacity: the view ray's dust only (reflection_optics.h)
 uniform vec3 u_relativeExtinction;  // A_b / A_V
 uniform float u_inverseAlbedo;      // tau_opt = tau_sct / a
 uniform vec3 u_haEmission;          // strength * colour of H-alpha
@@ -67,7 +68,7 @@ void reflectionSample(sampler3D volume, sampler3D starDepths, float cell, float 
     vec4 s = volumeAt(volume, p);  // rho, e_Ha, e_O3, tau_0
     float rho = max(s.r, 0.0);
     source = u_haEmission * max(s.g, 0.0) + u_o3Emission * max(s.b, 0.0);
-    vec3 sigmaSct = u_densityScale * rho * u_relativeExtinction;
+    vec3 sigmaSct = (u_viewOpacity * u_densityScale * rho) * u_relativeExtinction;
     sigma = sigmaSct * u_inverseAlbedo;
     // Dust-free gas scatters nothing: skip the star terms (most of a generated cube).
     if (rho <= 0.0) return;

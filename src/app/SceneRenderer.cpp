@@ -35,12 +35,34 @@ SceneRenderer::SceneRenderer(const Scene& scene, ScatteringTableSource tables)
         _residency = attachFullResolutionResidency(_built, _scene, *_impostors,
                                                    preferredVolumeTextureFormat());
     setExactTime(_exactTime);
+    setOpacity(scene.render.opacity);
     if (_impostors && !_playback->empty())
         _playback->followImpostors(_built, _scene, *_impostors, preferredVolumeTextureFormat());
     _renderer->setSceneContent(_built.root.get());
     _renderer->setBackground(scene.render.background);
     _renderer->setToneMapping(scene.render.exposure, scene.render.toneMap);
     _renderer->setPostGrading(postGradingFrom(scene.render));
+}
+
+void SceneRenderer::setOpacity(double k)
+{
+    // Every caster in the graph (the nebulae, their multiple-scattering passes) and the
+    // impostors' own drawables, which the impostor captures draw outside it.
+    struct SetOpacity : osg::NodeVisitor {
+        double k;
+        explicit SetOpacity(double value) : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN), k(value) {}
+        void apply(osg::Drawable& drawable) override
+        {
+            if (auto* nebula = dynamic_cast<NebulaDrawable*>(&drawable)) nebula->setViewOpacity(k);
+        }
+    } visitor(k);
+    _built.root->accept(visitor);
+    if (_impostors)
+        for (size_t i = 0; i < _impostors->size(); ++i) {
+            _impostors->nebula(i).coarse->accept(visitor);
+            _impostors->invalidate(i);
+        }
+    for (const osg::ref_ptr<StarField>& field : _built.starFields) field->setViewOpacity(k);
 }
 
 void SceneRenderer::setExactTime(bool exact)

@@ -48,6 +48,9 @@ public:
     // frames load what they draw in full first, streaming ones draw the impostor level until it
     // is resident.
     void setExactTime(bool exact);
+    // The opacity control ([render] opacity; NebulaDrawable::setViewOpacity) of every nebula,
+    // its impostors (re-made) and the stars behind it; no star light is swept again.
+    void setOpacity(double k);
     // Every frame at this clock time instead of the scene clock's (`nebula render --time`).
     void setFixedClockTime(std::optional<double> clockMyr) { _fixedClockTime = clockMyr; }
 

@@ -123,7 +123,8 @@ RayResult integrateValidated(const ReflectionVolume& volume, const ReflectionTab
         const glm::dvec3 x = o + dir * (a + jitter * length);
         const ReflectionSample s = volume.sample(x);
 
-        const glm::dvec3 sigmaSct = op.densityScale * s.density * sh.relExt;  // 2.5.1
+        // 2.5.1, as the view ray sees it (reflection_optics.h: the opacity control)
+        const glm::dvec3 sigmaSct = op.viewOpacity * op.densityScale * s.density * sh.relExt;
         const glm::dvec3 sigmaOpt = sigmaSct / sh.albedo;  // tau_opt = tau_sct / a
         glm::dvec3 j = op.haStrength * s.eHa * op.haColor + op.o3Strength * s.eO3 * op.o3Color;
         if (s.density > 0.0) {

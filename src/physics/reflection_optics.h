@@ -22,6 +22,13 @@
 //               + haStrength * e_Ha * haColor_b + o3Strength * e_O3 * o3Color_b
 //   tau_cell,b  = sigma_sct,b * cell                           scattering depth of one cell
 //
+// The opacity control (thesis 3.4.3, "opacity correction"): viewOpacity k multiplies the dust's
+// coefficients along the view ray only, sigma_sct,b and sigma_opt,b above become k times as
+// large where they scatter toward and dim the eye, while T_s,b (the star light) and tau_cell
+// (the cell's own table row) keep the true density. It changes how much dust the eye looks
+// through without a new sweep of the star light, which is why the thesis calls it not quite
+// physical: an instant, artistic control. k = 1 is the physical image.
+//
 // and the ray integral is the one of the emission-absorption caster (compositing.h: exact per
 // segment, C += T j (1 - e^-x)/x len, T *= e^-x, x = sigma_opt len), times 2^bandExposure_b.
 //
@@ -76,6 +83,7 @@ struct ReflectionEmissionOptics {
     glm::dvec3 o3Color{0.10, 0.85, 0.75};  // linear RGB of [OIII] 496/501 nm
     double o3Strength = 0.0;
     glm::dvec3 bandExposure{0.0};          // stops per band (R, V, B)
+    double viewOpacity = 1.0;              // the opacity control above ([render] opacity)
 };
 
 // An illuminating star in texture space, with its light per band.

@@ -35,6 +35,10 @@ IlluminationUpdater::IlluminationUpdater(NebulaNode& node, const ReflectionEmiss
       _current{optics, stars}
 {
     if (!_drawable) throw std::invalid_argument("IlluminationUpdater: not a reflection nebula");
+    // Its drawable shows the impostor level or the finest by turns (FullResolutionResidency),
+    // which sweeps its own light: a new sweep here would not reach the level it draws.
+    if (node.defersFullResolution())
+        throw std::logic_error("IlluminationUpdater: not for a nebula whose full resolution [lod] defers");
 }
 
 IlluminationUpdater::~IlluminationUpdater()

@@ -196,6 +196,7 @@ NebulaDrawable::NebulaDrawable(osg::ref_ptr<osg::Texture3D> volume, double occup
     buildCube();
     buildState(program);
     setQuality(RayCastQuality{});
+    setViewOpacity(1.0);
 }
 
 void NebulaDrawable::buildCube()
@@ -269,6 +270,11 @@ void NebulaDrawable::setOptics(const EmissionAbsorption& optics)
     state->getOrCreateUniform("u_dustColor", osg::Uniform::FLOAT_VEC3)->set(vec3(optics.dustColor));
     state->getOrCreateUniform("u_emissionColor", osg::Uniform::FLOAT_VEC3)->set(vec3(optics.emissionColor));
     state->getOrCreateUniform("u_emissionStrength", osg::Uniform::FLOAT)->set(float(optics.emissionStrength));
+}
+
+void NebulaDrawable::setViewOpacity(double k)
+{
+    getOrCreateStateSet()->getOrCreateUniform("u_viewOpacity", osg::Uniform::FLOAT)->set(float(k));
 }
 
 void NebulaDrawable::setQuality(const RayCastQuality& quality)

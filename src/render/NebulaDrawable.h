@@ -61,6 +61,9 @@ public:
 
     void setOptics(const EmissionAbsorption& optics);
     void setQuality(const RayCastQuality& quality);
+    // The opacity control ([render] opacity, physics/reflection_optics.h): the dust the view ray
+    // sees is k times as dense, the star light is not swept again. 1 (the default) is physical.
+    void setViewOpacity(double k);
     void setJitterSeed(uint32_t seed);
 
     // r = density in every kind of nebula (StarField samples it for the stars behind).

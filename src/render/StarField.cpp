@@ -124,7 +124,7 @@ void StarField::drawImplementation(osg::RenderInfo& renderInfo) const
         gl->glUniformMatrix4fv(location("u_texFromLocal" + index), 1, GL_FALSE, &texFromLocal[0][0]);
         gl->glUniform3f(location("u_cameraTex" + index), float(cameraTex.x), float(cameraTex.y),
                         float(cameraTex.z));
-        gl->glUniform1f(location("u_densityScale" + index), float(n.densityScale));
+        gl->glUniform1f(location("u_densityScale" + index), float(_viewOpacity * n.densityScale));
         gl->glUniform3f(location("u_extinctionRatio" + index), float(n.extinctionRatio.x),
                         float(n.extinctionRatio.y), float(n.extinctionRatio.z));
         state.applyTextureAttribute(unsigned(i), n.volume.get());

@@ -51,6 +51,9 @@ public:
     void setNebulae(std::vector<StarFieldNebula> nebulae);
     // Nebula `index` of that list now has this density texture (a time step streamed in).
     void setNebulaVolume(size_t index, osg::ref_ptr<osg::Texture3D> volume);
+    // The nebulae's opacity control (NebulaDrawable::setViewOpacity): a star behind is dimmed by
+    // the column of dust the eye sees.
+    void setViewOpacity(double k) { _viewOpacity = k; }
 
     const glm::dvec3& origin() const { return _origin; }
     unsigned starCount() const { return _count; }
@@ -62,6 +65,7 @@ private:
     unsigned _count = 0;
     double _brightness = 0.0;
     std::vector<StarFieldNebula> _nebulae;
+    double _viewOpacity = 1.0;
 };
 
 // Indices of the at most `count` nebulae whose bounding spheres are nearest eyeWorld (distance

@@ -35,6 +35,9 @@ struct RenderSettings {
     double histogramLowPercentile = 0.1;    // percent: K_min
     double histogramHighPercentile = 99.9;  // percent: K_max
     bool histogramOverlay = false;
+    // The thesis's opacity correction: the dust the view rays see is this many times as dense,
+    // the star light unchanged (physics/reflection_optics.h); 1 is the physical image.
+    double opacity = 1.0;
 };
 
 // A place given on the sky instead of as a Cartesian position: RA/Dec or galactic l/b, and a

@@ -335,6 +335,11 @@ void addSkyKeys(KeyTable& t, SchemaSection section, SkyOf skyOf, const std::stri
 // [render] post-processing (thesis 3.4.3): src/physics/histogram.h, src/render/PostGrading.h.
 void addPostProcessingKeys(KeyTable& t) {
     using T = SchemaType;
+    between(t.add(&RenderSettings::opacity, "opacity", T::Number, "",
+                  "opacity control (thesis 3.4.3): the dust every view ray (and the star light "
+                  "reaching the eye) passes through is this many times as dense, while the light "
+                  "of the illuminating stars is left as swept; instant, not physical except at 1"),
+            0, 100);
     between(t.add(&RenderSettings::bandExposure, "band_exposure", T::Vec3, "stops",
                   "per-band exposure (R, V, B) of the whole frame: each band is scaled by "
                   "2^stops before normalisation, on top of `exposure`; reaches the EXR too"),

@@ -101,11 +101,14 @@ TEST(ReflectionOptics, HomogeneousSphereProfileMatchesExactSingleScattering)
     std::cout << "[ReflectionOptics] sphere profile: worst |rendered / exact - 1| = " << worst << "\n";
 }
 
-TEST(ReflectionOptics, GlMatchesTheCpuMirrorOnTheUploadedVolume)
+// The GL image of a generated nebula lit by two stars against the CPU mirror on the same
+// uploaded data, with the opacity control at `opacity` (1: the physical image).
+void expectGlMatchesTheCpuMirror(double opacity)
 {
     ASSERT_TRUE(haveGlContext());
     const Scene scene = sceneFromText(
         "[render]\nwidth = 96\nheight = 64\nsteps = 96\njitter = true\njitter_seed = 3\n"
+        "opacity = " + std::to_string(opacity) + "\n"
         "[camera]\nposition = [4.0, -17.0, 3.0]\nlook_at = [0.0, 0.0, 0.0]\nfov_deg = 40.0\n"
         "[[nebula]]\nname = \"generated\"\nsize_pc = 10.0\nrotation_deg = [0.0, 0.0, 20.0]\n"
         "[nebula.generator]\nseed = 11\nresolution = 64\n"
@@ -133,6 +136,7 @@ TEST(ReflectionOptics, GlMatchesTheCpuMirrorOnTheUploadedVolume)
     volume.sizePc = scene.nebulae[0].sizePc;
     volume.cell = 1.0 / level.resolution();
     volume.optics = reflectionOptics(scene.nebulae[0]);
+    volume.optics.viewOpacity = scene.render.opacity;
     volume.stars = illuminatingStars(scene.nebulae[0]);
     volume.transmittance = node.transmittance;
     for (StarTransmittanceField& t : volume.transmittance)
@@ -157,7 +161,8 @@ TEST(ReflectionOptics, GlMatchesTheCpuMirrorOnTheUploadedVolume)
         }
     ASSERT_GT(ref2, 0.0);
     const double relativeRmse = std::sqrt(diff2 / ref2);
-    std::cout << "[ReflectionOptics] GL vs CPU mirror: relative RMSE " << relativeRmse << "\n";
+    std::cout << "[ReflectionOptics] GL vs CPU mirror, opacity " << opacity << ": relative RMSE "
+              << relativeRmse << "\n";
     // Same data, formulas, sample points and jitter; what differs is float vs double (the sqrt
     // of the phase-angle coordinate, log of the table row, exp per segment) and, on GPUs, the
     // filtering weights of the hardware (8-bit fractions on many). llvmpipe filters in float:
@@ -166,6 +171,13 @@ TEST(ReflectionOptics, GlMatchesTheCpuMirrorOnTheUploadedVolume)
     // illuminating star left in: 16 %).
     EXPECT_LT(relativeRmse, isLlvmpipe() ? 5e-5 : 2e-2);
 }
+
+TEST(ReflectionOptics, GlMatchesTheCpuMirrorOnTheUploadedVolume) { expectGlMatchesTheCpuMirror(1.0); }
+
+// The opacity control (reflection_optics.h) in the shader is the mirror's: the view ray's dust
+// scaled, the star light as swept. A shader that ignores it is 0.50 from this mirror (measured),
+// 10^4 times the bound.
+TEST(ReflectionOptics, TheOpacityControlMatchesTheCpuMirror) { expectGlMatchesTheCpuMirror(0.5); }
 
 // Sum of HDR radiance per band over the image.
 glm::dvec3 imageSum(const HdrImage& image)
@@ -176,7 +188,8 @@ glm::dvec3 imageSum(const HdrImage& image)
     return sum;
 }
 
-TEST(ReflectionOptics, StarBehindADustSlabIsReddenedByTheExtinctionLaw)
+// A star behind a dust slab, seen through it with the opacity control at `opacity`.
+void expectSlabTransmissionFollowsTheExtinctionLaw(double opacity)
 {
     ASSERT_TRUE(haveGlContext());
     // A slab across the view (0.3 < v < 0.7: 0.4 cube edges = 0.8 pc thick), density 1.
@@ -188,7 +201,8 @@ TEST(ReflectionOptics, StarBehindADustSlabIsReddenedByTheExtinctionLaw)
     const std::string faint =
         "[[nebula.star]]\noffset_pc = [0.0, -0.9, 0.0]\nluminosity_lsun = 1e-9\nvisible = false\n";
     const std::string star = "[[star]]\nposition = [0.0, 30.0, 0.0]\nabs_mag = -2.0\nbv = 0.0\n";
-    const Scene withSlab = sceneFromText(sphereScene(file, dust, faint, 64, star));
+    Scene withSlab = sceneFromText(sphereScene(file, dust, faint, 64, star));
+    withSlab.render.opacity = opacity;
     Scene withoutSlab = withSlab;
     withoutSlab.nebulae[0].dust.densityScale = 0.0;
     Scene slabOnly = withSlab;
@@ -200,11 +214,13 @@ TEST(ReflectionOptics, StarBehindADustSlabIsReddenedByTheExtinctionLaw)
     // the star crosses the slab along v: 12 voxel centres of the 32^3 grid lie inside it, and
     // trilinear filtering integrates a run of ones with half-voxel ramps to exactly 12 / 32.
     const glm::dvec3 relExt = relativeExtinctionRgb(3.1);
-    const double tauV = 1.2 / 0.6 * (12.0 / 32.0);
+    // The opacity control multiplies the column the eye (and the star's light to it) sees.
+    const double tauV = opacity * 1.2 / 0.6 * (12.0 / 32.0);
     for (int b = 0; b < 3; ++b) {
         const double expected = std::exp(-tauV * relExt[b]);
         const double measured = through[b] / free[b];
-        std::cout << "[ReflectionOptics] slab band " << b << ": transmitted " << measured
+        std::cout << "[ReflectionOptics] slab, opacity " << opacity << ", band " << b
+                  << ": transmitted " << measured
                   << ", extinction law " << expected << "\n";
         // 5 % (the bound for star fluxes); the sprite is attenuated by the
         // transmittance at its centre computed by the star pass itself, so the measured
@@ -214,6 +230,18 @@ TEST(ReflectionOptics, StarBehindADustSlabIsReddenedByTheExtinctionLaw)
     // The colour: blue dimmed most, red least (A_B/A_V = 1.32, A_R/A_V = 0.75).
     const double blueOverRed = (through.b / free.b) / (through.r / free.r);
     EXPECT_NEAR(blueOverRed, std::exp(-tauV * (relExt.b - relExt.r)), 0.05 * blueOverRed);
+}
+
+TEST(ReflectionOptics, StarBehindADustSlabIsReddenedByTheExtinctionLaw)
+{
+    expectSlabTransmissionFollowsTheExtinctionLaw(1.0);
+}
+
+// Half the opacity: the star is dimmed by exp(-tau / 2), e^0.75 = 2.1x brighter in V than at
+// full opacity, far outside the 5 % bound.
+TEST(ReflectionOptics, TheOpacityControlThinsTheColumnInFrontOfAStar)
+{
+    expectSlabTransmissionFollowsTheExtinctionLaw(0.5);
 }
 
 TEST(ReflectionOptics, ForwardScatteredLightIsBluerThanBackScattered)
