@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "render/MultipleScatteringPasses.h"
 #include "render/ReflectionMedium.h"
 
 namespace nebula {
@@ -60,6 +61,9 @@ bool IlluminationUpdater::request(const ReflectionEmissionOptics& optics,
         _current = next;
         applyReflectionUniforms(*_drawable->getOrCreateStateSet(), optics, *_node.tables[0],
                                 _sizePc, stars);
+        if (_node.multipleScattering)
+            _node.multipleScattering->setMedium(optics, *_node.tables[0],
+                                                bandTableOf(_node.tables, optics.R_V), _sizePc, stars);
         return false;
     }
     if (_running.valid())
@@ -72,11 +76,13 @@ bool IlluminationUpdater::request(const ReflectionEmissionOptics& optics,
 void IlluminationUpdater::start(const Request& request)
 {
     _runningRequest = request;
-    auto volume = _node.volume;  // kept alive by the task
+    auto volume = _node.volume;  // kept alive by the task, as the passes' levels
+    auto passes = _node.multipleScattering;
     auto tables = _tables;
-    _running = std::async(std::launch::async, [volume, tables, request]() {
+    _running = std::async(std::launch::async, [volume, passes, tables, request]() {
         Result result;
         result.transmittance = sweepStars(volume->finest(), request.stars, request.optics);
+        if (passes) result.multipleScattering = passes->sweep(request.optics, request.stars);
         result.tables = fetchBandTables(request.optics, tables, "");
         result.bandTable = bandTableOf(result.tables, request.optics.R_V);
         return result;
@@ -90,6 +96,11 @@ void IlluminationUpdater::apply(const Request& request, Result result)
     _drawable->setIllumination(_node.volume->finest(), _node.transmittance, _format);
     _drawable->setMedium(request.optics, *_node.tables[0], result.bandTable, _sizePc,
                          request.stars);
+    if (_node.multipleScattering) {
+        _node.multipleScattering->setIllumination(result.multipleScattering, _format);
+        _node.multipleScattering->setMedium(request.optics, *_node.tables[0], result.bandTable,
+                                            _sizePc, request.stars);
+    }
     _current = request;
 }
 

@@ -6,8 +6,11 @@
 // (a star's luminosity or temperature, emission colours and strengths, band exposure) apply at
 // once. One request in flight at a time; a newer request made meanwhile replaces the queued one.
 //
+// With multiple scattering the same happens to every level its passes draw (MultipleScatteringLevels).
+//
 // Cost: one O(N^3) sweep per star on every core (128^3, one star: ~0.2-0.5 s on 2 cores, see
-// `nebula bench --time-illumination`) plus the upload of the new volume texture.
+// `nebula bench --time-illumination`; the multiple-scattering levels add at most 1/7 of that)
+// plus the upload of the new volume textures.
 
 #include <future>
 #include <memory>
@@ -43,6 +46,7 @@ public:
 private:
     struct Result {
         std::vector<StarTransmittanceField> transmittance;
+        std::vector<std::vector<StarTransmittanceField>> multipleScattering;  // per level
         BandTables tables;
         BandScatteringTable bandTable;  // made in the background too
     };

@@ -37,6 +37,14 @@ public:
             ->set(float(1.0 / _resolution));
     }
 
+    // New light for the same level and stars.
+    void setIllumination(const VolumeLevel& level, const std::vector<StarTransmittanceField>& transmittance,
+                         VolumeTextureFormat format)
+    {
+        setVolumeTexture(makeReflectionVolumeTexture(level, transmittance, format));
+        bindStarDepths(*getOrCreateStateSet(), transmittance, format);
+    }
+
     void setMedium(const ReflectionEmissionOptics& optics, const ScatteringTable& axes,
                    osg::Texture2D* bandTable, double sizePc,
                    const std::vector<IlluminatingStar>& stars)
@@ -86,6 +94,33 @@ osg::ref_ptr<osg::Camera> makePassCamera(osg::Texture2D* target)
 
 }  // namespace
 
+std::vector<std::vector<StarTransmittanceField>> MultipleScatteringLevels::sweep(
+    const ReflectionEmissionOptics& optics, const std::vector<IlluminatingStar>& stars) const
+{
+    std::vector<std::vector<StarTransmittanceField>> perLevel;
+    for (const VolumeLevel& level : _levels) perLevel.push_back(sweepStars(level, stars, optics));
+    return perLevel;
+}
+
+void MultipleScatteringLevels::setIllumination(
+    const std::vector<std::vector<StarTransmittanceField>>& perLevel, VolumeTextureFormat format)
+{
+    if (perLevel.size() != _levels.size())
+        throw std::invalid_argument("MultipleScatteringLevels: one sweep per level expected");
+    for (size_t k = 0; k < _levels.size(); ++k)
+        static_cast<DifferenceDrawable&>(*_passes[k]).setIllumination(_levels[k], perLevel[k], format);
+}
+
+void MultipleScatteringLevels::setMedium(const ReflectionEmissionOptics& optics,
+                                         const ScatteringTable& axes,
+                                         const BandScatteringTable& bandTable, double sizePc,
+                                         const std::vector<IlluminatingStar>& stars)
+{
+    osg::ref_ptr<osg::Texture2D> table = makeBandTableTexture(bandTable);
+    for (const osg::ref_ptr<NebulaDrawable>& pass : _passes)
+        static_cast<DifferenceDrawable&>(*pass).setMedium(optics, axes, table.get(), sizePc, stars);
+}
+
 int multipleScatteringLevels(int finestResolution)
 {
     int levels = 0;
@@ -126,9 +161,10 @@ int attachMultipleScattering(BuiltScene& built, const Scene& scene, int renderWi
         osg::ref_ptr<osg::Texture2D> bandTable =
             makeBandTableTexture(bandTableOf(node.tables, optics.R_V));
 
+        auto kept = std::make_shared<MultipleScatteringLevels>();
+        kept->_levels.assign(pyramid.begin() + 1, pyramid.begin() + levels + 1);
         // Star transmittance at every coarse level used.
-        std::vector<std::vector<StarTransmittanceField>> transmittance(levels + 1);
-        for (int k = 1; k <= levels; ++k) transmittance[k] = sweepStars(pyramid[k], stars, optics);
+        const std::vector<std::vector<StarTransmittanceField>> transmittance = kept->sweep(optics, stars);
 
         std::vector<osg::ref_ptr<osg::Texture2D>> images;
         for (int k = 1; k <= levels; ++k) {
@@ -137,7 +173,7 @@ int attachMultipleScattering(BuiltScene& built, const Scene& scene, int renderWi
                 makeDifferenceTarget(std::max(1, (renderWidth + scale - 1) / scale),
                                      std::max(1, (renderHeight + scale - 1) / scale));
             osg::ref_ptr<DifferenceDrawable> difference = new DifferenceDrawable(
-                pyramid[k], transmittance[k], pyramid[k - 1].resolution(),
+                pyramid[k], transmittance[k - 1], pyramid[k - 1].resolution(),
                 format, shaders, axes.params.tauSpacing);
             difference->setName(settings.name + " multiple scattering " + std::to_string(k));
             difference->setMedium(optics, axes, bandTable.get(), settings.sizePc, stars);
@@ -154,9 +190,11 @@ int attachMultipleScattering(BuiltScene& built, const Scene& scene, int renderWi
             camera->addChild(transform.get());
             built.root->insertChild(0, camera.get());
             images.push_back(target);
+            kept->_passes.push_back(difference);
             ++passes;
         }
         main->setMultipleScatteringImages(images, renderWidth, renderHeight);
+        node.multipleScattering = kept;
     }
     return passes;
 }

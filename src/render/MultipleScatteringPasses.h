@@ -21,20 +21,49 @@
 // into a float texture; the nebula's main pass samples them. Cost per pass ~ 1/4^k of the
 // pixels x 1/2^k of the steps x 2 table lookups: ~ 1/4 of the single-scattering pass in all.
 
+#include <memory>
 #include <vector>
 
 #include <osg/Camera>
 #include <osg/Texture2D>
 
+#include "physics/reflection_optics.h"
+#include "physics/star_transmittance.h"
 #include "render/SceneGraphBuilder.h"
 
 namespace nebula {
 
 class ShaderLibrary;
 
+// The passes of one nebula, kept (NebulaNode::multipleScattering) so that new star light or
+// optics reach them as they reach its main drawable (IlluminationUpdater).
+class MultipleScatteringLevels {
+public:
+    // The coarse levels the passes draw: level k of the pyramid for k = 1 .. levels().
+    const VolumeLevel& level(int k) const { return _levels.at(size_t(k - 1)); }
+    int levels() const { return int(_levels.size()); }
+    // The star light swept through each of those levels (result[k - 1] for level k); any thread.
+    std::vector<std::vector<StarTransmittanceField>> sweep(
+        const ReflectionEmissionOptics& optics, const std::vector<IlluminatingStar>& stars) const;
+    // Swaps in light swept by sweep() (same number of stars as before).
+    void setIllumination(const std::vector<std::vector<StarTransmittanceField>>& perLevel,
+                         VolumeTextureFormat format);
+    // Optics, table and stars, as ReflectionNebulaDrawable::setMedium.
+    void setMedium(const ReflectionEmissionOptics& optics, const ScatteringTable& axes,
+                   const BandScatteringTable& bandTable, double sizePc,
+                   const std::vector<IlluminatingStar>& stars);
+
+private:
+    friend int attachMultipleScattering(BuiltScene&, const Scene&, int, int, VolumeTextureFormat,
+                                        const ShaderLibrary&);
+    std::vector<VolumeLevel> _levels;
+    std::vector<osg::ref_ptr<NebulaDrawable>> _passes;  // the difference drawable of each level
+};
+
 // Adds the passes for every reflection/emission nebula whose scene settings ask for multiple
 // scattering; renderWidth x renderHeight is the size the scene is drawn at. Pass cameras are
-// added to built.root. Returns the number of difference passes added.
+// added to built.root and each nebula's passes kept in its NebulaNode::multipleScattering.
+// Returns the number of difference passes added.
 int attachMultipleScattering(BuiltScene& built, const Scene& scene, int renderWidth,
                              int renderHeight, VolumeTextureFormat format,
                              const ShaderLibrary& shaders);

@@ -24,6 +24,7 @@
 
 namespace nebula {
 
+class MultipleScatteringLevels;
 class ShaderLibrary;
 
 // The Monte-Carlo scattering table of each band (R, V, B).
@@ -50,6 +51,8 @@ struct NebulaNode {
     // holds the finest level from the start.
     TimeStepTextures coarse;
     int coarseResolution = 0;
+    // With multiple_scattering: its passes (attachMultipleScattering); null otherwise.
+    std::shared_ptr<MultipleScatteringLevels> multipleScattering;
     bool defersFullResolution() const { return coarse.volume.valid(); }
 };
 

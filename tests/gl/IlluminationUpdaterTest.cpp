@@ -12,12 +12,17 @@
 namespace nebula::test {
 namespace {
 
-const char* kScene =
-    "[render]\nwidth = 48\nheight = 32\nsteps = 64\njitter = false\n"
-    "[camera]\nposition = [0.0, -20.0, 2.0]\nlook_at = [0.0, 0.0, 0.0]\nfov_deg = 35.0\n"
-    "[[nebula]]\nname = \"n\"\nsize_pc = 10.0\n[nebula.generator]\nseed = 5\nresolution = 64\n"
-    "[nebula.dust]\ndensity_scale = 5.0\n"
-    "[[nebula.star]]\noffset_pc = [0.0, 0.0, 0.0]\nvisible = false\n";
+// multipleScattering: with the multi-resolution passes, whose levels must follow too.
+std::string sceneText(bool multipleScattering)
+{
+    return std::string(
+               "[render]\nwidth = 48\nheight = 32\nsteps = 64\njitter = false\n"
+               "[camera]\nposition = [0.0, -20.0, 2.0]\nlook_at = [0.0, 0.0, 0.0]\nfov_deg = 35.0\n"
+               "[[nebula]]\nname = \"n\"\nsize_pc = 10.0\n[nebula.generator]\nseed = 5\nresolution = 64\n"
+               "[nebula.dust]\ndensity_scale = 5.0\nmultiple_scattering = ") +
+           (multipleScattering ? "true" : "false") +
+           "\n[[nebula.star]]\noffset_pc = [0.0, 0.0, 0.0]\nvisible = false\n";
+}
 
 double maxDifference(const HdrImage& a, const HdrImage& b)
 {
@@ -27,10 +32,10 @@ double maxDifference(const HdrImage& a, const HdrImage& b)
     return worst;
 }
 
-TEST(IlluminationUpdater, MovedStarIsSweptInTheBackgroundAndSwappedIn)
+void expectMovedStarIsSweptInTheBackgroundAndSwappedIn(bool multipleScattering)
 {
     ASSERT_TRUE(haveGlContext());
-    const Scene scene = sceneFromText(kScene);
+    const Scene scene = sceneFromText(sceneText(multipleScattering));
     SceneRenderer renderer(scene, testTableSource());
     const HdrImage before = renderer.render(0).hdr;
 
@@ -54,10 +59,23 @@ TEST(IlluminationUpdater, MovedStarIsSweptInTheBackgroundAndSwappedIn)
     EXPECT_EQ(maxDifference(after, fresh), 0.0);
 }
 
-TEST(IlluminationUpdater, LuminosityAndDustChangesReachTheImage)
+TEST(IlluminationUpdater, MovedStarIsSweptInTheBackgroundAndSwappedIn)
+{
+    expectMovedStarIsSweptInTheBackgroundAndSwappedIn(false);
+}
+
+// The multiple-scattering levels are swept again too: exact against a fresh scene (left at the
+// old star, pixels differ by up to 16.5 in HDR radiance, measured; a luminosity or dust change
+// left out of them: up to 6.2).
+TEST(IlluminationUpdater, MovedStarReachesTheMultipleScatteringLevels)
+{
+    expectMovedStarIsSweptInTheBackgroundAndSwappedIn(true);
+}
+
+void expectLuminosityAndDustChangesReachTheImage(bool multipleScattering)
 {
     ASSERT_TRUE(haveGlContext());
-    const Scene scene = sceneFromText(kScene);
+    const Scene scene = sceneFromText(sceneText(multipleScattering));
     SceneRenderer renderer(scene, testTableSource());
     NebulaNode& node = const_cast<NebulaNode&>(renderer.built().nebulae[0]);
     IlluminationUpdater updater(node, reflectionOptics(scene.nebulae[0]),
@@ -85,6 +103,16 @@ TEST(IlluminationUpdater, LuminosityAndDustChangesReachTheImage)
     EXPECT_EQ(maxDifference(renderer.render(0).hdr,
                             SceneRenderer(dusty, testTableSource()).render(0).hdr),
               0.0);
+}
+
+TEST(IlluminationUpdater, LuminosityAndDustChangesReachTheImage)
+{
+    expectLuminosityAndDustChangesReachTheImage(false);
+}
+
+TEST(IlluminationUpdater, LuminosityAndDustChangesReachTheMultipleScatteringLevels)
+{
+    expectLuminosityAndDustChangesReachTheImage(true);
 }
 
 }  // namespace
