@@ -15,7 +15,7 @@ void addSegment(inout vec3 radiance, inout vec3 transmittance, vec3 source, vec3
                 float len)
 {
     vec3 x = sigma * len;
-    vec3 attenuation = exp(-x);
+    vec3 attenuation = exp2(x * -1.44269504);  // e^-x; exp2 measured a few % faster on llvmpipe
     radiance += transmittance * source * (len * segmentEscapeFraction(x, attenuation));
     transmittance *= attenuation;
 }

@@ -38,7 +38,7 @@ float tauTexCoord(float tau)
 #ifdef NEBULA_LINEAR_TAU_ROWS
     float f = (tau - u_tauMin) / u_tauSpan;
 #else
-    float f = (log2(max(tau, 1e-30)) - log2(u_tauMin)) * (0.69314718 / u_tauSpan);
+    float f = log2(max(tau / u_tauMin, 1e-30)) * (0.69314718 / u_tauSpan);  // one log2 a sample
 #endif
     return (clamp(f, 0.0, 1.0) * (u_tauBins - 1.0) + 0.5) / u_tauBins;
 }
