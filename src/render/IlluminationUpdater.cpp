@@ -38,6 +38,9 @@ IlluminationUpdater::IlluminationUpdater(NebulaNode& node, const ReflectionEmiss
     if (!_drawable) throw std::invalid_argument("IlluminationUpdater: not a reflection nebula");
     // Its drawable shows the impostor level or the finest by turns (FullResolutionResidency),
     // which sweeps its own light: a new sweep here would not reach the level it draws.
+    // An evolving nebula's light comes with each streamed step (ScenePlayback), not from here.
+    if (node.evolves())
+        throw std::logic_error("IlluminationUpdater: not for a time-evolving nebula");
     if (node.defersFullResolution())
         throw std::logic_error("IlluminationUpdater: not for a nebula whose full resolution [lod] defers");
 }

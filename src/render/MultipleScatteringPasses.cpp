@@ -94,12 +94,19 @@ osg::ref_ptr<osg::Camera> makePassCamera(osg::Texture2D* target)
 
 }  // namespace
 
+std::vector<std::vector<StarTransmittanceField>> sweepLevels(
+    const std::vector<VolumeLevel>& levels, const ReflectionEmissionOptics& optics,
+    const std::vector<IlluminatingStar>& stars, int threads)
+{
+    std::vector<std::vector<StarTransmittanceField>> perLevel;
+    for (const VolumeLevel& level : levels) perLevel.push_back(sweepStars(level, stars, optics, threads));
+    return perLevel;
+}
+
 std::vector<std::vector<StarTransmittanceField>> MultipleScatteringLevels::sweep(
     const ReflectionEmissionOptics& optics, const std::vector<IlluminatingStar>& stars) const
 {
-    std::vector<std::vector<StarTransmittanceField>> perLevel;
-    for (const VolumeLevel& level : _levels) perLevel.push_back(sweepStars(level, stars, optics));
-    return perLevel;
+    return sweepLevels(_levels, optics, stars);
 }
 
 void MultipleScatteringLevels::setIllumination(
@@ -109,6 +116,34 @@ void MultipleScatteringLevels::setIllumination(
         throw std::invalid_argument("MultipleScatteringLevels: one sweep per level expected");
     for (size_t k = 0; k < _levels.size(); ++k)
         static_cast<DifferenceDrawable&>(*_passes[k]).setIllumination(_levels[k], perLevel[k], format);
+}
+
+void MultipleScatteringLevels::setLevels(
+    std::vector<VolumeLevel> levels, const std::vector<std::vector<StarTransmittanceField>>& perLevel,
+    VolumeTextureFormat format)
+{
+    if (levels.size() != _levels.size())
+        throw std::invalid_argument("MultipleScatteringLevels: the same levels expected");
+    for (size_t k = 0; k < levels.size(); ++k)
+        if (levels[k].resolution() != _levels[k].resolution())
+            throw std::invalid_argument("MultipleScatteringLevels: the same resolutions expected");
+    _levels = std::move(levels);
+    setIllumination(perLevel, format);
+}
+
+std::vector<VolumeLevel> passLevels(const std::vector<VolumeLevel>& pyramid, int levels)
+{
+    if (pyramid.empty()) throw std::invalid_argument("passLevels: no levels");
+    std::vector<VolumeLevel> all(pyramid.begin(), pyramid.begin() + std::min<size_t>(pyramid.size(), levels + 1));
+    while (int(all.size()) <= levels) {
+        const VolumeLevel& finer = all.back();
+        VolumeLevel coarser;
+        coarser.density = downsample2x(finer.density);
+        coarser.emission = downsample2x(finer.emission);
+        if (!finer.oiii.empty()) coarser.oiii = downsample2x(finer.oiii);
+        all.push_back(std::move(coarser));
+    }
+    return std::vector<VolumeLevel>(all.begin() + 1, all.end());
 }
 
 void MultipleScatteringLevels::setMedium(const ReflectionEmissionOptics& optics,
@@ -141,19 +176,12 @@ int attachMultipleScattering(BuiltScene& built, const Scene& scene, int renderWi
         NebulaNode& node = built.nebulae[i];
         auto* main = dynamic_cast<ReflectionNebulaDrawable*>(node.drawable.get());
         if (!main || !settings.dust.multipleScattering) continue;
-        const int levels = multipleScatteringLevels(main->resolution());
+        // The finest level's, whatever the drawable shows now ([lod] may defer it: FullResolutionResidency).
+        const int finest = node.volume->finest().resolution();
+        const int levels = multipleScatteringLevels(finest);
         if (levels <= 0) continue;
-        // The pyramid stops at 16^3; the passes go on to cells of a few per cube edge, where
-        // the light of a dense nebula as a whole scatters many times.
-        std::vector<VolumeLevel> pyramid(node.volume->levels.begin(), node.volume->levels.end());
-        while (int(pyramid.size()) <= levels) {
-            const VolumeLevel& finer = pyramid.back();
-            VolumeLevel coarser;
-            coarser.density = downsample2x(finer.density);
-            coarser.emission = downsample2x(finer.emission);
-            if (!finer.oiii.empty()) coarser.oiii = downsample2x(finer.oiii);
-            pyramid.push_back(std::move(coarser));
-        }
+        auto kept = std::make_shared<MultipleScatteringLevels>();
+        kept->_levels = passLevels(node.volume->levels, levels);
 
         const ReflectionEmissionOptics optics = reflectionOptics(settings);
         const std::vector<IlluminatingStar> stars = illuminatingStars(settings);
@@ -161,8 +189,6 @@ int attachMultipleScattering(BuiltScene& built, const Scene& scene, int renderWi
         osg::ref_ptr<osg::Texture2D> bandTable =
             makeBandTableTexture(bandTableOf(node.tables, optics.R_V));
 
-        auto kept = std::make_shared<MultipleScatteringLevels>();
-        kept->_levels.assign(pyramid.begin() + 1, pyramid.begin() + levels + 1);
         // Star transmittance at every coarse level used.
         const std::vector<std::vector<StarTransmittanceField>> transmittance = kept->sweep(optics, stars);
 
@@ -172,8 +198,9 @@ int attachMultipleScattering(BuiltScene& built, const Scene& scene, int renderWi
             osg::ref_ptr<osg::Texture2D> target =
                 makeDifferenceTarget(std::max(1, (renderWidth + scale - 1) / scale),
                                      std::max(1, (renderHeight + scale - 1) / scale));
+            const int finerResolution = k == 1 ? finest : kept->level(k - 1).resolution();
             osg::ref_ptr<DifferenceDrawable> difference = new DifferenceDrawable(
-                pyramid[k], transmittance[k - 1], pyramid[k - 1].resolution(),
+                kept->level(k), transmittance[k - 1], finerResolution,
                 format, shaders, axes.params.tauSpacing);
             difference->setName(settings.name + " multiple scattering " + std::to_string(k));
             difference->setMedium(optics, axes, bandTable.get(), settings.sizePc, stars);

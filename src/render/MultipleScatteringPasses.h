@@ -48,6 +48,11 @@ public:
     // Swaps in light swept by sweep() (same number of stars as before).
     void setIllumination(const std::vector<std::vector<StarTransmittanceField>>& perLevel,
                          VolumeTextureFormat format);
+    // New levels of the same resolutions (another time step of the nebula, passLevels) and
+    // the light swept through them.
+    void setLevels(std::vector<VolumeLevel> levels,
+                   const std::vector<std::vector<StarTransmittanceField>>& perLevel,
+                   VolumeTextureFormat format);
     // Optics, table and stars, as ReflectionNebulaDrawable::setMedium.
     void setMedium(const ReflectionEmissionOptics& optics, const ScatteringTable& axes,
                    const BandScatteringTable& bandTable, double sizePc,
@@ -74,5 +79,15 @@ constexpr int kCoarsestMultipleScatteringResolution = 2;
 
 // The levels multiple scattering uses for a finest resolution n: log2(n / 2), at most 6.
 int multipleScatteringLevels(int finestResolution);
+
+// Levels 1 .. `levels` of a volume whose own pyramid is `pyramid` (finest first): its levels
+// where it has them, then halved on (the pyramid stops at 16^3, the passes go on to cells of a
+// few per cube edge, where the light of a dense nebula as a whole scatters many times).
+std::vector<VolumeLevel> passLevels(const std::vector<VolumeLevel>& pyramid, int levels);
+
+// The star light swept through each level (result[i] for levels[i]), on `threads` (0: all).
+std::vector<std::vector<StarTransmittanceField>> sweepLevels(
+    const std::vector<VolumeLevel>& levels, const ReflectionEmissionOptics& optics,
+    const std::vector<IlluminatingStar>& stars, int threads = 0);
 
 }  // namespace nebula

@@ -69,6 +69,11 @@ ScenePlayback::ScenePlayback(BuiltScene& built, const Scene& scene, VolumeTextur
         _nebulae.push_back(std::move(playback));
         _offsetsMyr.push_back(settings.timeOffsetMyr);
         _sceneIndex.push_back(i);
+        _multipleScattering.push_back(
+            node.multipleScattering
+                ? std::make_unique<MultipleScatteringPlayback>(node.multipleScattering,
+                                                               node.dataPath, settings, format)
+                : nullptr);
     }
     if (!_nebulae.empty()) built.root->insertChild(0, _uploader.get());
 }
@@ -113,7 +118,10 @@ void ScenePlayback::setClockTime(double clockMyr, bool exact)
         else
             playback.update(timeMyr);
     };
-    for (size_t i = 0; i < _nebulae.size(); ++i) advance(*_nebulae[i], clockMyr + _offsetsMyr[i]);
+    for (size_t i = 0; i < _nebulae.size(); ++i) {
+        advance(*_nebulae[i], clockMyr + _offsetsMyr[i]);
+        if (_multipleScattering[i]) _multipleScattering[i]->follow(_nebulae[i]->shown(), exact);
+    }
     for (FollowedImpostor& followed : _impostorPlaybacks) {
         advance(*followed.coarse, clockMyr + followed.offsetMyr);
         const TimeBracket& now = followed.coarse->shown();

@@ -2,7 +2,8 @@
 // Time in a scene: the scene clock ([clock], scene/SceneClock.h) drives every time-evolving
 // nebula (a nebula file with several steps), each at clock time + its time_offset_myr, through
 // one NebulaPlayback per nebula and one TimeStepUploader shared by all (its budget is per
-// frame, for the whole scene). Nothing here for scenes whose nebulae do not evolve: empty().
+// frame, for the whole scene); with multiple scattering its passes follow too
+// (MultipleScatteringPlayback). Nothing here for scenes whose nebulae do not evolve: empty().
 
 #include <memory>
 #include <optional>
@@ -10,6 +11,7 @@
 
 #include "render/ImpostorManager.h"
 #include "render/ImpostorNebula.h"
+#include "render/MultipleScatteringPlayback.h"
 #include "render/NebulaPlayback.h"
 #include "render/SceneGraphBuilder.h"
 #include "scene/SceneClock.h"
@@ -53,6 +55,8 @@ private:
     std::vector<std::unique_ptr<NebulaPlayback>> _nebulae;
     std::vector<double> _offsetsMyr;  // per entry of _nebulae
     std::vector<size_t> _sceneIndex;  // per entry of _nebulae: its index in the scene
+    // Per entry of _nebulae: its multiple-scattering passes following its time; null without.
+    std::vector<std::unique_ptr<MultipleScatteringPlayback>> _multipleScattering;
     struct FollowedImpostor {
         std::unique_ptr<NebulaPlayback> coarse;
         size_t sceneIndex = 0;

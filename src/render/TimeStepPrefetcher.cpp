@@ -10,13 +10,13 @@
 
 namespace nebula {
 
-namespace {
-
 // The lowest priority but one: measured on llvmpipe (2 cores, both rasterising), a busy nice-19
 // thread costs the frames ~8 %, a nice-0 one ~70 %. The rest of the CPU time goes to the steps.
-constexpr int kPrefetchNice = 19;
-
-}  // namespace
+void runAtBackgroundPriority()
+{
+    // Linux nice values are per thread; threads started from here inherit it.
+    setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 19);
+}
 
 TimeStepPrefetcher::TimeStepPrefetcher(PrepareTimeStep prepare)
     : _prepare(std::move(prepare)), _worker([this] { run(); })
@@ -103,8 +103,7 @@ int TimeStepPrefetcher::preparedCount() const
 
 void TimeStepPrefetcher::run()
 {
-    // Linux nice values are per thread; threads started from here inherit it.
-    setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), kPrefetchNice);
+    runAtBackgroundPriority();
     std::unique_lock<std::mutex> lock(_mutex);
     for (;;) {
         int next = -1;

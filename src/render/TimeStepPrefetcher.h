@@ -28,6 +28,10 @@ struct PreparedTimeStep {
     double occupiedRadius = 0.0;
 };
 
+// Puts the calling thread (and the threads it starts) at nice 19: background preparation that
+// must leave the cores to the frames.
+void runAtBackgroundPriority();
+
 // Makes one step; throws std::runtime_error (naming the file) for a bad one.
 using PrepareTimeStep = std::function<PreparedTimeStep(int step)>;
 

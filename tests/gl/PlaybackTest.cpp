@@ -67,14 +67,16 @@ std::string writeStillFile(const std::string& name, const std::string& evolving,
     return path;
 }
 
-// Two stars, so both the volume and the star-depth textures are blended.
-std::string sceneText(const std::string& file)
+// Two stars, so both the volume and the star-depth textures are blended; dustExtra: more keys
+// of [nebula.dust].
+std::string sceneText(const std::string& file, const std::string& dustExtra = "")
 {
     return "[render]\nwidth = 48\nheight = 40\nsteps = 48\njitter = false\n"
            "[camera]\nposition = [3.0, -22.0, 4.0]\nlook_at = [0.0, 0.0, 0.0]\nfov_deg = 35.0\n"
            "[[nebula]]\nname = \"evolving\"\nsize_pc = 10.0\ndata = \"" +
            file +
-           "\"\n[nebula.dust]\ndensity_scale = 4.0\n[nebula.emission]\noiii_strength = 0.5\n"
+           "\"\n[nebula.dust]\ndensity_scale = 4.0\n" + dustExtra +
+           "[nebula.emission]\noiii_strength = 0.5\n"
            "[[nebula.star]]\noffset_pc = [0.0, 0.0, 0.0]\nvisible = false\n"
            "[[nebula.star]]\noffset_pc = [2.0, -1.0, 1.5]\nluminosity_lsun = 3000.0\n"
            "visible = false\n";
@@ -150,6 +152,36 @@ TEST(Playback, OnAStepTheFrameIsThatStepsStillRender)
         // its compiled arithmetic may differ in the last bit.
         EXPECT_LE(maxDifference(played, reference), 1e-6 * peak(reference)) << "step " << step;
     }
+}
+
+// With multiple scattering its passes follow time too (MultipleScatteringPlayback): on a step
+// the frame is again that step's still render (with the passes left at step 0: 1.6e-2 and
+// 2.9e-2 of peak off at steps 2 and 3, measured), and streaming reaches the same frame.
+TEST(Playback, OnAStepMultipleScatteringIsThatStepsToo)
+{
+    ASSERT_TRUE(haveGlContext());
+    const std::string evolving = writeEvolvingFile("evolving4.h5", 4);
+    const std::string ms = "multiple_scattering = true\n";
+    SceneRenderer playing(sceneFromText(sceneText(evolving, ms)), testTableSource());
+    for (int step : {2, 0, 3}) {
+        const HdrImage played = renderAt(playing, double(step));
+        const std::string still = writeStillFile("still_step_ms.h5", evolving, step, step);
+        const HdrImage reference = renderHdr(sceneFromText(sceneText(still, ms)));
+        EXPECT_LE(maxDifference(played, reference), 1e-6 * peak(reference)) << "step " << step;
+        std::cout << "[ PLAYBACK ] multiple scattering at step " << step << ": max difference "
+                  << maxDifference(played, reference) / peak(reference) << " of peak\n";
+    }
+    // Streaming to step 1: the passes arrive in the background; a few frames later the frame
+    // equals the exact one.
+    SceneRenderer streaming(sceneFromText(sceneText(evolving, ms)), testTableSource());
+    const HdrImage exact = renderAt(playing, 1.0);
+    int used = 0;
+    HdrImage streamed = streamUntilShown(streaming, 1.0, 400, used);
+    for (int frame = 0; frame < 400 && maxDifference(streamed, exact) > 0.0; ++frame) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        streamed = streaming.render(0).hdr;
+    }
+    EXPECT_LE(maxDifference(streamed, exact), 1e-6 * peak(exact));
 }
 
 TEST(Playback, HalfwayTheFrameIsTheRenderOfTheAveragedVolume)
