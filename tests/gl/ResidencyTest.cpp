@@ -32,7 +32,8 @@ constexpr double kSpacingPc = 1000.0;
 // `count` nebulae of 10 pc in a row along x, each its own volume (seed) so that none shares
 // another's textures; emission-absorption, or reflection/emission lit by two stars (star depths
 // and the resolution-dependent uniforms swap too). No jitter: frames differ only by their data.
-std::string sceneText(int count, const std::string& optics, const std::string& lodTable)
+std::string sceneText(int count, const std::string& optics, const std::string& lodTable,
+                      const std::string& dustExtra = "")
 {
     std::ostringstream s;
     s << "[render]\nwidth = " << kImage << "\nheight = " << kImage
@@ -46,9 +47,9 @@ std::string sceneText(int count, const std::string& optics, const std::string& l
         if (optics == "emission_absorption") {
             s << "[nebula.optics]\ndensity_scale = 3.0\nemission_strength = 3.0\n";
         } else {
-            s << "[nebula.dust]\ndensity_scale = 3.0\n"
-                 "[[nebula.star]]\noffset_pc = [0.0, 0.0, 0.0]\n"
-                 "[[nebula.star]]\noffset_pc = [3.0, -2.0, 1.0]\ntemperature_k = 6000.0\n";
+            s << "[nebula.dust]\ndensity_scale = 3.0\n" << dustExtra
+              << "[[nebula.star]]\noffset_pc = [0.0, 0.0, 0.0]\n"
+              << "[[nebula.star]]\noffset_pc = [3.0, -2.0, 1.0]\ntemperature_k = 6000.0\n";
         }
     }
     s << lodTable;
@@ -150,13 +151,13 @@ TEST(Residency, FarNebulaeHoldOnlyTheirImpostorLevelOnTheGpu)
 // Loaded in the background and swapped in, the full resolution draws what the same scene
 // without [lod] draws (the same textures and program); before that the frame shows the
 // impostor level ray-cast, not nothing.
-void expectResidentEqualsEager(const std::string& optics)
+void expectResidentEqualsEager(const std::string& optics, const std::string& dustExtra = "")
 {
     ASSERT_TRUE(haveGlContext());
-    SceneRenderer eager(sceneFromText(sceneText(1, optics, "")), testTableSource());
+    SceneRenderer eager(sceneFromText(sceneText(1, optics, "", dustExtra)), testTableSource());
     const HdrImage reference = renderNear(eager, 0);
 
-    SceneRenderer renderer(sceneFromText(sceneText(1, optics, kLod)), testTableSource());
+    SceneRenderer renderer(sceneFromText(sceneText(1, optics, kLod, dustExtra)), testTableSource());
     ASSERT_NE(renderer.residency(), nullptr);
     renderer.setExactTime(false);
     const HdrImage first = renderNear(renderer, 0);
@@ -184,6 +185,13 @@ TEST(Residency, ResidentEmissionAbsorptionDrawsWhatTheEagerSceneDraws)
 TEST(Residency, ResidentReflectionDrawsWhatTheEagerSceneDraws)
 {
     expectResidentEqualsEager("reflection_emission");
+}
+
+// The multiple-scattering passes take their levels from the finest resolution, not from what
+// the deferred drawable shows when they are made.
+TEST(Residency, ResidentMultipleScatteringDrawsWhatTheEagerSceneDraws)
+{
+    expectResidentEqualsEager("reflection_emission", "multiple_scattering = true\n");
 }
 
 // Visiting four nebulae in turn with room for one: never over budget, the earlier ones
