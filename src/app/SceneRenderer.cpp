@@ -65,6 +65,17 @@ void SceneRenderer::setOpacity(double k)
     for (const osg::ref_ptr<StarField>& field : _built.starFields) field->setViewOpacity(k);
 }
 
+DeferredLight SceneRenderer::deferredLight(size_t nebula) const
+{
+    if (!_impostors) throw std::logic_error("SceneRenderer::deferredLight: the scene has no [lod]");
+    DeferredLight links;
+    links.sceneIndex = nebula;
+    links.impostors = _impostors.get();
+    links.residency = _residency.get();
+    for (const osg::ref_ptr<StarField>& field : _built.starFields) links.starFields.push_back(field.get());
+    return links;
+}
+
 void SceneRenderer::setExactTime(bool exact)
 {
     _exactTime = exact;

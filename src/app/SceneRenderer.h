@@ -9,6 +9,7 @@
 #include "app/ScatteringTableCache.h"
 #include "render/FrameImages.h"
 #include "render/FullResolutionResidency.h"
+#include "render/IlluminationUpdater.h"
 #include "render/ImpostorManager.h"
 #include "render/OffscreenRenderer.h"
 #include "render/SceneGraphBuilder.h"
@@ -39,6 +40,8 @@ public:
     ImpostorManager* impostors() const { return _impostors.get(); }
     // What [lod] loads of the full resolution; null without [lod] or with nothing to defer.
     FullResolutionResidency* residency() const { return _residency.get(); }
+    // What an IlluminationUpdater of nebula `nebula` needs under [lod] (setDeferredLight).
+    DeferredLight deferredLight(size_t nebula) const;
 
     // Time-evolving nebulae; empty() when none evolves.
     ScenePlayback& playback() { return *_playback; }

@@ -22,12 +22,16 @@ FullResolutionResidency::FullResolutionResidency(std::vector<DeferredNebula> neb
     : _budgetBytes(budgetBytes),
       _format(format),
       _uploader(new TimeStepUploader(uploadBytesPerFrame)),
-      // The prefetcher's "step" is an entry here; it reads no member but _entries, which is
-      // complete before the first want().
-      _prefetcher([this](int entry) {
-          PreparedTimeStep prepared =
-              _entries.at(size_t(entry)).nebula.prepare(backgroundSweepThreads());
-          prepared.step = entry;
+      // The prefetcher's "step" is an entry's key (prefetchKey). Preparing reads an entry's
+      // prepare function, which replaceLight may change: under the lock.
+      _prefetcher([this](int key) {
+          std::function<PreparedTimeStep(int)> prepare;
+          {
+              std::lock_guard<std::mutex> lock(_prepareMutex);
+              prepare = _entries.at(size_t(key) % _entries.size()).nebula.prepare;
+          }
+          PreparedTimeStep prepared = prepare(backgroundSweepThreads());
+          prepared.step = key;
           return prepared;
       })
 {
@@ -199,17 +203,47 @@ void FullResolutionResidency::beginFrame(unsigned frameNumber)
         admitted[size_t(e)] = true;
         if (entry.state == State::Absent) toLoad.push_back(e);
     }
-    _prefetcher.want(toLoad);
+    std::vector<int> keys;
+    for (int e : toLoad) keys.push_back(prefetchKey(e));
+    _prefetcher.want(keys);
     const auto keepAdmitted = [&](const Entry& entry) {
         return admitted[size_t(&entry - _entries.data())];
     };
     for (int e : toLoad) {
-        const std::shared_ptr<PreparedTimeStep> prepared = _prefetcher.take(e);
+        const std::shared_ptr<PreparedTimeStep> prepared = _prefetcher.take(prefetchKey(e));
         if (!prepared) continue;
         Entry& entry = _entries[size_t(e)];
         // The admitted fit the budget together, so dropping the others always makes room.
         if (makeRoom(entry.bytes, keepAdmitted)) startUpload(entry, *prepared);
     }
+}
+
+void FullResolutionResidency::replaceLight(size_t sceneIndex, const TimeStepTextures& coarse,
+                                           std::function<PreparedTimeStep(int)> prepare,
+                                           const PreparedTimeStep& full)
+{
+    const int e = entryOf(sceneIndex);
+    if (e < 0) throw std::invalid_argument("FullResolutionResidency: not a deferred nebula");
+    Entry& entry = _entries[size_t(e)];
+    {
+        std::lock_guard<std::mutex> lock(_prepareMutex);
+        entry.nebula.prepare = std::move(prepare);
+    }
+    entry.nebula.coarse = coarse;
+    ++entry.generation;
+    if (entry.state == State::Absent) {
+        show(entry, coarse, entry.nebula.coarseResolution);
+        return;
+    }
+    for (const auto& task : entry.tasks) task->cancelled = true;
+    entry.tasks.clear();
+    entry.full = texturesOf(full, entry.nebula.resolution, entry.nebula.volumeChannels, _format);
+    if (entry.state == State::Loading) {
+        ++_stats.resident;
+        ++_stats.loads;
+    }
+    entry.state = State::Resident;
+    show(entry, entry.full, entry.nebula.resolution);
 }
 
 std::shared_ptr<FullResolutionResidency> attachFullResolutionResidency(

@@ -31,6 +31,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "render/NebulaDrawable.h"
@@ -82,6 +83,16 @@ public:
     void request(size_t sceneIndex, double sizePx, bool drawnFull);
 
     bool resident(size_t sceneIndex) const;
+    bool holds(size_t sceneIndex) const { return entryOf(sceneIndex) >= 0; }
+
+    // New star light (IlluminationUpdater): `coarse` is the new impostor level, `prepare` makes
+    // the finest level with the new light from now on, `full` is that level already made. A
+    // resident (or loading) nebula shows `full` at once (uploaded with the next frame, as a
+    // still nebula's light is); an absent one shows `coarse`. Nothing prepared with the old light
+    // is shown after this.
+    void replaceLight(size_t sceneIndex, const TimeStepTextures& coarse,
+                      std::function<PreparedTimeStep(int sweepThreads)> prepare,
+                      const PreparedTimeStep& full);
     const ResidencyStats& stats() const { return _stats; }
     size_t budgetBytes() const { return _budgetBytes; }
     TimeStepUploader* uploader() const { return _uploader.get(); }
@@ -100,6 +111,7 @@ private:
         std::vector<std::shared_ptr<TextureUploadTask>> tasks;
         int64_t lastRequested = -1;  // frame
         int64_t lastDrawnFull = -1;  // frame
+        int generation = 0;          // of its light: prefetch keys of older ones are never taken
     };
     struct Request {
         double sizePx = 0.0;
@@ -107,6 +119,8 @@ private:
     };
 
     int entryOf(size_t sceneIndex) const;
+    // The prefetcher's key of an entry's current light.
+    int prefetchKey(int entry) const { return entry + _entries[size_t(entry)].generation * int(_entries.size()); }
     void show(Entry& entry, const TimeStepTextures& textures, int resolution);
     void swapIn(Entry& entry);
     void drop(Entry& entry);
@@ -125,6 +139,7 @@ private:
     std::vector<osg::ref_ptr<StarField>> _starFields;
     osg::ref_ptr<TimeStepUploader> _uploader;
     std::map<int, Request> _requests;  // this frame's, by entry
+    std::mutex _prepareMutex;          // guards the entries' prepare functions
     int64_t _frame = 0;
     unsigned _lastFrameNumber = ~0u;
     ResidencyStats _stats;

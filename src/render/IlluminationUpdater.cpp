@@ -2,8 +2,12 @@
 
 #include <stdexcept>
 
+#include "render/FullResolutionResidency.h"
+#include "render/ImpostorManager.h"
+#include "render/LevelTexels.h"
 #include "render/MultipleScatteringPasses.h"
 #include "render/ReflectionMedium.h"
+#include "render/StarField.h"
 
 namespace nebula {
 
@@ -36,13 +40,16 @@ IlluminationUpdater::IlluminationUpdater(NebulaNode& node, const ReflectionEmiss
       _current{optics, stars}
 {
     if (!_drawable) throw std::invalid_argument("IlluminationUpdater: not a reflection nebula");
-    // Its drawable shows the impostor level or the finest by turns (FullResolutionResidency),
-    // which sweeps its own light: a new sweep here would not reach the level it draws.
     // An evolving nebula's light comes with each streamed step (ScenePlayback), not from here.
     if (node.evolves())
         throw std::logic_error("IlluminationUpdater: not for a time-evolving nebula");
-    if (node.defersFullResolution())
-        throw std::logic_error("IlluminationUpdater: not for a nebula whose full resolution [lod] defers");
+}
+
+void IlluminationUpdater::setDeferredLight(DeferredLight links)
+{
+    if (!_node.defersFullResolution())
+        throw std::logic_error("IlluminationUpdater: the nebula's full resolution is not deferred");
+    _deferred = std::move(links);
 }
 
 IlluminationUpdater::~IlluminationUpdater()
@@ -53,6 +60,10 @@ IlluminationUpdater::~IlluminationUpdater()
 bool IlluminationUpdater::request(const ReflectionEmissionOptics& optics,
                                   const std::vector<IlluminatingStar>& stars)
 {
+    // Its drawable shows the impostor level or the finest by turns (FullResolutionResidency):
+    // without the links a new sweep would miss what is drawn.
+    if (_node.defersFullResolution() && !_deferred)
+        throw std::logic_error("IlluminationUpdater: a deferred nebula needs setDeferredLight");
     if (stars.size() != _drawable->starCount())
         throw std::invalid_argument("IlluminationUpdater: the number of stars is fixed");
     const Request next{optics, stars};
@@ -67,6 +78,12 @@ bool IlluminationUpdater::request(const ReflectionEmissionOptics& optics,
         if (_node.multipleScattering)
             _node.multipleScattering->setMedium(optics, *_node.tables[0],
                                                 bandTableOf(_node.tables, optics.R_V), _sizePc, stars);
+        if (_deferred) {
+            if (ReflectionNebulaDrawable* impostor = impostorDrawable())
+                applyReflectionUniforms(*impostor->getOrCreateStateSet(), optics, *_node.tables[0],
+                                        _sizePc, stars);
+            _deferred->impostors->invalidate(_deferred->sceneIndex);
+        }
         return false;
     }
     if (_running.valid())
@@ -82,9 +99,18 @@ void IlluminationUpdater::start(const Request& request)
     auto volume = _node.volume;  // kept alive by the task, as the passes' levels
     auto passes = _node.multipleScattering;
     auto tables = _tables;
-    _running = std::async(std::launch::async, [volume, passes, tables, request]() {
+    const bool deferred = _deferred.has_value();
+    const int coarseResolution = _node.coarseResolution;
+    const VolumeTextureFormat format = _format;
+    _running = std::async(std::launch::async, [=]() {
         Result result;
-        result.transmittance = sweepStars(volume->finest(), request.stars, request.optics);
+        if (deferred) {
+            result.coarse = levelTexels(volume->levelAtMost(coarseResolution), request.optics,
+                                        request.stars, format, 0);
+            result.finest = levelTexels(volume->finest(), request.optics, request.stars, format, 0);
+        } else {
+            result.transmittance = sweepStars(volume->finest(), request.stars, request.optics);
+        }
         if (passes) result.multipleScattering = passes->sweep(request.optics, request.stars);
         result.tables = fetchBandTables(request.optics, tables, "");
         result.bandTable = bandTableOf(result.tables, request.optics.R_V);
@@ -92,11 +118,49 @@ void IlluminationUpdater::start(const Request& request)
     });
 }
 
+ReflectionNebulaDrawable* IlluminationUpdater::impostorDrawable() const
+{
+    auto* transform = dynamic_cast<osg::Group*>(
+        _deferred->impostors->nebula(_deferred->sceneIndex).coarse.get());
+    return transform && transform->getNumChildren() > 0
+               ? dynamic_cast<ReflectionNebulaDrawable*>(transform->getChild(0))
+               : nullptr;
+}
+
+void IlluminationUpdater::applyDeferred(const Request& request, const Result& result)
+{
+    const DeferredLight& links = *_deferred;
+    const int n = _node.coarseResolution;
+    _node.coarse = texturesOf(result.coarse, n, 4, _format);
+    if (links.residency && links.residency->holds(links.sceneIndex)) {
+        auto volume = _node.volume;
+        const VolumeTextureFormat format = _format;
+        links.residency->replaceLight(
+            links.sceneIndex, _node.coarse,
+            [volume, request, format](int threads) {
+                return levelTexels(volume->finest(), request.optics, request.stars, format, threads);
+            },
+            result.finest);
+    } else {  // the impostor level is the finest: the drawable shows it, as the stars' pass
+        _drawable->setResidentTextures(_node.coarse, n);
+        for (StarField* field : links.starFields) field->setNebulaVolume(links.sceneIndex, _node.coarse.volume);
+    }
+    if (ReflectionNebulaDrawable* impostor = impostorDrawable()) {
+        impostor->setResidentTextures(_node.coarse, n);
+        impostor->setMedium(request.optics, *_node.tables[0], result.bandTable, _sizePc, request.stars);
+    }
+    links.impostors->invalidate(links.sceneIndex);
+}
+
 void IlluminationUpdater::apply(const Request& request, Result result)
 {
-    _node.transmittance = std::move(result.transmittance);
     _node.tables = result.tables;
-    _drawable->setIllumination(_node.volume->finest(), _node.transmittance, _format);
+    if (_deferred) {
+        applyDeferred(request, result);
+    } else {
+        _node.transmittance = std::move(result.transmittance);
+        _drawable->setIllumination(_node.volume->finest(), _node.transmittance, _format);
+    }
     _drawable->setMedium(request.optics, *_node.tables[0], result.bandTable, _sizePc,
                          request.stars);
     if (_node.multipleScattering) {

@@ -6,7 +6,9 @@
 // (a star's luminosity or temperature, emission colours and strengths, band exposure) apply at
 // once. One request in flight at a time; a newer request made meanwhile replaces the queued one.
 //
-// With multiple scattering the same happens to every level its passes draw (MultipleScatteringLevels).
+// With multiple scattering the same happens to every level its passes draw (MultipleScatteringLevels);
+// with [lod] to its impostor level (impostor re-made) and its finest level wherever it is
+// resident (setDeferredLight).
 //
 // Cost: one O(N^3) sweep per star on every core (128^3, one star: ~0.2-0.5 s on 2 cores, see
 // `nebula bench --time-illumination`; the multiple-scattering levels add at most 1/7 of that)
@@ -20,8 +22,22 @@
 #include "physics/reflection_optics.h"
 #include "render/ReflectionNebulaDrawable.h"
 #include "render/SceneGraphBuilder.h"
+#include "render/TimeStepPrefetcher.h"
 
 namespace nebula {
+
+class FullResolutionResidency;
+class ImpostorManager;
+class StarField;
+
+// Where else the light of a nebula whose full resolution [lod] defers is drawn
+// (SceneRenderer::deferredLight gathers them).
+struct DeferredLight {
+    size_t sceneIndex = 0;
+    ImpostorManager* impostors = nullptr;           // its impostor: new drawable textures, re-made
+    FullResolutionResidency* residency = nullptr;   // null when the impostor level is the finest
+    std::vector<StarField*> starFields;             // dim the stars behind it
+};
 
 class IlluminationUpdater {
 public:
@@ -30,6 +46,11 @@ public:
                         const std::vector<IlluminatingStar>& stars, double sizePc,
                         VolumeTextureFormat format, ScatteringTableSource tables);
     ~IlluminationUpdater();
+
+    // Needed, before the first request, for a nebula whose full resolution [lod] defers
+    // (NebulaNode::defersFullResolution): its impostor level is swept again too and goes to the
+    // impostor and the residency, which also receives the finest level's new light.
+    void setDeferredLight(DeferredLight links);
 
     // Asks for new optics and stars (same number of stars). Returns true when a background
     // sweep was started or queued, false when the change was applied at once.
@@ -49,6 +70,8 @@ private:
         std::vector<std::vector<StarTransmittanceField>> multipleScattering;  // per level
         BandTables tables;
         BandScatteringTable bandTable;  // made in the background too
+        // Deferred full resolution: the impostor level and the finest, packed for their textures.
+        PreparedTimeStep coarse, finest;
     };
     struct Request {
         ReflectionEmissionOptics optics;
@@ -56,6 +79,8 @@ private:
     };
     void start(const Request& request);
     void apply(const Request& request, Result result);
+    void applyDeferred(const Request& request, const Result& result);
+    ReflectionNebulaDrawable* impostorDrawable() const;
 
     NebulaNode& _node;
     ReflectionNebulaDrawable* _drawable;
@@ -66,6 +91,7 @@ private:
     std::future<Result> _running;
     Request _runningRequest;
     std::optional<Request> _queued;
+    std::optional<DeferredLight> _deferred;
 };
 
 }  // namespace nebula

@@ -21,8 +21,18 @@ PreparedTimeStep levelTexels(const VolumeLevel& level, const NebulaSettings& set
             interleavedTexelUpload(densityEmissionChannels(level), count, format));
         return prepared;
     }
-    const std::vector<StarTransmittanceField> tau =
-        sweepStars(level, illuminatingStars(settings), reflectionOptics(settings), sweepThreads);
+    return levelTexels(level, reflectionOptics(settings), illuminatingStars(settings), format,
+                       sweepThreads);
+}
+
+PreparedTimeStep levelTexels(const VolumeLevel& level, const ReflectionEmissionOptics& optics,
+                             const std::vector<IlluminatingStar>& stars, VolumeTextureFormat format,
+                             int sweepThreads)
+{
+    const size_t count = level.density.values().size();
+    PreparedTimeStep prepared;
+    prepared.occupiedRadius = occupiedRadius(level);
+    const std::vector<StarTransmittanceField> tau = sweepStars(level, stars, optics, sweepThreads);
     prepared.volume = std::make_shared<const TexelUpload>(
         interleavedTexelUpload(reflectionVolumeChannels(level, tau), count, format));
     if (tau.size() >= 2)

@@ -5,6 +5,7 @@
 // nebula's full resolution loaded in the background (FullResolutionResidency) both prepare off
 // the frame's thread, and what the impostor level's textures are made from.
 
+#include "physics/reflection_optics.h"
 #include "render/NebulaDrawable.h"
 #include "render/TimeStepPrefetcher.h"
 #include "scene/Scene.h"
@@ -15,6 +16,11 @@ namespace nebula {
 // Safe on any thread: reads `level` and `settings` only.
 PreparedTimeStep levelTexels(const VolumeLevel& level, const NebulaSettings& settings,
                              VolumeTextureFormat format, int sweepThreads);
+
+// The same for a reflection/emission level lit by `stars` through `optics`.
+PreparedTimeStep levelTexels(const VolumeLevel& level, const ReflectionEmissionOptics& optics,
+                             const std::vector<IlluminatingStar>& stars, VolumeTextureFormat format,
+                             int sweepThreads);
 
 // Threads for a sweep made in the background: all cores but the two the renderer uses (its
 // thread and the driver's; a software rasteriser draws with every core), at least one.

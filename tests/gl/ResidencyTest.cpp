@@ -19,6 +19,8 @@
 
 #include "ReflectionTestSupport.h"
 #include "render/FullResolutionResidency.h"
+#include "render/IlluminationUpdater.h"
+#include "scene/NebulaOptics.h"
 
 namespace nebula::test {
 namespace {
@@ -230,6 +232,61 @@ TEST(Residency, TheBudgetHoldsWhileTheCameraVisitsOneNebulaAfterAnother)
     std::cout << "[ RESIDENCY ] 8 visits, budget " << residency.budgetBytes() << " B: peak "
               << residency.stats().peakResidentBytes << " B, " << residency.stats().drops
               << " drops; pool " << poolAtFirst << " -> " << texturePoolBytes() << " B\n";
+}
+
+// Interactive physics under [lod] (IlluminationUpdater with the deferred links): a star moved
+// while the nebula is an impostor re-makes the impostor from the new light, and once the
+// camera comes near the full resolution shows it too; moved while resident, the finest level
+// is replaced at once. Each frame equals the one of a scene built with the star there.
+TEST(Residency, AMovedStarReachesTheImpostorAndTheFullResolution)
+{
+    ASSERT_TRUE(haveGlContext());
+    const std::string optics = "reflection_emission";
+    Scene scene = sceneFromText(sceneText(1, optics, kLod));
+    // The updater moves the light, not the stars' sprites: leave those out of the images.
+    for (NebulaStarSettings& star : scene.nebulae[0].stars) star.visible = false;
+    SceneRenderer renderer(scene, testTableSource());
+    ASSERT_NE(renderer.residency(), nullptr);
+    // ~14 px across: an impostor (below 24 px), not drawn in full, so not loaded (offline frames
+    // load only what they draw in full).
+    const glm::dvec3 farEye(0.0, -200.0, 0.0), centre(0.0);
+    const HdrImage farBefore = renderFrom(renderer, farEye, centre);
+
+    NebulaNode& node = const_cast<NebulaNode&>(renderer.built().nebulae[0]);
+    IlluminationUpdater updater(node, reflectionOptics(scene.nebulae[0]),
+                                illuminatingStars(scene.nebulae[0]), scene.nebulae[0].sizePc,
+                                preferredVolumeTextureFormat(), testTableSource());
+    updater.setDeferredLight(renderer.deferredLight(0));
+    auto moveStarTo = [&](const glm::dvec3& offset) {
+        Scene moved = scene;
+        moved.nebulae[0].stars[0].offsetPc = offset;
+        EXPECT_TRUE(updater.request(reflectionOptics(moved.nebulae[0]), illuminatingStars(moved.nebulae[0])));
+        updater.finish();
+        return moved;
+    };
+
+    // Far: the impostor is re-made from the new light, the finest level still absent.
+    const Scene moved = moveStarTo({3.0, -3.0, 2.0});
+    const HdrImage farAfter = renderFrom(renderer, farEye, centre);
+    SceneRenderer movedFromStart(moved, testTableSource());
+    const HdrImage farReference = renderFrom(movedFromStart, farEye, centre);
+    EXPECT_GT(relativeRmse(farBefore, farReference), 1e-3);  // the star really moved
+    EXPECT_LE(relativeRmse(farAfter, farReference), 1e-6);
+    EXPECT_FALSE(renderer.residency()->resident(0));
+
+    // Near (offline frames load what they draw): the finest level with the new light.
+    Scene eagerScene = moved;
+    eagerScene.lod = LodSettings{};
+    SceneRenderer eager(eagerScene, testTableSource());
+    EXPECT_LE(relativeRmse(renderNear(renderer, 0), renderNear(eager, 0)), 1e-6);
+    ASSERT_TRUE(renderer.residency()->resident(0));
+
+    // Moved again while resident: replaced at once.
+    Scene again = moveStarTo({-2.0, 1.0, -3.0});
+    again.lod = LodSettings{};
+    SceneRenderer eagerAgain(again, testTableSource());
+    EXPECT_LE(relativeRmse(renderNear(renderer, 0), renderNear(eagerAgain, 0)), 1e-6);
+    EXPECT_TRUE(renderer.residency()->resident(0));
 }
 
 // A budget of 0 never loads: nebulae drawn in full ray-cast their impostor level.
