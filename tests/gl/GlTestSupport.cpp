@@ -1,5 +1,6 @@
 #include "GlTestSupport.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -103,6 +104,20 @@ ImageDifference compareWithReference(const std::string& name, const LdrImage& ca
         writePng(outputPath(name + ".diff.png"), diff);
     }
     return d;
+}
+
+double peakRelativeRmse(const HdrImage& a, const HdrImage& reference)
+{
+    double sum = 0.0, peak = 0.0;
+    size_t count = 0;
+    for (size_t i = 0; i < reference.rgba.size(); ++i) {
+        if (i % 4 == 3) continue;
+        const double d = double(a.rgba[i]) - reference.rgba[i];
+        sum += d * d;
+        peak = std::max(peak, double(reference.rgba[i]));
+        ++count;
+    }
+    return std::sqrt(sum / double(count)) / peak;
 }
 
 }  // namespace nebula::test

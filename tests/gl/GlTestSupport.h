@@ -34,4 +34,7 @@ ImageDifference compareWithReference(const std::string& name, const LdrImage& ca
 
 std::string outputPath(const std::string& fileName);
 
+// RMSE over every RGB value of two HDR images, relative to the largest value of `reference`.
+double peakRelativeRmse(const HdrImage& a, const HdrImage& reference);
+
 }  // namespace nebula::test

@@ -58,21 +58,6 @@ HdrImage renderAt(SceneRenderer& renderer, double distance, double azimuthDeg = 
     return renderer.readFrame().hdr;
 }
 
-// RMSE over every RGB value, relative to the largest value of `reference`.
-double relativeRmse(const HdrImage& a, const HdrImage& reference)
-{
-    double sum = 0.0, peak = 0.0;
-    size_t count = 0;
-    for (size_t i = 0; i < reference.rgba.size(); ++i) {
-        if (i % 4 == 3) continue;
-        const double d = double(a.rgba[i]) - reference.rgba[i];
-        sum += d * d;
-        peak = std::max(peak, double(reference.rgba[i]));
-        ++count;
-    }
-    return std::sqrt(sum / double(count)) / peak;
-}
-
 // The occupied radius the manager works with.
 double nebulaRadius(const std::string& lodTable)
 {
@@ -94,7 +79,7 @@ TEST(Impostor, MatchesTheFullRayCastAtTheSwitchSize)
     SceneRenderer full(sceneFromText(sceneText("")), testTableSource());
     const HdrImage reference = renderAt(full, distance);
 
-    const double rmse = relativeRmse(impostor, reference);
+    const double rmse = peakRelativeRmse(impostor, reference);
     // The scale of a misplaced impostor: the full image against itself one pixel to the side.
     HdrImage shifted = reference;
     for (int y = 0; y < kImage; ++y)
@@ -102,7 +87,7 @@ TEST(Impostor, MatchesTheFullRayCastAtTheSwitchSize)
             for (int c = 0; c < 4; ++c)
                 shifted.rgba[(size_t(y) * kImage + x) * 4 + c] =
                     reference.rgba[(size_t(y) * kImage + x - 1) * 4 + c];
-    const double shiftRmse = relativeRmse(shifted, reference);
+    const double shiftRmse = peakRelativeRmse(shifted, reference);
     std::printf("[ImpostorTest] impostor vs full at %.1f px (%.1f pc): RMSE %.4f of the peak "
                 "(a 1 px shift of the full: %.4f)\n",
                 LodSettings{}.impostorBelowPx, distance, rmse, shiftRmse);
@@ -127,7 +112,7 @@ TEST(Impostor, CrossFadeMatchesTheFullRayCastMidway)
     ASSERT_EQ(withLod.impostors()->lastFrame().crossFade, 1);
     SceneRenderer full(sceneFromText(sceneText("")), testTableSource());
     const HdrImage reference = renderAt(full, distance);
-    const double rmse = relativeRmse(faded, reference);
+    const double rmse = peakRelativeRmse(faded, reference);
     std::printf("[ImpostorTest] cross-fade w = 1/2 vs full: RMSE %.4f of the peak\n", rmse);
     // Measured 0.0060: half the impostor's error (the test above), the transmittance being the
     // full's. 1.5 % is the impostor's own bound scaled by 3/4; a missing or doubled half of
@@ -161,7 +146,7 @@ double worstPopExcess(const std::vector<DollyFrame>& frames, int& switches)
 {
     std::vector<double> change(frames.size(), 0.0);
     for (size_t k = 1; k < frames.size(); ++k)
-        change[k] = relativeRmse(frames[k].image, frames[k - 1].image);
+        change[k] = peakRelativeRmse(frames[k].image, frames[k - 1].image);
     if (std::getenv("NEBULA_IMPOSTOR_TRACE"))
         for (size_t k = 1; k < frames.size(); ++k)
             std::printf("[ImpostorTest]   frame %zu: w %.3f change %.4f\n", k, frames[k].weight, change[k]);

@@ -26,21 +26,6 @@ std::string sceneText(const std::string& opticsModel, const std::string& nebulaT
            "[nebula.generator]\nseed = 17\nresolution = 32\n" + nebulaTables;
 }
 
-// RMSE over every RGB value, relative to the largest value of `reference`.
-double relativeRmse(const HdrImage& a, const HdrImage& reference)
-{
-    double sum = 0.0, peak = 0.0;
-    size_t count = 0;
-    for (size_t i = 0; i < reference.rgba.size(); ++i) {
-        if (i % 4 == 3) continue;
-        const double d = double(a.rgba[i]) - reference.rgba[i];
-        sum += d * d;
-        peak = std::max(peak, double(reference.rgba[i]));
-        ++count;
-    }
-    return std::sqrt(sum / double(count)) / peak;
-}
-
 TEST(Opacity, EmissionAbsorptionOpacityIsItsDensityScale)
 {
     ASSERT_TRUE(haveGlContext());
@@ -50,12 +35,12 @@ TEST(Opacity, EmissionAbsorptionOpacityIsItsDensityScale)
         "emission_absorption", "[nebula.optics]\ndensity_scale = 1.5\nemission_strength = 3.0\n", 1.0)));
     const HdrImage physical = renderHdr(sceneFromText(sceneText(
         "emission_absorption", "[nebula.optics]\ndensity_scale = 6.0\nemission_strength = 3.0\n", 1.0)));
-    const double error = relativeRmse(thinned, reference);
+    const double error = peakRelativeRmse(thinned, reference);
     std::cout << "[ OPACITY ] emission-absorption, 0.25 x 6 vs 1.5: relative RMSE " << error
-              << " (vs opacity 1: " << relativeRmse(physical, reference) << ")\n";
+              << " (vs opacity 1: " << peakRelativeRmse(physical, reference) << ")\n";
     // (6 * rho * 0.25) against (1.5 * rho) in float: a few ulps per sample.
     EXPECT_LE(error, 1e-6);
-    EXPECT_GT(relativeRmse(physical, reference), 0.01);
+    EXPECT_GT(peakRelativeRmse(physical, reference), 0.01);
 }
 
 TEST(Opacity, ZeroOpacityLeavesOnlyTheGasEmission)
@@ -70,12 +55,12 @@ TEST(Opacity, ZeroOpacityLeavesOnlyTheGasEmission)
         sceneFromText(sceneText("reflection_emission", "[nebula.dust]\ndensity_scale = 0.0\n" + light, 1.0)));
     const HdrImage physical = renderHdr(
         sceneFromText(sceneText("reflection_emission", "[nebula.dust]\ndensity_scale = 5.0\n" + light, 1.0)));
-    const double error = relativeRmse(none, dustFree);
+    const double error = peakRelativeRmse(none, dustFree);
     std::cout << "[ OPACITY ] reflection, opacity 0 vs dust-free: relative RMSE " << error
-              << " (vs opacity 1: " << relativeRmse(physical, dustFree) << ")\n";
+              << " (vs opacity 1: " << peakRelativeRmse(physical, dustFree) << ")\n";
     // Both evaluate source = emission, sigma = 0 at every sample: the same numbers.
     EXPECT_LE(error, 1e-6);
-    EXPECT_GT(relativeRmse(physical, dustFree), 0.05);
+    EXPECT_GT(peakRelativeRmse(physical, dustFree), 0.05);
 }
 
 }  // namespace

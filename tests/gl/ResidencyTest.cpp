@@ -77,20 +77,6 @@ HdrImage renderNear(SceneRenderer& renderer, int i)
     return renderFrom(renderer, centre + glm::dvec3(0.0, -40.0, 0.0), centre);
 }
 
-double relativeRmse(const HdrImage& a, const HdrImage& reference)
-{
-    double sum = 0.0, peak = 0.0;
-    size_t count = 0;
-    for (size_t i = 0; i < reference.rgba.size(); ++i) {
-        if (i % 4 == 3) continue;
-        const double d = double(a.rgba[i]) - reference.rgba[i];
-        sum += d * d;
-        peak = std::max(peak, double(reference.rgba[i]));
-        ++count;
-    }
-    return std::sqrt(sum / double(count)) / peak;
-}
-
 size_t texturePoolBytes()
 {
     return osg::get<osg::TextureObjectManager>(0)->getCurrTexturePoolSize();
@@ -166,8 +152,8 @@ void expectResidentEqualsEager(const std::string& optics, const std::string& dus
     const int frames = streamUntilResident(renderer, 0);
     ASSERT_TRUE(renderer.residency()->resident(0));
     const HdrImage resident = renderNear(renderer, 0);
-    const double residentError = relativeRmse(resident, reference);
-    const double coarseError = relativeRmse(first, reference);
+    const double residentError = peakRelativeRmse(resident, reference);
+    const double coarseError = peakRelativeRmse(first, reference);
     // Same texels, same program, same camera: only rounding in the GL pipeline could differ.
     EXPECT_LE(residentError, 1e-6);
     // The first frame drew the 32^3 level: close (it is the same cloud) but visibly coarser.
@@ -270,22 +256,22 @@ TEST(Residency, AMovedStarReachesTheImpostorAndTheFullResolution)
     const HdrImage farAfter = renderFrom(renderer, farEye, centre);
     SceneRenderer movedFromStart(moved, testTableSource());
     const HdrImage farReference = renderFrom(movedFromStart, farEye, centre);
-    EXPECT_GT(relativeRmse(farBefore, farReference), 1e-3);  // the star really moved
-    EXPECT_LE(relativeRmse(farAfter, farReference), 1e-6);
+    EXPECT_GT(peakRelativeRmse(farBefore, farReference), 1e-3);  // the star really moved
+    EXPECT_LE(peakRelativeRmse(farAfter, farReference), 1e-6);
     EXPECT_FALSE(renderer.residency()->resident(0));
 
     // Near (offline frames load what they draw): the finest level with the new light.
     Scene eagerScene = moved;
     eagerScene.lod = LodSettings{};
     SceneRenderer eager(eagerScene, testTableSource());
-    EXPECT_LE(relativeRmse(renderNear(renderer, 0), renderNear(eager, 0)), 1e-6);
+    EXPECT_LE(peakRelativeRmse(renderNear(renderer, 0), renderNear(eager, 0)), 1e-6);
     ASSERT_TRUE(renderer.residency()->resident(0));
 
     // Moved again while resident: replaced at once.
     Scene again = moveStarTo({-2.0, 1.0, -3.0});
     again.lod = LodSettings{};
     SceneRenderer eagerAgain(again, testTableSource());
-    EXPECT_LE(relativeRmse(renderNear(renderer, 0), renderNear(eagerAgain, 0)), 1e-6);
+    EXPECT_LE(peakRelativeRmse(renderNear(renderer, 0), renderNear(eagerAgain, 0)), 1e-6);
     EXPECT_TRUE(renderer.residency()->resident(0));
 }
 
