@@ -173,6 +173,9 @@ add_cli_test(render_histogram_folder 2 "--histogram: .* is a folder" render ${S}
 add_cli_test(render_bad_histogram_normalization 2 "bad_histogram_normalization.toml:3:27: render.histogram_normalization" render ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/cli/bad_histogram_normalization.toml --out ${O})
 add_cli_test(bench_missing_scene 2 "cannot open" bench --scene ${S}/does-not-exist.toml --frames 1 --warmup 0)
 add_cli_test(bench_scene_small 0 "median_ms" bench --scene ${S}/outside.toml --size 32 --frames 1 --warmup 0 --orbit-deg 1)
+add_cli_test(bench_bad_dolly 2 "--dolly: expected a fraction from 0 to below 1" bench --scene ${S}/outside.toml --size 32 --frames 1 --warmup 0 --dolly 1.5)
+# Flying into the catalogue scene: nebulae switch to full and load their finest level.
+add_cli_test(bench_lod_dolly 0 "full_resolution: budget_bytes 1073741824" bench --scene ${PROJECT_SOURCE_DIR}/scenes/catalog_lod.toml --size 64 --frames 6 --warmup 0 --dolly 0.97)
 
 # A time-evolving nebula rendered on its scene clock, and at one --time.
 add_test(NAME cli.render_time_evolving
