@@ -25,8 +25,9 @@
 // with two to four stars; emission-absorption holds two channels, 16 / 8 MiB. The default
 // budget of 1 GiB keeps 32 to 128 such nebulae resident. What stays in CPU memory is each
 // distinct source volume (as generated or read, shared by the nebulae that use it).
-// Not covered: time-evolving nebulae (NebulaPlayback keeps their three slots of steps), and the
-// multiple-scattering passes' own levels (at most 1/7 of the finest level's voxels).
+// Not covered here: time-evolving nebulae (NebulaPlayback streams their three slots of steps and
+// releases them while only their impostor is seen, ScenePlayback), and the multiple-scattering
+// passes' own levels (at most 1/7 of the finest level's voxels).
 
 #include <functional>
 #include <map>

@@ -71,7 +71,7 @@ void ImpostorManager::operator()(osg::Node* node, osg::NodeVisitor* nv)
         v.version = n.version;
     }
     const std::vector<LodDecision> decisions = _policy.decideFrame(views, camera.states, camera.frame++);
-    if (_residency) requestFullResolution(*cv, views, decisions);
+    noteFullResolutionWanted(*cv, views, decisions);
 
     _lastFrame = FrameCounts{};
     for (size_t i = 0; i < _nebulae.size(); ++i) {
@@ -80,12 +80,18 @@ void ImpostorManager::operator()(osg::Node* node, osg::NodeVisitor* nv)
     }
 }
 
-void ImpostorManager::requestFullResolution(const osgUtil::CullVisitor& cv,
-                                            const std::vector<ImpostorView>& views,
-                                            const std::vector<LodDecision>& decisions)
+void ImpostorManager::noteFullResolutionWanted(const osgUtil::CullVisitor& cv,
+                                               const std::vector<ImpostorView>& views,
+                                               const std::vector<LodDecision>& decisions)
 {
-    if (const osg::FrameStamp* stamp = cv.getFrameStamp())
-        _residency->beginFrame(stamp->getFrameNumber());
+    const osg::FrameStamp* stamp = cv.getFrameStamp();
+    const unsigned frameNumber = stamp ? stamp->getFrameNumber() : _lastFrameNumber + 1;
+    if (frameNumber != _lastFrameNumber || _culledFrames == 0) {
+        _lastFrameNumber = frameNumber;
+        ++_culledFrames;
+        if (_residency) _residency->beginFrame(frameNumber);
+    }
+    _lastWanted.resize(views.size(), -1);
     const LodSettings& lod = _policy.settings();
     const double preloadAbovePx = lod.impostorBelowPx - lod.preloadPx;
     for (size_t i = 0; i < views.size(); ++i) {
@@ -93,7 +99,9 @@ void ImpostorManager::requestFullResolution(const osgUtil::CullVisitor& cv,
         const double sizePx = projectedDiameterPx(glm::distance(v.eye, v.centre), v.radius, v.focalPx);
         const bool drawnFull = v.visible && decisions[i].mode != LodMode::Impostor;
         // Out of view too: a camera that turns around finds it ready.
-        if (drawnFull || sizePx >= preloadAbovePx) _residency->request(i, sizePx, drawnFull);
+        if (!drawnFull && sizePx < preloadAbovePx) continue;
+        _lastWanted[i] = _culledFrames;
+        if (_residency) _residency->request(i, sizePx, drawnFull);
     }
 }
 

@@ -68,6 +68,12 @@ public:
     // Requests full resolution from `residency` each frame (attachFullResolutionResidency).
     void setResidency(std::shared_ptr<FullResolutionResidency> residency) { _residency = std::move(residency); }
     FullResolutionResidency* residency() const { return _residency.get(); }
+    // Whether, in the last frame culled, nebula i was drawn in full (or cross-fading) or came
+    // within preload_px of that, for any camera: what needs its full resolution now or soon.
+    bool wantsFull(size_t i) const
+    {
+        return _culledFrames > 0 && i < _lastWanted.size() && _lastWanted[i] == _culledFrames;
+    }
 
     const FrameCounts& lastFrame() const { return _lastFrame; }
     // The impostor weights of the last frame of `camera` (empty before its first).
@@ -88,8 +94,8 @@ private:
         int64_t frame = 0;
     };
 
-    void requestFullResolution(const osgUtil::CullVisitor& cv, const std::vector<ImpostorView>& views,
-                               const std::vector<LodDecision>& decisions);
+    void noteFullResolutionWanted(const osgUtil::CullVisitor& cv, const std::vector<ImpostorView>& views,
+                                  const std::vector<LodDecision>& decisions);
     void cullNebula(osgUtil::CullVisitor& cv, size_t i, const LodDecision& decision,
                     CameraNebula& mine, const osg::Vec3d& eye, const osg::Vec3d& up);
     void addQuad(osgUtil::CullVisitor& cv, const Nebula& nebula, ImpostorQuad& quad);
@@ -102,6 +108,11 @@ private:
     std::map<const osg::Camera*, PerCamera> _cameras;
     FrameCounts _lastFrame;
     std::shared_ptr<FullResolutionResidency> _residency;
+    // Frames culled (a new frame number counts once) and, per nebula, the last one that wanted
+    // its full resolution (wantsFull).
+    int64_t _culledFrames = 0;
+    unsigned _lastFrameNumber = ~0u;
+    std::vector<int64_t> _lastWanted;
 };
 
 // With scene.lod present and enabled: moves the nebulae's transforms of `built` under one group,

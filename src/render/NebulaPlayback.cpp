@@ -32,7 +32,14 @@ NebulaPlayback::NebulaPlayback(PlaybackSource source, osg::ref_ptr<NebulaDrawabl
         throw std::logic_error("NebulaPlayback: the drawable has no star-depth texture");
     _slots[0].textures.occupiedRadius = _drawable->occupiedRadius();
     _slots[0].step = _source.initialStep;
-    for (int s = 1; s < kSlots; ++s) {
+    allocateSlots(1);
+    _shown = {_source.initialStep, _source.initialStep, 0.0};
+}
+
+void NebulaPlayback::allocateSlots(int first)
+{
+    const int n = _source.resolution;
+    for (int s = first; s < kSlots; ++s) {
         _slots[s].textures.volume = makeEmptyTexture3D(n, _source.volumeChannels, _source.format);
         if (_source.starDepths)
             _slots[s].textures.starDepths = makeEmptyTexture3D(n, 3, _source.format);
@@ -42,7 +49,30 @@ NebulaPlayback::NebulaPlayback(PlaybackSource source, osg::ref_ptr<NebulaDrawabl
     _stats.residentBytes =
         kSlots * (texture3DBytes(n, _source.volumeChannels, _source.format) +
                   (_source.starDepths ? texture3DBytes(n, 3, _source.format) : 0));
-    _shown = {_source.initialStep, _source.initialStep, 0.0};
+}
+
+void NebulaPlayback::suspend(const TimeStepTextures& earlier, const TimeStepTextures& later,
+                             float blend)
+{
+    if (!_suspended) {
+        for (Slot& slot : _slots) {
+            for (const auto& task : slot.tasks) task->cancelled = true;
+            slot = Slot{};  // the last references to its textures: OSG deletes them
+        }
+        _prefetcher.want({});
+        _stats.residentBytes = 0;
+        _suspended = true;
+    }
+    _showingFallback = true;
+    _drawable->setTimeSteps(earlier, later, blend);
+    for (auto& [field, index] : _starFields) field->setNebulaVolume(index, earlier.volume);
+}
+
+void NebulaPlayback::resume()
+{
+    if (!_suspended) return;
+    allocateSlots(0);
+    _suspended = false;
 }
 
 void NebulaPlayback::addStarField(osg::ref_ptr<StarField> field, size_t index)
@@ -201,6 +231,7 @@ double NebulaPlayback::distanceTo(int step, double timeMyr) const
 
 void NebulaPlayback::update(double timeMyr)
 {
+    resume();
     const FrameRequest request = beginFrame(timeMyr);
     const TimeBracket& bracket = request.bracket;
     requestUploadBudget();
@@ -223,6 +254,7 @@ void NebulaPlayback::update(double timeMyr)
     _heldLastFrame = lower < 0 || upper < 0;
     if (!_heldLastFrame) {
         show(lower, upper, float(bracket.blend));
+        _showingFallback = false;
         return;
     }
     ++_stats.framesHeld;
@@ -240,10 +272,12 @@ void NebulaPlayback::update(double timeMyr)
             if (std::shared_ptr<PreparedTimeStep> prepared = _prefetcher.take(late))
                 startUpload(slot, *prepared);
     }
-    if (nearest >= 0)
+    if (nearest >= 0) {
         show(nearest, nearest, 0.0f);
-    else
+        _showingFallback = false;
+    } else if (!_showingFallback) {
         show(_shownSlots[0], _shownSlots[1], float(_shown.blend));
+    }  // else: back from suspend() with nothing resident yet, the fallback stays
 }
 
 // The uploader's budget is per frame; a clock that moves more than a step's bytes per budget
@@ -260,6 +294,7 @@ void NebulaPlayback::requestUploadBudget()
 
 void NebulaPlayback::updateExact(double timeMyr)
 {
+    resume();
     const FrameRequest request = beginFrame(timeMyr);
     const TimeBracket& bracket = request.bracket;
     const std::vector<int> needed{bracket.lower, bracket.upper};
@@ -286,6 +321,7 @@ void NebulaPlayback::updateExact(double timeMyr)
             ++_stats.stepsUploaded;
         }
     show(slotHolding(bracket.lower), slotHolding(bracket.upper), float(bracket.blend));
+    _showingFallback = false;
 }
 
 }  // namespace nebula

@@ -62,6 +62,17 @@ public:
 
     // What the next frame draws: step `lower` blended toward `upper` by `blend`.
     const TimeBracket& shown() const { return _shown; }
+    // The textures of the pair shown (the earlier and the later step).
+    const TimeStepTextures& shownTextures(int which) const { return _slots[_shownSlots[which & 1]].textures; }
+
+    // Streaming under [lod], for a nebula seen only as an impostor: the slots' textures are
+    // released (GPU memory of the nebula: none but its impostor's) and the drawable and star
+    // fields draw `earlier` blended toward `later` instead (the impostor's streamed steps);
+    // called every frame while it lasts. resume() allocates the slots again; update() refills
+    // them, showing the fallback until a step is resident.
+    void suspend(const TimeStepTextures& earlier, const TimeStepTextures& later, float blend);
+    void resume();
+    bool suspended() const { return _suspended; }
     const PlaybackStats& stats() const { return _stats; }
     // The first failure of the background reader ("" when none).
     std::string error() const { return _prefetcher.error(); }
@@ -109,6 +120,9 @@ private:
     double _clockRateMyrPerSecond = 0.0;
     double _frameSeconds = 0.0;  // wall time between updates, smoothed
     bool _heldLastFrame = false;
+    bool _suspended = false;
+    bool _showingFallback = false;  // what the drawable draws is suspend()'s, not a slot's
+    void allocateSlots(int first);
     PlaybackStats _stats;
     TimeStepPrefetcher _prefetcher;  // last: its thread stops before the rest goes
 };

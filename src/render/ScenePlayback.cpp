@@ -118,10 +118,6 @@ void ScenePlayback::setClockTime(double clockMyr, bool exact)
         else
             playback.update(timeMyr);
     };
-    for (size_t i = 0; i < _nebulae.size(); ++i) {
-        advance(*_nebulae[i], clockMyr + _offsetsMyr[i]);
-        if (_multipleScattering[i]) _multipleScattering[i]->follow(_nebulae[i]->shown(), exact);
-    }
     for (FollowedImpostor& followed : _impostorPlaybacks) {
         advance(*followed.coarse, clockMyr + followed.offsetMyr);
         const TimeBracket& now = followed.coarse->shown();
@@ -131,6 +127,26 @@ void ScenePlayback::setClockTime(double clockMyr, bool exact)
             followed.shown = now;
         }
     }
+    for (size_t i = 0; i < _nebulae.size(); ++i) {
+        // Streaming, a nebula only seen as its impostor (in the frame culled last) keeps no
+        // full-resolution slots: it draws the impostor's steps (ImpostorManager.h, Memory).
+        const FollowedImpostor* followed = impostorOf(_sceneIndex[i]);
+        if (!exact && followed && !_impostors->wantsFull(_sceneIndex[i])) {
+            const NebulaPlayback& coarse = *followed->coarse;
+            _nebulae[i]->suspend(coarse.shownTextures(0), coarse.shownTextures(1),
+                                 float(coarse.shown().blend));
+            continue;
+        }
+        advance(*_nebulae[i], clockMyr + _offsetsMyr[i]);
+        if (_multipleScattering[i]) _multipleScattering[i]->follow(_nebulae[i]->shown(), exact);
+    }
+}
+
+const ScenePlayback::FollowedImpostor* ScenePlayback::impostorOf(size_t sceneIndex) const
+{
+    for (const FollowedImpostor& followed : _impostorPlaybacks)
+        if (followed.sceneIndex == sceneIndex) return &followed;
+    return nullptr;
 }
 
 }  // namespace nebula

@@ -44,7 +44,8 @@ public:
     // With [lod]: the impostors of evolving nebulae follow their time too. Their coarse level is
     // streamed like the full one (its own three small slots), and an impostor is re-made
     // (ImpostorManager::invalidate, budgeted like any refresh) whenever the steps or the blend it
-    // shows change. Call once, after attachImpostors.
+    // shows change. Call once, after attachImpostors. While streaming, a nebula seen only as its
+    // impostor then holds no full-resolution slots (NebulaPlayback::suspend) until it comes near.
     void followImpostors(const BuiltScene& built, const Scene& scene, ImpostorManager& impostors,
                          VolumeTextureFormat format);
 
@@ -64,6 +65,7 @@ private:
         TimeBracket shown;
     };
     std::vector<FollowedImpostor> _impostorPlaybacks;
+    const FollowedImpostor* impostorOf(size_t sceneIndex) const;
     ImpostorManager* _impostors = nullptr;
     osg::ref_ptr<TimeStepUploader> _uploader;
     ClockRange _dataRange;

@@ -335,6 +335,45 @@ TEST(Playback, AnImpostorFollowsTheNebulasTime)
     EXPECT_EQ(playing.impostors()->lastFrame().captures, 0);
 }
 
+// Streaming under [lod], a nebula seen only as its impostor keeps no full-resolution slots (its
+// GPU memory is its impostor's); near, they come back and the frame reaches exactly what an
+// offline frame from there shows.
+TEST(Playback, AFarEvolvingNebulaHoldsNoFullResolutionSlots)
+{
+    ASSERT_TRUE(haveGlContext());
+    const std::string evolving = writeEvolvingFile("evolving4.h5", 4);
+    // Below 48 px from the scene's camera: an impostor; no preloading margin.
+    const Scene scene = sceneFromText(sceneText(evolving) + "[lod]\npreload_px = 0.0\n");
+    SceneRenderer playing(scene, testTableSource());
+    playing.setExactTime(false);
+    playing.setFixedClockTime(1.5);
+    const NebulaPlayback& full = *playing.playback().nebulae().front();
+    for (int frame = 0; frame < 4; ++frame) playing.renderFrame(0);
+    EXPECT_TRUE(full.suspended());
+    EXPECT_EQ(full.stats().residentBytes, 0u);
+    EXPECT_EQ(playing.impostors()->lastFrame().full, 0);
+
+    // Five times nearer: ~125 px, drawn in full.
+    CameraPose nearPose = cameraPoseAtFrame(scene, 0);
+    nearPose.eye = nearPose.lookAt + 0.2 * (nearPose.eye - nearPose.lookAt);
+    SceneRenderer exact(scene, testTableSource());
+    exact.setFixedClockTime(1.5);
+    exact.renderFrame(0, nearPose);
+    const HdrImage reference = exact.readFrame().hdr;
+    HdrImage streamed;
+    for (int frame = 0; frame < 400; ++frame) {
+        playing.renderFrame(0, nearPose);
+        streamed = playing.readFrame().hdr;
+        // The first near frame still follows the last far one (it was not wanted in full then).
+        if (!full.suspended() && maxDifference(streamed, reference) <= 1e-6 * peak(reference)) break;
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));  // the nice-19 reader
+    }
+    EXPECT_FALSE(full.suspended());
+    EXPECT_GT(full.stats().residentBytes, 0u);
+    EXPECT_EQ(playing.impostors()->lastFrame().full, 1);
+    EXPECT_LE(maxDifference(streamed, reference), 1e-6 * peak(reference));
+}
+
 TEST(Playback, AStepThatCannotBeReadIsAnErrorNamingTheFileNotACrash)
 {
     ASSERT_TRUE(haveGlContext());
