@@ -17,6 +17,7 @@
 #include "app/Commands.h"
 #include "app/ExitCodes.h"
 #include "app/ImageWriter.h"
+#include "data/HiiRegionFile.h"
 #include "data/HiiRegionGenerator.h"
 #include "data/HiiRegionModel.h"
 #include "data/NebulaFile.h"
@@ -111,15 +112,9 @@ void runHii(const GenOptions& options)
     metadata.creator = std::string("nebula ") + NEBULA_VERSION;
     metadata.description = describeHii(options);
     metadata.commandLine = currentCommandLine();
-    metadata.timesMyr = times;
-    NebulaFileWriter writer(options.out, metadata, options.timeSteps);
-    size_t levels = 0;
-    for (int i = 0; i < options.timeSteps; ++i) {
-        const auto stepStart = std::chrono::steady_clock::now();
-        HiiStepReport report;
-        const NebulaVolume volume = generator.generate(times[size_t(i)], &report);
-        writer.writeTimeStep(i, volume);
-        levels = volume.levels.size();
+    auto stepStart = std::chrono::steady_clock::now();
+    writeHiiRegionFile(options.out, generator, times, metadata,
+                       [&](int i, const HiiStepReport& report) {
         if (talk)
             std::cerr << std::setprecision(3) << "[gen] step " << i + 1 << "/" << options.timeSteps
                       << " t=" << report.timeMyr << " Myr: Spitzer radius " << report.spitzerRadiusPc
@@ -127,8 +122,9 @@ void runHii(const GenOptions& options)
                       << report.ionizedDensityRatio << ", " << 100.0 * report.breakoutFraction
                       << "% of rays broke out, mass " << 100.0 * report.massRatio
                       << "% of the cloud (" << secondsSince(stepStart) << " s)\n";
-    }
-    writer.commit();
+        stepStart = std::chrono::steady_clock::now();
+    });
+    const size_t levels = readNebulaFileInfo(options.out).info.resolutions.size();
     if (talk)
         std::cerr << "[gen] wrote " << options.out << " (" << options.timeSteps << " time steps, "
                   << levels << " levels) in " << secondsSince(start) << " s\n";

@@ -1,6 +1,7 @@
 #include "app/SceneRenderer.h"
 
 #include "app/ExitCodes.h"
+#include "app/HiiRegionCache.h"
 #include "render/ImpostorManager.h"
 #include "render/MultipleScatteringPasses.h"
 #include "scene/CameraPath.h"
@@ -19,9 +20,19 @@ ScatteringTableSource processTableCache()
     };
 }
 
+// The scene with its [nebula.hii_region] nebulae made (or found) as cached nebula files.
+static Scene withGeneratedData(const Scene& scene)
+{
+    try {
+        return withHiiRegionFiles(scene, false);
+    } catch (const InputError& e) {
+        throw SceneDataError(scene.sourcePath + ": " + e.what());
+    }
+}
+
 SceneRenderer::SceneRenderer(const Scene& scene, ScatteringTableSource tables)
-    : _scene(scene),
-      _built(buildSceneGraph(scene, preferredVolumeTextureFormat(), _shaders,
+    : _scene(withGeneratedData(scene)),
+      _built(buildSceneGraph(_scene, preferredVolumeTextureFormat(), _shaders,
                              tables ? tables : processTableCache()))
 {
     _renderer = std::make_unique<OffscreenRenderer>(scene.render.width, scene.render.height,

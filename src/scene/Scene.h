@@ -9,6 +9,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "data/HiiRegionGenerator.h"
 #include "data/NebulaGenerator.h"
 #include "physics/emission_absorption.h"
 #include "physics/photometry_stars.h"
@@ -112,6 +113,17 @@ struct NebulaStarSettings {
     bool visible = true;            // also drawn as a star sprite
 };
 
+// [nebula.hii_region]: the nebula is the time-evolving HII region of data/HiiRegionGenerator.h
+// (what `nebula gen --time-steps` writes), generated from these once and cached as a nebula
+// file (app/HiiRegionCache.h), then played like a `data` file.
+struct HiiRegionSettings {
+    bool present = false;
+    HiiRegionParams params;  // sizePc is the nebula's size_pc
+    int timeSteps = 20;
+    double startMyr = 0.0;
+    double timeSpanMyr = 0.5;
+};
+
 struct NebulaSettings {
     std::string name;
     glm::dvec3 position{0.0};        // pc, centre of the volume
@@ -121,6 +133,7 @@ struct NebulaSettings {
     SkyPlacement sky;                // when the position was given on the sky
     GeneratorParams generator;
     std::string dataFile;            // nebula file (.h5) instead of the generator; "" = generate
+    HiiRegionSettings hiiRegion;     // present: generated into a cached file, read as dataFile
     OpticsModel opticsModel = OpticsModel::ReflectionEmission;
     EmissionAbsorption optics;       // [nebula.optics], the emission-absorption model
     DustSettings dust;               // [nebula.dust]

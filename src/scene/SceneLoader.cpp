@@ -217,6 +217,7 @@ private:
                 if (child.section == SchemaSection::MilkyWay) _result.scene.milkyWay.present = true;
                 if (child.section == SchemaSection::Lod) _result.scene.lod.present = true;
                 if (child.section == SchemaSection::Clock) _result.scene.clock.present = true;
+                if (child.section == SchemaSection::HiiRegion) nebula.hiiRegion.present = true;
                 readTable(*t, child.section, keyPath, nebula);
             }
             else

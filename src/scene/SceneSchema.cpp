@@ -132,6 +132,24 @@ constexpr SchemaSection sectionOf<MilkyWaySettings>() {
     return SchemaSection::MilkyWay;
 }
 
+// [nebula.hii_region]
+template <>
+HiiRegionSettings& partOf(Scene&, NebulaSettings& nebula) {
+    return nebula.hiiRegion;
+}
+template <>
+HiiRegionParams& partOf(Scene&, NebulaSettings& nebula) {
+    return nebula.hiiRegion.params;
+}
+template <>
+constexpr SchemaSection sectionOf<HiiRegionSettings>() {
+    return SchemaSection::HiiRegion;
+}
+template <>
+constexpr SchemaSection sectionOf<HiiRegionParams>() {
+    return SchemaSection::HiiRegion;
+}
+
 // [lod]
 template <>
 LodSettings& partOf(Scene& scene, NebulaSettings&) {
@@ -486,6 +504,55 @@ void addLodKeys(KeyTable& t) {
             0, 16384);
 }
 
+// [nebula.hii_region]: data/HiiRegionGenerator.h (the physics), ranges as checkHiiRegionParams.
+void addHiiRegionKeys(KeyTable& t) {
+    using T = SchemaType;
+    between(t.add(&HiiRegionParams::seed, "seed", T::Int, "",
+                  "seed of the turbulent cloud; the same seed gives the same region everywhere"),
+            0, 4294967295.0);
+    between(t.add(&HiiRegionParams::resolution, "resolution", T::Int, "voxels",
+                  "finest level; a mip pyramid down to 16^3 is built"),
+            16, 512)
+        .powerOfTwo = true;
+    between(t.add(&HiiRegionParams::ionizingPhotonRate, "photon_rate_per_s", T::Number, "1/s",
+                  "the star's ionising photon rate Q (1e49: about an O6.5 V star)"),
+            1e40, 1e54);
+    between(t.add(&HiiRegionParams::cloudDensity, "cloud_density_cm3", T::Number, "cm^-3",
+                  "mean hydrogen density n0 of the cloud"),
+            1e-3, 1e8);
+    between(t.add(&HiiRegionParams::mach, "mach", T::Number, "",
+                  "sonic Mach number of the cloud's turbulence (the log-normal's width; 0: uniform)"),
+            0, 100);
+    between(t.add(&HiiRegionParams::spectralSlope, "spectral_slope", T::Number, "",
+                  "beta of the log-density power spectrum P(k) ~ k^-beta (11/3: Kolmogorov)"),
+            2, 6);
+    positive(t.add(&HiiRegionParams::soundSpeedKms, "sound_speed_kms", T::Number, "km/s",
+                   "sound speed of the ionised gas, which drives the front's expansion"),
+             1000);
+    positive(t.add(&HiiRegionParams::shellSoundSpeedKms, "shell_sound_speed_kms", T::Number, "km/s",
+                   "sound speed of the swept-up shell (thermal and turbulent), at most "
+                   "`sound_speed_kms`"),
+             1000);
+    positive(t.add(&HiiRegionParams::cloudRadius, "cloud_radius", T::Number, "cube edges",
+                   "the cloud's outer edge"),
+             1);
+    between(t.add(&HiiRegionParams::oiiiFraction, "oiii_fraction", T::Number, "",
+                  "1/e radius of the [OIII] zone as a fraction of the front's radius"),
+            0, 10);
+    between(t.add(&HiiRegionParams::emissionStrength, "emission_strength", T::Number, "",
+                  "scale of the ionised-gas channels"),
+            0, 999999);
+    between(t.add(&HiiRegionSettings::timeSteps, "time_steps", T::Int, "",
+                  "number of time steps written (and streamed when playing)"),
+            1, 100000);
+    between(t.add(&HiiRegionSettings::startMyr, "start_myr", T::Number, "Myr",
+                  "time of the first step after the star switched on"),
+            0, 1000);
+    between(t.add(&HiiRegionSettings::timeSpanMyr, "time_span_myr", T::Number, "Myr",
+                  "time from the first step to the last (> 0 with more than one step)"),
+            0, 1000);
+}
+
 // [clock]: SceneClock.h says how the keys act together.
 void addClockKeys(KeyTable& t) {
     using T = SchemaType;
@@ -709,6 +776,7 @@ std::vector<SchemaKey> makeKeys() {
 
     addMilkyWayKeys(t);
     addLodKeys(t);
+    addHiiRegionKeys(t);
 
     t.add(&CatalogSettings::nebulae, "nebulae", T::String, "path",
           "nebula catalogue (CSV, see catalogs/README.md), relative to the scene file's folder; "
@@ -768,6 +836,33 @@ std::vector<SchemaRule> makeRules() {
                          if (!c.beginMyr || !c.endMyr || *c.beginMyr < *c.endMyr) return {};
                          return "expected begin_myr < end_myr, got " + formatNumber(*c.beginMyr) +
                                 " >= " + formatNumber(*c.endMyr);
+                     }});
+    rules.push_back({SchemaSection::HiiRegion,
+                     {"time_steps", "time_span_myr"},
+                     "`time_span_myr` > 0 with more than one time step",
+                     [](const Scene&, const NebulaSettings& nebula) -> std::string {
+                         const HiiRegionSettings& h = nebula.hiiRegion;
+                         if (h.timeSteps <= 1 || h.timeSpanMyr > 0.0) return {};
+                         return "expected time_span_myr > 0 for " + std::to_string(h.timeSteps) +
+                                " time steps, got " + formatNumber(h.timeSpanMyr);
+                     }});
+    rules.push_back({SchemaSection::HiiRegion,
+                     {"shell_sound_speed_kms", "sound_speed_kms"},
+                     "`shell_sound_speed_kms` <= `sound_speed_kms`",
+                     [](const Scene&, const NebulaSettings& nebula) -> std::string {
+                         const HiiRegionParams& p = nebula.hiiRegion.params;
+                         if (p.shellSoundSpeedKms <= p.soundSpeedKms) return {};
+                         return "expected shell_sound_speed_kms <= sound_speed_kms, got " +
+                                formatNumber(p.shellSoundSpeedKms) + " > " +
+                                formatNumber(p.soundSpeedKms);
+                     }});
+    rules.push_back({SchemaSection::Nebula,
+                     {"data"},
+                     "`data` and [nebula.hii_region] exclude each other",
+                     [](const Scene&, const NebulaSettings& nebula) -> std::string {
+                         if (nebula.dataFile.empty() || !nebula.hiiRegion.present) return {};
+                         return "expected either `data` or [nebula.hii_region], got both (data = " +
+                                quoteForMessage(nebula.dataFile) + ")";
                      }});
     rules.push_back({SchemaSection::Generator,
                      {"cavity_radius", "shell_radius"},
@@ -907,6 +1002,10 @@ const std::vector<SchemaSectionInfo>& sceneSchemaSections() {
          "level of detail: small nebulae are drawn as impostors (a small HDR image of a coarse "
          "level with its per-band transmittance, on a camera-facing quad), re-made as the camera "
          "moves; without this table every nebula is ray-cast in full"},
+        {S::HiiRegion, S::Nebula, "hii_region", "[nebula.hii_region]", false, false,
+         "the nebula is a time-evolving HII region (an ionisation front expanding in a turbulent "
+         "cloud, `nebula gen --time-steps`), generated from these once, cached as a nebula file, "
+         "and played on the [clock] like `data`; its size is the nebula's `size_pc`"},
         {S::Star, S::Top, "star", "[[star]]", true, false,
          "one table per star given directly in the scene, zero or more (drawn whether or not "
          "[stars] names a catalogue)"},

@@ -41,6 +41,7 @@ enum class SchemaSection {
     MilkyWay,  // [milky_way]
     Lod,       // [lod]
     Clock,     // [clock]
+    HiiRegion, // [nebula.hii_region]
 };
 
 struct SchemaSectionInfo {

@@ -84,7 +84,12 @@ std::string describeScene(const Scene& scene) {
     for (const NebulaSettings& n : scene.nebulae) {
         out << "  " << (n.name.empty() ? std::string("(unnamed)") : escapeForMessage(n.name, 80))
             << ": position " << plain(n.position) << " pc, size " << plain(n.sizePc) << " pc, ";
-        if (!n.dataFile.empty())
+        if (n.hiiRegion.present)
+            out << "HII region seed " << n.hiiRegion.params.seed << " resolution "
+                << n.hiiRegion.params.resolution << "^3, " << n.hiiRegion.timeSteps
+                << " time steps over " << n.hiiRegion.timeSpanMyr << " Myr from "
+                << n.hiiRegion.startMyr << " Myr (generated once, cached)";
+        else if (!n.dataFile.empty())
             out << "data " << escapeForMessage(n.dataFile, 120);
         else
             out << "generator seed " << n.generator.seed << " resolution "

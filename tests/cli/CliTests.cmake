@@ -171,6 +171,8 @@ set_tests_properties(cli.render_histogram_csv PROPERTIES LABELS cli TIMEOUT 120)
 add_cli_test(render_histogram_unwritable 2 "--histogram: .*(cannot create|output folder)" render ${S}/outside.toml --size 32x32 --steps 16 --out ${O} --histogram /proc/nebula-x/h.csv)
 add_cli_test(render_histogram_folder 2 "--histogram: .* is a folder" render ${S}/outside.toml --size 32x32 --steps 16 --out ${O} --histogram ${O})
 add_cli_test(render_bad_histogram_normalization 2 "bad_histogram_normalization.toml:3:27: render.histogram_normalization" render ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/cli/bad_histogram_normalization.toml --out ${O})
+# [nebula.hii_region]: generated once into the cache, then streamed like a nebula file.
+add_cli_test(render_hii_region 0 "1 time-evolving nebula.*clock 0 .. 0.2 Myr" render ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/cli/hii_region.toml --out ${O}/hii --time 0.1)
 add_cli_test(bench_missing_scene 2 "cannot open" bench --scene ${S}/does-not-exist.toml --frames 1 --warmup 0)
 add_cli_test(bench_scene_small 0 "median_ms" bench --scene ${S}/outside.toml --size 32 --frames 1 --warmup 0 --orbit-deg 1)
 add_cli_test(bench_bad_dolly 2 "--dolly: expected a fraction from 0 to below 1" bench --scene ${S}/outside.toml --size 32 --frames 1 --warmup 0 --dolly 1.5)

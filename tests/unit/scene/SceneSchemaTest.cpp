@@ -94,9 +94,8 @@ TEST(SceneSchema, EveryKeyRefusesAWrongType) {
         const SchemaSection section = key.section;
         std::string text = section == SchemaSection::Camera ? "" : "[camera]\n";
         std::string keyPath = key.name;
-        if (section == SchemaSection::Nebula || section == SchemaSection::Generator ||
-            section == SchemaSection::Optics || section == SchemaSection::Dust ||
-            section == SchemaSection::Emission || section == SchemaSection::NebulaStar) {
+        // The nebula's own keys and those of every table inside [[nebula]].
+        if (section == SchemaSection::Nebula || schemaSectionInfo(section).parent == SchemaSection::Nebula) {
             text += "[[nebula]]\n";
             if (key.name != "name" || section != SchemaSection::Nebula) text += "name = \"n\"\n";
             // [nebula.optics] is read only with the emission-absorption model.

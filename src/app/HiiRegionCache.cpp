@@ -1,0 +1,99 @@
+#include "app/HiiRegionCache.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+#include "app/ExitCodes.h"
+#include "app/ScatteringTableCache.h"
+#include "data/HiiRegionFile.h"
+
+namespace nebula {
+
+namespace {
+
+// Bump when the generator's output changes for the same parameters.
+constexpr int kHiiCacheVersion = 1;
+
+std::string describe(const HiiRegionSettings& r, const HiiRegionParams& p)
+{
+    std::ostringstream s;
+    s << std::setprecision(17) << "hii v" << kHiiCacheVersion << " seed=" << p.seed
+      << " resolution=" << p.resolution << " size_pc=" << p.sizePc << " q=" << p.ionizingPhotonRate
+      << " n0=" << p.cloudDensity << " mach=" << p.mach << " slope=" << p.spectralSlope
+      << " cs=" << p.soundSpeedKms << " cn=" << p.shellSoundSpeedKms << " cloud=" << p.cloudRadius
+      << " oiii=" << p.oiiiFraction << " emission=" << p.emissionStrength
+      << " steps=" << r.timeSteps << " start=" << r.startMyr << " span=" << r.timeSpanMyr;
+    return s.str();
+}
+
+// FNV-1a, 64 bits: a file name, not a security measure.
+std::string hashOf(const std::string& text)
+{
+    uint64_t h = 1469598103934665603ull;
+    for (unsigned char c : text) {
+        h ^= c;
+        h *= 1099511628211ull;
+    }
+    char out[17];
+    std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
+    return out;
+}
+
+bool usable(const std::string& path, size_t steps)
+{
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) return false;
+    const NebulaFileReadResult info = readNebulaFileInfo(path);
+    return info.ok() && size_t(info.info.timeSteps) == steps;
+}
+
+}  // namespace
+
+std::string hiiRegionFile(const HiiRegionSettings& region, double sizePc, bool quiet)
+{
+    HiiRegionParams params = region.params;
+    params.sizePc = sizePc;
+    std::vector<double> times;
+    try {
+        checkHiiRegionParams(params);
+        times = hiiTimeStepsMyr(region.timeSteps, region.startMyr, region.timeSpanMyr);
+    } catch (const std::invalid_argument& e) {
+        throw InputError(std::string("[nebula.hii_region]: ") + e.what());
+    }
+    const std::string description = describe(region, params);
+    const std::filesystem::path folder(ScatteringTableCache::cacheDirectory());
+    const std::string path = (folder / ("hii-" + hashOf(description) + ".h5")).string();
+    if (usable(path, times.size())) return path;
+
+    std::error_code ec;
+    std::filesystem::create_directories(folder, ec);
+    const auto start = std::chrono::steady_clock::now();
+    if (!quiet)
+        std::cerr << "[hii] generating the HII region once (" << times.size() << " steps of "
+                  << params.resolution << "^3), cached in " << path << "\n";
+    const HiiRegionGenerator generator(params);
+    NebulaFileMetadata metadata;
+    metadata.creator = std::string("nebula ") + NEBULA_VERSION;
+    metadata.description = "scene [nebula.hii_region]: " + description;
+    writeHiiRegionFile(path, generator, times, metadata, [&](int step, const HiiStepReport&) {
+        if (!quiet)
+            std::cerr << "[hii] step " << step + 1 << "/" << times.size() << " ("
+                      << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
+                      << " s)\n";
+    });
+    return path;
+}
+
+Scene withHiiRegionFiles(Scene scene, bool quiet)
+{
+    for (NebulaSettings& nebula : scene.nebulae)
+        if (nebula.hiiRegion.present) nebula.dataFile = hiiRegionFile(nebula.hiiRegion, nebula.sizePc, quiet);
+    return scene;
+}
+
+}  // namespace nebula
