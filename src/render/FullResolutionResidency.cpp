@@ -83,8 +83,7 @@ void FullResolutionResidency::swapIn(Entry& entry)
 void FullResolutionResidency::drop(Entry& entry)
 {
     if (entry.state == State::Absent) return;
-    for (const auto& task : entry.tasks) task->cancelled = true;
-    entry.tasks.clear();
+    cancelAll(entry.tasks);
     if (entry.state == State::Resident) {
         show(entry, entry.nebula.coarse, entry.nebula.coarseResolution);
         --_stats.resident;
@@ -113,24 +112,14 @@ bool FullResolutionResidency::makeRoom(size_t bytes, const std::function<bool(co
 void FullResolutionResidency::startUpload(Entry& entry, const PreparedTimeStep& prepared)
 {
     const int n = entry.nebula.resolution;
-    auto queue = [&](const osg::ref_ptr<osg::Texture3D>& texture,
-                     const std::shared_ptr<const TexelUpload>& texels) {
-        if (!texels) throw std::logic_error("FullResolutionResidency: prepared level lacks texels");
-        _uploader->allocate(texture);
-        auto task = std::make_shared<TextureUploadTask>();
-        task->texture = texture;
-        task->texels = texels;
-        task->n = n;
-        _uploader->enqueue(task);
-        entry.tasks.push_back(task);
-    };
     entry.full.occupiedRadius = prepared.occupiedRadius;
     entry.full.volume = makeEmptyTexture3D(n, entry.nebula.volumeChannels, _format);
-    queue(entry.full.volume, prepared.volume);
+    _uploader->allocate(entry.full.volume);
     if (entry.nebula.starDepths) {
         entry.full.starDepths = makeEmptyTexture3D(n, 3, _format);
-        queue(entry.full.starDepths, prepared.starDepths);
+        _uploader->allocate(entry.full.starDepths);
     }
+    entry.tasks = _uploader->enqueueStep(entry.full, prepared, n);
     entry.state = State::Loading;
     account((long long)entry.bytes);
 }
@@ -178,10 +167,7 @@ void FullResolutionResidency::beginFrame(unsigned frameNumber)
     _lastFrameNumber = frameNumber;
     ++_frame;
     for (Entry& entry : _entries)
-        if (entry.state == State::Loading &&
-            std::all_of(entry.tasks.begin(), entry.tasks.end(),
-                        [](const auto& task) { return task->finished(); }))
-            swapIn(entry);
+        if (entry.state == State::Loading && allFinished(entry.tasks)) swapIn(entry);
 
     std::vector<std::pair<int, Request>> requests(_requests.begin(), _requests.end());
     _requests.clear();
@@ -235,8 +221,7 @@ void FullResolutionResidency::replaceLight(size_t sceneIndex, const TimeStepText
         show(entry, coarse, entry.nebula.coarseResolution);
         return;
     }
-    for (const auto& task : entry.tasks) task->cancelled = true;
-    entry.tasks.clear();
+    cancelAll(entry.tasks);
     entry.full = texturesOf(full, entry.nebula.resolution, entry.nebula.volumeChannels, _format);
     if (entry.state == State::Loading) {
         ++_stats.resident;

@@ -109,7 +109,7 @@ private:
         size_t bytes = 0;
         State state = State::Absent;
         TimeStepTextures full;
-        std::vector<std::shared_ptr<TextureUploadTask>> tasks;
+        UploadTasks tasks;
         int64_t lastRequested = -1;  // frame
         int64_t lastDrawnFull = -1;  // frame
         int generation = 0;          // of its light: prefetch keys of older ones are never taken

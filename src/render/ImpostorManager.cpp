@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <glm/geometric.hpp>
 
 #include <osg/BlendFunc>
 #include <osgUtil/CullVisitor>
@@ -92,16 +91,12 @@ void ImpostorManager::noteFullResolutionWanted(const osgUtil::CullVisitor& cv,
         if (_residency) _residency->beginFrame(frameNumber);
     }
     _lastWanted.resize(views.size(), -1);
-    const LodSettings& lod = _policy.settings();
-    const double preloadAbovePx = lod.impostorBelowPx - lod.preloadPx;
     for (size_t i = 0; i < views.size(); ++i) {
-        const ImpostorView& v = views[i];
-        const double sizePx = projectedDiameterPx(glm::distance(v.eye, v.centre), v.radius, v.focalPx);
-        const bool drawnFull = v.visible && decisions[i].mode != LodMode::Impostor;
-        // Out of view too: a camera that turns around finds it ready.
-        if (!drawnFull && sizePx < preloadAbovePx) continue;
+        const LodDecision& decision = decisions[i];
+        if (!decision.wantsFullResolution) continue;
         _lastWanted[i] = _culledFrames;
-        if (_residency) _residency->request(i, sizePx, drawnFull);
+        if (_residency)
+            _residency->request(i, decision.sizePx, views[i].visible && decision.mode != LodMode::Impostor);
     }
 }
 

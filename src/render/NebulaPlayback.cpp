@@ -56,7 +56,7 @@ void NebulaPlayback::suspend(const TimeStepTextures& earlier, const TimeStepText
 {
     if (!_suspended) {
         for (Slot& slot : _slots) {
-            for (const auto& task : slot.tasks) task->cancelled = true;
+            cancelAll(slot.tasks);
             slot = Slot{};  // the last references to its textures: OSG deletes them
         }
         _prefetcher.want({});
@@ -128,8 +128,7 @@ void NebulaPlayback::finishUploads()
 {
     for (Slot& slot : _slots) {
         if (slot.loading < 0) continue;
-        if (std::all_of(slot.tasks.begin(), slot.tasks.end(),
-                        [](const auto& task) { return task->finished(); })) {
+        if (allFinished(slot.tasks)) {
             slot.step = slot.loading;
             slot.loading = -1;
             slot.tasks.clear();
@@ -144,20 +143,8 @@ void NebulaPlayback::startUpload(int index, const PreparedTimeStep& prepared)
     slot.step = -1;
     slot.loading = prepared.step;
     slot.textures.occupiedRadius = prepared.occupiedRadius;
-    for (const auto& task : slot.tasks) task->cancelled = true;
-    slot.tasks.clear();
-    auto queue = [&](const osg::ref_ptr<osg::Texture3D>& texture,
-                     const std::shared_ptr<const TexelUpload>& texels) {
-        if (!texels) throw std::logic_error("NebulaPlayback: a prepared step lacks texels");
-        auto task = std::make_shared<TextureUploadTask>();
-        task->texture = texture;
-        task->texels = texels;
-        task->n = _source.resolution;
-        _uploader->enqueue(task);
-        slot.tasks.push_back(task);
-    };
-    queue(slot.textures.volume, prepared.volume);
-    if (_source.starDepths) queue(slot.textures.starDepths, prepared.starDepths);
+    cancelAll(slot.tasks);
+    slot.tasks = _uploader->enqueueStep(slot.textures, prepared, _source.resolution);
 }
 
 void NebulaPlayback::show(int earlierSlot, int laterSlot, float blend)

@@ -84,7 +84,7 @@ private:
         TimeStepTextures textures;
         int step = -1;     // resident step, -1 none
         int loading = -1;  // step being uploaded, -1 none
-        std::vector<std::shared_ptr<TextureUploadTask>> tasks;
+        UploadTasks tasks;
     };
 
     // What every frame does first: the bracket of timeMyr, the steps wanted (the bracket, then

@@ -42,6 +42,36 @@ void TimeStepUploader::enqueue(std::shared_ptr<TextureUploadTask> task)
     _tasks.push_back(std::move(task));
 }
 
+UploadTasks TimeStepUploader::enqueueStep(const TimeStepTextures& into,
+                                          const PreparedTimeStep& prepared, int n)
+{
+    UploadTasks tasks;
+    auto queue = [&](const osg::ref_ptr<osg::Texture3D>& texture,
+                     const std::shared_ptr<const TexelUpload>& texels) {
+        if (!texels) throw std::logic_error("TimeStepUploader: a prepared step lacks texels");
+        auto task = std::make_shared<TextureUploadTask>();
+        task->texture = texture;
+        task->texels = texels;
+        task->n = n;
+        enqueue(task);
+        tasks.push_back(task);
+    };
+    queue(into.volume, prepared.volume);
+    if (into.starDepths) queue(into.starDepths, prepared.starDepths);
+    return tasks;
+}
+
+bool allFinished(const UploadTasks& tasks)
+{
+    return std::all_of(tasks.begin(), tasks.end(), [](const auto& task) { return task->finished(); });
+}
+
+void cancelAll(UploadTasks& tasks)
+{
+    for (const auto& task : tasks) task->cancelled = true;
+    tasks.clear();
+}
+
 void TimeStepUploader::drawImplementation(osg::RenderInfo& renderInfo) const
 {
     osg::State& state = *renderInfo.getState();

@@ -16,6 +16,7 @@
 #include <osg/Texture3D>
 
 #include "render/NebulaDrawable.h"
+#include "render/TimeStepPrefetcher.h"
 
 namespace nebula {
 
@@ -29,6 +30,13 @@ struct TextureUploadTask {
     bool cancelled = false;  // the slot was given another step: stop writing into it
     bool finished() const { return slicesDone >= n; }
 };
+
+using UploadTasks = std::vector<std::shared_ptr<TextureUploadTask>>;
+
+// Whether every task has written all its slices.
+bool allFinished(const UploadTasks& tasks);
+// Stops every task (their textures are being given other data or released) and forgets them.
+void cancelAll(UploadTasks& tasks);
 
 // Drawn before everything (MilkyWayBackground's bin is -10).
 constexpr int kTimeStepUploadRenderBin = -20;
@@ -49,6 +57,9 @@ public:
     void finishAllNextFrame() { _finishAll = true; }
 
     void enqueue(std::shared_ptr<TextureUploadTask> task);
+    // Queues the texels of `prepared` (n^3) into `into`: its volume, and its star depths when it
+    // has them; throws std::logic_error when `prepared` lacks what `into` holds.
+    UploadTasks enqueueStep(const TimeStepTextures& into, const PreparedTimeStep& prepared, int n);
     // Allocates the texture's storage in the next frame, whatever the budget.
     void allocate(osg::ref_ptr<osg::Texture3D> texture) { _toAllocate.push_back(std::move(texture)); }
     size_t pendingTasks() const { return _tasks.size(); }

@@ -66,11 +66,15 @@ std::vector<LodDecision> ImpostorPolicy::decideFrame(const std::vector<ImpostorV
         const ImpostorView& view = views[i];
         NebulaLodState& state = states[i];
         const double distance = glm::length(view.centre - view.eye);
+        const double sizePx = projectedDiameterPx(distance, view.radius, view.focalPx);
         // Updated out of view too, so that a nebula coming back into view has a current weight.
-        state.weight = nextImpostorWeight(state.weight,
-                                          projectedDiameterPx(distance, view.radius, view.focalPx), _lod);
+        state.weight = nextImpostorWeight(state.weight, sizePx, _lod);
         decisions[i].impostorWeight = state.weight;
         decisions[i].mode = lodModeOf(state.weight);
+        decisions[i].sizePx = sizePx;
+        decisions[i].wantsFullResolution =
+            (view.visible && decisions[i].mode != LodMode::Impostor) ||
+            sizePx >= _lod.impostorBelowPx - _lod.preloadPx;
         if (decisions[i].mode == LodMode::Full || !view.visible) continue;
         if (!state.impostor.made)
             decisions[i].capture = true;

@@ -60,6 +60,10 @@ struct LodDecision {
     LodMode mode = LodMode::Full;
     double impostorWeight = 0.0;  // the full ray cast is drawn with 1 - this
     bool capture = false;         // (re-)make the impostor this frame, before drawing it
+    double sizePx = 0.0;          // projected diameter (projectedDiameterPx)
+    // Its full resolution is needed now (in view and not all impostor) or soon (within
+    // preload_px of impostor_below_px, in view or not: a camera that turns finds it ready).
+    bool wantsFullResolution = false;
 };
 
 // Diameter in pixels of a sphere of `radius` at `distance` (its silhouette cone seen on the

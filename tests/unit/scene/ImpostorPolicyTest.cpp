@@ -47,6 +47,33 @@ TEST(ImpostorPolicy, ProjectedDiameterIsTheSilhouetteConeAndInfiniteInside)
     EXPECT_NEAR(projectedDiameterPx(distanceForSize(37.0), 1.0, 100.0), 37.0, 1e-9);
 }
 
+// Full resolution is wanted by nebulae drawn in full and by those within preload_px of the fade
+// (in view or not); not by a far one, nor by an out-of-view one below the preload size.
+TEST(ImpostorPolicy, FullResolutionIsWantedWhenDrawnInFullOrWithinThePreloadSize)
+{
+    LodSettings lod;  // impostor_below_px 48, fade_px 32, preload_px 16: preload from 32 px
+    ImpostorPolicy policy(lod);
+    auto decide = [&](double sizePx, bool visible) {
+        std::vector<NebulaLodState> states;
+        ImpostorView view = farView(glm::dvec3(distanceForSize(sizePx), 0.0, 0.0));
+        view.visible = visible;
+        return policy.decideFrame({view}, states, 0).front();
+    };
+    EXPECT_FALSE(decide(20.0, true).wantsFullResolution);   // all impostor, far from the fade
+    EXPECT_TRUE(decide(33.0, true).wantsFullResolution);    // impostor, within the preload size
+    EXPECT_TRUE(decide(33.0, false).wantsFullResolution);   // the same out of view
+    EXPECT_FALSE(decide(31.0, false).wantsFullResolution);  // just below the preload size
+    const LodDecision fading = decide(60.0, true);          // between 48 and 80 px: a cross-fade
+    EXPECT_EQ(fading.mode, LodMode::CrossFade);
+    EXPECT_TRUE(fading.wantsFullResolution);
+    EXPECT_NEAR(fading.sizePx, 60.0, 1e-9);
+    lod.preloadPx = 0.0;
+    ImpostorPolicy noPreload(lod);
+    std::vector<NebulaLodState> states;
+    EXPECT_FALSE(noPreload.decideFrame({farView(glm::dvec3(distanceForSize(40.0), 0.0, 0.0))},
+                                       states, 0).front().wantsFullResolution);
+}
+
 TEST(ImpostorPolicy, OrbitRefreshesExactlyWhenTheAngleCrossesTheThreshold)
 {
     LodSettings lod;  // refresh_angle_deg = 1
