@@ -53,18 +53,9 @@ std::string describeParams(const GeneratorParams& p)
 
 std::string describeHii(const GenOptions& o)
 {
-    const HiiRegionParams& p = o.hii;
-    std::ostringstream s;
-    s << std::setprecision(6) << "nebula gen (HII region): seed=" << p.seed
-      << " resolution=" << p.resolution << " size_pc=" << p.sizePc
-      << " photon_rate_per_s=" << p.ionizingPhotonRate << " cloud_density_cm3=" << p.cloudDensity
-      << " mach=" << p.mach << " spectral_slope=" << p.spectralSlope
-      << " sound_speed_kms=" << p.soundSpeedKms << " shell_sound_speed_kms=" << p.shellSoundSpeedKms
-      << " cloud_radius=" << p.cloudRadius << " oiii_fraction=" << p.oiiiFraction
-      << " emission_strength=" << p.emissionStrength << " time_steps=" << o.timeSteps
-      << " start_myr=" << o.startMyr << " time_span_myr=" << o.timeSpanMyr
-      << "; channels: density n/n0, emission emission_strength (n_e/n0)^2; star at the cube centre";
-    return s.str();
+    return "nebula gen (HII region): " +
+           hiiRegionDescription(o.hii, o.timeSteps, o.startMyr, o.timeSpanMyr) +
+           "; channels: density n/n0, emission emission_strength (n_e/n0)^2; star at the cube centre";
 }
 
 
@@ -113,7 +104,7 @@ void runHii(const GenOptions& options)
     metadata.description = describeHii(options);
     metadata.commandLine = currentCommandLine();
     auto stepStart = std::chrono::steady_clock::now();
-    writeHiiRegionFile(options.out, generator, times, metadata,
+    const size_t levels = writeHiiRegionFile(options.out, generator, times, metadata,
                        [&](int i, const HiiStepReport& report) {
         if (talk)
             std::cerr << std::setprecision(3) << "[gen] step " << i + 1 << "/" << options.timeSteps
@@ -124,7 +115,6 @@ void runHii(const GenOptions& options)
                       << "% of the cloud (" << secondsSince(stepStart) << " s)\n";
         stepStart = std::chrono::steady_clock::now();
     });
-    const size_t levels = readNebulaFileInfo(options.out).info.resolutions.size();
     if (talk)
         std::cerr << "[gen] wrote " << options.out << " (" << options.timeSteps << " time steps, "
                   << levels << " levels) in " << secondsSince(start) << " s\n";

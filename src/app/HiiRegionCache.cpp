@@ -3,9 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <iomanip>
 #include <iostream>
-#include <sstream>
 #include <stdexcept>
 
 #include "app/ExitCodes.h"
@@ -18,18 +16,6 @@ namespace {
 
 // Bump when the generator's output changes for the same parameters.
 constexpr int kHiiCacheVersion = 1;
-
-std::string describe(const HiiRegionSettings& r, const HiiRegionParams& p)
-{
-    std::ostringstream s;
-    s << std::setprecision(17) << "hii v" << kHiiCacheVersion << " seed=" << p.seed
-      << " resolution=" << p.resolution << " size_pc=" << p.sizePc << " q=" << p.ionizingPhotonRate
-      << " n0=" << p.cloudDensity << " mach=" << p.mach << " slope=" << p.spectralSlope
-      << " cs=" << p.soundSpeedKms << " cn=" << p.shellSoundSpeedKms << " cloud=" << p.cloudRadius
-      << " oiii=" << p.oiiiFraction << " emission=" << p.emissionStrength
-      << " steps=" << r.timeSteps << " start=" << r.startMyr << " span=" << r.timeSpanMyr;
-    return s.str();
-}
 
 // FNV-1a, 64 bits: a file name, not a security measure.
 std::string hashOf(const std::string& text)
@@ -65,7 +51,8 @@ std::string hiiRegionFile(const HiiRegionSettings& region, double sizePc, bool q
     } catch (const std::invalid_argument& e) {
         throw InputError(std::string("[nebula.hii_region]: ") + e.what());
     }
-    const std::string description = describe(region, params);
+    const std::string description = "hii v" + std::to_string(kHiiCacheVersion) + " " +
+        hiiRegionDescription(params, region.timeSteps, region.startMyr, region.timeSpanMyr);
     const std::filesystem::path folder(ScatteringTableCache::cacheDirectory());
     const std::string path = (folder / ("hii-" + hashOf(description) + ".h5")).string();
     if (usable(path, times.size())) return path;

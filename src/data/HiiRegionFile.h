@@ -11,11 +11,16 @@
 
 namespace nebula {
 
+// Every parameter as key=value words, to the last bit of each number: the provenance written
+// into the file and what a cached file is named after.
+std::string hiiRegionDescription(const HiiRegionParams& params, int timeSteps, double startMyr,
+                                 double timeSpanMyr);
+
 // Generates the step at each of `timesMyr` (metadata.timesMyr is set to them) and writes them
 // to `path` atomically (NebulaFileWriter: nothing is left under `path` on failure). onStep, when
 // given, is told each step as it is written. Throws std::invalid_argument for bad parameters,
-// std::runtime_error naming the file when it cannot be written.
-void writeHiiRegionFile(const std::string& path, const HiiRegionGenerator& generator,
+// std::runtime_error naming the file when it cannot be written. Returns the levels per step.
+size_t writeHiiRegionFile(const std::string& path, const HiiRegionGenerator& generator,
                         const std::vector<double>& timesMyr, NebulaFileMetadata metadata,
                         const std::function<void(int step, const HiiStepReport&)>& onStep = {});
 

@@ -19,13 +19,10 @@ osg::ref_ptr<NebulaDrawable> makeReflectionImpostor(const NebulaNode& node,
                                                     const ShaderLibrary& shaders)
 {
     // As SceneGraphBuilder's full drawable, on the coarse level; the tables are the node's.
-    const ReflectionEmissionOptics optics = reflectionOptics(settings);
-    const std::vector<IlluminatingStar> stars = illuminatingStars(settings);
-    osg::ref_ptr<ReflectionNebulaDrawable> drawable =
-        new ReflectionNebulaDrawable(level, sweepStars(level, stars, optics), format, shaders,
-                                     node.tables[0]->params.tauSpacing, node.evolves());
-    drawable->setMedium(optics, *node.tables[0], bandTableOf(node.tables, optics.R_V),
-                        settings.sizePc, stars);
+    osg::ref_ptr<ReflectionNebulaDrawable> drawable = new ReflectionNebulaDrawable(
+        level, sweepStars(level, illuminatingStars(settings), reflectionOptics(settings)), format,
+        shaders, node.tables[0]->params.tauSpacing, node.evolves());
+    setMediumOf(*drawable, node, settings);
     return drawable;
 }
 

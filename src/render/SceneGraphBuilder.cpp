@@ -77,15 +77,12 @@ osg::ref_ptr<NebulaDrawable> makeReflectionNebula(NebulaNode& node, const Nebula
                                                   VolumeTextureFormat textureFormat,
                                                   const ShaderLibrary& shaders, bool timeBlend)
 {
-    const ReflectionEmissionOptics optics = reflectionOptics(settings);
-    const std::vector<IlluminatingStar> stars = illuminatingStars(settings);
     const VolumeLevel& level = node.volume->finest();
-    node.transmittance = sweepStars(level, stars, optics);
+    node.transmittance = sweepStars(level, illuminatingStars(settings), reflectionOptics(settings));
     osg::ref_ptr<ReflectionNebulaDrawable> drawable =
         new ReflectionNebulaDrawable(level, node.transmittance, textureFormat, shaders,
                                      node.tables[0]->params.tauSpacing, timeBlend);
-    drawable->setMedium(optics, *node.tables[0], bandTableOf(node.tables, optics.R_V),
-                        settings.sizePc, stars);
+    setMediumOf(*drawable, node, settings);
     return drawable;
 }
 
@@ -106,6 +103,14 @@ void addMilkyWay(BuiltScene& built, const Scene& scene, const ShaderLibrary& sha
 
 }  // namespace
 
+void setMediumOf(ReflectionNebulaDrawable& drawable, const NebulaNode& node,
+                 const NebulaSettings& settings)
+{
+    const ReflectionEmissionOptics optics = reflectionOptics(settings);
+    drawable.setMedium(optics, *node.tables[0], bandTableOf(node.tables, optics.R_V),
+                       settings.sizePc, illuminatingStars(settings));
+}
+
 bool defersFullResolution(const Scene& scene)
 {
     return scene.lod.present && scene.lod.enabled;
@@ -119,12 +124,11 @@ osg::ref_ptr<NebulaDrawable> makeCoarseDrawable(const NebulaNode& node, const Ne
         drawable->setOptics(settings.optics);
         return drawable;
     }
-    const ReflectionEmissionOptics optics = reflectionOptics(settings);
-    const std::vector<IlluminatingStar> stars = illuminatingStars(settings);
-    osg::ref_ptr<ReflectionNebulaDrawable> drawable = new ReflectionNebulaDrawable(
-        node.coarse, node.coarseResolution, stars.size(), shaders, node.tables[0]->params.tauSpacing);
-    drawable->setMedium(optics, *node.tables[0], bandTableOf(node.tables, optics.R_V),
-                        settings.sizePc, stars);
+    osg::ref_ptr<ReflectionNebulaDrawable> drawable =
+        new ReflectionNebulaDrawable(node.coarse, node.coarseResolution,
+                                     illuminatingStars(settings).size(), shaders,
+                                     node.tables[0]->params.tauSpacing);
+    setMediumOf(*drawable, node, settings);
     return drawable;
 }
 

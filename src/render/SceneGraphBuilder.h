@@ -25,6 +25,7 @@
 namespace nebula {
 
 class MultipleScatteringLevels;
+class ReflectionNebulaDrawable;
 class ShaderLibrary;
 
 // The Monte-Carlo scattering table of each band (R, V, B).
@@ -83,6 +84,10 @@ class SceneDataError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
 };
+
+// The optics, table and stars of `settings` on a reflection/emission drawable of `node`.
+void setMediumOf(ReflectionNebulaDrawable& drawable, const NebulaNode& node,
+                 const NebulaSettings& settings);
 
 // Whether buildSceneGraph defers full resolution (NebulaNode::coarse): with [lod] enabled.
 bool defersFullResolution(const Scene& scene);
