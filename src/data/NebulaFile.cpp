@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+#include <utility>
 
 #include <unistd.h>
 
@@ -108,13 +109,15 @@ const GridF& channelGrid(const VolumeLevel& level, int channel)
     return channel == Density ? level.density : channel == Emission ? level.emission : level.oiii;
 }
 
-GridF readChannel(hid_t group, const std::string& where, int channel, int n, int timeSteps,
-                  int step = 0)
+// One step of the 4D dataset `datasetName` of a level group: [time][n][n][n], any float type,
+// every voxel finite and >= 0.
+GridF readLevelGrid(hid_t group, const std::string& where, const std::string& datasetName, int n,
+                    int timeSteps, int step)
 {
-    const std::string name = where + "/" + kChannelNames[channel];
-    if (H5Lexists(group, kChannelNames[channel], H5P_DEFAULT) <= 0)
+    const std::string name = where + "/" + datasetName;
+    if (H5Lexists(group, datasetName.c_str(), H5P_DEFAULT) <= 0)
         throw FileProblem(name + ": missing dataset");
-    Handle dataset(H5Dopen2(group, kChannelNames[channel], H5P_DEFAULT), H5Dclose);
+    Handle dataset(H5Dopen2(group, datasetName.c_str(), H5P_DEFAULT), H5Dclose);
     if (!dataset.valid()) throw FileProblem(name + ": not a dataset");
     Handle type(H5Dget_type(dataset.get()), H5Tclose);
     if (H5Tget_class(type.get()) != H5T_FLOAT)
@@ -161,6 +164,91 @@ GridF readChannel(hid_t group, const std::string& where, int channel, int n, int
         }
     }
     return grid;
+}
+
+GridF readChannel(hid_t group, const std::string& where, int channel, int n, int timeSteps,
+                  int step = 0)
+{
+    return readLevelGrid(group, where, kChannelNames[channel], n, timeSteps, step);
+}
+
+std::string starColumnName(int star) { return "star_column_" + std::to_string(star); }
+
+const char* const kStarColumnUnits =
+    "optical column: integral of the relative density along the straight path from the star to "
+    "the voxel centre, path length in cube edges; tau_opt,V = density_scale / albedo x this";
+
+std::vector<std::string> splitLines(const std::string& text)
+{
+    std::vector<std::string> lines;
+    size_t start = 0;
+    for (;;) {
+        const size_t end = text.find('\n', start);
+        lines.push_back(text.substr(start, end - start));
+        if (end == std::string::npos) return lines;
+        start = end + 1;
+    }
+}
+
+// The optional /illumination group: the stored stars, the method and the source; info's fields
+// stay empty when it is absent. A wrong one is an error like any other.
+void readStoredStars(hid_t file, NebulaFileInfo& info)
+{
+    const char* name = "illumination";
+    if (H5Lexists(file, name, H5P_DEFAULT) <= 0) return;
+    const std::string where = "/illumination";
+    Handle group(H5Gopen2(file, name, H5P_DEFAULT), H5Gclose);
+    if (!group.valid()) throw FileProblem(where + ": not a group");
+    const std::string method = readStringAttribute(group.get(), where, "method");
+    if (method.empty()) throw FileProblem(where + ": attribute 'method' is empty");
+    const std::string positions = where + "/star_position";
+    if (H5Lexists(group.get(), "star_position", H5P_DEFAULT) <= 0)
+        throw FileProblem(positions + ": missing dataset");
+    Handle dataset(H5Dopen2(group.get(), "star_position", H5P_DEFAULT), H5Dclose);
+    if (!dataset.valid()) throw FileProblem(positions + ": not a dataset");
+    Handle type(H5Dget_type(dataset.get()), H5Tclose);
+    Handle space(H5Dget_space(dataset.get()), H5Sclose);
+    hsize_t dims[2] = {0, 0};
+    if (H5Tget_class(type.get()) != H5T_FLOAT || H5Sget_simple_extent_ndims(space.get()) != 2 ||
+        H5Sget_simple_extent_dims(space.get(), dims, nullptr) != 2 || dims[1] != 3 ||
+        dims[0] < 1 || dims[0] > hsize_t(kNebulaFileMaxStoredStars))
+        throw FileProblem(positions + ": expected floats of shape [S][3] (x, y, z of each star), S in 1.." +
+                          std::to_string(kNebulaFileMaxStoredStars));
+    std::vector<double> xyz(size_t(dims[0]) * 3);
+    if (H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, xyz.data()) < 0)
+        throw FileProblem(positions + ": cannot read");
+    for (size_t i = 0; i < xyz.size(); ++i)
+        if (!std::isfinite(xyz[i]) || std::abs(xyz[i]) > kNebulaFileMaxStarCoordinate)
+            throw FileProblem(positions + ": value [" + std::to_string(i / 3) + "][" +
+                              std::to_string(i % 3) + "] is " + std::to_string(xyz[i]) +
+                              "; expected a finite coordinate within +-" +
+                              std::to_string(int(kNebulaFileMaxStarCoordinate)) + " cube edges");
+    std::vector<std::string> names;
+    if (H5Aexists(group.get(), "star_names") > 0) {
+        names = splitLines(readStringAttribute(group.get(), where, "star_names"));
+        if (names.size() != dims[0])
+            throw FileProblem(where + ": attribute 'star_names' has " + std::to_string(names.size()) +
+                              " line(s), expected one per star (" + std::to_string(dims[0]) + ")");
+    }
+    for (size_t s = 0; s < dims[0]; ++s)
+        info.storedStars.push_back(
+            {glm::dvec3(xyz[s * 3], xyz[s * 3 + 1], xyz[s * 3 + 2]), names.empty() ? "" : names[s]});
+    info.starLightMethod = method;
+    info.starLightSource = readOptionalStringAttribute(group.get(), where, "source");
+}
+
+// The star columns of one level: exactly one per stored star, none without /illumination.
+void checkStarColumnsPresent(hid_t group, const std::string& where, const NebulaFileInfo& info)
+{
+    const int stars = int(info.storedStars.size());
+    for (int s = 0; s < stars; ++s)
+        if (H5Lexists(group, starColumnName(s).c_str(), H5P_DEFAULT) <= 0)
+            throw FileProblem(where + "/" + starColumnName(s) + ": missing dataset (/illumination lists " +
+                              std::to_string(stars) + " star(s))");
+    if (H5Lexists(group, starColumnName(stars).c_str(), H5P_DEFAULT) > 0)
+        throw FileProblem(where + "/" + starColumnName(stars) + ": present, but " +
+                          (stars == 0 ? std::string("the file has no /illumination")
+                                      : "/illumination lists " + std::to_string(stars) + " star(s)"));
 }
 
 // The optional /time_myr dataset: empty when absent; a wrong one is an error like any other.
@@ -224,6 +312,7 @@ NebulaFileReadResult read(const std::string& path, bool voxels, int step = 0,
                               std::to_string(info.timeSteps) + " (0.." +
                               std::to_string(info.timeSteps - 1) + ")");
         info.timesMyr = readTimes(file.get(), info.timeSteps);
+        readStoredStars(file.get(), info);
         info.channels = readStringAttribute(file.get(), "/", "channels");
         if (info.formatVersion == 1 && info.channels != kChannelsWithoutOiii)
             throw FileProblem("/: channels '" + info.channels + "', expected '" +
@@ -260,6 +349,7 @@ NebulaFileReadResult read(const std::string& path, bool voxels, int step = 0,
             // A dataset the channel list does not name is a file that says two things.
             if (!info.hasOiii && H5Lexists(group.get(), kChannelNames[Oiii], H5P_DEFAULT) > 0)
                 throw FileProblem(where + "/oiii: present, but /channels is '" + info.channels + "'");
+            checkStarColumnsPresent(group.get(), where, info);
             info.resolutions.push_back(n);
             if (!voxels || (onlyResolution > 0 && n != onlyResolution)) continue;
             VolumeLevel level;
@@ -267,6 +357,10 @@ NebulaFileReadResult read(const std::string& path, bool voxels, int step = 0,
             level.emission = readChannel(group.get(), where, Emission, n, info.timeSteps, step);
             if (info.hasOiii)
                 level.oiii = readChannel(group.get(), where, Oiii, n, info.timeSteps, step);
+            for (size_t s = 0; s < info.storedStars.size(); ++s)
+                level.starColumns.push_back(
+                    {info.storedStars[s].positionTex, info.starLightMethod,
+                     readLevelGrid(group.get(), where, starColumnName(int(s)), n, info.timeSteps, step)});
             result.volume.levels.push_back(std::move(level));
         }
         if (voxels && onlyResolution > 0 && result.volume.levels.empty())
@@ -317,6 +411,8 @@ struct NebulaFileWriter::State {
     // The layout fixed by the first step: resolutions finest first, and whether oiii is there.
     std::vector<int> resolutions;
     bool hasOiii = false;
+    std::vector<glm::dvec3> starPositions;  // of the stored star columns; empty: none
+    std::string starMethod;
     hid_t file = -1;
 
     std::runtime_error failure(const std::string& what) const
@@ -404,25 +500,85 @@ void createLayout(hid_t file, const NebulaFileMetadata& metadata, int timeSteps,
                 throw FileProblem("cannot create dataset " + name + "/" + kChannelNames[channel]);
             writeStringAttribute(dataset.get(), "units", kChannelUnits[channel]);
         }
+        // float32, not binary16 like the channels: tau = 5 rounded to binary16 would move the
+        // star light by 0.25 %, and the renderer would no longer draw what a sweep gives.
+        for (size_t star = 0; star < level.starColumns.size(); ++star) {
+            const std::string column = starColumnName(int(star));
+            Handle dataset(H5Dcreate2(group.get(), column.c_str(), H5T_IEEE_F32LE, space.get(),
+                                      H5P_DEFAULT, properties.get(), H5P_DEFAULT),
+                           H5Dclose);
+            if (!dataset.valid()) throw FileProblem("cannot create dataset " + name + "/" + column);
+            writeStringAttribute(dataset.get(), "units", kStarColumnUnits);
+        }
     }
+    const std::vector<StoredStarColumn>& stars = volume.finest().starColumns;
+    if (stars.empty()) return;
+    Handle group(H5Gcreate2(file, "illumination", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+    if (!group.valid()) throw FileProblem("cannot create group illumination");
+    writeStringAttribute(group.get(), "method", stars.front().method);
+    if (!metadata.starLightSource.empty())
+        writeStringAttribute(group.get(), "source", metadata.starLightSource);
+    if (!metadata.starNames.empty()) {
+        std::string names;
+        for (size_t i = 0; i < metadata.starNames.size(); ++i)
+            names += (i ? "\n" : "") + metadata.starNames[i];
+        writeStringAttribute(group.get(), "star_names", names);
+    }
+    std::vector<double> xyz;
+    for (const StoredStarColumn& star : stars)
+        xyz.insert(xyz.end(), {star.positionTex.x, star.positionTex.y, star.positionTex.z});
+    const hsize_t dims[2] = {hsize_t(stars.size()), 3};
+    Handle space(H5Screate_simple(2, dims, nullptr), H5Sclose);
+    Handle positions(H5Dcreate2(group.get(), "star_position", H5T_IEEE_F64LE, space.get(),
+                                H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                     H5Dclose);
+    if (!positions.valid() || H5Dwrite(positions.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL,
+                                       H5P_DEFAULT, xyz.data()) < 0)
+        throw FileProblem("cannot write dataset illumination/star_position");
+    writeStringAttribute(positions.get(), "units", "unit-cube coordinates of the nebula (x, y, z)");
 }
 
-void writeChannelStep(hid_t file, const std::string& name, int step, const GridF& grid, hid_t half)
+// Time step `step` of the dataset `name`, selected as a hyperslab of its space.
+struct StepSelection {
+    Handle dataset;
+    Handle space;
+};
+
+StepSelection selectStep(hid_t file, const std::string& name, int step, hsize_t n)
 {
     Handle dataset(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose);
     Handle space(dataset.valid() ? H5Dget_space(dataset.get()) : -1, H5Sclose);
-    const hsize_t n = hsize_t(grid.nx());
     const hsize_t start[4] = {hsize_t(step), 0, 0, 0};
     const hsize_t count[4] = {1, n, n, n};
     if (!space.valid() ||
         H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr) < 0)
         throw FileProblem("cannot select time step " + std::to_string(step) + " of " + name);
+    return {std::move(dataset), std::move(space)};
+}
+
+void writeFloatStep(hid_t file, const std::string& name, int step, const GridF& grid)
+{
+    const hsize_t n = hsize_t(grid.nx());
+    const StepSelection target = selectStep(file, name, step, n);
+    const hsize_t count[4] = {1, n, n, n};
+    Handle memory(H5Screate_simple(4, count, nullptr), H5Sclose);
+    if (H5Dwrite(target.dataset.get(), H5T_NATIVE_FLOAT, memory.get(), target.space.get(),
+                 H5P_DEFAULT, grid.values().data()) < 0)
+        throw FileProblem("cannot write dataset " + name);
+}
+
+void writeChannelStep(hid_t file, const std::string& name, int step, const GridF& grid, hid_t half)
+{
+    const hsize_t n = hsize_t(grid.nx());
+    const StepSelection target = selectStep(file, name, step, n);
+    const hsize_t count[4] = {1, n, n, n};
     Handle memory(H5Screate_simple(4, count, nullptr), H5Sclose);
     // Rounded here (to nearest even, as the GPU texture is) rather than by HDF5's conversion,
     // so the file holds exactly what the renderer uploads.
     std::vector<uint16_t> bits(grid.values().size());
     for (size_t i = 0; i < bits.size(); ++i) bits[i] = floatToHalfBits(grid.values()[i]);
-    if (H5Dwrite(dataset.get(), half, memory.get(), space.get(), H5P_DEFAULT, bits.data()) < 0)
+    if (H5Dwrite(target.dataset.get(), half, memory.get(), target.space.get(), H5P_DEFAULT,
+                 bits.data()) < 0)
         throw FileProblem("cannot write dataset " + name);
 }
 
@@ -436,6 +592,30 @@ void NebulaFileWriter::writeTimeStep(int step, const NebulaVolume& volume)
         throw s.failure("time step " + std::to_string(step) + " outside 0.." +
                         std::to_string(s.timeSteps - 1));
     if (volume.levels.empty()) throw s.failure("no levels to write");
+    // Stored star light: the same stars, by the same method, on every level.
+    std::vector<glm::dvec3> starPositions;
+    for (const StoredStarColumn& star : volume.finest().starColumns) starPositions.push_back(star.positionTex);
+    const std::string starMethod = starPositions.empty() ? "" : volume.finest().starColumns.front().method;
+    for (const VolumeLevel& level : volume.levels) {
+        bool same = level.starColumns.size() == starPositions.size();
+        for (size_t i = 0; same && i < starPositions.size(); ++i) {
+            const StoredStarColumn& star = level.starColumns[i];
+            const int n = level.resolution();
+            same = star.positionTex == starPositions[i] && star.method == starMethod &&
+                   !star.method.empty() && star.column.nx() == n && star.column.ny() == n &&
+                   star.column.nz() == n;
+        }
+        if (!same)
+            throw s.failure("level " + std::to_string(level.resolution()) +
+                            ": star columns must be of the same stars and method on every level, "
+                            "each the level's shape");
+    }
+    if (int(starPositions.size()) > kNebulaFileMaxStoredStars)
+        throw s.failure("star columns of " + std::to_string(starPositions.size()) +
+                        " stars; at most " + std::to_string(kNebulaFileMaxStoredStars) + " are stored");
+    if (!s.metadata.starNames.empty() && s.metadata.starNames.size() != starPositions.size())
+        throw s.failure("star names: " + std::to_string(s.metadata.starNames.size()) +
+                        " for " + std::to_string(starPositions.size()) + " stored star(s)");
     std::vector<int> resolutions;
     for (const VolumeLevel& level : volume.levels) {
         const int n = level.resolution();
@@ -454,9 +634,14 @@ void NebulaFileWriter::writeTimeStep(int step, const NebulaVolume& volume)
             s.hasOiii = volume.finest().hasOiii();
             createLayout(s.file, s.metadata, s.timeSteps, volume, s.hasOiii);
             s.resolutions = resolutions;
+            s.starPositions = starPositions;
+            s.starMethod = starMethod;
         } else if (resolutions != s.resolutions || volume.finest().hasOiii() != s.hasOiii) {
             throw FileProblem("time step " + std::to_string(step) +
                               " has other levels or channels than the first");
+        } else if (starPositions != s.starPositions || starMethod != s.starMethod) {
+            throw FileProblem("time step " + std::to_string(step) +
+                              " stores other stars' light than the first");
         }
         Handle half = halfType();
         for (const VolumeLevel& level : volume.levels) {
@@ -464,6 +649,9 @@ void NebulaFileWriter::writeTimeStep(int step, const NebulaVolume& volume)
             for (int channel = 0; channel < (s.hasOiii ? 3 : 2); ++channel)
                 writeChannelStep(s.file, group + kChannelNames[channel], step,
                                  channelGrid(level, channel), half.get());
+            for (size_t star = 0; star < level.starColumns.size(); ++star)
+                writeFloatStep(s.file, group + starColumnName(int(star)), step,
+                               level.starColumns[star].column);
         }
     } catch (const FileProblem& problem) {
         throw s.failure(problem.what());

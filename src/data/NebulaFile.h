@@ -13,6 +13,13 @@
 //                      attribute units
 //   /time_myr          optional: float64 [time_steps], the time of each step in Myr since the
 //                      star switched on (nebula gen --time-steps), strictly increasing
+//   /illumination/     optional (nebula prep --scene): stored star light. Attributes method
+//                      (the sweep that made it), source, star_names; dataset star_position
+//                      float64 [S][3] (unit-cube coordinates of each star)
+//   /level_<n>/star_column_<s>
+//                      with /illumination, for s = 0..S-1: float32 [time_steps][n][n][n], the
+//                      optical column integral of rho ds from star s to each voxel centre
+//                      (data/NebulaVolume.h StoredStarColumn), chunked like the channels
 //
 // Version 1 is version 2 without oiii, command_line and source; both are read.
 // Reading validates everything (format, version, levels, shapes, types, values) and rejects a
@@ -32,6 +39,11 @@ constexpr const char* kNebulaFileFormat = "nebula-sandbox nebula";
 // Largest finest level accepted on reading (3 channels x 4 bytes x 1024^3 = 12 GiB in memory).
 constexpr int kNebulaFileMaxResolution = 1024;
 constexpr int kNebulaFileMaxTimeSteps = 100000;
+// Most stars whose light a file stores (each costs a float32 volume per level and step).
+constexpr int kNebulaFileMaxStoredStars = 16;
+// Largest |coordinate| of a stored star, cube edges: a star 1000 cube edges away lights the
+// nebula as a parallel beam; a larger value is a corrupt file, not a star.
+constexpr double kNebulaFileMaxStarCoordinate = 1000.0;
 
 // Where a file came from. creator and description exist since version 1 (description is the
 // `provenance` attribute); commandLine and source since version 2 (empty: not written).
@@ -43,6 +55,16 @@ struct NebulaFileMetadata {
     // The time of each step in Myr (the optional /time_myr dataset): empty, or one value per
     // step, finite and strictly increasing.
     std::vector<double> timesMyr;
+    // The stored star light (written when the volume's levels carry starColumns): a name per
+    // star (or none), and where the stars came from ("scene FILE: nebula NAME, ...").
+    std::vector<std::string> starNames;
+    std::string starLightSource;
+};
+
+// One star whose light a file stores.
+struct StoredStarInfo {
+    glm::dvec3 positionTex{0.5};
+    std::string name;  // "" when the file names none
 };
 
 struct NebulaFileInfo {
@@ -56,12 +78,18 @@ struct NebulaFileInfo {
     bool hasOiii = false;
     std::vector<int> resolutions;  // finest first
     std::vector<double> timesMyr;  // one per step from /time_myr; empty when the file has none
+    // /illumination: the stars whose light every level stores (empty: none stored), the method
+    // that made it and where the stars came from.
+    std::vector<StoredStarInfo> storedStars;
+    std::string starLightMethod;
+    std::string starLightSource;
 };
 
 // Writes a file of `timeSteps` steps, one step at a time (a long series never has to fit in
 // memory), to a temporary beside `path` that commit() renames into place. Destroyed without
 // commit() (an error, an exception), it removes the temporary: nothing is left under `path`.
-// Every step must have the levels and channels of the first. Throws std::runtime_error naming
+// Every step must have the levels and channels of the first, and the same stored star columns
+// (the same stars, on every level, or none anywhere). Throws std::runtime_error naming
 // the path on failure.
 class NebulaFileWriter {
 public:

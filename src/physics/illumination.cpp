@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 #include <memory>
 #include <mutex>
+#include <sstream>
 #include <thread>
 
 #include "physics/extinction.h"
@@ -640,6 +641,14 @@ IlluminationField emptyField(const DensityGridView& density, const IlluminationM
 }
 
 }  // namespace
+
+std::string opticalDepthSweepMethod(const IlluminationOptions& options) {
+    // "v1" names the scheme above; a change that alters its results must change it.
+    std::ostringstream name;
+    name << "short-characteristics sweep v1, samples_per_voxel " << options.samplesPerVoxel
+         << ", anchor_spacing " << options.anchorSpacing;
+    return name.str();
+}
 
 IlluminationField illuminate(const DensityGridView& density, const std::vector<PointStar>& stars,
                              const IlluminationMedium& medium, const IlluminationOptions& options) {

@@ -49,6 +49,7 @@
 // outside) at 40^3, 0.2 % at 64^3; exact (1e-7) in a homogeneous medium.
 
 #include <cstddef>
+#include <string>
 #include <glm/vec3.hpp>
 #include <vector>
 
@@ -109,6 +110,11 @@ std::vector<float> opticalDepthSweep(const DensityGridView& density, const glm::
                                      double sigmaOptScale, const IlluminationOptions& options = {});
 std::vector<float> opticalDepthBruteForce(const DensityGridView& density, const glm::dvec3& star,
                                           double sigmaOptScale, int threads = 0);
+
+// The name of what opticalDepthSweep computes with `options` (all but the thread count, which
+// does not change a bit of the result). Stored optical columns carry it (nebula files,
+// docs/nebula-file.md), and one made another way is swept again instead of being used.
+std::string opticalDepthSweepMethod(const IlluminationOptions& options = {});
 
 // Eq. 2.6 summed over the stars, every band with its own extinction; tau from the sweep.
 // Band count = medium.relativeExtinction.size(); a star's missing luminosities count as 0.

@@ -30,6 +30,21 @@ struct StarTransmittanceField {
     }
 };
 
+// The optical column from the star to every voxel centre: the integral of rho ds (ds in cube
+// edges) by the sweep (illumination.h), x fastest. What tau_opt,V is proportional to, whatever
+// the dust's albedo, density scale and R_V: what nebula prep stores in a nebula file for a
+// scene's stars (docs/nebula-file.md), so that loading it needs no sweep.
+std::vector<float> opticalColumnSweep(const DensityGridView& density,
+                                      const glm::dvec3& starPositionTex,
+                                      const IlluminationOptions& options = {});
+
+// The field of a column made by opticalColumnSweep (nx * ny * nz values): tau_opt,V =
+// (sigmaSctScale / albedo) * column, rounded to float. computeStarTransmittance is this of a
+// fresh sweep, so a stored column gives the same field to the bit.
+StarTransmittanceField starTransmittanceFromColumn(const std::vector<float>& column, int nx, int ny,
+                                                   int nz, double sigmaSctScale, double albedo,
+                                                   const glm::dvec3& relativeExtinction);
+
 // sigmaSctScale: V-band scattering depth of one cube edge at density 1; tau_opt = tau_sct / a.
 StarTransmittanceField computeStarTransmittance(const DensityGridView& density,
                                                 const glm::dvec3& starPositionTex,

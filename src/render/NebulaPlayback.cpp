@@ -21,7 +21,6 @@ NebulaPlayback::NebulaPlayback(PlaybackSource source, osg::ref_ptr<NebulaDrawabl
     if (!_drawable || !_drawable->blendsTimeSteps())
         throw std::logic_error("NebulaPlayback: the drawable must be compiled to blend time steps");
     if (_source.timesMyr.empty()) throw std::invalid_argument("NebulaPlayback: no time steps");
-    const int n = _source.resolution;
     // Slot 0 is what the drawable was built with; 1 and 2 are allocated in the first frame.
     osg::StateSet* state = _drawable->getOrCreateStateSet();
     _slots[0].textures.volume = _drawable->volumeTexture();

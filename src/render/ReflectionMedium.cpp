@@ -1,8 +1,34 @@
 #include "render/ReflectionMedium.h"
 
+#include <algorithm>
+
+#include <glm/common.hpp>
+
 #include "physics/extinction.h"
 
 namespace nebula {
+
+const StoredStarColumn* storedColumnFor(const VolumeLevel& level, const glm::dvec3& positionTex)
+{
+    constexpr double kSamePosition = 1e-9;  // cube edges
+    if (level.starColumns.empty()) return nullptr;
+    const std::string method = opticalDepthSweepMethod();
+    for (const StoredStarColumn& stored : level.starColumns) {
+        const glm::dvec3 d = glm::abs(stored.positionTex - positionTex);
+        if (std::max({d.x, d.y, d.z}) <= kSamePosition && stored.method == method &&
+            stored.column.nx() == level.density.nx() && stored.column.ny() == level.density.ny() &&
+            stored.column.nz() == level.density.nz())
+            return &stored;
+    }
+    return nullptr;
+}
+
+int storedColumnCount(const VolumeLevel& level, const std::vector<IlluminatingStar>& stars)
+{
+    int count = 0;
+    for (const IlluminatingStar& star : stars) count += storedColumnFor(level, star.positionTex) ? 1 : 0;
+    return count;
+}
 
 std::vector<StarTransmittanceField> sweepStars(const VolumeLevel& level,
                                                const std::vector<IlluminatingStar>& stars,
@@ -15,9 +41,15 @@ std::vector<StarTransmittanceField> sweepStars(const VolumeLevel& level,
     const DensityGridView density{d.nx(), d.ny(), d.nz(), d.values().data()};
     const glm::dvec3 relativeExtinction = relativeExtinctionRgb(optics.R_V);
     std::vector<StarTransmittanceField> fields;
-    for (const IlluminatingStar& star : stars)
-        fields.push_back(computeStarTransmittance(density, star.positionTex, optics.densityScale,
-                                                  optics.albedo, relativeExtinction, options));
+    for (const IlluminatingStar& star : stars) {
+        if (const StoredStarColumn* stored = storedColumnFor(level, star.positionTex))
+            fields.push_back(starTransmittanceFromColumn(stored->column.values(), d.nx(), d.ny(),
+                                                         d.nz(), optics.densityScale,
+                                                         optics.albedo, relativeExtinction));
+        else
+            fields.push_back(computeStarTransmittance(density, star.positionTex, optics.densityScale,
+                                                      optics.albedo, relativeExtinction, options));
+    }
     return fields;
 }
 

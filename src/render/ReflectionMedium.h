@@ -15,12 +15,21 @@
 
 namespace nebula {
 
-// One sweep per star through `level`'s density (illumination.h), per-band extinction from R_V.
-// threads <= 0: every core (illumination.h).
+// One sweep per star through `level`'s density (illumination.h), per-band extinction from R_V;
+// a star whose column the level stores (storedColumnFor) is not swept: the stored column gives
+// the same field to the bit. threads <= 0: every core (illumination.h).
 std::vector<StarTransmittanceField> sweepStars(const VolumeLevel& level,
                                                const std::vector<IlluminatingStar>& stars,
                                                const ReflectionEmissionOptics& optics,
                                                int threads = 0);
+
+// The column `level` stores for a star at `positionTex` made by the sweep this build runs, or
+// null. Positions must agree to a billionth of the cube edge: prep and the renderer compute them
+// the same way from the same scene (exactly equal), and any real move of a star is larger.
+const StoredStarColumn* storedColumnFor(const VolumeLevel& level, const glm::dvec3& positionTex);
+
+// How many of `stars` have a stored column in `level` (what nebula info reports).
+int storedColumnCount(const VolumeLevel& level, const std::vector<IlluminatingStar>& stars);
 
 // The table of each band (R, V, B) from `source`; bands with the same g share one.
 BandTables fetchBandTables(const ReflectionEmissionOptics& optics,

@@ -98,7 +98,9 @@ TEST(HistogramNormalization, MapsTheMeasuredPercentilesToZeroAndOne)
         }
         EXPECT_LE(worst, 1e-5);
         EXPECT_GT(zeros, 0u);
-        if (mode == HistogramNormalization::PerBand) EXPECT_GT(ones, 0u);
+        if (mode == HistogramNormalization::PerBand) {
+            EXPECT_GT(ones, 0u);
+        }
 
         // 3. The cached K_min, K_max are the 5 % / 95 % points of the full frame although only a
         // sample was read back (one texel per 2 x 2 block here): the fraction of the full

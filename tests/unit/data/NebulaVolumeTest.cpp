@@ -21,7 +21,7 @@ GridF randomGrid(int n, uint32_t seed)
 NebulaVolume randomVolume(int n)
 {
     NebulaVolume volume;
-    volume.levels.push_back({randomGrid(n, 1), randomGrid(n, 2), GridF()});
+    volume.levels.push_back({randomGrid(n, 1), randomGrid(n, 2), GridF(), {}});
     return volume;
 }
 

@@ -13,7 +13,7 @@ namespace {
 
 VolumeLevel emptyLevel(int n)
 {
-    return VolumeLevel{GridF(n, n, n, 0.0f), GridF(n, n, n, 0.0f), GridF()};
+    return VolumeLevel{GridF(n, n, n, 0.0f), GridF(n, n, n, 0.0f), GridF(), {}};
 }
 
 TEST(OccupiedRadius, AllZeroVolumeHasRadiusZero)
