@@ -17,6 +17,8 @@
 #include "app/Commands.h"
 #include "app/ExitCodes.h"
 #include "app/ImageWriter.h"
+#include "app/ProgressLine.h"
+#include "app/StoredStarLight.h"
 #include "data/HiiRegionFile.h"
 #include "data/HiiRegionGenerator.h"
 #include "data/HiiRegionModel.h"
@@ -38,7 +40,20 @@ struct GenOptions {
     double timeSpanMyr = 0.5;
     double startMyr = 0.0;
     std::vector<std::string> staticOnlyGiven, hiiOnlyGiven;
+    std::string scene;                 // --scene: store the light of its stars
+    std::vector<std::string> nebulae;  // --nebula: whose stars (default: those reading --out)
 };
+
+// Sweeps the stored star light of `stars` through `volume`, one progress line per sweep.
+void addStarLight(NebulaVolume& volume, const StarsToStore& stars, bool quiet, const std::string& label = "")
+{
+    if (stars.empty()) return;
+    ProgressLine progress("gen", int(volume.levels.size() * stars.positions.size()), quiet);
+    storeStarColumns(volume, stars, [&](int done, int, const std::string& detail) {
+        progress.update(done, detail + label);
+    });
+    progress.finish("star light of " + std::to_string(stars.positions.size()) + " star(s) stored" + label);
+}
 
 std::string describeParams(const GeneratorParams& p)
 {
@@ -64,7 +79,7 @@ double secondsSince(std::chrono::steady_clock::time_point start)
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-void runHii(const GenOptions& options)
+void runHii(const GenOptions& options, const StarsToStore& stars)
 {
     if (!options.staticOnlyGiven.empty())
         throw InputError(options.staticOnlyGiven.front() +
@@ -103,6 +118,7 @@ void runHii(const GenOptions& options)
     metadata.creator = std::string("nebula ") + NEBULA_VERSION;
     metadata.description = describeHii(options);
     metadata.commandLine = currentCommandLine();
+    describeStoredStars(metadata, stars);
     auto stepStart = std::chrono::steady_clock::now();
     const size_t levels = writeHiiRegionFile(options.out, generator, times, metadata,
                        [&](int i, const HiiStepReport& report) {
@@ -114,6 +130,9 @@ void runHii(const GenOptions& options)
                       << "% of rays broke out, mass " << 100.0 * report.massRatio
                       << "% of the cloud (" << secondsSince(stepStart) << " s)\n";
         stepStart = std::chrono::steady_clock::now();
+    }, [&](int i, NebulaVolume& volume) {
+        addStarLight(volume, stars, !talk,
+                     " (step " + std::to_string(i + 1) + "/" + std::to_string(options.timeSteps) + ")");
     });
     if (talk)
         std::cerr << "[gen] wrote " << options.out << " (" << options.timeSteps << " time steps, "
@@ -125,11 +144,16 @@ int runGen(const GenOptions& options)
     try {
         const std::filesystem::path out(options.out);
         ensureWritableDirectory(out.has_parent_path() ? out.parent_path().string() : ".");
+        if (!options.nebulae.empty() && options.scene.empty())
+            throw InputError("--nebula names a nebula of a scene: give the scene with --scene FILE");
+        const StarsToStore stars = options.scene.empty()
+                                       ? StarsToStore{}
+                                       : starsToStore(options.scene, options.nebulae, options.out);
         if (options.timeStepsGiven || !options.hiiOnlyGiven.empty()) {
             if (!options.timeStepsGiven)
                 throw InputError(options.hiiOnlyGiven.front() +
                                  " needs --time-steps N (the time-evolving HII region)");
-            runHii(options);
+            runHii(options, stars);
             return kExitOk;
         }
         const auto start = std::chrono::steady_clock::now();
@@ -142,8 +166,12 @@ int runGen(const GenOptions& options)
         } catch (const std::invalid_argument& e) {
             throw InputError(e.what());
         }
-        writeNebulaFile(options.out, volume, std::string("nebula ") + NEBULA_VERSION,
-                        describeParams(options.params));
+        addStarLight(volume, stars, options.quiet);
+        NebulaFileMetadata metadata;
+        metadata.creator = std::string("nebula ") + NEBULA_VERSION;
+        metadata.description = describeParams(options.params);
+        describeStoredStars(metadata, stars);
+        writeNebulaFile(options.out, volume, metadata);
         if (!options.quiet)
             std::cerr << "[gen] wrote " << options.out << " (" << volume.levels.size()
                       << " levels) in "
@@ -173,6 +201,9 @@ void addGenCommand(CLI::App& app, int& exitCode)
     cmd->add_option("--seed", p.seed, "Random seed")->capture_default_str();
     cmd->add_option("--resolution", p.resolution, "Finest level, power of two 16..512")->capture_default_str();
     cmd->add_option("--emission-strength", p.emissionStrength, "Scale of the ionised-gas channel")->capture_default_str();
+    const std::string light = "Stored star light (the renderer then loads it instead of sweeping it)";
+    cmd->add_option("--scene", options->scene, "Scene file whose nebulae will read OUT: the light of their illuminating stars is swept through every level (and step) and stored")->group(light);
+    cmd->add_option("--nebula", options->nebulae, "With --scene: a nebula (name or catalog id) whose stars to store, repeatable (default: every reflection/emission nebula whose data is OUT)")->group(light);
     cmd->add_flag("--quiet,-q", options->quiet, "No progress output");
 
     const std::string st = "Static generator (without --time-steps)";

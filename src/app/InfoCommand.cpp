@@ -4,10 +4,15 @@
 #include <algorithm>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "app/Commands.h"
 #include "app/ExitCodes.h"
 #include "data/NebulaFile.h"
+#include "physics/illumination.h"
+#include "render/ReflectionMedium.h"
+#include "scene/NebulaOptics.h"
+#include "scene/ScenePaths.h"
 #include "scene/SceneLoader.h"
 #include "scene/SceneSchema.h"
 
@@ -19,6 +24,39 @@ struct InfoOptions {
     std::string path;
     bool schema = false;
 };
+
+// For each reflection/emission nebula read from a file: how many of its stars' light the file
+// stores (loaded instead of swept when the scene is built). Reads the files' headers only.
+std::string storedStarLightSummary(const Scene& scene)
+{
+    std::ostringstream out;
+    for (const NebulaSettings& nebula : scene.nebulae) {
+        if (nebula.opticsModel != OpticsModel::ReflectionEmission || nebula.dataFile.empty()) continue;
+        if (out.tellp() == 0) out << "star light stored in nebula files:\n";
+        const NebulaFileReadResult read = readNebulaFileInfo(resolveScenePath(scene, nebula.dataFile));
+        out << "  " << nebula.name << ": ";
+        if (!read.ok()) {
+            out << "cannot tell (" << read.error << ")\n";
+            continue;
+        }
+        const std::vector<IlluminatingStar> stars = illuminatingStars(nebula);
+        int stored = 0;
+        for (const IlluminatingStar& star : stars)
+            for (const StoredStarInfo& s : read.info.storedStars)
+                if (storedStarServes(s.positionTex, read.info.starLightMethod, star.positionTex)) {
+                    ++stored;
+                    break;
+                }
+        out << nebula.dataFile << " stores the light of " << stored << " of its " << stars.size()
+            << " star(s)"
+            << (stored == int(stars.size())  ? ": loaded, not swept"
+                : read.info.storedStars.empty() ? ": swept at load (nebula prep --scene stores it)"
+                : stored == 0 ? ": swept at load (the file's are of stars elsewhere, or made another way)"
+                              : ": the others are swept at load")
+            << "\n";
+    }
+    return out.str();
+}
 
 int runInfo(const InfoOptions& options)
 {
@@ -45,6 +83,19 @@ int runInfo(const InfoOptions& options)
         std::cout << "\n  time steps: " << info.timeSteps;
         if (!info.timesMyr.empty())
             std::cout << " (" << info.timesMyr.front() << " .. " << info.timesMyr.back() << " Myr)";
+        if (!info.storedStars.empty()) {
+            const bool usable = info.starLightMethod == opticalDepthSweepMethod();
+            std::cout << "\n  star light: stored for " << info.storedStars.size() << " star(s), by "
+                      << info.starLightMethod
+                      << (usable ? " (this build's sweep: loaded instead of swept)"
+                                 : "; this build sweeps with " + opticalDepthSweepMethod() +
+                                       ", so it sweeps again");
+            if (!info.starLightSource.empty()) std::cout << "\n    from " << info.starLightSource;
+            for (const StoredStarInfo& star : info.storedStars)
+                std::cout << "\n    " << (star.name.empty() ? "star" : star.name) << " at ("
+                          << star.positionTex.x << ", " << star.positionTex.y << ", "
+                          << star.positionTex.z << ") of the cube";
+        }
         std::cout << "\n  channels: " << info.channels
                   << (info.hasOiii ? "" : " (no oiii)") << "\n  levels:";
         auto stats = [](const GridF& grid, double& mean, double& peak) {
@@ -63,6 +114,10 @@ int runInfo(const InfoOptions& options)
                 stats(level.oiii, mean, peak);
                 std::cout << "; oiii mean " << mean << ", max " << peak;
             }
+            for (size_t k = 0; k < level.starColumns.size(); ++k) {
+                stats(level.starColumns[k].column, mean, peak);
+                std::cout << "; star " << k << " column mean " << mean << ", max " << peak;
+            }
         }
         std::cout << "\n";
         return kExitOk;
@@ -72,7 +127,7 @@ int runInfo(const InfoOptions& options)
         for (const SceneError& error : loaded.errors) std::cerr << error.format() << "\n";
         return kExitBadInput;
     }
-    std::cout << describeScene(loaded.scene);
+    std::cout << describeScene(loaded.scene) << storedStarLightSummary(loaded.scene);
     return kExitOk;
 }
 

@@ -15,6 +15,7 @@
 #include "app/ExitCodes.h"
 #include "app/ImageWriter.h"
 #include "app/ProgressLine.h"
+#include "app/StoredStarLight.h"
 #include "data/Hdf5VolumeReader.h"
 #include "data/NebulaFile.h"
 #include "data/RawVolumeReader.h"
@@ -33,6 +34,8 @@ struct PrepOptions {
     std::string dataset, emissionDataset, timeStep = "0";
     std::string normalize = "percentile", negative = "error", star = "0.5,0.5,0.5";
     bool noAntiAlias = false, noOiii = false, quiet = false;
+    std::string scene;                 // --scene: store the light of its stars
+    std::vector<std::string> nebulae;  // --nebula: whose stars (default: those reading --out)
     PrepParams params;
 };
 
@@ -188,6 +191,11 @@ int runPrep(PrepOptions options)
         ensureWritableDirectory(out.has_parent_path() ? out.parent_path().string() : ".");
 
         const auto start = std::chrono::steady_clock::now();
+        if (!options.nebulae.empty() && options.scene.empty())
+            throw InputError("--nebula names a nebula of a scene: give the scene with --scene FILE");
+        const StarsToStore stars = options.scene.empty()
+                                       ? StarsToStore{}
+                                       : starsToStore(options.scene, options.nebulae, options.out);
         const InputReader reader(options);
         int first = 0, count = reader.timeSteps;
         if (options.timeStep != "all") {
@@ -206,12 +214,15 @@ int runPrep(PrepOptions options)
         metadata.creator = std::string("nebula ") + NEBULA_VERSION;
         metadata.commandLine = currentCommandLine();
         metadata.source = reader.describeSource();
+        describeStoredStars(metadata, stars);
         std::unique_ptr<NebulaFileWriter> writer;
         PrepReport report;
         for (int t = 0; t < count; ++t) {
             const std::string stepLabel =
                 count > 1 ? " (time step " + std::to_string(t + 1) + "/" + std::to_string(count) + ")" : "";
-            ProgressLine progress("prep", 9, options.quiet);
+            // Stage 8 sweeps the stored star light (--scene), when there is any.
+            const int writing = stars.empty() ? 8 : 9;
+            ProgressLine progress("prep", writing + 1, options.quiet);
             progress.update(0, "reading " + options.input + stepLabel);
             PrepInput input = reader.read(first + t);
             NebulaVolume volume;
@@ -224,6 +235,11 @@ int runPrep(PrepOptions options)
             } catch (const std::invalid_argument& e) {
                 throw InputError(options.input + ": " + e.what());
             }
+            if (!stars.empty())
+                storeStarColumns(volume, stars, [&](int done, int total, const std::string& detail) {
+                    progress.update(8, detail + " (" + std::to_string(done + 1) + "/" +
+                                           std::to_string(total) + ")" + stepLabel);
+                });
             // Every later step is scaled as the first, so changes in brightness over time stay.
             params.densityScale = report.densityScale;
             params.emissionScale = report.emissionScale;
@@ -233,7 +249,7 @@ int runPrep(PrepOptions options)
                                               : std::to_string(first));
                 writer = std::make_unique<NebulaFileWriter>(options.out, metadata, count);
             }
-            progress.update(8, "writing " + options.out + stepLabel);
+            progress.update(writing, "writing " + options.out + stepLabel);
             writer->writeTimeStep(t, volume);
             progress.finish("step done" + stepLabel + ": " + std::to_string(report.resolution) + "^3, " +
                             std::to_string(volume.levels.size()) + " levels");
@@ -242,7 +258,10 @@ int runPrep(PrepOptions options)
         if (!options.quiet)
             std::cerr << "[prep] wrote " << options.out << " (" << report.resolution << "^3, " << count
                       << " time step" << (count > 1 ? "s" : "") << ", channels density,emission"
-                      << (params.oiii ? ",oiii" : "") << ") in "
+                      << (params.oiii ? ",oiii" : "")
+                      << (stars.empty() ? std::string()
+                                        : "; star light of " + std::to_string(stars.positions.size()) + " star(s)")
+                      << ") in "
                       << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
                       << " s\n";
         return kExitOk;
@@ -297,6 +316,9 @@ void addPrepCommand(CLI::App& app, int& exitCode)
     cmd->add_option("--ionized-radius", p.ionizedRadius, "Derived emission only within this distance of the star, fraction of the cube edge (0: everywhere)")->capture_default_str();
     cmd->add_option("--oiii-radius", p.oiiiRadius, "[OIII] zone: oiii = emission x exp(-(r/R)^2), R a fraction of the cube edge")->capture_default_str();
     cmd->add_flag("--no-oiii", options->noOiii, "Write no oiii channel");
+    const std::string light = "Stored star light (the renderer then loads it instead of sweeping it)";
+    cmd->add_option("--scene", options->scene, "Scene file whose nebulae will read OUT: the light of their illuminating stars is swept through every level and stored")->group(light);
+    cmd->add_option("--nebula", options->nebulae, "With --scene: a nebula (name or catalog id) whose stars to store, repeatable (default: every reflection/emission nebula whose data is OUT)")->group(light);
     cmd->add_flag("--quiet,-q", options->quiet, "No progress output");
     cmd->callback([options, &exitCode] { exitCode = runPrep(*options); });
 }

@@ -22,7 +22,8 @@ std::string hiiRegionDescription(const HiiRegionParams& p, int timeSteps, double
 
 size_t writeHiiRegionFile(const std::string& path, const HiiRegionGenerator& generator,
                         const std::vector<double>& timesMyr, NebulaFileMetadata metadata,
-                        const std::function<void(int step, const HiiStepReport&)>& onStep)
+                        const std::function<void(int step, const HiiStepReport&)>& onStep,
+                        const std::function<void(int step, NebulaVolume&)>& beforeWrite)
 {
     metadata.timesMyr = timesMyr;
     const int steps = int(timesMyr.size());
@@ -30,7 +31,8 @@ size_t writeHiiRegionFile(const std::string& path, const HiiRegionGenerator& gen
     size_t levels = 0;
     for (int i = 0; i < steps; ++i) {
         HiiStepReport report;
-        const NebulaVolume volume = generator.generate(timesMyr[size_t(i)], &report);
+        NebulaVolume volume = generator.generate(timesMyr[size_t(i)], &report);
+        if (beforeWrite) beforeWrite(i, volume);
         writer.writeTimeStep(i, volume);
         levels = volume.levels.size();
         if (onStep) onStep(i, report);

@@ -18,10 +18,13 @@ std::string hiiRegionDescription(const HiiRegionParams& params, int timeSteps, d
 
 // Generates the step at each of `timesMyr` (metadata.timesMyr is set to them) and writes them
 // to `path` atomically (NebulaFileWriter: nothing is left under `path` on failure). onStep, when
-// given, is told each step as it is written. Throws std::invalid_argument for bad parameters,
-// std::runtime_error naming the file when it cannot be written. Returns the levels per step.
+// given, is told each step as it is written; beforeWrite, when given, may add to each step's
+// volume before it is written (stored star light). Throws std::invalid_argument for bad
+// parameters, std::runtime_error naming the file when it cannot be written. Returns the levels
+// per step.
 size_t writeHiiRegionFile(const std::string& path, const HiiRegionGenerator& generator,
                         const std::vector<double>& timesMyr, NebulaFileMetadata metadata,
-                        const std::function<void(int step, const HiiStepReport&)>& onStep = {});
+                        const std::function<void(int step, const HiiStepReport&)>& onStep = {},
+                        const std::function<void(int step, NebulaVolume&)>& beforeWrite = {});
 
 }  // namespace nebula

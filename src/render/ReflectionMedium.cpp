@@ -8,18 +8,21 @@
 
 namespace nebula {
 
-const StoredStarColumn* storedColumnFor(const VolumeLevel& level, const glm::dvec3& positionTex)
+bool storedStarServes(const glm::dvec3& storedPosition, const std::string& storedMethod,
+                      const glm::dvec3& positionTex)
 {
     constexpr double kSamePosition = 1e-9;  // cube edges
-    if (level.starColumns.empty()) return nullptr;
-    const std::string method = opticalDepthSweepMethod();
-    for (const StoredStarColumn& stored : level.starColumns) {
-        const glm::dvec3 d = glm::abs(stored.positionTex - positionTex);
-        if (std::max({d.x, d.y, d.z}) <= kSamePosition && stored.method == method &&
+    const glm::dvec3 d = glm::abs(storedPosition - positionTex);
+    return std::max({d.x, d.y, d.z}) <= kSamePosition && storedMethod == opticalDepthSweepMethod();
+}
+
+const StoredStarColumn* storedColumnFor(const VolumeLevel& level, const glm::dvec3& positionTex)
+{
+    for (const StoredStarColumn& stored : level.starColumns)
+        if (storedStarServes(stored.positionTex, stored.method, positionTex) &&
             stored.column.nx() == level.density.nx() && stored.column.ny() == level.density.ny() &&
             stored.column.nz() == level.density.nz())
             return &stored;
-    }
     return nullptr;
 }
 

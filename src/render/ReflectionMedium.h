@@ -27,6 +27,9 @@ std::vector<StarTransmittanceField> sweepStars(const VolumeLevel& level,
 // null. Positions must agree to a billionth of the cube edge: prep and the renderer compute them
 // the same way from the same scene (exactly equal), and any real move of a star is larger.
 const StoredStarColumn* storedColumnFor(const VolumeLevel& level, const glm::dvec3& positionTex);
+// The rule itself, for a star a file stores at `storedPosition`, made by `storedMethod`.
+bool storedStarServes(const glm::dvec3& storedPosition, const std::string& storedMethod,
+                      const glm::dvec3& positionTex);
 
 // How many of `stars` have a stored column in `level` (what nebula info reports).
 int storedColumnCount(const VolumeLevel& level, const std::vector<IlluminatingStar>& stars);

@@ -1,0 +1,138 @@
+#include "app/StoredStarLight.h"
+
+#include <filesystem>
+#include <sstream>
+
+#include "app/ExitCodes.h"
+#include "physics/illumination.h"
+#include "physics/star_transmittance.h"
+#include "scene/NebulaOptics.h"
+#include "scene/SceneLoader.h"
+#include "scene/ScenePaths.h"
+
+namespace nebula {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// The same file, whether it exists yet or not.
+bool samePath(const std::string& a, const std::string& b)
+{
+    std::error_code ea, eb;
+    const fs::path pa = fs::weakly_canonical(fs::absolute(a), ea);
+    const fs::path pb = fs::weakly_canonical(fs::absolute(b), eb);
+    return !ea && !eb && pa == pb;
+}
+
+std::string nebulaList(const Scene& scene)
+{
+    std::string list;
+    for (const NebulaSettings& n : scene.nebulae) list += (list.empty() ? "" : ", ") + n.name;
+    return list.empty() ? "none" : list;
+}
+
+bool named(const NebulaSettings& nebula, const std::string& name)
+{
+    return nebula.name == name || (!nebula.catalog.empty() && nebula.catalog == name);
+}
+
+}  // namespace
+
+StarsToStore starsToStore(const std::string& scenePath, const std::vector<std::string>& nebulaNames,
+                          const std::string& outputPath)
+{
+    const SceneLoadResult load = loadSceneFile(scenePath);
+    if (!load.ok()) {
+        std::string message = "--scene: the scene does not load:";
+        for (const SceneError& e : load.errors) message += "\n  " + e.format();
+        throw InputError(message);
+    }
+    const Scene& scene = load.scene;
+    std::vector<const NebulaSettings*> chosen;
+    for (const std::string& name : nebulaNames) {
+        const NebulaSettings* found = nullptr;
+        for (const NebulaSettings& n : scene.nebulae)
+            if (named(n, name)) found = found ? found : &n;
+        if (!found)
+            throw InputError("--nebula " + name + ": " + scenePath + " has no such [[nebula]] (name or catalog); it has: " +
+                             nebulaList(scene));
+        if (found->opticsModel != OpticsModel::ReflectionEmission)
+            throw InputError("--nebula " + name + ": " + scenePath +
+                             ": uses emission-absorption optics, which has no illuminating stars");
+        chosen.push_back(found);
+    }
+    if (nebulaNames.empty()) {
+        for (const NebulaSettings& n : scene.nebulae)
+            if (n.opticsModel == OpticsModel::ReflectionEmission && !n.dataFile.empty() &&
+                samePath(resolveScenePath(scene, n.dataFile), outputPath))
+                chosen.push_back(&n);
+        if (chosen.empty())
+            throw InputError("--scene " + scenePath + ": no reflection/emission [[nebula]] has data = " +
+                             outputPath + "; name the nebulae to light it with --nebula NAME (the scene has: " +
+                             nebulaList(scene) + ")");
+    }
+
+    StarsToStore stars;
+    std::ostringstream source;
+    source << "scene " << fs::absolute(scenePath).lexically_normal().string() << ":";
+    for (size_t i = 0; i < chosen.size(); ++i) {
+        const NebulaSettings& nebula = *chosen[i];
+        const std::vector<NebulaStarSettings> settings = effectiveIlluminatingStars(nebula);
+        for (const NebulaStarSettings& star : settings) {
+            const glm::dvec3 position = starPositionTex(nebula, star);
+            bool known = false;
+            for (const glm::dvec3& p : stars.positions) known = known || p == position;
+            if (known) continue;
+            stars.positions.push_back(position);
+            // One line per star in the file's star_names: a name's own line breaks become spaces.
+            std::string name = star.name.empty() ? nebula.name + " star" : star.name;
+            for (char& c : name)
+                if (c == '\n' || c == '\r') c = ' ';
+            stars.names.push_back(name);
+        }
+        source << (i ? ", " : " ") << "nebula " << nebula.name << " (" << settings.size()
+               << (settings.size() == 1 ? " star)" : " stars)");
+    }
+    if (int(stars.positions.size()) > kNebulaFileMaxStoredStars)
+        throw InputError("--scene " + scenePath + ": " + std::to_string(stars.positions.size()) +
+                         " distinct illuminating stars; a nebula file stores at most " +
+                         std::to_string(kNebulaFileMaxStoredStars) + " (name fewer nebulae with --nebula)");
+    stars.source = source.str();
+    return stars;
+}
+
+void storeStarColumns(NebulaVolume& volume, const StarsToStore& stars, const StarLightProgress& progress)
+{
+    const std::string method = opticalDepthSweepMethod();
+    const int total = int(volume.levels.size() * stars.positions.size());
+    int done = 0;
+    for (VolumeLevel& level : volume.levels) {
+        // Swept through the density as the file holds it (binary16) and the renderer reads it,
+        // not through the float values before writing: a column of the other would differ.
+        GridF d = level.density;
+        quantizeToHalf(d);
+        const DensityGridView density{d.nx(), d.ny(), d.nz(), d.values().data()};
+        level.starColumns.clear();
+        for (size_t s = 0; s < stars.positions.size(); ++s) {
+            if (progress)
+                progress(done, total, "star light: " + stars.names[s] + " through " +
+                                          std::to_string(level.resolution()) + "^3");
+            StoredStarColumn stored;
+            stored.positionTex = stars.positions[s];
+            stored.method = method;
+            stored.column = GridF(d.nx(), d.ny(), d.nz());
+            stored.column.values() = opticalColumnSweep(density, stars.positions[s]);
+            level.starColumns.push_back(std::move(stored));
+            ++done;
+        }
+    }
+}
+
+void describeStoredStars(NebulaFileMetadata& metadata, const StarsToStore& stars)
+{
+    metadata.starNames = stars.names;
+    metadata.starLightSource = stars.source;
+}
+
+}  // namespace nebula

@@ -1,0 +1,42 @@
+#pragma once
+// The star light nebula prep and nebula gen store in the file they write (--scene, --nebula):
+// the optical column from each illuminating star of the scene's nebulae that will read the file
+// to every voxel of every level (data/NebulaVolume.h StoredStarColumn), so that the renderer
+// loads it instead of sweeping the light (docs/nebula-file.md, "Stored star light").
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "data/NebulaFile.h"
+#include "data/NebulaVolume.h"
+
+namespace nebula {
+
+struct StarsToStore {
+    std::vector<glm::dvec3> positions;  // unit-cube coordinates, each star once
+    std::vector<std::string> names;     // one per position
+    std::string source;                 // "scene /abs/path.toml: nebula M42 (1 star), ..."
+    bool empty() const { return positions.empty(); }
+};
+
+// The stars of the reflection/emission nebulae of `scenePath` named by `nebulaNames` (a
+// nebula's name or catalogue id), or, with no names, of those whose `data` is `outputPath`.
+// Throws InputError naming the scene, the nebula or the option: a scene that does not load, a
+// name it lacks, a nebula with emission-absorption optics (no stars), none reading the output,
+// more stars than a file stores.
+StarsToStore starsToStore(const std::string& scenePath, const std::vector<std::string>& nebulaNames,
+                          const std::string& outputPath);
+
+// Sweeps every star's column through every level of `volume` (all cores) and attaches them.
+// progress(done, total, detail) is told before each sweep.
+using StarLightProgress = std::function<void(int done, int total, const std::string& detail)>;
+void storeStarColumns(NebulaVolume& volume, const StarsToStore& stars,
+                      const StarLightProgress& progress = {});
+
+// The names and source into a file's metadata.
+void describeStoredStars(NebulaFileMetadata& metadata, const StarsToStore& stars);
+
+}  // namespace nebula
