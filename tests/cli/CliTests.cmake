@@ -160,6 +160,42 @@ add_prep_failure_test(prep_hdf5_with_raw_options ${P}/bad.h5 "--dataset and --em
                       prep ${P}/cloud-f32le.raw ${RAW_DIMS} --dataset /rho -o ${P}/bad.h5)
 add_prep_test(prep_output_is_input 2 "gen16.h5: is the input file"
                       prep ${O}/gen16.h5 --dataset /level_16/density -o ${O}/gen16.h5)
+# Stored star light (--scene): the light of the stars of the scene's nebulae that read the
+# output, swept through every level and stored; info tells; the scene renders from it.
+add_prep_test(prep_stored_light 0 "wrote .*lit.h5 \\(64\\^3, 1 time step, channels density,emission,oiii; star light of 2 star\\(s\\)\\)"
+              prep ${P}/cloud-f32le.raw ${RAW_DIMS} --resolution 64 -o ${P}/lit.h5 --scene ${P}/lit.toml)
+add_prep_test(info_prep_stored_light 0 "star light: stored for 2 star\\(s\\), by short-characteristics sweep v1, samples_per_voxel 2, anchor_spacing 5 \\(this build's sweep: loaded instead of swept\\)"
+              info ${P}/lit.h5)
+add_prep_test(info_prep_stored_light_stars 0 "^    outer at \\(1.3, 0.2, 0.6\\) of the cube"
+              info ${P}/lit.h5)
+add_prep_test(info_prep_stored_light_levels 0 "16\\^3: .*; star 0 column mean [0-9.e-]+, max [0-9.e-]+; star 1 column mean"
+              info ${P}/lit.h5)
+add_prep_test(info_scene_stored_light 0 "^  cloud: lit.h5 stores the light of 2 of its 2 star\\(s\\): loaded, not swept$"
+              info ${P}/lit.toml)
+add_prep_test(gen_stored_light 0 "^\\[gen\\] star light of 1 star\\(s\\) stored$"
+              gen --resolution 16 -o ${P}/gen-lit.h5 --scene ${P}/lit.toml)
+add_prep_test(info_scene_stored_light_gen 0 "^  other: gen-lit.h5 stores the light of 1 of its 1 star\\(s\\): loaded, not swept$"
+              info ${P}/lit.toml)
+add_prep_test(render_stored_light 0 "wrote 1 frame" render ${P}/lit.toml --out ${P}/lit)
+# Fixtures, so that any one of these run alone still makes the files it reads.
+set_tests_properties(cli.prep_stored_light PROPERTIES FIXTURES_SETUP lit_h5)
+set_tests_properties(cli.gen_stored_light PROPERTIES FIXTURES_SETUP gen_lit_h5)
+set_tests_properties(cli.info_prep_stored_light cli.info_prep_stored_light_stars cli.info_prep_stored_light_levels
+                     cli.info_scene_stored_light PROPERTIES FIXTURES_REQUIRED "prep_inputs;gen16;lit_h5")
+set_tests_properties(cli.info_scene_stored_light_gen PROPERTIES FIXTURES_REQUIRED "prep_inputs;gen16;gen_lit_h5")
+set_tests_properties(cli.render_stored_light PROPERTIES FIXTURES_REQUIRED "prep_inputs;gen16;lit_h5;gen_lit_h5")
+add_prep_failure_test(prep_stored_light_unknown_nebula ${P}/bad.h5 "--nebula nope: .*lit.toml has no such \\[\\[nebula\\]\\] \\(name or catalog\\); it has: cloud, dark, other"
+                      prep ${P}/cloud-f32le.raw ${RAW_DIMS} -o ${P}/bad.h5 --scene ${P}/lit.toml --nebula nope)
+add_prep_failure_test(prep_stored_light_no_stars ${P}/bad.h5 "--nebula dark: .*uses emission-absorption optics, which has no illuminating stars"
+                      prep ${P}/cloud-f32le.raw ${RAW_DIMS} -o ${P}/bad.h5 --scene ${P}/lit.toml --nebula dark)
+add_prep_failure_test(prep_stored_light_none_reads_output ${P}/bad.h5 "--scene .*lit.toml: no reflection/emission \\[\\[nebula\\]\\] has data = .*bad.h5; name the nebulae to light it with --nebula NAME"
+                      prep ${P}/cloud-f32le.raw ${RAW_DIMS} -o ${P}/bad.h5 --scene ${P}/lit.toml)
+add_prep_failure_test(prep_stored_light_nebula_without_scene ${P}/bad.h5 "--nebula names a nebula of a scene: give the scene with --scene FILE"
+                      prep ${P}/cloud-f32le.raw ${RAW_DIMS} -o ${P}/bad.h5 --nebula cloud)
+add_prep_failure_test(prep_stored_light_bad_scene ${P}/bad.h5 "^  .*cloud-f32le.raw:1:1: invalid TOML"
+                      prep ${P}/cloud-f32le.raw ${RAW_DIMS} -o ${P}/bad.h5 --scene ${P}/cloud-f32le.raw)
+add_prep_failure_test(gen_stored_light_unknown_nebula ${P}/bad.h5 "nebula gen: --nebula nope: "
+                      gen --resolution 16 -o ${P}/bad.h5 --scene ${P}/lit.toml --nebula nope)
 
 # nebula render --histogram: per-frame histogram CSV (thesis 3.4.3 post-processing keys in the
 # scene), and a path that cannot be written refused before rendering.

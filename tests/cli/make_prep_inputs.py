@@ -45,6 +45,43 @@ def main():
     bad[5] = -1.0
     write(directory, "cloud-negative.raw", ("<", "f"), bad)
     write(directory, "zeros.raw", ("<", "f"), [0.0] * len(values))
+    write_star_light_scene(directory)
+
+
+def write_star_light_scene(directory):
+    """lit.toml: the scene whose stars `nebula prep --scene` stores the light of in lit.h5 (two
+    stars, one outside the cube); "dark" (emission-absorption, no stars) is there to be refused,
+    "other" reads the file `nebula gen --scene` writes."""
+    with open(os.path.join(directory, "lit.toml"), "w") as f:
+        f.write("""format = 1
+[render]
+width = 32
+height = 32
+steps = 32
+[camera]
+position = [0.0, -30.0, 0.0]
+look_at = [0.0, 0.0, 0.0]
+[[nebula]]
+name = "cloud"
+data = "lit.h5"
+size_pc = 10.0
+[[nebula.star]]
+name = "inner"
+offset_pc = [1.0, 0.5, 0.0]
+[[nebula.star]]
+name = "outer"
+offset_pc = [8.0, -3.0, 1.0]
+temperature_k = 6000.0
+[[nebula]]
+name = "dark"
+data = "lit.h5"
+position = [20.0, 0.0, 0.0]
+optics_model = "emission_absorption"
+[[nebula]]
+name = "other"
+data = "gen-lit.h5"
+position = [-20.0, 0.0, 0.0]
+""")
 
 
 if __name__ == "__main__":
