@@ -237,7 +237,8 @@ void readStoredStars(hid_t file, NebulaFileInfo& info)
     info.starLightSource = readOptionalStringAttribute(group.get(), where, "source");
 }
 
-// The star columns of one level: exactly one per stored star, none without /illumination.
+// The star columns of one level: exactly one per stored star, none without /illumination (a
+// star_column_<k> for k >= S is a file that says two things, like an unlisted oiii).
 void checkStarColumnsPresent(hid_t group, const std::string& where, const NebulaFileInfo& info)
 {
     const int stars = int(info.storedStars.size());
@@ -245,10 +246,28 @@ void checkStarColumnsPresent(hid_t group, const std::string& where, const Nebula
         if (H5Lexists(group, starColumnName(s).c_str(), H5P_DEFAULT) <= 0)
             throw FileProblem(where + "/" + starColumnName(s) + ": missing dataset (/illumination lists " +
                               std::to_string(stars) + " star(s))");
-    if (H5Lexists(group, starColumnName(stars).c_str(), H5P_DEFAULT) > 0)
-        throw FileProblem(where + "/" + starColumnName(stars) + ": present, but " +
-                          (stars == 0 ? std::string("the file has no /illumination")
-                                      : "/illumination lists " + std::to_string(stars) + " star(s)"));
+    H5G_info_t groupInfo{};
+    if (H5Gget_info(group, &groupInfo) < 0) throw FileProblem(where + ": cannot list its datasets");
+    // A level holds 2 or 3 channels and at most 16 columns; thousands of links is a hostile file.
+    constexpr hsize_t kMaxLinks = 1024;
+    if (groupInfo.nlinks > kMaxLinks)
+        throw FileProblem(where + ": " + std::to_string(groupInfo.nlinks) + " entries, expected at most " +
+                          std::to_string(kMaxLinks));
+    const std::string prefix = "star_column_";
+    for (hsize_t i = 0; i < groupInfo.nlinks; ++i) {
+        char name[64] = {};
+        const ssize_t length = H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, name,
+                                                  sizeof name, H5P_DEFAULT);
+        if (length < 0 || size_t(length) >= sizeof name) continue;  // not a column name: too long
+        const std::string entry(name);
+        if (entry.compare(0, prefix.size(), prefix) != 0) continue;
+        bool listed = false;
+        for (int s = 0; s < stars && !listed; ++s) listed = entry == starColumnName(s);
+        if (!listed)
+            throw FileProblem(where + "/" + entry + ": present, but " +
+                              (stars == 0 ? std::string("the file has no /illumination")
+                                          : "/illumination lists " + std::to_string(stars) + " star(s)"));
+    }
 }
 
 // The optional /time_myr dataset: empty when absent; a wrong one is an error like any other.
@@ -313,6 +332,9 @@ NebulaFileReadResult read(const std::string& path, bool voxels, int step = 0,
                               std::to_string(info.timeSteps - 1) + ")");
         info.timesMyr = readTimes(file.get(), info.timeSteps);
         readStoredStars(file.get(), info);
+        if (info.formatVersion == 1 && !info.storedStars.empty())
+            throw FileProblem("/illumination: present, but format_version is 1 (stored star light "
+                              "came with version 2)");
         info.channels = readStringAttribute(file.get(), "/", "channels");
         if (info.formatVersion == 1 && info.channels != kChannelsWithoutOiii)
             throw FileProblem("/: channels '" + info.channels + "', expected '" +
@@ -582,20 +604,24 @@ void writeChannelStep(hid_t file, const std::string& name, int step, const GridF
         throw FileProblem("cannot write dataset " + name);
 }
 
-}  // namespace
+// The stars whose columns a step stores, checked: the same stars by the same method on every
+// level, each column the level's shape, nothing the reader would refuse.
+struct StoredStars {
+    std::vector<glm::dvec3> positions;
+    std::string method;
+};
 
-void NebulaFileWriter::writeTimeStep(int step, const NebulaVolume& volume)
+StoredStars storedStarsToWrite(const NebulaVolume& volume, const NebulaFileMetadata& metadata)
 {
-    State& s = *_state;
-    if (s.committed || s.file < 0) throw s.failure("writeTimeStep after commit");
-    if (step < 0 || step >= s.timeSteps)
-        throw s.failure("time step " + std::to_string(step) + " outside 0.." +
-                        std::to_string(s.timeSteps - 1));
-    if (volume.levels.empty()) throw s.failure("no levels to write");
-    // Stored star light: the same stars, by the same method, on every level.
     std::vector<glm::dvec3> starPositions;
     for (const StoredStarColumn& star : volume.finest().starColumns) starPositions.push_back(star.positionTex);
     const std::string starMethod = starPositions.empty() ? "" : volume.finest().starColumns.front().method;
+    for (const glm::dvec3& p : starPositions)
+        for (int a = 0; a < 3; ++a)
+            if (!std::isfinite(p[a]) || std::abs(p[a]) > kNebulaFileMaxStarCoordinate)
+                throw FileProblem("a stored star at coordinate " + std::to_string(p[a]) +
+                                "; expected finite and within +-" +
+                                std::to_string(int(kNebulaFileMaxStarCoordinate)) + " cube edges");
     for (const VolumeLevel& level : volume.levels) {
         bool same = level.starColumns.size() == starPositions.size();
         for (size_t i = 0; same && i < starPositions.size(); ++i) {
@@ -606,16 +632,48 @@ void NebulaFileWriter::writeTimeStep(int step, const NebulaVolume& volume)
                    star.column.nz() == n;
         }
         if (!same)
-            throw s.failure("level " + std::to_string(level.resolution()) +
+            throw FileProblem("level " + std::to_string(level.resolution()) +
                             ": star columns must be of the same stars and method on every level, "
                             "each the level's shape");
     }
+    for (const std::string& name : metadata.starNames)
+        if (name.find_first_of("\r\n") != std::string::npos)
+            throw FileProblem("star name '" + name + "': names are stored one per line, without line breaks");
+    // What the reader would refuse is not written: every column voxel finite and >= 0.
+    for (const VolumeLevel& level : volume.levels)
+        for (const StoredStarColumn& star : level.starColumns)
+            for (float v : star.column.values())
+                if (!std::isfinite(v) || v < 0.0f)
+                    throw FileProblem("level " + std::to_string(level.resolution()) +
+                                    ": a star column holds " + std::to_string(v) +
+                                    "; expected finite values >= 0");
     if (int(starPositions.size()) > kNebulaFileMaxStoredStars)
-        throw s.failure("star columns of " + std::to_string(starPositions.size()) +
+        throw FileProblem("star columns of " + std::to_string(starPositions.size()) +
                         " stars; at most " + std::to_string(kNebulaFileMaxStoredStars) + " are stored");
-    if (!s.metadata.starNames.empty() && s.metadata.starNames.size() != starPositions.size())
-        throw s.failure("star names: " + std::to_string(s.metadata.starNames.size()) +
+    if (!metadata.starNames.empty() && metadata.starNames.size() != starPositions.size())
+        throw FileProblem("star names: " + std::to_string(metadata.starNames.size()) +
                         " for " + std::to_string(starPositions.size()) + " stored star(s)");
+    return {starPositions, starMethod};
+}
+
+}  // namespace
+
+void NebulaFileWriter::writeTimeStep(int step, const NebulaVolume& volume)
+{
+    State& s = *_state;
+    if (s.committed || s.file < 0) throw s.failure("writeTimeStep after commit");
+    if (step < 0 || step >= s.timeSteps)
+        throw s.failure("time step " + std::to_string(step) + " outside 0.." +
+                        std::to_string(s.timeSteps - 1));
+    if (volume.levels.empty()) throw s.failure("no levels to write");
+    StoredStars stored;
+    try {
+        stored = storedStarsToWrite(volume, s.metadata);
+    } catch (const FileProblem& problem) {
+        throw s.failure(problem.what());
+    }
+    const std::vector<glm::dvec3>& starPositions = stored.positions;
+    const std::string& starMethod = stored.method;
     std::vector<int> resolutions;
     for (const VolumeLevel& level : volume.levels) {
         const int n = level.resolution();
