@@ -3,19 +3,23 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <stdexcept>
 
 #include "app/ExitCodes.h"
 #include "app/ScatteringTableCache.h"
+#include "app/StoredStarLight.h"
 #include "data/HiiRegionFile.h"
+#include "physics/illumination.h"
 
 namespace nebula {
 
 namespace {
 
-// Bump when the generator's output changes for the same parameters.
-constexpr int kHiiCacheVersion = 1;
+// Bump when the generator's output changes for the same parameters. 2: the stars' light stored.
+constexpr int kHiiCacheVersion = 2;
 
 // FNV-1a, 64 bits: a file name, not a security measure.
 std::string hashOf(const std::string& text)
@@ -40,10 +44,12 @@ bool usable(const std::string& path, size_t steps)
 
 }  // namespace
 
-std::string hiiRegionFile(const HiiRegionSettings& region, double sizePc, bool quiet)
+std::string hiiRegionFile(const NebulaSettings& nebula, bool quiet)
 {
+    const HiiRegionSettings& region = nebula.hiiRegion;
     HiiRegionParams params = region.params;
-    params.sizePc = sizePc;
+    params.sizePc = nebula.sizePc;
+    const StarsToStore stars = starsOf({&nebula}, "scene [nebula.hii_region]:");
     std::vector<double> times;
     try {
         checkHiiRegionParams(params);
@@ -51,8 +57,12 @@ std::string hiiRegionFile(const HiiRegionSettings& region, double sizePc, bool q
     } catch (const std::invalid_argument& e) {
         throw InputError(std::string("[nebula.hii_region]: ") + e.what());
     }
+    std::ostringstream lit;  // the stars, to the last bit, and the sweep that lights them
+    lit << std::setprecision(17);
+    for (const glm::dvec3& p : stars.positions) lit << " star=" << p.x << "," << p.y << "," << p.z;
+    if (!stars.empty()) lit << " sweep=" << opticalDepthSweepMethod();
     const std::string description = "hii v" + std::to_string(kHiiCacheVersion) + " " +
-        hiiRegionDescription(params, region.timeSteps, region.startMyr, region.timeSpanMyr);
+        hiiRegionDescription(params, region.timeSteps, region.startMyr, region.timeSpanMyr) + lit.str();
     const std::filesystem::path folder(ScatteringTableCache::cacheDirectory());
     const std::string path = (folder / ("hii-" + hashOf(description) + ".h5")).string();
     if (usable(path, times.size())) return path;
@@ -67,19 +77,23 @@ std::string hiiRegionFile(const HiiRegionSettings& region, double sizePc, bool q
     NebulaFileMetadata metadata;
     metadata.creator = std::string("nebula ") + NEBULA_VERSION;
     metadata.description = "scene [nebula.hii_region]: " + description;
-    writeHiiRegionFile(path, generator, times, metadata, [&](int step, const HiiStepReport&) {
-        if (!quiet)
-            std::cerr << "[hii] step " << step + 1 << "/" << times.size() << " ("
-                      << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
-                      << " s)\n";
-    });
+    describeStoredStars(metadata, stars);
+    writeHiiRegionFile(
+        path, generator, times, metadata,
+        [&](int step, const HiiStepReport&) {
+            if (!quiet)
+                std::cerr << "[hii] step " << step + 1 << "/" << times.size() << " ("
+                          << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
+                          << " s)\n";
+        },
+        [&](int, NebulaVolume& volume) { storeStarColumns(volume, stars); });
     return path;
 }
 
 Scene withHiiRegionFiles(Scene scene, bool quiet)
 {
     for (NebulaSettings& nebula : scene.nebulae)
-        if (nebula.hiiRegion.present) nebula.dataFile = hiiRegionFile(nebula.hiiRegion, nebula.sizePc, quiet);
+        if (nebula.hiiRegion.present) nebula.dataFile = hiiRegionFile(nebula, quiet);
     return scene;
 }
 

@@ -73,11 +73,23 @@ StarsToStore starsToStore(const std::string& scenePath, const std::vector<std::s
                              nebulaList(scene) + ")");
     }
 
+    StarsToStore stars =
+        starsOf(chosen, "scene " + fs::absolute(scenePath).lexically_normal().string() + ":");
+    if (int(stars.positions.size()) > kNebulaFileMaxStoredStars)
+        throw InputError("--scene " + scenePath + ": " + std::to_string(stars.positions.size()) +
+                         " distinct illuminating stars; a nebula file stores at most " +
+                         std::to_string(kNebulaFileMaxStoredStars) + " (name fewer nebulae with --nebula)");
+    return stars;
+}
+
+StarsToStore starsOf(const std::vector<const NebulaSettings*>& nebulae, const std::string& source)
+{
     StarsToStore stars;
-    std::ostringstream source;
-    source << "scene " << fs::absolute(scenePath).lexically_normal().string() << ":";
-    for (size_t i = 0; i < chosen.size(); ++i) {
-        const NebulaSettings& nebula = *chosen[i];
+    std::ostringstream described;
+    described << source;
+    for (size_t i = 0; i < nebulae.size(); ++i) {
+        const NebulaSettings& nebula = *nebulae[i];
+        if (nebula.opticsModel != OpticsModel::ReflectionEmission) continue;
         const std::vector<NebulaStarSettings> settings = effectiveIlluminatingStars(nebula);
         for (const NebulaStarSettings& star : settings) {
             const glm::dvec3 position = starPositionTex(nebula, star);
@@ -91,14 +103,10 @@ StarsToStore starsToStore(const std::string& scenePath, const std::vector<std::s
                 if (c == '\n' || c == '\r') c = ' ';
             stars.names.push_back(name);
         }
-        source << (i ? ", " : " ") << "nebula " << nebula.name << " (" << settings.size()
-               << (settings.size() == 1 ? " star)" : " stars)");
+        described << (i ? ", " : " ") << "nebula " << nebula.name << " (" << settings.size()
+                  << (settings.size() == 1 ? " star)" : " stars)");
     }
-    if (int(stars.positions.size()) > kNebulaFileMaxStoredStars)
-        throw InputError("--scene " + scenePath + ": " + std::to_string(stars.positions.size()) +
-                         " distinct illuminating stars; a nebula file stores at most " +
-                         std::to_string(kNebulaFileMaxStoredStars) + " (name fewer nebulae with --nebula)");
-    stars.source = source.str();
+    stars.source = described.str();
     return stars;
 }
 

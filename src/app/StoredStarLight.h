@@ -12,6 +12,7 @@
 
 #include "data/NebulaFile.h"
 #include "data/NebulaVolume.h"
+#include "scene/Scene.h"
 
 namespace nebula {
 
@@ -29,6 +30,10 @@ struct StarsToStore {
 // more stars than a file stores.
 StarsToStore starsToStore(const std::string& scenePath, const std::vector<std::string>& nebulaNames,
                           const std::string& outputPath);
+
+// The illuminating stars of `nebulae` (reflection/emission ones), each distinct position once,
+// with `source` ("scene FILE:") followed by the nebulae's names.
+StarsToStore starsOf(const std::vector<const NebulaSettings*>& nebulae, const std::string& source);
 
 // Sweeps every star's column through every level of `volume` (all cores) and attaches them.
 // progress(done, total, detail) is told before each sweep.
