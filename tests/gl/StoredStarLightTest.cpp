@@ -111,12 +111,22 @@ Pair renderPair(const std::string& name, const std::string& dust = "density_scal
     return pair;
 }
 
+// Writes the pair of `volume` and expects the stored file to draw exactly what the plain one does.
+void expectDrawnAsSwept(const std::string& name, const NebulaVolume& volume,
+                        const std::string& dust = "density_scale = 3.0\n",
+                        const std::string& extra = "", const glm::dvec3& starB = kStarB)
+{
+    writePair(name, volume);
+    const Pair pair = renderPair(name, dust, extra, starB);
+    EXPECT_EQ(maxDifference(pair.stored, pair.plain), 0.0) << name;
+}
+
+void zero(StoredStarColumn& c) { std::fill(c.column.values().begin(), c.column.values().end(), 0.0f); }
+
 TEST(StoredStarLight, DrawsWhatTheSweepDrawsToTheBit)
 {
     ASSERT_TRUE(haveGlContext());
-    writePair("stored-exact", cloud(64));
-    const Pair pair = renderPair("stored-exact");
-    EXPECT_EQ(maxDifference(pair.stored, pair.plain), 0.0);
+    expectDrawnAsSwept("stored-exact", cloud(64));
 }
 
 // The columns do not depend on the dust: another density scale, albedo and R_V still use them
@@ -124,9 +134,7 @@ TEST(StoredStarLight, DrawsWhatTheSweepDrawsToTheBit)
 TEST(StoredStarLight, ServesAnyDust)
 {
     ASSERT_TRUE(haveGlContext());
-    writePair("stored-dust", cloud(64));
-    const Pair pair = renderPair("stored-dust", "density_scale = 7.0\nalbedo = 0.35\nr_v = 5.0\n");
-    EXPECT_EQ(maxDifference(pair.stored, pair.plain), 0.0);
+    expectDrawnAsSwept("stored-dust", cloud(64), "density_scale = 7.0\nalbedo = 0.35\nr_v = 5.0\n");
 }
 
 // Proof that the columns are read: a file whose columns are zero (no dust between the stars
@@ -136,7 +144,7 @@ TEST(StoredStarLight, IsReallyReadAndAnotherMethodsIsSweptAgain)
 {
     ASSERT_TRUE(haveGlContext());
     const NebulaVolume volume = cloud(64);
-    writePair("stored-zero", volume, [](StoredStarColumn& c) { std::fill(c.column.values().begin(), c.column.values().end(), 0.0f); });
+    writePair("stored-zero", volume, zero);
     const Pair zero = renderPair("stored-zero");
     double storedSum = 0.0, plainSum = 0.0;
     for (size_t i = 0; i < zero.plain.rgba.size(); ++i)
@@ -144,7 +152,7 @@ TEST(StoredStarLight, IsReallyReadAndAnotherMethodsIsSweptAgain)
     EXPECT_GT(storedSum, 1.05 * plainSum) << "the stored (unattenuated) light was not used";
 
     writePair("stored-other", volume, [](StoredStarColumn& c) {
-        std::fill(c.column.values().begin(), c.column.values().end(), 0.0f);
+        zero(c);
         c.method = "another sweep";
     });
     const Pair other = renderPair("stored-other");
@@ -158,13 +166,11 @@ TEST(StoredStarLight, AMovedStarIsSweptAndTheOtherStillRead)
     writePair("stored-moved", cloud(64), [](StoredStarColumn& c) {
         // Star A's columns are made wrong on purpose: if the moved B made the renderer sweep
         // both, the image would equal the plain one; with A read, it must not.
-        if (c.positionTex == glm::dvec3(0.5)) std::fill(c.column.values().begin(), c.column.values().end(), 0.0f);
+        if (c.positionTex == glm::dvec3(0.5)) zero(c);
     });
     const Pair moved = renderPair("stored-moved", "density_scale = 3.0\n", "", {-2.0, 1.0, 2.5});
     EXPECT_GT(maxDifference(moved.stored, moved.plain), 0.0) << "star A's column was not read";
-    writePair("stored-moved-exact", cloud(64));
-    const Pair exact = renderPair("stored-moved-exact", "density_scale = 3.0\n", "", {-2.0, 1.0, 2.5});
-    EXPECT_EQ(maxDifference(exact.stored, exact.plain), 0.0);
+    expectDrawnAsSwept("stored-moved-exact", cloud(64), "density_scale = 3.0\n", "", {-2.0, 1.0, 2.5});
 }
 
 // Multiple scattering sweeps the stars through coarse levels: the file's own 32^3 and 16^3
@@ -172,9 +178,7 @@ TEST(StoredStarLight, AMovedStarIsSweptAndTheOtherStillRead)
 TEST(StoredStarLight, MultipleScatteringDrawsWhatTheSweepDraws)
 {
     ASSERT_TRUE(haveGlContext());
-    writePair("stored-ms", cloud(64));
-    const Pair pair = renderPair("stored-ms", "density_scale = 3.0\nmultiple_scattering = true\n");
-    EXPECT_EQ(maxDifference(pair.stored, pair.plain), 0.0);
+    expectDrawnAsSwept("stored-ms", cloud(64), "density_scale = 3.0\nmultiple_scattering = true\n");
 }
 
 // Under [lod]: the impostor level at set-up, then the finest loaded for the near frame
@@ -182,12 +186,10 @@ TEST(StoredStarLight, MultipleScatteringDrawsWhatTheSweepDraws)
 TEST(StoredStarLight, LodImpostorAndFullResolutionDrawWhatTheSweepDraws)
 {
     ASSERT_TRUE(haveGlContext());
-    writePair("stored-lod", cloud(64));
     const std::string lod = "[lod]\nimpostor_below_px = 24.0\nfade_px = 8.0\nimpostor_level = 32\n";
     // Near (the scene's camera: ~40 px across, drawn in full from the finest level, loaded
     // before the offline frame draws it); far (~4 px), the impostor made from the 32^3 level.
-    const Pair near = renderPair("stored-lod", "density_scale = 3.0\n", lod);
-    EXPECT_EQ(maxDifference(near.stored, near.plain), 0.0);
+    expectDrawnAsSwept("stored-lod", cloud(64), "density_scale = 3.0\n", lod);
     Scene far = sceneFromText(sceneText("stored-lod-stored.h5", "density_scale = 3.0\n", lod));
     Scene farPlain = sceneFromText(sceneText("stored-lod-plain.h5", "density_scale = 3.0\n", lod));
     for (Scene* s : {&far, &farPlain}) s->camera.position = glm::dvec3(40.0, -300.0, 50.0);
