@@ -121,7 +121,7 @@ void expectDrawnAsSwept(const std::string& name, const NebulaVolume& volume,
     EXPECT_EQ(maxDifference(pair.stored, pair.plain), 0.0) << name;
 }
 
-void zero(StoredStarColumn& c) { std::fill(c.column.values().begin(), c.column.values().end(), 0.0f); }
+void zeroColumn(StoredStarColumn& c) { std::fill(c.column.values().begin(), c.column.values().end(), 0.0f); }
 
 TEST(StoredStarLight, DrawsWhatTheSweepDrawsToTheBit)
 {
@@ -144,7 +144,7 @@ TEST(StoredStarLight, IsReallyReadAndAnotherMethodsIsSweptAgain)
 {
     ASSERT_TRUE(haveGlContext());
     const NebulaVolume volume = cloud(64);
-    writePair("stored-zero", volume, zero);
+    writePair("stored-zero", volume, zeroColumn);
     const Pair zero = renderPair("stored-zero");
     double storedSum = 0.0, plainSum = 0.0;
     for (size_t i = 0; i < zero.plain.rgba.size(); ++i)
@@ -152,7 +152,7 @@ TEST(StoredStarLight, IsReallyReadAndAnotherMethodsIsSweptAgain)
     EXPECT_GT(storedSum, 1.05 * plainSum) << "the stored (unattenuated) light was not used";
 
     writePair("stored-other", volume, [](StoredStarColumn& c) {
-        zero(c);
+        zeroColumn(c);
         c.method = "another sweep";
     });
     const Pair other = renderPair("stored-other");
@@ -166,7 +166,7 @@ TEST(StoredStarLight, AMovedStarIsSweptAndTheOtherStillRead)
     writePair("stored-moved", cloud(64), [](StoredStarColumn& c) {
         // Star A's columns are made wrong on purpose: if the moved B made the renderer sweep
         // both, the image would equal the plain one; with A read, it must not.
-        if (c.positionTex == glm::dvec3(0.5)) zero(c);
+        if (c.positionTex == glm::dvec3(0.5)) zeroColumn(c);
     });
     const Pair moved = renderPair("stored-moved", "density_scale = 3.0\n", "", {-2.0, 1.0, 2.5});
     EXPECT_GT(maxDifference(moved.stored, moved.plain), 0.0) << "star A's column was not read";
