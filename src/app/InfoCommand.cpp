@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <sstream>
 
@@ -30,10 +31,14 @@ struct InfoOptions {
 std::string storedStarLightSummary(const Scene& scene)
 {
     std::ostringstream out;
+    std::map<std::string, NebulaFileReadResult> headers;  // each file read once (catalog_lod: 44 share one)
     for (const NebulaSettings& nebula : scene.nebulae) {
         if (nebula.opticsModel != OpticsModel::ReflectionEmission || nebula.dataFile.empty()) continue;
         if (out.tellp() == 0) out << "star light stored in nebula files:\n";
-        const NebulaFileReadResult read = readNebulaFileInfo(resolveScenePath(scene, nebula.dataFile));
+        const std::string path = resolveScenePath(scene, nebula.dataFile);
+        auto known = headers.find(path);
+        if (known == headers.end()) known = headers.emplace(path, readNebulaFileInfo(path)).first;
+        const NebulaFileReadResult& read = known->second;
         out << "  " << nebula.name << ": ";
         if (!read.ok()) {
             out << "cannot tell (" << read.error << ")\n";

@@ -13,7 +13,8 @@ bool storedStarServes(const glm::dvec3& storedPosition, const std::string& store
 {
     constexpr double kSamePosition = 1e-9;  // cube edges
     const glm::dvec3 d = glm::abs(storedPosition - positionTex);
-    return std::max({d.x, d.y, d.z}) <= kSamePosition && storedMethod == opticalDepthSweepMethod();
+    static const std::string thisBuilds = opticalDepthSweepMethod();  // the renderer's options
+    return std::max({d.x, d.y, d.z}) <= kSamePosition && storedMethod == thisBuilds;
 }
 
 const StoredStarColumn* storedColumnFor(const VolumeLevel& level, const glm::dvec3& positionTex)
@@ -24,13 +25,6 @@ const StoredStarColumn* storedColumnFor(const VolumeLevel& level, const glm::dve
             stored.column.nz() == level.density.nz())
             return &stored;
     return nullptr;
-}
-
-int storedColumnCount(const VolumeLevel& level, const std::vector<IlluminatingStar>& stars)
-{
-    int count = 0;
-    for (const IlluminatingStar& star : stars) count += storedColumnFor(level, star.positionTex) ? 1 : 0;
-    return count;
 }
 
 std::vector<StarTransmittanceField> sweepStars(const VolumeLevel& level,

@@ -31,9 +31,6 @@ const StoredStarColumn* storedColumnFor(const VolumeLevel& level, const glm::dve
 bool storedStarServes(const glm::dvec3& storedPosition, const std::string& storedMethod,
                       const glm::dvec3& positionTex);
 
-// How many of `stars` have a stored column in `level` (what nebula info reports).
-int storedColumnCount(const VolumeLevel& level, const std::vector<IlluminatingStar>& stars);
-
 // The table of each band (R, V, B) from `source`; bands with the same g share one.
 BandTables fetchBandTables(const ReflectionEmissionOptics& optics,
                            const ScatteringTableSource& source, const std::string& file);
