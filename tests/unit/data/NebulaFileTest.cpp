@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
+#include "NebulaFileDamage.h"
 #include "data/NebulaFile.h"
 #include "data/NebulaGenerator.h"
 
@@ -17,6 +18,7 @@ namespace nebula {
 namespace {
 
 namespace fs = std::filesystem;
+using test::expectRejected;
 
 std::string out(const std::string& name) { return std::string(NEBULA_TEST_OUTPUT_DIR) + "/" + name; }
 
@@ -60,20 +62,7 @@ std::string damagedFile(const std::string& name, Damage damage)
 {
     const std::string path = out(name);
     writeNebulaFile(path, smallNebula(), "test", "to be damaged");
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-    hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-    damage(file);
-    H5Fclose(file);
-    return path;
-}
-
-void expectRejected(const std::string& path, const std::string& fragment)
-{
-    const NebulaFileReadResult read = readNebulaFile(path);
-    ASSERT_FALSE(read.ok()) << path;
-    EXPECT_NE(read.error.find(path), std::string::npos) << read.error;  // names the file
-    EXPECT_NE(read.error.find(fragment), std::string::npos) << read.error;
-    EXPECT_TRUE(read.volume.levels.empty());
+    return test::damageInPlace(path, damage);
 }
 
 TEST(NebulaFile, RejectsMissingFileAndNonHdf5)
@@ -101,13 +90,7 @@ TEST(NebulaFile, RejectsWrongFormatAndVersion)
 {
     expectRejected(damagedFile("format.h5", [](hid_t f) { H5Adelete(f, "format"); }),
                    "missing attribute 'format'");
-    expectRejected(damagedFile("version.h5",
-                               [](hid_t f) {
-                                   long long v = 7;
-                                   hid_t a = H5Aopen(f, "format_version", H5P_DEFAULT);
-                                   H5Awrite(a, H5T_NATIVE_LLONG, &v);
-                                   H5Aclose(a);
-                               }),
+    expectRejected(damagedFile("version.h5", [](hid_t f) { test::setFormatVersion(f, 7); }),
                    "format_version 7 is not supported");
 }
 
