@@ -40,8 +40,7 @@ struct GenOptions {
     double timeSpanMyr = 0.5;
     double startMyr = 0.0;
     std::vector<std::string> staticOnlyGiven, hiiOnlyGiven;
-    std::string scene;                 // --scene: store the light of its stars
-    std::vector<std::string> nebulae;  // --nebula: whose stars (default: those reading --out)
+    StarLightOptions light;  // --scene, --nebula
 };
 
 // Sweeps the stored star light of `stars` through `volume`, one progress line per sweep.
@@ -144,11 +143,7 @@ int runGen(const GenOptions& options)
     try {
         const std::filesystem::path out(options.out);
         ensureWritableDirectory(out.has_parent_path() ? out.parent_path().string() : ".");
-        if (!options.nebulae.empty() && options.scene.empty())
-            throw InputError("--nebula names a nebula of a scene: give the scene with --scene FILE");
-        const StarsToStore stars = options.scene.empty()
-                                       ? StarsToStore{}
-                                       : starsToStore(options.scene, options.nebulae, options.out);
+        const StarsToStore stars = starsToStore(options.light, options.out);
         if (options.timeStepsGiven || !options.hiiOnlyGiven.empty()) {
             if (!options.timeStepsGiven)
                 throw InputError(options.hiiOnlyGiven.front() +
@@ -201,9 +196,7 @@ void addGenCommand(CLI::App& app, int& exitCode)
     cmd->add_option("--seed", p.seed, "Random seed")->capture_default_str();
     cmd->add_option("--resolution", p.resolution, "Finest level, power of two 16..512")->capture_default_str();
     cmd->add_option("--emission-strength", p.emissionStrength, "Scale of the ionised-gas channel")->capture_default_str();
-    const std::string light = "Stored star light (the renderer then loads it instead of sweeping it)";
-    cmd->add_option("--scene", options->scene, "Scene file whose nebulae will read OUT: the light of their illuminating stars is swept through every level (and step) and stored")->group(light);
-    cmd->add_option("--nebula", options->nebulae, "With --scene: a nebula (name or catalog id) whose stars to store, repeatable (default: every reflection/emission nebula whose data is OUT)")->group(light);
+    addStarLightOptions(*cmd, options->light, "every level (and step)");
     cmd->add_flag("--quiet,-q", options->quiet, "No progress output");
 
     const std::string st = "Static generator (without --time-steps)";

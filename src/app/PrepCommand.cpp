@@ -34,8 +34,7 @@ struct PrepOptions {
     std::string dataset, emissionDataset, timeStep = "0";
     std::string normalize = "percentile", negative = "error", star = "0.5,0.5,0.5";
     bool noAntiAlias = false, noOiii = false, quiet = false;
-    std::string scene;                 // --scene: store the light of its stars
-    std::vector<std::string> nebulae;  // --nebula: whose stars (default: those reading --out)
+    StarLightOptions light;  // --scene, --nebula
     PrepParams params;
 };
 
@@ -191,11 +190,7 @@ int runPrep(PrepOptions options)
         ensureWritableDirectory(out.has_parent_path() ? out.parent_path().string() : ".");
 
         const auto start = std::chrono::steady_clock::now();
-        if (!options.nebulae.empty() && options.scene.empty())
-            throw InputError("--nebula names a nebula of a scene: give the scene with --scene FILE");
-        const StarsToStore stars = options.scene.empty()
-                                       ? StarsToStore{}
-                                       : starsToStore(options.scene, options.nebulae, options.out);
+        const StarsToStore stars = starsToStore(options.light, options.out);
         const InputReader reader(options);
         int first = 0, count = reader.timeSteps;
         if (options.timeStep != "all") {
@@ -316,9 +311,7 @@ void addPrepCommand(CLI::App& app, int& exitCode)
     cmd->add_option("--ionized-radius", p.ionizedRadius, "Derived emission only within this distance of the star, fraction of the cube edge (0: everywhere)")->capture_default_str();
     cmd->add_option("--oiii-radius", p.oiiiRadius, "[OIII] zone: oiii = emission x exp(-(r/R)^2), R a fraction of the cube edge")->capture_default_str();
     cmd->add_flag("--no-oiii", options->noOiii, "Write no oiii channel");
-    const std::string light = "Stored star light (the renderer then loads it instead of sweeping it)";
-    cmd->add_option("--scene", options->scene, "Scene file whose nebulae will read OUT: the light of their illuminating stars is swept through every level and stored")->group(light);
-    cmd->add_option("--nebula", options->nebulae, "With --scene: a nebula (name or catalog id) whose stars to store, repeatable (default: every reflection/emission nebula whose data is OUT)")->group(light);
+    addStarLightOptions(*cmd, options->light, "every level");
     cmd->add_flag("--quiet,-q", options->quiet, "No progress output");
     cmd->callback([options, &exitCode] { exitCode = runPrep(*options); });
 }

@@ -39,6 +39,26 @@ bool named(const NebulaSettings& nebula, const std::string& name)
 
 }  // namespace
 
+void addStarLightOptions(CLI::App& command, StarLightOptions& options, const std::string& sweptThrough)
+{
+    const std::string group = "Stored star light (the renderer then loads it instead of sweeping it)";
+    command.add_option("--scene", options.scene,
+                       "Scene file whose nebulae will read OUT: the light of their illuminating stars is swept through " +
+                           sweptThrough + " and stored")
+        ->group(group);
+    command.add_option("--nebula", options.nebulae,
+                       "With --scene: a nebula (name or catalog id) whose stars to store, repeatable (default: every "
+                       "reflection/emission nebula whose data is OUT)")
+        ->group(group);
+}
+
+StarsToStore starsToStore(const StarLightOptions& options, const std::string& outputPath)
+{
+    if (!options.nebulae.empty() && options.scene.empty())
+        throw InputError("--nebula names a nebula of a scene: give the scene with --scene FILE");
+    return options.scene.empty() ? StarsToStore{} : starsToStore(options.scene, options.nebulae, outputPath);
+}
+
 StarsToStore starsToStore(const std::string& scenePath, const std::vector<std::string>& nebulaNames,
                           const std::string& outputPath)
 {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
 #include <glm/vec3.hpp>
 
 #include "data/NebulaFile.h"
@@ -22,6 +23,20 @@ struct StarsToStore {
     std::string source;                 // "scene /abs/path.toml: nebula M42 (1 star), ..."
     bool empty() const { return positions.empty(); }
 };
+
+// The --scene and --nebula options that prep and gen share.
+struct StarLightOptions {
+    std::string scene;                 // store the light of this scene's stars; "" = none
+    std::vector<std::string> nebulae;  // whose stars (default: those reading the output)
+};
+
+// Adds them to `command` in their own help group; `sweptThrough` says what is swept ("every
+// level", "every level (and step)").
+void addStarLightOptions(CLI::App& command, StarLightOptions& options, const std::string& sweptThrough);
+
+// The stars they name for `outputPath` (none without --scene). Throws InputError for --nebula
+// without --scene, and for what the overload below refuses.
+StarsToStore starsToStore(const StarLightOptions& options, const std::string& outputPath);
 
 // The stars of the reflection/emission nebulae of `scenePath` named by `nebulaNames` (a
 // nebula's name or catalogue id), or, with no names, of those whose `data` is `outputPath`.
