@@ -3,8 +3,9 @@
 // 2005): star light scattered by dust through the Monte-Carlo band table, H-alpha and [OIII]
 // emission, extinction per band toward the eye. Same ray set-up, segment rule, jitter,
 // empty-space skip and output as nebula_raycast.frag.glsl (dual-source blending
-// dst = src0 + src1 * dst). With multiple scattering on, the up-sampled difference images of the
-// coarser levels (nebula_ms_difference.frag.glsl) are added to the radiance.
+// dst = src0 + src1 * dst). With multiple scattering on (NEBULA_DIFFUSE_LIGHT), every sample
+// adds the light scattered two or more times from the transport solve's textures
+// (common/reflection_source.glsl, physics/diffuse_light.h).
 #include "common/ray_box.glsl"
 #include "common/jitter.glsl"
 #include "common/compositing.glsl"
@@ -16,14 +17,6 @@ uniform sampler3D u_starDepths;      // tau of stars 1..3 (with two or more)
 uniform float u_cell;                 // voxel size of this level, cube edges
 uniform float u_rMinPc;               // inverse-square clamp: half a voxel, pc
 uniform vec3 u_bandGain;              // 2^band_exposure
-uniform int u_multipleScatteringLevels;  // 0: off; else difference images 1 .. this
-uniform sampler2D u_multipleScattering1;  // level 1's, at 1/2 of the render size
-uniform sampler2D u_multipleScattering2;  // level 2's, at 1/4
-uniform sampler2D u_multipleScattering3;  // ...
-uniform sampler2D u_multipleScattering4;
-uniform sampler2D u_multipleScattering5;
-uniform sampler2D u_multipleScattering6;
-uniform vec2 u_viewportSize;
 
 uniform vec3 u_cameraTex;
 uniform float u_stepLength;
@@ -61,14 +54,6 @@ void main()
         if (all(lessThan(transmittance, vec3(kEarlyTerminationTransmittance)))) break;
     }
     radiance *= u_bandGain;
-    // Bilinear up-sampling of each difference image to this pixel (thesis 3.4.2).
-    vec2 screen = gl_FragCoord.xy / u_viewportSize;
-    if (u_multipleScatteringLevels > 0) radiance += texture(u_multipleScattering1, screen).rgb;
-    if (u_multipleScatteringLevels > 1) radiance += texture(u_multipleScattering2, screen).rgb;
-    if (u_multipleScatteringLevels > 2) radiance += texture(u_multipleScattering3, screen).rgb;
-    if (u_multipleScatteringLevels > 3) radiance += texture(u_multipleScattering4, screen).rgb;
-    if (u_multipleScatteringLevels > 4) radiance += texture(u_multipleScattering5, screen).rgb;
-    if (u_multipleScatteringLevels > 5) radiance += texture(u_multipleScattering6, screen).rgb;
     float meanTransmittance = dot(transmittance, vec3(1.0 / 3.0));
     o_radiance = vec4(radiance, 1.0 - meanTransmittance);
     o_transmittance = vec4(transmittance, meanTransmittance);

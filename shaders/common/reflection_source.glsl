@@ -30,6 +30,29 @@ uniform vec3 u_starLuminosity[4];   // their luminosity per band, L_sun
 
 const float kPi = 3.14159265358979;
 
+#ifdef NEBULA_DIFFUSE_LIGHT
+// Multiple scattering (physics/diffuse_light.h diffuseInScattering): on the solve's coarse grid
+// over the same unit cube, the scattered light's fluence per band with k2 = <P_2> along its
+// flow, and the mean flow f; the source toward the eye is
+//   sigma_s phi [p_HG(mu; g |f|) + 5 / (4 pi) g^2 (k2 - |f|^2) P_2(mu)], mu = toEye . f^.
+uniform sampler3D u_diffuseFluence;  // phi_R, phi_V, phi_B, k2
+uniform sampler3D u_diffuseFlow;     // f
+uniform vec3 u_phaseG;               // HG g per band
+
+vec3 diffuseInScattering(vec3 p, vec3 toEye, vec3 sigmaSct)
+{
+    vec4 lobe = texture(u_diffuseFluence, p);
+    vec3 flow = texture(u_diffuseFlow, p).rgb;
+    float a = min(length(flow), 1.0);
+    float mu = a > 0.0 ? clamp(dot(flow, toEye) / length(flow), -1.0, 1.0) : 0.0;
+    vec3 g = u_phaseG * a;
+    vec3 d = max(1.0 + g * g - 2.0 * g * mu, vec3(1e-12));
+    vec3 phase = (0.25 / kPi) * (1.0 - g * g) / (d * sqrt(d)) +
+                 (1.25 / kPi) * u_phaseG * u_phaseG * (lobe.a - a * a) * (1.5 * mu * mu - 0.5);
+    return sigmaSct * max(lobe.rgb, vec3(0.0)) * max(phase, vec3(0.0));
+}
+#endif
+
 // Mirror of ScatteringTable::tauTexCoord: row centres at (i + 0.5) / n, clamped to the ends.
 // The spacing is a branch on a uniform that llvmpipe would evaluate both ways, so the log form
 // (every table the renderer makes) is written branch-free and the linear one only when asked.
@@ -73,6 +96,9 @@ void reflectionSample(sampler3D volume, sampler3D starDepths, float cell, float 
     // Dust-free gas scatters nothing: skip the star terms (most of a generated cube).
     if (rho <= 0.0) return;
     float tauRow = tauTexCoord(u_densityScale * rho * cell);
+#ifdef NEBULA_DIFFUSE_LIGHT
+    source += diffuseInScattering(p, toEye, sigmaSct);
+#endif
 #if NEBULA_STAR_COUNT > 0
     source += scatteredStarLight(s.a, u_starTex[0], u_starLuminosity[0], p, toEye, tauRow,
                                  sigmaSct, rMinPc);

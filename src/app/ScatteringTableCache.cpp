@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <iostream>
 
+#include <unistd.h>
+
 #include "app/ExitCodes.h"
 #include "app/ScatteringTableFile.h"
 
@@ -59,7 +61,6 @@ ScatteringTableParams ScatteringTableCache::defaultParams(double albedo, double 
 std::shared_ptr<const ScatteringTable> ScatteringTableCache::table(double albedo, double g,
                                                                    const std::string& file)
 {
-    std::lock_guard<std::mutex> lock(_mutex);
     if (!file.empty()) {
         auto table = std::make_shared<ScatteringTable>(readScatteringTableExr(file));
         if (!sameParameter(table->params.albedo, albedo) || !sameParameter(table->params.g, g))
@@ -69,9 +70,31 @@ std::shared_ptr<const ScatteringTable> ScatteringTableCache::table(double albedo
                              std::to_string(albedo) + ", g " + std::to_string(g));
         return table;
     }
-    auto& slot = _tables[{albedo, g}];
-    if (slot) return slot;
+    std::promise<Table> promise;
+    std::shared_future<Table> future;
+    bool mine = false;
+    {
+        std::lock_guard<std::mutex> lock(_mutex);
+        auto [slot, inserted] = _tables.try_emplace({albedo, g});
+        if (inserted) {
+            slot->second = promise.get_future().share();
+            mine = true;
+        }
+        future = slot->second;
+    }
+    if (!mine) return future.get();
+    try {
+        promise.set_value(loadOrBuild(albedo, g));
+    } catch (...) {
+        promise.set_exception(std::current_exception());
+        std::lock_guard<std::mutex> lock(_mutex);
+        _tables.erase({albedo, g});  // a later call tries again
+    }
+    return future.get();
+}
 
+ScatteringTableCache::Table ScatteringTableCache::loadOrBuild(double albedo, double g) const
+{
     const ScatteringTableParams wanted = defaultParams(albedo, g);
     const std::filesystem::path path =
         std::filesystem::path(cacheDirectory()) / cacheFileName(albedo, g);
@@ -79,7 +102,8 @@ std::shared_ptr<const ScatteringTable> ScatteringTableCache::table(double albedo
     if (std::filesystem::is_regular_file(path, ec)) {
         try {
             auto cached = std::make_shared<ScatteringTable>(readScatteringTableExr(path.string()));
-            if (matches(*cached, wanted)) return slot = cached;
+            if (matches(*cached, wanted)) return cached;
+            if (!_quiet) std::cerr << "[table] recomputing " << path.string() << ": made with other parameters\n";
         } catch (const std::exception& e) {
             if (!_quiet) std::cerr << "[table] recomputing: " << e.what() << "\n";
         }
@@ -93,18 +117,30 @@ std::shared_ptr<const ScatteringTable> ScatteringTableCache::table(double albedo
         std::cerr << "[table] done in "
                   << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
                   << " s\n";
+    // Handed out as every later run will read it (the file's float axis and tallies), so that
+    // the first render and the next are the same image: read back from the cache, or, where the
+    // cache cannot be written, from a temporary file.
     try {
         std::filesystem::create_directories(path.parent_path());
         writeScatteringTableExr(path.string(), *built);
-        // The file holds the axis in float and no per-order tallies: use what every later run
-        // will read, so that the first render and the next are the same image.
-        return slot = std::make_shared<ScatteringTable>(readScatteringTableExr(path.string()));
+        return std::make_shared<ScatteringTable>(readScatteringTableExr(path.string()));
     } catch (const std::exception& e) {
         if (!_quiet)
             std::cerr << "[table] warning: could not cache it (" << e.what()
                       << "); it will be computed again next time\n";
     }
-    return slot = built;
+    const std::filesystem::path temporary =
+        std::filesystem::temp_directory_path(ec) /
+        ("nebula-table-" + std::to_string(::getpid()) + "-" + cacheFileName(albedo, g));
+    Table result = built;
+    try {
+        writeScatteringTableExr(temporary.string(), *built);
+        result = std::make_shared<ScatteringTable>(readScatteringTableExr(temporary.string()));
+    } catch (const std::exception& e) {
+        if (!_quiet) std::cerr << "[table] warning: " << e.what() << "\n";
+    }
+    std::filesystem::remove(temporary, ec);
+    return result;
 }
 
 }  // namespace nebula

@@ -9,6 +9,7 @@
 // that cannot be read or does not match is recomputed and replaced; a cache folder that cannot
 // be written only costs the recomputation next time (a warning says so).
 
+#include <future>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -25,7 +26,8 @@ public:
     explicit ScatteringTableCache(bool quiet = false);
 
     // Throws InputError naming `file` when it cannot be read or was made for another albedo
-    // or g.
+    // or g. Any thread: a table being computed for one (albedo, g) makes only the callers that
+    // want that table wait, not those asking for another.
     std::shared_ptr<const ScatteringTable> table(double albedo, double g, const std::string& file);
 
     static std::string cacheDirectory();
@@ -33,9 +35,12 @@ public:
     static ScatteringTableParams defaultParams(double albedo, double g);
 
 private:
+    using Table = std::shared_ptr<const ScatteringTable>;
+    Table loadOrBuild(double albedo, double g) const;
+
     bool _quiet;
-    std::mutex _mutex;
-    std::map<std::pair<double, double>, std::shared_ptr<const ScatteringTable>> _tables;
+    std::mutex _mutex;  // guards _tables only; never held while a table is read or built
+    std::map<std::pair<double, double>, std::shared_future<Table>> _tables;
 };
 
 }  // namespace nebula

@@ -10,6 +10,9 @@
 #include <ImfOutputFile.h>
 #include <ImfStringAttribute.h>
 
+#include <cmath>
+#include <stdexcept>
+
 #include "app/ExitCodes.h"
 #include "app/ImageWriter.h"
 
@@ -38,10 +41,18 @@ const T& requireAttribute(const Imf::Header& header, const char* name, const std
 void writeScatteringTableExr(const std::string& path, const ScatteringTable& table)
 {
     const ScatteringTableParams& p = table.params;
+    const size_t rows = size_t(p.tauBins), entries = rows * size_t(p.thetaBins);
+    if (table.P.size() != entries || table.standardError.size() != entries ||
+        table.firstOrderP.size() != entries || table.escapedByOrder.size() != rows * kTrackedOrders ||
+        table.unscattered.size() != rows || table.scattered.size() != rows ||
+        table.absorbed.size() != rows)
+        throw std::invalid_argument("writeScatteringTableExr: " + path +
+                                    ": the table lacks P1 or its per-row tallies (made by hand?)");
     writeAtomically(path, [&](const std::string& tmp) {
         Imf::Header header(p.thetaBins, p.tauBins);
         header.channels().insert("P", Imf::Channel(Imf::FLOAT));
         header.channels().insert("P_error", Imf::Channel(Imf::FLOAT));
+        header.channels().insert("P1", Imf::Channel(Imf::FLOAT));
         header.insert("nebula_table_version", Imf::IntAttribute(kScatteringTableFileVersion));
         header.insert("definition", Imf::StringAttribute(kDefinition));
         header.insert("g", Imf::DoubleAttribute(p.g));
@@ -54,10 +65,16 @@ void writeScatteringTableExr(const std::string& path, const ScatteringTable& tab
         header.insert("photons_per_tau", Imf::DoubleAttribute(double(table.photonsPerRow)));
         header.insert("seed", Imf::DoubleAttribute(double(p.seed)));
         header.insert("max_order", Imf::IntAttribute(p.maxOrder));
+        auto floats = [](const std::vector<double>& v) { return Imf::FloatVectorAttribute(std::vector<float>(v.begin(), v.end())); };
+        header.insert("escaped_by_order", floats(table.escapedByOrder));
+        header.insert("unscattered", floats(table.unscattered));
+        header.insert("scattered", floats(table.scattered));
+        header.insert("absorbed", floats(table.absorbed));
         Imf::FrameBuffer frame;
         const size_t xStride = sizeof(float), yStride = xStride * p.thetaBins;
         frame.insert("P", Imf::Slice(Imf::FLOAT, (char*)table.P.data(), xStride, yStride));
         frame.insert("P_error", Imf::Slice(Imf::FLOAT, (char*)table.standardError.data(), xStride, yStride));
+        frame.insert("P1", Imf::Slice(Imf::FLOAT, (char*)table.firstOrderP.data(), xStride, yStride));
         try {
             Imf::OutputFile file(tmp.c_str(), header);
             file.setFrameBuffer(frame);
@@ -73,9 +90,13 @@ ScatteringTable readScatteringTableExr(const std::string& path)
     try {
         Imf::InputFile file(path.c_str());
         const Imf::Header& header = file.header();
-        if (requireAttribute<Imf::IntAttribute>(header, "nebula_table_version", path).value() !=
-            kScatteringTableFileVersion)
-            throw InputError(path + ": unsupported nebula_table_version");
+        const int version = requireAttribute<Imf::IntAttribute>(header, "nebula_table_version", path).value();
+        if (version != kScatteringTableFileVersion)
+            throw InputError(path + ": nebula_table_version " + std::to_string(version) + ", expected " +
+                             std::to_string(kScatteringTableFileVersion) +
+                             (version == 1 ? " (version 1 tables lack the per-order escape fractions the "
+                                             "renderer needs: make it again with nebula table)"
+                                           : ""));
         ScatteringTable table;
         ScatteringTableParams& p = table.params;
         const Imath::Box2i window = header.dataWindow();
@@ -101,17 +122,45 @@ ScatteringTable readScatteringTableExr(const std::string& path)
         p.maxOrder = requireAttribute<Imf::IntAttribute>(header, "max_order", path).value();
         table.photonsPerRow = uint64_t(requireAttribute<Imf::DoubleAttribute>(header, "photons_per_tau", path).value());
         p.photonsPerTau = table.photonsPerRow;
-        if (!header.channels().findChannel("P") || !header.channels().findChannel("P_error"))
-            throw InputError(path + ": channels P and P_error are required");
+        if (!header.channels().findChannel("P") || !header.channels().findChannel("P_error") ||
+            !header.channels().findChannel("P1"))
+            throw InputError(path + ": channels P, P_error and P1 are required");
+        // Per-row tallies: their length is checked against the rows, every value finite.
+        auto tally = [&](const char* name, size_t perRow) {
+            const std::vector<float>& v = requireAttribute<Imf::FloatVectorAttribute>(header, name, path).value();
+            if (v.size() != size_t(p.tauBins) * perRow)
+                throw InputError(path + ": '" + name + "' holds " + std::to_string(v.size()) +
+                                 " values, expected " + std::to_string(size_t(p.tauBins) * perRow));
+            for (float x : v)
+                if (!std::isfinite(x) || x < 0.0f || x > 1.0f)
+                    throw InputError(path + ": '" + name + "' holds " + std::to_string(x) +
+                                     ", expected fractions in [0, 1]");
+            return std::vector<double>(v.begin(), v.end());
+        };
+        table.escapedByOrder = tally("escaped_by_order", kTrackedOrders);
+        table.unscattered = tally("unscattered", 1);
+        table.scattered = tally("scattered", 1);
+        table.absorbed = tally("absorbed", 1);
         table.P.assign(size_t(p.tauBins) * p.thetaBins, 0.0f);
         table.standardError.assign(table.P.size(), 0.0f);
+        table.firstOrderP.assign(table.P.size(), 0.0f);
         Imf::FrameBuffer frame;
         const size_t xStride = sizeof(float), yStride = xStride * p.thetaBins;
         const size_t origin = window.min.x * xStride + window.min.y * yStride;
         frame.insert("P", Imf::Slice(Imf::FLOAT, (char*)table.P.data() - origin, xStride, yStride));
         frame.insert("P_error", Imf::Slice(Imf::FLOAT, (char*)table.standardError.data() - origin, xStride, yStride));
+        frame.insert("P1", Imf::Slice(Imf::FLOAT, (char*)table.firstOrderP.data() - origin, xStride, yStride));
         file.setFrameBuffer(frame);
         file.readPixels(window.min.y, window.max.y);
+        for (size_t i = 0; i < table.P.size(); ++i)
+            if (!std::isfinite(table.P[i]) || table.P[i] < 0.0f || !std::isfinite(table.firstOrderP[i]) ||
+                table.firstOrderP[i] < 0.0f || table.firstOrderP[i] > table.P[i] * 1.0001f + 1e-30f)
+                throw InputError(path + ": P or P1 at row " + std::to_string(i / p.thetaBins) + ", column " +
+                                 std::to_string(i % p.thetaBins) + " is negative, not finite, or P1 > P");
+        for (int i = 0; i < p.tauBins; ++i)
+            if (!(table.escaped(i, 1) > 0.0) && table.tau[i] > 0.0)
+                throw InputError(path + ": row " + std::to_string(i) +
+                                 " has no first-order escape fraction (escaped_by_order)");
         return table;
     } catch (const InputError&) {
         throw;

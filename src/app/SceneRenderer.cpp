@@ -3,7 +3,7 @@
 #include "app/ExitCodes.h"
 #include "app/HiiRegionCache.h"
 #include "render/ImpostorManager.h"
-#include "render/MultipleScatteringPasses.h"
+#include "render/MultipleScattering.h"
 #include "scene/CameraPath.h"
 
 namespace nebula {
@@ -37,8 +37,7 @@ SceneRenderer::SceneRenderer(const Scene& scene, ScatteringTableSource tables)
 {
     _renderer = std::make_unique<OffscreenRenderer>(scene.render.width, scene.render.height,
                                                     scene.render.resolutionScale, _shaders);
-    attachMultipleScattering(_built, _scene, _renderer->renderWidth(), _renderer->renderHeight(),
-                             preferredVolumeTextureFormat(), _shaders);
+    attachMultipleScattering(_built, _scene);
     _playback = std::make_unique<ScenePlayback>(_built, _scene, preferredVolumeTextureFormat());
     // [lod]: small nebulae as impostors (ImpostorManager.h); before the graph is handed over.
     _impostors = attachImpostors(_built, _scene, preferredVolumeTextureFormat(), _shaders);

@@ -21,14 +21,14 @@ double bandColumnTheta(int column, int columns)
 }
 
 BandScatteringTable makeBandScatteringTable(const ScatteringTable& table,
-                                            const glm::dvec3& relativeExtinction)
+                                            const glm::dvec3& relativeExtinction, bool firstOrder)
 {
     const ScatteringTable* perBand[3] = {&table, &table, &table};
-    return makeBandScatteringTable(perBand, relativeExtinction);
+    return makeBandScatteringTable(perBand, relativeExtinction, firstOrder);
 }
 
 BandScatteringTable makeBandScatteringTable(const ScatteringTable* tablePerBand[3],
-                                            const glm::dvec3& relativeExtinction)
+                                            const glm::dvec3& relativeExtinction, bool firstOrder)
 {
     const ScatteringTable& table = *tablePerBand[0];
     for (int b = 1; b < 3; ++b) {
@@ -44,6 +44,7 @@ BandScatteringTable makeBandScatteringTable(const ScatteringTable* tablePerBand[
     band.thetaBins = table.thetaBins() * kBandColumnsPerTableColumn;
     band.relativeExtinction = relativeExtinction;
     band.albedo = table.params.albedo;
+    band.firstOrder = firstOrder;
     const int n = band.tauBins, m = table.thetaBins(), columns = band.thetaBins;
     band.values.resize(size_t(n) * columns * 3);
     for (int b = 0; b < 3; ++b) {
@@ -54,13 +55,15 @@ BandScatteringTable makeBandScatteringTable(const ScatteringTable* tablePerBand[
         // S_1 = tau. A row with S_1 = 0 (tau = 0 on a linear axis) takes the nearest row's Q:
         // Q is continuous in tau and its tau -> 0 limit is the phase function.
         const bool hasOrders = t.escapedByOrder.size() >= size_t(n) * kTrackedOrders;
+        const bool useFirst = firstOrder && t.firstOrderP.size() == t.P.size();
         std::vector<double> qRows(size_t(n) * m, 0.0);
         std::vector<bool> defined(n, false);
         for (int i = 0; i < n; ++i) {
             const double s1 = hasOrders ? t.escapedByOrder[size_t(i) * kTrackedOrders] : t.tau[i];
             if (!(s1 > 0.0)) continue;
             defined[i] = true;
-            for (int j = 0; j < m; ++j) qRows[size_t(i) * m + j] = double(t.at(i, j)) / s1;
+            for (int j = 0; j < m; ++j)
+                qRows[size_t(i) * m + j] = double(useFirst ? t.firstOrderAt(i, j) : t.at(i, j)) / s1;
         }
         for (int i = 0; i < n; ++i) {
             if (defined[i]) continue;

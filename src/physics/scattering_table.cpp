@@ -35,6 +35,7 @@ glm::dvec3 deflect(const glm::dvec3& d, double mu, double phi) {
 
 struct ChunkResult {
     std::vector<double> sum, sumSq;  // per theta bin: escaped weight, and its square per photon
+    std::vector<double> sumFirst;    // per theta bin: escaped weight after one scattering
     double orders[kTrackedOrders] = {};
     double absorbed = 0.0;
 };
@@ -45,6 +46,7 @@ void traceChunk(const ScatteringTableParams& p, double tauOpt, uint64_t photons,
                 ChunkResult& out) {
     out.sum.assign(p.thetaBins, 0.0);
     out.sumSq.assign(p.thetaBins, 0.0);
+    out.sumFirst.assign(p.thetaBins, 0.0);
     const double a = std::clamp(p.albedo, kMinAlbedo, 1.0);
     const double sigma = 0.5 * tauOpt;
     const double pInteract = -std::expm1(-tauOpt);  // probability of any interaction
@@ -79,6 +81,7 @@ void traceChunk(const ScatteringTableParams& p, double tauOpt, uint64_t photons,
                 const int j = std::min(p.thetaBins - 1, int(theta / kPi * p.thetaBins));
                 out.sum[j] += w;
                 out.sumSq[j] += w * w;
+                if (order == 1) out.sumFirst[j] += w;
                 out.orders[std::min(order, kTrackedOrders) - 1] += w;
                 break;
             }
@@ -201,16 +204,19 @@ ScatteringTable buildScatteringTable(const ScatteringTableParams& params) {
     table.absorbed.assign(rows, 0.0);
     table.escapedByOrder.assign(size_t(rows) * kTrackedOrders, 0.0);
     const double nPhotons = double(table.photonsPerRow);
-    std::vector<double> sum(cols), sumSq(cols);
+    table.firstOrderP.assign(size_t(rows) * cols, 0.0f);
+    std::vector<double> sum(cols), sumSq(cols), sumFirst(cols);
     for (int i = 0; i < rows; ++i) {
         std::fill(sum.begin(), sum.end(), 0.0);
         std::fill(sumSq.begin(), sumSq.end(), 0.0);
+        std::fill(sumFirst.begin(), sumFirst.end(), 0.0);
         for (uint64_t c = 0; c < chunks; ++c) {
             const ChunkResult& r = results[uint64_t(i) * chunks + c];
             if (r.sum.empty()) continue;  // tau = 0: nothing interacts
             for (int j = 0; j < cols; ++j) {
                 sum[j] += r.sum[j];
                 sumSq[j] += r.sumSq[j];
+                sumFirst[j] += r.sumFirst[j];
             }
             for (int k = 0; k < kTrackedOrders; ++k)
                 table.escapedByOrder[size_t(i) * kTrackedOrders + k] += r.orders[k] / nPhotons;
@@ -221,6 +227,7 @@ ScatteringTable buildScatteringTable(const ScatteringTableParams& params) {
             const double variance = std::max(0.0, sumSq[j] / nPhotons - mean * mean);
             const double omega = table.solidAngle(j);
             table.P[size_t(i) * cols + j] = float(mean / omega);
+            table.firstOrderP[size_t(i) * cols + j] = float(sumFirst[j] / nPhotons / omega);
             table.standardError[size_t(i) * cols + j] =
                 float(std::sqrt(variance / nPhotons) / omega);
             table.scattered[i] += mean;

@@ -85,6 +85,9 @@ struct ScatteringTable {
     std::vector<double> tau;           // tau_sct of each row
     std::vector<float> P;              // tauBins x thetaBins, P[i * thetaBins + j], sr^-1
     std::vector<float> standardError;  // 1-sigma Monte-Carlo error of each P entry, sr^-1
+    // The part of P scattered exactly once (P_1 <= P), sr^-1: the direct light's phase function
+    // of the cell, which multiple scattering (diffuse_light.h) adds the other orders to.
+    std::vector<float> firstOrderP;
     // Per row, as fractions of the incident power:
     std::vector<double> unscattered;     // exp(-tau_sct / a), analytic
     std::vector<double> scattered;       // left after >= 1 scattering = sum_j P_ij dOmega_j
@@ -94,6 +97,13 @@ struct ScatteringTable {
     int tauBins() const { return params.tauBins; }
     int thetaBins() const { return params.thetaBins; }
     float at(int i, int j) const { return P[size_t(i) * params.thetaBins + j]; }
+    float firstOrderAt(int i, int j) const { return firstOrderP[size_t(i) * params.thetaBins + j]; }
+    // The fraction of the incident power leaving after exactly `order` scatterings (1 ..
+    // kTrackedOrders; the last holds all higher orders).
+    double escaped(int row, int order) const
+    {
+        return escapedByOrder[size_t(row) * kTrackedOrders + (order - 1)];
+    }
     double thetaEdge(int j) const;   // radians, j = 0 .. thetaBins
     double solidAngle(int j) const;  // of column j, sr
     // Texture coordinates (row / column k centred at (k + 0.5) / count), clamped to the centres

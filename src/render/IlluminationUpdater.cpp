@@ -5,7 +5,7 @@
 #include "render/FullResolutionResidency.h"
 #include "render/ImpostorManager.h"
 #include "render/LevelTexels.h"
-#include "render/MultipleScatteringPasses.h"
+#include "render/MultipleScattering.h"
 #include "render/ReflectionMedium.h"
 #include "render/StarField.h"
 
@@ -75,9 +75,8 @@ bool IlluminationUpdater::request(const ReflectionEmissionOptics& optics,
         _current = next;
         applyReflectionUniforms(*_drawable->getOrCreateStateSet(), optics, *_node.tables[0],
                                 _sizePc, stars);
-        if (_node.multipleScattering)
-            _node.multipleScattering->setMedium(optics, *_node.tables[0],
-                                                bandTableOf(_node.tables, optics.R_V), _sizePc, stars);
+        // The solve is per star at unit luminosity: its fields recombined, no new solve.
+        if (_node.multipleScattering) _node.multipleScattering->setLuminosities(stars);
         if (_deferred) {
             if (ReflectionNebulaDrawable* impostor = impostorDrawable())
                 applyReflectionUniforms(*impostor->getOrCreateStateSet(), optics, *_node.tables[0],
@@ -97,7 +96,10 @@ void IlluminationUpdater::start(const Request& request)
 {
     _runningRequest = request;
     auto volume = _node.volume;  // kept alive by the task, as the passes' levels
-    auto passes = _node.multipleScattering;
+    std::shared_ptr<const VolumeLevel> diffuseSource;
+    if (_node.multipleScattering)
+        diffuseSource = std::make_shared<const VolumeLevel>(_node.multipleScattering->source());
+    const double sizePc = _sizePc;
     auto tables = _tables;
     const bool deferred = _deferred.has_value();
     const int coarseResolution = _node.coarseResolution;
@@ -111,9 +113,11 @@ void IlluminationUpdater::start(const Request& request)
         } else {
             result.transmittance = sweepStars(volume->finest(), request.stars, request.optics);
         }
-        if (passes) result.multipleScattering = passes->sweep(request.optics, request.stars);
+        if (diffuseSource)
+            result.multipleScattering =
+                solveNebulaDiffuseLight(*diffuseSource, request.optics, request.stars, sizePc);
         result.tables = fetchBandTables(request.optics, tables, "");
-        result.bandTable = bandTableOf(result.tables, request.optics.R_V);
+        result.bandTable = bandTableOf(result.tables, request.optics);
         return result;
     });
 }
@@ -163,11 +167,8 @@ void IlluminationUpdater::apply(const Request& request, Result result)
     }
     _drawable->setMedium(request.optics, *_node.tables[0], result.bandTable, _sizePc,
                          request.stars);
-    if (_node.multipleScattering) {
-        _node.multipleScattering->setIllumination(result.multipleScattering, _format);
-        _node.multipleScattering->setMedium(request.optics, *_node.tables[0], result.bandTable,
-                                            _sizePc, request.stars);
-    }
+    if (_node.multipleScattering)
+        _node.multipleScattering->setFields(std::move(result.multipleScattering), request.stars);
     _current = request;
 }
 

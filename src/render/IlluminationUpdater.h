@@ -6,12 +6,13 @@
 // (a star's luminosity or temperature, emission colours and strengths, band exposure) apply at
 // once. One request in flight at a time; a newer request made meanwhile replaces the queued one.
 //
-// With multiple scattering the same happens to every level its passes draw (MultipleScatteringLevels);
+// With multiple scattering the transport solve is made again in the same task
+// (MultipleScattering; a luminosity or temperature change only recombines its fields, at once);
 // with [lod] to its impostor level (impostor re-made) and its finest level wherever it is
 // resident (setDeferredLight).
 //
 // Cost: one O(N^3) sweep per star on every core (128^3, one star: ~0.2-0.5 s on 2 cores, see
-// `nebula bench --time-illumination`; the multiple-scattering levels add at most 1/7 of that)
+// `nebula bench --time-illumination`; multiple scattering adds its solve, ~1-2 s a star at 32^3)
 // plus the upload of the new volume textures.
 
 #include <future>
@@ -20,6 +21,7 @@
 #include <vector>
 
 #include "physics/reflection_optics.h"
+#include "render/MultipleScattering.h"
 #include "render/ReflectionNebulaDrawable.h"
 #include "render/SceneGraphBuilder.h"
 #include "render/TimeStepPrefetcher.h"
@@ -67,7 +69,7 @@ public:
 private:
     struct Result {
         std::vector<StarTransmittanceField> transmittance;
-        std::vector<std::vector<StarTransmittanceField>> multipleScattering;  // per level
+        DiffuseLightFields multipleScattering;  // the transport solve's, with multiple scattering
         BandTables tables;
         BandScatteringTable bandTable;  // made in the background too
         // Deferred full resolution: the impostor level and the finest, packed for their textures.

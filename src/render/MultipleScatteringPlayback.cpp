@@ -10,18 +10,15 @@
 
 namespace nebula {
 
-MultipleScatteringPlayback::MultipleScatteringPlayback(
-    std::shared_ptr<MultipleScatteringLevels> levels, std::string path,
-    const NebulaSettings& settings, VolumeTextureFormat format)
-    : _levels(std::move(levels)),
+MultipleScatteringPlayback::MultipleScatteringPlayback(std::shared_ptr<MultipleScattering> solve,
+                                                       std::string path,
+                                                       const NebulaSettings& settings)
+    : _solve(std::move(solve)),
       _path(std::move(path)),
       _optics(reflectionOptics(settings)),
       _stars(illuminatingStars(settings)),
-      _format(format)
+      _sizePc(settings.sizePc)
 {
-    const NebulaFileReadResult info = readNebulaFileInfo(_path);
-    if (!info.ok()) throw std::runtime_error(info.error);
-    _fileResolutions = info.info.resolutions;
 }
 
 MultipleScatteringPlayback::~MultipleScatteringPlayback()
@@ -34,26 +31,17 @@ MultipleScatteringPlayback::Prepared MultipleScatteringPlayback::prepare(int ste
 {
     Prepared prepared;
     prepared.step = step;
-    for (int k = 1; k <= _levels->levels(); ++k) {
-        const int resolution = _levels->level(k).resolution();
-        if (std::find(_fileResolutions.begin(), _fileResolutions.end(), resolution) !=
-            _fileResolutions.end()) {
-            NebulaFileReadResult read = readNebulaFileLevel(_path, step, resolution);
-            if (!read.ok()) throw std::runtime_error(read.error);
-            prepared.levels.push_back(std::move(read.volume.levels.front()));
-        } else {
-            // Below the file's coarsest level: halved on, as the passes' own levels were.
-            std::vector<VolumeLevel> finer{prepared.levels.back()};
-            prepared.levels.push_back(passLevels(finer, 1).front());
-        }
-    }
-    prepared.light = sweepLevels(prepared.levels, _optics, _stars, sweepThreads);
+    // The file holds every level of the pyramid, so the step's source level is read as it is.
+    NebulaFileReadResult read = readNebulaFileLevel(_path, step, _solve->source().resolution());
+    if (!read.ok()) throw std::runtime_error(read.error);
+    prepared.source = std::move(read.volume.levels.front());
+    prepared.fields = solveNebulaDiffuseLight(prepared.source, _optics, _stars, _sizePc, sweepThreads);
     return prepared;
 }
 
 void MultipleScatteringPlayback::apply(Prepared prepared)
 {
-    _levels->setLevels(std::move(prepared.levels), prepared.light, _format);
+    _solve->setSource(std::move(prepared.source), std::move(prepared.fields), _stars);
     _step = prepared.step;
 }
 

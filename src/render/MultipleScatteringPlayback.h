@@ -1,10 +1,10 @@
 #pragma once
-// The multiple-scattering passes (MultipleScatteringPasses.h) of a time-evolving nebula follow
-// its time: they draw the levels of the step nearest the time shown, read from the nebula file
-// (its own coarse levels, halved on below 16^3) and swept on a background thread at nice 19,
-// swapped in when ready; offline frames (exact) wait for them. The passes draw one step, not a
-// blend of two: their term is a smooth, low-resolution addition to the light, and blending it
-// would double the passes' fetches; on a step the image is exactly that step's.
+// Multiple scattering (MultipleScattering.h) of a time-evolving nebula follows its time: the
+// transport solve of the step nearest the time shown, its source level read from the nebula
+// file and solved on a background thread at nice 19, swapped in when ready; offline frames
+// (exact) wait for it. One step, not a blend of two: the term is a smooth, low-resolution
+// addition to the light, and blending it would double its fetches; on a step the image is
+// exactly that step's.
 
 #include <future>
 #include <memory>
@@ -12,16 +12,16 @@
 #include <vector>
 
 #include "data/TimeSteps.h"
-#include "render/MultipleScatteringPasses.h"
+#include "render/MultipleScattering.h"
 #include "scene/Scene.h"
 
 namespace nebula {
 
 class MultipleScatteringPlayback {
 public:
-    // levels: the nebula's passes, made from step 0; path: its nebula file.
-    MultipleScatteringPlayback(std::shared_ptr<MultipleScatteringLevels> levels, std::string path,
-                               const NebulaSettings& settings, VolumeTextureFormat format);
+    // solve: the nebula's, made from step 0; path: its nebula file.
+    MultipleScatteringPlayback(std::shared_ptr<MultipleScattering> solve, std::string path,
+                               const NebulaSettings& settings);
     ~MultipleScatteringPlayback();
     MultipleScatteringPlayback(const MultipleScatteringPlayback&) = delete;
     MultipleScatteringPlayback& operator=(const MultipleScatteringPlayback&) = delete;
@@ -31,24 +31,23 @@ public:
     // a background preparation is started or taken in, never waited for.
     void follow(const TimeBracket& shown, bool exact);
 
-    int step() const { return _step; }    // the step the passes draw
+    int step() const { return _step; }    // the step whose solve is drawn
     std::string error() const { return _error; }  // a step that could not be read while streaming
 
 private:
     struct Prepared {
         int step = -1;
-        std::vector<VolumeLevel> levels;
-        std::vector<std::vector<StarTransmittanceField>> light;
+        VolumeLevel source;
+        DiffuseLightFields fields;
     };
     Prepared prepare(int step, int sweepThreads) const;
     void apply(Prepared prepared);
 
-    std::shared_ptr<MultipleScatteringLevels> _levels;
+    std::shared_ptr<MultipleScattering> _solve;
     std::string _path;
     ReflectionEmissionOptics _optics;
     std::vector<IlluminatingStar> _stars;
-    std::vector<int> _fileResolutions;  // finest first
-    VolumeTextureFormat _format;
+    double _sizePc;
     int _step = 0;
     std::future<Prepared> _running;
     std::string _error;

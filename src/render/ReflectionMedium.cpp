@@ -62,10 +62,10 @@ BandTables fetchBandTables(const ReflectionEmissionOptics& optics,
     return tables;
 }
 
-BandScatteringTable bandTableOf(const BandTables& tables, double R_V)
+BandScatteringTable bandTableOf(const BandTables& tables, const ReflectionEmissionOptics& optics)
 {
     const ScatteringTable* perBand[3] = {tables[0].get(), tables[1].get(), tables[2].get()};
-    return makeBandScatteringTable(perBand, relativeExtinctionRgb(R_V));
+    return makeBandScatteringTable(perBand, relativeExtinctionRgb(optics.R_V), optics.multipleScattering);
 }
 
 }  // namespace nebula

@@ -36,6 +36,6 @@ BandTables fetchBandTables(const ReflectionEmissionOptics& optics,
                            const ScatteringTableSource& source, const std::string& file);
 
 // The band table of `tables` for the extinction law of R_V.
-BandScatteringTable bandTableOf(const BandTables& tables, double R_V);
+BandScatteringTable bandTableOf(const BandTables& tables, const ReflectionEmissionOptics& optics);
 
 }  // namespace nebula

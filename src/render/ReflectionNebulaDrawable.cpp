@@ -13,16 +13,19 @@
 namespace nebula {
 
 osg::ref_ptr<osg::Program> reflectionProgram(const ShaderLibrary& shaders, const std::string& name,
-                                             int starCount, TauSpacing tauSpacing, bool timeBlend)
+                                             int starCount, TauSpacing tauSpacing, bool timeBlend,
+                                             bool diffuseLight)
 {
     if (starCount < 0 || starCount > kMaxIlluminatingStars)
         throw std::invalid_argument("a nebula has at most 4 illuminating stars");
     const bool linear = tauSpacing == TauSpacing::Linear;
     return shaders.program(name + "_" + std::to_string(starCount) + "_stars" +
-                               (linear ? "_linear_tau" : "") + (timeBlend ? "_time_blend" : ""),
+                               (linear ? "_linear_tau" : "") + (timeBlend ? "_time_blend" : "") +
+                               (diffuseLight ? "_diffuse_light" : ""),
                            "nebula_raycast.vert.glsl", name + ".frag.glsl",
                            "#define NEBULA_STAR_COUNT " + std::to_string(starCount) + "\n" +
                                (linear ? "#define NEBULA_LINEAR_TAU_ROWS 1\n" : "") +
+                               (diffuseLight ? "#define NEBULA_DIFFUSE_LIGHT 1\n" : "") +
                                timeBlendDefine(timeBlend));
 }
 
@@ -122,6 +125,7 @@ void applyReflectionUniforms(osg::StateSet& state, const ReflectionEmissionOptic
     setFloat("u_tauSpan", logSpacing ? std::log(p.tauMax / p.tauMin) : p.tauMax - p.tauMin);
     setFloat("u_densityScale", optics.densityScale);
     setVec3("u_relativeExtinction", relativeExtinctionRgb(optics.R_V));
+    setVec3("u_phaseG", optics.g);  // the multiple-scattering lobe's (diffuse_light.h)
     setFloat("u_inverseAlbedo", 1.0 / std::max(optics.albedo, kMinAlbedo));
     setVec3("u_haEmission", optics.haStrength * optics.haColor);
     setVec3("u_o3Emission", optics.o3Strength * optics.o3Color);
@@ -151,7 +155,9 @@ ReflectionNebulaDrawable::ReflectionNebulaDrawable(
                      timeBlend),
       _resolution(level.resolution()),
       _starCount(transmittance.size()),
-      _tauSpacing(tauSpacing)
+      _tauSpacing(tauSpacing),
+      _shaders(&shaders),
+      _timeBlend(timeBlend)
 {
     bindStarDepths(*getOrCreateStateSet(), transmittance, format);
     initState(timeBlend);
@@ -165,7 +171,9 @@ ReflectionNebulaDrawable::ReflectionNebulaDrawable(const TimeStepTextures& textu
                      false),
       _resolution(resolution),
       _starCount(starCount),
-      _tauSpacing(tauSpacing)
+      _tauSpacing(tauSpacing),
+      _shaders(&shaders),
+      _timeBlend(false)
 {
     if ((starCount >= 2) != bool(textures.starDepths))
         throw std::invalid_argument("ReflectionNebulaDrawable: star depths are for two or more stars");
@@ -178,10 +186,8 @@ ReflectionNebulaDrawable::ReflectionNebulaDrawable(const TimeStepTextures& textu
 void ReflectionNebulaDrawable::initState(bool timeBlend)
 {
     osg::StateSet* state = getOrCreateStateSet();
-    for (int k = 0; k < kMaxMultipleScatteringLevels; ++k)
-        state->addUniform(new osg::Uniform(("u_multipleScattering" + std::to_string(k + 1)).c_str(),
-                                           int(kUnitMultipleScattering + k)));
-    state->getOrCreateUniform("u_multipleScatteringLevels", osg::Uniform::INT)->set(0);
+    state->addUniform(new osg::Uniform("u_diffuseFluence", int(kUnitDiffuseFluence)));
+    state->addUniform(new osg::Uniform("u_diffuseFlow", int(kUnitDiffuseFlow)));
     setResolutionUniforms();
     if (timeBlend) {
         state->addUniform(new osg::Uniform("u_starDepthsNext", int(kUnitStarDepthsNext)));
@@ -249,20 +255,21 @@ void ReflectionNebulaDrawable::setIllumination(
     bindStarDepths(*getOrCreateStateSet(), transmittance, format);
 }
 
-void ReflectionNebulaDrawable::setMultipleScatteringImages(
-    const std::vector<osg::ref_ptr<osg::Texture2D>>& images, int viewportWidth, int viewportHeight)
+void ReflectionNebulaDrawable::setDiffuseLight(osg::Texture3D* fluence, osg::Texture3D* flow)
 {
-    if (images.size() > size_t(kMaxMultipleScatteringLevels))
-        throw std::invalid_argument("too many multiple-scattering levels");
+    const bool on = fluence && flow;
     osg::StateSet* state = getOrCreateStateSet();
-    state->getOrCreateUniform("u_multipleScatteringLevels", osg::Uniform::INT)->set(int(images.size()));
-    state->getOrCreateUniform("u_viewportSize", osg::Uniform::FLOAT_VEC2)
-        ->set(osg::Vec2(float(viewportWidth), float(viewportHeight)));
-    for (int k = 0; k < kMaxMultipleScatteringLevels; ++k) {
-        if (k < int(images.size()))
-            state->setTextureAttributeAndModes(kUnitMultipleScattering + k, images[k].get());
-        else
-            state->removeTextureAttribute(kUnitMultipleScattering + k, osg::StateAttribute::TEXTURE);
+    if (on != _diffuseLight)
+        state->setAttributeAndModes(reflectionProgram(*_shaders, "nebula_reflection", int(_starCount),
+                                                      _tauSpacing, _timeBlend, on)
+                                        .get());
+    _diffuseLight = on;
+    if (on) {
+        state->setTextureAttributeAndModes(kUnitDiffuseFluence, fluence);
+        state->setTextureAttributeAndModes(kUnitDiffuseFlow, flow);
+    } else {
+        state->removeTextureAttribute(kUnitDiffuseFluence, osg::StateAttribute::TEXTURE);
+        state->removeTextureAttribute(kUnitDiffuseFlow, osg::StateAttribute::TEXTURE);
     }
 }
 

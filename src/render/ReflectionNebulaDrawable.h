@@ -22,10 +22,9 @@ enum ReflectionTextureUnit : int {
     kUnitStarDepths = 1,      // tau of stars 1..3
     kUnitStarDepthsNext = 3,  // the same for the later of two time steps (time blend)
     kUnitBandTable = 5,
-    kUnitMultipleScattering = 6,  // .. + 5: the difference images of levels 1 .. 6
+    kUnitDiffuseFluence = 6,  // multiple scattering (MultipleScattering.h): fluence per band
+    kUnitDiffuseFlow = 7,     // and the mean direction of the scattered light's flow
 };
-
-constexpr int kMaxMultipleScatteringLevels = 6;
 
 // The [OIII] channel of a level: its own where the data have one, else the emission channel
 // (reflection_optics.h: e_O3 = e where the data hold a single ionised-gas channel).
@@ -36,9 +35,11 @@ const GridF& oiiiChannel(const VolumeLevel& level);
 // The table's tau spacing is compiled in too (NEBULA_LINEAR_TAU_ROWS); the renderer's own tables
 // are log-spaced.
 // timeBlend: compiled to blend two time steps (NEBULA_TIME_BLEND, common/time_blend.glsl).
+// diffuseLight: compiled to add multiple scattering from the solve's textures
+// (NEBULA_DIFFUSE_LIGHT), two more fetches a sample.
 osg::ref_ptr<osg::Program> reflectionProgram(const ShaderLibrary& shaders, const std::string& name,
                                              int starCount, TauSpacing tauSpacing = TauSpacing::Log,
-                                             bool timeBlend = false);
+                                             bool timeBlend = false, bool diffuseLight = false);
 
 // RGBA: rho, e_Ha, e_O3 and tau of the first star (0 without stars), all at the level's
 // resolution; and RGB: tau of stars 1, 2, 3 (0 where there are fewer). The *Channels functions
@@ -87,15 +88,14 @@ public:
                    const BandScatteringTable& bandTable, double sizePc,
                    const std::vector<IlluminatingStar>& stars);
 
-    // Adds the difference images (screen-space, up-sampled to the viewport of viewportWidth x
-    // viewportHeight) to the radiance: the multiple-scattering term (MultipleScatteringPasses).
-    // An empty list turns it off.
     // Also the star depths and the uniforms that follow the resolution (the cell the table's
     // tau is looked up for, the star's minimum distance).
     void setResidentTextures(const TimeStepTextures& textures, int resolution) override;
 
-    void setMultipleScatteringImages(const std::vector<osg::ref_ptr<osg::Texture2D>>& images,
-                                     int viewportWidth, int viewportHeight);
+    // Multiple scattering: the solve's fluence and flow textures (MultipleScattering.h) added
+    // at every sample; null turns it off. Switches to the program compiled for it.
+    void setDiffuseLight(osg::Texture3D* fluence, osg::Texture3D* flow);
+    bool drawsDiffuseLight() const { return _diffuseLight; }
 
     // Swaps in new star light for the same level and the same number of stars (what
     // IlluminationUpdater computed in the background); setMedium then sets the new medium.
@@ -114,6 +114,9 @@ private:
     size_t _starCount;
     TauSpacing _tauSpacing;
     double _sizePc = 1.0;  // setMedium's
+    const ShaderLibrary* _shaders;  // outlives the drawable (SceneRenderer owns both)
+    bool _timeBlend;
+    bool _diffuseLight = false;
 };
 
 }  // namespace nebula

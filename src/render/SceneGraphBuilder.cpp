@@ -13,6 +13,7 @@
 #include "data/TimeSteps.h"
 #include "physics/extinction.h"
 #include "render/LevelTexels.h"
+#include "render/MultipleScattering.h"
 #include "render/ReflectionMedium.h"
 #include "render/ReflectionNebulaDrawable.h"
 #include "scene/NebulaOptics.h"
@@ -107,8 +108,9 @@ void setMediumOf(ReflectionNebulaDrawable& drawable, const NebulaNode& node,
                  const NebulaSettings& settings)
 {
     const ReflectionEmissionOptics optics = reflectionOptics(settings);
-    drawable.setMedium(optics, *node.tables[0], bandTableOf(node.tables, optics.R_V),
+    drawable.setMedium(optics, *node.tables[0], bandTableOf(node.tables, optics),
                        settings.sizePc, illuminatingStars(settings));
+    if (node.multipleScattering) node.multipleScattering->attach(drawable);
 }
 
 bool defersFullResolution(const Scene& scene)

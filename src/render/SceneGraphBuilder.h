@@ -24,7 +24,7 @@
 
 namespace nebula {
 
-class MultipleScatteringLevels;
+class MultipleScattering;
 class ReflectionNebulaDrawable;
 class ShaderLibrary;
 
@@ -52,8 +52,9 @@ struct NebulaNode {
     // holds the finest level from the start.
     TimeStepTextures coarse;
     int coarseResolution = 0;
-    // With multiple_scattering: its passes (attachMultipleScattering); null otherwise.
-    std::shared_ptr<MultipleScatteringLevels> multipleScattering;
+    // With multiple_scattering: its transport solve (attachMultipleScattering), bound to every
+    // reflection drawable of the nebula by setMediumOf; null otherwise.
+    std::shared_ptr<MultipleScattering> multipleScattering;
     bool defersFullResolution() const { return coarse.volume.valid(); }
 };
 

@@ -72,7 +72,7 @@ ScenePlayback::ScenePlayback(BuiltScene& built, const Scene& scene, VolumeTextur
         _multipleScattering.push_back(
             node.multipleScattering
                 ? std::make_unique<MultipleScatteringPlayback>(node.multipleScattering,
-                                                               node.dataPath, settings, format)
+                                                               node.dataPath, settings)
                 : nullptr);
     }
     if (!_nebulae.empty()) built.root->insertChild(0, _uploader.get());

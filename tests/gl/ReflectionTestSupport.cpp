@@ -1,5 +1,9 @@
 #include "ReflectionTestSupport.h"
 
+#include <cstdio>
+
+#include "app/ScatteringTableFile.h"
+
 #include <map>
 #include <mutex>
 
@@ -25,7 +29,13 @@ ScatteringTableSource testTableSource()
             p.tauBins = 32;
             p.thetaBins = 90;
             p.photonsPerTau = uint64_t(1) << 17;
-            slot = std::make_shared<const ScatteringTable>(buildScatteringTable(p));
+            // Through the table file, as every table the renderer uses: what the tests check is
+            // what `nebula render` draws from its cache (a table that skipped the file once
+            // hid a renderer that read half of it).
+            char name[96];
+            std::snprintf(name, sizeof name, "test-table-a%.6f-g%+.6f.exr", albedo, g);
+            writeScatteringTableExr(outputPath(name), buildScatteringTable(p));
+            slot = std::make_shared<const ScatteringTable>(readScatteringTableExr(outputPath(name)));
         }
         return slot;
     };
