@@ -29,7 +29,10 @@ target_include_directories(nebula_unit_data PRIVATE ${HDF5_C_INCLUDE_DIRS})
 file(GLOB NEBULA_GL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp)
 add_executable(nebula_gl_tests ${NEBULA_GL_TEST_SOURCES})
 target_link_libraries(nebula_gl_tests PRIVATE nebula_app GTest::gtest_main)
-target_compile_definitions(nebula_gl_tests PRIVATE ${NEBULA_TEST_DEFINES})
+target_compile_definitions(nebula_gl_tests PRIVATE ${NEBULA_TEST_DEFINES}
+                           NEBULA_EXECUTABLE="$<TARGET_FILE:nebula>")
+# The end-to-end tests run the executable as a user would.
+add_dependencies(nebula_gl_tests nebula)
 gtest_discover_tests(nebula_gl_tests TEST_PREFIX "gl." PROPERTIES LABELS gl
                      DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 

@@ -84,10 +84,6 @@ struct ReflectionEmissionOptics {
     double o3Strength = 0.0;
     glm::dvec3 bandExposure{0.0};          // stops per band (R, V, B)
     double viewOpacity = 1.0;              // the opacity control above ([render] opacity)
-    // Multiple scattering by the transport solve (diffuse_light.h): the caster adds the light
-    // scattered two or more times, so the direct light's Q is the cell's first order only,
-    // Q_1 = P_1 / S_1 (no in-cell gain counted twice).
-    bool multipleScattering = false;
 };
 
 // An illuminating star in texture space, with its light per band.
@@ -108,7 +104,7 @@ struct BandScatteringTable {
     glm::dvec3 relativeExtinction{1.0};  // A_b / A_V it was made for
     double albedo = 0.0;                 // of the Monte-Carlo tables
     glm::dvec3 g{0.0};                   // of each band's table
-    bool firstOrder = false;             // Q_1 = P_1 / S_1 instead of P / S_1
+    bool firstOrder = true;              // Q_1 = P_1 / S_1 (else P / S_1)
 };
 
 constexpr int kBandColumnsPerTableColumn = 2;
@@ -118,16 +114,18 @@ constexpr int kBandColumnsPerTableColumn = 2;
 double bandThetaTexCoord(double cosTheta);
 double bandColumnTheta(int column, int columns);
 
-// firstOrder: Q_1 = P_1 / S_1, the cell's light scattered once (with multiple scattering by the
-// transport solve); a table without P_1 (made by hand: P = tau p) uses P.
+// firstOrder (what the renderer draws): Q_1 = P_1 / S_1, the cell's light scattered exactly
+// once, so single scattering is single scattering at any resolution and multiple scattering
+// (diffuse_light.h) adds the other orders once; false: Q = P / S_1, the thesis's in-cell gain
+// (kept for comparison). A table without P_1 (made by hand: P = tau p) uses P.
 BandScatteringTable makeBandScatteringTable(const ScatteringTable& table,
                                             const glm::dvec3& relativeExtinction,
-                                            bool firstOrder = false);
+                                            bool firstOrder = true);
 // The same with each band's Q from its own table (per-band g): the three tables must share
 // their tau and theta axes (tauBins, thetaBins, tauMin, tauMax, spacing); throws otherwise.
 BandScatteringTable makeBandScatteringTable(const ScatteringTable* tablePerBand[3],
                                             const glm::dvec3& relativeExtinction,
-                                            bool firstOrder = false);
+                                            bool firstOrder = true);
 
 // GL_LINEAR / CLAMP_TO_EDGE lookup of Q at (tau_cell,V, cos theta), as the shader samples it
 // (texture coordinates from the Monte-Carlo table's tauTexCoord and bandThetaTexCoord).

@@ -65,7 +65,7 @@ BandTables fetchBandTables(const ReflectionEmissionOptics& optics,
 BandScatteringTable bandTableOf(const BandTables& tables, const ReflectionEmissionOptics& optics)
 {
     const ScatteringTable* perBand[3] = {tables[0].get(), tables[1].get(), tables[2].get()};
-    return makeBandScatteringTable(perBand, relativeExtinctionRgb(optics.R_V), optics.multipleScattering);
+    return makeBandScatteringTable(perBand, relativeExtinctionRgb(optics.R_V));
 }
 
 }  // namespace nebula

@@ -25,7 +25,6 @@ ReflectionEmissionOptics reflectionOptics(const NebulaSettings& nebula)
     o.o3Color = nebula.emission.o3Color;
     o.o3Strength = nebula.emission.o3Strength;
     o.bandExposure = nebula.bandExposure;
-    o.multipleScattering = nebula.dust.multipleScattering;
     return o;
 }
 

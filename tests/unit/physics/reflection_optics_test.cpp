@@ -98,12 +98,14 @@ TEST(ReflectionOpticsTest, ThinLimitIsTheBinAveragedPhaseFunction) {
               << ", integral of Q dOmega = " << integral << "\n";
 }
 
-TEST(ReflectionOpticsTest, BandRowsAreFirstOrderNormalisedRowsInterpolatedOverTau) {
-    // reflection_optics.h "The in-cell attenuation": Q = P / S_1 at the Monte-Carlo rows, then
-    // interpolated (linearly in the table's tau coordinate) to tau_i * A_b / A_V.
+// reflection_optics.h "The in-cell attenuation": Q_1 = P_1 / S_1 (what the renderer draws), or
+// Q = P / S_1 (the thesis's in-cell gain), at the Monte-Carlo rows, then interpolated
+// (linearly in the table's tau coordinate) to tau_i * A_b / A_V.
+void expectBandRowsNormalisedByTheFirstOrder(bool firstOrder) {
     const ScatteringTable& t = table();
     const glm::dvec3 relExt = relativeExtinctionRgb(3.1);
-    const BandScatteringTable band = makeBandScatteringTable(t, relExt);
+    const BandScatteringTable band = makeBandScatteringTable(t, relExt, firstOrder);
+    EXPECT_EQ(band.firstOrder, firstOrder);
     ASSERT_EQ(band.tauBins, t.tauBins());
     ASSERT_EQ(band.thetaBins, t.thetaBins() * kBandColumnsPerTableColumn);
     ASSERT_EQ(band.values.size(), size_t(t.tauBins()) * band.thetaBins * 3);
@@ -113,7 +115,8 @@ TEST(ReflectionOpticsTest, BandRowsAreFirstOrderNormalisedRowsInterpolatedOverTa
     auto qRow = [&](int i) {
         std::vector<double> row;
         for (int j = 0; j < t.thetaBins(); ++j)
-            row.push_back(double(t.at(i, j)) / t.escapedByOrder[size_t(i) * kTrackedOrders]);
+            row.push_back(double(firstOrder ? t.firstOrderAt(i, j) : t.at(i, j)) /
+                          t.escapedByOrder[size_t(i) * kTrackedOrders]);
         return row;
     };
     for (int i = 0; i < n; ++i) {
@@ -134,6 +137,14 @@ TEST(ReflectionOpticsTest, BandRowsAreFirstOrderNormalisedRowsInterpolatedOverTa
             EXPECT_NEAR(q(band, i, j, 1), own, 1e-6 * std::fabs(own)) << "row " << i << " column " << j;
         }
     }
+}
+
+TEST(ReflectionOpticsTest, BandRowsAreTheFirstOrderNormalisedRowsInterpolatedOverTau) {
+    expectBandRowsNormalisedByTheFirstOrder(true);
+}
+
+TEST(ReflectionOpticsTest, BandRowsWithTheInCellGainAreAllOrdersNormalisedByTheFirst) {
+    expectBandRowsNormalisedByTheFirstOrder(false);
 }
 
 TEST(ReflectionOpticsTest, LookupIsExactAtTexelCentresAndClampsLikeGl) {
