@@ -7,6 +7,19 @@ function(add_cli_test name expected_exit regex)
              WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(cli.${name} PROPERTIES LABELS cli TIMEOUT 120)
 endfunction()
+# add_cli_producer(NAME FIXTURE OUTPUT REGEX ARGS...): a test that makes the file OUTPUT other
+# tests read (tests/cli/expect_output.sh: OUTPUT is deleted first, exit 0 and REGEX as
+# add_cli_test, and OUTPUT must exist afterwards). It sets up the ctest fixture FIXTURE; each
+# reader names it in FIXTURES_REQUIRED, so a failed producer leaves its readers not run (ctest
+# counts them as failed) instead of letting them pass on a file an earlier run left, and a reader
+# run alone (ctest -R) runs its producer first. DEPENDS alone would do neither.
+set(NEBULA_CLI_PRODUCER ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_output.sh)
+function(add_cli_producer name fixture output regex)
+    add_test(NAME cli.${name}
+             COMMAND bash ${NEBULA_CLI_PRODUCER} ${output} 0 "${regex}" $<TARGET_FILE:nebula> ${ARGN}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(cli.${name} PROPERTIES LABELS cli TIMEOUT 120 FIXTURES_SETUP ${fixture})
+endfunction()
 
 set(S ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
 set(BAD ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/bad)
@@ -49,18 +62,18 @@ set_tests_properties(cli.render_broken_shader PROPERTIES LABELS cli TIMEOUT 60)
 
 # nebula gen / nebula info on nebula files.
 add_cli_test(gen_help 0 "--resolution" gen --help)
-add_cli_test(gen_small 0 "wrote .*gen16.h5" gen --resolution 16 --seed 4 --out ${O}/gen16.h5)
+add_cli_producer(gen_small gen16 ${O}/gen16.h5 "wrote .*gen16.h5" gen --resolution 16 --seed 4 --out ${O}/gen16.h5)
 add_cli_test(gen_bad_resolution 2 "resolution" gen --resolution 100 --out ${O}/bad.h5)
 add_cli_test(gen_unwritable 2 "output folder|cannot create" gen --resolution 16 --out /proc/nebula-x/a.h5)
 add_cli_test(info_not_hdf5_nor_toml 2 "invalid TOML|expected" info ${CMAKE_CURRENT_SOURCE_DIR}/data/stars/stars-good.csv)
-# Depends on gen_small's output.
+# Reads gen_small's output.
 add_cli_test(info_nebula_file 0 "16\\^3: density mean" info ${O}/gen16.h5)
-set_tests_properties(cli.info_nebula_file PROPERTIES DEPENDS cli.gen_small)
+set_tests_properties(cli.info_nebula_file PROPERTIES FIXTURES_REQUIRED gen16)
 # nebula gen --time-steps: the HII region growing over time, one file of N steps.
 add_cli_test(gen_help_time_steps 0 "--photon-rate.*s\\^-1" gen --help)
-add_cli_test(gen_time_steps 0 "wrote .*gen-hii16.h5 \\(3 time steps" gen --time-steps 3 --time-span-myr 0.2 --resolution 16 --out ${O}/gen-hii16.h5)
+add_cli_producer(gen_time_steps gen_hii16 ${O}/gen-hii16.h5 "wrote .*gen-hii16.h5 \\(3 time steps" gen --time-steps 3 --time-span-myr 0.2 --resolution 16 --out ${O}/gen-hii16.h5)
 add_cli_test(info_time_steps 0 "time steps: 3 \\(0 \\.\\. 0.2 Myr\\)" info ${O}/gen-hii16.h5)
-set_tests_properties(cli.info_time_steps PROPERTIES DEPENDS cli.gen_time_steps)
+set_tests_properties(cli.info_time_steps PROPERTIES FIXTURES_REQUIRED gen_hii16)
 add_cli_test(gen_time_steps_static_option 2 "--shell-radius is an option of the static generator" gen --time-steps 2 --shell-radius 0.3 --resolution 16 --out ${O}/bad-hii.h5)
 add_cli_test(gen_physics_without_time_steps 2 "--mach needs --time-steps" gen --mach 3 --resolution 16 --out ${O}/bad-hii.h5)
 add_cli_test(gen_time_steps_bad_density 2 "cloud density n0 must be in" gen --time-steps 2 --cloud-density -5 --resolution 16 --out ${O}/bad-hii.h5)
@@ -75,16 +88,21 @@ add_cli_test(table_small 0 "wrote .*table.exr" table --tau-bins 4 --theta-bins 1
 add_cli_test(table_bad_g 2 "--g: expected" table --g 1.5 --out ${O}/t.exr)
 
 # nebula prep: simulation data to nebula files. The raw inputs are written by a fixture test
-# (tests/cli/make_prep_inputs.py, standard-library Python); the HDF5 input is gen_small's file,
+# (tests/cli/make_prep_inputs.py, standard-library Python, which empties the folder first: every
+# file in it is made by a test that requires this fixture); the HDF5 input is gen_small's file,
 # whose /level_16/density is a 4D [1][16][16][16] float16 dataset as any HDF5 writer makes.
 set(P ${O}/prep)
 set(PREP_NO_OUTPUT ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_no_output.sh)
 add_test(NAME cli.prep_inputs COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/make_prep_inputs.py ${P})
 set_tests_properties(cli.prep_inputs PROPERTIES LABELS cli TIMEOUT 60 FIXTURES_SETUP prep_inputs)
-set_tests_properties(cli.gen_small PROPERTIES FIXTURES_SETUP gen16)
 # add_prep_test(NAME EXIT REGEX ARGS...): a prep test that needs the raw inputs and gen16.h5.
 function(add_prep_test name expected_exit regex)
     add_cli_test(${name} ${expected_exit} "${regex}" ${ARGN})
+    set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED "prep_inputs;gen16")
+endfunction()
+# add_prep_producer(NAME FIXTURE OUTPUT REGEX ARGS...): a prep test whose OUTPUT others read.
+function(add_prep_producer name fixture output regex)
+    add_cli_producer(${name} ${fixture} ${output} "${regex}" ${ARGN})
     set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED "prep_inputs;gen16")
 endfunction()
 # add_prep_failure_test(NAME OUTPUT REGEX ARGS...): exit 2 with REGEX, and nothing left at OUTPUT.
@@ -99,13 +117,14 @@ set(RAW_DIMS --raw-dims 24,20,16)
 
 add_cli_test(prep_help 0 "--edge-fade FLOAT=0.08 .*fraction of the cube edge" prep --help)
 add_cli_test(prep_help_raw 0 "--raw-endian TEXT=little" prep --help)
-add_prep_test(prep_raw 0 "wrote .*prep/raw.h5 \\(32\\^3, 1 time step, channels density,emission,oiii\\)"
+add_prep_producer(prep_raw raw_h5 ${P}/raw.h5 "wrote .*prep/raw.h5 \\(32\\^3, 1 time step, channels density,emission,oiii\\)"
               prep ${P}/cloud-f32le.raw ${RAW_DIMS} -o ${P}/raw.h5)
 # expect.sh matches line by line: one test per line of `nebula info` that matters.
 add_prep_test(info_prep_raw 0 "32\\^3: density mean .*; emission mean .*; oiii mean" info ${P}/raw.h5)
 add_prep_test(info_prep_raw_source 0 "source: .*cloud-f32le.raw \\(raw float32 little-endian, 24x20x16, header 0 bytes\\)" info ${P}/raw.h5)
 add_prep_test(info_prep_raw_command 0 "command line: .*nebula prep .*cloud-f32le.raw --raw-dims 24,20,16 -o" info ${P}/raw.h5)
-set_tests_properties(cli.info_prep_raw cli.info_prep_raw_source cli.info_prep_raw_command PROPERTIES DEPENDS cli.prep_raw)
+set_tests_properties(cli.info_prep_raw cli.info_prep_raw_source cli.info_prep_raw_command
+                     PROPERTIES FIXTURES_REQUIRED "prep_inputs;gen16;raw_h5")
 add_prep_test(prep_raw_int16_big_endian_header 0 "wrote .*raw-i16.h5 \\(64\\^3"
               prep ${P}/cloud-i16be-h32.raw ${RAW_DIMS} --raw-type int16 --raw-endian big --raw-offset 32
               --resolution 64 --lowpass 1 --edge-fade 0.1 --star 0.6,0.5,0.5 --oiii-radius 0.1 --ionized-radius 0.4 -o ${P}/raw-i16.h5)
@@ -143,10 +162,10 @@ add_prep_failure_test(prep_bad_normalize ${P}/bad.h5 "--normalize: expected perc
 add_prep_test(prep_unwritable 2 "output folder|cannot create" prep ${P}/cloud-f32le.raw ${RAW_DIMS} -o /proc/nebula-x/a.h5)
 
 # From HDF5 (gen_small's nebula file): a 4D dataset, time step 0, with a given emission.
-add_prep_test(prep_hdf5 0 "wrote .*from-gen.h5 \\(16\\^3"
+add_prep_producer(prep_hdf5 from_gen_h5 ${P}/from-gen.h5 "wrote .*from-gen.h5 \\(16\\^3"
               prep ${O}/gen16.h5 --dataset /level_16/density --emission-dataset level_16/emission -o ${P}/from-gen.h5)
 add_prep_test(info_prep_hdf5 0 "source: .*gen16.h5:/level_16/density \\(density\\), level_16/emission \\(emission\\)" info ${P}/from-gen.h5)
-set_tests_properties(cli.info_prep_hdf5 PROPERTIES DEPENDS cli.prep_hdf5)
+set_tests_properties(cli.info_prep_hdf5 PROPERTIES FIXTURES_REQUIRED "prep_inputs;gen16;from_gen_h5")
 add_prep_test(prep_hdf5_all_time_steps 0 "1 time step" prep ${O}/gen16.h5 --dataset /level_16/density --time-step all -o ${P}/all.h5)
 add_prep_failure_test(prep_hdf5_missing_dataset ${P}/bad.h5 "gen16.h5: no dataset '/rho'; the file has: /level_16/density \\[1\\]\\[16\\]\\[16\\]\\[16\\] float16"
                       prep ${O}/gen16.h5 --dataset /rho -o ${P}/bad.h5)
@@ -162,7 +181,7 @@ add_prep_test(prep_output_is_input 2 "gen16.h5: is the input file"
                       prep ${O}/gen16.h5 --dataset /level_16/density -o ${O}/gen16.h5)
 # Stored star light (--scene): the light of the stars of the scene's nebulae that read the
 # output, swept through every level and stored; info tells; the scene renders from it.
-add_prep_test(prep_stored_light 0 "wrote .*lit.h5 \\(64\\^3, 1 time step, channels density,emission,oiii; star light of 2 star\\(s\\)\\)"
+add_prep_producer(prep_stored_light lit_h5 ${P}/lit.h5 "wrote .*lit.h5 \\(64\\^3, 1 time step, channels density,emission,oiii; star light of 2 star\\(s\\)\\)"
               prep ${P}/cloud-f32le.raw ${RAW_DIMS} --resolution 64 -o ${P}/lit.h5 --scene ${P}/lit.toml)
 add_prep_test(info_prep_stored_light 0 "star light: stored for 2 star\\(s\\), by short-characteristics sweep v1, samples_per_voxel 2, anchor_spacing 5 \\(this build's sweep: loaded instead of swept\\)"
               info ${P}/lit.h5)
@@ -172,14 +191,12 @@ add_prep_test(info_prep_stored_light_levels 0 "16\\^3: .*; star 0 column mean [0
               info ${P}/lit.h5)
 add_prep_test(info_scene_stored_light 0 "^  cloud: lit.h5 stores the light of 2 of its 2 star\\(s\\): loaded, not swept$"
               info ${P}/lit.toml)
-add_prep_test(gen_stored_light 0 "^\\[gen\\] star light of 1 star\\(s\\) stored$"
+add_prep_producer(gen_stored_light gen_lit_h5 ${P}/gen-lit.h5 "^\\[gen\\] star light of 1 star\\(s\\) stored$"
               gen --resolution 16 -o ${P}/gen-lit.h5 --scene ${P}/lit.toml)
 add_prep_test(info_scene_stored_light_gen 0 "^  other: gen-lit.h5 stores the light of 1 of its 1 star\\(s\\): loaded, not swept$"
               info ${P}/lit.toml)
 add_prep_test(render_stored_light 0 "wrote 1 frame" render ${P}/lit.toml --out ${P}/lit)
-# Fixtures, so that any one of these run alone still makes the files it reads.
-set_tests_properties(cli.prep_stored_light PROPERTIES FIXTURES_SETUP lit_h5)
-set_tests_properties(cli.gen_stored_light PROPERTIES FIXTURES_SETUP gen_lit_h5)
+# Readers of lit.h5 and gen-lit.h5.
 set_tests_properties(cli.info_prep_stored_light cli.info_prep_stored_light_stars cli.info_prep_stored_light_levels
                      cli.info_scene_stored_light PROPERTIES FIXTURES_REQUIRED "prep_inputs;gen16;lit_h5")
 set_tests_properties(cli.info_scene_stored_light_gen PROPERTIES FIXTURES_REQUIRED "prep_inputs;gen16;gen_lit_h5")

@@ -1,11 +1,15 @@
 #!/usr/bin/env python3
 """make_prep_inputs.py DIR: writes the small raw volumes the `nebula prep` CLI tests read.
 
+DIR is emptied first: everything in it is made by the tests that require this fixture, so none
+of them can pass on a file an earlier run left there.
+
 Standard library only (no NumPy, no h5py), so the CLI tests need nothing beyond python3.
 Every file is a cloud of 24 x 20 x 16 voxels (x fastest), a smooth blob with a dimmer lobe.
 """
 import math
 import os
+import shutil
 import struct
 import sys
 
@@ -31,7 +35,8 @@ def write(directory, name, fmt, values, header=b""):
 
 def main():
     directory = sys.argv[1]
-    os.makedirs(directory, exist_ok=True)
+    shutil.rmtree(directory, ignore_errors=True)
+    os.makedirs(directory)
     values = cloud()
     write(directory, "cloud-f32le.raw", ("<", "f"), values)
     # The same cloud as big-endian int16 after a 32-byte header. Read in the wrong byte order,
