@@ -30,9 +30,10 @@ add_cli_test(render_help 0 "--frames" render --help)
 add_cli_test(info_help 0 "--schema" info --help)
 add_cli_test(bench_help 0 "--steps" bench --help)
 add_cli_test(version 0 "nebula [0-9]+\\.[0-9]+" --version)
-add_cli_test(no_subcommand 2 "subcommand" )
-add_cli_test(unknown_subcommand 2 "frobnicate|Extras|subcommand" frobnicate)
-add_cli_test(render_missing_scene_arg 2 "scene is required|required" render)
+add_cli_test(no_subcommand 2 "^A subcommand is required$" )
+# CLI11 takes an unknown word for a missing subcommand: the same message as no subcommand.
+add_cli_test(unknown_subcommand 2 "^A subcommand is required$" frobnicate)
+add_cli_test(render_missing_scene_arg 2 "^scene is required$" render)
 add_cli_test(render_missing_file 2 "cannot open" render ${S}/does-not-exist.toml --out ${O})
 add_cli_test(render_bad_size 2 "--size: expected WIDTHxHEIGHT" render ${S}/outside.toml --size 12by12 --out ${O})
 add_cli_test(render_huge_size 2 "16..16384" render ${S}/outside.toml --size 20000x10 --out ${O})
@@ -40,7 +41,7 @@ add_cli_test(render_zero_steps 2 "--steps: expected 1..4096" render ${S}/outside
 add_cli_test(render_bad_frames 2 "--frames: the scene has 1 frame" render ${S}/outside.toml --frames 3-5 --out ${O})
 add_cli_test(render_reversed_frames 2 "is after last frame" render ${S}/outside.toml --frames 5-3 --out ${O})
 add_cli_test(render_bad_format 2 "--format: expected a list of png and exr" render ${S}/outside.toml --format tiff --out ${O})
-add_cli_test(render_unwritable_out 2 "output folder|cannot create" render ${S}/outside.toml --out /proc/nebula-out)
+add_cli_test(render_unwritable_out 2 "^nebula render: cannot create output folder /proc/nebula-out: " render ${S}/outside.toml --out /proc/nebula-out)
 add_cli_test(info_scene 0 "outside" info ${S}/outside.toml)
 add_cli_test(info_schema 0 "size_pc" info --schema)
 add_cli_test(info_missing_file 2 "cannot open" info ${S}/nope.toml)
@@ -63,9 +64,10 @@ set_tests_properties(cli.render_broken_shader PROPERTIES LABELS cli TIMEOUT 60)
 # nebula gen / nebula info on nebula files.
 add_cli_test(gen_help 0 "--resolution" gen --help)
 add_cli_producer(gen_small gen16 ${O}/gen16.h5 "wrote .*gen16.h5" gen --resolution 16 --seed 4 --out ${O}/gen16.h5)
-add_cli_test(gen_bad_resolution 2 "resolution" gen --resolution 100 --out ${O}/bad.h5)
-add_cli_test(gen_unwritable 2 "output folder|cannot create" gen --resolution 16 --out /proc/nebula-x/a.h5)
-add_cli_test(info_not_hdf5_nor_toml 2 "invalid TOML|expected" info ${CMAKE_CURRENT_SOURCE_DIR}/data/stars/stars-good.csv)
+add_cli_test(gen_bad_resolution 2 "resolution must be a power of two in \\[16, 512\\], got 100" gen --resolution 100 --out ${O}/bad.h5)
+add_cli_test(gen_unwritable 2 "^nebula gen: cannot create output folder /proc/nebula-x: " gen --resolution 16 --out /proc/nebula-x/a.h5)
+# Neither HDF5 nor TOML: read as a scene file, refused with the line and column.
+add_cli_test(info_not_hdf5_nor_toml 2 "stars-good.csv:3:5: invalid TOML: " info ${CMAKE_CURRENT_SOURCE_DIR}/data/stars/stars-good.csv)
 # Reads gen_small's output.
 add_cli_test(info_nebula_file 0 "16\\^3: density mean" info ${O}/gen16.h5)
 set_tests_properties(cli.info_nebula_file PROPERTIES FIXTURES_REQUIRED gen16)
@@ -85,7 +87,7 @@ add_cli_test(render_bad_milky_way_image 2 "garbage-sky.png: cannot read the Milk
 # nebula table: the scattering table tool.
 add_cli_test(table_help 0 "--albedo" table --help)
 add_cli_test(table_small 0 "wrote .*table.exr" table --tau-bins 4 --theta-bins 16 --photons 16384 --out ${O}/table.exr)
-add_cli_test(table_bad_g 2 "--g: expected" table --g 1.5 --out ${O}/t.exr)
+add_cli_test(table_bad_g 2 "--g: expected -1 < g < 1" table --g 1.5 --out ${O}/t.exr)
 
 # nebula prep: simulation data to nebula files. The raw inputs are written by a fixture test
 # (tests/cli/make_prep_inputs.py, standard-library Python, which empties the folder first: every
@@ -159,7 +161,7 @@ add_prep_failure_test(prep_bad_star ${P}/bad.h5 "--star: expected three comma-se
                       prep ${P}/cloud-f32le.raw ${RAW_DIMS} --star 0.5,0.5 -o ${P}/bad.h5)
 add_prep_failure_test(prep_bad_normalize ${P}/bad.h5 "--normalize: expected percentile, max or none"
                       prep ${P}/cloud-f32le.raw ${RAW_DIMS} --normalize median -o ${P}/bad.h5)
-add_prep_test(prep_unwritable 2 "output folder|cannot create" prep ${P}/cloud-f32le.raw ${RAW_DIMS} -o /proc/nebula-x/a.h5)
+add_prep_test(prep_unwritable 2 "^nebula prep: cannot create output folder /proc/nebula-x: " prep ${P}/cloud-f32le.raw ${RAW_DIMS} -o /proc/nebula-x/a.h5)
 
 # From HDF5 (gen_small's nebula file): a 4D dataset, time step 0, with a given emission.
 add_prep_producer(prep_hdf5 from_gen_h5 ${P}/from-gen.h5 "wrote .*from-gen.h5 \\(16\\^3"
@@ -221,7 +223,7 @@ add_test(NAME cli.render_histogram_csv
                  $<TARGET_FILE:nebula> render ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/cli/histogram.toml
                  --out ${O}/histogram --format png --quiet --histogram ${O}/histogram.csv)
 set_tests_properties(cli.render_histogram_csv PROPERTIES LABELS cli TIMEOUT 120)
-add_cli_test(render_histogram_unwritable 2 "--histogram: .*(cannot create|output folder)" render ${S}/outside.toml --size 32x32 --steps 16 --out ${O} --histogram /proc/nebula-x/h.csv)
+add_cli_test(render_histogram_unwritable 2 "^nebula render: --histogram: cannot create output folder /proc/nebula-x: " render ${S}/outside.toml --size 32x32 --steps 16 --out ${O} --histogram /proc/nebula-x/h.csv)
 add_cli_test(render_histogram_folder 2 "--histogram: .* is a folder" render ${S}/outside.toml --size 32x32 --steps 16 --out ${O} --histogram ${O})
 add_cli_test(render_bad_histogram_normalization 2 "bad_histogram_normalization.toml:3:27: render.histogram_normalization" render ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/cli/bad_histogram_normalization.toml --out ${O})
 # [nebula.hii_region]: generated once into the cache, then streamed like a nebula file.
@@ -229,8 +231,13 @@ add_cli_test(render_hii_region 0 "1 time-evolving nebula.*clock 0 .. 0.2 Myr" re
 add_cli_test(bench_missing_scene 2 "cannot open" bench --scene ${S}/does-not-exist.toml --frames 1 --warmup 0)
 add_cli_test(bench_scene_small 0 "median_ms" bench --scene ${S}/outside.toml --size 32 --frames 1 --warmup 0 --orbit-deg 1)
 add_cli_test(bench_bad_dolly 2 "--dolly: expected a fraction from 0 to below 1" bench --scene ${S}/outside.toml --size 32 --frames 1 --warmup 0 --dolly 1.5)
-# Flying into the catalogue scene: nebulae switch to full and load their finest level.
-add_cli_test(bench_lod_dolly 0 "full_resolution: budget_bytes 1073741824" bench --scene ${PROJECT_SOURCE_DIR}/scenes/catalog_lod.toml --size 64 --frames 6 --warmup 0 --dolly 0.97)
+# Flying into the catalogue scene: nebulae switch to full and load their finest level (at least
+# one load counted). Streaming, loads finish in the background (nice 19), so the flight gives
+# them time: 60 frames at 512x384, and --pace-ms leaves the loader idle time, as a display's
+# refresh would (measured on 2 busy cores: 3 loads in ~5.5 s). With 6 frames at 64 px M42 grew
+# big only in the last frame (0 loads); unpaced under load, 40 frames at 1024x512 loaded nothing.
+add_cli_test(bench_lod_dolly 0 "^full_resolution: budget_bytes 1073741824, .*, loads [1-9][0-9]*, "
+             bench --scene ${PROJECT_SOURCE_DIR}/scenes/catalog_lod.toml --size 512 --height 384 --frames 60 --warmup 0 --dolly 0.97 --pace-ms 80)
 
 # A time-evolving nebula rendered on its scene clock, and at one --time.
 add_test(NAME cli.render_time_evolving
