@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
@@ -80,12 +81,27 @@ ImageDifference compareLdr(const LdrImage& a, const LdrImage& b, int perPixelThr
     return d;
 }
 
+namespace {
+
+std::string referenceFile(const std::string& name)
+{
+    return std::string(NEBULA_TESTS_DIR) + "/reference/" + name + ".png";
+}
+
+}  // namespace
+
+bool rewriteReferenceIfAsked(const std::string& name, const LdrImage& candidate)
+{
+    if (std::getenv("NEBULA_UPDATE_REFERENCES") == nullptr) return false;
+    writePng(referenceFile(name), candidate);
+    std::printf("[ REFERENCE ] references rewritten: %s\n", referenceFile(name).c_str());
+    return true;
+}
+
 ImageDifference compareWithReference(const std::string& name, const LdrImage& candidate,
                                      int perPixelThreshold, bool& referenceFound)
 {
-    const std::string referencePath = std::string(NEBULA_TESTS_DIR) + "/reference/" + name + ".png";
-    const bool update = std::getenv("NEBULA_UPDATE_REFERENCES") != nullptr;
-    if (update) writePng(referencePath, candidate);
+    const std::string referencePath = referenceFile(name);
     referenceFound = std::filesystem::exists(referencePath);
     if (!referenceFound) {
         writePng(outputPath(name + ".candidate.png"), candidate);

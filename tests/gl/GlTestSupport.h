@@ -1,7 +1,8 @@
 #pragma once
 // Shared by the GL-tier tests: one headless EGL context for the whole run, image comparison
 // metrics, and the reference-image protocol (candidate and diff written on failure;
-// NEBULA_UPDATE_REFERENCES=1 rewrites references, which a commit must then justify).
+// NEBULA_UPDATE_REFERENCES=1 rewrites references, which a commit must then justify, and skips
+// the comparison).
 
 #include <string>
 
@@ -26,9 +27,14 @@ struct ImageDifference {
 
 ImageDifference compareLdr(const LdrImage& a, const LdrImage& b, int perPixelThreshold);
 
-// Compares `candidate` with tests/reference/<name>.png. On mismatch (or with
-// NEBULA_UPDATE_REFERENCES=1) writes <output>/<name>.candidate.png and <name>.diff.png.
-// Returns the difference; `referenceFound` false when the reference is missing.
+// With NEBULA_UPDATE_REFERENCES set: writes `candidate` as tests/reference/<name>.png, prints
+// "references rewritten" and returns true; the caller then reports the test as skipped
+// (GTEST_SKIP), not passed, since nothing was compared. Without it: returns false.
+bool rewriteReferenceIfAsked(const std::string& name, const LdrImage& candidate);
+
+// Compares `candidate` with tests/reference/<name>.png. On mismatch writes
+// <output>/<name>.candidate.png and <name>.diff.png. Returns the difference; `referenceFound`
+// false when the reference is missing. Never writes the reference (rewriteReferenceIfAsked does).
 ImageDifference compareWithReference(const std::string& name, const LdrImage& candidate,
                                      int perPixelThreshold, bool& referenceFound);
 

@@ -1,6 +1,7 @@
 // Rendering tier: the scene files of tests/scenes rendered headless and compared with the
 // reference images in tests/reference. Regenerate references (and say why in the commit) with
 //   NEBULA_UPDATE_REFERENCES=1 ctest --test-dir build -L gl -R SceneImage
+// which rewrites them and reports these tests as skipped (nothing was compared).
 // Candidate and amplified diff images of a failing case land in build/tests/output/.
 
 #include <gtest/gtest.h>
@@ -35,6 +36,9 @@ TEST_P(SceneImage, MatchesReference)
     const Scene scene = loadTestScene("scenes/" + name + ".toml");
     SceneRenderer renderer(scene);
     const FrameImages images = renderer.render(0);
+    // Comparing a just-written reference with itself would prove nothing: skipped, not passed.
+    if (rewriteReferenceIfAsked(name, images.ldr))
+        GTEST_SKIP() << "references rewritten (NEBULA_UPDATE_REFERENCES): " << name;
 
     bool referenceFound = false;
     const ImageDifference d = compareWithReference(name, images.ldr, kPerPixelLevels, referenceFound);
