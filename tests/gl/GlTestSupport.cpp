@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <iomanip>
 #include <memory>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -53,6 +55,27 @@ Scene loadTestScene(const std::string& relativePath)
 std::string outputPath(const std::string& fileName)
 {
     return std::string(NEBULA_TEST_OUTPUT_DIR) + "/" + fileName;
+}
+
+bool waitUntil(const std::string& what, const std::function<bool()>& done,
+               const std::function<void()>& step, std::chrono::milliseconds pause,
+               std::chrono::milliseconds timeout)
+{
+    const auto start = std::chrono::steady_clock::now();
+    int tries = 0;
+    while (!done()) {
+        const auto waited = std::chrono::steady_clock::now() - start;
+        if (waited >= timeout) {
+            ADD_FAILURE() << "timed out after " << std::setprecision(3)
+                          << std::chrono::duration<double>(waited).count() << " s (" << tries
+                          << " tries) waiting until " << what;
+            return false;
+        }
+        if (step) step();
+        ++tries;
+        std::this_thread::sleep_for(pause);
+    }
+    return true;
 }
 
 ImageDifference compareLdr(const LdrImage& a, const LdrImage& b, int perPixelThreshold)

@@ -1,9 +1,11 @@
 #pragma once
 // Shared by the GL-tier tests: one headless EGL context for the whole run, image comparison
-// metrics, and the reference-image protocol (candidate and diff written on failure;
+// metrics, the reference-image protocol (candidate and diff written on failure;
 // NEBULA_UPDATE_REFERENCES=1 rewrites references, which a commit must then justify, and skips
-// the comparison).
+// the comparison), and waiting for background threads.
 
+#include <chrono>
+#include <functional>
 #include <string>
 
 #include "render/FrameImages.h"
@@ -39,6 +41,19 @@ ImageDifference compareWithReference(const std::string& name, const LdrImage& ca
                                      int perPixelThreshold, bool& referenceFound);
 
 std::string outputPath(const std::string& fileName);
+
+// Waiting for the renderer's background threads (time-step prefetch, full-resolution loads),
+// which run at nice 19: on a loaded machine they may get no CPU for seconds, so a wait is
+// bounded by wall time, generously, never by a count of frames or tries.
+constexpr std::chrono::seconds kWaitTimeout{60};
+
+// Until `done()` holds: calls `step()` (typically a frame, which moves uploads on and takes in
+// what is prepared; may be empty) and sleeps `pause` (the CPU a real frame's wait would leave
+// the worker), then checks again. Returns true once `done()` holds (at once if it already does);
+// after `timeout` adds a failure saying how long it waited for `what` and returns false.
+bool waitUntil(const std::string& what, const std::function<bool()>& done,
+               const std::function<void()>& step, std::chrono::milliseconds pause,
+               std::chrono::milliseconds timeout = kWaitTimeout);
 
 // RMSE over every RGB value of two HDR images, relative to the largest value of `reference`.
 double peakRelativeRmse(const HdrImage& a, const HdrImage& reference);

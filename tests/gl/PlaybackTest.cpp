@@ -8,7 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
-#include <thread>
+#include <string>
 
 #include <osg/ContextData>
 #include <osg/Texture>
@@ -115,26 +115,26 @@ HdrImage renderAt(SceneRenderer& renderer, double timeMyr)
     return renderer.render(0).hdr;
 }
 
-// Streams (never waits) until the frame shows `timeMyr`'s own steps; at most `frames` frames.
-HdrImage streamUntilShown(SceneRenderer& renderer, double timeMyr, int frames, int& used)
+// Streams (never waits) until the frame shows `timeMyr`'s own steps; `frame` is the last frame
+// drawn. False (with a failure added) when that took longer than kWaitTimeout.
+bool streamUntilShown(SceneRenderer& renderer, double timeMyr, HdrImage& frame)
 {
     renderer.setExactTime(false);
     renderer.setFixedClockTime(timeMyr);
     const NebulaPlayback& playback = *renderer.playback().nebulae().front();
-    for (used = 1; used <= frames; ++used) {
-        renderer.renderFrame(0);
-        // The prefetcher runs at nice 19: leave it the CPU a real frame's wait would.
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
-        const TimeBracket shown = playback.shown();
-        const double t = shown.lower + shown.blend * (shown.upper - shown.lower);
-        if (std::fabs(t - timeMyr) < 1e-9 && playback.stats().framesHeld == 0) break;
-        if (std::fabs(t - timeMyr) < 1e-9) {
-            // Shown now; one more frame so that the image is drawn with it.
-            renderer.renderFrame(0);
-            break;
-        }
-    }
-    return renderer.readFrame().hdr;
+    const auto shown = [&] {
+        const TimeBracket bracket = playback.shown();
+        const double t = bracket.lower + bracket.blend * (bracket.upper - bracket.lower);
+        return std::fabs(t - timeMyr) < 1e-9;
+    };
+    renderer.renderFrame(0);
+    // The prefetcher runs at nice 19: leave it the CPU a real frame's wait would.
+    const bool ok = waitUntil("time " + std::to_string(timeMyr) + " Myr is shown", shown,
+                              [&] { renderer.renderFrame(0); }, std::chrono::milliseconds(5));
+    // Shown now; after held frames, one more frame so that the image is drawn with it.
+    if (ok && playback.stats().framesHeld != 0) renderer.renderFrame(0);
+    frame = renderer.readFrame().hdr;
+    return ok;
 }
 
 TEST(Playback, OnAStepTheFrameIsThatStepsStillRender)
@@ -175,12 +175,12 @@ TEST(Playback, OnAStepMultipleScatteringIsThatStepsToo)
     // equals the exact one.
     SceneRenderer streaming(sceneFromText(sceneText(evolving, ms)), testTableSource());
     const HdrImage exact = renderAt(playing, 1.0);
-    int used = 0;
-    HdrImage streamed = streamUntilShown(streaming, 1.0, 400, used);
-    for (int frame = 0; frame < 400 && maxDifference(streamed, exact) > 0.0; ++frame) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
-        streamed = streaming.render(0).hdr;
-    }
+    HdrImage streamed;
+    ASSERT_TRUE(streamUntilShown(streaming, 1.0, streamed));
+    waitUntil(
+        "the streamed frame equals the exact one",
+        [&] { return maxDifference(streamed, exact) <= 1e-6 * peak(exact); },
+        [&] { streamed = streaming.render(0).hdr; }, std::chrono::milliseconds(5));
     EXPECT_LE(maxDifference(streamed, exact), 1e-6 * peak(exact));
 }
 
@@ -236,10 +236,11 @@ PlayedThrough playThrough(const std::string& file, int steps)
         renderer.renderFrame(0);
         // Give the prefetcher time to read ahead, as a real frame (tens of ms) would.
         const int due = std::min(steps - 1, frame / 2 + 2);  // step 0 is never uploaded
-        for (int wait = 0; wait < 500 && playback.stats().stepsUploaded < due; ++wait) {
-            std::this_thread::sleep_for(std::chrono::milliseconds(2));
-            renderer.renderFrame(0);  // frames move uploads on and take in what is prepared
-        }
+        waitUntil(
+            std::to_string(due) + " steps uploaded by frame " + std::to_string(frame),
+            [&] { return playback.stats().stepsUploaded >= due; },
+            // Frames move uploads on and take in what is prepared.
+            [&] { renderer.renderFrame(0); }, std::chrono::milliseconds(2));
         if (frame == 4) afterWarmUp = texturePoolBytes();
     }
     PlayedThrough result;
@@ -279,9 +280,8 @@ TEST(Playback, StreamingForwardBackwardAndScrubbingEndsOnTheExactFrame)
     SceneRenderer streaming(scene, testTableSource());
     // Forward, then backward, then jumps both ways (scrubbing).
     for (double t : {0.5, 1.25, 2.0, 1.5, 0.75, 6.5, 3.25, 7.0, 0.0}) {
-        int frames = 0;
-        const HdrImage streamed = streamUntilShown(streaming, t, 2000, frames);
-        ASSERT_LE(frames, 2000) << "time " << t << " never became resident";
+        HdrImage streamed;
+        ASSERT_TRUE(streamUntilShown(streaming, t, streamed)) << "time " << t << " never became resident";
         // The streamed slots hold the same texels as the waited-for ones.
         EXPECT_EQ(maxDifference(streamed, renderAt(exact, t)), 0.0) << "time " << t;
     }
@@ -298,17 +298,21 @@ TEST(Playback, AFrameNeverShowsAStepThatIsStillUploading)
     renderer.setExactTime(false);
     renderer.setFixedClockTime(5.5);  // a scrub to steps 5 and 6: nothing of them is resident
     const NebulaPlayback& playback = *renderer.playback().nebulae().front();
-    int frames = 0;
-    for (; frames < 2000 && !(playback.shown().lower == 5 && playback.shown().upper == 6); ++frames) {
-        const HdrImage frame = renderer.render(0).hdr;
-        // Until both are in, frames show step 0 (still resident), then step 5 alone (held).
-        const TimeBracket shown = playback.shown();
-        if (shown.lower == 5 && shown.upper == 6) break;
-        if (shown.lower == 0) EXPECT_EQ(maxDifference(frame, before), 0.0) << "frame " << frames;
-        else EXPECT_EQ(shown.lower, shown.upper) << "frame " << frames;
-        std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    }
-    EXPECT_LT(frames, 2000);
+    const auto bothShown = [&] { return playback.shown().lower == 5 && playback.shown().upper == 6; };
+    int frames = 0;  // drawn before both were shown
+    const bool arrived = waitUntil(
+        "steps 5 and 6 are shown", bothShown,
+        [&] {
+            const HdrImage frame = renderer.render(0).hdr;
+            if (bothShown()) return;
+            // Until both are in, frames show step 0 (still resident), then step 5 alone (held).
+            const TimeBracket shown = playback.shown();
+            if (shown.lower == 0) EXPECT_EQ(maxDifference(frame, before), 0.0) << "frame " << frames;
+            else EXPECT_EQ(shown.lower, shown.upper) << "frame " << frames;
+            ++frames;
+        },
+        std::chrono::milliseconds(1));
+    EXPECT_TRUE(arrived);
     EXPECT_GE(frames, 32);  // the budget really spread the upload over frames
     EXPECT_GT(playback.stats().framesHeld, 0);
 }
@@ -361,13 +365,16 @@ TEST(Playback, AFarEvolvingNebulaHoldsNoFullResolutionSlots)
     exact.renderFrame(0, nearPose);
     const HdrImage reference = exact.readFrame().hdr;
     HdrImage streamed;
-    for (int frame = 0; frame < 400; ++frame) {
+    const auto nearFrame = [&] {
         playing.renderFrame(0, nearPose);
         streamed = playing.readFrame().hdr;
-        // The first near frame still follows the last far one (it was not wanted in full then).
-        if (!full.suspended() && maxDifference(streamed, reference) <= 1e-6 * peak(reference)) break;
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));  // the nice-19 reader
-    }
+    };
+    nearFrame();
+    // The first near frame still follows the last far one (it was not wanted in full then).
+    waitUntil(
+        "the near frame streamed equals the offline one",
+        [&] { return !full.suspended() && maxDifference(streamed, reference) <= 1e-6 * peak(reference); },
+        nearFrame, std::chrono::milliseconds(5));  // the nice-19 reader
     EXPECT_FALSE(full.suspended());
     EXPECT_GT(full.stats().residentBytes, 0u);
     EXPECT_EQ(playing.impostors()->lastFrame().full, 1);
@@ -404,14 +411,13 @@ TEST(Playback, AStepThatCannotBeReadIsAnErrorNamingTheFileNotACrash)
     }
     // Streaming never throws: the error is reported and the frames keep the last good steps.
     SceneRenderer streaming(sceneFromText(sceneText(path)), testTableSource());
-    int frames = 0;
-    streamUntilShown(streaming, 1.0, 2000, frames);
+    HdrImage shown;
+    EXPECT_TRUE(streamUntilShown(streaming, 1.0, shown));
     streaming.setFixedClockTime(2.5);
     const NebulaPlayback& playback = *streaming.playback().nebulae().front();
-    for (int i = 0; i < 400 && playback.error().empty(); ++i) {
-        EXPECT_NO_THROW(streaming.renderFrame(0));
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
+    waitUntil(
+        "the bad step is reported", [&] { return !playback.error().empty(); },
+        [&] { EXPECT_NO_THROW(streaming.renderFrame(0)); }, std::chrono::milliseconds(5));
     EXPECT_NE(playback.error().find("evolving_bad_step.h5"), std::string::npos);
     EXPECT_NO_THROW(streaming.renderFrame(0));
     EXPECT_NE(playback.shown().lower, 2);

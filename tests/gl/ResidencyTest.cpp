@@ -12,7 +12,6 @@
 #include <iostream>
 #include <sstream>
 #include <string>
-#include <thread>
 
 #include <osg/ContextData>
 #include <osg/Texture>
@@ -90,14 +89,19 @@ size_t fullBytesOf(const std::string& optics)
 }
 
 // Streaming frames at the nebula until its full resolution is resident (the background thread
-// runs at nice 19: give it time, as real frames of tens of ms would); the frames drawn.
+// runs at nice 19: give it time, as real frames of tens of ms would); the frames drawn. A failure
+// is added when that takes longer than kWaitTimeout.
 int streamUntilResident(SceneRenderer& renderer, int nebula)
 {
     int frames = 0;
-    for (; frames < 3000 && !renderer.residency()->resident(size_t(nebula)); ++frames) {
-        renderNear(renderer, nebula);
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
+    waitUntil(
+        "nebula " + std::to_string(nebula) + "'s full resolution is resident",
+        [&] { return renderer.residency()->resident(size_t(nebula)); },
+        [&] {
+            renderNear(renderer, nebula);
+            ++frames;
+        },
+        std::chrono::milliseconds(10));
     return frames;
 }
 
