@@ -1,5 +1,5 @@
 # Three tiers, kept apart by name and label (Magnum's habit):
-#   unit  - pure, no GL (tests/unit)
+#   unit  - pure, no GL context (tests/unit)
 #   gl    - needs a GL context: rendering, readback, image comparisons (tests/gl)
 #   cli   - the `nebula` executable run as a user would (argument and input errors)
 find_package(GTest REQUIRED)
@@ -11,8 +11,9 @@ set(NEBULA_TEST_DEFINES
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
 
 # One unit-test executable per library, linking only that library, so a test of physics/
-# cannot lean on anything above it.
-foreach(lib physics data scene)
+# cannot lean on anything above it. unit/app: code of the app library that needs no GL context
+# (the PNG/EXR writers, the scattering-table file); it links everything below app too.
+foreach(lib physics data scene app)
     file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${lib}/*.cpp)
     if(sources)
         add_executable(nebula_unit_${lib} ${sources})

@@ -1,18 +1,23 @@
 // PNG and EXR writers: round trips, row order, atomic writes, unwritable targets.
-// (No GL needed; it lives beside the GL tests because it links the app library.)
+// No GL context: unit tier, in the executable that links the app library (tests/CMakeLists.txt).
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include <gtest/gtest.h>
 
-#include "GlTestSupport.h"
 #include "app/ExitCodes.h"
 #include "app/ImageWriter.h"
 
 namespace nebula::test {
 namespace {
+
+std::string outputPath(const std::string& name)
+{
+    return std::string(NEBULA_TEST_OUTPUT_DIR) + "/" + name;
+}
 
 namespace fs = std::filesystem;
 

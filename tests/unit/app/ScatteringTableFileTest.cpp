@@ -1,15 +1,22 @@
 // The scattering table's EXR file: exact round trip of values and parameters, and rejection of
-// EXR files that are not tables. (No GL; lives here because it links the app library.)
+// EXR files that are not tables. No GL context: unit tier, in the executable that links the app
+// library (tests/CMakeLists.txt).
+
+#include <string>
 
 #include <gtest/gtest.h>
 
-#include "GlTestSupport.h"
 #include "app/ExitCodes.h"
 #include "app/ImageWriter.h"
 #include "app/ScatteringTableFile.h"
 
 namespace nebula::test {
 namespace {
+
+std::string outputPath(const std::string& name)
+{
+    return std::string(NEBULA_TEST_OUTPUT_DIR) + "/" + name;
+}
 
 TEST(ScatteringTableFile, RoundTripIsExact)
 {
