@@ -11,9 +11,10 @@ set(NEBULA_TEST_DEFINES
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
 
 # One unit-test executable per library, linking only that library, so a test of physics/
-# cannot lean on anything above it. unit/app: code of the app library that needs no GL context
-# (the PNG/EXR writers, the scattering-table file); it links everything below app too.
-foreach(lib physics data scene app)
+# cannot lean on anything above it. unit/render and unit/app: code of those libraries that needs
+# no GL context (half rounding, the nebulae that dim stars; the PNG/EXR writers, the
+# scattering-table file, the HII-region cache); they link everything below them too.
+foreach(lib physics data scene render app)
     file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${lib}/*.cpp)
     if(sources)
         add_executable(nebula_unit_${lib} ${sources})

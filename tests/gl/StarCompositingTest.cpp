@@ -251,23 +251,5 @@ TEST(StarCompositing, SceneStarEntriesAreDrawn)
     EXPECT_TRUE(buildSceneGraph(scene, preferredVolumeTextureFormat(), shaders).starFields.empty());
 }
 
-// No GL needed, but StarField lives in render/: with more nebulae than samplers, the nearest
-// by bounding sphere attenuate the stars.
-TEST(StarCompositing, NearestFourNebulaeAreChosen)
-{
-    std::vector<StarFieldNebula> nebulae;
-    osg::ref_ptr<osg::Texture3D> texture = new osg::Texture3D;
-    for (double x : {100.0, 10.0, 50.0, 0.0, 30.0, 20.0}) {
-        NebulaSettings s;
-        s.position = glm::dvec3(x, 0.0, 0.0);
-        s.sizePc = 2.0;
-        nebulae.push_back({texture, worldFromTexture(s), 1.0, glm::dvec3(1.0)});
-    }
-    nebulae[4].volume = nullptr;  // no texture: never chosen
-    const std::vector<size_t> chosen =
-        nearestNebulae(nebulae, glm::dvec3(1.0, 0.0, 0.0), StarField::kMaxNebulae);
-    EXPECT_EQ(chosen, (std::vector<size_t>{3, 1, 5, 2}));
-}
-
 }  // namespace
 }  // namespace nebula::test
