@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <iomanip>
 #include <memory>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -54,6 +57,27 @@ std::string outputPath(const std::string& fileName)
     return std::string(NEBULA_TEST_OUTPUT_DIR) + "/" + fileName;
 }
 
+bool waitUntil(const std::string& what, const std::function<bool()>& done,
+               const std::function<void()>& step, std::chrono::milliseconds pause,
+               std::chrono::milliseconds timeout)
+{
+    const auto start = std::chrono::steady_clock::now();
+    int tries = 0;
+    while (!done()) {
+        const auto waited = std::chrono::steady_clock::now() - start;
+        if (waited >= timeout) {
+            ADD_FAILURE() << "timed out after " << std::setprecision(3)
+                          << std::chrono::duration<double>(waited).count() << " s (" << tries
+                          << " tries) waiting until " << what;
+            return false;
+        }
+        if (step) step();
+        ++tries;
+        std::this_thread::sleep_for(pause);
+    }
+    return true;
+}
+
 ImageDifference compareLdr(const LdrImage& a, const LdrImage& b, int perPixelThreshold)
 {
     ImageDifference d;
@@ -80,12 +104,27 @@ ImageDifference compareLdr(const LdrImage& a, const LdrImage& b, int perPixelThr
     return d;
 }
 
+namespace {
+
+std::string referenceFile(const std::string& name)
+{
+    return std::string(NEBULA_TESTS_DIR) + "/reference/" + name + ".png";
+}
+
+}  // namespace
+
+bool rewriteReferenceIfAsked(const std::string& name, const LdrImage& candidate)
+{
+    if (std::getenv("NEBULA_UPDATE_REFERENCES") == nullptr) return false;
+    writePng(referenceFile(name), candidate);
+    std::printf("[ REFERENCE ] references rewritten: %s\n", referenceFile(name).c_str());
+    return true;
+}
+
 ImageDifference compareWithReference(const std::string& name, const LdrImage& candidate,
                                      int perPixelThreshold, bool& referenceFound)
 {
-    const std::string referencePath = std::string(NEBULA_TESTS_DIR) + "/reference/" + name + ".png";
-    const bool update = std::getenv("NEBULA_UPDATE_REFERENCES") != nullptr;
-    if (update) writePng(referencePath, candidate);
+    const std::string referencePath = referenceFile(name);
     referenceFound = std::filesystem::exists(referencePath);
     if (!referenceFound) {
         writePng(outputPath(name + ".candidate.png"), candidate);

@@ -1,8 +1,11 @@
 #pragma once
 // Shared by the GL-tier tests: one headless EGL context for the whole run, image comparison
-// metrics, and the reference-image protocol (candidate and diff written on failure;
-// NEBULA_UPDATE_REFERENCES=1 rewrites references, which a commit must then justify).
+// metrics, the reference-image protocol (candidate and diff written on failure;
+// NEBULA_UPDATE_REFERENCES=1 rewrites references, which a commit must then justify, and skips
+// the comparison), and waiting for background threads.
 
+#include <chrono>
+#include <functional>
 #include <string>
 
 #include "render/FrameImages.h"
@@ -26,13 +29,31 @@ struct ImageDifference {
 
 ImageDifference compareLdr(const LdrImage& a, const LdrImage& b, int perPixelThreshold);
 
-// Compares `candidate` with tests/reference/<name>.png. On mismatch (or with
-// NEBULA_UPDATE_REFERENCES=1) writes <output>/<name>.candidate.png and <name>.diff.png.
-// Returns the difference; `referenceFound` false when the reference is missing.
+// With NEBULA_UPDATE_REFERENCES set: writes `candidate` as tests/reference/<name>.png, prints
+// "references rewritten" and returns true; the caller then reports the test as skipped
+// (GTEST_SKIP), not passed, since nothing was compared. Without it: returns false.
+bool rewriteReferenceIfAsked(const std::string& name, const LdrImage& candidate);
+
+// Compares `candidate` with tests/reference/<name>.png. On mismatch writes
+// <output>/<name>.candidate.png and <name>.diff.png. Returns the difference; `referenceFound`
+// false when the reference is missing. Never writes the reference (rewriteReferenceIfAsked does).
 ImageDifference compareWithReference(const std::string& name, const LdrImage& candidate,
                                      int perPixelThreshold, bool& referenceFound);
 
 std::string outputPath(const std::string& fileName);
+
+// Waiting for the renderer's background threads (time-step prefetch, full-resolution loads),
+// which run at nice 19: on a loaded machine they may get no CPU for seconds, so a wait is
+// bounded by wall time, generously, never by a count of frames or tries.
+constexpr std::chrono::seconds kWaitTimeout{60};
+
+// Until `done()` holds: calls `step()` (typically a frame, which moves uploads on and takes in
+// what is prepared; may be empty) and sleeps `pause` (the CPU a real frame's wait would leave
+// the worker), then checks again. Returns true once `done()` holds (at once if it already does);
+// after `timeout` adds a failure saying how long it waited for `what` and returns false.
+bool waitUntil(const std::string& what, const std::function<bool()>& done,
+               const std::function<void()>& step, std::chrono::milliseconds pause,
+               std::chrono::milliseconds timeout = kWaitTimeout);
 
 // RMSE over every RGB value of two HDR images, relative to the largest value of `reference`.
 double peakRelativeRmse(const HdrImage& a, const HdrImage& reference);
