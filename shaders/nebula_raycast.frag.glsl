@@ -11,6 +11,7 @@
 
 uniform sampler3D u_volume;       // r: density rho, g: emission e
 uniform vec3 u_cameraTex;         // eye in texture space, computed per draw in double precision
+uniform vec3 u_orthoDirTex;       // orthographic view direction; 0: perspective (NebulaDrawable)
 uniform float u_stepLength;       // texture-space length of one segment (1 / steps)
 uniform float u_densityScale;
 uniform float u_viewOpacity;  // [render] opacity: here simply a factor on the density (no light is swept)
@@ -32,7 +33,7 @@ const int kMaxSegments = 7100;
 void main()
 {
     RaySegments ray;
-    if (!beginRay(u_cameraTex, v_texPos, u_stepLength, u_occupiedRadius, u_jitterEnabled,
+    if (!beginRay(u_cameraTex, u_orthoDirTex, v_texPos, u_stepLength, u_occupiedRadius, u_jitterEnabled,
                   u_jitterSeed, ray))
         discard;
     vec3 dir = ray.dir;
@@ -46,7 +47,7 @@ void main()
         float start = span.x + float(k) * u_stepLength;
         if (start >= stop) break;
         float len = min(u_stepLength, span.y - start);
-        vec3 p = u_cameraTex + dir * (start + jitter * len);
+        vec3 p = ray.origin + dir * (start + jitter * len);
         vec2 s = volumeAt(u_volume, p).rg;
         float rho = max(s.r, 0.0) * u_viewOpacity;
         vec3 sigma = u_densityScale * rho * u_extinctionRatio;

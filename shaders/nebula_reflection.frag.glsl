@@ -19,6 +19,7 @@ uniform float u_rMinPc;               // inverse-square clamp: half a voxel, pc
 uniform vec3 u_bandGain;              // 2^band_exposure
 
 uniform vec3 u_cameraTex;
+uniform vec3 u_orthoDirTex;      // orthographic view direction; 0: perspective (NebulaDrawable)
 uniform float u_stepLength;
 uniform bool u_jitterEnabled;
 uniform uint u_jitterSeed;
@@ -33,7 +34,7 @@ const int kMaxSegments = 7100;
 void main()
 {
     RaySegments ray;
-    if (!beginRay(u_cameraTex, v_texPos, u_stepLength, u_occupiedRadius, u_jitterEnabled,
+    if (!beginRay(u_cameraTex, u_orthoDirTex, v_texPos, u_stepLength, u_occupiedRadius, u_jitterEnabled,
                   u_jitterSeed, ray))
         discard;
     vec3 dir = ray.dir;
@@ -47,7 +48,7 @@ void main()
         float start = span.x + float(k) * u_stepLength;
         if (start >= stop) break;
         float len = min(u_stepLength, span.y - start);
-        vec3 p = u_cameraTex + dir * (start + jitter * len);
+        vec3 p = ray.origin + dir * (start + jitter * len);
         vec3 source, sigma;
         reflectionSample(u_volume, u_starDepths, u_cell, u_rMinPc, p, toEye, source, sigma);
         addSegment(radiance, transmittance, source, sigma, len);

@@ -6,6 +6,7 @@
 // those starting after it would add exactly nothing, so the loop runs over the segments between,
 // on the same grid a_k = tEnter + k D as without skipping.
 struct RaySegments {
+    vec3 origin;       // where the ray starts (the eye; behind the cube for a parallel ray)
     vec3 dir;          // unit, texture space
     vec2 span;         // (tEnter, tExit) in the cube
     int firstSegment;  // first k whose segment can touch the occupied sphere
@@ -14,13 +15,19 @@ struct RaySegments {
 };
 
 // False when the ray misses the cube or the occupied sphere (the fragment adds nothing).
-bool beginRay(vec3 cameraTex, vec3 texPos, float stepLength, float occupiedRadius,
-              bool jitterEnabled, uint jitterSeed, out RaySegments ray)
+// orthoDirTex: the view direction of an orthographic camera (0 for a perspective one): the
+// ray is parallel to it through this fragment, starting 4 cube edges behind the back face
+// (outside the cube, whose diagonal is 1.73), so the segment grid and the jitter work as for
+// an eye outside it.
+bool beginRay(vec3 cameraTex, vec3 orthoDirTex, vec3 texPos, float stepLength,
+              float occupiedRadius, bool jitterEnabled, uint jitterSeed, out RaySegments ray)
 {
-    ray.dir = normalize(texPos - cameraTex);
-    ray.span = intersectUnitBox(cameraTex, ray.dir);
+    bool parallel = dot(orthoDirTex, orthoDirTex) > 0.0;
+    ray.dir = parallel ? orthoDirTex : normalize(texPos - cameraTex);
+    ray.origin = parallel ? texPos - 4.0 * orthoDirTex : cameraTex;
+    ray.span = intersectUnitBox(ray.origin, ray.dir);
     if (ray.span.y <= ray.span.x) return false;
-    vec2 occupied = intersectCentredSphere(cameraTex, ray.dir, occupiedRadius);
+    vec2 occupied = intersectCentredSphere(ray.origin, ray.dir, occupiedRadius);
     if (occupied.y <= max(occupied.x, ray.span.x)) return false;
     ray.firstSegment = max(0, int(floor((occupied.x - ray.span.x) / stepLength)) - 1);
     ray.stop = min(ray.span.y, occupied.y);

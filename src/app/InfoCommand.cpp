@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "app/Commands.h"
+#include "app/EmissionDefaults.h"
 #include "app/ExitCodes.h"
 #include "data/NebulaFile.h"
 #include "physics/illumination.h"
@@ -58,6 +59,32 @@ std::string storedStarLightSummary(const Scene& scene)
                 : read.info.storedStars.empty() ? ": swept at load (nebula prep --scene stores it)"
                 : stored == 0 ? ": swept at load (the file's are of stars elsewhere, or made another way)"
                               : ": the others are swept at load")
+            << "\n";
+    }
+    return out.str();
+}
+
+// What the data files hold that the scene's light depends on and nobody measured: an emission
+// channel nebula prep derived from the density.
+std::string dataChannelSummary(const Scene& scene)
+{
+    std::ostringstream out;
+    std::map<std::string, bool> derived;
+    for (const NebulaSettings& nebula : scene.nebulae) {
+        if (nebula.dataFile.empty()) continue;
+        const std::string path = resolveScenePath(scene, nebula.dataFile);
+        auto known = derived.find(path);
+        if (known == derived.end()) {
+            const NebulaFileReadResult read = readNebulaFileInfo(path);
+            known = derived.emplace(path, read.ok() && emissionWasDerived(read.info)).first;
+        }
+        if (!known->second) continue;
+        if (out.tellp() == 0) out << "invented data:\n";
+        out << "  " << nebula.name << ": " << nebula.dataFile
+            << " has an emission channel derived from its density by nebula prep (rho^2), not "
+               "measured; H-alpha strength "
+            << nebula.emission.haStrength
+            << (nebula.emission.haStrengthDefault.empty() ? " (set by the scene)" : " (the default for such files)")
             << "\n";
     }
     return out.str();
@@ -132,7 +159,8 @@ int runInfo(const InfoOptions& options)
         for (const SceneError& error : loaded.errors) std::cerr << error.format() << "\n";
         return kExitBadInput;
     }
-    std::cout << describeScene(loaded.scene) << storedStarLightSummary(loaded.scene);
+    const Scene scene = withEmissionDefaults(loaded.scene);
+    std::cout << describeScene(scene) << storedStarLightSummary(scene) << dataChannelSummary(scene);
     return kExitOk;
 }
 

@@ -1,6 +1,7 @@
 #include "app/SceneRenderer.h"
 
 #include "app/ExitCodes.h"
+#include "app/EmissionDefaults.h"
 #include "app/HiiRegionCache.h"
 #include "render/ImpostorManager.h"
 #include "render/MultipleScattering.h"
@@ -24,7 +25,7 @@ ScatteringTableSource processTableCache()
 static Scene withGeneratedData(const Scene& scene)
 {
     try {
-        return withHiiRegionFiles(scene, false);
+        return withEmissionDefaults(withHiiRegionFiles(scene, false));
     } catch (const InputError& e) {
         throw SceneDataError(scene.sourcePath + ": " + e.what());
     }
@@ -99,7 +100,8 @@ void SceneRenderer::renderFrame(int frame)
 
 void SceneRenderer::renderFrame(int frame, const CameraPose& camera)
 {
-    _renderer->setCamera(camera, _scene.camera.fovDegrees);
+    _renderer->setCamera(camera, _scene.camera.fovDegrees,
+                         _scene.camera.orthographic() ? _scene.camera.orthoHeightPc : 0.0);
     if (!_playback->empty()) {
         const double clock = _fixedClockTime ? *_fixedClockTime : _playback->clockTimeAtFrame(frame);
         try {

@@ -302,6 +302,20 @@ void NebulaDrawable::drawImplementation(osg::RenderInfo& renderInfo) const
         if (location >= 0)
             state.get<osg::GLExtensions>()->glUniform3f(location, float(eyeTex.x()),
                                                         float(eyeTex.y()), float(eyeTex.z()));
+        // An orthographic projection (last row 0 0 0 1): every ray runs along the view
+        // direction, -z of the eye, in texture space; 0 for a perspective one.
+        static const unsigned orthoId = osg::Uniform::getNameID("u_orthoDirTex");
+        const GLint orthoLocation = program->getUniformLocation(orthoId);
+        if (orthoLocation >= 0) {
+            const osg::Matrixd& projection = state.getProjectionMatrix();
+            osg::Vec3d dir(0.0, 0.0, 0.0);
+            if (projection(3, 3) == 1.0 && projection(2, 3) == 0.0) {
+                dir = osg::Vec3d(0.0, 0.0, -1.0) * textureFromEye - eyeTex;
+                dir.normalize();
+            }
+            state.get<osg::GLExtensions>()->glUniform3f(orthoLocation, float(dir.x()),
+                                                        float(dir.y()), float(dir.z()));
+        }
     }
     osg::Geometry::drawImplementation(renderInfo);
 }

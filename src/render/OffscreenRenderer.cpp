@@ -100,13 +100,19 @@ void OffscreenRenderer::setSceneContent(osg::Node* content)
     if (content) _content->addChild(content);
 }
 
-void OffscreenRenderer::setCamera(const CameraPose& pose, double fovYDegrees)
+void OffscreenRenderer::setCamera(const CameraPose& pose, double fovYDegrees, double orthoHeightPc)
 {
     osg::Camera* camera = _viewer->getCamera();
     auto vec = [](const glm::dvec3& v) { return osg::Vec3d(v.x, v.y, v.z); };
     camera->setViewMatrixAsLookAt(vec(pose.eye), vec(pose.lookAt), vec(pose.up));
-    camera->setProjectionMatrixAsPerspective(fovYDegrees, double(_width) / _height, kNearPc,
-                                             kFarPc);
+    const double aspect = double(_width) / _height;
+    if (orthoHeightPc > 0.0) {
+        const double h = 0.5 * orthoHeightPc, w = h * aspect;
+        // From the camera forward only, as the perspective view: what lies behind it is not seen.
+        camera->setProjectionMatrixAsOrtho(-w, w, -h, h, 0.0, kFarPc);
+    } else {
+        camera->setProjectionMatrixAsPerspective(fovYDegrees, aspect, kNearPc, kFarPc);
+    }
 }
 
 void OffscreenRenderer::setBackground(const glm::dvec3& radiance)

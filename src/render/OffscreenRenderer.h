@@ -28,7 +28,8 @@ public:
     ~OffscreenRenderer();
 
     void setSceneContent(osg::Node* content);
-    void setCamera(const CameraPose& pose, double fovYDegrees);
+    // orthoHeightPc > 0: an orthographic view that tall (parallel rays), fovYDegrees unused.
+    void setCamera(const CameraPose& pose, double fovYDegrees, double orthoHeightPc = 0.0);
     void setBackground(const glm::dvec3& radiance);
     void setToneMapping(double exposureStops, ToneMap op);
     // Band exposure, histogram normalisation and overlay (thesis 3.4.3).

@@ -54,7 +54,13 @@ struct CameraSettings {
     glm::dvec3 position{0.0, -30.0, 0.0};  // pc
     glm::dvec3 lookAt{0.0};                // pc
     glm::dvec3 up{0.0, 0.0, 1.0};
-    double fovDegrees = 45.0;              // vertical field of view
+    double fovDegrees = 45.0;              // vertical field of view (perspective)
+    // "perspective" or "orthographic" (parallel rays, as a telescope's narrow field is nearly:
+    // physics comparisons and scientific views need no far-away camera); the orthographic view
+    // is orthoHeightPc tall at any distance.
+    std::string projection = "perspective";
+    double orthoHeightPc = 0.0;
+    bool orthographic() const { return projection == "orthographic"; }
     SkyPlacement sky;                      // when position was given on the sky
     std::string lookAtCatalog;             // catalogue id look_at came from; "" = none
 };
@@ -92,14 +98,19 @@ struct DustSettings {
     double g = 0.6;             // Henyey-Greenstein asymmetry, every band
     std::optional<glm::dvec3> gPerBand;  // (R, V, B); replaces g when given
     double R_V = 3.1;           // ratio of total to selective extinction (extinction.h)
-    bool multipleScattering = false;  // the multi-resolution approximation (thesis 3.4.2)
+    bool multipleScattering = false;  // the transport solve of physics/diffuse_light.h
     std::string scatteringTable;      // EXR from `nebula table`; "" = computed once and cached
 };
 
 // [nebula.emission]: the ionised gas's two lines.
 struct EmissionLineSettings {
     glm::dvec3 haColor{1.0, 0.12, 0.16};
+    // 1 unless the scene says otherwise, except where no ionised gas is known to glow: a
+    // catalogue nebula of type reflection or dark (SceneLoader), a data file whose emission
+    // channel nebula prep derived from the density (app/EmissionDefaults.h). Why, when it was
+    // not given: haStrengthDefault ("" when it was given).
     double haStrength = 1.0;
+    std::string haStrengthDefault;
     glm::dvec3 o3Color{0.10, 0.85, 0.75};
     double o3Strength = 0.0;
 };
@@ -130,6 +141,7 @@ struct NebulaSettings {
     glm::dvec3 rotationDegrees{0.0}; // about world x, then world y, then world z (degrees)
     double sizePc = 10.0;            // edge length of the volume cube
     std::string catalog;             // catalogue id the position came from; "" = none
+    std::string catalogType;         // that entry's type ("emission", "reflection", ...); "" = none
     SkyPlacement sky;                // when the position was given on the sky
     GeneratorParams generator;
     std::string dataFile;            // nebula file (.h5) instead of the generator; "" = generate

@@ -700,6 +700,9 @@ private:
             report(placeOf(table), path, "missing required key 'name' in [[nebula]]");
 
         checkOpticsTables(table, path, nebula.opticsModel);
+        const toml::table* emission = table["emission"].as_table();
+        nebula.emission.haStrengthDefault =
+            emission && emission->contains("halpha_strength") ? "" : "1: the default";
 
         glm::dvec3 position{0.0};
         bool onSky = false;
@@ -714,6 +717,13 @@ private:
         const CatalogNebula* found =
             findInCatalog(root, table, "catalog", nebula.catalog, joinPath(path, "catalog"));
         if (!found) return;
+        nebula.catalogType = nebulaTypeName(found->type);
+        if (!nebula.emission.haStrengthDefault.empty() &&
+            (found->type == NebulaType::Reflection || found->type == NebulaType::Dark)) {
+            nebula.emission.haStrength = 0.0;
+            nebula.emission.haStrengthDefault =
+                std::string("0: the catalogue's ") + nebulaTypeName(found->type) + " nebula has no ionised gas";
+        }
         CatalogNebula placed = *found;
         if (nebula.sky.distancePc) placed.distancePc = *nebula.sky.distancePc;  // an override
         nebula.position = placed.positionPc();
@@ -727,6 +737,14 @@ private:
 
     void resolveCamera(const toml::table& root, const toml::table& table) {
         CameraSettings& camera = _result.scene.camera;
+        if (camera.orthographic() && !table.contains("ortho_height_pc"))
+            report(placeOf(*table.get("projection")), "camera.projection",
+                   "expected ortho_height_pc (the view's height in pc) with projection = "
+                   "\"orthographic\", got none");
+        if (!camera.orthographic() && table.contains("ortho_height_pc"))
+            report(placeOf(*table.get("ortho_height_pc")), "camera.ortho_height_pc",
+                   "expected projection = \"orthographic\" with ortho_height_pc, got a "
+                   "perspective camera");
         glm::dvec3 position{0.0};
         bool onSky = false;
         bool ok = resolveSky(table, "camera", camera.sky,

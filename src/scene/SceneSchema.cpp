@@ -405,8 +405,8 @@ void addReflectionKeys(KeyTable& t) {
                   "Cardelli, Clayton & Mathis 1989 (3.1: diffuse medium, 5: dense clouds)"),
             2, 6);
     t.add(&DustSettings::multipleScattering, "multiple_scattering", T::Bool, "",
-          "add the multi-resolution approximation of multiple scattering (thesis 3.4.2; "
-          "docs/optics.md)");
+          "add the light scattered two or more times: a discrete-ordinates transport solve on "
+          "a 32^3 grid (docs/optics.md; within 10 % of the path tracer)");
     t.add(&DustSettings::scatteringTable, "scattering_table", T::String, "path",
           "scattering table EXR written by `nebula table` (its albedo and g must match); \"\" "
           "computes it once per albedo and g and caches it");
@@ -414,7 +414,10 @@ void addReflectionKeys(KeyTable& t) {
     t.add(&EmissionLineSettings::haColor, "halpha_color", T::Colour, "linear RGB",
           "colour of the H-alpha line (656 nm)");
     between(t.add(&EmissionLineSettings::haStrength, "halpha_strength", T::Number, "",
-                  "brightness of H-alpha per unit of the emission channel"),
+                  "brightness of H-alpha per unit of the emission channel; by default 1, but 0 "
+                  "for a catalogue nebula of type reflection or dark and for a data file whose "
+                  "emission channel nebula prep derived from the density (nebula info says "
+                  "which)"),
             0, 1e6);
     t.add(&EmissionLineSettings::o3Color, "oiii_color", T::Colour, "linear RGB",
           "colour of the [OIII] lines (496, 501 nm)");
@@ -642,9 +645,16 @@ std::vector<SchemaKey> makeKeys() {
     t.add(&CameraSettings::up, "up", T::Vec3, "",
           "up direction of the image (need not be unit length)")
         .nonZero = true;
-    between(
-        t.add(&CameraSettings::fovDegrees, "fov_deg", T::Number, "deg", "vertical field of view"),
-        1, 179);
+    between(t.add(&CameraSettings::fovDegrees, "fov_deg", T::Number, "deg",
+                  "vertical field of view (the Horsehead is 0.13 deg across from Earth)"),
+            0.01, 179);
+    t.add(&CameraSettings::projection, "projection", T::String, "",
+          "\"perspective\", or \"orthographic\": parallel rays along the view direction, a "
+          "view ortho_height_pc tall")
+        .choices = {"perspective", "orthographic"};
+    positive(t.add(&CameraSettings::orthoHeightPc, "ortho_height_pc", T::Number, "pc",
+                   "height of the orthographic view (required with projection = \"orthographic\")"),
+             1e6);
 
     between(t.add(&AnimationSettings::frames, "frames", T::Int, "", "number of frames rendered"), 1,
             100000);

@@ -105,10 +105,14 @@ std::string describeScene(const Scene& scene) {
             << (n.dust.gPerBand ? plain(*n.dust.gPerBand) : plain(n.dust.g)) << ", R_V "
             << plain(n.dust.R_V) << (n.dust.multipleScattering ? ", multiple scattering" : "")
             << "\n";
+        out << "    H-alpha strength " << plain(n.emission.haStrength)
+            << (n.emission.haStrengthDefault.empty() ? "" : " (default " + n.emission.haStrengthDefault + ")")
+            << ", [OIII] strength " << plain(n.emission.o3Strength) << "\n";
         for (const NebulaStarSettings& star : effectiveIlluminatingStars(n))
             out << "    lit by " << (star.name.empty() ? std::string("a star") : escapeForMessage(star.name, 80))
                 << ": " << plain(star.temperatureK) << " K, " << plain(star.luminosityLsun)
-                << " L_sun, offset " << plain(star.offsetPc) << " pc\n";
+                << " L_sun, offset " << plain(star.offsetPc) << " pc"
+                << (n.stars.empty() ? " (the default star: the scene gives no [[nebula.star]])" : "") << "\n";
     }
     return out.str();
 }
