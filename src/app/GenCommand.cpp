@@ -176,6 +176,10 @@ int runGen(const GenOptions& options)
     } catch (const InputError& e) {
         std::cerr << "nebula gen: " << e.what() << "\n";
         return kExitBadInput;
+    } catch (const std::bad_alloc&) {
+        std::cerr << "nebula gen: out of memory while generating " << options.out
+                  << " (try a smaller --resolution)\n";
+        return kExitInternal;
     } catch (const std::exception& e) {
         std::cerr << "nebula gen: " << e.what() << "\n";
         return kExitInternal;

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 
 #include <unistd.h>
 
@@ -18,6 +19,9 @@
 #include <osgDB/Registry>
 
 #include "app/ExitCodes.h"
+#include "data/InputFile.h"
+#include "data/PngCheck.h"
+#include "data/TemporaryFiles.h"
 
 namespace nebula {
 
@@ -31,7 +35,7 @@ std::string temporaryPathFor(const std::string& path)
     // Same folder (so rename is atomic), hidden, unique per process, same extension (some
     // encoders choose by extension).
     return (target.parent_path() /
-            ("." + target.stem().string() + ".partial-" + std::to_string(::getpid()) +
+            ("." + target.stem().string() + temporaryMarker() +
              target.extension().string()))
         .string();
 }
@@ -41,6 +45,7 @@ std::string temporaryPathFor(const std::string& path)
 void writeAtomically(const std::string& path, const std::function<void(const std::string&)>& write)
 {
     const std::string tmp = temporaryPathFor(path);
+    const TemporaryFileRegistration registration(tmp);  // removed by a SIGINT/SIGTERM handler
     try {
         write(tmp);
     } catch (...) {
@@ -62,6 +67,9 @@ void ensureWritableDirectory(const std::string& directory)
     if (!fs::is_directory(directory)) throw InputError("output path " + directory + " is not a folder");
     if (::access(directory.c_str(), W_OK | X_OK) != 0)
         throw InputError("output folder " + directory + " is not writable: " + std::strerror(errno));
+    // What an interrupted or killed earlier run left here (a later run is where that is seen).
+    for (const std::string& stale : removeStaleTemporaries(directory))
+        std::cerr << "[nebula] removed " << stale << ", left by a process that no longer runs\n";
 }
 
 void writePng(const std::string& path, const LdrImage& image)
@@ -87,6 +95,11 @@ void writePng(const std::string& path, const LdrImage& image)
 
 LdrImage readPng(const std::string& path)
 {
+    if (const std::string problem = regularFileProblem(path); !problem.empty())
+        throw InputError("cannot read PNG " + problem);
+    // libpng fed by OSG loops forever on a truncated chunk; check the structure first.
+    if (const PngCheck png = checkPngStructure(path); !png.problem.empty())
+        throw InputError("cannot read PNG " + path + ": " + png.problem);
     osg::ref_ptr<osg::Image> osgImage = osgDB::readRefImageFile(path);
     if (!osgImage) throw InputError("cannot read PNG " + path);
     osgImage->flipVertical();  // to top row first
@@ -129,6 +142,8 @@ void writeExr(const std::string& path, const HdrImage& image)
 
 HdrImage readExr(const std::string& path)
 {
+    if (const std::string problem = regularFileProblem(path); !problem.empty())
+        throw InputError("cannot read EXR " + problem);
     try {
         Imf::InputFile file(path.c_str());
         const Imath::Box2i window = file.header().dataWindow();

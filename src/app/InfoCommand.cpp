@@ -74,8 +74,10 @@ int runInfo(const InfoOptions& options)
         return kExitBadInput;
     }
     if (looksLikeHdf5(options.path)) {
-        // Reads every voxel: the summary says the file is valid, not just that it opens.
-        const NebulaFileReadResult read = readNebulaFile(options.path);
+        // The header first, then one level at a time: every voxel is still read (the summary says
+        // the file is valid, not just that it opens), but only one level is ever in memory, and
+        // each is checked against the memory budget before it is allocated.
+        const NebulaFileReadResult read = readNebulaFileInfo(options.path);
         if (!read.ok()) {
             std::cerr << read.error << "\n";
             return kExitBadInput;
@@ -109,7 +111,15 @@ int runInfo(const InfoOptions& options)
             for (float v : grid.values()) sum += v, peak = std::max(peak, double(v));
             mean = sum / double(grid.voxelCount());
         };
-        for (const VolumeLevel& level : read.volume.levels) {
+        for (int resolution : info.resolutions) {
+            std::cout.flush();  // what was checked so far is on the screen before an error
+            const NebulaFileReadResult levelRead = readNebulaFileLevel(options.path, 0, resolution);
+            if (!levelRead.ok()) {
+                std::cout << "\n";
+                std::cerr << levelRead.error << "\n";
+                return kExitBadInput;
+            }
+            const VolumeLevel& level = levelRead.volume.levels.front();
             double mean = 0.0, peak = 0.0;
             stats(level.density, mean, peak);
             std::cout << "\n    " << level.resolution() << "^3: density mean " << mean << ", max " << peak;
@@ -144,7 +154,15 @@ void addInfoCommand(CLI::App& app, int& exitCode)
     CLI::App* cmd = app.add_subcommand("info", "Validate a scene file or a nebula file and summarise it");
     cmd->add_option("file", options->path, "Scene file (TOML) or nebula file (HDF5)");
     cmd->add_flag("--schema", options->schema, "Print the scene-file reference (Markdown)");
-    cmd->callback([options, &exitCode] { exitCode = runInfo(*options); });
+    cmd->callback([options, &exitCode] {
+        try {
+            exitCode = runInfo(*options);
+        } catch (const std::bad_alloc&) {
+            // The memory budget should have refused it first; still a message, not an abort.
+            std::cerr << "nebula info: out of memory while reading " << options->path << "\n";
+            exitCode = kExitInternal;
+        }
+    });
 }
 
 }  // namespace nebula

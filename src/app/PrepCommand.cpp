@@ -17,6 +17,7 @@
 #include "app/ProgressLine.h"
 #include "app/StoredStarLight.h"
 #include "data/Hdf5VolumeReader.h"
+#include "data/InputFile.h"
 #include "data/NebulaFile.h"
 #include "data/RawVolumeReader.h"
 #include "data/VolumePrep.h"
@@ -34,6 +35,7 @@ struct PrepOptions {
     std::string dataset, emissionDataset, timeStep = "0";
     std::string normalize = "percentile", negative = "error", star = "0.5,0.5,0.5";
     bool noAntiAlias = false, noOiii = false, quiet = false;
+    bool resolutionGiven = false;  // --resolution 0 is an error, not "the default"
     StarLightOptions light;  // --scene, --nebula
     PrepParams params;
 };
@@ -71,6 +73,8 @@ struct InputReader {
 
     explicit InputReader(const PrepOptions& o) : options(o)
     {
+        if (const std::string problem = regularFileProblem(o.input); !problem.empty())
+            throw InputError(problem);
         if (o.negative == "clamp") negatives = NegativeValues::Clamp;
         else if (o.negative != "error")
             throw InputError("--negative: expected error or clamp, got '" + o.negative + "'");
@@ -178,6 +182,9 @@ int runPrep(PrepOptions options)
         params.antiAlias = !options.noAntiAlias;
         params.oiii = !options.noOiii;
         params.star = parseTriple<double>(options.star, "--star");
+        // 0 inside PrepParams means "choose for me"; typed on the command line it is a mistake.
+        if (options.resolutionGiven && params.resolution == 0)
+            throw InputError("--resolution: resolution must be a power of two in 16..512, got 0");
         try {
             checkPrepParams(params);
         } catch (const std::invalid_argument& e) {
@@ -267,7 +274,8 @@ int runPrep(PrepOptions options)
         std::cerr << tag << e.what() << "\n";
         return kExitBadInput;
     } catch (const std::bad_alloc&) {
-        std::cerr << tag << "out of memory (try a smaller --resolution or input)\n";
+        std::cerr << tag << "out of memory while preparing " << options.input << " into "
+                  << options.out << " (try a smaller --resolution or input)\n";
         return kExitInternal;
     } catch (const std::exception& e) {
         std::cerr << tag << e.what() << "\n";
@@ -300,7 +308,7 @@ void addPrepCommand(CLI::App& app, int& exitCode)
     cmd->add_option("--dataset", options->dataset, "Density dataset, e.g. /density (default: the file's only 3D/4D dataset)")->group(h5);
     cmd->add_option("--emission-dataset", options->emissionDataset, "Emission dataset, same shape (default: emission = density^2)")->group(h5);
     cmd->add_option("--time-step", options->timeStep, "Time step of a 4D dataset: a number from 0, or 'all' for a time series")->capture_default_str()->group(h5);
-    cmd->add_option("--resolution", p.resolution, "Cube voxels per edge, a power of two 16..512 (default: the next power of two >= the largest input dim, at most 256)");
+    CLI::Option* resolution = cmd->add_option("--resolution", p.resolution, "Cube voxels per edge, a power of two 16..512 (default: the next power of two >= the largest input dim, at most 256)");
     cmd->add_option("--lowpass", p.lowpassSigma, "Gaussian low-pass after resampling, sigma in output voxels (0: none)")->capture_default_str();
     cmd->add_flag("--no-antialias", options->noAntiAlias, "No Gaussian before down-sampling (default: sigma = 0.5 x input voxels per output voxel)");
     cmd->add_option("--normalize", options->normalize, "Density scaling: percentile (the --percentile of positive voxels = 1), max (max = 1), none")->capture_default_str();
@@ -313,7 +321,10 @@ void addPrepCommand(CLI::App& app, int& exitCode)
     cmd->add_flag("--no-oiii", options->noOiii, "Write no oiii channel");
     addStarLightOptions(*cmd, options->light, "every level");
     cmd->add_flag("--quiet,-q", options->quiet, "No progress output");
-    cmd->callback([options, &exitCode] { exitCode = runPrep(*options); });
+    cmd->callback([options, resolution, &exitCode] {
+        options->resolutionGiven = resolution->count() > 0;
+        exitCode = runPrep(*options);
+    });
 }
 
 }  // namespace nebula

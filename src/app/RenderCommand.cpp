@@ -1,5 +1,6 @@
 // `nebula render SCENE`: renders a scene file's frames headless into PNG and/or EXR files.
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +17,7 @@
 #include "app/ImageWriter.h"
 #include "app/ProgressLine.h"
 #include "app/SceneRenderer.h"
+#include "data/MemoryBudget.h"
 #include "render/HistogramCache.h"
 #include "scene/SceneLoader.h"
 
@@ -108,6 +110,22 @@ void checkHistogramPath(const std::string& path)
     }
 }
 
+// The frame buffers come from the scene (16384^2 is in range), so they are checked against the
+// memory budget before the GL context allocates them. Per pixel: the RGBA32F render target, the
+// post pass's RGBA32F and RGBA8 targets (software GL keeps them in RAM), the HDR and LDR
+// read-backs and the PNG encoder's copy: 16 + 16 + 4 + 16 + 4 + 4, rounded up to 64.
+void checkImageMemory(const std::string& scenePath, const RenderSettings& render)
+{
+    constexpr std::uint64_t kBytesPerPixel = 64;
+    const double scale = std::max(1.0, render.resolutionScale);
+    const std::uint64_t pixels =
+        std::uint64_t(double(render.width) * render.height * scale * scale);
+    const std::string problem = memoryBudgetProblem(
+        saturatingMultiply(pixels, kBytesPerPixel),
+        scenePath + ": a " + std::to_string(render.width) + "x" + std::to_string(render.height) + " image");
+    if (!problem.empty()) throw InputError(problem + "; render a smaller --size");
+}
+
 std::string framePath(const std::string& dir, const std::string& stem, int frame, const char* ext)
 {
     char name[32];
@@ -123,8 +141,11 @@ int runRender(const RenderOptions& options)
         return kExitBadInput;
     }
     Scene& scene = loaded.scene;
+    // What the process was doing, for the one message std::bad_alloc gets.
+    std::string doing = "setting up " + options.scenePath;
     try {
         if (!options.size.empty()) applySize(options.size, scene.render);
+        checkImageMemory(options.scenePath, scene.render);
         if (options.stepsGiven) {
             if (options.steps < 1 || options.steps > 4096)
                 throw InputError("--steps: expected 1..4096, got " + std::to_string(options.steps));
@@ -170,6 +191,7 @@ int runRender(const RenderOptions& options)
         // Data for every frame; the normalisation range still changes only when asked.
         if (!options.histogramCsv.empty()) histogram.setMeasureEveryFrame(true);
         for (int frame = range.first; frame <= range.last; ++frame) {
+            doing = "rendering frame " + std::to_string(frame) + " of " + options.scenePath;
             const FrameImages images = renderer.render(frame);
             if (!options.histogramCsv.empty())
                 histogramCsv.addFrame(frame, histogram.histogram(), histogram.range());
@@ -188,6 +210,10 @@ int runRender(const RenderOptions& options)
     } catch (const SceneDataError& e) {
         std::cerr << "nebula render: " << e.what() << "\n";
         return kExitBadInput;
+    } catch (const std::bad_alloc&) {
+        // The budget checks (data/MemoryBudget.h) should have refused whatever got us here.
+        std::cerr << "nebula render: out of memory while " << doing << "\n";
+        return kExitInternal;
     } catch (const std::exception& e) {
         std::cerr << "nebula render: internal error: " << e.what() << "\n";
         return kExitInternal;

@@ -4,9 +4,11 @@
 
 #include "app/Commands.h"
 #include "app/ExitCodes.h"
+#include "app/Interrupts.h"
 
 int main(int argc, char** argv)
 {
+    nebula::installInterruptHandlers();
     CLI::App app{"nebula-sandbox: physically lit nebulae among real stars, rendered with "
                  "OpenSceneGraph (headless by default)",
                  "nebula"};
@@ -25,6 +27,10 @@ int main(int argc, char** argv)
         // --help and --version arrive here too, with status 0; every other argument error is
         // the user's to fix.
         return app.exit(e) == 0 ? nebula::kExitOk : nebula::kExitBadInput;
+    } catch (const std::bad_alloc&) {
+        // Each command names what it was loading; this is the backstop for one that does not.
+        std::cerr << "nebula: out of memory\n";
+        return nebula::kExitInternal;
     }
     return exitCode;
 }

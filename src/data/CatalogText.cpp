@@ -29,6 +29,16 @@ std::string CatalogLoadStats::summary() const {
     return s;
 }
 
+std::string CatalogLoadStats::rejectionWarning(const std::string& path, std::size_t shown) const {
+    if (rowsRejected == 0) return std::string();
+    std::string s = path + ": " + std::to_string(rowsRejected) + " of " + std::to_string(rowsRead) +
+                    " rows skipped as bad: ";
+    const std::size_t listed = std::min(shown, rejections.size());
+    for (std::size_t i = 0; i < listed; ++i) s += (i ? "; " : "") + rejections[i];
+    if (rowsRejected > listed) s += "; ... (and " + std::to_string(rowsRejected - listed) + " more)";
+    return s;
+}
+
 namespace {
 
 FileBytes readFile(const std::string& path, std::uint64_t maxBytes, bool headOnly) {

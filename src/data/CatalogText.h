@@ -32,6 +32,9 @@ struct CatalogLoadStats {
     void reject(const std::string& where, const std::string& reason);
     // One line for logs: "125982 rows, 0 rejected" plus the first reasons, if any.
     std::string summary() const;
+    // For the user, when rows were skipped: "PATH: 3 of 120 rows skipped as bad: PATH:12: why;
+    // PATH:15: why; ... (and 1 more)", the first `shown` reasons. Empty when none were.
+    std::string rejectionWarning(const std::string& path, std::size_t shown = 3) const;
 };
 
 struct FileBytes {

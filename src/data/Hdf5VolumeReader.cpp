@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "data/Hdf5Handle.h"
+#include "data/InputFile.h"
 #include "data/NebulaFile.h"
 
 namespace nebula {
@@ -36,6 +37,8 @@ std::string typeName(hid_t type)
 Hdf5Handle openFile(const std::string& file)
 {
     silenceHdf5Errors();
+    if (const std::string special = nonRegularFileProblem(file); !special.empty())
+        throw VolumeImportError(file + ": cannot open: " + special);
     if (!looksLikeHdf5(file)) {
         std::ifstream probe(file, std::ios::binary);
         throw VolumeImportError(file + (probe ? ": not an HDF5 file (no HDF5 signature)"

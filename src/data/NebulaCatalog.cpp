@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 
 #include "physics/coordinates.h"
 
@@ -132,6 +133,22 @@ bool parseRow(const std::vector<std::string>& f, const std::array<int, kColumnCo
             return false;
         }
     }
+    // Each angle is > 0, but the size it makes can still underflow (1e-200 arcmin at 400 pc).
+    const struct {
+        const char* column;
+        const std::string& text;
+        double sizePc;
+    } sizes[] = {{"major_arcmin", f[at[kMajor]], n.majorSizePc()},
+                 {"minor_arcmin", minor.empty() ? f[at[kMajor]] : minor, n.minorSizePc()}};
+    for (const auto& size : sizes)
+        if (!std::isfinite(size.sizePc) || !(size.sizePc >= kMinNebulaSizePc)) {
+            char pc[32];
+            std::snprintf(pc, sizeof pc, "%.3g", size.sizePc);
+            reason = std::string(size.column) + " " + std::string(trim(size.text)) + " at distance_pc " +
+                     std::string(trim(f[at[kDistance]])) + " is " + pc +
+                     " pc across; expected a finite size >= 1e-06 pc";
+            return false;
+        }
     return true;
 }
 
@@ -169,6 +186,15 @@ const CatalogNebula* NebulaCatalog::find(std::string_view id) const {
     return it == _byId.end() ? nullptr : &_nebulae[it->second];
 }
 
+std::string NebulaCatalog::rejection(std::string_view id) const {
+    const auto it = _rejectedById.find(identifierKey(id));
+    return it == _rejectedById.end() ? std::string() : it->second;
+}
+
+void NebulaCatalog::addRejection(const std::vector<std::string>& ids, const std::string& why) {
+    for (const std::string& id : ids) _rejectedById.emplace(identifierKey(id), why);
+}
+
 bool NebulaCatalog::add(CatalogNebula nebula, std::string& clash, const CatalogNebula*& owner) {
     for (const std::string& id : nebula.ids) {
         const auto it = _byId.find(identifierKey(id));
@@ -193,7 +219,11 @@ NebulaCatalogLoad loadNebulaCatalog(const std::string& path) {
         path, schema, at.data(), r.catalog.mutableStats(),
         [&](const std::vector<std::string>& fields, std::size_t lineNumber, std::string& reason) {
             CatalogNebula nebula;
-            if (!parseRow(fields, at, nebula, reason)) return false;
+            if (!parseRow(fields, at, nebula, reason)) {
+                // parseRow reads the name and ids first, so a bad row is still known by them.
+                r.catalog.addRejection(nebula.ids, location(path, lineNumber) + ": " + reason);
+                return false;
+            }
             nebula.line = lineNumber;
             std::string clash;
             const CatalogNebula* owner = nullptr;

@@ -29,6 +29,11 @@ bool parseNebulaType(std::string_view text, NebulaType& type);  // the names abo
 // (exact for a segment perpendicular to the line of sight and centred on it).
 double physicalSizePc(double thetaArcmin, double distancePc);
 
+// Smallest linear size (pc) a catalogue row may give a nebula (0.2 AU; the smallest planetary
+// nebulae are ~0.01 pc). Below it the cube's size, once in single precision on the GPU, is 0 or
+// denormal and rendering divides by it; `1e-200` arcmin is a typo or an attack, not a nebula.
+constexpr double kMinNebulaSizePc = 1e-6;
+
 struct CatalogNebula {
     std::string name;
     std::vector<std::string> ids;  // as written in the file, name first
@@ -52,6 +57,10 @@ public:
 
     // By any identifier, ignoring case and whitespace: "M42", "m 42", "NGC1976", "orion nebula".
     const CatalogNebula* find(std::string_view id) const;
+    // Why the row that gave `id` was skipped ("file:line: why"), or "" when no rejected row did:
+    // so a scene naming it hears why, not just that the id is unknown.
+    std::string rejection(std::string_view id) const;
+    void addRejection(const std::vector<std::string>& ids, const std::string& why);
 
     // Used by the reader. False (and nothing added) if one of its identifiers is taken; then
     // `clash` is the identifier and `owner` the nebula that has it.
@@ -62,6 +71,7 @@ public:
 private:
     std::vector<CatalogNebula> _nebulae;
     std::unordered_map<std::string, std::size_t> _byId;  // identifierKey -> index
+    std::unordered_map<std::string, std::string> _rejectedById;  // identifierKey -> why
     CatalogLoadStats _stats;
     std::string _source;
 };

@@ -13,6 +13,9 @@
 #include <unistd.h>
 
 #include "data/Hdf5Handle.h"
+#include "data/InputFile.h"
+#include "data/MemoryBudget.h"
+#include "data/TemporaryFiles.h"
 
 namespace nebula {
 
@@ -61,14 +64,36 @@ std::string readStringAttribute(hid_t object, const std::string& where, const ch
     if (H5Aexists(object, name) <= 0) throw FileProblem(where + ": missing attribute '" + name + "'");
     Handle attribute(H5Aopen(object, name, H5P_DEFAULT), H5Aclose);
     Handle type(H5Aget_type(attribute.get()), H5Tclose);
-    if (H5Tget_class(type.get()) != H5T_STRING || H5Tis_variable_str(type.get()) > 0)
-        throw FileProblem(where + ": attribute '" + name + "' is not a fixed-length string");
+    Handle space(H5Aget_space(attribute.get()), H5Sclose);
+    // One string, not an array of them: H5Aread writes every element into our buffer.
+    if (H5Tget_class(type.get()) != H5T_STRING || H5Sget_simple_extent_npoints(space.get()) != 1)
+        throw FileProblem(where + ": attribute '" + name + "' is not a string");
+    constexpr size_t kMaxLength = size_t(1) << 20;
+    if (H5Tis_variable_str(type.get()) > 0) {
+        // What h5py writes for a Python str (variable-length UTF-8): HDF5 allocates the text.
+        Handle memType(H5Tcopy(H5T_C_S1), H5Tclose);
+        H5Tset_size(memType.get(), H5T_VARIABLE);
+        H5Tset_cset(memType.get(), H5Tget_cset(type.get()));
+        char* text = nullptr;
+        if (H5Aread(attribute.get(), memType.get(), &text) < 0)
+            throw FileProblem(where + ": cannot read attribute '" + name + "'");
+        const std::string value = text ? std::string(text, strnlen(text, kMaxLength + 1)) : "";
+        H5free_memory(text);
+        if (value.size() > kMaxLength)
+            throw FileProblem(where + ": attribute '" + name + "' has an absurd length");
+        return value;
+    }
     const size_t size = H5Tget_size(type.get());
-    if (size == 0 || size > (1u << 20))
+    if (size == 0 || size > kMaxLength)
         throw FileProblem(where + ": attribute '" + name + "' has an absurd length");
-    std::string value(size, '\0');
+    // Fixed length, null-terminated (ours) or null-padded (h5py's np.bytes_, full to the last
+    // byte): read into one byte more, NULLTERM, so the conversion never drops the last character
+    // to make room for the terminator.
+    std::string value(size + 1, '\0');
     Handle memType(H5Tcopy(H5T_C_S1), H5Tclose);
-    H5Tset_size(memType.get(), size);
+    H5Tset_size(memType.get(), size + 1);
+    H5Tset_strpad(memType.get(), H5T_STR_NULLTERM);
+    H5Tset_cset(memType.get(), H5Tget_cset(type.get()));
     if (H5Aread(attribute.get(), memType.get(), value.data()) < 0)
         throw FileProblem(where + ": cannot read attribute '" + name + "'");
     value.resize(std::strlen(value.c_str()));
@@ -133,6 +158,11 @@ GridF readLevelGrid(hid_t group, const std::string& where, const std::string& da
                           std::to_string(n) + "][" + std::to_string(n) + "][" + std::to_string(n) +
                           "], got [" + std::to_string(dims[0]) + "][" + std::to_string(dims[1]) +
                           "][" + std::to_string(dims[2]) + "][" + std::to_string(dims[3]) + "]");
+    // Created but never written (chunked, no chunk stored): HDF5 would hand back fill values,
+    // after we allocated the whole grid for them. That is an incomplete file, not a nebula of 0.
+    if (H5Dget_storage_size(dataset.get()) == 0)
+        throw FileProblem(name + ": holds no data (the dataset was created but never written: "
+                                 "an incomplete file?)");
     // One time step: a hyperslab [step][..][..][..].
     const hsize_t start[4] = {hsize_t(step), 0, 0, 0};
     const hsize_t count[4] = {1, hsize_t(n), hsize_t(n), hsize_t(n)};
@@ -302,6 +332,8 @@ NebulaFileReadResult read(const std::string& path, bool voxels, int step = 0,
     NebulaFileReadResult result;
     silenceHdf5Errors();
     try {
+        const std::string special = nonRegularFileProblem(path);
+        if (!special.empty()) throw FileProblem("cannot open: " + special);
         if (!looksLikeHdf5(path)) {
             std::ifstream probe(path, std::ios::binary);
             throw FileProblem(probe ? std::string("not an HDF5 file (no HDF5 signature)")
@@ -360,6 +392,25 @@ NebulaFileReadResult read(const std::string& path, bool voxels, int step = 0,
         if (finest == 0)
             throw FileProblem("no level group: expected /level_<n> for a power of two n in 16.." +
                               std::to_string(kNebulaFileMaxResolution));
+        if (voxels) {
+            // Before the first allocation: the shapes are the file's word (each dataset is then
+            // checked to be its level's n^3), and a 16 KB file can declare a 1024^3 level.
+            const int channels = info.hasOiii ? 3 : 2;
+            const int perLevel = channels + int(info.storedStars.size());
+            std::uint64_t bytes = 0;
+            for (int n = finest; n >= 16; n /= 2)
+                if (onlyResolution <= 0 || n == onlyResolution)
+                    bytes = saturatingAdd(bytes, saturatingMultiply(std::uint64_t(n) * n * n,
+                                                                    4u * std::uint64_t(perLevel)));
+            const int largest = onlyResolution > 0 ? std::min(onlyResolution, finest) : finest;
+            bytes = saturatingAdd(bytes, std::uint64_t(largest) * largest * largest * 2);  // half bits
+            const std::string levels =
+                onlyResolution > 0 ? "level " + std::to_string(onlyResolution) + "^3"
+                                   : "levels " + std::to_string(finest) + "^3.." + "16^3";
+            const std::string problem = memoryBudgetProblem(
+                bytes, "reading " + levels + " (" + std::to_string(perLevel) + " volumes of one time step)");
+            if (!problem.empty()) throw FileProblem(problem);
+        }
         for (int n = finest; n >= 16; n /= 2) {
             const std::string where = "/level_" + std::to_string(n);
             if (H5Lexists(file.get(), where.c_str() + 1, H5P_DEFAULT) <= 0)
@@ -400,6 +451,7 @@ NebulaFileReadResult read(const std::string& path, bool voxels, int step = 0,
 bool looksLikeHdf5(const std::string& path)
 {
     static const unsigned char signature[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
+    if (!nonRegularFileProblem(path).empty()) return false;  // never open a FIFO to look
     std::ifstream file(path, std::ios::binary);
     unsigned char head[8] = {};
     return file.read(reinterpret_cast<char*>(head), 8) && std::memcmp(head, signature, 8) == 0;
@@ -435,6 +487,7 @@ struct NebulaFileWriter::State {
     bool hasOiii = false;
     std::vector<glm::dvec3> starPositions;  // of the stored star columns; empty: none
     std::string starMethod;
+    TemporaryFileRegistration registration;  // so that a signal handler can remove tmp
     hid_t file = -1;
 
     std::runtime_error failure(const std::string& what) const
@@ -450,7 +503,7 @@ NebulaFileWriter::NebulaFileWriter(const std::string& path, const NebulaFileMeta
     silenceHdf5Errors();
     State& s = *_state;
     s.path = path;
-    s.tmp = path + ".partial-" + std::to_string(::getpid());
+    s.tmp = path + temporaryMarker();
     s.metadata = metadata;
     if (timeSteps < 1 || timeSteps > kNebulaFileMaxTimeSteps)
         throw s.failure("time steps " + std::to_string(timeSteps) + ", expected 1.." +
@@ -466,6 +519,7 @@ NebulaFileWriter::NebulaFileWriter(const std::string& path, const NebulaFileMeta
                             " finite, strictly increasing values (one per step)");
     }
     s.written.assign(size_t(timeSteps), false);
+    s.registration = TemporaryFileRegistration(s.tmp);  // before the file exists: no window
     s.file = H5Fcreate(s.tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
     if (s.file < 0) throw s.failure(std::string("cannot create: ") + std::strerror(errno));
 }

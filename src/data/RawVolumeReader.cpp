@@ -1,5 +1,7 @@
 #include "data/RawVolumeReader.h"
 
+#include "data/InputFile.h"
+
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -77,13 +79,22 @@ bool parseByteOrder(const std::string& name, ByteOrder& order)
 GridF readRawVolume(const std::string& path, const RawVolumeLayout& layout)
 {
     checkImportDims(path, layout.nx, layout.ny, layout.nz);
+    if (const std::string special = nonRegularFileProblem(path); !special.empty())
+        throw VolumeImportError(path + ": cannot open: " + special);
     std::error_code error;
     const uint64_t actual = std::filesystem::file_size(path, error);
     if (error) throw VolumeImportError(path + ": cannot open: " + error.message());
     const size_t elementSize = rawElementSize(layout.type);
     const uint64_t voxels = uint64_t(layout.nx) * layout.ny * layout.nz;
-    const uint64_t expected = layout.headerBytes + voxels * elementSize;
-    if (actual != expected)
+    // The voxel bytes cannot overflow (dims <= 1024 each, 8-byte elements: 2^33), but a header
+    // of up to 2^64 - 1 bytes can: compare what follows the header, never header + voxels.
+    const uint64_t voxelBytes = voxels * elementSize;
+    if (layout.headerBytes > actual)
+        throw VolumeImportError(path + ": file is " + std::to_string(actual) +
+                                " bytes, shorter than the header of " +
+                                std::to_string(layout.headerBytes) + " bytes; check --raw-offset");
+    const uint64_t expected = layout.headerBytes + voxelBytes;  // header <= file size: no wrap
+    if (actual - layout.headerBytes != voxelBytes)
         throw VolumeImportError(
             path + ": file is " + std::to_string(actual) + " bytes; expected " +
             std::to_string(expected) + " = " + std::to_string(layout.headerBytes) + " header + " +

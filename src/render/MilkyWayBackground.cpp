@@ -7,6 +7,9 @@
 #include <osg/GLExtensions>
 #include <osgDB/ReadFile>
 
+#include "data/InputFile.h"
+#include "data/MemoryBudget.h"
+#include "data/PngCheck.h"
 #include "render/ShaderLibrary.h"
 
 #ifndef GL_SRGB8
@@ -39,6 +42,28 @@ void addNdcQuad(osg::Geometry* quad)
 
 osg::ref_ptr<osg::Image> readMilkyWayImage(const std::string& path, std::string& error)
 {
+    // Checked before OSG's plugin sees it: a FIFO would block its open, and a truncated or
+    // corrupt PNG made libpng loop forever (data/PngCheck.h).
+    if (const std::string special = regularFileProblem(path); !special.empty()) {
+        error = path + ": cannot read the Milky Way image: " + special;
+        return nullptr;
+    }
+    const PngCheck png = checkPngStructure(path);
+    if (!png.problem.empty()) {
+        error = path + ": cannot read the Milky Way image: " + png.problem;
+        return nullptr;
+    }
+    // Decoded RGBA, mip-mapped on the GPU (4/3), and the driver's copy: 4 * 2.5 bytes a texel.
+    if (png.isPng) {
+        const std::string tooLarge = memoryBudgetProblem(
+            saturatingMultiply(std::uint64_t(png.width) * png.height, 10),
+            path + ": the " + std::to_string(png.width) + "x" + std::to_string(png.height) +
+                " Milky Way image");
+        if (!tooLarge.empty()) {
+            error = tooLarge;
+            return nullptr;
+        }
+    }
     osg::ref_ptr<osg::Image> image = osgDB::readRefImageFile(path);
     if (!image || !image->data() || image->s() < 2 || image->t() < 1) {
         error = path + ": cannot read the Milky Way image (expected a PNG or JPEG file)";

@@ -1,5 +1,6 @@
 #include "render/SceneGraphBuilder.h"
 
+#include <algorithm>
 #include <map>
 #include <tuple>
 
@@ -7,7 +8,9 @@
 #include <stdexcept>
 
 #include <glm/geometric.hpp>
+#include <osg/Notify>
 
+#include "data/MemoryBudget.h"
 #include "data/NebulaFile.h"
 #include "data/NebulaGenerator.h"
 #include "data/TimeSteps.h"
@@ -95,7 +98,7 @@ void addMilkyWay(BuiltScene& built, const Scene& scene, const ShaderLibrary& sha
     if (lookup.path.empty()) throw SceneDataError(scene.sourcePath + ": milky_way.image: " + lookup.error);
     std::string error;
     osg::ref_ptr<osg::Image> image = readMilkyWayImage(lookup.path, error);
-    if (!image) throw SceneDataError(error);
+    if (!image) throw SceneDataError(scene.sourcePath + ": milky_way.image: " + error);
     built.milkyWay = new MilkyWayBackground(image.get(), shaders);
     built.milkyWay->setBrightness(settings.brightness);
     built.root->addChild(built.milkyWay.get());
@@ -114,6 +117,50 @@ void setMediumOf(ReflectionNebulaDrawable& drawable, const NebulaNode& node,
 bool defersFullResolution(const Scene& scene)
 {
     return scene.lod.present && scene.lod.enabled;
+}
+
+// The scene's own scale, checked against the memory budget before anything is built: the
+// number of [[nebula]] entries is the scene's word (100 000 nebulae of 16^3 each ask for ~12 GB).
+// An estimate, on the safe side: each distinct volume's levels on the CPU (8/7 of the finest,
+// three channels of float), each nebula's textures (RGBA float of the level it starts with) and
+// its scene-graph objects. Each nebula file is still checked on its own when it is read.
+void checkSceneMemory(const Scene& scene)
+{
+    std::map<decltype(generatorKey(GeneratorParams{})), int> generated;
+    std::map<std::string, int> files;
+    std::uint64_t bytes = 0;
+    std::uint64_t largest = 0;
+    std::string largestName;  // the one volume to name in the message
+    auto cube = [](std::uint64_t n) { return n * n * n; };
+    for (const NebulaSettings& settings : scene.nebulae) {
+        std::uint64_t n = 0;
+        if (!settings.dataFile.empty()) {
+            const std::string path = resolveScenePath(scene, settings.dataFile);
+            auto known = files.find(path);
+            if (known == files.end()) {
+                const NebulaFileReadResult header = readNebulaFileInfo(path);
+                const int finest = header.ok() && !header.info.resolutions.empty() ? header.info.resolutions.front() : 0;
+                known = files.emplace(path, finest).first;
+                bytes = saturatingAdd(bytes, cube(std::uint64_t(finest)) * 8 / 7 * 3 * 4);
+            }
+            n = std::uint64_t(known->second);
+        } else {
+            const auto key = generatorKey(settings.generator);
+            if (!generated.count(key)) {
+                generated.emplace(key, settings.generator.resolution);
+                bytes = saturatingAdd(bytes, cube(std::uint64_t(std::max(0, settings.generator.resolution))) * 8 / 7 * 3 * 4);
+            }
+            n = std::uint64_t(std::max(0, settings.generator.resolution));
+        }
+        if (n > largest) largest = n, largestName = settings.dataFile.empty() ? settings.name : settings.dataFile;
+        if (defersFullResolution(scene)) n = std::min<std::uint64_t>(n, std::uint64_t(scene.lod.impostorLevel));
+        bytes = saturatingAdd(bytes, cube(n) * 16 + 16 * 1024);
+    }
+    const std::string problem = memoryBudgetProblem(
+        bytes, scene.sourcePath + ": " + std::to_string(scene.nebulae.size()) + " nebula(e) of " +
+                   std::to_string(generated.size() + files.size()) + " distinct volume(s), the largest " +
+                   largestName + " (" + std::to_string(largest) + "^3),");
+    if (!problem.empty()) throw SceneDataError(problem);
 }
 
 osg::ref_ptr<NebulaDrawable> makeCoarseDrawable(const NebulaNode& node, const NebulaSettings& settings,
@@ -138,7 +185,10 @@ std::vector<StarSprite> catalogStarSprites(const Scene& scene)
     if (!scene.stars.present || !scene.stars.enabled || scene.stars.catalog.empty()) return sprites;
     const std::string path = resolveScenePath(scene, scene.stars.catalog);
     const StarCatalogLoad load = loadStarCatalog(path);
-    if (!load.ok) throw SceneDataError(load.error);
+    if (!load.ok) throw SceneDataError(scene.sourcePath + ": stars.catalog: " + load.error);
+    // catalogs/stars/README.md promises that bad rows are reported with their lines, not lost.
+    if (const std::string skipped = load.catalog.stats().rejectionWarning(path); !skipped.empty())
+        OSG_WARN << "[StarField] warning: " << skipped << std::endl;
     for (const Star& star : load.catalog.stars()) {
         if (!(star.vMag <= scene.stars.magLimit)) continue;  // also drops stars without V
         const double distance = glm::length(star.positionPc);
@@ -174,6 +224,7 @@ std::vector<StarSprite> sceneStarSprites(const Scene& scene)
 BuiltScene buildSceneGraph(const Scene& scene, VolumeTextureFormat textureFormat,
                            const ShaderLibrary& shaders, const ScatteringTableSource& tables)
 {
+    checkSceneMemory(scene);
     BuiltScene built;
     built.root = new osg::Group;
     built.root->setName("NebulaScene");
@@ -199,7 +250,9 @@ BuiltScene buildSceneGraph(const Scene& scene, VolumeTextureFormat textureFormat
             LoadedFile& loaded = files[path];
             if (!loaded.volume) {
                 NebulaFileReadResult read = readNebulaFile(path);
-                if (!read.ok()) throw SceneDataError(read.error);
+                if (!read.ok())
+                    throw SceneDataError(settings.dataLocation.empty() ? read.error
+                                                                       : settings.dataLocation + ": " + read.error);
                 loaded.volume = std::make_shared<const NebulaVolume>(std::move(read.volume));
                 loaded.stepTimesMyr = stepTimesMyr(read.info.timesMyr, read.info.timeSteps);
             }

@@ -35,7 +35,9 @@ PrepareTimeStep nebulaFileTimeSteps(const std::string& path, int resolution,
 {
     return [=](int step) {
         NebulaFileReadResult read = readNebulaFileLevel(path, step, resolution);
-        if (!read.ok()) throw std::runtime_error(read.error);
+        if (!read.ok())
+            throw std::runtime_error(settings.dataLocation.empty() ? read.error
+                                                                   : settings.dataLocation + ": " + read.error);
         PreparedTimeStep prepared =
             levelTexels(read.volume.levels.front(), settings, format, backgroundSweepThreads());
         prepared.step = step;

@@ -133,6 +133,9 @@ struct NebulaSettings {
     SkyPlacement sky;                // when the position was given on the sky
     GeneratorParams generator;
     std::string dataFile;            // nebula file (.h5) instead of the generator; "" = generate
+    // Where dataFile was written, "scene.toml:12:5: nebula[2].data", so that a problem found in
+    // the file later (at render) also names the scene line that led there; "" = not from a file.
+    std::string dataLocation;
     HiiRegionSettings hiiRegion;     // present: generated into a cached file, read as dataFile
     OpticsModel opticsModel = OpticsModel::ReflectionEmission;
     EmissionAbsorption optics;       // [nebula.optics], the emission-absorption model

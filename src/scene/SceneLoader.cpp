@@ -19,6 +19,7 @@
 #include <stdexcept>
 
 #include "data/NebulaCatalog.h"
+#include "data/InputFile.h"
 #include "physics/coordinates.h"
 #include "scene/SceneSchema.h"
 #include "scene/ScenePaths.h"
@@ -538,6 +539,11 @@ private:
         const NebulaCatalog* catalog = nebulaCatalog(root, at, keyPath);
         if (!catalog) return nullptr;
         if (const CatalogNebula* found = catalog->find(id)) return found;
+        if (const std::string why = catalog->rejection(id); !why.empty()) {
+            report(at, keyPath, "the nebula catalogue's row for " + quoteForMessage(id) +
+                                    " was rejected: " + why);
+            return nullptr;
+        }
         // Compared as the catalogue looks them up (no case, no spaces), shown as written.
         auto squash = [](std::string_view text) {
             std::string out;
@@ -700,6 +706,12 @@ private:
             report(placeOf(table), path, "missing required key 'name' in [[nebula]]");
 
         checkOpticsTables(table, path, nebula.opticsModel);
+        if (const auto data = table.find("data"); data != table.end()) {
+            const Place at = placeOf(data->first, data->second);
+            nebula.dataLocation =
+                SceneError{_result.scene.sourcePath, at.line, at.column, path + ".data", ""}.format();
+            nebula.dataLocation.resize(nebula.dataLocation.size() - 2);  // format() ends in ": "
+        }
 
         glm::dvec3 position{0.0};
         bool onSky = false;
@@ -719,6 +731,11 @@ private:
         nebula.position = placed.positionPc();
         // The cube's edge spans the major axis so that the whole nebula fits inside it.
         if (!table.contains("size_pc")) nebula.sizePc = placed.majorSizePc();
+        // A distance_pc override can still shrink a valid row's size to nothing.
+        if (!(nebula.sizePc >= kMinNebulaSizePc) || !std::isfinite(nebula.sizePc))
+            report(placeOf(*table.get("catalog")), joinPath(path, "catalog"),
+                   "the nebula is " + formatNumber(nebula.sizePc) +
+                       " pc across at this distance; expected a finite size >= 1e-06 pc");
         if (!hasName) {
             nebula.name = found->name;
             _names.push_back({nebula.name, placeOf(*table.get("catalog")), index});
@@ -837,6 +854,9 @@ SceneLoadResult loadSceneFile(const std::string& path) {
     if (fs::is_directory(path, ec))
         return fileLevelError(path,
                               "cannot open scene file: " + std::string(std::strerror(EISDIR)));
+    // stat before fopen: opening a FIFO blocks until a writer comes, perhaps never.
+    if (const std::string special = nonRegularFileProblem(path); !special.empty())
+        return fileLevelError(path, "cannot open scene file: " + special);
 
     std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
                                                          &std::fclose);

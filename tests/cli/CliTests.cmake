@@ -220,3 +220,4 @@ add_test(NAME cli.render_time_evolving
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_playback.sh $<TARGET_FILE:nebula>
                  ${O}/playback)
 set_tests_properties(cli.render_time_evolving PROPERTIES LABELS cli TIMEOUT 120)
+include(${CMAKE_CURRENT_LIST_DIR}/HostileInputTests.cmake)

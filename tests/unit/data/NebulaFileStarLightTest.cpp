@@ -672,6 +672,9 @@ TEST(NebulaFileStarLight, RejectsBadColumnVoxelsAndShapes) {
     // A column of another (float) type is read through HDF5's conversion: binary64 is fine.
     const std::string f64 = damagedLit("column-f64.h5", [](hid_t f) {
         replaceDataset(f, "level_16/star_column_0", H5T_IEEE_F64LE, {1, 16, 16, 16});
+        // One voxel written, so the dataset has storage: one never written at all is refused
+        // as an incomplete file.
+        writeVoxel(f, "level_16/star_column_0", 0, 0, 0, 0.0f);
     });
     const NebulaFileReadResult read = readNebulaFile(f64);
     ASSERT_TRUE(read.ok()) << read.error;

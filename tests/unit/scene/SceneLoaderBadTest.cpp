@@ -213,11 +213,13 @@ TEST(SceneLoaderBadDetails, HugeFileIsRefusedBeforeParsing) {
 }
 
 TEST(SceneLoaderBadDetails, EndlessInputIsCutOff) {
-    // /dev/zero has no size to check up front; the capped read must stop it.
+    // /dev/zero has no size to check up front: a device is refused before it is opened
+    // (data/InputFile.h; a FIFO would block the open), and the capped read stays behind that.
     if (!std::filesystem::exists("/dev/zero")) GTEST_SKIP() << "no /dev/zero";
     const SceneLoadResult result = loadSceneFile("/dev/zero");
     ASSERT_EQ(result.errors.size(), 1u) << allErrors(result);
-    EXPECT_NE(result.errors[0].message.find("scene file is too large"), std::string::npos)
+    EXPECT_NE(result.errors[0].message.find("cannot open scene file: is a character device, not a regular file"),
+              std::string::npos)
         << allErrors(result);
 }
 
