@@ -12,6 +12,7 @@
 #include "app/ScatteringTableCache.h"
 #include "app/StoredStarLight.h"
 #include "data/HiiRegionFile.h"
+#include "data/TemporaryFiles.h"
 #include "physics/illumination.h"
 
 namespace nebula {
@@ -69,6 +70,10 @@ std::string hiiRegionFile(const NebulaSettings& nebula, bool quiet)
 
     std::error_code ec;
     std::filesystem::create_directories(folder, ec);
+    // A generation interrupted by a signal removes its own temporary; one killed outright
+    // (SIGKILL, a crash) leaves it, and this is the next writer into the cache.
+    for (const std::string& stale : removeStaleTemporaries(folder.string()))
+        if (!quiet) std::cerr << "[hii] removed " << stale << ", left by a process that no longer runs\n";
     const auto start = std::chrono::steady_clock::now();
     if (!quiet)
         std::cerr << "[hii] generating the HII region once (" << times.size() << " steps of "

@@ -1,5 +1,7 @@
 #include "data/CatalogText.h"
 
+#include "data/MemoryBudget.h"
+
 #include <algorithm>
 
 #include <sys/stat.h>
@@ -62,6 +64,12 @@ FileBytes readFile(const std::string& path, std::uint64_t maxBytes, bool headOnl
     if (size > maxBytes) {
         out.error = path + ": " + std::to_string(size) + " bytes, over the limit of " +
                     std::to_string(maxBytes) + " bytes for a catalogue";
+        return out;
+    }
+    // The whole file is held at once (and its rows after it): within the memory budget too.
+    if (const std::string problem = memoryBudgetProblem(size, path + ": the catalogue file");
+        !problem.empty()) {
+        out.error = problem;
         return out;
     }
     std::ifstream in(path, std::ios::binary);

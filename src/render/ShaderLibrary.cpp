@@ -7,6 +7,7 @@
 
 #include <osg/Shader>
 
+#include "data/InputFile.h"
 #include "render/EmbeddedShaders.h"
 
 namespace nebula {
@@ -45,7 +46,11 @@ ShaderLibrary::ShaderLibrary(std::string overrideDirectory)
 std::string ShaderLibrary::rawSource(const std::string& name) const
 {
     if (!_overrideDirectory.empty()) {
-        std::ifstream file(_overrideDirectory + "/" + name, std::ios::binary);
+        const std::string path = _overrideDirectory + "/" + name;
+        // A FIFO in the live-edit folder would block the open; only a regular file overrides.
+        if (const std::string special = nonRegularFileProblem(path); !special.empty())
+            throw std::runtime_error("[ShaderLibrary] " + path + ": " + special);
+        std::ifstream file(path, std::ios::binary);
         if (file) {
             std::ostringstream text;
             text << file.rdbuf();

@@ -59,6 +59,9 @@ add_clean_test(render_image_over_budget ${H}/out-render-image-over-budget 2
 add_clean_test(render_many_nebulae_over_budget ${H}/out-render-many-nebulae-over-budget 2
                "many-nebulae.toml: 2000 nebula\\(e\\) of 2000 distinct volume\\(s\\), the largest n0 \\(64\\^3\\), needs [0-9]+ MiB of memory; the budget is 1024 MiB"
                env NEBULA_MEMORY_BUDGET_MIB=1024 ${NEB} render ${H}/many-nebulae.toml --out ${H}/out-render-many-nebulae-over-budget)
+add_clean_test(render_star_catalogue_over_budget ${H}/out-render-star-catalogue-over-budget 2
+               "stars_dat.toml: stars.catalog: .*stars.dat: the catalogue file needs 8 MiB of memory; the budget is 4 MiB"
+               env NEBULA_MEMORY_BUDGET_MIB=4 ${NEB} render ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/cli/stars_dat.toml --out ${H}/out-render-star-catalogue-over-budget)
 
 # 4. A FIFO (and a device) as every kind of input: refused before open, never a hang.
 add_test(NAME cli.inputs_fifo COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_fifo.sh ${NEB} ${H}/fifo)
