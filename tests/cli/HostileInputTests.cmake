@@ -80,6 +80,9 @@ add_clean_test(prep_zero_resolution ${H}/out-prep-zero-resolution 2
 add_clean_test(prep_huge_raw_offset ${H}/out-prep-huge-raw-offset 2
                "cloud-f32le.raw: file is 30720 bytes, shorter than the header of 18446744073709548616 bytes; check --raw-offset"
                ${NEB} prep ${P}/cloud-f32le.raw ${RAW_DIMS} --raw-offset 18446744073709548616 -o ${H}/out-prep-huge-raw-offset/bad.h5)
+add_clean_test(prep_raw_over_budget ${H}/out-prep-raw-over-budget 2
+               "--raw-dims: a 512x512x8 volume needs 8 MiB of memory; the budget is 1 MiB \\(NEBULA_MEMORY_BUDGET_MIB\\)"
+               env NEBULA_MEMORY_BUDGET_MIB=1 ${NEB} prep ${P}/cloud-f32le.raw --raw-dims 512,512,8 -o ${H}/out-prep-raw-over-budget/bad.h5)
 
 # 7. A star CSV's bad rows are skipped with a warning naming their lines.
 add_clean_test(render_star_csv_bad_rows ${H}/out-render-star-csv-bad-rows 0
