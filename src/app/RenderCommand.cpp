@@ -165,7 +165,20 @@ int runRender(const RenderOptions& options)
         if (!options.quiet) std::cerr << "[render] OpenGL: " << context->description() << "\n";
 
         const auto setupStart = std::chrono::steady_clock::now();
-        SceneRenderer renderer(scene);
+        // Set-up of a scene of thousands of nebulae takes a while: say how far it is, once it
+        // has taken 2 s, at most once a second.
+        std::unique_ptr<ProgressLine> setupProgress;
+        auto lastReport = setupStart;
+        SceneRenderer renderer(scene, {}, [&](size_t done, size_t total) {
+            const auto now = std::chrono::steady_clock::now();
+            if (options.quiet || now - setupStart < std::chrono::seconds(2) ||
+                (setupProgress && now - lastReport < std::chrono::seconds(1) && done < total))
+                return;
+            if (!setupProgress) setupProgress = std::make_unique<ProgressLine>("render", int(total), false);
+            setupProgress->update(int(done), "setting up nebulae");
+            lastReport = now;
+        });
+        if (setupProgress) setupProgress->finish("set up " + std::to_string(scene.nebulae.size()) + " nebulae");
         if (options.timeMyr) {
             if (!std::isfinite(*options.timeMyr))
                 throw InputError("--time: expected a finite time in Myr");

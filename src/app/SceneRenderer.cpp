@@ -30,10 +30,11 @@ static Scene withGeneratedData(const Scene& scene)
     }
 }
 
-SceneRenderer::SceneRenderer(const Scene& scene, ScatteringTableSource tables)
+SceneRenderer::SceneRenderer(const Scene& scene, ScatteringTableSource tables,
+                             const SetUpProgress& progress)
     : _scene(withGeneratedData(scene)),
       _built(buildSceneGraph(_scene, preferredVolumeTextureFormat(), _shaders,
-                             tables ? tables : processTableCache()))
+                             tables ? tables : processTableCache(), progress))
 {
     _renderer = std::make_unique<OffscreenRenderer>(scene.render.width, scene.render.height,
                                                     scene.render.resolutionScale, _shaders);

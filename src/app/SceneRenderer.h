@@ -23,7 +23,8 @@ namespace nebula {
 class SceneRenderer {
 public:
     // Tables come from `tables` (a process-wide cache when null).
-    explicit SceneRenderer(const Scene& scene, ScatteringTableSource tables = {});
+    explicit SceneRenderer(const Scene& scene, ScatteringTableSource tables = {},
+                           const SetUpProgress& progress = {});
 
     // Renders animation frame `frame` (camera from cameraPoseAtFrame; nebula time from the
     // scene clock, ScenePlayback) without reading it back.

@@ -222,7 +222,8 @@ std::vector<StarSprite> sceneStarSprites(const Scene& scene)
 }
 
 BuiltScene buildSceneGraph(const Scene& scene, VolumeTextureFormat textureFormat,
-                           const ShaderLibrary& shaders, const ScatteringTableSource& tables)
+                           const ShaderLibrary& shaders, const ScatteringTableSource& tables,
+                           const SetUpProgress& progress)
 {
     checkSceneMemory(scene);
     BuiltScene built;
@@ -296,6 +297,7 @@ BuiltScene buildSceneGraph(const Scene& scene, VolumeTextureFormat textureFormat
         node.transform->addChild(node.drawable.get());
         built.root->addChild(node.transform.get());
         built.nebulae.push_back(node);
+        if (progress) progress(built.nebulae.size(), scene.nebulae.size());
     }
 
     // The catalogue is Sun-centred (StarField.h on precision); scene stars sit near their

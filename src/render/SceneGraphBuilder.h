@@ -97,9 +97,15 @@ bool defersFullResolution(const Scene& scene);
 osg::ref_ptr<NebulaDrawable> makeCoarseDrawable(const NebulaNode& node, const NebulaSettings& settings,
                                                 const ShaderLibrary& shaders);
 
-// Throws SceneDataError for bad files the scene refers to. A scene with reflection_emission
-// nebulae needs `tables` (std::logic_error without).
+// Called after each nebula is set up (done of total), so a scene of many thousands can say how
+// far it is; called from the building thread.
+using SetUpProgress = std::function<void(size_t done, size_t total)>;
+
+// Throws SceneDataError for bad files the scene refers to, and for a scene too large for the
+// memory budget (data/MemoryBudget.h). A scene with reflection_emission nebulae needs `tables`
+// (std::logic_error without).
 BuiltScene buildSceneGraph(const Scene& scene, VolumeTextureFormat textureFormat,
-                           const ShaderLibrary& shaders, const ScatteringTableSource& tables = {});
+                           const ShaderLibrary& shaders, const ScatteringTableSource& tables = {},
+                           const SetUpProgress& progress = {});
 
 }  // namespace nebula
