@@ -4,6 +4,9 @@
 #include <cstdlib>
 #include <limits>
 
+#include <fstream>
+
+#include <sys/resource.h>
 #include <unistd.h>
 
 namespace nebula {
@@ -18,6 +21,29 @@ std::uint64_t physicalMemoryBytes()
     const long pageSize = ::sysconf(_SC_PAGESIZE);
     if (pages <= 0 || pageSize <= 0) return std::uint64_t(4) << 30;  // unknown: assume 4 GiB
     return saturatingMultiply(std::uint64_t(pages), std::uint64_t(pageSize));
+}
+
+// What this process may really have: physical memory, or less under `ulimit -v` / `-d` or a
+// container's cgroup limit (memory.max), where allocations fail long before RAM runs out.
+std::uint64_t availableMemoryBytes(std::string& limitedBy)
+{
+    std::uint64_t bytes = physicalMemoryBytes();
+    limitedBy = "physical memory";
+    for (int resource : {RLIMIT_AS, RLIMIT_DATA}) {
+        struct rlimit limit {};
+        if (::getrlimit(resource, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY &&
+            std::uint64_t(limit.rlim_cur) < bytes) {
+            bytes = std::uint64_t(limit.rlim_cur);
+            limitedBy = resource == RLIMIT_AS ? "address-space limit (ulimit -v)" : "data limit (ulimit -d)";
+        }
+    }
+    std::ifstream cgroup("/sys/fs/cgroup/memory.max");  // cgroup v2; "max" when unlimited
+    unsigned long long cgroupBytes = 0;
+    if (cgroup >> cgroupBytes && cgroupBytes > 0 && cgroupBytes < bytes) {
+        bytes = cgroupBytes;
+        limitedBy = "cgroup memory limit";
+    }
+    return bytes;
 }
 
 }  // namespace
@@ -43,7 +69,9 @@ MemoryBudget memoryBudget()
         if (errno == 0 && *end == '\0' && mib > 0 && text[0] != '-')
             return {saturatingMultiply(mib, kMiB), "NEBULA_MEMORY_BUDGET_MIB"};
     }
-    return {physicalMemoryBytes() / 2, "half of the physical memory; set NEBULA_MEMORY_BUDGET_MIB to change it"};
+    std::string limitedBy;
+    const std::uint64_t available = availableMemoryBytes(limitedBy);
+    return {available / 2, "half of the " + limitedBy + "; set NEBULA_MEMORY_BUDGET_MIB to change it"};
 }
 
 std::string formatMiB(std::uint64_t bytes)

@@ -5,7 +5,8 @@
 // what the file asks for and what there is, instead of std::bad_alloc or the OOM killer.
 //
 // The budget: NEBULA_MEMORY_BUDGET_MIB (MiB, a positive integer) when set, otherwise half of the
-// physical memory (sysconf): the rest is for the OS, the GL driver and everything else running.
+// physical memory (sysconf), or of the address-space / data rlimit or the cgroup's memory.max
+// when one is lower: the rest is for the OS, the GL driver and everything else running.
 
 #include <cstdint>
 #include <string>
@@ -14,7 +15,7 @@ namespace nebula {
 
 struct MemoryBudget {
     std::uint64_t bytes = 0;
-    std::string origin;  // "NEBULA_MEMORY_BUDGET_MIB" or "half of the physical memory"
+    std::string origin;  // "NEBULA_MEMORY_BUDGET_MIB" or "half of the physical memory; ..."
 };
 
 // Read each time (no global state); a malformed variable falls back to the default.

@@ -56,6 +56,10 @@ add_clean_test(info_nebula_file_over_budget ${H}/out-info-nebula-file-over-budge
 add_clean_test(render_image_over_budget ${H}/out-render-image-over-budget 2
                "outside.toml: a 4096x4096 image needs 1024 MiB of memory; the budget is 512 MiB \\(NEBULA_MEMORY_BUDGET_MIB\\); render a smaller --size"
                env NEBULA_MEMORY_BUDGET_MIB=512 ${NEB} render ${S}/outside.toml --size 4096x4096 --out ${H}/out-render-image-over-budget)
+# Under `ulimit -v` the budget is half of that limit, not of the machine's memory.
+add_clean_test(render_image_over_ulimit ${H}/out-render-image-over-ulimit 2
+               "outside.toml: a 8192x8192 image needs 4096 MiB of memory; the budget is [0-9]+ MiB \\(half of the address-space limit \\(ulimit -v\\)"
+               bash -c "ulimit -v 3000000 && exec ${NEB} render ${S}/outside.toml --size 8192x8192 --out ${H}/out-render-image-over-ulimit")
 add_clean_test(render_many_nebulae_over_budget ${H}/out-render-many-nebulae-over-budget 2
                "many-nebulae.toml: 2000 nebula\\(e\\) of 2000 distinct volume\\(s\\), the largest n0 \\(64\\^3\\), needs [0-9]+ MiB of memory; the budget is 1024 MiB"
                env NEBULA_MEMORY_BUDGET_MIB=1024 ${NEB} render ${H}/many-nebulae.toml --out ${H}/out-render-many-nebulae-over-budget)

@@ -9,7 +9,8 @@ rm -rf -- "$outdir" && mkdir -p -- "$outdir" || exit 1
 regex=$2
 output=$(timeout 60 "${@:3}" 2>&1); status=$?
 if [ "$status" != "$expected" ]; then
-    echo "expected exit $expected, got $status (124: it hung) from: ${*:3}"; echo "$output"; exit 1
+    [ "$status" = 124 ] && echo "it hung (timeout after 60 s)"
+    echo "expected exit $expected, got $status from: ${*:3}"; echo "$output"; exit 1
 fi
 if ! grep -qE -- "$regex" <<<"$output"; then
     echo "output does not match /$regex/ for: ${*:3}"; echo "$output"; exit 1

@@ -71,15 +71,28 @@ def nebula_files(directory):
     import h5py
     import numpy as np
 
-    def header(f, channels="density,emission"):
-        # h5py's defaults: np.bytes_ is a fixed-length, null-padded string (no terminator)...
-        f.attrs["format"] = np.bytes_("nebula-sandbox nebula")
+    def nullterm(f, name, text):
+        # A fixed-length, null-terminated string: what nebula itself writes.
+        tid = h5py.h5t.C_S1.copy()
+        tid.set_size(len(text) + 1)
+        tid.set_strpad(h5py.h5t.STR_NULLTERM)
+        f.attrs.create(name, np.array(text.encode(), dtype="S%d" % (len(text) + 1)),
+                       dtype=h5py.Datatype(tid))
+
+    def header(f, channels="density,emission", defaults=True):
+        if defaults:
+            # h5py's defaults: np.bytes_ is a fixed-length, null-padded string (no terminator)...
+            f.attrs["format"] = np.bytes_("nebula-sandbox nebula")
+            f.attrs["channels"] = np.bytes_(channels)
+            # ...and a Python str a variable-length UTF-8 one.
+            f.attrs["creator"] = "h5py writer"
+            f.attrs["provenance"] = "written by make_hostile_inputs.py with h5py's defaults"
+        else:
+            for name, text in (("format", "nebula-sandbox nebula"), ("channels", channels),
+                               ("creator", "h5py writer"), ("provenance", "make_hostile_inputs.py")):
+                nullterm(f, name, text)
         f.attrs["format_version"] = np.int64(2)
         f.attrs["time_steps"] = np.int64(1)
-        f.attrs["channels"] = np.bytes_(channels)
-        # ...and a Python str a variable-length UTF-8 one.
-        f.attrs["creator"] = "h5py writer"
-        f.attrs["provenance"] = "written by make_hostile_inputs.py with h5py's defaults"
 
     # A file as a user would write one with h5py: every string attribute in h5py's defaults.
     with h5py.File(os.path.join(directory, "h5py-defaults.h5"), "w") as f:
@@ -91,9 +104,10 @@ def nebula_files(directory):
         g["density"] = blob[np.newaxis]
         g["emission"] = (blob * blob)[np.newaxis]
 
-    # 16 KB declaring a 1024^3 .. 16^3 chain: chunked datasets, never written.
+    # 16 KB declaring a 1024^3 .. 16^3 chain: chunked datasets, never written. Its strings are
+    # nebula's own kind, so that only the sizes are hostile here.
     with h5py.File(os.path.join(directory, "huge-declared.h5"), "w") as f:
-        header(f)
+        header(f, defaults=False)
         n = 1024
         while n >= 16:
             g = f.create_group("level_%d" % n)
