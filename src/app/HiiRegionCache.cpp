@@ -97,8 +97,13 @@ std::string hiiRegionFile(const NebulaSettings& nebula, bool quiet)
 
 Scene withHiiRegionFiles(Scene scene, bool quiet)
 {
-    for (NebulaSettings& nebula : scene.nebulae)
-        if (nebula.hiiRegion.present) nebula.dataFile = hiiRegionFile(nebula, quiet);
+    for (size_t i = 0; i < scene.nebulae.size(); ++i) {
+        NebulaSettings& nebula = scene.nebulae[i];
+        if (!nebula.hiiRegion.present) continue;
+        nebula.dataFile = hiiRegionFile(nebula, quiet);
+        // A problem found later in the cached file still points at the scene's table.
+        nebula.dataLocation = scene.sourcePath + ": nebula[" + std::to_string(i) + "].hii_region (cached as)";
+    }
     return scene;
 }
 
