@@ -1,10 +1,10 @@
 #include "app/Interrupts.h"
 
-#include <csignal>
-#include <cstring>
-
 #include <signal.h>
 #include <unistd.h>
+
+#include <csignal>
+#include <cstring>
 
 #include "data/TemporaryFiles.h"
 
@@ -12,8 +12,7 @@ namespace nebula {
 
 namespace {
 
-void writeText(const char* text) noexcept
-{
+void writeText(const char* text) noexcept {
     size_t left = std::strlen(text);
     while (left > 0) {
         const ssize_t n = ::write(STDERR_FILENO, text, left);
@@ -23,11 +22,11 @@ void writeText(const char* text) noexcept
     }
 }
 
-extern "C" void onInterrupt(int signal)
-{
+extern "C" void onInterrupt(int signal) {
     const int removed = unlinkRegisteredTemporaries();
     // No std::string, no printf: only write(2) of fixed text is safe here.
-    writeText(signal == SIGINT ? "\nnebula: interrupted (SIGINT)" : "\nnebula: terminated (SIGTERM)");
+    writeText(signal == SIGINT ? "\nnebula: interrupted (SIGINT)"
+                               : "\nnebula: terminated (SIGTERM)");
     writeText(removed > 0 ? "; removed the temporary files being written, complete outputs kept\n"
                           : "; complete outputs kept\n");
     ::_exit(128 + signal);
@@ -35,8 +34,7 @@ extern "C" void onInterrupt(int signal)
 
 }  // namespace
 
-void installInterruptHandlers()
-{
+void installInterruptHandlers() {
     struct sigaction action {};
     action.sa_handler = onInterrupt;
     sigemptyset(&action.sa_mask);
@@ -47,7 +45,8 @@ void installInterruptHandlers()
     for (int signal : {SIGINT, SIGTERM}) {
         struct sigaction previous {};
         // A shell starts background jobs with SIGINT ignored; that choice is the user's.
-        if (::sigaction(signal, nullptr, &previous) == 0 && previous.sa_handler == SIG_IGN) continue;
+        if (::sigaction(signal, nullptr, &previous) == 0 && previous.sa_handler == SIG_IGN)
+            continue;
         ::sigaction(signal, &action, nullptr);
     }
 }

@@ -1,12 +1,12 @@
 #include "data/TemporaryFiles.h"
 
+#include <signal.h>
+#include <unistd.h>
+
 #include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-
-#include <signal.h>
-#include <unistd.h>
 
 namespace nebula {
 
@@ -27,8 +27,7 @@ struct Slot {
 // Zero-initialised static storage: no constructor runs before a signal can arrive.
 Slot g_slots[kSlots];
 
-int registerPath(const std::string& path)
-{
+int registerPath(const std::string& path) {
     if (path.empty() || path.size() >= kPathBytes) return -1;
     for (int i = 0; i < kSlots; ++i) {
         int expected = kFree;
@@ -42,21 +41,20 @@ int registerPath(const std::string& path)
 
 }  // namespace
 
-TemporaryFileRegistration::TemporaryFileRegistration(const std::string& path) : _slot(registerPath(path)) {}
+TemporaryFileRegistration::TemporaryFileRegistration(const std::string& path)
+    : _slot(registerPath(path)) {}
 
-TemporaryFileRegistration::~TemporaryFileRegistration()
-{
+TemporaryFileRegistration::~TemporaryFileRegistration() {
     if (_slot >= 0) g_slots[_slot].state.store(kFree);
 }
 
 TemporaryFileRegistration::TemporaryFileRegistration(TemporaryFileRegistration&& other) noexcept
-    : _slot(other._slot)
-{
+    : _slot(other._slot) {
     other._slot = -1;
 }
 
-TemporaryFileRegistration& TemporaryFileRegistration::operator=(TemporaryFileRegistration&& other) noexcept
-{
+TemporaryFileRegistration& TemporaryFileRegistration::operator=(
+    TemporaryFileRegistration&& other) noexcept {
     if (this != &other) {
         if (_slot >= 0) g_slots[_slot].state.store(kFree);
         _slot = other._slot;
@@ -65,8 +63,7 @@ TemporaryFileRegistration& TemporaryFileRegistration::operator=(TemporaryFileReg
     return *this;
 }
 
-int unlinkRegisteredTemporaries() noexcept
-{
+int unlinkRegisteredTemporaries() noexcept {
     int removed = 0;
     for (Slot& slot : g_slots)
         if (slot.state.load() == kRegistered && ::unlink(slot.path) == 0) ++removed;
@@ -75,8 +72,7 @@ int unlinkRegisteredTemporaries() noexcept
 
 std::string temporaryMarker() { return ".partial-" + std::to_string(::getpid()); }
 
-std::vector<std::string> removeStaleTemporaries(const std::string& directory)
-{
+std::vector<std::string> removeStaleTemporaries(const std::string& directory) {
     namespace fs = std::filesystem;
     std::vector<std::string> removed;
     std::error_code ec;
@@ -94,7 +90,8 @@ std::vector<std::string> removeStaleTemporaries(const std::string& directory)
         while (end < name.size() && name[end] >= '0' && name[end] <= '9' && pid < (1LL << 31))
             pid = pid * 10 + (name[end++] - '0');
         if (end == at + marker.size() || pid <= 0 || pid >= (1LL << 31)) continue;
-        if (end != name.size() && (name[end] != '.' || name.find_first_of("./", end + 1) != std::string::npos))
+        if (end != name.size() &&
+            (name[end] != '.' || name.find_first_of("./", end + 1) != std::string::npos))
             continue;
         if (pid == ::getpid()) continue;
         if (::kill(pid_t(pid), 0) == 0 || errno != ESRCH) continue;  // alive (or not ours to tell)

@@ -3,15 +3,14 @@
 // structure check. The CLI tests (tests/cli/HostileInputTests.cmake) run them end to end.
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <string>
-
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include "data/InputFile.h"
 #include "data/MemoryBudget.h"
@@ -23,37 +22,37 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string freshDir(const std::string& name)
-{
+std::string freshDir(const std::string& name) {
     const std::string dir = std::string(NEBULA_TEST_OUTPUT_DIR) + "/" + name;
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir;
 }
 
-void writeBytes(const std::string& path, const std::string& bytes)
-{
+void writeBytes(const std::string& path, const std::string& bytes) {
     std::ofstream(path, std::ios::binary) << bytes;
 }
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+bool contains(const std::string& text, const std::string& part) {
+    return text.find(part) != std::string::npos;
+}
 
-TEST(InputFile, RegularFilesPassEverythingElseIsNamed)
-{
+TEST(InputFile, RegularFilesPassEverythingElseIsNamed) {
     const std::string dir = freshDir("input-file");
     writeBytes(dir + "/plain", "x");
     EXPECT_EQ(regularFileProblem(dir + "/plain"), "");
     ASSERT_EQ(::mkfifo((dir + "/pipe").c_str(), 0600), 0);
-    EXPECT_EQ(regularFileProblem(dir + "/pipe"), dir + "/pipe: cannot open: is a FIFO (named pipe), not a regular file");
+    EXPECT_EQ(regularFileProblem(dir + "/pipe"),
+              dir + "/pipe: cannot open: is a FIFO (named pipe), not a regular file");
     EXPECT_EQ(nonRegularFileProblem(dir + "/pipe"), "is a FIFO (named pipe), not a regular file");
     EXPECT_TRUE(contains(regularFileProblem(dir), "is a directory"));
     EXPECT_TRUE(contains(regularFileProblem("/dev/null"), "is a character device"));
-    EXPECT_TRUE(contains(regularFileProblem(dir + "/none"), "cannot open (No such file or directory)"));
+    EXPECT_TRUE(
+        contains(regularFileProblem(dir + "/none"), "cannot open (No such file or directory)"));
     EXPECT_EQ(nonRegularFileProblem(dir + "/none"), "");  // the caller's open says that
 }
 
-TEST(MemoryBudget, SaturatesInsteadOfWrapping)
-{
+TEST(MemoryBudget, SaturatesInsteadOfWrapping) {
     const std::uint64_t max = std::numeric_limits<std::uint64_t>::max();
     EXPECT_EQ(saturatingMultiply(std::uint64_t(1) << 40, std::uint64_t(1) << 30), max);
     EXPECT_EQ(saturatingMultiply(1024, 1024), 1048576u);
@@ -63,8 +62,7 @@ TEST(MemoryBudget, SaturatesInsteadOfWrapping)
     EXPECT_EQ(formatMiB(max), "more than 16 EiB");
 }
 
-TEST(MemoryBudget, EnvironmentOverridesAndBadValuesFallBack)
-{
+TEST(MemoryBudget, EnvironmentOverridesAndBadValuesFallBack) {
     const char* saved = std::getenv("NEBULA_MEMORY_BUDGET_MIB");
     const std::string keep = saved ? saved : "";
     ::setenv("NEBULA_MEMORY_BUDGET_MIB", "8", 1);
@@ -77,12 +75,13 @@ TEST(MemoryBudget, EnvironmentOverridesAndBadValuesFallBack)
         EXPECT_NE(memoryBudget().origin, "NEBULA_MEMORY_BUDGET_MIB") << bad;
         EXPECT_GT(memoryBudget().bytes, 0u) << bad;
     }
-    if (saved) ::setenv("NEBULA_MEMORY_BUDGET_MIB", keep.c_str(), 1);
-    else ::unsetenv("NEBULA_MEMORY_BUDGET_MIB");
+    if (saved)
+        ::setenv("NEBULA_MEMORY_BUDGET_MIB", keep.c_str(), 1);
+    else
+        ::unsetenv("NEBULA_MEMORY_BUDGET_MIB");
 }
 
-TEST(TemporaryFiles, RegisteredPathsAreUnlinkedOnRequest)
-{
+TEST(TemporaryFiles, RegisteredPathsAreUnlinkedOnRequest) {
     const std::string dir = freshDir("temporaries-registry");
     const std::string path = dir + "/out.h5" + temporaryMarker();
     writeBytes(path, "partial");
@@ -96,15 +95,16 @@ TEST(TemporaryFiles, RegisteredPathsAreUnlinkedOnRequest)
     EXPECT_TRUE(fs::exists(path));
 }
 
-TEST(TemporaryFiles, StaleSweepRemovesOnlyDeadProcessesTemporaries)
-{
+TEST(TemporaryFiles, StaleSweepRemovesOnlyDeadProcessesTemporaries) {
     const std::string dir = freshDir("temporaries-stale");
     // 2147483646 is above any pid_max: never a live process.
     const std::string dead[] = {"a.h5.partial-2147483646", ".frame_0001.partial-2147483646.png"};
     const std::string kept[] = {"b.h5.partial-" + std::to_string(::getpid()),  // ours
-                                "c.h5.partial-1",                               // init: alive
+                                "c.h5.partial-1",                              // init: alive
                                 "d.h5.partial-2147483646.png.bak",  // not a temporary's name
-                                "e.h5.partial-", "f.h5.partial-12x", "complete.h5"};
+                                "e.h5.partial-",
+                                "f.h5.partial-12x",
+                                "complete.h5"};
     for (const std::string& name : dead) writeBytes(dir + "/" + name, "x");
     for (const std::string& name : kept) writeBytes(dir + "/" + name, "x");
     const std::vector<std::string> removed = removeStaleTemporaries(dir);
@@ -114,17 +114,16 @@ TEST(TemporaryFiles, StaleSweepRemovesOnlyDeadProcessesTemporaries)
 }
 
 // A 1x1 RGB PNG, as bytes (made with Python's zlib, so its CRCs are not ours).
-std::string tinyPng()
-{
-    return std::string("\x89PNG\r\n\x1a\n"
-                       "\0\0\0\x0dIHDR\0\0\0\x01\0\0\0\x01\x08\x02\0\0\0\x90\x77\x53\xde"
-                       "\0\0\0\x0cIDAT\x78\xda\x63\xf8\xcf\xc0\0\0\x03\x01\x01\0\xf7\x03\x41\x43"
-                       "\0\0\0\0IEND\xae\x42\x60\x82",
-                       8 + 25 + 24 + 12);
+std::string tinyPng() {
+    return std::string(
+        "\x89PNG\r\n\x1a\n"
+        "\0\0\0\x0dIHDR\0\0\0\x01\0\0\0\x01\x08\x02\0\0\0\x90\x77\x53\xde"
+        "\0\0\0\x0cIDAT\x78\xda\x63\xf8\xcf\xc0\0\0\x03\x01\x01\0\xf7\x03\x41\x43"
+        "\0\0\0\0IEND\xae\x42\x60\x82",
+        8 + 25 + 24 + 12);
 }
 
-TEST(PngCheck, SoundTruncatedCorruptAndOtherFiles)
-{
+TEST(PngCheck, SoundTruncatedCorruptAndOtherFiles) {
     const std::string dir = freshDir("png-check");
     const std::string good = tinyPng();
     writeBytes(dir + "/good.png", good);
@@ -140,7 +139,8 @@ TEST(PngCheck, SoundTruncatedCorruptAndOtherFiles)
     std::string corrupt = good;
     corrupt[8 + 25 + 8 + 3] ^= 0x40;  // a byte of IDAT's data
     writeBytes(dir + "/crc.png", corrupt);
-    EXPECT_EQ(checkPngStructure(dir + "/crc.png").problem, "corrupt PNG: CRC error in the IDAT chunk at byte 33");
+    EXPECT_EQ(checkPngStructure(dir + "/crc.png").problem,
+              "corrupt PNG: CRC error in the IDAT chunk at byte 33");
     writeBytes(dir + "/jpeg.jpg", "\xff\xd8\xff\xe0 not checked here");
     const PngCheck other = checkPngStructure(dir + "/jpeg.jpg");
     EXPECT_FALSE(other.isPng);
