@@ -12,6 +12,7 @@
 #include "app/ScatteringTableCache.h"
 #include "app/StoredStarLight.h"
 #include "data/HiiRegionFile.h"
+#include "data/TemporaryFiles.h"
 #include "physics/illumination.h"
 
 namespace nebula {
@@ -69,6 +70,10 @@ std::string hiiRegionFile(const NebulaSettings& nebula, bool quiet)
 
     std::error_code ec;
     std::filesystem::create_directories(folder, ec);
+    // A generation interrupted by a signal removes its own temporary; one killed outright
+    // (SIGKILL, a crash) leaves it, and this is the next writer into the cache.
+    for (const std::string& stale : removeStaleTemporaries(folder.string()))
+        if (!quiet) std::cerr << "[hii] removed " << stale << ", left by a process that no longer runs\n";
     const auto start = std::chrono::steady_clock::now();
     if (!quiet)
         std::cerr << "[hii] generating the HII region once (" << times.size() << " steps of "
@@ -92,8 +97,13 @@ std::string hiiRegionFile(const NebulaSettings& nebula, bool quiet)
 
 Scene withHiiRegionFiles(Scene scene, bool quiet)
 {
-    for (NebulaSettings& nebula : scene.nebulae)
-        if (nebula.hiiRegion.present) nebula.dataFile = hiiRegionFile(nebula, quiet);
+    for (size_t i = 0; i < scene.nebulae.size(); ++i) {
+        NebulaSettings& nebula = scene.nebulae[i];
+        if (!nebula.hiiRegion.present) continue;
+        nebula.dataFile = hiiRegionFile(nebula, quiet);
+        // A problem found later in the cached file still points at the scene's table.
+        nebula.dataLocation = scene.sourcePath + ": nebula[" + std::to_string(i) + "].hii_region (cached as)";
+    }
     return scene;
 }
 

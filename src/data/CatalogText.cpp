@@ -1,5 +1,7 @@
 #include "data/CatalogText.h"
 
+#include "data/MemoryBudget.h"
+
 #include <algorithm>
 
 #include <sys/stat.h>
@@ -29,6 +31,16 @@ std::string CatalogLoadStats::summary() const {
     return s;
 }
 
+std::string CatalogLoadStats::rejectionWarning(const std::string& path, std::size_t shown) const {
+    if (rowsRejected == 0) return std::string();
+    std::string s = path + ": " + std::to_string(rowsRejected) + " of " + std::to_string(rowsRead) +
+                    " rows skipped as bad: ";
+    const std::size_t listed = std::min(shown, rejections.size());
+    for (std::size_t i = 0; i < listed; ++i) s += (i ? "; " : "") + rejections[i];
+    if (rowsRejected > listed) s += "; ... (and " + std::to_string(rowsRejected - listed) + " more)";
+    return s;
+}
+
 namespace {
 
 FileBytes readFile(const std::string& path, std::uint64_t maxBytes, bool headOnly) {
@@ -52,6 +64,12 @@ FileBytes readFile(const std::string& path, std::uint64_t maxBytes, bool headOnl
     if (size > maxBytes) {
         out.error = path + ": " + std::to_string(size) + " bytes, over the limit of " +
                     std::to_string(maxBytes) + " bytes for a catalogue";
+        return out;
+    }
+    // The whole file is held at once (and its rows after it): within the memory budget too.
+    if (const std::string problem = memoryBudgetProblem(size, path + ": the catalogue file");
+        !problem.empty()) {
+        out.error = problem;
         return out;
     }
     std::ifstream in(path, std::ios::binary);
