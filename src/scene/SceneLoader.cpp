@@ -758,7 +758,8 @@ private:
             report(placeOf(*table.get("projection")), "camera.projection",
                    "expected ortho_height_pc (the view's height in pc) with projection = "
                    "\"orthographic\", got none");
-        if (!camera.orthographic() && table.contains("ortho_height_pc"))
+        const toml::node* orthoHeight = table.get("ortho_height_pc");
+        if (!camera.orthographic() && orthoHeight && orthoHeight->is_number())
             report(placeOf(*table.get("ortho_height_pc")), "camera.ortho_height_pc",
                    "expected projection = \"orthographic\" with ortho_height_pc, got a "
                    "perspective camera");

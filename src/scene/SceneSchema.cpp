@@ -652,9 +652,13 @@ std::vector<SchemaKey> makeKeys() {
           "\"perspective\", or \"orthographic\": parallel rays along the view direction, a "
           "view ortho_height_pc tall")
         .choices = {"perspective", "orthographic"};
-    positive(t.add(&CameraSettings::orthoHeightPc, "ortho_height_pc", T::Number, "pc",
-                   "height of the orthographic view (required with projection = \"orthographic\")"),
-             1e6);
+    SchemaKey& orthoHeight =
+        positive(t.add(&CameraSettings::orthoHeightPc, "ortho_height_pc", T::Number, "pc",
+                       "height of the orthographic view (required with projection = "
+                       "\"orthographic\", refused without)"),
+                 1e6);
+    orthoHeight.noDefault = true;
+    orthoHeight.defaultValue.reset();
 
     between(t.add(&AnimationSettings::frames, "frames", T::Int, "", "number of frames rendered"), 1,
             100000);
