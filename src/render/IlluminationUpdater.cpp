@@ -26,7 +26,36 @@ bool samePositions(const std::vector<IlluminatingStar>& a, const std::vector<Ill
     return true;
 }
 
+// `base` with what needs no sweep taken from `from`: luminosities, colours, emission, band
+// exposure and the view opacity. The dust and the stars' positions stay base's.
+void takeUniformsOf(ReflectionEmissionOptics& base, std::vector<IlluminatingStar>& baseStars,
+                    const ReflectionEmissionOptics& from, const std::vector<IlluminatingStar>& fromStars)
+{
+    base.haColor = from.haColor;
+    base.haStrength = from.haStrength;
+    base.o3Color = from.o3Color;
+    base.o3Strength = from.o3Strength;
+    base.bandExposure = from.bandExposure;
+    base.viewOpacity = from.viewOpacity;
+    for (size_t i = 0; i < baseStars.size() && i < fromStars.size(); ++i)
+        baseStars[i].luminosityRgb = fromStars[i].luminosityRgb;
+}
+
 }  // namespace
+
+void IlluminationUpdater::applyUniforms(const Request& request)
+{
+    applyReflectionUniforms(*_drawable->getOrCreateStateSet(), request.optics, *_node.tables[0],
+                            _sizePc, request.stars);
+    // The solve is per star at unit luminosity: its fields recombined, no new solve.
+    if (_node.multipleScattering) _node.multipleScattering->setLuminosities(request.stars);
+    if (_deferred) {
+        if (ReflectionNebulaDrawable* impostor = impostorDrawable())
+            applyReflectionUniforms(*impostor->getOrCreateStateSet(), request.optics,
+                                    *_node.tables[0], _sizePc, request.stars);
+        _deferred->impostors->invalidate(_deferred->sceneIndex);
+    }
+}
 
 IlluminationUpdater::IlluminationUpdater(NebulaNode& node, const ReflectionEmissionOptics& optics,
                                          const std::vector<IlluminatingStar>& stars,
@@ -67,22 +96,16 @@ bool IlluminationUpdater::request(const ReflectionEmissionOptics& optics,
     if (stars.size() != _drawable->starCount())
         throw std::invalid_argument("IlluminationUpdater: the number of stars is fixed");
     const Request next{optics, stars};
-    const Request& reference = _running.valid() ? (_queued ? *_queued : _runningRequest) : _current;
-    if (sameDust(optics, reference.optics) && samePositions(stars, reference.stars) &&
-        !_running.valid()) {
+    Request& reference = _running.valid() ? (_queued ? *_queued : _runningRequest) : _current;
+    if (sameDust(optics, reference.optics) && samePositions(stars, reference.stars)) {
         // Luminosity, colours, emission, exposure: uniforms only (the band table depends on the
-        // dust alone, which is unchanged).
-        _current = next;
-        applyReflectionUniforms(*_drawable->getOrCreateStateSet(), optics, *_node.tables[0],
-                                _sizePc, stars);
-        // The solve is per star at unit luminosity: its fields recombined, no new solve.
-        if (_node.multipleScattering) _node.multipleScattering->setLuminosities(stars);
-        if (_deferred) {
-            if (ReflectionNebulaDrawable* impostor = impostorDrawable())
-                applyReflectionUniforms(*impostor->getOrCreateStateSet(), optics, *_node.tables[0],
-                                        _sizePc, stars);
-            _deferred->impostors->invalidate(_deferred->sceneIndex);
-        }
+        // dust alone, which is unchanged), at once, also while a sweep runs: what is drawn keeps
+        // its dust and positions and takes the new uniforms, and so does the request the sweep
+        // works for (its result depends on neither: optical depths and unit-luminosity fields),
+        // so what it swaps in later carries them too.
+        takeUniformsOf(_current.optics, _current.stars, optics, stars);
+        applyUniforms(_current);
+        if (_running.valid()) takeUniformsOf(reference.optics, reference.stars, optics, stars);
         return false;
     }
     if (_running.valid())

@@ -4,7 +4,8 @@
 // keep drawing the old one, and swapped in on the first frame after it is ready (thesis 3.3.1
 // precomputed it once; the sandbox lets a user move the star). Changes that need no new sweep
 // (a star's luminosity or temperature, emission colours and strengths, band exposure) apply at
-// once. One request in flight at a time; a newer request made meanwhile replaces the queued one.
+// once, also while a sweep runs (the sweep's result does not depend on them). One request in
+// flight at a time; a newer request made meanwhile replaces the queued one.
 //
 // With multiple scattering the transport solve is made again in the same task
 // (MultipleScattering; a luminosity or temperature change only recombines its fields, at once);
@@ -80,6 +81,7 @@ private:
         std::vector<IlluminatingStar> stars;
     };
     void start(const Request& request);
+    void applyUniforms(const Request& request);
     void apply(const Request& request, Result result);
     void applyDeferred(const Request& request, const Result& result);
     ReflectionNebulaDrawable* impostorDrawable() const;

@@ -53,7 +53,7 @@ void MultipleScatteringPlayback::follow(const TimeBracket& shown, bool exact)
         try {
             Prepared prepared = _running.get();
             apply(std::move(prepared));
-        } catch (const std::runtime_error& e) {
+        } catch (const std::exception& e) {  // a step that cannot be read, or no memory for it
             if (exact) throw;
             if (_error.empty()) _error = e.what();  // streaming: keep the last good step
         }

@@ -12,7 +12,7 @@
 namespace nebula::test {
 namespace {
 
-// multipleScattering: with the multi-resolution passes, whose levels must follow too.
+// multipleScattering: with the transport solve, which must follow too.
 std::string sceneText(bool multipleScattering)
 {
     return std::string(
@@ -64,7 +64,7 @@ TEST(IlluminationUpdater, MovedStarIsSweptInTheBackgroundAndSwappedIn)
     expectMovedStarIsSweptInTheBackgroundAndSwappedIn(false);
 }
 
-// The multiple-scattering levels are swept again too: exact against a fresh scene (left at the
+// The multiple-scattering solve is made again too: exact against a fresh scene (left at the
 // old star, pixels differ by up to 16.5 in HDR radiance, measured; a luminosity or dust change
 // left out of them: up to 6.2).
 TEST(IlluminationUpdater, MovedStarReachesTheMultipleScatteringLevels)
@@ -113,6 +113,47 @@ TEST(IlluminationUpdater, LuminosityAndDustChangesReachTheImage)
 TEST(IlluminationUpdater, LuminosityAndDustChangesReachTheMultipleScatteringLevels)
 {
     expectLuminosityAndDustChangesReachTheImage(true);
+}
+
+// A luminosity change made while a dust sweep runs applies at once, on the dust still drawn,
+// and is not lost when the sweep lands: the swept light carries it too (before the fix it was
+// queued as a second full sweep, and the frames in between kept the old luminosity).
+void expectLuminosityDuringASweepAppliesAtOnce(bool multipleScattering)
+{
+    ASSERT_TRUE(haveGlContext());
+    const Scene scene = sceneFromText(sceneText(multipleScattering));
+    SceneRenderer renderer(scene, testTableSource());
+    NebulaNode& node = const_cast<NebulaNode&>(renderer.built().nebulae[0]);
+    IlluminationUpdater updater(node, reflectionOptics(scene.nebulae[0]),
+                                illuminatingStars(scene.nebulae[0]), scene.nebulae[0].sizePc,
+                                preferredVolumeTextureFormat(), testTableSource());
+    Scene dusty = scene;
+    dusty.nebulae[0].dust.densityScale = 2.5;
+    EXPECT_TRUE(updater.request(reflectionOptics(dusty.nebulae[0]), illuminatingStars(dusty.nebulae[0])));
+    ASSERT_TRUE(updater.busy());  // poll() is never called here: the sweep cannot land early
+
+    Scene brighter = scene;  // the old dust, four times the light
+    brighter.nebulae[0].stars[0].luminosityLsun *= 4.0;
+    Scene both = dusty;
+    both.nebulae[0].stars[0].luminosityLsun *= 4.0;
+    EXPECT_FALSE(updater.request(reflectionOptics(both.nebulae[0]), illuminatingStars(both.nebulae[0])));
+    EXPECT_EQ(maxDifference(renderer.render(0).hdr,
+                            SceneRenderer(brighter, testTableSource()).render(0).hdr),
+              0.0);
+    updater.finish();
+    EXPECT_EQ(maxDifference(renderer.render(0).hdr,
+                            SceneRenderer(both, testTableSource()).render(0).hdr),
+              0.0);
+}
+
+TEST(IlluminationUpdater, LuminosityDuringASweepAppliesAtOnce)
+{
+    expectLuminosityDuringASweepAppliesAtOnce(false);
+}
+
+TEST(IlluminationUpdater, LuminosityDuringASweepReachesMultipleScatteringAtOnce)
+{
+    expectLuminosityDuringASweepAppliesAtOnce(true);
 }
 
 }  // namespace
