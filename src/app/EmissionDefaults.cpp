@@ -1,7 +1,5 @@
 #include "app/EmissionDefaults.h"
 
-#include <map>
-
 #include "scene/ScenePaths.h"
 
 namespace nebula {
@@ -12,20 +10,25 @@ bool emissionWasDerived(const NebulaFileInfo& info)
            info.provenance.find("emission=rho^2") != std::string::npos;
 }
 
+bool DerivedEmissionFiles::derived(const Scene& scene, const NebulaSettings& nebula)
+{
+    if (nebula.dataFile.empty()) return false;
+    const std::string path = resolveScenePath(scene, nebula.dataFile);
+    auto known = _known.find(path);
+    if (known == _known.end()) {
+        const NebulaFileReadResult read = readNebulaFileInfo(path);
+        known = _known.emplace(path, read.ok() && emissionWasDerived(read.info)).first;
+    }
+    return known->second;
+}
+
 Scene withEmissionDefaults(Scene scene)
 {
-    std::map<std::string, bool> derived;  // each file read once
+    DerivedEmissionFiles files;
     for (NebulaSettings& nebula : scene.nebulae) {
-        if (nebula.opticsModel != OpticsModel::ReflectionEmission || nebula.dataFile.empty() ||
-            nebula.emission.haStrengthDefault.empty())
+        if (nebula.opticsModel != OpticsModel::ReflectionEmission ||
+            nebula.emission.haStrengthDefault.empty() || !files.derived(scene, nebula))
             continue;
-        const std::string path = resolveScenePath(scene, nebula.dataFile);
-        auto known = derived.find(path);
-        if (known == derived.end()) {
-            const NebulaFileReadResult read = readNebulaFileInfo(path);
-            known = derived.emplace(path, read.ok() && emissionWasDerived(read.info)).first;
-        }
-        if (!known->second) continue;
         nebula.emission.haStrength = 0.0;
         nebula.emission.haStrengthDefault =
             "0: the file's emission channel was derived from the density by nebula prep (rho^2), "

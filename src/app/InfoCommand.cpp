@@ -69,16 +69,9 @@ std::string storedStarLightSummary(const Scene& scene)
 std::string dataChannelSummary(const Scene& scene)
 {
     std::ostringstream out;
-    std::map<std::string, bool> derived;
+    DerivedEmissionFiles files;
     for (const NebulaSettings& nebula : scene.nebulae) {
-        if (nebula.dataFile.empty()) continue;
-        const std::string path = resolveScenePath(scene, nebula.dataFile);
-        auto known = derived.find(path);
-        if (known == derived.end()) {
-            const NebulaFileReadResult read = readNebulaFileInfo(path);
-            known = derived.emplace(path, read.ok() && emissionWasDerived(read.info)).first;
-        }
-        if (!known->second) continue;
+        if (!files.derived(scene, nebula)) continue;
         if (out.tellp() == 0) out << "invented data:\n";
         out << "  " << nebula.name << ": " << nebula.dataFile
             << " has an emission channel derived from its density by nebula prep (rho^2), not "

@@ -24,6 +24,15 @@ std::string sceneText(bool multipleScattering)
            "\n[[nebula.star]]\noffset_pc = [0.0, 0.0, 0.0]\nvisible = false\n";
 }
 
+// The updater of the scene's first nebula, as it was built.
+IlluminationUpdater updaterOf(const SceneRenderer& renderer, const Scene& scene)
+{
+    NebulaNode& node = const_cast<NebulaNode&>(renderer.built().nebulae[0]);
+    return IlluminationUpdater(node, reflectionOptics(scene.nebulae[0]),
+                               illuminatingStars(scene.nebulae[0]), scene.nebulae[0].sizePc,
+                               preferredVolumeTextureFormat(), testTableSource());
+}
+
 double maxDifference(const HdrImage& a, const HdrImage& b)
 {
     double worst = 0.0;
@@ -41,10 +50,7 @@ void expectMovedStarIsSweptInTheBackgroundAndSwappedIn(bool multipleScattering)
 
     Scene moved = scene;
     moved.nebulae[0].stars[0].offsetPc = {2.0, -1.5, 1.0};
-    NebulaNode& node = const_cast<NebulaNode&>(renderer.built().nebulae[0]);
-    IlluminationUpdater updater(node, reflectionOptics(scene.nebulae[0]),
-                                illuminatingStars(scene.nebulae[0]), scene.nebulae[0].sizePc,
-                                preferredVolumeTextureFormat(), testTableSource());
+    IlluminationUpdater updater = updaterOf(renderer, scene);
     EXPECT_TRUE(updater.request(reflectionOptics(moved.nebulae[0]),
                                 illuminatingStars(moved.nebulae[0])));
     // Until poll() swaps it in, frames draw the old light (nothing waits for the sweep).
@@ -77,10 +83,7 @@ void expectLuminosityAndDustChangesReachTheImage(bool multipleScattering)
     ASSERT_TRUE(haveGlContext());
     const Scene scene = sceneFromText(sceneText(multipleScattering));
     SceneRenderer renderer(scene, testTableSource());
-    NebulaNode& node = const_cast<NebulaNode&>(renderer.built().nebulae[0]);
-    IlluminationUpdater updater(node, reflectionOptics(scene.nebulae[0]),
-                                illuminatingStars(scene.nebulae[0]), scene.nebulae[0].sizePc,
-                                preferredVolumeTextureFormat(), testTableSource());
+    IlluminationUpdater updater = updaterOf(renderer, scene);
 
     Scene brighter = scene;
     brighter.nebulae[0].stars[0].luminosityLsun *= 4.0;
@@ -123,10 +126,7 @@ void expectLuminosityDuringASweepAppliesAtOnce(bool multipleScattering)
     ASSERT_TRUE(haveGlContext());
     const Scene scene = sceneFromText(sceneText(multipleScattering));
     SceneRenderer renderer(scene, testTableSource());
-    NebulaNode& node = const_cast<NebulaNode&>(renderer.built().nebulae[0]);
-    IlluminationUpdater updater(node, reflectionOptics(scene.nebulae[0]),
-                                illuminatingStars(scene.nebulae[0]), scene.nebulae[0].sizePc,
-                                preferredVolumeTextureFormat(), testTableSource());
+    IlluminationUpdater updater = updaterOf(renderer, scene);
     Scene dusty = scene;
     dusty.nebulae[0].dust.densityScale = 2.5;
     EXPECT_TRUE(updater.request(reflectionOptics(dusty.nebulae[0]), illuminatingStars(dusty.nebulae[0])));

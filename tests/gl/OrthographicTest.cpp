@@ -19,13 +19,6 @@
 namespace nebula::test {
 namespace {
 
-constexpr double kSphereRadius = 0.35;  // cube edges
-
-double sphereDensity(double u, double v, double w)
-{
-    const double dx = u - 0.5, dy = v - 0.5, dz = w - 0.5;
-    return dx * dx + dy * dy + dz * dz < kSphereRadius * kSphereRadius ? 1.0 : 0.0;
-}
 
 TEST(Orthographic, SphereProfileAlongParallelRaysMatchesExactSingleScattering)
 {

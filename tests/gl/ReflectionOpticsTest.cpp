@@ -21,13 +21,6 @@
 namespace nebula::test {
 namespace {
 
-constexpr double kSphereRadius = 0.35;  // cube edges
-
-double sphereDensity(double u, double v, double w)
-{
-    const double dx = u - 0.5, dy = v - 0.5, dz = w - 0.5;
-    return dx * dx + dy * dy + dz * dz < kSphereRadius * kSphereRadius ? 1.0 : 0.0;
-}
 
 // A 2 pc cube at the origin seen from 6 pc along +y; one nebula of `dust` and `stars` from
 // `file`; HDR straight (exposure 0, no jitter so every comparison is per pixel).

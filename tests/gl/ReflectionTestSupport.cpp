@@ -52,6 +52,12 @@ void writeNebulaLevel(const std::string& path, const GridF& density)
     writeNebulaFile(path, volume, "nebula gl tests", "analytic test volume");
 }
 
+double sphereDensity(double u, double v, double w)
+{
+    const double dx = u - 0.5, dy = v - 0.5, dz = w - 0.5;
+    return dx * dx + dy * dy + dz * dz < kSphereRadius * kSphereRadius ? 1.0 : 0.0;
+}
+
 Scene sceneFromText(const std::string& text)
 {
     SceneLoadResult result = loadSceneString(text, outputPath("scene.toml"));

@@ -22,6 +22,11 @@ template <class Density>
 std::string writeAnalyticNebula(const std::string& fileName, int n, Density rho);
 void writeNebulaLevel(const std::string& path, const GridF& density);
 
+// The homogeneous sphere of the optics tests: density 1 within kSphereRadius (cube edges) of
+// the cube's centre, 0 outside.
+constexpr double kSphereRadius = 0.35;
+double sphereDensity(double u, double v, double w);
+
 // Loads scene text (asserting it is valid); relative paths resolve against the test output
 // folder, where writeAnalyticNebula puts its files.
 Scene sceneFromText(const std::string& text);
