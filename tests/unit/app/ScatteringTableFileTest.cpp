@@ -2,8 +2,15 @@
 // EXR files that are not tables. No GL context: unit tier, in the executable that links the app
 // library (tests/CMakeLists.txt).
 
+#include <stdexcept>
 #include <string>
+#include <vector>
 
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfIntAttribute.h>
+#include <ImfOutputFile.h>
 #include <gtest/gtest.h>
 
 #include "app/ExitCodes.h"
@@ -40,6 +47,61 @@ TEST(ScatteringTableFile, RoundTripIsExact)
     EXPECT_EQ(back.photonsPerRow, table.photonsPerRow);
     // The lookup a renderer does must give the same answer from the file.
     EXPECT_EQ(back.lookup(0.05, 0.3), table.lookup(0.05, 0.3));
+    // Everything the renderer's band table reads (reflection_optics.h Q_1 = P_1 / S_1): the
+    // first-order histogram bit-exact, the per-order escape fractions and tallies as float.
+    EXPECT_EQ(back.firstOrderP, table.firstOrderP);
+    ASSERT_EQ(back.escapedByOrder.size(), table.escapedByOrder.size());
+    for (size_t i = 0; i < table.escapedByOrder.size(); ++i)
+        EXPECT_EQ(back.escapedByOrder[i], double(float(table.escapedByOrder[i])));
+    for (size_t i = 0; i < table.absorbed.size(); ++i) {
+        EXPECT_EQ(back.absorbed[i], double(float(table.absorbed[i])));
+        EXPECT_EQ(back.scattered[i], double(float(table.scattered[i])));
+        EXPECT_EQ(back.unscattered[i], double(float(table.unscattered[i])));
+    }
+}
+
+// A version-1 file (no P1, no per-order tallies) was read as if complete and drew Q = P / tau:
+// refused, with a message that says how to make a new one.
+TEST(ScatteringTableFile, AVersionOneTableIsRefusedNotMisread)
+{
+    ScatteringTableParams params;
+    params.tauBins = 3;
+    params.thetaBins = 8;
+    params.photonsPerTau = 16384;
+    const std::string path = outputPath("table-v1.exr");
+    {
+        Imf::Header header(params.thetaBins, params.tauBins);
+        header.channels().insert("P", Imf::Channel(Imf::FLOAT));
+        header.channels().insert("P_error", Imf::Channel(Imf::FLOAT));
+        header.insert("nebula_table_version", Imf::IntAttribute(1));
+        std::vector<float> zeros(size_t(params.thetaBins) * params.tauBins, 0.0f);
+        Imf::FrameBuffer frame;
+        const size_t xStride = sizeof(float), yStride = xStride * params.thetaBins;
+        frame.insert("P", Imf::Slice(Imf::FLOAT, (char*)zeros.data(), xStride, yStride));
+        frame.insert("P_error", Imf::Slice(Imf::FLOAT, (char*)zeros.data(), xStride, yStride));
+        Imf::OutputFile file(path.c_str(), header);
+        file.setFrameBuffer(frame);
+        file.writePixels(params.tauBins);
+    }
+    try {
+        readScatteringTableExr(path);
+        FAIL() << "read a version-1 table";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("nebula_table_version 1, expected 2"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("nebula table"), std::string::npos) << e.what();
+    }
+}
+
+// The writer refuses a table that lacks what the reader requires (a table made by hand).
+TEST(ScatteringTableFile, ATableWithoutItsTalliesIsNotWritten)
+{
+    ScatteringTable table;
+    table.params.tauBins = 2;
+    table.params.thetaBins = 4;
+    table.tau = {0.1, 1.0};
+    table.P.assign(8, 0.1f);
+    table.standardError.assign(8, 0.0f);
+    EXPECT_THROW(writeScatteringTableExr(outputPath("table-by-hand.exr"), table), std::invalid_argument);
 }
 
 TEST(ScatteringTableFile, AnImageIsNotATable)
