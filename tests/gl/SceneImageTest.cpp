@@ -50,7 +50,14 @@ TEST_P(SceneImage, MatchesReference)
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, SceneImage,
-                         ::testing::Values("outside", "inside", "grazing", "two_nebulae"),
+                         ::testing::Values("outside", "inside", "grazing", "two_nebulae",
+                                           // the product's real paths (reflection/emission optics
+                                           // with stars, multiple scattering, star sprites by
+                                           // depth before the Milky Way, [lod] impostors): images
+                                           // no code of ours computes at test time catch a bug
+                                           // the GL path and its CPU mirror share
+                                           "reflection", "multiple_scattering", "stars_and_sky",
+                                           "lod_impostors"),
                          [](const auto& info) { return std::string(info.param); });
 
 }  // namespace
