@@ -6,7 +6,7 @@
 #include <functional>
 #include <string>
 
-#include "render/FrameImages.h"
+#include "render/core/FrameImages.h"
 
 namespace nebula {
 

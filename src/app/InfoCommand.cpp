@@ -12,7 +12,7 @@
 #include "app/ExitCodes.h"
 #include "data/NebulaFile.h"
 #include "physics/illumination.h"
-#include "render/ReflectionMedium.h"
+#include "render/volume/ReflectionMedium.h"
 #include "scene/NebulaOptics.h"
 #include "scene/ScenePaths.h"
 #include "scene/SceneLoader.h"

@@ -18,7 +18,7 @@
 #include "app/ProgressLine.h"
 #include "app/SceneRenderer.h"
 #include "data/MemoryBudget.h"
-#include "render/HistogramCache.h"
+#include "render/core/HistogramCache.h"
 #include "scene/SceneLoader.h"
 
 namespace nebula {

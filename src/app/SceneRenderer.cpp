@@ -3,8 +3,8 @@
 #include "app/ExitCodes.h"
 #include "app/EmissionDefaults.h"
 #include "app/HiiRegionCache.h"
-#include "render/ImpostorManager.h"
-#include "render/MultipleScattering.h"
+#include "render/lod/ImpostorManager.h"
+#include "render/volume/MultipleScattering.h"
 #include "scene/CameraPath.h"
 
 namespace nebula {

@@ -7,14 +7,14 @@
 #include <optional>
 
 #include "app/ScatteringTableCache.h"
-#include "render/FrameImages.h"
-#include "render/FullResolutionResidency.h"
-#include "render/IlluminationUpdater.h"
-#include "render/ImpostorManager.h"
-#include "render/OffscreenRenderer.h"
-#include "render/SceneGraphBuilder.h"
-#include "render/ScenePlayback.h"
-#include "render/ShaderLibrary.h"
+#include "render/core/FrameImages.h"
+#include "render/lod/FullResolutionResidency.h"
+#include "render/stream/IlluminationUpdater.h"
+#include "render/lod/ImpostorManager.h"
+#include "render/core/OffscreenRenderer.h"
+#include "render/core/SceneGraphBuilder.h"
+#include "render/stream/ScenePlayback.h"
+#include "render/core/ShaderLibrary.h"
 #include "scene/CameraPath.h"
 #include "scene/Scene.h"
 

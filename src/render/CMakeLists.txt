@@ -1,5 +1,6 @@
 # Everything that touches OSG or GL. Never parses files (that is scene/ and data/).
-file(GLOB NEBULA_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# One room a concern (core/ volume/ lod/ stream/ sky/): every .cpp below this folder.
+file(GLOB_RECURSE NEBULA_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 file(GLOB_RECURSE NEBULA_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
 set(NEBULA_EMBEDDED_SHADERS_CPP ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedShaders.cpp)
 add_custom_command(

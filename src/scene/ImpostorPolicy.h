@@ -1,7 +1,7 @@
 #pragma once
 // Per nebula, per camera, per frame: ray-cast in full, draw the impostor, or cross-fade between
 // the two; and which impostors to re-make this frame. Pure logic (no OSG, no GL) so that it can
-// be tested along synthetic camera paths; render/ImpostorManager feeds it from the cull
+// be tested along synthetic camera paths; render/lod/ImpostorManager feeds it from the cull
 // traversal and carries its decisions out.
 //
 // Weight. w = 1 is all impostor, 0 all full ray casting. Over a fade range of projected sizes

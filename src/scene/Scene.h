@@ -29,7 +29,7 @@ struct RenderSettings {
     bool jitter = true;          // per-pixel ray start offset (hides wood-grain banding)
     uint32_t jitterSeed = 0;     // a fixed seed gives identical frames (tests)
     glm::dvec3 background{0.0};  // linear radiance behind everything
-    // Post-processing (thesis 3.4.3; src/render/PostGrading.h): per-band exposure, histogram
+    // Post-processing (thesis 3.4.3; src/render/core/PostGrading.h): per-band exposure, histogram
     // normalisation between two percentiles of the non-black pixels, the histogram graph.
     glm::dvec3 bandExposure{0.0};  // stops per band (R, V, B), on top of exposure
     HistogramNormalization histogramNormalization = HistogramNormalization::Off;

@@ -350,7 +350,7 @@ void addSkyKeys(KeyTable& t, SchemaSection section, SkyOf skyOf, const std::stri
              1e6);
 }
 
-// [render] post-processing (thesis 3.4.3): src/physics/histogram.h, src/render/PostGrading.h.
+// [render] post-processing (thesis 3.4.3): src/physics/histogram.h, src/render/core/PostGrading.h.
 void addPostProcessingKeys(KeyTable& t) {
     using T = SchemaType;
     between(t.add(&RenderSettings::opacity, "opacity", T::Number, "",

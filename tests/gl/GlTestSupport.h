@@ -8,7 +8,7 @@
 #include <functional>
 #include <string>
 
-#include "render/FrameImages.h"
+#include "render/core/FrameImages.h"
 #include "scene/Scene.h"
 
 namespace nebula::test {

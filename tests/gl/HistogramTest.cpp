@@ -13,8 +13,8 @@
 
 #include "GlTestSupport.h"
 #include "app/SceneRenderer.h"
-#include "render/HistogramCache.h"
-#include "render/HistogramOverlay.h"
+#include "render/core/HistogramCache.h"
+#include "render/core/HistogramOverlay.h"
 
 namespace nebula::test {
 namespace {

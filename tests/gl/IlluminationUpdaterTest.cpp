@@ -6,7 +6,7 @@
 
 #include "GlTestSupport.h"
 #include "ReflectionTestSupport.h"
-#include "render/IlluminationUpdater.h"
+#include "render/stream/IlluminationUpdater.h"
 #include "scene/NebulaOptics.h"
 
 namespace nebula::test {

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "ReflectionTestSupport.h"
-#include "render/ImpostorManager.h"
+#include "render/lod/ImpostorManager.h"
 #include "scene/ImpostorPolicy.h"
 
 namespace nebula::test {

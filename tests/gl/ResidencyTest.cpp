@@ -1,4 +1,4 @@
-// Full-resolution data under [lod] (render/FullResolutionResidency.h): far nebulae never put
+// Full-resolution data under [lod] (render/lod/FullResolutionResidency.h): far nebulae never put
 // their finest level on the GPU, a nebula that comes near gets it in the background and then
 // draws exactly what the scene without deferral draws, and the budget holds while the camera
 // visits one nebula after another (the least recently needed dropped, its GL textures freed).
@@ -17,8 +17,8 @@
 #include <osg/Texture>
 
 #include "ReflectionTestSupport.h"
-#include "render/FullResolutionResidency.h"
-#include "render/IlluminationUpdater.h"
+#include "render/lod/FullResolutionResidency.h"
+#include "render/stream/IlluminationUpdater.h"
 #include "scene/NebulaOptics.h"
 
 namespace nebula::test {

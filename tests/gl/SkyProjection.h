@@ -8,7 +8,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include "render/FrameImages.h"
+#include "render/core/FrameImages.h"
 #include "scene/CameraPath.h"
 
 namespace nebula::test {

@@ -20,10 +20,10 @@
 #include "GlTestSupport.h"
 #include "physics/photometry_stars.h"
 #include "physics/star_sprite.h"
-#include "render/OffscreenRenderer.h"
-#include "render/SceneGraphBuilder.h"
-#include "render/ShaderLibrary.h"
-#include "render/StarField.h"
+#include "render/core/OffscreenRenderer.h"
+#include "render/core/SceneGraphBuilder.h"
+#include "render/core/ShaderLibrary.h"
+#include "render/sky/StarField.h"
 #include "scene/NebulaPlacement.h"
 
 namespace nebula::test {

@@ -7,9 +7,9 @@
 #include <gtest/gtest.h>
 
 #include "GlTestSupport.h"
-#include "render/OffscreenRenderer.h"
-#include "render/SceneGraphBuilder.h"
-#include "render/ShaderLibrary.h"
+#include "render/core/OffscreenRenderer.h"
+#include "render/core/SceneGraphBuilder.h"
+#include "render/core/ShaderLibrary.h"
 #include "scene/CameraPath.h"
 
 namespace nebula::test {

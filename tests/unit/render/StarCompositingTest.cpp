@@ -1,4 +1,4 @@
-// Which nebulae attenuate the stars (render/StarField.h): no GL context (moved from
+// Which nebulae attenuate the stars (render/sky/StarField.h): no GL context (moved from
 // tests/gl/StarCompositingTest.cpp, whose renders need one).
 
 #include <vector>
@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 #include <osg/Texture3D>
 
-#include "render/StarField.h"
+#include "render/sky/StarField.h"
 #include "scene/NebulaPlacement.h"
 
 namespace nebula::test {

@@ -1,4 +1,4 @@
-// The fast half rounding the volume textures of streamed steps use (render/NebulaDrawable.h):
+// The fast half rounding the volume textures of streamed steps use (render/volume/NebulaDrawable.h):
 // no GL context (moved from tests/gl/VolumeTextureFormatTest.cpp, whose renders need one).
 
 #include <cmath>
@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "data/Grid3.h"
-#include "render/NebulaDrawable.h"
+#include "render/volume/NebulaDrawable.h"
 
 namespace nebula::test {
 namespace {

@@ -1,0 +1,124 @@
+#pragma once
+// Level of detail for many nebulae (issue 5; thesis 3.6). A cull callback on the group that
+// holds the nebulae: per camera and frame it measures each nebula's projected size, asks
+// ImpostorPolicy (scene/) for full / cross-fade / impostor and which impostors to re-make, and
+// carries that out within the same cull traversal:
+//   - full: the nebula's transform and ray-cast drawable are traversed as without LOD;
+//   - impostor: its square (ImpostorQuad) is added to the depth-sorted bin at its centre's depth;
+//   - re-make: the two passes of its ImpostorCapture are added as pre-render stages of this
+//     camera, so the square drawn later in the same frame already shows the new images.
+// Every camera that culls the group gets its own impostors and policy state.
+//
+// Cross-fade with weight w: the full ray cast is drawn with its radiance scaled by 1 - w (blend
+// colour, overriding its blend function) and its own transmittance T_full, then the square adds
+// w C_impostor. The radiance is exactly the linear mix; the transmittance is T_full throughout
+// the fade and becomes T_impostor where the fade meets pure impostor (w = 1). The exact mix of both would need T_full per
+// pixel in the square's pass; the step it leaves is |T_impostor - T_full| times what lies
+// behind, which tests/gl/ImpostorTest measures.
+//
+// Memory (GPU, per nebula): the coarse level (32^3 RG float: 256 KiB; shared by the nebulae of
+// one volume), which the impostor and, until its full resolution is resident, the full drawable
+// ray-cast; per camera two impostor images of impostor_size^2 half-float RGBA (64^2: 64 KiB),
+// made only once the nebula is first drawn as an impostor; and the full resolution only while
+// FullResolutionResidency holds it, within its budget (it is told here, per frame, which
+// nebulae are drawn in full and which come near).
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include <osg/BlendColor>
+#include <osg/NodeCallback>
+
+#include "render/lod/ImpostorCapture.h"
+#include "render/lod/ImpostorQuad.h"
+#include "render/core/SceneGraphBuilder.h"
+#include "scene/ImpostorPolicy.h"
+
+namespace nebula {
+
+class FullResolutionResidency;
+class ShaderLibrary;
+
+class ImpostorManager : public osg::NodeCallback {
+public:
+    struct Nebula {
+        osg::ref_ptr<osg::Node> full;    // the transform holding the full ray-cast drawable
+        osg::ref_ptr<osg::Node> coarse;  // the transform holding the impostor's drawable
+        osg::Vec3d centre;               // in the group's frame (the world)
+        double radius = 0.0;             // of the sphere holding its non-zero voxels
+        double cubeRadius = 0.0;         // of the cube's circumsphere
+        uint64_t version = 0;
+    };
+
+    // What the last culled frame did, counted over the nebulae in view.
+    struct FrameCounts {
+        int full = 0, crossFade = 0, impostor = 0, captures = 0;
+    };
+
+    ImpostorManager(const LodSettings& lod, std::vector<Nebula> nebulae,
+                    osg::ref_ptr<osg::Program> quadProgram);
+
+    void operator()(osg::Node* node, osg::NodeVisitor* nv) override;
+
+    // The nebula's parameters or time step changed: its impostors are re-made (budgeted).
+    void invalidate(size_t nebula) { ++_nebulae.at(nebula).version; }
+
+    // Requests full resolution from `residency` each frame (attachFullResolutionResidency).
+    void setResidency(std::shared_ptr<FullResolutionResidency> residency) { _residency = std::move(residency); }
+    FullResolutionResidency* residency() const { return _residency.get(); }
+    // Whether, in the last frame culled, nebula i was drawn in full (or cross-fading) or came
+    // within preload_px of that, for any camera: what needs its full resolution now or soon.
+    bool wantsFull(size_t i) const
+    {
+        return _culledFrames > 0 && i < _lastWanted.size() && _lastWanted[i] == _culledFrames;
+    }
+
+    const FrameCounts& lastFrame() const { return _lastFrame; }
+    // The impostor weights of the last frame of `camera` (empty before its first).
+    std::vector<double> weights(const osg::Camera* camera) const;
+    size_t size() const { return _nebulae.size(); }
+    const Nebula& nebula(size_t i) const { return _nebulae.at(i); }
+
+private:
+    struct CameraNebula {
+        osg::ref_ptr<ImpostorCapture> capture;
+        osg::ref_ptr<ImpostorQuad> quad;
+        osg::ref_ptr<osg::StateSet> fade;
+        osg::ref_ptr<osg::BlendColor> fadeColor;
+    };
+    struct PerCamera {
+        std::vector<NebulaLodState> states;
+        std::vector<CameraNebula> nebulae;
+        int64_t frame = 0;
+    };
+
+    void noteFullResolutionWanted(const osgUtil::CullVisitor& cv, const std::vector<ImpostorView>& views,
+                                  const std::vector<LodDecision>& decisions);
+    void cullNebula(osgUtil::CullVisitor& cv, size_t i, const LodDecision& decision,
+                    CameraNebula& mine, const osg::Vec3d& eye, const osg::Vec3d& up);
+    void addQuad(osgUtil::CullVisitor& cv, const Nebula& nebula, ImpostorQuad& quad);
+    osg::StateSet* fadeState(CameraNebula& mine, double impostorWeight);
+
+    ImpostorPolicy _policy;
+    std::vector<Nebula> _nebulae;
+    osg::ref_ptr<osg::Program> _quadProgram;
+    // Keyed by the camera; cameras outlive their cull traversals (the viewer owns them).
+    std::map<const osg::Camera*, PerCamera> _cameras;
+    FrameCounts _lastFrame;
+    std::shared_ptr<FullResolutionResidency> _residency;
+    // Frames culled (a new frame number counts once) and, per nebula, the last one that wanted
+    // its full resolution (wantsFull).
+    int64_t _culledFrames = 0;
+    unsigned _lastFrameNumber = ~0u;
+    std::vector<int64_t> _lastWanted;
+};
+
+// With scene.lod present and enabled: moves the nebulae's transforms of `built` under one group,
+// culled by a new ImpostorManager (returned), at the place of the first; null otherwise.
+osg::ref_ptr<ImpostorManager> attachImpostors(BuiltScene& built, const Scene& scene,
+                                              VolumeTextureFormat format,
+                                              const ShaderLibrary& shaders);
+
+}  // namespace nebula

@@ -1,0 +1,165 @@
+#include "render/sky/StarField.h"
+
+#include <stdexcept>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/matrix.hpp>
+#include <osg/BlendFunc>
+#include <osg/Depth>
+#include <osg/GLExtensions>
+#include <osg/Point>
+#include <osg/PointSprite>
+
+#include "physics/star_sprite.h"
+#include "render/core/ShaderLibrary.h"
+
+#ifndef GL_VERTEX_PROGRAM_POINT_SIZE
+#define GL_VERTEX_PROGRAM_POINT_SIZE 0x8642
+#endif
+
+namespace nebula {
+
+namespace {
+
+// Stars come after OSG's depth-sorted transparent bin (number 10), where the nebulae are: they
+// carry their own transmittance, so they are added on top, never blended under a nebula.
+constexpr int kStarRenderBin = 20;
+
+}  // namespace
+
+StarField::StarField(const std::vector<StarSprite>& stars, const glm::dvec3& originPc,
+                     const ShaderLibrary& shaders)
+    : _origin(originPc), _count(unsigned(stars.size()))
+{
+    setName("StarField");
+    setUseDisplayList(false);
+    setUseVertexBufferObjects(true);
+    // The sprites' extent is in pixels, not in the bound; never cull the field as a whole.
+    setCullingActive(false);
+
+    osg::ref_ptr<osg::Vec3Array> positions = new osg::Vec3Array;
+    osg::ref_ptr<osg::Vec3Array> colours = new osg::Vec3Array;
+    osg::ref_ptr<osg::FloatArray> absMags = new osg::FloatArray;
+    positions->reserve(stars.size());
+    colours->reserve(stars.size());
+    absMags->reserve(stars.size());
+    for (const StarSprite& star : stars) {
+        const glm::dvec3 local = star.positionPc - _origin;  // double, then float
+        positions->push_back(osg::Vec3(float(local.x), float(local.y), float(local.z)));
+        colours->push_back(osg::Vec3(float(star.colour.x), float(star.colour.y),
+                                     float(star.colour.z)));
+        absMags->push_back(float(star.absMag));
+    }
+    setVertexArray(positions.get());
+    setColorArray(colours.get(), osg::Array::BIND_PER_VERTEX);
+    setTexCoordArray(0, absMags.get(), osg::Array::BIND_PER_VERTEX);
+    addPrimitiveSet(new osg::DrawArrays(GL_POINTS, 0, GLsizei(stars.size())));
+
+    osg::StateSet* state = getOrCreateStateSet();
+    state->setAttributeAndModes(
+        shaders.program("star_sprite", "star_sprite.vert.glsl", "star_sprite.frag.glsl"));
+    state->setMode(GL_VERTEX_PROGRAM_POINT_SIZE, osg::StateAttribute::ON);
+    state->setTextureAttributeAndModes(0, new osg::PointSprite, osg::StateAttribute::ON);
+    state->setAttribute(new osg::Point(1.0f));
+    state->setAttributeAndModes(new osg::BlendFunc(GL_ONE, GL_ONE));
+    state->setAttributeAndModes(new osg::Depth(osg::Depth::ALWAYS, 0.0, 1.0, false));
+    state->setMode(GL_DEPTH_TEST, osg::StateAttribute::OFF);
+    state->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
+    state->setRenderBinDetails(kStarRenderBin, "RenderBin");
+    for (int i = 0; i < kMaxNebulae; ++i)
+        state->addUniform(new osg::Uniform(("u_nebulaVolume" + std::to_string(i)).c_str(), i));
+}
+
+void StarField::setBrightness(double stops) { _brightness = stops; }
+
+void StarField::setNebulae(std::vector<StarFieldNebula> nebulae) { _nebulae = std::move(nebulae); }
+
+void StarField::setNebulaVolume(size_t index, osg::ref_ptr<osg::Texture3D> volume)
+{
+    if (index >= _nebulae.size()) throw std::out_of_range("StarField::setNebulaVolume: no such nebula");
+    _nebulae[index].volume = std::move(volume);
+}
+
+void StarField::drawImplementation(osg::RenderInfo& renderInfo) const
+{
+    osg::State& state = *renderInfo.getState();
+    const osg::Program::PerContextProgram* program = state.getLastAppliedProgramObject();
+    if (!program) return;
+    osg::GLExtensions* gl = state.get<osg::GLExtensions>();
+    const GLuint handle = program->getHandle();
+    auto location = [&](const std::string& name) {
+        return gl->glGetUniformLocation(handle, name.c_str());
+    };
+
+    // Camera in the field's frame, in double: the model-view matrix holds world -> eye with the
+    // field's translation; its inverse maps the eye back exactly enough for pc-scale distances.
+    const osg::Matrixd localFromEye = osg::Matrixd::inverse(state.getModelViewMatrix());
+    const osg::Vec3d eye = osg::Vec3d(0.0, 0.0, 0.0) * localFromEye;
+    const glm::dvec3 eyeLocal(eye.x(), eye.y(), eye.z());
+    const glm::dvec3 eyeWorld = eyeLocal + _origin;
+    gl->glUniform3f(location("u_cameraLocal"), float(eyeLocal.x), float(eyeLocal.y),
+                    float(eyeLocal.z));
+    const osg::Viewport* viewport = state.getCurrentViewport();
+    if (viewport)
+        gl->glUniform4f(location("u_viewport"), float(viewport->x()), float(viewport->y()),
+                        float(viewport->width()), float(viewport->height()));
+    gl->glUniform1f(location("u_fluxFactor"), float(std::exp2(_brightness) * kStarFluxScale));
+
+    const std::vector<size_t> chosen = nearestNebulae(_nebulae, eyeWorld, kMaxNebulae);
+    const int count = int(chosen.size());
+    gl->glUniform1i(location("u_nebulaCount"), count);
+    const glm::dmat4 worldFromLocal = glm::translate(glm::dmat4(1.0), _origin);
+    for (int i = 0; i < count; ++i) {
+        const StarFieldNebula& n = _nebulae[chosen[size_t(i)]];
+        const glm::dmat4 textureFromWorld = glm::inverse(n.worldFromTexture);
+        const glm::mat4 texFromLocal(textureFromWorld * worldFromLocal);
+        const glm::dvec3 cameraTex(textureFromWorld * glm::dvec4(eyeWorld, 1.0));
+        const std::string index = "[" + std::to_string(i) + "]";
+        gl->glUniformMatrix4fv(location("u_texFromLocal" + index), 1, GL_FALSE, &texFromLocal[0][0]);
+        gl->glUniform3f(location("u_cameraTex" + index), float(cameraTex.x), float(cameraTex.y),
+                        float(cameraTex.z));
+        gl->glUniform1f(location("u_densityScale" + index), float(_viewOpacity * n.densityScale));
+        gl->glUniform3f(location("u_extinctionRatio" + index), float(n.extinctionRatio.x),
+                        float(n.extinctionRatio.y), float(n.extinctionRatio.z));
+        state.applyTextureAttribute(unsigned(i), n.volume.get());
+    }
+    osg::Geometry::drawImplementation(renderInfo);
+}
+
+std::vector<size_t> nearestNebulae(const std::vector<StarFieldNebula>& nebulae,
+                                   const glm::dvec3& eyeWorld, size_t count)
+{
+    std::vector<std::pair<double, size_t>> byDistance;
+    for (size_t i = 0; i < nebulae.size(); ++i) {
+        const StarFieldNebula& n = nebulae[i];
+        if (!n.volume) continue;
+        const glm::dvec3 centre(n.worldFromTexture * glm::dvec4(0.5, 0.5, 0.5, 1.0));
+        const glm::dvec3 corner(n.worldFromTexture * glm::dvec4(0.0, 0.0, 0.0, 1.0));
+        const double radius = glm::length(corner - centre);
+        byDistance.emplace_back(std::max(0.0, glm::length(eyeWorld - centre) - radius), i);
+    }
+    std::stable_sort(byDistance.begin(), byDistance.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<size_t> chosen;
+    for (size_t k = 0; k < std::min(count, byDistance.size()); ++k)
+        chosen.push_back(byDistance[k].second);
+    return chosen;
+}
+
+osg::ref_ptr<osg::MatrixTransform> makeStarFieldNode(StarField* field)
+{
+    const glm::dvec3& o = field->origin();
+    osg::ref_ptr<osg::MatrixTransform> node =
+        new osg::MatrixTransform(osg::Matrixd::translate(o.x, o.y, o.z));
+    node->setName("StarField");
+    node->addChild(field);
+    return node;
+}
+
+}  // namespace nebula
