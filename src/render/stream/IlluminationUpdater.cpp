@@ -4,6 +4,7 @@
 
 #include "render/lod/FullResolutionResidency.h"
 #include "render/lod/ImpostorManager.h"
+#include "render/stream/TimeStepPrefetcher.h"
 #include "render/volume/LevelTexels.h"
 #include "render/volume/MultipleScattering.h"
 #include "render/volume/ReflectionMedium.h"
@@ -128,17 +129,21 @@ void IlluminationUpdater::start(const Request& request)
     const int coarseResolution = _node.coarseResolution;
     const VolumeTextureFormat format = _format;
     _running = std::async(std::launch::async, [=]() {
+        // At nice 19 on all cores but the frames' (as the prefetchers): a sweep at normal priority
+        // on every core made the frames it overlapped 1.4-1.8x slower on 2 cores (measured there).
+        runAtBackgroundPriority();
+        const int threads = backgroundSweepThreads();
         Result result;
         if (deferred) {
             result.coarse = levelTexels(volume->levelAtMost(coarseResolution), request.optics,
-                                        request.stars, format, 0);
-            result.finest = levelTexels(volume->finest(), request.optics, request.stars, format, 0);
+                                        request.stars, format, threads);
+            result.finest = levelTexels(volume->finest(), request.optics, request.stars, format, threads);
         } else {
-            result.transmittance = sweepStars(volume->finest(), request.stars, request.optics);
+            result.transmittance = sweepStars(volume->finest(), request.stars, request.optics, threads);
         }
         if (diffuseSource)
-            result.multipleScattering =
-                solveNebulaDiffuseLight(*diffuseSource, request.optics, request.stars, sizePc);
+            result.multipleScattering = solveNebulaDiffuseLight(*diffuseSource, request.optics,
+                                                                request.stars, sizePc, threads);
         result.tables = fetchBandTables(request.optics, tables, "");
         result.bandTable = bandTableOf(result.tables, request.optics);
         return result;

@@ -12,7 +12,7 @@
 // with [lod] to its impostor level (impostor re-made) and its finest level wherever it is
 // resident (setDeferredLight).
 //
-// Cost: one O(N^3) sweep per star on every core (128^3, one star: ~0.2-0.5 s on 2 cores, see
+// Cost (at nice 19, on the cores the frames leave: backgroundSweepThreads): one O(N^3) sweep per star (128^3, one star: ~0.2-0.5 s on 2 cores, see
 // `nebula bench --time-illumination`; multiple scattering adds its solve, ~1-2 s a star at 32^3)
 // plus the upload of the new volume textures.
 
