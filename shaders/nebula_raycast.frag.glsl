@@ -27,8 +27,9 @@ in vec3 v_texPos;
 layout(location = 0, index = 0) out vec4 o_radiance;
 layout(location = 0, index = 1) out vec4 o_transmittance;
 
-// Upper bound on segments: the cube diagonal at the finest step the schema allows (4096).
-const int kMaxSegments = 7100;
+// Upper bound on segments: the cube diagonal at the finest step the schema allows
+// (kMaxRaySegments, src/render/ShaderConstants.h).
+const int kMaxSegments = NEBULA_MAX_SEGMENTS;
 
 void main()
 {

@@ -29,7 +29,7 @@ in vec3 v_texPos;
 layout(location = 0, index = 0) out vec4 o_radiance;
 layout(location = 0, index = 1) out vec4 o_transmittance;
 
-const int kMaxSegments = 7100;
+const int kMaxSegments = NEBULA_MAX_SEGMENTS;  // kMaxRaySegments, src/render/ShaderConstants.h
 
 void main()
 {

@@ -12,7 +12,10 @@ uniform vec3 u_cameraLocal;     // camera in the field's frame (from double prec
 uniform vec4 u_viewport;        // x, y, width, height in pixels
 uniform float u_fluxFactor;     // 2^brightness * kStarFluxScale
 
-const int kMaxNebulae = 4;
+const int kMaxNebulae = NEBULA_MAX_STAR_NEBULAE;  // kMaxStarNebulae, src/render/ShaderConstants.h
+#if NEBULA_MAX_STAR_NEBULAE != 4
+#error "star_sprite.vert.glsl declares exactly four nebula samplers"
+#endif
 uniform int u_nebulaCount;
 uniform mat4 u_texFromLocal[kMaxNebulae];  // field frame -> nebula texture space
 uniform vec3 u_cameraTex[kMaxNebulae];     // camera in each nebula's texture space (double on CPU)

@@ -20,5 +20,5 @@ void addSegment(inout vec3 radiance, inout vec3 transmittance, vec3 source, vec3
     transmittance *= attenuation;
 }
 
-// Must equal kEarlyTerminationTransmittance in src/physics/compositing.h.
-const float kEarlyTerminationTransmittance = 1e-3;
+// kEarlyTerminationTransmittance in src/physics/compositing.h.
+const float kEarlyTerminationTransmittance = NEBULA_EARLY_TERMINATION_TRANSMITTANCE;

@@ -1,8 +1,9 @@
 // Per-band exposure and histogram normalisation (thesis 3.4.3, eq. 3.1).
 // Mirror of src/physics/histogram.cpp (normalizePixel); the tests compare the two.
-const int kNormalizationOff = 0;
-const int kNormalizationLuminance = 1;
-const int kNormalizationPerBand = 2;
+// Codes of u_normalization: normalizationCode in src/render/ShaderConstants.h.
+const int kNormalizationOff = NEBULA_NORMALIZATION_OFF;
+const int kNormalizationLuminance = NEBULA_NORMALIZATION_LUMINANCE;
+const int kNormalizationPerBand = NEBULA_NORMALIZATION_PER_BAND;
 const vec3 kLuminanceWeights = vec3(0.2126, 0.7152, 0.0722);
 
 // K_out = (K - offset) * scale per band (PerBand), or on the luminance in .x (Luminance, which

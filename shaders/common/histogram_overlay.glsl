@@ -1,7 +1,7 @@
 // A small graph of the frame's luminance histogram drawn over the display image: log-count
 // bars over log2 radiance, with K_min and K_max marked. Only pixels inside the rectangle change
 // (tests/gl/HistogramTest.cpp checks). Bars come from src/render/HistogramOverlay.cpp.
-const int kOverlayBins = 64;  // kHistogramBins in src/physics/histogram.h
+const int kOverlayBins = NEBULA_HISTOGRAM_BINS;  // kHistogramBins in src/physics/histogram.h
 
 uniform bool u_overlay;
 uniform ivec4 u_overlayRect;                 // x, y (GL origin: bottom left), width, height

@@ -23,10 +23,14 @@ uniform float u_sizePc;             // cube edge in parsecs: r in pc for the inv
 // illuminating stars, a compile-time constant because llvmpipe runs the code of a uniform branch
 // it cannot prove dead (measured: four guarded star terms cost twice one).
 #ifndef NEBULA_STAR_COUNT
-#define NEBULA_STAR_COUNT 4
+#define NEBULA_STAR_COUNT NEBULA_MAX_ILLUMINATING_STARS
 #endif
-uniform vec3 u_starTex[4];          // their positions in texture space
-uniform vec3 u_starLuminosity[4];   // their luminosity per band, L_sun
+// The star terms below are written out for four stars (the channels of two textures).
+#if NEBULA_MAX_ILLUMINATING_STARS != 4
+#error "reflection_source.glsl handles exactly four illuminating stars"
+#endif
+uniform vec3 u_starTex[NEBULA_MAX_ILLUMINATING_STARS];         // their positions in texture space
+uniform vec3 u_starLuminosity[NEBULA_MAX_ILLUMINATING_STARS];  // their luminosity per band, L_sun
 
 const float kPi = 3.14159265358979;
 

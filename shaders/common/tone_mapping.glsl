@@ -1,7 +1,8 @@
 // Exposure, tone curve and sRGB encoding. Mirror of src/physics/tone_mapping.cpp.
-const int kToneMapLinear = 0;
-const int kToneMapReinhard = 1;
-const int kToneMapAces = 2;
+// Codes of u_toneMap: toneMapCode in src/render/ShaderConstants.h.
+const int kToneMapLinear = NEBULA_TONE_MAP_LINEAR;
+const int kToneMapReinhard = NEBULA_TONE_MAP_REINHARD;
+const int kToneMapAces = NEBULA_TONE_MAP_ACES;
 
 float applyToneCurve(int op, float x)
 {

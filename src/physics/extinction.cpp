@@ -82,7 +82,7 @@ glm::dvec3 relativeExtinctionRgb(double R_V, ExtinctionLaw law) {
 }
 
 double tau_opt(double tau_sct, double albedo) {
-    return tau_sct / std::clamp(albedo, kMinAlbedo, 1.0);
+    return tau_sct / clampAlbedo(albedo);
 }
 
 }  // namespace nebula

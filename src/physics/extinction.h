@@ -65,6 +65,11 @@ glm::dvec3 relativeExtinctionRgb(double R_V = kDefaultR_V,
 // Albedo is clamped to [kMinAlbedo, 1]: at a = 0 the medium absorbs and never scatters, and
 // tau_opt = tau_sct / a is 0 / 0; the clamp keeps tau_opt finite for tau_sct finite.
 constexpr double kMinAlbedo = 1e-6;
+// The clamp every optics entry point applies (as std::clamp: a NaN stays NaN).
+constexpr double clampAlbedo(double albedo)
+{
+    return albedo < kMinAlbedo ? kMinAlbedo : 1.0 < albedo ? 1.0 : albedo;
+}
 
 // Optical depth from scattering depth: tau_opt = tau_sct / a (thesis 2.5.1, below eq. 2.6).
 double tau_opt(double tau_sct, double albedo);

@@ -157,7 +157,7 @@ RadianceEstimate pathTraceRay(const PathTracerVolume& volume, const glm::dvec3& 
 
     const ReflectionEmissionOptics& op = volume.optics;
     const glm::dvec3 relExt = relativeExtinctionRgb(op.R_V);
-    const double albedo = std::clamp(op.albedo, kMinAlbedo, 1.0);
+    const double albedo = clampAlbedo(op.albedo);
     const glm::dvec3 entry = o + span.tEnter * dir, exit = o + span.tExit * dir;
     const double column = volume.medium.densityLineIntegral(entry, exit);
     for (int b = 0; b < 3; ++b) {

@@ -87,7 +87,7 @@ struct Shading {
 Shading makeShading(const ReflectionVolume& v) {
     Shading s;
     s.relExt = relativeExtinctionRgb(v.optics.R_V);
-    s.albedo = std::clamp(v.optics.albedo, kMinAlbedo, 1.0);
+    s.albedo = clampAlbedo(v.optics.albedo);
     for (size_t i = 0; i < v.transmittance.size(); ++i) {
         const StarTransmittanceField& f = v.transmittance[i];
         const DensityGridView grid{f.nx, f.ny, f.nz, nullptr};  // only its size is read

@@ -47,7 +47,7 @@ void traceChunk(const ScatteringTableParams& p, double tauOpt, uint64_t photons,
     out.sum.assign(p.thetaBins, 0.0);
     out.sumSq.assign(p.thetaBins, 0.0);
     out.sumFirst.assign(p.thetaBins, 0.0);
-    const double a = std::clamp(p.albedo, kMinAlbedo, 1.0);
+    const double a = clampAlbedo(p.albedo);
     const double sigma = 0.5 * tauOpt;
     const double pInteract = -std::expm1(-tauOpt);  // probability of any interaction
     if (!(pInteract > 0.0)) return;

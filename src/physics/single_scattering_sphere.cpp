@@ -85,7 +85,7 @@ glm::dvec3 singleScatteringSphereRadiance(const HomogeneousSphereScene& scene,
     const ReflectionEmissionOptics& op = scene.optics;
     const glm::dvec3 centre(0.5);
     const glm::dvec3 relExt = relativeExtinctionRgb(op.R_V);
-    const double albedo = std::clamp(op.albedo, kMinAlbedo, 1.0);
+    const double albedo = clampAlbedo(op.albedo);
     const glm::dvec3 sigmaSct = op.densityScale * scene.density * relExt;  // per cube edge
     const glm::dvec3 sigmaOpt = sigmaSct / albedo;
 

@@ -4,6 +4,7 @@
 #include <osg/Geometry>
 
 #include "render/HistogramOverlay.h"
+#include "render/ShaderConstants.h"
 #include "render/ShaderLibrary.h"
 
 namespace nebula {
@@ -103,8 +104,7 @@ void PostProcess::setExposure(double exposureStops)
 
 void PostProcess::setToneMap(ToneMap op)
 {
-    // Matches the kToneMap* constants in shaders/common/tone_mapping.glsl.
-    const int code = op == ToneMap::Linear ? 0 : op == ToneMap::Reinhard ? 1 : 2;
+    const int code = toneMapCode(op);
     _camera->getOrCreateStateSet()->getOrCreateUniform("u_toneMap", osg::Uniform::INT)->set(code);
 }
 
@@ -130,10 +130,7 @@ void PostProcess::setNormalizationRange(const NormalizationRange& range)
 
 void PostProcess::uploadNormalization()
 {
-    // Matches the kNormalization* constants in shaders/common/histogram_normalization.glsl.
-    const int code = _normalization == HistogramNormalization::Luminance ? 1
-                     : _normalization == HistogramNormalization::PerBand ? 2
-                                                                          : 0;
+    const int code = normalizationCode(_normalization);
     osg::StateSet* state = _camera->getOrCreateStateSet();
     state->getOrCreateUniform("u_normalization", osg::Uniform::INT)->set(code);
     const auto& m = _range.maps;

@@ -9,6 +9,7 @@
 
 #include "data/InputFile.h"
 #include "render/EmbeddedShaders.h"
+#include "render/ShaderConstants.h"
 
 namespace nebula {
 
@@ -87,12 +88,13 @@ osg::ref_ptr<osg::Program> ShaderLibrary::program(const std::string& programName
                                                   const std::string& fragmentName,
                                                   const std::string& defines) const
 {
-    // Defines go right after the #version line, which must stay first.
+    // Defines go right after the #version line, which must stay first: the constants every
+    // shader shares with the C++ (ShaderConstants.h), then the program's own.
+    const std::string preamble = shaderConstantsPreamble() + defines;
     auto withDefines = [&](std::string text) {
-        if (defines.empty()) return text;
         const size_t lineEnd = text.rfind("#version", 0) == 0 ? text.find('\n') : std::string::npos;
-        if (lineEnd == std::string::npos) return defines + text;
-        return text.insert(lineEnd + 1, defines);
+        if (lineEnd == std::string::npos) return preamble + text;
+        return text.insert(lineEnd + 1, preamble);
     };
     const std::string key = programName + '\n' + vertexName + '\n' + fragmentName + '\n' + defines;
     std::lock_guard<std::mutex> lock(_programsMutex);

@@ -22,7 +22,8 @@ public:
     // or an include cycle.
     std::string source(const std::string& name) const;
 
-    // `defines` ("#define X 1\n" lines) are inserted after each shader's #version line: a
+    // Every shader gets shaderConstantsPreamble() (ShaderConstants.h) after its #version line,
+    // then `defines` ("#define X 1\n" lines): a
     // compile-time variant (llvmpipe executes uniform branches it cannot prove dead). The same
     // arguments give the same Program object, so that a thousand nebulae of one kind compile and
     // link it once (uniforms live in each drawable's StateSet, not in the program).

@@ -18,6 +18,8 @@
 #include <osg/MatrixTransform>
 #include <osg/Texture3D>
 
+#include "render/ShaderConstants.h"
+
 namespace nebula {
 
 class ShaderLibrary;
@@ -39,7 +41,7 @@ struct StarFieldNebula {
 class StarField : public osg::Geometry {
 public:
     // At most this many nebulae attenuate the stars (one sampler each in the vertex shader).
-    static constexpr int kMaxNebulae = 4;
+    static constexpr int kMaxNebulae = kMaxStarNebulae;
 
     StarField(const std::vector<StarSprite>& stars, const glm::dvec3& originPc,
               const ShaderLibrary& shaders);
