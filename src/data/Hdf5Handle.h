@@ -1,6 +1,9 @@
 #pragma once
 // Internal to src/data (includes hdf5.h, which only this library's sources see): an owning
-// HDF5 identifier, and the switch that keeps HDF5's own error stack off stderr.
+// HDF5 identifier, the switch that keeps HDF5's own error stack off stderr, and the lock that
+// serialises HDF5 calls when the library is not thread-safe (Hdf5Library.h).
+
+#include <mutex>
 
 #include <hdf5.h>
 
@@ -25,6 +28,29 @@ public:
 private:
     hid_t _id;
     herr_t (*_close)(hid_t);
+};
+
+// The process-wide mutex every HDF5 call of ours holds when the library is not thread-safe;
+// nullptr when it is (then the calls run concurrently, as HDF5's own lock allows).
+std::recursive_mutex* hdf5SerialisingMutex();
+
+// Held for the whole of each public entry point that calls HDF5 (declared before any
+// Hdf5Handle, so handles close under it). Recursive: one entry point may call another.
+class Hdf5Lock {
+public:
+    Hdf5Lock() : _mutex(hdf5SerialisingMutex())
+    {
+        if (_mutex) _mutex->lock();
+    }
+    ~Hdf5Lock()
+    {
+        if (_mutex) _mutex->unlock();
+    }
+    Hdf5Lock(const Hdf5Lock&) = delete;
+    Hdf5Lock& operator=(const Hdf5Lock&) = delete;
+
+private:
+    std::recursive_mutex* _mutex;
 };
 
 // HDF5 prints its error stack to stderr by default; we report our own one-line messages.

@@ -168,6 +168,7 @@ std::string Hdf5DatasetSummary::describe() const
 
 std::vector<Hdf5DatasetSummary> listHdf5Datasets(const std::string& file)
 {
+    const Hdf5Lock lock;
     const Hdf5Handle handle = openFile(file);
     std::vector<Hdf5DatasetSummary> datasets;
     H5Lvisit(handle.get(), H5_INDEX_NAME, H5_ITER_INC, collectDataset, &datasets);
@@ -176,6 +177,7 @@ std::vector<Hdf5DatasetSummary> listHdf5Datasets(const std::string& file)
 
 Hdf5VolumeShape inspectHdf5Volume(const std::string& file, const std::string& dataset)
 {
+    const Hdf5Lock lock;
     const Hdf5Handle handle = openFile(file);
     const Hdf5Handle data = openDataset(handle.get(), file, dataset);
     const std::string where = file + ":" + absolute(dataset);
@@ -203,6 +205,7 @@ std::string findOnlyHdf5Volume(const std::string& file)
 
 GridF readHdf5Volume(const std::string& file, const std::string& dataset, int timeStep)
 {
+    const Hdf5Lock lock;
     const Hdf5Handle handle = openFile(file);
     const Hdf5Handle data = openDataset(handle.get(), file, dataset);
     const std::string where = file + ":" + absolute(dataset);

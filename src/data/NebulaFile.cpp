@@ -329,6 +329,7 @@ std::vector<double> readTimes(hid_t file, int timeSteps)
 NebulaFileReadResult read(const std::string& path, bool voxels, int step = 0,
                           int onlyResolution = 0)
 {
+    const Hdf5Lock lock;
     NebulaFileReadResult result;
     silenceHdf5Errors();
     try {
@@ -500,6 +501,7 @@ NebulaFileWriter::NebulaFileWriter(const std::string& path, const NebulaFileMeta
                                    int timeSteps)
     : _state(std::make_unique<State>())
 {
+    const Hdf5Lock lock;
     silenceHdf5Errors();
     State& s = *_state;
     s.path = path;
@@ -526,6 +528,7 @@ NebulaFileWriter::NebulaFileWriter(const std::string& path, const NebulaFileMeta
 
 NebulaFileWriter::~NebulaFileWriter()
 {
+    const Hdf5Lock lock;
     if (_state->file >= 0) H5Fclose(_state->file);
     if (!_state->committed) std::remove(_state->tmp.c_str());
 }
@@ -714,6 +717,7 @@ StoredStars storedStarsToWrite(const NebulaVolume& volume, const NebulaFileMetad
 
 void NebulaFileWriter::writeTimeStep(int step, const NebulaVolume& volume)
 {
+    const Hdf5Lock lock;
     State& s = *_state;
     if (s.committed || s.file < 0) throw s.failure("writeTimeStep after commit");
     if (step < 0 || step >= s.timeSteps)
@@ -773,6 +777,7 @@ void NebulaFileWriter::writeTimeStep(int step, const NebulaVolume& volume)
 
 void NebulaFileWriter::commit()
 {
+    const Hdf5Lock lock;
     State& s = *_state;
     if (s.committed) return;
     for (int t = 0; t < s.timeSteps; ++t)
