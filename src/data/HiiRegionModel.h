@@ -28,6 +28,8 @@
 // Powers and logarithms go through DeterministicMath.h, so the generator's bits do not depend
 // on the C library.
 
+#include "physics/constants.h"
+
 namespace nebula {
 namespace hii {
 
@@ -35,7 +37,7 @@ constexpr double kAlphaB = 2.6e-13;                  // cm^3 s^-1, case B, 10^4 
 constexpr double kParsecCm = 3.0856775814913673e18;  // IAU 2015
 constexpr double kMyrS = 3.15576e13;                 // one million Julian years
 constexpr double kKmS = 1.0e5;                       // cm s^-1
-constexpr double kPi = 3.14159265358979323846;
+using nebula::kPi;
 
 // (H1) R_S in pc for Q ionising photons per second and hydrogen density n0 (cm^-3).
 double stromgrenRadiusPc(double Q, double n0, double alphaB = kAlphaB);

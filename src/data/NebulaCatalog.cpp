@@ -5,12 +5,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "physics/constants.h"
 #include "physics/coordinates.h"
 
 namespace nebula {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Beyond 10 Mpc nothing is a nebula one can fly to in this sandbox (the LMC is at 50 kpc,
 // M31 at 0.8 Mpc); beyond 60 degrees of sky nothing is one object (the Gum Nebula is ~36).

@@ -7,10 +7,11 @@
 #include <limits>
 #include <vector>
 
+#include "physics/constants.h"
+
 namespace nebula {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegToRad = kPi / 180.0;
 constexpr double kRadToDeg = 180.0 / kPi;
 

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <thread>
 
+#include "physics/constants.h"
 #include "physics/extinction.h"
 
 #if defined(__linux__)
@@ -19,8 +20,6 @@
 namespace nebula {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Large buffers are touched for the first time by the sweep; with 4 KiB pages the page faults
 // alone cost ~20 % of a 256^3 illumination on the VMs we run on. Asking for transparent huge

@@ -8,6 +8,7 @@
 #include <glm/vec4.hpp>
 #include <thread>
 
+#include "physics/constants.h"
 #include "physics/extinction.h"
 #include "physics/phase.h"
 #include "physics/ray_box.h"
@@ -47,20 +48,7 @@ namespace nebula {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kRouletteWeight = 0.1;  // below this throughput a path plays roulette
-
-// Unit vector at cos = mu from d, azimuth phi (the branch-free orthonormal basis of Duff et al.
-// 2017, "Building an Orthonormal Basis, Revisited").
-glm::dvec3 deflect(const glm::dvec3& d, double mu, double phi) {
-    const double sign = std::copysign(1.0, d.z);
-    const double a = -1.0 / (sign + d.z);
-    const double b = d.x * d.y * a;
-    const glm::dvec3 t(1.0 + sign * d.x * d.x * a, sign * b, -sign * d.x);
-    const glm::dvec3 u(b, sign + d.y * d.y * a, -d.y);
-    const double sinTheta = std::sqrt(std::max(0.0, 1.0 - mu * mu));
-    return glm::normalize(sinTheta * (std::cos(phi) * t + std::sin(phi) * u) + mu * d);
-}
 
 // One generator per path, seeded from (seed, stream, band, path): path i of a pixel draws the
 // same numbers whatever maxOrder is, so renders with maxOrder = 1 and 0 share their first

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/geometric.hpp>
+
+#include "physics/constants.h"
+
 namespace nebula {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 double clampG(double g) { return std::clamp(g, -kMaxAbsG, kMaxAbsG); }
 double clampCos(double c) { return std::clamp(c, -1.0, 1.0); }
@@ -47,6 +49,17 @@ double sampleHenyeyGreenstein(double u, double g) {
 double rayleigh(double cosTheta) {
     const double mu = clampCos(cosTheta);
     return 3.0 / (16.0 * kPi) * (1.0 + mu * mu);
+}
+
+glm::dvec3 deflect(const glm::dvec3& d, double mu, double phi)
+{
+    const double sign = std::copysign(1.0, d.z);
+    const double a = -1.0 / (sign + d.z);
+    const double b = d.x * d.y * a;
+    const glm::dvec3 t(1.0 + sign * d.x * d.x * a, sign * b, -sign * d.x);
+    const glm::dvec3 u(b, sign + d.y * d.y * a, -d.y);
+    const double sinTheta = std::sqrt(std::max(0.0, 1.0 - mu * mu));
+    return glm::normalize(sinTheta * (std::cos(phi) * t + std::sin(phi) * u) + mu * d);
 }
 
 }  // namespace nebula

@@ -9,6 +9,8 @@
 // the photon keeps its direction (forward scattering). g is the mean cosine of the deflection,
 // g > 0 scatters forward; interstellar dust has g ~ 0.6 (Magnor et al. 2005).
 
+#include <glm/vec3.hpp>
+
 namespace nebula {
 
 // |g| is clamped to this before use. At |g| = 1 HG is a delta function (infinite at the peak);
@@ -37,6 +39,11 @@ double henyeyGreensteinCdf(double cosTheta, double g);
 // division by g, so g = 0 needs no special case: it gives exactly cos theta = 2u - 1 (isotropic).
 // Result clamped to [-1, 1].
 double sampleHenyeyGreenstein(double u, double g);
+
+// The unit vector at angle acos(mu) from the unit vector d, at azimuth phi about it: a sampled
+// deflection applied to a direction. The orthonormal basis about d is the branch-free one of
+// Duff et al. 2017, "Building an Orthonormal Basis, Revisited" (no branch on |d.z| ~ 1).
+glm::dvec3 deflect(const glm::dvec3& d, double mu, double phi);
 
 // Rayleigh phase function (3 / 16 pi) (1 + cos^2 theta), sr^-1: the small-particle limit, for
 // comparison with HG (Rayleigh scattering of gas, not dust).

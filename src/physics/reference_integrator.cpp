@@ -62,14 +62,19 @@ RayResult integrateRay(const ReferenceVolume& volume, const glm::dvec3& origin,
     return result;
 }
 
-namespace {
-
-glm::dvec3 volumeCentre(const ReferenceVolume& v) {
-    const glm::dvec4 c = v.worldFromTexture * glm::dvec4(0.5, 0.5, 0.5, 1.0);
-    return glm::dvec3(c) / c.w;
+std::vector<size_t> backToFrontOrder(const std::vector<glm::dmat4>& worldFromTexture,
+                                     const PinholeCamera& camera) {
+    std::vector<size_t> order(worldFromTexture.size());
+    std::iota(order.begin(), order.end(), size_t{0});
+    std::vector<double> depth(worldFromTexture.size());
+    for (size_t i = 0; i < worldFromTexture.size(); ++i) {
+        const glm::dvec4 c = worldFromTexture[i] * glm::dvec4(0.5, 0.5, 0.5, 1.0);
+        depth[i] = glm::dot(glm::dvec3(c) / c.w - camera.eye, camera.forward);
+    }
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t a, size_t b) { return depth[a] > depth[b]; });
+    return order;
 }
-
-}  // namespace
 
 HdrImage renderReference(const std::vector<ReferenceVolume>& volumes, const PinholeCamera& camera,
                          const IntegratorOptions& options) {
@@ -78,17 +83,9 @@ HdrImage renderReference(const std::vector<ReferenceVolume>& volumes, const Pinh
     image.height = camera.height;
     image.rgba.assign(4 * static_cast<size_t>(camera.width) * camera.height, 0.0f);
 
-    // Back to front by the depth of each centre along the view direction, as OSG's depth-sorted
-    // transparent bin orders the nebula drawables; stable so
-    // equal distances keep the caller's order in both implementations.
-    std::vector<size_t> order(volumes.size());
-    std::iota(order.begin(), order.end(), size_t{0});
-    std::vector<double> distance(volumes.size());
-    for (size_t i = 0; i < volumes.size(); ++i) {
-        distance[i] = glm::dot(volumeCentre(volumes[i]) - camera.eye, camera.forward);
-    }
-    std::stable_sort(order.begin(), order.end(),
-                     [&](size_t a, size_t b) { return distance[a] > distance[b]; });
+    std::vector<glm::dmat4> worldFromTexture;
+    for (const ReferenceVolume& v : volumes) worldFromTexture.push_back(v.worldFromTexture);
+    const std::vector<size_t> order = backToFrontOrder(worldFromTexture, camera);
 
     auto renderRow = [&](int row) {
         const int yGL = camera.height - 1 - row;  // GL images start bottom-left

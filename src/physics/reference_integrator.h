@@ -58,6 +58,13 @@ struct RayResult {
 RayResult integrateRay(const ReferenceVolume& volume, const glm::dvec3& origin,
                        const glm::dvec3& unitDir, double jitter, const IntegratorOptions& options);
 
+// The order in which volumes whose unit cubes `worldFromTexture` places are composited: back to
+// front by the depth of each cube's centre along camera.forward, as OSG's depth-sorted
+// transparent bin orders the nebula drawables; stable, so equal depths keep the caller's order.
+// Both CPU references (renderReference, renderReflectionReference) use it.
+std::vector<size_t> backToFrontOrder(const std::vector<glm::dmat4>& worldFromTexture,
+                                     const PinholeCamera& camera);
+
 // Renders volumes over a black background. Volumes are composited back to front by the depth of
 // their centres along camera.forward, as OSG's depth-sorted bin orders them. Threaded over rows.
 HdrImage renderReference(const std::vector<ReferenceVolume>& volumes, const PinholeCamera& camera,

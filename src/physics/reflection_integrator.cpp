@@ -154,11 +154,6 @@ RayResult integrateValidated(const ReflectionVolume& volume, const ReflectionTab
     return result;
 }
 
-glm::dvec3 volumeCentre(const ReflectionVolume& v) {
-    const glm::dvec4 c = v.worldFromTexture * glm::dvec4(0.5, 0.5, 0.5, 1.0);
-    return glm::dvec3(c) / c.w;
-}
-
 }  // namespace
 
 RayResult integrateReflectionRay(const ReflectionVolume& volume, const ReflectionTables& tables,
@@ -178,15 +173,10 @@ HdrImage renderReflectionReference(const std::vector<ReflectionVolume>& volumes,
     image.height = camera.height;
     image.rgba.assign(4 * size_t(camera.width) * camera.height, 0.0f);
 
-    // Back to front by centre depth, stable for ties: the order renderReference (and OSG's
-    // depth-sorted bin) uses.
-    std::vector<size_t> order(volumes.size());
-    std::iota(order.begin(), order.end(), size_t{0});
-    std::vector<double> depth(volumes.size());
-    for (size_t i = 0; i < volumes.size(); ++i)
-        depth[i] = glm::dot(volumeCentre(volumes[i]) - camera.eye, camera.forward);
-    std::stable_sort(order.begin(), order.end(),
-                     [&](size_t a, size_t b) { return depth[a] > depth[b]; });
+    // Back to front, in the order renderReference (and OSG's depth-sorted bin) uses.
+    std::vector<glm::dmat4> worldFromTexture;
+    for (const ReflectionVolume& v : volumes) worldFromTexture.push_back(v.worldFromTexture);
+    const std::vector<size_t> order = backToFrontOrder(worldFromTexture, camera);
 
     auto renderRow = [&](int row) {
         const int yGL = camera.height - 1 - row;  // GL images start bottom-left

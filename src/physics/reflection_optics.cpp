@@ -4,11 +4,9 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace nebula {
+#include "physics/constants.h"
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
+namespace nebula {
 
 double bandThetaTexCoord(double cosTheta)
 {

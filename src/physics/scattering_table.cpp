@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "physics/constants.h"
 #include "physics/extinction.h"
 #include "physics/phase.h"
 
@@ -15,23 +16,10 @@ namespace nebula {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kRouletteThreshold = 1e-4;  // of the photon's starting weight
 constexpr double kRouletteSurvival = 0.1;
 
 uint64_t rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
-
-// A unit vector at angle acos(mu) from d, at azimuth phi about it (orthonormal basis of
-// Duff et al. 2017, "Building an Orthonormal Basis, Revisited": no branch on |d.z| ~ 1).
-glm::dvec3 deflect(const glm::dvec3& d, double mu, double phi) {
-    const double sign = std::copysign(1.0, d.z);
-    const double a = -1.0 / (sign + d.z);
-    const double b = d.x * d.y * a;
-    const glm::dvec3 t(1.0 + sign * d.x * d.x * a, sign * b, -sign * d.x);
-    const glm::dvec3 u(b, sign + d.y * d.y * a, -d.y);
-    const double sinTheta = std::sqrt(std::max(0.0, 1.0 - mu * mu));
-    return glm::normalize(sinTheta * (std::cos(phi) * t + std::sin(phi) * u) + mu * d);
-}
 
 struct ChunkResult {
     std::vector<double> sum, sumSq;  // per theta bin: escaped weight, and its square per photon

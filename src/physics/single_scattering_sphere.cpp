@@ -8,14 +8,15 @@
 #include <limits>
 #include <vector>
 
+#include "physics/constants.h"
 #include "physics/extinction.h"
 #include "physics/phase.h"
+#include "physics/quadrature.h"
 
 namespace nebula {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kOrder = 16;              // Gauss-Legendre points per panel
 constexpr double kRelativeTol = 1e-13;  // per piece, per band
 constexpr int kMaxDepth = 40;           // bisections; reached only for non-smooth input
@@ -24,26 +25,10 @@ struct GaussLegendreRule {
     std::array<double, kOrder> x{}, w{};
 };
 
-// Nodes and weights on [-1, 1] by Newton's iteration on P_n (converges to rounding).
+// Nodes and weights on [-1, 1], Newton's iteration run to rounding.
 GaussLegendreRule makeRule() {
     GaussLegendreRule r;
-    for (int i = 0; i < kOrder; ++i) {
-        double z = std::cos(kPi * (i + 0.75) / (kOrder + 0.5)), dp = 0.0;
-        for (int it = 0; it < 100; ++it) {
-            double p0 = 1.0, p1 = z;
-            for (int k = 2; k <= kOrder; ++k) {
-                const double p2 = ((2 * k - 1) * z * p1 - (k - 1) * p0) / k;
-                p0 = p1;
-                p1 = p2;
-            }
-            dp = kOrder * (z * p1 - p0) / (z * z - 1.0);
-            const double dz = p1 / dp;
-            z -= dz;
-            if (std::fabs(dz) < 1e-16) break;
-        }
-        r.x[i] = z;
-        r.w[i] = 2.0 / ((1.0 - z * z) * dp * dp);
-    }
+    gaussLegendre(kOrder, 1e-16, r.x.data(), r.w.data());
     return r;
 }
 

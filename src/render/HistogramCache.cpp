@@ -9,11 +9,8 @@
 #include <osg/Geometry>
 #include <osg/Notify>
 
+#include "render/GlEnums.h"
 #include "render/ShaderLibrary.h"
-
-#ifndef GL_RGBA32F_ARB
-#define GL_RGBA32F_ARB 0x8814
-#endif
 
 namespace nebula {
 

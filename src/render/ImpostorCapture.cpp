@@ -5,12 +5,7 @@
 
 #include <osg/BlendFunc>
 
-#ifndef GL_SRC1_COLOR
-#define GL_SRC1_COLOR 0x88F9
-#endif
-#ifndef GL_RGBA16F_ARB
-#define GL_RGBA16F_ARB 0x881A
-#endif
+#include "render/GlEnums.h"
 
 namespace nebula {
 

@@ -9,11 +9,8 @@
 
 #include "data/VolumeBounds.h"
 #include "render/FullResolutionResidency.h"
+#include "render/GlEnums.h"
 #include "render/ImpostorNebula.h"
-
-#ifndef GL_SRC1_COLOR
-#define GL_SRC1_COLOR 0x88F9
-#endif
 
 namespace nebula {
 

@@ -3,11 +3,8 @@
 #include <osg/BlendFunc>
 #include <osg/Depth>
 
+#include "render/GlEnums.h"
 #include "render/ShaderLibrary.h"
-
-#ifndef GL_SRC1_COLOR
-#define GL_SRC1_COLOR 0x88F9
-#endif
 
 namespace nebula {
 

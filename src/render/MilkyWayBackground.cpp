@@ -10,17 +10,8 @@
 #include "data/InputFile.h"
 #include "data/MemoryBudget.h"
 #include "data/PngCheck.h"
+#include "render/GlEnums.h"
 #include "render/ShaderLibrary.h"
-
-#ifndef GL_SRGB8
-#define GL_SRGB8 0x8C41
-#endif
-#ifndef GL_SRGB8_ALPHA8
-#define GL_SRGB8_ALPHA8 0x8C43
-#endif
-#ifndef GL_LUMINANCE
-#define GL_LUMINANCE 0x1909
-#endif
 
 namespace nebula {
 

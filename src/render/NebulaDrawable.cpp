@@ -12,20 +12,8 @@
 #include <string>
 
 #include "data/VolumeBounds.h"
+#include "render/GlEnums.h"
 #include "render/ShaderLibrary.h"
-
-#ifndef GL_SRC1_COLOR
-#define GL_SRC1_COLOR 0x88F9
-#endif
-#ifndef GL_RG
-#define GL_RG 0x8227
-#endif
-#ifndef GL_RG32F
-#define GL_RG32F 0x8230
-#endif
-#ifndef GL_RG16F
-#define GL_RG16F 0x822F
-#endif
 
 namespace nebula {
 

@@ -6,12 +6,9 @@
 #include <osg/GL>
 #include <osgViewer/GraphicsWindow>
 
+#include "render/GlEnums.h"
 #include "render/HistogramCache.h"
 #include "render/PostProcess.h"
-
-#ifndef GL_RGBA32F_ARB
-#define GL_RGBA32F_ARB 0x8814
-#endif
 
 namespace nebula {
 

@@ -17,11 +17,8 @@
 #include <osg/PointSprite>
 
 #include "physics/star_sprite.h"
+#include "render/GlEnums.h"
 #include "render/ShaderLibrary.h"
-
-#ifndef GL_VERTEX_PROGRAM_POINT_SIZE
-#define GL_VERTEX_PROGRAM_POINT_SIZE 0x8642
-#endif
 
 namespace nebula {
 

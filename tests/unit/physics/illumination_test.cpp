@@ -12,14 +12,13 @@
 #include <iostream>
 #include <vector>
 
+#include "physics/constants.h"
 #include "physics/extinction.h"
 #include "physics/ray_box.h"
 
 using namespace nebula;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Deterministic noise of our own: an integer hash of the lattice point.
 double lattice(int x, int y, int z, uint32_t seed) {

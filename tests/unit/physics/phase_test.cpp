@@ -1,7 +1,8 @@
 // Henyey-Greenstein phase function (Henyey & Greenstein 1941; thesis eq. 2.7): normalisation over
 // the sphere, mean cosine, closed-form CDF, sampling statistics, and the |g| -> 1 extremes.
-#include "gauss_legendre.h"
+#include "physics/constants.h"
 #include "physics/phase.h"
+#include "physics/quadrature.h"
 
 #include <gtest/gtest.h>
 
@@ -11,13 +12,12 @@
 #include <functional>
 #include <vector>
 
+#include <glm/geometric.hpp>
+
 using namespace nebula;
 
-using test::gaussLegendre;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Integral of f(mu) over [lo, hi] (with lo or hi at the peak `peak`): 20-point Gauss-Legendre on
 // panels whose width doubles away from the peak, from 1e-10 out. Each panel is smooth on its own
@@ -166,4 +166,20 @@ TEST(Phase, NoNanOrInfAtTheExtremes) {
     }
     // |g| = 1 is clamped to kMaxAbsG: the peak is finite and as documented (~1.6e11 sr^-1).
     EXPECT_NEAR(henyeyGreenstein(1.0, 1.0) / 1.6e11, 1.0, 0.01);
+}
+
+// deflect (shared by the scattering table and the path tracer): the new direction is a unit
+// vector at cos = mu from d, for every d including the poles the basis has no branch for.
+TEST(Phase, DeflectKeepsTheCosineAndTheLength) {
+    const glm::dvec3 directions[] = {{0, 0, 1},           {0, 0, -1},
+                                     {1, 0, 0},           {0, -1, 0},
+                                     {1e-9, 0, -1.0},     glm::normalize(glm::dvec3(1, 2, -3)),
+                                     glm::normalize(glm::dvec3(-0.3, 0.1, 0.95))};
+    for (const glm::dvec3& d : directions)
+        for (double mu : {-1.0, -0.7, 0.0, 0.3, 0.999, 1.0})
+            for (double phi : {0.0, 1.0, 0.5 * kPi, 3.0, 2.0 * kPi - 1e-9}) {
+                const glm::dvec3 n = deflect(glm::normalize(d), mu, phi);
+                EXPECT_NEAR(glm::length(n), 1.0, 1e-14);
+                EXPECT_NEAR(glm::dot(n, glm::normalize(d)), mu, 1e-12);
+            }
 }

@@ -1,6 +1,7 @@
 // Blackbody star spectra in the render bands (Planck's law; DESIGN "Stars"): Wien and
 // Stefan-Boltzmann as checks of the formula and constants, the colour of the Sun, the ordering
 // with temperature, and the V-band normalisation.
+#include "physics/constants.h"
 #include "physics/photometry.h"
 
 #include <gtest/gtest.h>
@@ -10,8 +11,6 @@
 using namespace nebula;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Wavelength (m) of the maximum of B_lambda, by golden-section search in log lambda.
 double peakWavelength(double t) {

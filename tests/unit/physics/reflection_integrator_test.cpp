@@ -13,6 +13,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <iostream>
 
+#include "physics/constants.h"
 #include "physics/extinction.h"
 #include "physics/phase.h"
 #include "physics/ray_box.h"
@@ -22,8 +23,6 @@
 using namespace nebula;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // A Monte-Carlo-free table of pure single scattering, P(tau, theta_j) = tau p_HG(theta_j) at the
 // column centres: linear tau axis from 0, so the GL_LINEAR lookup of P is exactly linear in tau

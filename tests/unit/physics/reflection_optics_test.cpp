@@ -10,14 +10,13 @@
 #include <iostream>
 #include <vector>
 
+#include "physics/constants.h"
 #include "physics/extinction.h"
 #include "physics/phase.h"
 
 using namespace nebula;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Small enough to build in ~0.1 s; row 0 at tau = 1e-3 is the thin limit.
 ScatteringTable smallTable() {

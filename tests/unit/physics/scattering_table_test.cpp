@@ -2,7 +2,6 @@
 // sec. 3): single-scattering limit, the single-scattering term at finite depth against a
 // quadrature of the same cell, energy conservation, an independent analog tracer for albedo < 1,
 // determinism, isotropy for g = 0, and the texture lookup.
-#include "gauss_legendre.h"
 #include "physics/scattering_table.h"
 
 #include <gtest/gtest.h>
@@ -13,15 +12,14 @@
 #include <stdexcept>
 #include <vector>
 
+#include "physics/constants.h"
 #include "physics/phase.h"
+#include "physics/quadrature.h"
 
 using namespace nebula;
 
-using test::gaussLegendre;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 ScatteringTableParams smallParams() {
     ScatteringTableParams p;

@@ -7,12 +7,11 @@
 #include <cmath>
 #include <vector>
 
+#include "physics/constants.h"
 #include "scene/ImpostorPolicy.h"
 
 namespace nebula {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // A nebula of radius 1 at the origin, far enough (and the focal length short enough) to be all
 // impostor: 2 * 100 / 100 = 2 px, far below impostor_below_px.
