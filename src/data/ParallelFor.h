@@ -1,26 +1,20 @@
 #pragma once
-// Runs body(i) for i in [0, count) on all cores (at most 16). Every i must write only its own
-// outputs, so results cannot depend on the number of threads or on their timing.
+// Runs body(i) for i in [0, count) on the process's threads (physics/parallel.h: NEBULA_THREADS
+// or every core), at most 16 as before. Every i must write only its own outputs, so results cannot depend on the
+// number of threads or on their timing. An exception from body reaches the caller.
 
 #include <algorithm>
-#include <atomic>
-#include <thread>
-#include <vector>
+
+#include "physics/parallel.h"
 
 namespace nebula {
 
 template <class Body>
 void parallelForEach(int count, Body body)
 {
-    std::atomic<int> next{0};
-    auto work = [&]() {
-        for (int i = next++; i < count; i = next++) body(i);
-    };
-    const int threadCount = int(std::clamp(std::thread::hardware_concurrency(), 1u, 16u));
-    std::vector<std::thread> threads;
-    for (int t = 1; t < std::min(threadCount, count); ++t) threads.emplace_back(work);
-    work();
-    for (std::thread& t : threads) t.join();
+    ParallelOptions options;
+    options.threads = std::min(processThreadCount(), 16);
+    parallelFor(count, [&](int64_t i) { body(int(i)); }, options);
 }
 
 }  // namespace nebula

@@ -12,6 +12,7 @@
 
 #include "physics/constants.h"
 #include "physics/extinction.h"
+#include "physics/parallel.h"
 
 #if defined(__linux__)
 #include <sys/mman.h>  // madvise
@@ -44,22 +45,17 @@ std::unique_ptr<T[]> hugeBuffer(size_t count) {
     return p;
 }
 
-int resolveThreads(int threads) {
-    if (threads > 0) return threads;
-    const unsigned h = std::thread::hardware_concurrency();
-    return h > 0 ? int(h) : 1;
-}
+int resolveThreads(int threads) { return threads > 0 ? threads : processThreadCount(); }
 
 // Runs fn(begin, end) over [0, count) split into `threads` contiguous blocks, the calling thread
 // taking the first. Blocks are independent, so the split never changes the result.
 template <class Fn>
 void parallelBlocks(int count, int threads, Fn fn) {
     threads = std::max(1, std::min(threads, count));
-    auto block = [&](int t) { return int(int64_t(count) * t / threads); };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back([&, t] { fn(block(t), block(t + 1)); });
-    fn(block(0), block(1));
-    for (std::thread& th : pool) th.join();
+    auto block = [&](int64_t t) { return int(int64_t(count) * t / threads); };
+    ParallelOptions parallel;
+    parallel.threads = threads;
+    parallelFor(threads, [&](int64_t t) { fn(block(t), block(t + 1)); }, parallel);
 }
 
 // The density in index coordinates q = uvw * n - 0.5, in which voxel centres are the integers

@@ -10,6 +10,7 @@
 
 #include "physics/constants.h"
 #include "physics/extinction.h"
+#include "physics/parallel.h"
 #include "physics/phase.h"
 #include "physics/ray_box.h"
 #include "physics/scattering_table.h"
@@ -196,16 +197,9 @@ HdrImage renderPathTraced(const PathTracerVolume& volume, const PinholeCamera& c
 
     // Rows handed out one at a time; each pixel's streams depend on the pixel only, so the order
     // in which threads take rows never shows in the image.
-    std::atomic<int> nextRow{0};
-    auto worker = [&] {
-        for (int row = nextRow++; row < camera.height; row = nextRow++) renderRow(row);
-    };
-    int threads = options.threads > 0 ? options.threads : int(std::thread::hardware_concurrency());
-    threads = std::max(1, std::min(threads, std::max(camera.height, 1)));
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-    worker();
-    for (std::thread& t : pool) t.join();
+    ParallelOptions parallel;
+    parallel.threads = options.threads;
+    parallelFor(camera.height, [&](int64_t row) { renderRow(int(row)); }, parallel);
     return image;
 }
 

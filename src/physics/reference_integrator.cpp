@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "physics/compositing.h"
+#include "physics/parallel.h"
 #include "physics/ray_box.h"
 
 namespace nebula {
@@ -114,17 +115,7 @@ HdrImage renderReference(const std::vector<ReferenceVolume>& volumes, const Pinh
 
     // Rows are handed out one at a time: cost varies a lot between rows that miss and rows
     // that cross a volume, so static slices would leave threads idle.
-    std::atomic<int> nextRow{0};
-    auto worker = [&] {
-        for (int row = nextRow++; row < camera.height; row = nextRow++) renderRow(row);
-    };
-    const unsigned threadCount =
-        std::max(1u, std::min(std::thread::hardware_concurrency(),
-                              static_cast<unsigned>(std::max(camera.height, 1))));
-    std::vector<std::thread> threads;
-    for (unsigned i = 1; i < threadCount; ++i) threads.emplace_back(worker);
-    worker();
-    for (std::thread& t : threads) t.join();
+    parallelFor(camera.height, [&](int64_t row) { renderRow(int(row)); });
     return image;
 }
 

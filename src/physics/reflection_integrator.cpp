@@ -13,6 +13,7 @@
 
 #include "physics/compositing.h"
 #include "physics/extinction.h"
+#include "physics/parallel.h"
 #include "physics/ray_box.h"
 
 namespace nebula {
@@ -200,16 +201,7 @@ HdrImage renderReflectionReference(const std::vector<ReflectionVolume>& volumes,
     };
 
     // Rows handed out one at a time (rows through a nebula cost far more than rows that miss).
-    std::atomic<int> nextRow{0};
-    auto worker = [&] {
-        for (int row = nextRow++; row < camera.height; row = nextRow++) renderRow(row);
-    };
-    const unsigned threadCount = std::max(
-        1u, std::min(std::thread::hardware_concurrency(), unsigned(std::max(camera.height, 1))));
-    std::vector<std::thread> threads;
-    for (unsigned i = 1; i < threadCount; ++i) threads.emplace_back(worker);
-    worker();
-    for (std::thread& t : threads) t.join();
+    parallelFor(camera.height, [&](int64_t row) { renderRow(int(row)); });
     return image;
 }
 

@@ -10,6 +10,7 @@
 
 #include "physics/constants.h"
 #include "physics/extinction.h"
+#include "physics/parallel.h"
 #include "physics/phase.h"
 
 namespace nebula {
@@ -166,24 +167,18 @@ ScatteringTable buildScatteringTable(const ScatteringTableParams& params) {
     // result slot, and the slots are summed in a fixed order below.
     const uint64_t items = uint64_t(rows) * chunks;
     std::vector<ChunkResult> results(items);
-    std::atomic<uint64_t> nextItem{0};
-    auto worker = [&] {
-        for (uint64_t item; (item = nextItem.fetch_add(1)) < items;) {
-            const int row = int(item / chunks);
-            const uint64_t chunk = item % chunks;
-            uint64_t state = params.seed;
-            state = splitMix64(state) ^ (uint64_t(row) << 40) ^ chunk;
-            Xoshiro256 rng(splitMix64(state));
-            traceChunk(params, tau_opt(table.tau[row], params.albedo), kPhotonsPerChunk, rng,
-                       results[item]);
-        }
-    };
-    int threads = params.threads > 0 ? params.threads : int(std::thread::hardware_concurrency());
-    threads = std::max(1, int(std::min<uint64_t>(uint64_t(std::max(threads, 1)), items)));
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-    worker();
-    for (std::thread& th : pool) th.join();
+    ParallelOptions parallel;
+    parallel.threads = params.threads;
+    parallelFor(int64_t(items), [&](int64_t i) {
+        const uint64_t item = uint64_t(i);
+        const int row = int(item / chunks);
+        const uint64_t chunk = item % chunks;
+        uint64_t state = params.seed;
+        state = splitMix64(state) ^ (uint64_t(row) << 40) ^ chunk;
+        Xoshiro256 rng(splitMix64(state));
+        traceChunk(params, tau_opt(table.tau[row], params.albedo), kPhotonsPerChunk, rng,
+                   results[item]);
+    }, parallel);
 
     table.P.assign(size_t(rows) * cols, 0.0f);
     table.standardError.assign(size_t(rows) * cols, 0.0f);

@@ -97,7 +97,9 @@ TEST(ShaderConstants, NoShaderWritesASharedConstantAsALiteral)
         EXPECT_FALSE(std::regex_search(text, maxSegments)) << shader.name;
         // Every stage starts with #version, so the preamble can go right after it.
         const std::string name = shader.name;
-        if (name.find("common/") != 0) EXPECT_EQ(text.rfind("#version", 0), 0u) << name;
+        if (name.find("common/") != 0) {
+            EXPECT_EQ(text.rfind("#version", 0), 0u) << name;
+        }
     }
 }
 
