@@ -8,7 +8,9 @@
 #include <glm/vec4.hpp>
 #include <thread>
 
+#include "physics/constants.h"
 #include "physics/extinction.h"
+#include "physics/parallel.h"
 #include "physics/phase.h"
 #include "physics/ray_box.h"
 #include "physics/scattering_table.h"
@@ -47,20 +49,7 @@ namespace nebula {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kRouletteWeight = 0.1;  // below this throughput a path plays roulette
-
-// Unit vector at cos = mu from d, azimuth phi (the branch-free orthonormal basis of Duff et al.
-// 2017, "Building an Orthonormal Basis, Revisited").
-glm::dvec3 deflect(const glm::dvec3& d, double mu, double phi) {
-    const double sign = std::copysign(1.0, d.z);
-    const double a = -1.0 / (sign + d.z);
-    const double b = d.x * d.y * a;
-    const glm::dvec3 t(1.0 + sign * d.x * d.x * a, sign * b, -sign * d.x);
-    const glm::dvec3 u(b, sign + d.y * d.y * a, -d.y);
-    const double sinTheta = std::sqrt(std::max(0.0, 1.0 - mu * mu));
-    return glm::normalize(sinTheta * (std::cos(phi) * t + std::sin(phi) * u) + mu * d);
-}
 
 // One generator per path, seeded from (seed, stream, band, path): path i of a pixel draws the
 // same numbers whatever maxOrder is, so renders with maxOrder = 1 and 0 share their first
@@ -157,7 +146,7 @@ RadianceEstimate pathTraceRay(const PathTracerVolume& volume, const glm::dvec3& 
 
     const ReflectionEmissionOptics& op = volume.optics;
     const glm::dvec3 relExt = relativeExtinctionRgb(op.R_V);
-    const double albedo = std::clamp(op.albedo, kMinAlbedo, 1.0);
+    const double albedo = clampAlbedo(op.albedo);
     const glm::dvec3 entry = o + span.tEnter * dir, exit = o + span.tExit * dir;
     const double column = volume.medium.densityLineIntegral(entry, exit);
     for (int b = 0; b < 3; ++b) {
@@ -208,16 +197,9 @@ HdrImage renderPathTraced(const PathTracerVolume& volume, const PinholeCamera& c
 
     // Rows handed out one at a time; each pixel's streams depend on the pixel only, so the order
     // in which threads take rows never shows in the image.
-    std::atomic<int> nextRow{0};
-    auto worker = [&] {
-        for (int row = nextRow++; row < camera.height; row = nextRow++) renderRow(row);
-    };
-    int threads = options.threads > 0 ? options.threads : int(std::thread::hardware_concurrency());
-    threads = std::max(1, std::min(threads, std::max(camera.height, 1)));
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-    worker();
-    for (std::thread& t : pool) t.join();
+    ParallelOptions parallel;
+    parallel.threads = options.threads;
+    parallelFor(camera.height, [&](int64_t row) { renderRow(int(row)); }, parallel);
     return image;
 }
 

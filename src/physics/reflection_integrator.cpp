@@ -13,6 +13,7 @@
 
 #include "physics/compositing.h"
 #include "physics/extinction.h"
+#include "physics/parallel.h"
 #include "physics/ray_box.h"
 
 namespace nebula {
@@ -87,7 +88,7 @@ struct Shading {
 Shading makeShading(const ReflectionVolume& v) {
     Shading s;
     s.relExt = relativeExtinctionRgb(v.optics.R_V);
-    s.albedo = std::clamp(v.optics.albedo, kMinAlbedo, 1.0);
+    s.albedo = clampAlbedo(v.optics.albedo);
     for (size_t i = 0; i < v.transmittance.size(); ++i) {
         const StarTransmittanceField& f = v.transmittance[i];
         const DensityGridView grid{f.nx, f.ny, f.nz, nullptr};  // only its size is read
@@ -154,11 +155,6 @@ RayResult integrateValidated(const ReflectionVolume& volume, const ReflectionTab
     return result;
 }
 
-glm::dvec3 volumeCentre(const ReflectionVolume& v) {
-    const glm::dvec4 c = v.worldFromTexture * glm::dvec4(0.5, 0.5, 0.5, 1.0);
-    return glm::dvec3(c) / c.w;
-}
-
 }  // namespace
 
 RayResult integrateReflectionRay(const ReflectionVolume& volume, const ReflectionTables& tables,
@@ -178,15 +174,10 @@ HdrImage renderReflectionReference(const std::vector<ReflectionVolume>& volumes,
     image.height = camera.height;
     image.rgba.assign(4 * size_t(camera.width) * camera.height, 0.0f);
 
-    // Back to front by centre depth, stable for ties: the order renderReference (and OSG's
-    // depth-sorted bin) uses.
-    std::vector<size_t> order(volumes.size());
-    std::iota(order.begin(), order.end(), size_t{0});
-    std::vector<double> depth(volumes.size());
-    for (size_t i = 0; i < volumes.size(); ++i)
-        depth[i] = glm::dot(volumeCentre(volumes[i]) - camera.eye, camera.forward);
-    std::stable_sort(order.begin(), order.end(),
-                     [&](size_t a, size_t b) { return depth[a] > depth[b]; });
+    // Back to front, in the order renderReference (and OSG's depth-sorted bin) uses.
+    std::vector<glm::dmat4> worldFromTexture;
+    for (const ReflectionVolume& v : volumes) worldFromTexture.push_back(v.worldFromTexture);
+    const std::vector<size_t> order = backToFrontOrder(worldFromTexture, camera);
 
     auto renderRow = [&](int row) {
         const int yGL = camera.height - 1 - row;  // GL images start bottom-left
@@ -210,16 +201,7 @@ HdrImage renderReflectionReference(const std::vector<ReflectionVolume>& volumes,
     };
 
     // Rows handed out one at a time (rows through a nebula cost far more than rows that miss).
-    std::atomic<int> nextRow{0};
-    auto worker = [&] {
-        for (int row = nextRow++; row < camera.height; row = nextRow++) renderRow(row);
-    };
-    const unsigned threadCount = std::max(
-        1u, std::min(std::thread::hardware_concurrency(), unsigned(std::max(camera.height, 1))));
-    std::vector<std::thread> threads;
-    for (unsigned i = 1; i < threadCount; ++i) threads.emplace_back(worker);
-    worker();
-    for (std::thread& t : threads) t.join();
+    parallelFor(camera.height, [&](int64_t row) { renderRow(int(row)); });
     return image;
 }
 

@@ -8,30 +8,19 @@
 #include <stdexcept>
 #include <thread>
 
+#include "physics/constants.h"
 #include "physics/extinction.h"
+#include "physics/parallel.h"
 #include "physics/phase.h"
 
 namespace nebula {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kRouletteThreshold = 1e-4;  // of the photon's starting weight
 constexpr double kRouletteSurvival = 0.1;
 
 uint64_t rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
-
-// A unit vector at angle acos(mu) from d, at azimuth phi about it (orthonormal basis of
-// Duff et al. 2017, "Building an Orthonormal Basis, Revisited": no branch on |d.z| ~ 1).
-glm::dvec3 deflect(const glm::dvec3& d, double mu, double phi) {
-    const double sign = std::copysign(1.0, d.z);
-    const double a = -1.0 / (sign + d.z);
-    const double b = d.x * d.y * a;
-    const glm::dvec3 t(1.0 + sign * d.x * d.x * a, sign * b, -sign * d.x);
-    const glm::dvec3 u(b, sign + d.y * d.y * a, -d.y);
-    const double sinTheta = std::sqrt(std::max(0.0, 1.0 - mu * mu));
-    return glm::normalize(sinTheta * (std::cos(phi) * t + std::sin(phi) * u) + mu * d);
-}
 
 struct ChunkResult {
     std::vector<double> sum, sumSq;  // per theta bin: escaped weight, and its square per photon
@@ -47,7 +36,7 @@ void traceChunk(const ScatteringTableParams& p, double tauOpt, uint64_t photons,
     out.sum.assign(p.thetaBins, 0.0);
     out.sumSq.assign(p.thetaBins, 0.0);
     out.sumFirst.assign(p.thetaBins, 0.0);
-    const double a = std::clamp(p.albedo, kMinAlbedo, 1.0);
+    const double a = clampAlbedo(p.albedo);
     const double sigma = 0.5 * tauOpt;
     const double pInteract = -std::expm1(-tauOpt);  // probability of any interaction
     if (!(pInteract > 0.0)) return;
@@ -178,24 +167,18 @@ ScatteringTable buildScatteringTable(const ScatteringTableParams& params) {
     // result slot, and the slots are summed in a fixed order below.
     const uint64_t items = uint64_t(rows) * chunks;
     std::vector<ChunkResult> results(items);
-    std::atomic<uint64_t> nextItem{0};
-    auto worker = [&] {
-        for (uint64_t item; (item = nextItem.fetch_add(1)) < items;) {
-            const int row = int(item / chunks);
-            const uint64_t chunk = item % chunks;
-            uint64_t state = params.seed;
-            state = splitMix64(state) ^ (uint64_t(row) << 40) ^ chunk;
-            Xoshiro256 rng(splitMix64(state));
-            traceChunk(params, tau_opt(table.tau[row], params.albedo), kPhotonsPerChunk, rng,
-                       results[item]);
-        }
-    };
-    int threads = params.threads > 0 ? params.threads : int(std::thread::hardware_concurrency());
-    threads = std::max(1, int(std::min<uint64_t>(uint64_t(std::max(threads, 1)), items)));
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-    worker();
-    for (std::thread& th : pool) th.join();
+    ParallelOptions parallel;
+    parallel.threads = params.threads;
+    parallelFor(int64_t(items), [&](int64_t i) {
+        const uint64_t item = uint64_t(i);
+        const int row = int(item / chunks);
+        const uint64_t chunk = item % chunks;
+        uint64_t state = params.seed;
+        state = splitMix64(state) ^ (uint64_t(row) << 40) ^ chunk;
+        Xoshiro256 rng(splitMix64(state));
+        traceChunk(params, tau_opt(table.tau[row], params.albedo), kPhotonsPerChunk, rng,
+                   results[item]);
+    }, parallel);
 
     table.P.assign(size_t(rows) * cols, 0.0f);
     table.standardError.assign(size_t(rows) * cols, 0.0f);

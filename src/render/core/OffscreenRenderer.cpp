@@ -6,12 +6,9 @@
 #include <osg/GL>
 #include <osgViewer/GraphicsWindow>
 
+#include "render/core/GlEnums.h"
 #include "render/core/HistogramCache.h"
 #include "render/core/PostProcess.h"
-
-#ifndef GL_RGBA32F_ARB
-#define GL_RGBA32F_ARB 0x8814
-#endif
 
 namespace nebula {
 

@@ -9,11 +9,8 @@
 
 #include "data/VolumeBounds.h"
 #include "render/lod/FullResolutionResidency.h"
+#include "render/core/GlEnums.h"
 #include "render/lod/ImpostorNebula.h"
-
-#ifndef GL_SRC1_COLOR
-#define GL_SRC1_COLOR 0x88F9
-#endif
 
 namespace nebula {
 
