@@ -1,22 +1,21 @@
 #include "physics/diffuse_light.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <stdexcept>
-#include <thread>
 
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
+#include "physics/constants.h"
 #include "physics/extinction.h"
+#include "physics/parallel.h"
 #include "physics/phase.h"
 
 namespace nebula {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr float kInv4Pi = float(0.25 / kPi);
 // Directions are swept in this many fixed groups, each into its own moment buffer: the sum is
 // the same for any thread count.
@@ -208,19 +207,13 @@ Moments sweepOrder(const SweepContext& ctx, const std::vector<glm::dvec3>& direc
     const int chunks = std::min<int>(kDirectionChunks, int(directions.size()));
     std::vector<Moments> partial(chunks);
     const float weight = float(4.0 * kPi / double(directions.size()));
-    std::atomic<int> next{0};
-    auto worker = [&] {
-        for (int chunk; (chunk = next.fetch_add(1)) < chunks;) {
-            partial[chunk].resize(voxels);
-            for (size_t k = chunk; k < directions.size(); k += chunks)
-                sweepDirection(ctx, glm::vec3(directions[k]), weight, partial[chunk]);
-        }
-    };
-    const int count = std::max(1, std::min(threads, chunks));
-    std::vector<std::thread> pool;
-    for (int t = 1; t < count; ++t) pool.emplace_back(worker);
-    worker();
-    for (std::thread& t : pool) t.join();
+    ParallelOptions parallel;
+    parallel.threads = threads;
+    parallelFor(chunks, [&](int64_t chunk) {
+        partial[chunk].resize(voxels);
+        for (size_t k = size_t(chunk); k < directions.size(); k += size_t(chunks))
+            sweepDirection(ctx, glm::vec3(directions[k]), weight, partial[chunk]);
+    }, parallel);
     Moments sum = std::move(partial[0]);
     for (int chunk = 1; chunk < chunks; ++chunk) sum.add(partial[chunk]);
     return sum;
@@ -371,8 +364,7 @@ DiffuseLightField solveDiffuseLight(const DiffuseLightMedium& medium, const Diff
     if (options.directions < 6 || options.firstOrderDirections < 6)
         throw std::invalid_argument("solveDiffuseLight: at least 6 directions");
     const double albedo = std::clamp(medium.albedo, 1e-3, 1.0);
-    const int threads =
-        options.threads > 0 ? options.threads : std::max(1, int(std::thread::hardware_concurrency()));
+    const int threads = options.threads;  // <= 0: the process's thread count (parallel.h)
 
     SweepContext ctx;
     ctx.n = n;

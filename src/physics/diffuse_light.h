@@ -83,7 +83,7 @@ struct DiffuseLightOptions {
     int firstOrderDirections = 256;  // of order 1, whose point-like source shows ray effects first
     int maxOrders = 200;
     double tolerance = 1e-4;       // stop when an order adds less than this of the total
-    int threads = 0;               // <= 0: hardware concurrency
+    int threads = 0;               // <= 0: the process's thread count (parallel.h)
 };
 
 // The solve's moments: linear in the stars' light, so the fields of several stars add.

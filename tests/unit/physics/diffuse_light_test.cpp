@@ -120,4 +120,25 @@ TEST(DiffuseLight, ClumpyCloudAgainstThePathTracer)
     }
 }
 
+// Directions are swept in fixed chunks summed in chunk order: the same bits on 1 or 3 threads.
+TEST(DiffuseLight, TheFieldIsTheSameForAnyThreadCount)
+{
+    const Cloud cloud = clumpyCloud(32);
+    ReflectionEmissionOptics optics;
+    optics.densityScale = 6.0;
+    IlluminatingStar star;
+    star.positionTex = glm::dvec3(0.4, 0.55, 0.5);
+    star.luminosityRgb = glm::dvec3(1.0, 2.0, 3.0);
+    const StarTransmittanceField t = computeStarTransmittance(
+        cloud.view(), star.positionTex, optics.densityScale, optics.albedo, relativeExtinctionRgb());
+    const DiffuseLightMedium medium = makeDiffuseLightMedium(cloud.view(), {t}, {star}, optics, 2.0, 16);
+    DiffuseLightOptions one, three;
+    one.threads = 1;
+    three.threads = 3;
+    const DiffuseLightField a = solveDiffuseLight(medium, one), b = solveDiffuseLight(medium, three);
+    EXPECT_EQ(a.orders, b.orders);
+    EXPECT_TRUE(a.fluence == b.fluence && a.flux == b.flux && a.momentDiagonal == b.momentDiagonal &&
+                a.momentOffDiagonal == b.momentOffDiagonal);
+}
+
 }  // namespace
