@@ -38,5 +38,8 @@ add_dependencies(nebula_gl_tests nebula)
 gtest_discover_tests(nebula_gl_tests TEST_PREFIX "gl." PROPERTIES LABELS gl
                      DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 
+# The fuzz targets' regression inputs and seeds, through the readers (tests/fuzz).
+include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/RegressionTests.cmake)
+
 # CLI tests: each line runs `nebula` and checks its exit code and a fragment of its message.
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli/CliTests.cmake)

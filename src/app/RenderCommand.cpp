@@ -15,6 +15,7 @@
 #include "app/ExitCodes.h"
 #include "app/HistogramCsv.h"
 #include "app/ImageWriter.h"
+#include "app/OutputFolderLock.h"
 #include "app/ProgressLine.h"
 #include "app/SceneRenderer.h"
 #include "data/MemoryBudget.h"
@@ -154,6 +155,8 @@ int runRender(const RenderOptions& options)
         const FrameRange range = parseFrames(options.frames, scene.animation.frames);
         const Formats formats = parseFormats(options.formats);
         ensureWritableDirectory(options.outDir);
+        // Held until return: a second render into this folder is refused, not interleaved.
+        const OutputFolderLock outputLock(options.outDir);
         if (!options.histogramCsv.empty()) checkHistogramPath(options.histogramCsv);
 
         std::string glError;

@@ -103,3 +103,8 @@ add_clean_test(info_h5py_defaults_levels ${H}/out-info-h5py-defaults-levels 0 "1
 add_clean_test(render_data_not_hdf5 ${H}/out-render-data-not-hdf5 2
                "not-hdf5.toml:12:1: nebula\\[0\\]\\.data: .*not-hdf5.h5: not an HDF5 file"
                ${NEB} render ${H}/not-hdf5.toml --out ${H}/out-render-data-not-hdf5)
+
+# Two renders into one output folder: the second is refused (exit 2) while the first runs; the
+# lock (flock on DIR/.nebula-render.lock) dies with its holder, SIGKILL included.
+add_test(NAME cli.render_output_locked COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_render_lock.sh ${NEB} ${H}/lock)
+set_tests_properties(cli.render_output_locked PROPERTIES LABELS cli TIMEOUT 180)
