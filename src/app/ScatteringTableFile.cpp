@@ -11,6 +11,8 @@
 #include <ImfStringAttribute.h>
 
 #include <cmath>
+#include <cstdint>
+#include <fstream>
 #include <stdexcept>
 
 #include "app/ExitCodes.h"
@@ -34,6 +36,42 @@ const T& requireAttribute(const Imf::Header& header, const char* name, const std
         throw InputError(path + ": not a scattering table (header attribute '" + name +
                          "' missing or of the wrong type)");
     return *attribute;
+}
+
+// OpenEXR 3.1 sizes an attribute's value from the size the header declares before reading it:
+// a 1.4 KB file declaring a ~1 GB float vector took ~1 GB and seconds (found by fuzzing,
+// tests/fuzz/regressions/scattering_exr). Every declared size must fit in the file; and what we
+// write is one scanline part, so other kinds are refused here too.
+std::string exrHeaderProblem(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    in.seekg(0, std::ios::end);
+    const std::streamoff fileSize = in.tellg();
+    in.seekg(0);
+    unsigned char start[8] = {};
+    if (!in.read(reinterpret_cast<char*>(start), 8) || start[0] != 0x76 || start[1] != 0x2f ||
+        start[2] != 0x31 || start[3] != 0x01)
+        return "not an OpenEXR file";
+    if (start[5] & 0x1a)  // tiled, deep or multi-part (version field bits 9, 11, 12)
+        return "not a single-part scanline OpenEXR file";
+    for (;;) {
+        std::string name, type;
+        if (!std::getline(in, name, '\0'))
+            return "header cut short";
+        if (name.empty())
+            return "";  // the header's end
+        if (!std::getline(in, type, '\0'))
+            return "header cut short";
+        unsigned char sizeBytes[4];
+        if (!in.read(reinterpret_cast<char*>(sizeBytes), 4))
+            return "header cut short";
+        const std::int64_t size = std::int32_t(std::uint32_t(sizeBytes[0]) | std::uint32_t(sizeBytes[1]) << 8 |
+                                               std::uint32_t(sizeBytes[2]) << 16 | std::uint32_t(sizeBytes[3]) << 24);
+        if (size < 0 || size > fileSize - std::int64_t(in.tellg()))
+            return "header attribute '" + name + "' declares " + std::to_string(size) +
+                   " bytes, more than the file holds";
+        in.seekg(size, std::ios::cur);
+    }
 }
 
 }  // namespace
@@ -88,6 +126,8 @@ void writeScatteringTableExr(const std::string& path, const ScatteringTable& tab
 ScatteringTable readScatteringTableExr(const std::string& path)
 {
     try {
+        if (const std::string problem = exrHeaderProblem(path); !problem.empty())
+            throw InputError("cannot read scattering table " + path + ": " + problem);
         Imf::InputFile file(path.c_str());
         const Imf::Header& header = file.header();
         const int version = requireAttribute<Imf::IntAttribute>(header, "nebula_table_version", path).value();
