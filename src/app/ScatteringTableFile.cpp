@@ -54,6 +54,9 @@ std::string exrHeaderProblem(const std::string& path)
         return "not an OpenEXR file";
     if (start[5] & 0x1a)  // tiled, deep or multi-part (version field bits 9, 11, 12)
         return "not a single-part scanline OpenEXR file";
+    // OpenEXR stops reading a name at this length (31 unless the long-names bit is set) and
+    // parses on from there: a longer name would make its walk and this one part ways.
+    const size_t maxName = start[5] & 0x04 ? 255 : 31;
     for (;;) {
         std::string name, type;
         if (!std::getline(in, name, '\0'))
@@ -62,6 +65,8 @@ std::string exrHeaderProblem(const std::string& path)
             return "";  // the header's end
         if (!std::getline(in, type, '\0'))
             return "header cut short";
+        if (name.size() > maxName || type.size() > maxName)
+            return "header attribute name or type longer than " + std::to_string(maxName) + " characters";
         unsigned char sizeBytes[4];
         if (!in.read(reinterpret_cast<char*>(sizeBytes), 4))
             return "header cut short";
@@ -142,7 +147,10 @@ ScatteringTable readScatteringTableExr(const std::string& path)
         const Imath::Box2i window = header.dataWindow();
         p.thetaBins = window.max.x - window.min.x + 1;
         p.tauBins = window.max.y - window.min.y + 1;
-        if (p.thetaBins < 2 || p.tauBins < 1 || p.thetaBins > 65536 || p.tauBins > 65536)
+        // The limits `nebula table` makes tables within (TableCommand.cpp): with 65536, a file of
+        // a few KB (the rows' attributes are what bounds tauBins) could have us allocate three
+        // 65536-wide float images before a pixel was read.
+        if (p.thetaBins < 2 || p.tauBins < 1 || p.thetaBins > 4096 || p.tauBins > 4096)
             throw InputError(path + ": table size " + std::to_string(p.thetaBins) + "x" +
                              std::to_string(p.tauBins) + " is out of range");
         p.g = requireAttribute<Imf::DoubleAttribute>(header, "g", path).value();
