@@ -42,6 +42,33 @@ const T& requireAttribute(const Imf::Header& header, const char* name, const std
 // a 1.4 KB file declaring a ~1 GB float vector took ~1 GB and seconds (found by fuzzing,
 // tests/fuzz/regressions/scattering_exr). Every declared size must fit in the file; and what we
 // write is one scanline part, so other kinds are refused here too.
+int exrFixedSize(const std::string& type)
+{
+    if (type == "double" || type == "v2f") return 8;
+    if (type == "int" || type == "float") return 4;
+    if (type == "box2i") return 16;
+    if (type == "compression" || type == "lineOrder") return 1;
+    if (type == "floatvector" || type == "string" || type == "chlist") return 0;
+    return -1;
+}
+
+// A channel list as OpenEXR reads it: (name, 16 bytes)* then an empty name, ending exactly at
+// the value's end.
+bool chlistIsExactly(const std::string& value, size_t maxName)
+{
+    size_t at = 0;
+    for (;;) {
+        const size_t end = value.find('\0', at);
+        if (end == std::string::npos || end - at > maxName)
+            return false;
+        if (end == at)
+            return end + 1 == value.size();
+        at = end + 1 + 16;
+        if (at > value.size())
+            return false;
+    }
+}
+
 std::string exrHeaderProblem(const std::string& path)
 {
     std::ifstream in(path, std::ios::binary);
@@ -75,7 +102,20 @@ std::string exrHeaderProblem(const std::string& path)
         if (size < 0 || size > fileSize - std::int64_t(in.tellg()))
             return "header attribute '" + name + "' declares " + std::to_string(size) +
                    " bytes, more than the file holds";
-        in.seekg(size, std::ios::cur);
+        // OpenEXR reads fixed-size values and channel lists by their content, not by the declared
+        // size, and gives unknown types the size declared: only the types a table holds, each
+        // exactly as long as it says (a channel list off by one byte sent OpenEXR's walk into a
+        // 2 GB opaque attribute, found by fuzzing).
+        const int fixed = exrFixedSize(type);
+        if (fixed < 0)
+            return "header attribute '" + name + "' of type '" + type + "', which no scattering table holds";
+        if ((fixed > 0 && size != fixed) || (type == "floatvector" && size % 4 != 0))
+            return "header attribute '" + name + "' of type " + type + " declares " + std::to_string(size) + " bytes";
+        std::string value(size_t(size), '\0');
+        if (!in.read(value.data(), size))
+            return "header cut short";
+        if (type == "chlist" && !chlistIsExactly(value, maxName))
+            return "header attribute '" + name + "': the channel list is not as long as it declares";
     }
 }
 
