@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 
@@ -42,6 +43,9 @@ const T& requireAttribute(const Imf::Header& header, const char* name, const std
 // a 1.4 KB file declaring a ~1 GB float vector took ~1 GB and seconds (found by fuzzing,
 // tests/fuzz/regressions/scattering_exr). Every declared size must fit in the file; and what we
 // write is one scanline part, so other kinds are refused here too.
+// The limits `nebula table` makes tables within (TableCommand.cpp), in either direction.
+constexpr int kMaxTableBins = 4096;
+
 int exrFixedSize(const std::string& type)
 {
     if (type == "double" || type == "v2f") return 8;
@@ -116,6 +120,14 @@ std::string exrHeaderProblem(const std::string& path)
             return "header cut short";
         if (type == "chlist" && !chlistIsExactly(value, maxName))
             return "header attribute '" + name + "': the channel list is not as long as it declares";
+        // OpenEXR sizes its line offset table from the data window before we see the header.
+        if (name == "dataWindow" && type == "box2i") {
+            std::int32_t box[4];
+            std::memcpy(box, value.data(), sizeof box);  // little-endian, as the file
+            const std::int64_t width = std::int64_t(box[2]) - box[0] + 1, height = std::int64_t(box[3]) - box[1] + 1;
+            if (width < 2 || height < 1 || width > kMaxTableBins || height > kMaxTableBins)
+                return "table size " + std::to_string(width) + "x" + std::to_string(height) + " is out of range";
+        }
     }
 }
 
@@ -187,10 +199,8 @@ ScatteringTable readScatteringTableExr(const std::string& path)
         const Imath::Box2i window = header.dataWindow();
         p.thetaBins = window.max.x - window.min.x + 1;
         p.tauBins = window.max.y - window.min.y + 1;
-        // The limits `nebula table` makes tables within (TableCommand.cpp): with 65536, a file of
-        // a few KB (the rows' attributes are what bounds tauBins) could have us allocate three
-        // 65536-wide float images before a pixel was read.
-        if (p.thetaBins < 2 || p.tauBins < 1 || p.thetaBins > 4096 || p.tauBins > 4096)
+        // (exrHeaderProblem checked this already; kept for the window's overflow-free ints.)
+        if (p.thetaBins < 2 || p.tauBins < 1 || p.thetaBins > kMaxTableBins || p.tauBins > kMaxTableBins)
             throw InputError(path + ": table size " + std::to_string(p.thetaBins) + "x" +
                              std::to_string(p.tauBins) + " is out of range");
         p.g = requireAttribute<Imf::DoubleAttribute>(header, "g", path).value();
