@@ -14,28 +14,20 @@ namespace nebula {
 
 OutputFolderLock::OutputFolderLock(const std::string& directory)
 {
-    const std::string path = directory + "/" + kFileName;
-    _fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    // The folder itself is locked (Linux flocks directories): no lock file is left behind, so a
+    // failed render leaves its folder as it found it, and there is no file to race on.
+    _fd = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (_fd < 0)
-        throw InputError("cannot lock output folder " + directory + ": " + path + ": " + std::strerror(errno));
+        throw InputError("cannot lock output folder " + directory + ": " + std::strerror(errno));
     if (::flock(_fd, LOCK_EX | LOCK_NB) != 0) {
         const int error = errno;
-        char holder[32] = {};
-        const ssize_t n = ::pread(_fd, holder, sizeof holder - 1, 0);
         ::close(_fd);
         _fd = -1;
-        if (error == EWOULDBLOCK) {
-            std::string pid = n > 0 ? std::string(holder, size_t(n)) : "";
-            pid.erase(pid.find_last_not_of(" \n") + 1);
-            throw InputError("output folder " + directory + " is in use by another nebula render" +
-                             (pid.empty() ? "" : " (pid " + pid + ")") + "; wait for it or choose another --out");
-        }
+        if (error == EWOULDBLOCK)
+            throw InputError("output folder " + directory +
+                             " is in use by another nebula render; wait for it or choose another --out");
         throw InputError("cannot lock output folder " + directory + ": " + std::strerror(error));
     }
-    // The holder's pid, for the refusal's message only: the lock itself is the flock.
-    const std::string pid = std::to_string(::getpid()) + "\n";
-    if (::ftruncate(_fd, 0) == 0)
-        (void)!::pwrite(_fd, pid.data(), pid.size(), 0);
 }
 
 OutputFolderLock::~OutputFolderLock()

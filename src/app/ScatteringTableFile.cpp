@@ -216,9 +216,17 @@ ScatteringTable readScatteringTableExr(const std::string& path)
             throw InputError(path + ": 'tau' holds " + std::to_string(tau.size()) + " values for " +
                              std::to_string(p.tauBins) + " rows");
         table.tau.assign(tau.begin(), tau.end());
-        p.seed = uint64_t(requireAttribute<Imf::DoubleAttribute>(header, "seed", path).value());
+        // Counts stored as doubles: a value outside uint64's range made the conversion undefined
+        // (found by fuzzing with UBSan).
+        auto count = [&](const char* name) {
+            const double v = requireAttribute<Imf::DoubleAttribute>(header, name, path).value();
+            if (!(v >= 0.0 && v < 18446744073709551616.0))
+                throw InputError(path + ": '" + name + "' is " + std::to_string(v) + ", expected a count");
+            return uint64_t(v);
+        };
+        p.seed = count("seed");
         p.maxOrder = requireAttribute<Imf::IntAttribute>(header, "max_order", path).value();
-        table.photonsPerRow = uint64_t(requireAttribute<Imf::DoubleAttribute>(header, "photons_per_tau", path).value());
+        table.photonsPerRow = count("photons_per_tau");
         p.photonsPerTau = table.photonsPerRow;
         if (!header.channels().findChannel("P") || !header.channels().findChannel("P_error") ||
             !header.channels().findChannel("P1"))

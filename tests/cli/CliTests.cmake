@@ -1,11 +1,29 @@
 # The `nebula` executable run as a user would: exit codes and the first words of the message.
 # add_cli_test(NAME EXPECTED_EXIT REGEX ARGS...) runs tests/cli/expect.sh.
 set(NEBULA_CLI_RUNNER ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh)
+# `nebula render` refuses a folder another render holds (app/OutputFolderLock.h): the render
+# tests that share an --out folder take it as a ctest resource, so ctest -j runs them one at a time.
+function(nebula_render_output_lock test)
+    if(NOT "render" IN_LIST ARGN)
+        return()
+    endif()
+    set(out ${CMAKE_CURRENT_BINARY_DIR}/out)  # render's default --out, in WORKING_DIRECTORY
+    list(FIND ARGN "--out" i)
+    if(i EQUAL -1)
+        list(FIND ARGN "-o" i)
+    endif()
+    if(i GREATER -1)
+        math(EXPR i "${i} + 1")
+        list(GET ARGN ${i} out)
+    endif()
+    set_tests_properties(${test} PROPERTIES RESOURCE_LOCK ${out})
+endfunction()
 function(add_cli_test name expected_exit regex)
     add_test(NAME cli.${name}
              COMMAND bash ${NEBULA_CLI_RUNNER} ${expected_exit} "${regex}" $<TARGET_FILE:nebula> ${ARGN}
              WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(cli.${name} PROPERTIES LABELS cli TIMEOUT 120)
+    nebula_render_output_lock(cli.${name} ${ARGN})
 endfunction()
 # add_cli_producer(NAME FIXTURE OUTPUT REGEX ARGS...): a test that makes the file OUTPUT other
 # tests read (tests/cli/expect_output.sh: OUTPUT is deleted first, exit 0 and REGEX as
@@ -19,6 +37,7 @@ function(add_cli_producer name fixture output regex)
              COMMAND bash ${NEBULA_CLI_PRODUCER} ${output} 0 "${regex}" $<TARGET_FILE:nebula> ${ARGN}
              WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(cli.${name} PROPERTIES LABELS cli TIMEOUT 120 FIXTURES_SETUP ${fixture})
+    nebula_render_output_lock(cli.${name} ${ARGN})
 endfunction()
 
 set(S ${CMAKE_CURRENT_SOURCE_DIR}/scenes)

@@ -105,6 +105,6 @@ add_clean_test(render_data_not_hdf5 ${H}/out-render-data-not-hdf5 2
                ${NEB} render ${H}/not-hdf5.toml --out ${H}/out-render-data-not-hdf5)
 
 # Two renders into one output folder: the second is refused (exit 2) while the first runs; the
-# lock (flock on DIR/.nebula-render.lock) dies with its holder, SIGKILL included.
+# lock (flock on the folder) dies with its holder, SIGKILL included.
 add_test(NAME cli.render_output_locked COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_render_lock.sh ${NEB} ${H}/lock)
 set_tests_properties(cli.render_output_locked PROPERTIES LABELS cli TIMEOUT 180)

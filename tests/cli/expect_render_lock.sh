@@ -20,8 +20,8 @@ done
 "$nebula" render "$scenes/many_frames.toml" --out "$dir/frames" --frames 4000 --quiet >"$dir.second.log" 2>&1
 status=$?
 [ "$status" = 2 ] || fail "second render into the same folder: expected exit 2, got $status"
-grep -qE "^nebula render: output folder .*/frames is in use by another nebula render \(pid $pid\)" "$dir.second.log" ||
-    fail "second render: no refusal naming the folder and pid $pid"
+grep -qE "^nebula render: output folder .*/frames is in use by another nebula render; wait for it or choose another --out" "$dir.second.log" ||
+    fail "second render: no refusal naming the folder"
 [ -e "$dir/frames/many_frames_4000.png" ] && fail "the refused render wrote a frame"
 kill -0 "$pid" 2>/dev/null || fail "the first render did not survive the second"
 
