@@ -72,6 +72,7 @@ add_test(NAME cli.render_without_gl
                  bash ${NEBULA_CLI_RUNNER} 1 "no OpenGL context could be created through EGL.*install"
                  $<TARGET_FILE:nebula> render ${S}/outside.toml --out ${O})
 set_tests_properties(cli.render_without_gl PROPERTIES LABELS cli TIMEOUT 60)
+nebula_render_output_lock(cli.render_without_gl render --out ${O})
 
 # A live-edited shader that does not compile: an error naming the program, exit 1.
 add_test(NAME cli.render_broken_shader
@@ -79,6 +80,7 @@ add_test(NAME cli.render_broken_shader
                  bash ${NEBULA_CLI_RUNNER} 1 "nebula_raycast' failed to compile or link"
                  $<TARGET_FILE:nebula> render ${S}/outside.toml --out ${O}/broken)
 set_tests_properties(cli.render_broken_shader PROPERTIES LABELS cli TIMEOUT 60)
+nebula_render_output_lock(cli.render_broken_shader render --out ${O}/broken)
 
 # nebula gen / nebula info on nebula files.
 add_cli_test(gen_help 0 "--resolution" gen --help)
