@@ -11,6 +11,9 @@
 #include <ImfStringAttribute.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
 #include <stdexcept>
 
 #include "app/ExitCodes.h"
@@ -34,6 +37,98 @@ const T& requireAttribute(const Imf::Header& header, const char* name, const std
         throw InputError(path + ": not a scattering table (header attribute '" + name +
                          "' missing or of the wrong type)");
     return *attribute;
+}
+
+// OpenEXR 3.1 sizes an attribute's value from the size the header declares before reading it:
+// a 1.4 KB file declaring a ~1 GB float vector took ~1 GB and seconds (found by fuzzing,
+// tests/fuzz/regressions/scattering_exr). Every declared size must fit in the file; and what we
+// write is one scanline part, so other kinds are refused here too.
+// The limits `nebula table` makes tables within (TableCommand.cpp), in either direction.
+constexpr int kMaxTableBins = 4096;
+
+int exrFixedSize(const std::string& type)
+{
+    if (type == "double" || type == "v2f") return 8;
+    if (type == "int" || type == "float") return 4;
+    if (type == "box2i") return 16;
+    if (type == "compression" || type == "lineOrder") return 1;
+    if (type == "floatvector" || type == "string" || type == "chlist") return 0;
+    return -1;
+}
+
+// A channel list as OpenEXR reads it: (name, 16 bytes)* then an empty name, ending exactly at
+// the value's end.
+bool chlistIsExactly(const std::string& value, size_t maxName)
+{
+    size_t at = 0;
+    for (;;) {
+        const size_t end = value.find('\0', at);
+        if (end == std::string::npos || end - at > maxName)
+            return false;
+        if (end == at)
+            return end + 1 == value.size();
+        at = end + 1 + 16;
+        if (at > value.size())
+            return false;
+    }
+}
+
+std::string exrHeaderProblem(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    in.seekg(0, std::ios::end);
+    const std::streamoff fileSize = in.tellg();
+    in.seekg(0);
+    unsigned char start[8] = {};
+    if (!in.read(reinterpret_cast<char*>(start), 8) || start[0] != 0x76 || start[1] != 0x2f ||
+        start[2] != 0x31 || start[3] != 0x01)
+        return "not an OpenEXR file";
+    if (start[5] & 0x1a)  // tiled, deep or multi-part (version field bits 9, 11, 12)
+        return "not a single-part scanline OpenEXR file";
+    // OpenEXR stops reading a name at this length (31 unless the long-names bit is set) and
+    // parses on from there: a longer name would make its walk and this one part ways.
+    const size_t maxName = start[5] & 0x04 ? 255 : 31;
+    for (;;) {
+        std::string name, type;
+        if (!std::getline(in, name, '\0'))
+            return "header cut short";
+        if (name.empty())
+            return "";  // the header's end
+        if (!std::getline(in, type, '\0'))
+            return "header cut short";
+        if (name.size() > maxName || type.size() > maxName)
+            return "header attribute name or type longer than " + std::to_string(maxName) + " characters";
+        unsigned char sizeBytes[4];
+        if (!in.read(reinterpret_cast<char*>(sizeBytes), 4))
+            return "header cut short";
+        const std::int64_t size = std::int32_t(std::uint32_t(sizeBytes[0]) | std::uint32_t(sizeBytes[1]) << 8 |
+                                               std::uint32_t(sizeBytes[2]) << 16 | std::uint32_t(sizeBytes[3]) << 24);
+        if (size < 0 || size > fileSize - std::int64_t(in.tellg()))
+            return "header attribute '" + name + "' declares " + std::to_string(size) +
+                   " bytes, more than the file holds";
+        // OpenEXR reads fixed-size values and channel lists by their content, not by the declared
+        // size, and gives unknown types the size declared: only the types a table holds, each
+        // exactly as long as it says (a channel list off by one byte sent OpenEXR's walk into a
+        // 2 GB opaque attribute, found by fuzzing).
+        const int fixed = exrFixedSize(type);
+        if (fixed < 0)
+            return "header attribute '" + name + "' of type '" + type + "', which no scattering table holds";
+        if ((fixed > 0 && size != fixed) || (type == "floatvector" && size % 4 != 0))
+            return "header attribute '" + name + "' of type " + type + " declares " + std::to_string(size) + " bytes";
+        std::string value(size_t(size), '\0');
+        if (!in.read(value.data(), size))
+            return "header cut short";
+        if (type == "chlist" && !chlistIsExactly(value, maxName))
+            return "header attribute '" + name + "': the channel list is not as long as it declares";
+        // OpenEXR sizes its line offset table from the data window before we see the header.
+        if (name == "dataWindow" && type == "box2i") {
+            std::int32_t box[4];
+            std::memcpy(box, value.data(), sizeof box);  // little-endian, as the file
+            const std::int64_t width = std::int64_t(box[2]) - box[0] + 1, height = std::int64_t(box[3]) - box[1] + 1;
+            if (width < 2 || height < 1 || width > kMaxTableBins || height > kMaxTableBins)
+                return "table size " + std::to_string(width) + "x" + std::to_string(height) + " is out of range";
+        }
+    }
 }
 
 }  // namespace
@@ -88,6 +183,8 @@ void writeScatteringTableExr(const std::string& path, const ScatteringTable& tab
 ScatteringTable readScatteringTableExr(const std::string& path)
 {
     try {
+        if (const std::string problem = exrHeaderProblem(path); !problem.empty())
+            throw InputError("cannot read scattering table " + path + ": " + problem);
         Imf::InputFile file(path.c_str());
         const Imf::Header& header = file.header();
         const int version = requireAttribute<Imf::IntAttribute>(header, "nebula_table_version", path).value();
@@ -102,7 +199,8 @@ ScatteringTable readScatteringTableExr(const std::string& path)
         const Imath::Box2i window = header.dataWindow();
         p.thetaBins = window.max.x - window.min.x + 1;
         p.tauBins = window.max.y - window.min.y + 1;
-        if (p.thetaBins < 2 || p.tauBins < 1 || p.thetaBins > 65536 || p.tauBins > 65536)
+        // (exrHeaderProblem checked this already; kept for the window's overflow-free ints.)
+        if (p.thetaBins < 2 || p.tauBins < 1 || p.thetaBins > kMaxTableBins || p.tauBins > kMaxTableBins)
             throw InputError(path + ": table size " + std::to_string(p.thetaBins) + "x" +
                              std::to_string(p.tauBins) + " is out of range");
         p.g = requireAttribute<Imf::DoubleAttribute>(header, "g", path).value();
@@ -118,9 +216,17 @@ ScatteringTable readScatteringTableExr(const std::string& path)
             throw InputError(path + ": 'tau' holds " + std::to_string(tau.size()) + " values for " +
                              std::to_string(p.tauBins) + " rows");
         table.tau.assign(tau.begin(), tau.end());
-        p.seed = uint64_t(requireAttribute<Imf::DoubleAttribute>(header, "seed", path).value());
+        // Counts stored as doubles: a value outside uint64's range made the conversion undefined
+        // (found by fuzzing with UBSan).
+        auto count = [&](const char* name) {
+            const double v = requireAttribute<Imf::DoubleAttribute>(header, name, path).value();
+            if (!(v >= 0.0 && v < 18446744073709551616.0))
+                throw InputError(path + ": '" + name + "' is " + std::to_string(v) + ", expected a count");
+            return uint64_t(v);
+        };
+        p.seed = count("seed");
         p.maxOrder = requireAttribute<Imf::IntAttribute>(header, "max_order", path).value();
-        table.photonsPerRow = uint64_t(requireAttribute<Imf::DoubleAttribute>(header, "photons_per_tau", path).value());
+        table.photonsPerRow = count("photons_per_tau");
         p.photonsPerTau = table.photonsPerRow;
         if (!header.channels().findChannel("P") || !header.channels().findChannel("P_error") ||
             !header.channels().findChannel("P1"))
