@@ -1,6 +1,5 @@
 #include "render/volume/MultipleScattering.h"
 
-#include <chrono>
 #include <stdexcept>
 
 #include "render/volume/ReflectionMedium.h"
@@ -24,7 +23,6 @@ DiffuseLightFields solveNebulaDiffuseLight(const VolumeLevel& source,
                                            const std::vector<IlluminatingStar>& stars,
                                            double sizePc, int threads)
 {
-    const auto start = std::chrono::steady_clock::now();
     std::vector<IlluminatingStar> unit = stars;
     for (IlluminatingStar& star : unit) star.luminosityRgb = glm::dvec3(1.0);
     const std::vector<StarTransmittanceField> light = sweepStars(source, unit, optics, threads);
@@ -38,8 +36,6 @@ DiffuseLightFields solveNebulaDiffuseLight(const VolumeLevel& source,
             density, {light[s]}, {unit[s]}, optics, sizePc, diffuseLightResolution(source));
         fields.perStar.push_back(solveDiffuseLight(medium, options));
     }
-    fields.seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return fields;
 }
 
@@ -112,18 +108,13 @@ void MultipleScattering::setSource(VolumeLevel source, DiffuseLightFields fields
 
 void MultipleScattering::setLuminosities(const std::vector<IlluminatingStar>& stars)
 {
-    _combined = combineDiffuseLight(_fields, stars);
-    upload();
-}
-
-void MultipleScattering::upload()
-{
-    if (_combined.n <= 0) {
+    const DiffuseLightField combined = combineDiffuseLight(_fields, stars);
+    if (combined.n <= 0) {
         _fluence = _flow = nullptr;
     } else {
-        const std::vector<DiffuseLobe> lobes = diffuseLobes(_combined);
-        _fluence = lobeTexture(_combined.n, lobes, false);
-        _flow = lobeTexture(_combined.n, lobes, true);
+        const std::vector<DiffuseLobe> lobes = diffuseLobes(combined);
+        _fluence = lobeTexture(combined.n, lobes, false);
+        _flow = lobeTexture(combined.n, lobes, true);
     }
     for (const auto& drawable : _drawables)
         if (osg::ref_ptr<ReflectionNebulaDrawable> d; drawable.lock(d))

@@ -31,7 +31,6 @@ constexpr int kDiffuseLightResolution = 32;
 // The solve's fields of a nebula, one per star at unit luminosity in every band.
 struct DiffuseLightFields {
     std::vector<DiffuseLightField> perStar;
-    double seconds = 0.0;  // wall time of the solve
 };
 
 // The level a solve reads its source from: the pyramid's level of twice the grid (or the
@@ -65,15 +64,10 @@ public:
 
     // Binds the textures to a drawable of this nebula now and on every later change.
     void attach(ReflectionNebulaDrawable& drawable);
-    const DiffuseLightField& combined() const { return _combined; }
-    const DiffuseLightFields& fields() const { return _fields; }
 
 private:
-    void upload();
-
     VolumeLevel _source;
     DiffuseLightFields _fields;
-    DiffuseLightField _combined;
     osg::ref_ptr<osg::Texture3D> _fluence, _flow;
     std::vector<osg::observer_ptr<ReflectionNebulaDrawable>> _drawables;
 };

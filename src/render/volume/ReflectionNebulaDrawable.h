@@ -95,7 +95,6 @@ public:
     // Multiple scattering: the solve's fluence and flow textures (MultipleScattering.h) added
     // at every sample; null turns it off. Switches to the program compiled for it.
     void setDiffuseLight(osg::Texture3D* fluence, osg::Texture3D* flow);
-    bool drawsDiffuseLight() const { return _diffuseLight; }
 
     // Swaps in new star light for the same level and the same number of stars (what
     // IlluminationUpdater computed in the background); setMedium then sets the new medium.
