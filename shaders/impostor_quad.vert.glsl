@@ -3,6 +3,8 @@
 // model-view is camera-relative, computed in double on the CPU). gl_Vertex.xy in [-1, 1]^2 are
 // the corners. The square faces the current eye, and its up edge follows the up of the camera
 // that took the images, so they keep the roll they were taken with.
+#include "common/projection.glsl"
+
 uniform vec3 u_captureUp;   // unit, in the local frame (world axes)
 uniform float u_halfSize;   // half the edge, at the centre's distance
 
@@ -18,5 +20,11 @@ void main()
     up = cross(right, forward);
     vec3 p = centre + u_halfSize * (gl_Vertex.x * right + gl_Vertex.y * up);
     v_uv = gl_Vertex.xy * 0.5 + 0.5;
-    gl_Position = gl_ProjectionMatrix * vec4(p, 1.0);
+    vec2 window;
+    if (u_projection == 0)
+        gl_Position = gl_ProjectionMatrix * vec4(p, 1.0);
+    else if (projectionWindowOf(p, window))
+        gl_Position = vec4((window - u_projViewport.xy) / u_projViewport.zw * 2.0 - 1.0, 0.0, 1.0);
+    else
+        gl_Position = vec4(2.0, 2.0, 2.0, 1.0);  // outside the fisheye's field: not drawn
 }

@@ -5,7 +5,10 @@
 // Added (GL_ONE, GL_ONE) to the clear colour before anything else is drawn: the nebulae then
 // composite over it through their per-band transmittance, so dark clouds silhouette against it.
 
+#include "common/projection.glsl"
+
 uniform sampler2D u_sky;
+uniform mat3 u_worldFromEyeDir;  // non-planar projections: eye-frame direction -> ICRS
 uniform vec3 u_dirCentre;  // world (ICRS) ray direction at NDC (0, 0), unnormalised
 uniform vec3 u_dirPerX;    // change of that direction per unit NDC x
 uniform vec3 u_dirPerY;    // ... per unit NDC y
@@ -19,7 +22,16 @@ const float kInvPi = 0.3183098861837907;
 
 void main()
 {
-    vec3 d = normalize(u_dirCentre + v_ndc.x * u_dirPerX + v_ndc.y * u_dirPerY);
+    vec3 d;
+    bool inside = true;
+    if (u_projection != 0) {
+        // No discard: the derivatives below need the neighbours of a pixel at the circle too.
+        vec3 eyeDir;
+        inside = projectionEyeRay(gl_FragCoord.xy, eyeDir);
+        d = normalize(u_worldFromEyeDir * eyeDir);
+    } else {
+        d = normalize(u_dirCentre + v_ndc.x * u_dirPerX + v_ndc.y * u_dirPerY);
+    }
     // RA grows to the left in the image (the sky seen from inside); column 0 is RA 90 deg.
     float u = fract(0.25 - atan(d.y, d.x) * kInvTwoPi);
     // OSG loads images bottom row first, so t = 0 is the image's bottom row: Dec -90.
@@ -43,5 +55,5 @@ void main()
     vec3 texel = textureGrad(u_sky, vec2(u, v), vec2(gradUx, dFdx(v)), vec2(gradUy, dFdy(v))).rgb;
 
     // Alpha 0: the background covers nothing, so alpha stays the coverage of what is drawn.
-    o_radiance = vec4(u_scale * texel, 0.0);
+    o_radiance = vec4(inside ? u_scale * texel : vec3(0.0), 0.0);
 }

@@ -7,6 +7,7 @@
 #include "common/jitter.glsl"
 #include "common/compositing.glsl"
 #include "common/ray_segments.glsl"
+#include "common/projection.glsl"
 #include "common/time_blend.glsl"
 
 uniform sampler3D u_volume;       // r: density rho, g: emission e
@@ -24,6 +25,7 @@ uniform uint u_jitterSeed;
 uniform float u_occupiedRadius;   // outside this sphere every sample is exactly zero
 
 in vec3 v_texPos;
+uniform mat3 u_texFromEyeDir;     // non-planar projections: eye-frame direction -> texture space
 layout(location = 0, index = 0) out vec4 o_radiance;
 layout(location = 0, index = 1) out vec4 o_transmittance;
 
@@ -34,7 +36,14 @@ const int kMaxSegments = NEBULA_MAX_SEGMENTS;
 void main()
 {
     RaySegments ray;
-    if (!beginRay(u_cameraTex, u_orthoDirTex, v_texPos, u_stepLength, u_occupiedRadius, u_jitterEnabled,
+    vec3 texPos = v_texPos;
+    if (u_projection != 0) {
+        // A point on this pixel's ray (the projection's, not the cube's), so beginRay is the same.
+        vec3 eyeDir;
+        if (!projectionEyeRay(gl_FragCoord.xy, eyeDir)) discard;
+        texPos = u_cameraTex + u_texFromEyeDir * eyeDir;
+    }
+    if (!beginRay(u_cameraTex, u_orthoDirTex, texPos, u_stepLength, u_occupiedRadius, u_jitterEnabled,
                   u_jitterSeed, ray))
         discard;
     vec3 dir = ray.dir;

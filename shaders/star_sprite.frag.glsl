@@ -5,6 +5,8 @@
 // the same pixels the vertex shader summed over, independent of how points are rasterised.
 // Added to the HDR image (GL_ONE, GL_ONE) after every nebula.
 
+#include "common/projection.glsl"
+
 const float kCoreSigma = 0.7;
 const float kHaloSigma = 3.0;
 const float kHaloFraction = 0.1;
@@ -25,5 +27,8 @@ void main()
     float psf = (1.0 - kHaloFraction) * v_norm.x * exp(-r2 / (2.0 * kCoreSigma * kCoreSigma)) +
                 kHaloFraction * v_norm.y * exp(-r2 / (2.0 * kHaloSigma * kHaloSigma));
     // Alpha 0: stars add light, they cover nothing.
+    // Non-planar projections: radiance is flux over the pixel's solid angle, relative to the
+    // centre's, so the sum of radiance times solid angle is the flux wherever the star lands.
+    if (u_projection != 0) psf /= projectionPixelSolidAngleRatio(gl_FragCoord.xy);
     o_radiance = vec4(v_flux * psf, 0.0);
 }

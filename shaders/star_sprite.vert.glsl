@@ -5,12 +5,19 @@
 // added on top) is dimmed and reddened by exactly the dust in front of it: none for a star in
 // front, the part up to its depth for a star inside, all of it for a star behind.
 #include "common/ray_box.glsl"
+#include "common/projection.glsl"
 
 // gl_Vertex: position relative to the field's origin (pc); gl_Color.rgb: colour of unit
 // luminance; gl_MultiTexCoord0.x: absolute V magnitude.
 uniform vec3 u_cameraLocal;     // camera in the field's frame (from double precision, per draw)
 uniform vec4 u_viewport;        // x, y, width, height in pixels
 uniform float u_fluxFactor;     // 2^brightness * kStarFluxScale
+// Non-planar projections (u_projection != 0, common/projection.glsl): the star's window position
+// comes from the projection per vertex; the sprite stays a round PSF in the image's pixels, and
+// the fragment shader scales its radiance by the pixel's solid angle so the flux is kept.
+// u_seamPass 1 (equirectangular only): the second draw, of the sprites crossing the left or
+// right edge, one image width over.
+uniform int u_seamPass;
 
 const int kMaxNebulae = NEBULA_MAX_STAR_NEBULAE;  // kMaxStarNebulae, src/render/ShaderConstants.h
 #if NEBULA_MAX_STAR_NEBULAE != 4
@@ -79,11 +86,30 @@ float visibleRadius(float energy, float sigma)
     return peak > kVisibleRadiance ? sigma * sqrt(2.0 * log(peak / kVisibleRadiance)) : 0.0;
 }
 
+void cullStar()
+{
+    gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
+    gl_PointSize = 1.0;
+    v_flux = vec3(0.0);
+}
+
 void main()
 {
     vec3 local = gl_Vertex.xyz;
-    vec4 clip = gl_ModelViewProjectionMatrix * vec4(local, 1.0);
+    vec4 clip;
+    vec2 window = vec2(0.0);
+    bool inView = true;
+    if (u_projection != 0) {
+        inView = projectionWindowOf((gl_ModelViewMatrix * vec4(local, 1.0)).xyz, window);
+        clip = vec4((window - u_viewport.xy) / u_viewport.zw * 2.0 - 1.0, 0.0, 1.0);
+    } else {
+        clip = gl_ModelViewProjectionMatrix * vec4(local, 1.0);
+    }
     float distancePc = length(local - u_cameraLocal);
+    if (!inView) {
+        cullStar();
+        return;
+    }
     if (clip.w <= 0.0 || distancePc <= 0.0) {
         // Behind the camera (or at it): outside every clip plane.
         gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
@@ -93,6 +119,20 @@ void main()
     }
     float m = gl_MultiTexCoord0.x + 5.0 * log(distancePc / 10.0) / log(10.0);
     float flux = pow(10.0, -0.4 * m) * u_fluxFactor;
+    // The size follows the unattenuated flux: dust dims a star, it does not shrink its image.
+    float r = max(visibleRadius(flux * (1.0 - kHaloFraction), kCoreSigma),
+                  visibleRadius(flux * kHaloFraction, kHaloSigma));
+    r = clamp(r, kMinRadius, kMaxRadius);
+    if (u_seamPass != 0) {
+        float shift = window.x - u_viewport.x < r + 1.0 ? u_viewport.z
+                      : u_viewport.x + u_viewport.z - window.x < r + 1.0 ? -u_viewport.z : 0.0;
+        if (shift == 0.0) {
+            cullStar();
+            return;
+        }
+        window.x += shift;
+        clip.x += 2.0 * shift / u_viewport.z;
+    }
 
     vec3 transmittance = vec3(1.0);
     if (u_nebulaCount > 0) transmittance *= transmittanceThrough(u_nebulaVolume0, 0, local);
@@ -101,13 +141,12 @@ void main()
     if (u_nebulaCount > 3) transmittance *= transmittanceThrough(u_nebulaVolume3, 3, local);
     v_flux = flux * gl_Color.rgb * transmittance;
 
-    // The size follows the unattenuated flux: dust dims a star, it does not shrink its image.
-    float r = max(visibleRadius(flux * (1.0 - kHaloFraction), kCoreSigma),
-                  visibleRadius(flux * kHaloFraction, kHaloSigma));
-    r = clamp(r, kMinRadius, kMaxRadius);
-
-    vec2 ndc = clip.xy / clip.w;
-    v_centre = u_viewport.xy + (ndc * 0.5 + 0.5) * u_viewport.zw;
+    if (u_projection != 0) {
+        v_centre = window;
+    } else {
+        vec2 ndc = clip.xy / clip.w;
+        v_centre = u_viewport.xy + (ndc * 0.5 + 0.5) * u_viewport.zw;
+    }
     // Pixels whose centres lie within r of the star, per axis.
     vec2 first = ceil(v_centre - r - 0.5);
     vec2 last = floor(v_centre + r - 0.5);

@@ -24,6 +24,11 @@ foreach(lib physics data scene render app)
                              DISCOVERY_MODE PRE_TEST)
     endif()
 endforeach()
+# The projection tests compare with GeographicLib's AzimuthalEquidistant (scene/Projection.h).
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+find_package(GeographicLib REQUIRED)
+target_link_libraries(nebula_unit_scene PRIVATE ${GeographicLib_LIBRARIES})
+target_include_directories(nebula_unit_scene PRIVATE ${GeographicLib_INCLUDE_DIRS})
 # The nebula-file tests damage files through the HDF5 API itself.
 target_link_libraries(nebula_unit_data PRIVATE ${HDF5_C_LIBRARIES})
 target_include_directories(nebula_unit_data PRIVATE ${HDF5_C_INCLUDE_DIRS})
@@ -43,3 +48,9 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/RegressionTests.cmake)
 
 # CLI tests: each line runs `nebula` and checks its exit code and a fragment of its message.
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli/CliTests.cmake)
+
+# The render farm on a real single-node Slurm cluster (label farm; tests/farm).
+include(${CMAKE_CURRENT_SOURCE_DIR}/farm/FarmTests.cmake)
+
+# `nebula view` under Xvfb with real input events (label viewer; tests/viewer).
+include(${CMAKE_CURRENT_SOURCE_DIR}/viewer/ViewerTests.cmake)

@@ -7,3 +7,6 @@ target_compile_definitions(nebula_app PUBLIC NEBULA_VERSION="${PROJECT_VERSION}"
     NEBULA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(nebula main.cpp)
 target_link_libraries(nebula PRIVATE nebula_app)
+# `nebula view`: the X11 window's label font (glXUseXFont, XLoadFont).
+find_package(X11 REQUIRED)
+target_link_libraries(nebula_app PUBLIC OpenGL::GLX X11::X11)

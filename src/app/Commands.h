@@ -11,5 +11,7 @@ void addBenchCommand(CLI::App& app, int& exitCode);
 void addGenCommand(CLI::App& app, int& exitCode);
 void addTableCommand(CLI::App& app, int& exitCode);
 void addPrepCommand(CLI::App& app, int& exitCode);
+void addFlightCommand(CLI::App& app, int& exitCode);
+void addViewCommand(CLI::App& app, int& exitCode);
 
 }  // namespace nebula

@@ -1,6 +1,8 @@
 #include "app/EglContext.h"
 
+#include <cstdlib>
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include <EGL/egl.h>
@@ -12,7 +14,7 @@ namespace nebula {
 namespace {
 
 struct Candidate {
-    const char* name;
+    std::string name;
     EGLDisplay display;
 };
 
@@ -25,23 +27,51 @@ bool hasExtension(const char* list, const char* name)
     return false;
 }
 
-std::vector<Candidate> candidateDisplays()
+// NEBULA_EGL_DEVICE=N: only EGL device N (eglQueryDevicesEXT's order), no fallback. A render
+// farm's task on a multi-GPU node names its GPU this way (EGL ignores CUDA_VISIBLE_DEVICES), and
+// must fail rather than render for hours on the CPU when that GPU is not there. "" when unset.
+std::string requestedDevice(int& index)
+{
+    const char* text = std::getenv("NEBULA_EGL_DEVICE");
+    if (!text || !*text) return "";
+    char* end = nullptr;
+    const long value = std::strtol(text, &end, 10);
+    if (*end != '\0' || value < 0 || value > 7)
+        return std::string("NEBULA_EGL_DEVICE=") + text + ": expected a device number 0-7";
+    index = int(value);
+    return "ok";
+}
+
+std::vector<Candidate> candidateDisplays(std::string& error)
 {
     std::vector<Candidate> result;
+    int wanted = -1;
+    const std::string request = requestedDevice(wanted);
+    if (!request.empty() && request != "ok") {
+        error = request;
+        return result;
+    }
     const char* clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
         eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    EGLint count = 0;
     if (getPlatformDisplay && hasExtension(clientExtensions, "EGL_EXT_platform_device")) {
         auto queryDevices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(
             eglGetProcAddress("eglQueryDevicesEXT"));
         EGLDeviceEXT devices[8];
-        EGLint count = 0;
         if (queryDevices && queryDevices(8, devices, &count) && count > 0) {
             for (EGLint i = 0; i < count; ++i) {
+                if (wanted >= 0 && i != wanted) continue;
                 EGLDisplay d = getPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
-                if (d != EGL_NO_DISPLAY) result.push_back({"EGL device", d});
+                if (d != EGL_NO_DISPLAY) result.push_back({"EGL device " + std::to_string(i), d});
             }
         }
+    }
+    if (wanted >= 0) {
+        if (result.empty())
+            error = "NEBULA_EGL_DEVICE=" + std::to_string(wanted) + ": there are " + std::to_string(count) +
+                    " EGL device(s), numbered from 0";
+        return result;
     }
     if (getPlatformDisplay && hasExtension(clientExtensions, "EGL_MESA_platform_surfaceless")) {
         EGLDisplay d = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY,
@@ -72,7 +102,9 @@ EGLContext createCompatibilityContext(EGLDisplay display, EGLConfig config)
 std::unique_ptr<EglContext> EglContext::create(std::string& error)
 {
     std::string tried;
-    for (const Candidate& candidate : candidateDisplays()) {
+    std::vector<Candidate> candidates = candidateDisplays(error);
+    if (!error.empty()) return nullptr;
+    for (const Candidate& candidate : candidates) {
         EGLint major = 0, minor = 0;
         if (!eglInitialize(candidate.display, &major, &minor)) {
             tried += std::string(tried.empty() ? "" : ", ") + candidate.name + " (no init)";

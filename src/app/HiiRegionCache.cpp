@@ -13,6 +13,7 @@
 #include "app/StoredStarLight.h"
 #include "data/HiiRegionFile.h"
 #include "data/TemporaryFiles.h"
+#include "data/TextHash.h"
 #include "physics/illumination.h"
 
 namespace nebula {
@@ -21,19 +22,6 @@ namespace {
 
 // Bump when the generator's output changes for the same parameters. 2: the stars' light stored.
 constexpr int kHiiCacheVersion = 2;
-
-// FNV-1a, 64 bits: a file name, not a security measure.
-std::string hashOf(const std::string& text)
-{
-    uint64_t h = 1469598103934665603ull;
-    for (unsigned char c : text) {
-        h ^= c;
-        h *= 1099511628211ull;
-    }
-    char out[17];
-    std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
-    return out;
-}
 
 bool usable(const std::string& path, size_t steps)
 {
@@ -65,7 +53,7 @@ std::string hiiRegionFile(const NebulaSettings& nebula, bool quiet)
     const std::string description = "hii v" + std::to_string(kHiiCacheVersion) + " " +
         hiiRegionDescription(params, region.timeSteps, region.startMyr, region.timeSpanMyr) + lit.str();
     const std::filesystem::path folder(ScatteringTableCache::cacheDirectory());
-    const std::string path = (folder / ("hii-" + hashOf(description) + ".h5")).string();
+    const std::string path = (folder / ("hii-" + fnv1aHex(description) + ".h5")).string();
     if (usable(path, times.size())) return path;
 
     std::error_code ec;

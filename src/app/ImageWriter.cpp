@@ -10,6 +10,10 @@
 #include <unistd.h>
 
 #include <ImfChannelList.h>
+#include <ImfDoubleAttribute.h>
+#include <ImfIntAttribute.h>
+#include <ImfStandardAttributes.h>
+#include <ImfStringAttribute.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
@@ -72,16 +76,20 @@ void ensureWritableDirectory(const std::string& directory)
         std::cerr << "[nebula] removed " << stale << ", left by a process that no longer runs\n";
 }
 
-void writePng(const std::string& path, const LdrImage& image)
+void writePng(const std::string& path, const LdrImage& image, bool withAlpha)
 {
     osgDB::ReaderWriter* png = osgDB::Registry::instance()->getReaderWriterForExtension("png");
     if (!png) throw std::runtime_error("OSG's png plugin (osgdb_png) is not installed");
     // OSG images start at the bottom row; ours at the top.
     osg::ref_ptr<osg::Image> osgImage = new osg::Image;
-    osgImage->allocateImage(image.width, image.height, 1, GL_RGBA, GL_UNSIGNED_BYTE);
-    const size_t rowBytes = size_t(image.width) * 4;
-    for (int row = 0; row < image.height; ++row)
-        std::memcpy(osgImage->data(0, image.height - 1 - row), &image.rgba[row * rowBytes], rowBytes);
+    const int channels = withAlpha ? 4 : 3;
+    osgImage->allocateImage(image.width, image.height, 1, withAlpha ? GL_RGBA : GL_RGB, GL_UNSIGNED_BYTE);
+    for (int row = 0; row < image.height; ++row) {
+        const uint8_t* from = &image.rgba[size_t(row) * image.width * 4];
+        uint8_t* to = osgImage->data(0, image.height - 1 - row);
+        for (int x = 0; x < image.width; ++x)
+            std::memcpy(to + size_t(x) * channels, from + size_t(x) * 4, size_t(channels));
+    }
 
     writeAtomically(path, [&](const std::string& tmp) {
         std::ofstream out(tmp, std::ios::binary);
@@ -118,10 +126,43 @@ LdrImage readPng(const std::string& path)
     return image;
 }
 
-void writeExr(const std::string& path, const HdrImage& image)
+namespace {
+
+Imath::M44f toImath(const glm::dmat4& m)
+{
+    // glm's column-vector matrix has the memory layout of Imath's row-vector one (ExrCamera.h).
+    Imath::M44f out;
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) out[i][j] = float(m[i][j]);
+    return out;
+}
+
+void addFrameAttributes(Imf::Header& header, const ExrFrameInfo& info)
+{
+    Imf::addWorldToCamera(header, toImath(info.worldToCamera));
+    if (info.worldToNdc) Imf::addWorldToNDC(header, toImath(*info.worldToNdc));
+    if (!info.projection.empty()) header.insert("nebulaProjection", Imf::StringAttribute(info.projection));
+    // Imf::Rational(double) finds the nearest small fraction: 30/1, 24000/1001 for 23.976...
+    const Imf::Rational rate(info.framesPerSecond);
+    Imf::addFramesPerSecond(header, rate);
+    header.insert("nebulaFrame", Imf::IntAttribute(info.frame));
+    header.insert("nebulaTimeSeconds", Imf::DoubleAttribute(info.timeSeconds));
+    if (info.clockMyr) header.insert("nebulaClockMyr", Imf::DoubleAttribute(*info.clockMyr));
+    header.insert("nebulaScene", Imf::StringAttribute(info.scene));
+    header.insert("nebulaCommand", Imf::StringAttribute(info.command));
+}
+
+}  // namespace
+
+void writeExr(const std::string& path, const HdrImage& image, const ExrFrameInfo* info)
 {
     writeAtomically(path, [&](const std::string& tmp) {
         Imf::Header header(image.width, image.height);
+        Imf::addChromaticities(header, Imf::Chromaticities());  // Rec.709 primaries, D65 white
+        header.insert("nebulaBands",
+                      Imf::StringAttribute("R, G, B: radiance at 700, 549.45, 440 nm, shown as the "
+                                           "linear Rec.709 primaries"));
+        if (info) addFrameAttributes(header, *info);
         const char* names[4] = {"R", "G", "B", "A"};
         for (const char* name : names) header.channels().insert(name, Imf::Channel(Imf::FLOAT));
         Imf::FrameBuffer frame;

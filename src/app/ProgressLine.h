@@ -9,12 +9,14 @@ namespace nebula {
 
 class ProgressLine {
 public:
-    ProgressLine(std::string label, int total, bool quiet);
+    // With a unit ("frames"), each line also says how many of it are done per second.
+    ProgressLine(std::string label, int total, bool quiet, std::string unit = "");
     void update(int done, const std::string& detail = "");
     void finish(const std::string& summary);
 
 private:
     std::string _label;
+    std::string _unit;
     int _total;
     bool _quiet;
     bool _terminal;

@@ -5,20 +5,29 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <regex>
+#include <sstream>
+#include <vector>
 
 #include "app/Commands.h"
 #include "app/EglContext.h"
 #include "app/ExitCodes.h"
 #include "app/HistogramCsv.h"
 #include "app/ImageWriter.h"
-#include "app/OutputFolderLock.h"
+#include "app/CommandLine.h"
+#include "app/ExrCamera.h"
+#include "app/FrameFiles.h"
+#include "app/FrameRangeLock.h"
+#include "app/RenderManifest.h"
+#include "app/VideoEncoder.h"
 #include "app/ProgressLine.h"
 #include "app/SceneRenderer.h"
 #include "data/MemoryBudget.h"
+#include "data/TextHash.h"
 #include "render/core/HistogramCache.h"
 #include "scene/SceneLoader.h"
 
@@ -37,6 +46,12 @@ struct RenderOptions {
     bool quiet = false;
     std::string histogramCsv;  // --histogram: "" writes none
     std::optional<double> timeMyr;  // --time: every frame at this clock time
+    bool resume = false;       // skip the frames already complete in outDir
+    bool alpha = false;        // RGBA PNGs instead of RGB
+    std::string video;         // --video: encode the range's PNGs into this file
+    std::string videoCodec = "h264";
+    std::string frameStats;    // --frame-stats: per-frame times and LOD figures as CSV
+    std::string projection;    // --projection: overrides [camera] projection
 };
 
 struct FrameRange {
@@ -54,6 +69,18 @@ void applySize(const std::string& text, RenderSettings& render)
         throw InputError("--size: width and height must be in 16..16384, got " + text);
     render.width = w;
     render.height = h;
+}
+
+// --projection: as [camera] projection; orthographic needs the scene's ortho_height_pc.
+void applyProjection(const std::string& name, CameraSettings& camera)
+{
+    if (name != "perspective" && name != "orthographic" && name != "fisheye" &&
+        name != "equirectangular")
+        throw InputError("--projection: expected perspective, orthographic, fisheye or "
+                         "equirectangular, got '" + name + "'");
+    if (name == "orthographic" && !(camera.orthoHeightPc > 0.0))
+        throw InputError("--projection: orthographic needs [camera] ortho_height_pc in the scene");
+    camera.projection = name;
 }
 
 FrameRange parseFrames(const std::string& text, int frameCount)
@@ -127,11 +154,179 @@ void checkImageMemory(const std::string& scenePath, const RenderSettings& render
     if (!problem.empty()) throw InputError(problem + "; render a smaller --size");
 }
 
-std::string framePath(const std::string& dir, const std::string& stem, int frame, const char* ext)
+// What the pixels of this render depend on beyond the renderer itself (RenderManifest.h).
+RenderManifest manifestOf(const RenderOptions& options, const Scene& scene)
 {
-    char name[32];
-    std::snprintf(name, sizeof name, "_%04d.%s", frame, ext);
-    return (std::filesystem::path(dir) / (stem + name)).string();
+    RenderManifest manifest;
+    std::ifstream in(options.scenePath, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    manifest.set("scene_fnv1a", fnv1aHex(text.str()));
+    manifest.set("size", std::to_string(scene.render.width) + "x" + std::to_string(scene.render.height));
+    manifest.set("steps", std::to_string(scene.render.steps));
+    std::ostringstream time;
+    time.precision(17);
+    if (options.timeMyr) time << *options.timeMyr;
+    manifest.set("time_myr", options.timeMyr ? time.str() : "scene clock");
+    manifest.set("png_alpha", options.alpha ? "yes" : "no");
+    return manifest;
+}
+
+// The frames of `range` whose files (every requested format) are not all complete yet; with
+// `resume` false, every frame.
+std::vector<int> framesToRender(const RenderOptions& options, const Formats& formats,
+                                const std::string& stem, const FrameRange& range, const Scene& scene)
+{
+    std::vector<int> frames;
+    const int w = scene.render.width, h = scene.render.height;
+    for (int frame = range.first; frame <= range.last; ++frame) {
+        if (options.resume) {
+            const bool havePng = !formats.png ||
+                                 pngFrameProblem(framePath(options.outDir, stem, frame, "png"), w, h).empty();
+            const bool haveExr = !formats.exr ||
+                                 exrFrameProblem(framePath(options.outDir, stem, frame, "exr"), w, h).empty();
+            if (havePng && haveExr) continue;
+        }
+        frames.push_back(frame);
+    }
+    return frames;
+}
+
+// With --resume, frames of another render in the folder are refused rather than mixed in.
+// Returns the manifest of this render, which is written with its first frame (a render that
+// fails before leaves the folder as it found it).
+RenderManifest checkManifest(const RenderOptions& options, const std::string& stem, const Scene& scene)
+{
+    const RenderManifest mine = manifestOf(options, scene);
+    const std::string path = RenderManifest::pathFor(options.outDir, stem);
+    RenderManifest theirs;
+    if (!theirs.read(path)) return mine;
+    const std::string differences = mine.differencesFrom(theirs);
+    if (differences.empty()) return mine;
+    if (options.resume)
+        throw InputError("--resume: " + options.outDir + " holds frames of " + stem +
+                         " from another render (" + differences +
+                         "); render without --resume to replace them, or choose another --out");
+    // This render's manifest replaces theirs, so frames of theirs outside this range would pass
+    // for this render's under a later --resume: say so rather than let it happen silently.
+    if (!options.quiet)
+        std::cerr << "[render] warning: " << options.outDir << " held frames of " << stem
+                  << " from another render (" << differences
+                  << "); any outside this render's frames are still theirs, and a later --resume could "
+                     "take them for this render's\n";
+    return mine;
+}
+
+ExrFrameInfo exrFrameInfo(const Scene& scene, int frame, const FrameView& view,
+                          const RenderOptions& options, std::optional<double> clockMyr)
+{
+    const double aspect = double(scene.render.width) / scene.render.height;
+    ExrFrameInfo info;
+    info.worldToCamera = exrWorldToCamera(view.pose);
+    info.projection = scene.camera.projection;
+    if (scene.camera.projection == "perspective" || scene.camera.orthographic())
+        info.worldToNdc = exrWorldToNdc(view.pose, view.fovDegrees, aspect,
+                                        scene.camera.orthographic() ? scene.camera.orthoHeightPc : 0.0);
+    info.frame = frame;
+    info.framesPerSecond = scene.animation.framesPerSecond;
+    info.timeSeconds = view.timeSeconds;
+    info.clockMyr = clockMyr;
+    info.scene = options.scenePath;
+    info.command = currentCommandLine();
+    return info;
+}
+
+// Renders `frames` (ascending) of the scene into outDir: the scene is set up once, then each
+// frame is rendered, read back and written (temporary + rename) before the next.
+int renderFrames(const RenderOptions& options, const Scene& scene, const Formats& formats,
+                 const std::string& stem, const std::vector<int>& frames, const RenderManifest& manifest,
+                 std::string& doing)
+{
+    std::string glError;
+    std::unique_ptr<EglContext> context = EglContext::create(glError);
+    if (!context) {
+        std::cerr << "nebula render: " << glError << "\n";
+        return kExitInternal;
+    }
+    if (!options.quiet) std::cerr << "[render] OpenGL: " << context->description() << "\n";
+
+    const auto setupStart = std::chrono::steady_clock::now();
+    // Set-up of a scene of thousands of nebulae takes a while: say how far it is, once it
+    // has taken 2 s, at most once a second.
+    std::unique_ptr<ProgressLine> setupProgress;
+    auto lastReport = setupStart;
+    SceneRenderer renderer(scene, {}, [&](size_t done, size_t total) {
+        const auto now = std::chrono::steady_clock::now();
+        if (options.quiet || now - setupStart < std::chrono::seconds(2) ||
+            (setupProgress && now - lastReport < std::chrono::seconds(1) && done < total))
+            return;
+        if (!setupProgress) setupProgress = std::make_unique<ProgressLine>("render", int(total), false);
+        setupProgress->update(int(done), "setting up nebulae");
+        lastReport = now;
+    });
+    if (setupProgress) setupProgress->finish("set up " + std::to_string(scene.nebulae.size()) + " nebulae");
+    renderer.setFixedClockTime(options.timeMyr);
+    if (!options.quiet && !renderer.playback().empty()) {
+        const ClockRange range = renderer.playback().clock().range();
+        std::cerr << "[render] " << renderer.playback().nebulae().size()
+                  << " time-evolving nebula(e); clock " << range.beginMyr << " .. "
+                  << range.endMyr << " Myr\n";
+    }
+    if (!options.quiet)
+        std::cerr << "[render] scene ready in "
+                  << std::chrono::duration<double>(std::chrono::steady_clock::now() - setupStart).count()
+                  << " s (" << scene.nebulae.size() << " nebula(e))\n";
+
+    ProgressLine progress("render", int(frames.size()), options.quiet, "frames");
+    std::string lastWritten;
+    HistogramCsv histogramCsv;
+    HistogramCache& histogram = renderer.renderer().histogramCache();
+    // Data for every frame; the normalisation range still changes only when asked.
+    if (!options.histogramCsv.empty()) histogram.setMeasureEveryFrame(true);
+    // One row per frame for benchmarks (tools/bench-flight): where a sequence's time goes.
+    std::string stats = "frame,render_ms,write_ms,impostor_captures,full_resolution_resident_mib\n";
+    int done = 0;
+    for (const int frame : frames) {
+        doing = "rendering frame " + std::to_string(frame) + " of " + options.scenePath;
+        const auto renderStart = std::chrono::steady_clock::now();
+        const FrameImages images = renderer.render(frame);  // read back: the frame is finished
+        const auto writeStart = std::chrono::steady_clock::now();
+        if (!options.histogramCsv.empty())
+            histogramCsv.addFrame(frame, histogram.histogram(), histogram.range());
+        doing = "writing frame " + std::to_string(frame) + " of " + options.scenePath;
+        if (done == 0) manifest.write(RenderManifest::pathFor(options.outDir, stem));
+        if (formats.png)
+            writePng(lastWritten = framePath(options.outDir, stem, frame, "png"), images.ldr, options.alpha);
+        if (formats.exr) {
+            const ExrFrameInfo info =
+                exrFrameInfo(scene, frame, renderer.camera().at(frame), options, renderer.clockTimeOfFrame(frame));
+            writeExr(lastWritten = framePath(options.outDir, stem, frame, "exr"), images.hdr, &info);
+        }
+        progress.update(++done, lastWritten);
+        if (!options.frameStats.empty()) {
+            const auto end = std::chrono::steady_clock::now();
+            const double renderMs = std::chrono::duration<double, std::milli>(writeStart - renderStart).count();
+            const double writeMs = std::chrono::duration<double, std::milli>(end - writeStart).count();
+            const int captures = renderer.impostors() ? renderer.impostors()->lastFrame().captures : 0;
+            const double residentMib =
+                renderer.residency() ? renderer.residency()->stats().residentBytes / 1048576.0 : 0.0;
+            char row[160];
+            std::snprintf(row, sizeof row, "%d,%.3f,%.3f,%d,%.3f\n", frame, renderMs, writeMs, captures, residentMib);
+            stats += row;
+        }
+    }
+    if (!options.frameStats.empty())
+        writeAtomically(options.frameStats, [&](const std::string& tmp) {
+            std::ofstream out(tmp);
+            out << stats;
+            out.close();
+            if (!out) throw InputError("cannot write " + options.frameStats);
+        });
+    if (!options.histogramCsv.empty()) histogramCsv.write(options.histogramCsv);
+    progress.finish("wrote " + std::to_string(frames.size()) + " frame(s) of " +
+                    std::to_string(scene.render.width) + "x" + std::to_string(scene.render.height) +
+                    " to " + options.outDir);
+    return kExitOk;
 }
 
 int runRender(const RenderOptions& options)
@@ -146,79 +341,61 @@ int runRender(const RenderOptions& options)
     std::string doing = "setting up " + options.scenePath;
     try {
         if (!options.size.empty()) applySize(options.size, scene.render);
+        if (!options.projection.empty()) applyProjection(options.projection, scene.camera);
         checkImageMemory(options.scenePath, scene.render);
         if (options.stepsGiven) {
             if (options.steps < 1 || options.steps > 4096)
                 throw InputError("--steps: expected 1..4096, got " + std::to_string(options.steps));
             scene.render.steps = options.steps;
         }
+        if (options.timeMyr && !std::isfinite(*options.timeMyr))
+            throw InputError("--time: expected a finite time in Myr");
         const FrameRange range = parseFrames(options.frames, scene.animation.frames);
         const Formats formats = parseFormats(options.formats);
+        VideoRequest video;
+        if (!options.video.empty()) {
+            if (!formats.png)
+                throw InputError("--video encodes the PNG frames: add png to --format");
+            video.outputPath = options.video;
+            video.codec = options.videoCodec;
+            video.framesPerSecond = scene.animation.framesPerSecond;
+            if (const std::string problem = videoRequestProblem(video); !problem.empty())
+                throw InputError(problem);
+        }
         ensureWritableDirectory(options.outDir);
-        // Held until return: a second render into this folder is refused, not interleaved.
-        const OutputFolderLock outputLock(options.outDir);
-        if (!options.histogramCsv.empty()) checkHistogramPath(options.histogramCsv);
-
-        std::string glError;
-        std::unique_ptr<EglContext> context = EglContext::create(glError);
-        if (!context) {
-            std::cerr << "nebula render: " << glError << "\n";
-            return kExitInternal;
-        }
-        if (!options.quiet) std::cerr << "[render] OpenGL: " << context->description() << "\n";
-
-        const auto setupStart = std::chrono::steady_clock::now();
-        // Set-up of a scene of thousands of nebulae takes a while: say how far it is, once it
-        // has taken 2 s, at most once a second.
-        std::unique_ptr<ProgressLine> setupProgress;
-        auto lastReport = setupStart;
-        SceneRenderer renderer(scene, {}, [&](size_t done, size_t total) {
-            const auto now = std::chrono::steady_clock::now();
-            if (options.quiet || now - setupStart < std::chrono::seconds(2) ||
-                (setupProgress && now - lastReport < std::chrono::seconds(1) && done < total))
-                return;
-            if (!setupProgress) setupProgress = std::make_unique<ProgressLine>("render", int(total), false);
-            setupProgress->update(int(done), "setting up nebulae");
-            lastReport = now;
-        });
-        if (setupProgress) setupProgress->finish("set up " + std::to_string(scene.nebulae.size()) + " nebulae");
-        if (options.timeMyr) {
-            if (!std::isfinite(*options.timeMyr))
-                throw InputError("--time: expected a finite time in Myr");
-            renderer.setFixedClockTime(options.timeMyr);
-        }
-        if (!options.quiet && !renderer.playback().empty()) {
-            const ClockRange range = renderer.playback().clock().range();
-            std::cerr << "[render] " << renderer.playback().nebulae().size()
-                      << " time-evolving nebula(e); clock " << range.beginMyr << " .. "
-                      << range.endMyr << " Myr\n";
-        }
-        if (!options.quiet)
-            std::cerr << "[render] scene ready in "
-                      << std::chrono::duration<double>(std::chrono::steady_clock::now() - setupStart).count()
-                      << " s (" << scene.nebulae.size() << " nebula(e))\n";
-
         const std::string stem = std::filesystem::path(options.scenePath).stem().string();
-        const int total = range.last - range.first + 1;
-        ProgressLine progress("render", total, options.quiet);
-        std::string lastWritten;
-        HistogramCsv histogramCsv;
-        HistogramCache& histogram = renderer.renderer().histogramCache();
-        // Data for every frame; the normalisation range still changes only when asked.
-        if (!options.histogramCsv.empty()) histogram.setMeasureEveryFrame(true);
-        for (int frame = range.first; frame <= range.last; ++frame) {
-            doing = "rendering frame " + std::to_string(frame) + " of " + options.scenePath;
-            const FrameImages images = renderer.render(frame);
-            if (!options.histogramCsv.empty())
-                histogramCsv.addFrame(frame, histogram.histogram(), histogram.range());
-            if (formats.png) writePng(lastWritten = framePath(options.outDir, stem, frame, "png"), images.ldr);
-            if (formats.exr) writeExr(lastWritten = framePath(options.outDir, stem, frame, "exr"), images.hdr);
-            progress.update(frame - range.first + 1, lastWritten);
+        // Held until return: a second render of any of these frames into this folder is refused,
+        // not interleaved; renders of other frames (a farm's tasks) go on beside it.
+        const FrameRangeLock frameLock(options.outDir, stem, range.first, range.last);
+        const RenderManifest manifest = checkManifest(options, stem, scene);
+        if (!options.histogramCsv.empty()) checkHistogramPath(options.histogramCsv);
+        const std::vector<int> pending = framesToRender(options, formats, stem, range, scene);
+        const int skipped = range.last - range.first + 1 - int(pending.size());
+        if (!options.quiet && options.resume)
+            std::cerr << "[render] --resume: " << skipped << " of " << range.last - range.first + 1
+                      << " frame(s) already complete in " << options.outDir << ", " << pending.size()
+                      << " to render\n";
+        if (!pending.empty()) {
+            if (const int status = renderFrames(options, scene, formats, stem, pending, manifest, doing); status != kExitOk)
+                return status;
         }
-        if (!options.histogramCsv.empty()) histogramCsv.write(options.histogramCsv);
-        progress.finish("wrote " + std::to_string(total) + " frame(s) of " +
-                        std::to_string(scene.render.width) + "x" + std::to_string(scene.render.height) +
-                        " to " + options.outDir);
+        if (!options.video.empty()) {
+            // Every frame of the range must be there now; a farm's encode job finds out here
+            // when a task failed.
+            for (int frame = range.first; frame <= range.last; ++frame)
+                if (const std::string problem = pngFrameProblem(framePath(options.outDir, stem, frame, "png"),
+                                                                scene.render.width, scene.render.height);
+                    !problem.empty())
+                    throw InputError("--video: frame " + std::to_string(frame) + " is missing or incomplete (" +
+                                     problem + "); render it (--resume) first");
+            video.framePattern = framePattern(options.outDir, stem, "png");
+            video.firstFrame = range.first;
+            video.frameCount = range.last - range.first + 1;
+            doing = "encoding " + options.video;
+            if (!options.quiet) std::cerr << "[render] encoding " << video.frameCount << " frame(s) into " << options.video << "\n";
+            encodeVideo(video);
+            if (!options.quiet) std::cerr << "[render] wrote " << options.video << "\n";
+        }
         return kExitOk;
     } catch (const InputError& e) {
         std::cerr << "nebula render: " << e.what() << "\n";
@@ -255,9 +432,26 @@ void addRenderCommand(CLI::App& app, int& exitCode)
     cmd->add_option("--histogram", options->histogramCsv,
                     "Write each frame's histogram (bin edges, counts per band, K_min/K_max) to "
                     "this CSV file");
+    cmd->add_option("--projection", options->projection,
+                    "perspective, orthographic, fisheye (dome master) or equirectangular (360 x 180), "
+                    "overriding [camera] projection");
     cmd->add_option("--time", options->timeMyr,
                     "Every frame at this scene-clock time in Myr (time-evolving nebulae), "
                     "instead of the [clock]'s");
+    cmd->add_flag("--resume", options->resume,
+                  "Skip the frames already complete in --out (every --format present, whole, of "
+                  "this size), after checking they come from the same scene and settings; render "
+                  "the rest (an interrupted render, a render farm's failed task)");
+    cmd->add_option("--video", options->video,
+                    "After the frames, encode the range's PNG frames into this video file with "
+                    "ffmpeg (.mp4; the scene's frames per second)");
+    cmd->add_option("--video-codec", options->videoCodec,
+                    "h264 (yuv420p), hevc, or prores (4:2:2 10 bit, .mov)")
+        ->capture_default_str();
+    cmd->add_option("--frame-stats", options->frameStats,
+                    "Write per-frame figures (render and write ms, impostor re-makes, resident "
+                    "full-resolution MiB) to this CSV file");
+    cmd->add_flag("--alpha", options->alpha, "PNG frames with alpha (coverage); RGB otherwise");
     cmd->add_flag("--quiet,-q", options->quiet, "No progress output");
     cmd->callback([options, steps, &exitCode] {
         options->stepsGiven = steps->count() > 0;

@@ -51,6 +51,9 @@ int exrFixedSize(const std::string& type)
     if (type == "double" || type == "v2f") return 8;
     if (type == "int" || type == "float") return 4;
     if (type == "box2i") return 16;
+    // Not in a table, but in every image nebula writes (ImageWriter.h): with it known, an image
+    // given as a table is told it lacks nebula_table_version, not that its colour space is odd.
+    if (type == "chromaticities") return 32;
     if (type == "compression" || type == "lineOrder") return 1;
     if (type == "floatvector" || type == "string" || type == "chlist") return 0;
     return -1;

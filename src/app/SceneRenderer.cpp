@@ -3,6 +3,8 @@
 #include "app/ExitCodes.h"
 #include "app/EmissionDefaults.h"
 #include "app/HiiRegionCache.h"
+#include "render/core/HistogramCache.h"
+#include "render/core/PostGrading.h"
 #include "render/lod/ImpostorManager.h"
 #include "render/volume/MultipleScattering.h"
 #include "scene/CameraPath.h"
@@ -34,6 +36,7 @@ static Scene withGeneratedData(const Scene& scene)
 SceneRenderer::SceneRenderer(const Scene& scene, ScatteringTableSource tables,
                              const SetUpProgress& progress)
     : _scene(withGeneratedData(scene)),
+      _camera(_scene),
       _built(buildSceneGraph(_scene, preferredVolumeTextureFormat(), _shaders,
                              tables ? tables : processTableCache(), progress))
 {
@@ -51,6 +54,7 @@ SceneRenderer::SceneRenderer(const Scene& scene, ScatteringTableSource tables,
     if (_impostors && !_playback->empty())
         _playback->followImpostors(_built, _scene, *_impostors, preferredVolumeTextureFormat());
     _renderer->setSceneContent(_built.root.get());
+    _renderer->setProjection(immersiveProjectionOf(_scene.camera));
     _renderer->setBackground(scene.render.background);
     _renderer->setToneMapping(scene.render.exposure, scene.render.toneMap);
     _renderer->setPostGrading(postGradingFrom(scene.render));
@@ -94,19 +98,80 @@ void SceneRenderer::setExactTime(bool exact)
     if (_residency) _residency->setWaitForData(exact);
 }
 
+SceneRenderer::FrameCamera SceneRenderer::cameraOfFrame(int frame) const
+{
+    const FrameView view = _camera.at(frame);
+    FrameCamera camera;
+    camera.pose = view.pose;
+    camera.fovYDeg = view.fovDegrees;
+    camera.orthoHeightPc = _scene.camera.orthographic() ? _scene.camera.orthoHeightPc : 0.0;
+    camera.exposureStops = view.exposureStops.value_or(_scene.render.exposure);
+    return camera;
+}
+
+LodCamera SceneRenderer::lodCameraOfFrame(int frame) const
+{
+    const FrameCamera camera = cameraOfFrame(frame);
+    LodCamera lod;
+    lod.eye = camera.pose.eye;
+    lod.forward = camera.pose.forward();
+    lod.up = camera.pose.trueUp();
+    lod.fovYDeg = camera.fovYDeg;
+    lod.orthoHeight = camera.orthoHeightPc;
+    lod.aspect = double(_scene.render.width) / _scene.render.height;  // as OffscreenRenderer's
+    lod.viewportHeightPx = _renderer->renderHeight();
+    lod.viewportWidthPx = _renderer->renderWidth();
+    lod.projection = _renderer->projection();
+    return lod;
+}
+
 void SceneRenderer::renderFrame(int frame)
 {
-    renderFrame(frame, cameraPoseAtFrame(_scene, frame));
+    if (!_sequenceMode) {
+        const FrameCamera camera = cameraOfFrame(frame);
+        renderFrame(frame, camera.pose);
+        return;
+    }
+    // The histogram normalisation range is kept from the frame that measured it, the first one
+    // drawn: that must be frame 0 whichever frame a process starts with. Frame 0 is drawn
+    // first for it (its images are then overwritten by frame `frame`'s).
+    const PostGrading grading = postGradingFrom(_scene.render);
+    if (frame != 0 && !_renderer->histogramCache().hasRange() &&
+        (grading.normalization != HistogramNormalization::Off || grading.overlay))
+        renderFrame(0);
+    if (_impostors) {
+        if (!_replay) _replay = std::make_unique<ImpostorReplay>(_scene.lod, _impostors->spheres());
+        const std::vector<LodDecision>& decisions =
+            _replay->decide(frame, [this](int64_t f) { return lodCameraOfFrame(int(f)); });
+        _impostors->setScriptedFrame(_renderer->viewer()->getCamera(), decisions, _replay->views(),
+                                     _replay->states());
+    }
+    drawFrame(frame, cameraOfFrame(frame));
 }
 
 void SceneRenderer::renderFrame(int frame, const CameraPose& camera)
 {
-    _renderer->setCamera(camera, _scene.camera.fovDegrees,
-                         _scene.camera.orthographic() ? _scene.camera.orthoHeightPc : 0.0);
-    if (!_playback->empty()) {
-        const double clock = _fixedClockTime ? *_fixedClockTime : _playback->clockTimeAtFrame(frame);
+    FrameCamera c = cameraOfFrame(frame);
+    c.pose = camera;
+    drawFrame(frame, c);
+}
+
+std::optional<double> SceneRenderer::clockTimeOfFrame(int frame) const
+{
+    if (_playback->empty()) return std::nullopt;
+    if (_fixedClockTime) return _fixedClockTime;
+    if (const std::optional<double> keyed = _camera.at(frame).clockMyr) return keyed;
+    return _playback->clockTimeAtFrame(frame);
+}
+
+void SceneRenderer::drawFrame(int frame, const FrameCamera& camera)
+{
+    _renderer->setCamera(camera.pose, camera.fovYDeg, camera.orthoHeightPc);
+    // Set every frame, so that a keyed exposure carries nothing over to the next frame.
+    _renderer->setToneMapping(camera.exposureStops, _scene.render.toneMap);
+    if (const std::optional<double> clock = clockTimeOfFrame(frame)) {
         try {
-            _playback->setClockTime(clock, _exactTime);
+            _playback->setClockTime(*clock, _exactTime);
         } catch (const std::runtime_error& e) {
             throw SceneDataError(e.what());  // a step of a nebula file that cannot be read
         }

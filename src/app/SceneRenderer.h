@@ -27,9 +27,13 @@ public:
                            const SetUpProgress& progress = {});
 
     // Renders animation frame `frame` (camera from cameraPoseAtFrame; nebula time from the
-    // scene clock, ScenePlayback) without reading it back.
+    // scene clock, ScenePlayback) without reading it back. In sequence mode (the default) the
+    // image is a function of `frame` alone, whatever this renderer drew before (issue 16):
+    // the [lod] state is replayed along the flight (ImpostorReplay, scene/ImpostorPolicy.h) and
+    // a histogram normalisation range is the one of frame 0.
     void renderFrame(int frame);
-    // The same seen from `camera` instead (a benchmark's own path).
+    // The same seen from `camera` instead (a benchmark's own path, interactive use): [lod]
+    // decides from the state carried from the frames drawn before, in either mode.
     void renderFrame(int frame, const CameraPose& camera);
     FrameImages readFrame() const;
     FrameImages render(int frame);
@@ -52,14 +56,38 @@ public:
     // frames load what they draw in full first, streaming ones draw the impostor level until it
     // is resident.
     void setExactTime(bool exact);
+    // Sequence mode (the default, for `nebula render`): renderFrame(frame) draws frame N the
+    // same whichever frames, in whichever order, were drawn before (above). Off: [lod] carries
+    // its state from frame to frame (streaming; cheaper for a process that starts late in a
+    // long flight) and the histogram range is that of the first frame drawn.
+    void setSequenceMode(bool sequence) { _sequenceMode = sequence; }
+    bool sequenceMode() const { return _sequenceMode; }
     // The opacity control ([render] opacity; NebulaDrawable::setViewOpacity) of every nebula,
     // its impostors (re-made) and the stars behind it; no star light is swept again.
     void setOpacity(double k);
     // Every frame at this clock time instead of the scene clock's (`nebula render --time`).
     void setFixedClockTime(std::optional<double> clockMyr) { _fixedClockTime = clockMyr; }
+    // The scene-clock time frame `frame` is drawn at: the fixed time, else the flight's keyed
+    // clock, else the [clock]'s; nullopt when no nebula evolves in time.
+    std::optional<double> clockTimeOfFrame(int frame) const;
+    // The camera path of the animation (flight or orbit), for what is written beside frames.
+    const SceneCamera& camera() const { return _camera; }
 
 private:
+    // The camera of animation frame `frame`: the one place a sequence takes its per-frame
+    // camera from (pose and field of view), for the frame drawn and for the [lod] replay alike.
+    struct FrameCamera {
+        CameraPose pose;
+        double fovYDeg = 50.0;
+        double orthoHeightPc = 0.0;  // > 0: orthographic
+        double exposureStops = 0.0;  // the flight's keyed exposure, else [render] exposure
+    };
+    FrameCamera cameraOfFrame(int frame) const;
+    LodCamera lodCameraOfFrame(int frame) const;
+    void drawFrame(int frame, const FrameCamera& camera);
+
     Scene _scene;
+    SceneCamera _camera;
     ShaderLibrary _shaders;
     BuiltScene _built;
     std::unique_ptr<OffscreenRenderer> _renderer;
@@ -68,6 +96,8 @@ private:
     std::shared_ptr<FullResolutionResidency> _residency;
     std::unique_ptr<ScenePlayback> _playback;
     bool _exactTime = true;
+    bool _sequenceMode = true;
+    std::unique_ptr<ImpostorReplay> _replay;  // [lod] in sequence mode; made on first use
     std::optional<double> _fixedClockTime;
 };
 

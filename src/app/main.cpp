@@ -21,6 +21,8 @@ int main(int argc, char** argv)
     nebula::addPrepCommand(app, exitCode);
     nebula::addTableCommand(app, exitCode);
     nebula::addBenchCommand(app, exitCode);
+    nebula::addFlightCommand(app, exitCode);
+    nebula::addViewCommand(app, exitCode);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -160,9 +160,20 @@ GridF readLevelGrid(hid_t group, const std::string& where, const std::string& da
                           "][" + std::to_string(dims[2]) + "][" + std::to_string(dims[3]) + "]");
     // Created but never written (chunked, no chunk stored): HDF5 would hand back fill values,
     // after we allocated the whole grid for them. That is an incomplete file, not a nebula of 0.
-    if (H5Dget_storage_size(dataset.get()) == 0)
+    const hsize_t stored = H5Dget_storage_size(dataset.get());
+    if (stored == 0)
         throw FileProblem(name + ": holds no data (the dataset was created but never written: "
                                  "an incomplete file?)");
+    // The stored size is the sum of what the chunk index declares for each chunk, and HDF5
+    // allocates a filtered chunk's buffer at its declared size before reading it (a 39 KB file
+    // whose index declared a 4 GB chunk: found by fuzzing, regressions/nebula_file/). Chunks lie
+    // inside the file, so a sound file stores no more than its own size.
+    hsize_t fileSize = 0;
+    const Handle fileId(H5Iget_file_id(dataset.get()), H5Fclose);
+    if (fileId.valid() && H5Fget_filesize(fileId.get(), &fileSize) >= 0 && stored > fileSize)
+        throw FileProblem(name + ": its chunk index declares " + std::to_string(stored) +
+                          " bytes of data in a file of " + std::to_string(fileSize) +
+                          " bytes (corrupt file?)");
     // One time step: a hyperslab [step][..][..][..].
     const hsize_t start[4] = {hsize_t(step), 0, 0, 0};
     const hsize_t count[4] = {1, hsize_t(n), hsize_t(n), hsize_t(n)};

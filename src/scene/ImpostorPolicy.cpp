@@ -15,6 +15,14 @@ double projectedDiameterPx(double distance, double radius, double focalPx)
     return 2.0 * focalPx * radius / std::sqrt(distance * distance - radius * radius);
 }
 
+double immersiveFocalPx(const ImmersiveProjection& projection, const glm::dvec3& eyeDir,
+                        double widthPx, double heightPx)
+{
+    if (!(glm::length(eyeDir) > 0.0)) return 0.0;
+    const glm::dvec2 scale = pixelsPerRadian(projection, eyeDir, int(widthPx), int(heightPx));
+    return std::max(scale.x, scale.y);
+}
+
 double fadeCurve(double sizePx, const LodSettings& lod, double shiftPx)
 {
     const double low = lod.impostorBelowPx + shiftPx;
@@ -98,8 +106,80 @@ std::vector<LodDecision> ImpostorPolicy::decideFrame(const std::vector<ImpostorV
         record.direction = record.distance > 0.0 ? offset / record.distance : glm::dvec3(0.0, 0.0, 1.0);
         record.version = views[i].version;
         record.frame = frame;
+        record.eye = views[i].eye;
+        record.up = views[i].up;
     }
     return decisions;
+}
+
+bool sphereInView(const LodCamera& camera, const LodSphere& sphere)
+{
+    const glm::dvec3 d = sphere.centre - camera.eye;
+    const glm::dvec3 right = glm::cross(camera.forward, camera.up);
+    const double z = glm::dot(d, camera.forward);
+    const double x = glm::dot(d, right);
+    const double y = glm::dot(d, camera.up);
+    const double r = sphere.radius;
+    if (z < -r) return false;  // behind the eye
+    if (camera.orthoHeight > 0.0) {
+        const double h = 0.5 * camera.orthoHeight, w = h * camera.aspect;
+        return std::fabs(x) <= w + r && std::fabs(y) <= h + r;
+    }
+    const double tanY = std::tan(0.5 * camera.fovYDeg * (3.14159265358979323846 / 180.0));
+    const double tanX = tanY * camera.aspect;
+    // Signed distance to each side plane through the eye (positive inside): for the top plane
+    // y = z tanY, the inward normal is (tanY forward - up) / sqrt(1 + tanY^2).
+    const double ny = std::sqrt(1.0 + tanY * tanY), nx = std::sqrt(1.0 + tanX * tanX);
+    return (z * tanY - std::fabs(y)) / ny >= -r && (z * tanX - std::fabs(x)) / nx >= -r;
+}
+
+std::vector<ImpostorView> viewsFrom(const LodCamera& camera, const std::vector<LodSphere>& nebulae)
+{
+    // What ImpostorManager reads from the projection: (1,1) is cot(fov_y / 2) perspective and
+    // 2 / height orthographic, times half the viewport's height.
+    const double focalPx =
+        camera.orthoHeight > 0.0
+            ? camera.viewportHeightPx / camera.orthoHeight
+            : 0.5 * camera.viewportHeightPx /
+                  std::tan(0.5 * camera.fovYDeg * (3.14159265358979323846 / 180.0));
+    const bool immersive = camera.projection.kind != ProjectionKind::Planar;
+    const glm::dvec3 right = glm::cross(camera.forward, camera.up);
+    std::vector<ImpostorView> views(nebulae.size());
+    for (size_t i = 0; i < nebulae.size(); ++i) {
+        ImpostorView& v = views[i];
+        v.eye = camera.eye;
+        v.up = camera.up;
+        v.centre = nebulae[i].centre;
+        v.radius = nebulae[i].radius;
+        v.focalPx = focalPx;
+        v.visible = sphereInView(camera, nebulae[i]);
+        if (immersive) {
+            const glm::dvec3 d = v.centre - camera.eye;
+            const glm::dvec3 eyeDir(glm::dot(d, right), glm::dot(d, camera.up), -glm::dot(d, camera.forward));
+            v.focalPx = immersiveFocalPx(camera.projection, eyeDir, camera.viewportWidthPx,
+                                         camera.viewportHeightPx);
+            // As the main camera culls under these projections: nothing (every direction).
+            v.visible = true;
+        }
+        v.version = 0;
+    }
+    return views;
+}
+
+const std::vector<LodDecision>& ImpostorReplay::decide(int64_t frame, const CameraOfFrame& cameraOf)
+{
+    if (frame < 0) frame = 0;
+    if (frame < _last) {  // back in the flight: from the start again
+        _states.clear();
+        _last = -1;
+    }
+    while (_last < frame) {
+        ++_last;
+        _views = viewsFrom(cameraOf(_last), _nebulae);
+        _decisions = _policy.decideFrame(_views, _states, _last);
+        ++_framesDecided;
+    }
+    return _decisions;
 }
 
 }  // namespace nebula

@@ -21,11 +21,13 @@
 // outside the budget.
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
 #include "scene/LodSettings.h"
+#include "scene/Projection.h"
 
 namespace nebula {
 
@@ -39,6 +41,7 @@ struct ImpostorView {
     double focalPx = 1.0;   // viewport height / (2 tan(fov_y / 2)): pixels per unit of tangent
     bool visible = true;    // intersects the view frustum
     uint64_t version = 0;   // changes whenever the nebula's parameters or time step change
+    glm::dvec3 up{0.0, 0.0, 1.0};  // the camera's up: the capture's roll (ImpostorCapture::aim)
 };
 
 // What an impostor was made from.
@@ -48,6 +51,8 @@ struct ImpostorRecord {
     double distance = 0.0;
     uint64_t version = 0;
     int64_t frame = 0;          // the frame it was made in
+    glm::dvec3 eye{0.0};        // the eye and up it was made from (view.eye, view.up)
+    glm::dvec3 up{0.0, 0.0, 1.0};
 };
 
 // The policy's memory of one nebula for one camera.
@@ -101,6 +106,89 @@ public:
 
 private:
     LodSettings _lod;
+};
+
+// Image sequences (issue 16): frame N must be the same image whichever frames the process drew
+// before it, so the policy's state at frame N is made a function of the flight alone: it is the
+// state ImpostorPolicy reaches when it decides every frame 0, 1, .., N in order, from a fresh
+// state, along the camera of each frame. The window is the whole flight before N (not a fixed
+// number of frames): a window that starts afresh at N - W would re-make every impostor in its
+// first frame, so each record would move along with N and every impostor would be re-made in
+// every frame, and weights held inside the hysteresis band longer than W frames would jump.
+// From frame 0 the records, the weights and the budget's order are exactly those of a render
+// of the whole flight in one process, fades included. The cost is pure arithmetic: replaying
+// to frame N costs N x nebulae decisions once (a process that starts at frame 10000 with 1000
+// nebulae: ~1e7, about a second); consecutive frames cost one decision each.
+//
+// Versions are left out of the replay (every view has version 0): whether a nebula's data
+// changed is not a function of the camera path, and the record only says from which eye the
+// impostor should have been made. Whoever draws frame N re-makes an impostor whenever the
+// image it holds was not made from the record's eye and up with the nebula's data as it is in
+// frame N; so the image is a function of the record and of frame N, not of history.
+
+// The camera of one frame, as the main camera draws it (OffscreenRenderer::setCamera).
+struct LodCamera {
+    glm::dvec3 eye{0.0};
+    glm::dvec3 forward{0.0, 1.0, 0.0};  // unit
+    glm::dvec3 up{0.0, 0.0, 1.0};       // unit, orthogonal to forward
+    double fovYDeg = 50.0;
+    double aspect = 1.0;                // width / height
+    double orthoHeight = 0.0;           // > 0: orthographic, this tall (world units)
+    double viewportHeightPx = 1.0;      // the height the frame is drawn at (render size)
+    // Fisheye or equirectangular (fovYDeg, aspect and orthoHeight then unused): a nebula's
+    // footprint is the projection's own local scale at its direction (immersiveFocalPx).
+    ImmersiveProjection projection;
+    double viewportWidthPx = 1.0;
+};
+
+// The pixels per radian a non-planar projection gives a small object at eye-frame direction
+// `eyeDir`: the larger of its two local scales (Projection.h pixelsPerRadian), so a nebula near a
+// fisheye's rim, stretched tangentially, is judged by the larger extent it covers there.
+double immersiveFocalPx(const ImmersiveProjection& projection, const glm::dvec3& eyeDir,
+                        double widthPx, double heightPx);
+
+// A nebula as the LOD policy sees it: the sphere holding its non-zero voxels.
+struct LodSphere {
+    glm::dvec3 centre{0.0};
+    double radius = 1.0;
+};
+
+// Whether the sphere may be seen by `camera`: it reaches inside the frustum's four side planes
+// and in front of the eye (the far plane, at 1e7 world units, is left out). Conservative near
+// the frustum's edges and corners (a sphere just outside a corner counts as visible).
+bool sphereInView(const LodCamera& camera, const LodSphere& sphere);
+
+// The views of every nebula from `camera`, with version 0 (see above).
+std::vector<ImpostorView> viewsFrom(const LodCamera& camera, const std::vector<LodSphere>& nebulae);
+
+// The replay itself. Keeps the state of the last frame decided, so that frames asked for in
+// increasing order cost one decision each; a frame before it starts again from frame 0.
+class ImpostorReplay {
+public:
+    using CameraOfFrame = std::function<LodCamera(int64_t frame)>;
+
+    ImpostorReplay(const LodSettings& lod, std::vector<LodSphere> nebulae)
+        : _policy(lod), _nebulae(std::move(nebulae))
+    {
+    }
+
+    // Decides frames up to `frame` (>= 0) along cameraOf and returns frame's decisions; the
+    // states (weights and records) and views are then those of `frame`.
+    const std::vector<LodDecision>& decide(int64_t frame, const CameraOfFrame& cameraOf);
+
+    const std::vector<NebulaLodState>& states() const { return _states; }
+    const std::vector<ImpostorView>& views() const { return _views; }
+    // How many frames have been decided since construction (a measure of the replay's work).
+    int64_t framesDecided() const { return _framesDecided; }
+
+private:
+    ImpostorPolicy _policy;
+    std::vector<LodSphere> _nebulae;
+    std::vector<NebulaLodState> _states;
+    std::vector<ImpostorView> _views;
+    std::vector<LodDecision> _decisions;
+    int64_t _last = -1;  // the frame the state is of; -1: fresh
+    int64_t _framesDecided = 0;
 };
 
 }  // namespace nebula

@@ -15,6 +15,7 @@
 #include "physics/photometry_stars.h"
 #include "physics/histogram.h"
 #include "physics/tone_mapping.h"
+#include "scene/Flight.h"
 #include "scene/LodSettings.h"
 
 namespace nebula {
@@ -50,6 +51,25 @@ struct SkyPlacement {
     std::optional<double> distancePc;     // from the Sun
 };
 
+// What one [[flight.key]] says, before SceneLoader resolves it into a FlightKey (Flight.h): the
+// ways a position, a look-at point and an orbit centre can be given, kept as written.
+struct FlightKeyInput {
+    std::optional<glm::dvec3> position;    // pc
+    SkyPlacement sky;                      // ra/dec or galactic l/b with distance_pc
+    std::string near;                      // a nebula or star by name: the eye is near it
+    std::optional<double> nearDistancePc;  // from its centre
+    std::optional<double> nearDistanceRadii;  // in its radii (nebulae: half of size_pc)
+    std::string nearSide = "sun";          // "sun" (the side facing the Sun) or "away"
+    std::optional<glm::dvec3> nearDirection;  // instead of near_side: from the object to the eye
+    std::optional<glm::dvec3> lookAt;      // pc
+    std::string lookAtName;                // a nebula or star by name
+    std::optional<glm::dvec3> up;
+    std::optional<double> fovDegrees;      // unset: the previous key's, or [camera]'s
+    std::string segment = "spline";        // spline, fly_to, orbit
+    std::string ease = "none";             // none, in, out, in_out
+    std::string orbitAround;               // a nebula or star by name; default: look_at
+};
+
 struct CameraSettings {
     glm::dvec3 position{0.0, -30.0, 0.0};  // pc
     glm::dvec3 lookAt{0.0};                // pc
@@ -60,6 +80,10 @@ struct CameraSettings {
     // is orthoHeightPc tall at any distance.
     std::string projection = "perspective";
     double orthoHeightPc = 0.0;
+    // projection = "fisheye" (angular dome master) and "equirectangular" (360 x 180):
+    // scene/Projection.h says which way is front and up.
+    double fisheyeFovDeg = 180.0;
+    double tiltDeg = 0.0;
     bool orthographic() const { return projection == "orthographic"; }
     SkyPlacement sky;                      // when position was given on the sky
     std::string lookAtCatalog;             // catalogue id look_at came from; "" = none
@@ -204,6 +228,8 @@ struct Scene {
     RenderSettings render;
     CameraSettings camera;
     AnimationSettings animation;
+    FlightSettings flight;               // [flight]: a scripted camera path instead of the orbit
+    std::vector<FlightKeyInput> flightKeyInputs;  // the [[flight.key]] entries as written
     ClockSettings clock;                 // [clock]: the nebulae's time per frame
     std::vector<NebulaSettings> nebulae;
     StarFieldSettings stars;

@@ -3,7 +3,8 @@
 // values, default, unit and a one-line description. SceneLoader validates against it and
 // sceneSchemaMarkdown() turns the same table into docs/scene-reference.md, so the reference can
 // never disagree with what the loader accepts. Defaults are read from default-constructed
-// structs (Scene.h, GeneratorParams, EmissionAbsorption), not written down twice.
+// structs (Scene.h, GeneratorParams, EmissionAbsorption), not written down twice. Each table's
+// keys and rules are declared in its own SceneSchema<Section>.cpp; SceneSchemaTable.h says how.
 
 #include <cstdint>
 #include <functional>
@@ -42,6 +43,8 @@ enum class SchemaSection {
     Lod,       // [lod]
     Clock,     // [clock]
     HiiRegion, // [nebula.hii_region]
+    Flight,    // [flight]
+    FlightKey, // [[flight.key]]
 };
 
 struct SchemaSectionInfo {

@@ -1,7 +1,7 @@
 # The `nebula` executable run as a user would: exit codes and the first words of the message.
 # add_cli_test(NAME EXPECTED_EXIT REGEX ARGS...) runs tests/cli/expect.sh.
 set(NEBULA_CLI_RUNNER ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh)
-# `nebula render` refuses a folder another render holds (app/OutputFolderLock.h): the render
+# `nebula render` refuses frames another render holds (app/FrameRangeLock.h): the render
 # tests that share an --out folder take it as a ctest resource, so ctest -j runs them one at a time.
 function(nebula_render_output_lock test)
     if(NOT "render" IN_LIST ARGN)
@@ -56,6 +56,12 @@ add_cli_test(render_missing_scene_arg 2 "^scene is required$" render)
 add_cli_test(render_missing_file 2 "cannot open" render ${S}/does-not-exist.toml --out ${O})
 add_cli_test(render_bad_size 2 "--size: expected WIDTHxHEIGHT" render ${S}/outside.toml --size 12by12 --out ${O})
 add_cli_test(render_huge_size 2 "16..16384" render ${S}/outside.toml --size 20000x10 --out ${O})
+add_cli_test(render_fisheye_fov_out_of_range 2 "fisheye_fov_out_of_range.toml:10:19: camera.fisheye_fov_deg: expected a number from 180 to 230"
+             render ${BAD}/fisheye_fov_out_of_range.toml --out ${O})
+add_cli_test(render_bad_projection 2 "--projection: expected perspective, orthographic, fisheye or equirectangular"
+             render ${S}/outside.toml --projection cube --out ${O})
+add_cli_test(render_orthographic_without_height 2 "--projection: orthographic needs"
+             render ${S}/outside.toml --projection orthographic --out ${O})
 add_cli_test(render_zero_steps 2 "--steps: expected 1..4096" render ${S}/outside.toml --steps 0 --out ${O})
 add_cli_test(render_bad_frames 2 "--frames: the scene has 1 frame" render ${S}/outside.toml --frames 3-5 --out ${O})
 add_cli_test(render_reversed_frames 2 "is after last frame" render ${S}/outside.toml --frames 5-3 --out ${O})
@@ -266,3 +272,30 @@ add_test(NAME cli.render_time_evolving
                  ${O}/playback)
 set_tests_properties(cli.render_time_evolving PROPERTIES LABELS cli TIMEOUT 120)
 include(${CMAKE_CURRENT_LIST_DIR}/HostileInputTests.cmake)
+
+# Image sequences: range independence, --resume after SIGKILL and damage, --video through ffmpeg,
+# EXR attributes, a scripted flight and its exported camera played back (scripts in tests/cli;
+# they need idiff, ffprobe, exrheader: tools/install-deps).
+foreach(script resume video flight)
+    add_test(NAME cli.sequence_${script}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_${script}.sh $<TARGET_FILE:nebula> ${O}/sequence_${script})
+    set_tests_properties(cli.sequence_${script} PROPERTIES LABELS cli TIMEOUT 180
+                         RESOURCE_LOCK ${O}/sequence_${script})
+endforeach()
+
+# NEBULA_EGL_DEVICE (app/EglContext.cpp): a device that is not there, or not a number, fails with
+# what there is instead of falling back to another device or the CPU; device 0 renders.
+add_test(NAME cli.render_egl_device_missing
+         COMMAND bash ${NEBULA_CLI_RUNNER} 1 "^nebula render: NEBULA_EGL_DEVICE=7: there are [0-9]+ EGL device\\(s\\), numbered from 0"
+                 env NEBULA_EGL_DEVICE=7 $<TARGET_FILE:nebula> render ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/cli/sequence.toml
+                 --frames 0 --out ${O}/egl_device_missing)
+add_test(NAME cli.render_egl_device_bad
+         COMMAND bash ${NEBULA_CLI_RUNNER} 1 "^nebula render: NEBULA_EGL_DEVICE=gpu1: expected a device number 0-7"
+                 env NEBULA_EGL_DEVICE=gpu1 $<TARGET_FILE:nebula> render ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/cli/sequence.toml
+                 --frames 0 --out ${O}/egl_device_bad)
+add_test(NAME cli.render_egl_device_0
+         COMMAND bash ${NEBULA_CLI_RUNNER} 0 "OpenGL: EGL device 0, "
+                 env NEBULA_EGL_DEVICE=0 $<TARGET_FILE:nebula> render ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/cli/sequence.toml
+                 --frames 0 --out ${O}/egl_device_0)
+set_tests_properties(cli.render_egl_device_missing cli.render_egl_device_bad cli.render_egl_device_0
+                     PROPERTIES LABELS cli TIMEOUT 120)

@@ -50,6 +50,16 @@ add_clean_test(render_declared_never_written ${H}/out-render-declared-never-writ
 add_clean_test(render_declared_over_budget ${H}/out-render-declared-over-budget 2
                "huge-declared.toml: 1 nebula\\(e\\) of 1 distinct volume\\(s\\), the largest huge-declared.h5 \\(1024\\^3\\), needs [0-9]+ MiB of memory; the budget is 4096 MiB \\(NEBULA_MEMORY_BUDGET_MIB\\)"
                env NEBULA_MEMORY_BUDGET_MIB=4096 ${NEB} render ${H}/huge-declared.toml --out ${H}/out-render-declared-over-budget)
+# A metadata size HDF5 mallocs before checking it against the file's end (an object-header
+# continuation of 0x8432fe295e000001 bytes, found by fuzzing): glibc's malloc returns NULL, HDF5
+# fails the open, and we say so. Under ASan malloc must be allowed to return NULL as glibc's does
+# (tests/fuzz/RegressionTests.cmake says why no pre-check of ours can bound it).
+add_clean_test(info_hdf5_huge_metadata_size ${H}/out-info-hdf5-huge-metadata-size 2
+               "h5fopen-huge-object-header.h5: cannot open as HDF5 \\(truncated or corrupt\\?\\)"
+               ${NEB} info ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/nebula_file/h5fopen-huge-object-header.h5)
+set_tests_properties(cli.info_hdf5_huge_metadata_size PROPERTIES
+                     ENVIRONMENT_MODIFICATION
+                     "ASAN_OPTIONS=string_append::allocator_may_return_null=1;LSAN_OPTIONS=string_append::fast_unwind_on_malloc=0")
 add_clean_test(info_nebula_file_over_budget ${H}/out-info-nebula-file-over-budget 2
                "lit.h5: reading level 64\\^3 \\(5 volumes of one time step\\) needs [0-9]+ MiB of memory; the budget is 1 MiB \\(NEBULA_MEMORY_BUDGET_MIB\\)"
                env NEBULA_MEMORY_BUDGET_MIB=1 ${NEB} info ${P}/lit.h5)
@@ -57,9 +67,19 @@ add_clean_test(render_image_over_budget ${H}/out-render-image-over-budget 2
                "outside.toml: a 4096x4096 image needs 1024 MiB of memory; the budget is 512 MiB \\(NEBULA_MEMORY_BUDGET_MIB\\); render a smaller --size"
                env NEBULA_MEMORY_BUDGET_MIB=512 ${NEB} render ${S}/outside.toml --size 4096x4096 --out ${H}/out-render-image-over-budget)
 # Under `ulimit -v` the budget is half of that limit, not of the machine's memory.
-add_clean_test(render_image_over_ulimit ${H}/out-render-image-over-ulimit 2
-               "outside.toml: a 8192x8192 image needs 4096 MiB of memory; the budget is [0-9]+ MiB \\(half of the address-space limit \\(ulimit -v\\)"
-               bash -c "ulimit -v 3000000 && exec ${NEB} render ${S}/outside.toml --size 8192x8192 --out ${H}/out-render-image-over-ulimit")
+# AddressSanitizer and ThreadSanitizer reserve terabytes of shadow address space at start-up,
+# which no `ulimit -v` leaves them ("ReserveShadowMemoryRange failed ... Perhaps you're using
+# ulimit -v"): in their builds (tools/test-sanitize) the test is reported as skipped, with this
+# reason in its output, instead of run.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[a-z,]*(address|thread)")
+    add_test(NAME cli.render_image_over_ulimit
+             COMMAND bash -c "echo 'skipped: a sanitizer build cannot start under ulimit -v (shadow memory)'; exit 77")
+    set_tests_properties(cli.render_image_over_ulimit PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
+else()
+    add_clean_test(render_image_over_ulimit ${H}/out-render-image-over-ulimit 2
+                   "outside.toml: a 8192x8192 image needs 4096 MiB of memory; the budget is [0-9]+ MiB \\(half of the address-space limit \\(ulimit -v\\)"
+                   bash -c "ulimit -v 3000000 && exec ${NEB} render ${S}/outside.toml --size 8192x8192 --out ${H}/out-render-image-over-ulimit")
+endif()
 add_clean_test(render_many_nebulae_over_budget ${H}/out-render-many-nebulae-over-budget 2
                "many-nebulae.toml: 2000 nebula\\(e\\) of 2000 distinct volume\\(s\\), the largest n0 \\(64\\^3\\), needs [0-9]+ MiB of memory; the budget is 1024 MiB"
                env NEBULA_MEMORY_BUDGET_MIB=1024 ${NEB} render ${H}/many-nebulae.toml --out ${H}/out-render-many-nebulae-over-budget)

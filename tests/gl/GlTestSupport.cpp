@@ -159,4 +159,19 @@ double peakRelativeRmse(const HdrImage& a, const HdrImage& reference)
     return std::sqrt(sum / double(count)) / peak;
 }
 
+bool expectMatchesSceneReference(const std::string& name, const LdrImage& image)
+{
+    if (rewriteReferenceIfAsked(name, image)) return true;
+    using T = SceneReferenceTolerance;
+    bool referenceFound = false;
+    const ImageDifference d = compareWithReference(name, image, T::kPerPixelLevels, referenceFound);
+    EXPECT_TRUE(referenceFound) << "no reference image for " << name << "; candidate written to "
+                                << outputPath(name + ".candidate.png");
+    if (!referenceFound) return false;
+    EXPECT_LE(d.rmse, T::kMaxRmse) << name;
+    EXPECT_LE(d.fractionOver, T::kMaxFractionOver) << name;
+    EXPECT_LE(d.maxAbs, T::kMaxAbs) << name;
+    return false;
+}
+
 }  // namespace nebula::test

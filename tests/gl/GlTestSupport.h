@@ -42,6 +42,29 @@ ImageDifference compareWithReference(const std::string& name, const LdrImage& ca
 
 std::string outputPath(const std::string& fileName);
 
+// The tolerances of the scene reference images (SceneImageTest, FlightImageTest), in 8-bit sRGB
+// levels. The references were made with Mesa llvmpipe on this project's CI machine kind;
+// llvmpipe is deterministic there, but its JIT may fuse multiply-adds differently on another x86
+// CPU, moving float results by ~1e-7 relative per step. Over ~200 compounding segments and a
+// steep sRGB curve near black that stays well below one level on average and a few levels at
+// worst, so:
+//  - RMSE <= 0.75 level: any real change (a step rule, a missed half of the volume, wrong
+//    blending order, a camera path off by a pixel) moves whole regions by many levels and the
+//    RMSE by > 2;
+//  - at most 0.5 % of pixels may differ by more than 3 levels (isolated edge pixels where a ray
+//    just grazes the cube), and no pixel by more than 24.
+struct SceneReferenceTolerance {
+    static constexpr double kMaxRmse = 0.75;
+    static constexpr int kPerPixelLevels = 3;
+    static constexpr double kMaxFractionOver = 0.005;
+    static constexpr int kMaxAbs = 24;
+};
+
+// Compares `image` with tests/reference/<name>.png under SceneReferenceTolerance (gtest
+// expectations, named), or rewrites the reference when asked (rewriteReferenceIfAsked): then
+// returns true and the caller skips.
+bool expectMatchesSceneReference(const std::string& name, const LdrImage& image);
+
 // Waiting for the renderer's background threads (time-step prefetch, full-resolution loads),
 // which run at nice 19: on a loaded machine they may get no CPU for seconds, so a wait is
 // bounded by wall time, generously, never by a count of frames or tries.

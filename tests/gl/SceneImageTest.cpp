@@ -15,20 +15,7 @@ namespace {
 // Each case is tests/scenes/<name>.toml with its reference tests/reference/<name>.png.
 class SceneImage : public ::testing::TestWithParam<const char*> {};
 
-// Tolerances, in 8-bit sRGB levels. The references were made with Mesa llvmpipe on this project's
-// CI machine kind; llvmpipe is deterministic there, but its JIT may fuse multiply-adds
-// differently on another x86 CPU, moving float results by ~1e-7 relative per step. Over ~200
-// compounding segments and a steep sRGB curve near black that stays well below one level on
-// average and a few levels at worst, so:
-//  - RMSE <= 0.75 level: any real change (a step rule, a missed half of the volume, wrong
-//    blending order) moves whole regions by many levels and the RMSE by > 2;
-//  - at most 0.5 % of pixels may differ by more than 3 levels (isolated edge pixels where a ray
-//    just grazes the cube), and no pixel by more than 24.
-constexpr double kMaxRmse = 0.75;
-constexpr int kPerPixelLevels = 3;
-constexpr double kMaxFractionOver = 0.005;
-constexpr int kMaxAbs = 24;
-
+// Tolerances: SceneReferenceTolerance (GlTestSupport.h), and why they are what they are.
 TEST_P(SceneImage, MatchesReference)
 {
     ASSERT_TRUE(haveGlContext());
@@ -37,16 +24,8 @@ TEST_P(SceneImage, MatchesReference)
     SceneRenderer renderer(scene);
     const FrameImages images = renderer.render(0);
     // Comparing a just-written reference with itself would prove nothing: skipped, not passed.
-    if (rewriteReferenceIfAsked(name, images.ldr))
+    if (expectMatchesSceneReference(name, images.ldr))
         GTEST_SKIP() << "references rewritten (NEBULA_UPDATE_REFERENCES): " << name;
-
-    bool referenceFound = false;
-    const ImageDifference d = compareWithReference(name, images.ldr, kPerPixelLevels, referenceFound);
-    ASSERT_TRUE(referenceFound) << "no reference image for " << name << "; candidate written to "
-                                << outputPath(name + ".candidate.png");
-    EXPECT_LE(d.rmse, kMaxRmse) << name;
-    EXPECT_LE(d.fractionOver, kMaxFractionOver) << name;
-    EXPECT_LE(d.maxAbs, kMaxAbs) << name;
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, SceneImage,
@@ -58,6 +37,15 @@ INSTANTIATE_TEST_SUITE_P(Scenes, SceneImage,
                                            // the GL path and its CPU mirror share
                                            "reflection", "multiple_scattering", "stars_and_sky",
                                            "lod_impostors"),
+                         [](const auto& info) { return std::string(info.param); });
+
+// Issue 17's dome master (128^2) and panorama (256x128) of stars_and_sky. The same tolerances
+// hold, for the same reason: the projection adds per-pixel sin/cos/atan/asin, which llvmpipe
+// evaluates with the same deterministic code on every run (its JIT's polynomial, a few ulp from
+// libm), so on another x86 CPU they move like the rest of the ray's float arithmetic, far
+// below a level; a wrong projection (axis, sign, scale, tilt) moves whole regions.
+INSTANTIATE_TEST_SUITE_P(Immersive, SceneImage,
+                         ::testing::Values("dome_stars_and_sky", "equirect_stars_and_sky"),
                          [](const auto& info) { return std::string(info.param); });
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <osg/GL>
 #include <osgViewer/GraphicsWindow>
 
+#include "render/core/CameraProjection.h"
 #include "render/core/GlEnums.h"
 #include "render/core/HistogramCache.h"
 #include "render/core/PostProcess.h"
@@ -72,6 +73,7 @@ OffscreenRenderer::OffscreenRenderer(int width, int height, double resolutionSca
     camera->setClearMask(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     // Volumes are small against the near/far range; never cull them by OSG's small-feature rule.
     camera->setCullingMode(camera->getCullingMode() & ~osg::CullSettings::SMALL_FEATURE_CULLING);
+    _planarCulling = camera->getCullingMode();
 
     _post = std::make_unique<PostProcess>(_hdr.get(), width, height, scaled, shaders);
     _histogram = std::make_unique<HistogramCache>(_hdr.get(), shaders);
@@ -110,6 +112,16 @@ void OffscreenRenderer::setCamera(const CameraPose& pose, double fovYDegrees, do
     } else {
         camera->setProjectionMatrixAsPerspective(fovYDegrees, aspect, kNearPc, kFarPc);
     }
+}
+
+void OffscreenRenderer::setProjection(const ImmersiveProjection& projection)
+{
+    _projection = projection;
+    osg::Camera* camera = _viewer->getCamera();
+    setCameraProjection(*camera, projection);
+    // Every direction can be in view: no frustum (the matrix's) may cull what is behind it.
+    camera->setCullingMode(projection.kind == ProjectionKind::Planar ? _planarCulling
+                                                                      : osg::CullSettings::NO_CULLING);
 }
 
 void OffscreenRenderer::setBackground(const glm::dvec3& radiance)
@@ -166,6 +178,25 @@ LdrImage OffscreenRenderer::readLdr() const
     image.height = _height;
     image.rgba = readTexture<uint8_t>(state, _post->ldrOutput(), GL_UNSIGNED_BYTE, _width, _height);
     return image;
+}
+
+void OffscreenRenderer::setResolutionScale(double resolutionScale)
+{
+    // As the constructor sizes it.
+    const bool scaled = resolutionScale < 1.0;
+    const int renderWidth = scaled ? std::max(1, int(std::lround(_width * resolutionScale))) : _width;
+    const int renderHeight = scaled ? std::max(1, int(std::lround(_height * resolutionScale))) : _height;
+    if (renderWidth == _hdr->getTextureWidth() && renderHeight == _hdr->getTextureHeight()) return;
+    _hdr->setTextureSize(renderWidth, renderHeight);
+    const auto filter = scaled ? osg::Texture::LINEAR : osg::Texture::NEAREST;
+    _hdr->setFilter(osg::Texture::MIN_FILTER, filter);
+    _hdr->setFilter(osg::Texture::MAG_FILTER, filter);
+    _hdr->dirtyTextureObject();
+    osg::Camera* camera = _viewer->getCamera();
+    camera->setViewport(0, 0, renderWidth, renderHeight);
+    camera->dirtyAttachmentMap();  // a new FBO around the re-made texture
+    if (osg::Uniform* upsample = _post->camera()->getOrCreateStateSet()->getUniform("u_upsample"))
+        upsample->set(scaled);
 }
 
 int OffscreenRenderer::renderWidth() const { return _hdr->getTextureWidth(); }

@@ -13,6 +13,7 @@
 #include "render/core/FrameImages.h"
 #include "render/core/PostGrading.h"
 #include "scene/CameraPath.h"
+#include "scene/Projection.h"
 
 namespace nebula {
 
@@ -30,6 +31,12 @@ public:
     void setSceneContent(osg::Node* content);
     // orthoHeightPc > 0: an orthographic view that tall (parallel rays), fovYDegrees unused.
     void setCamera(const CameraPose& pose, double fovYDegrees, double orthoHeightPc = 0.0);
+    // Fisheye dome master or equirectangular panorama (scene/Projection.h) instead of the planar
+    // view setCamera's matrix gives; Planar (the default) goes back to it. Under a non-planar
+    // one the casters, the Milky Way and the stars take rays and positions from the projection
+    // (render/core/CameraProjection.h) and nothing is culled by the view frustum.
+    void setProjection(const ImmersiveProjection& projection);
+    const ImmersiveProjection& projection() const { return _projection; }
     void setBackground(const glm::dvec3& radiance);
     void setToneMapping(double exposureStops, ToneMap op);
     // Band exposure, histogram normalisation and overlay (thesis 3.4.3).
@@ -49,6 +56,10 @@ public:
     // The size the scene is drawn at (width, height times resolution_scale).
     int renderWidth() const;
     int renderHeight() const;
+    // Changes resolutionScale between frames (the viewer's dynamic resolution): the scene's
+    // render target is re-made at the new size and up-sampled by the post pass. The histogram
+    // keeps sampling the size it was made for, so leave it at 1 where histograms are used.
+    void setResolutionScale(double resolutionScale);
     osgViewer::Viewer* viewer() const { return _viewer.get(); }
 
     // Near and far planes (pc). No depth test is used between volumes, so a wide range costs
@@ -65,6 +76,8 @@ private:
     std::unique_ptr<HistogramCache> _histogram;  // after _post: its listener uses _post
     osg::ref_ptr<osg::Group> _root;
     osg::ref_ptr<osg::Group> _content;
+    ImmersiveProjection _projection;
+    osg::CullSettings::CullingMode _planarCulling = 0;
 };
 
 }  // namespace nebula

@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 
 #include <osg/BlendFunc>
 #include <osgUtil/CullVisitor>
+
+#include "render/core/CameraProjection.h"
 
 #include "data/VolumeBounds.h"
 #include "render/lod/FullResolutionResidency.h"
@@ -38,6 +41,27 @@ std::vector<double> ImpostorManager::weights(const osg::Camera* camera) const
     return out;
 }
 
+void ImpostorManager::setScriptedFrame(const osg::Camera* camera, std::vector<LodDecision> decisions,
+                                       std::vector<ImpostorView> views, std::vector<NebulaLodState> states)
+{
+    if (decisions.size() != _nebulae.size() || views.size() != _nebulae.size() ||
+        states.size() != _nebulae.size())
+        throw std::logic_error("ImpostorManager::setScriptedFrame: one entry per nebula expected");
+    auto script = std::make_unique<Script>();
+    script->decisions = std::move(decisions);
+    script->views = std::move(views);
+    script->states = std::move(states);
+    _cameras[camera].script = std::move(script);
+}
+
+std::vector<LodSphere> ImpostorManager::spheres() const
+{
+    std::vector<LodSphere> out;
+    for (const Nebula& n : _nebulae)
+        out.push_back(LodSphere{glm::dvec3(n.centre.x(), n.centre.y(), n.centre.z()), n.radius});
+    return out;
+}
+
 void ImpostorManager::operator()(osg::Node* node, osg::NodeVisitor* nv)
 {
     auto* cv = dynamic_cast<osgUtil::CullVisitor*>(nv);
@@ -47,6 +71,27 @@ void ImpostorManager::operator()(osg::Node* node, osg::NodeVisitor* nv)
     }
     PerCamera& camera = _cameras[cv->getCurrentCamera()];
     camera.nebulae.resize(_nebulae.size());
+    if (camera.script) {
+        const std::unique_ptr<Script> script = std::move(camera.script);
+        camera.states = script->states;
+        ++camera.frame;
+        noteFullResolutionWanted(*cv, script->views, script->decisions);
+        _lastFrame = FrameCounts{};
+        for (size_t i = 0; i < _nebulae.size(); ++i) {
+            if (!script->views[i].visible) continue;
+            LodDecision decision = script->decisions[i];
+            const ImpostorRecord& record = script->states[i].impostor;
+            CameraNebula& mine = camera.nebulae[i];
+            const osg::Vec3d recordEye(record.eye.x, record.eye.y, record.eye.z);
+            const osg::Vec3d recordUp(record.up.x, record.up.y, record.up.z);
+            // Re-made exactly when what it holds is not the record's image (see the header).
+            decision.capture = decision.mode != LodMode::Full && record.made &&
+                               !(mine.held && mine.heldEye == recordEye && mine.heldUp == recordUp &&
+                                 mine.heldVersion == _nebulae[i].version);
+            cullNebula(*cv, i, decision, mine, recordEye, recordUp);
+        }
+        return;
+    }
 
     // The eye and up in the group's frame, in double from the camera-relative model-view.
     const osg::Matrixd groupFromEye = osg::Matrixd::inverse(*cv->getModelViewMatrix());
@@ -54,6 +99,10 @@ void ImpostorManager::operator()(osg::Node* node, osg::NodeVisitor* nv)
     const osg::Vec3d up = osg::Vec3d(0, 1, 0) * groupFromEye - eye;
     // Projection (1,1) is cot(fov_y / 2) for a perspective camera.
     const double focalPx = (*cv->getProjectionMatrix())(1, 1) * cv->getViewport()->height() * 0.5;
+    ImmersiveProjection immersive;
+    if (const osg::Camera* current = cv->getCurrentCamera())
+        if (const auto* tag = dynamic_cast<const CameraProjectionTag*>(current->getUserData()))
+            immersive = tag->projection;
 
     std::vector<ImpostorView> views(_nebulae.size());
     for (size_t i = 0; i < _nebulae.size(); ++i) {
@@ -64,6 +113,12 @@ void ImpostorManager::operator()(osg::Node* node, osg::NodeVisitor* nv)
         v.radius = n.radius;
         v.focalPx = focalPx;
         v.visible = !cv->isCulled(osg::BoundingSphere(n.centre, float(n.radius)));
+        if (immersive.kind != ProjectionKind::Planar) {
+            // The projection's own scale at the nebula's direction (ImpostorPolicy.h).
+            const osg::Vec3d eyeDir = n.centre * *cv->getModelViewMatrix();
+            v.focalPx = immersiveFocalPx(immersive, glm::dvec3(eyeDir.x(), eyeDir.y(), eyeDir.z()),
+                                         cv->getViewport()->width(), cv->getViewport()->height());
+        }
         v.version = n.version;
     }
     const std::vector<LodDecision> decisions = _policy.decideFrame(views, camera.states, camera.frame++);
@@ -116,6 +171,10 @@ void ImpostorManager::cullNebula(osgUtil::CullVisitor& cv, size_t i, const LodDe
                                                   nebula.cubeRadius, up);
         mine.quad->setCapture(mine.capture->up(), halfSize);
         mine.capture->cull(cv);
+        mine.held = true;
+        mine.heldEye = eye;
+        mine.heldUp = up;
+        mine.heldVersion = nebula.version;
         ++_lastFrame.captures;
     }
     if (!mine.quad) {  // cannot happen: the policy makes an impostor before it is first shown

@@ -9,6 +9,14 @@
 //     camera, so the square drawn later in the same frame already shows the new images.
 // Every camera that culls the group gets its own impostors and policy state.
 //
+// Image sequences (issue 16; ImpostorReplay in scene/ImpostorPolicy.h): the state carried from
+// frame to frame makes a frame depend on what the process drew before. There SceneRenderer
+// replays the policy along the flight and hands the result of each frame to setScriptedFrame;
+// the next cull of that camera takes its decisions, visibility and records from it instead of
+// deciding, and re-makes an impostor exactly when the images it holds were not made from the
+// record's eye and up with the nebula's current version (they are reused when they were). The
+// images are then a function of the record and of the frame's data, not of history.
+//
 // Cross-fade with weight w: the full ray cast is drawn with its radiance scaled by 1 - w (blend
 // colour, overriding its blend function) and its own transmittance T_full, then the square adds
 // w C_impostor. The radiance is exactly the linear mix; the transmittance is T_full throughout
@@ -75,6 +83,14 @@ public:
         return _culledFrames > 0 && i < _lastWanted.size() && _lastWanted[i] == _culledFrames;
     }
 
+    // What the next cull of `camera` draws (image sequences; see above): decisions, the views
+    // (their visibility) and states (weights, records) of an ImpostorReplay, one per nebula.
+    // Used by that one cull only; a camera without one decides itself, carrying its state.
+    void setScriptedFrame(const osg::Camera* camera, std::vector<LodDecision> decisions,
+                          std::vector<ImpostorView> views, std::vector<NebulaLodState> states);
+    // The nebulae as ImpostorReplay sees them.
+    std::vector<LodSphere> spheres() const;
+
     const FrameCounts& lastFrame() const { return _lastFrame; }
     // The impostor weights of the last frame of `camera` (empty before its first).
     std::vector<double> weights(const osg::Camera* camera) const;
@@ -87,17 +103,28 @@ private:
         osg::ref_ptr<ImpostorQuad> quad;
         osg::ref_ptr<osg::StateSet> fade;
         osg::ref_ptr<osg::BlendColor> fadeColor;
+        // What the images now held were made from (held: any at all).
+        bool held = false;
+        osg::Vec3d heldEye, heldUp;
+        uint64_t heldVersion = 0;
+    };
+    struct Script {
+        std::vector<LodDecision> decisions;
+        std::vector<ImpostorView> views;
+        std::vector<NebulaLodState> states;
     };
     struct PerCamera {
         std::vector<NebulaLodState> states;
         std::vector<CameraNebula> nebulae;
         int64_t frame = 0;
+        std::unique_ptr<Script> script;  // the next cull's, if any
     };
 
     void noteFullResolutionWanted(const osgUtil::CullVisitor& cv, const std::vector<ImpostorView>& views,
                                   const std::vector<LodDecision>& decisions);
+    // captureEye/captureUp: where a capture of this frame is made from.
     void cullNebula(osgUtil::CullVisitor& cv, size_t i, const LodDecision& decision,
-                    CameraNebula& mine, const osg::Vec3d& eye, const osg::Vec3d& up);
+                    CameraNebula& mine, const osg::Vec3d& captureEye, const osg::Vec3d& captureUp);
     void addQuad(osgUtil::CullVisitor& cv, const Nebula& nebula, ImpostorQuad& quad);
     osg::StateSet* fadeState(CameraNebula& mine, double impostorWeight);
 

@@ -3,6 +3,7 @@
 #include <osg/BlendFunc>
 #include <osg/Depth>
 
+#include "render/core/CameraProjection.h"
 #include "render/core/GlEnums.h"
 #include "render/core/ShaderLibrary.h"
 
@@ -56,6 +57,16 @@ void ImpostorQuad::setCapture(const osg::Vec3d& up, double halfSize)
 void ImpostorQuad::setWeight(double weight)
 {
     getOrCreateStateSet()->getOrCreateUniform("u_weight", osg::Uniform::FLOAT)->set(float(weight));
+}
+
+}  // namespace nebula
+
+namespace nebula {
+
+void ImpostorQuad::drawImplementation(osg::RenderInfo& renderInfo) const
+{
+    applyProjectionUniforms(renderInfo, renderInfo.getState()->getLastAppliedProgramObject());
+    osg::Geometry::drawImplementation(renderInfo);
 }
 
 }  // namespace nebula

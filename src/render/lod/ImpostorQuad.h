@@ -20,6 +20,11 @@ public:
     void setCapture(const osg::Vec3d& up, double halfSize);
     // w in (0, 1]: 1 draws the impostor alone, less its radiance share in a cross-fade.
     void setWeight(double weight);
+
+    // Under a non-planar projection (render/core/CameraProjection.h) the corners are placed by
+    // it, per vertex: the square is small (an impostor is a nebula of a few pixels), so its
+    // straight edges are where the projection's curvature is least seen.
+    void drawImplementation(osg::RenderInfo& renderInfo) const override;
 };
 
 osg::ref_ptr<osg::Program> makeImpostorQuadProgram(const ShaderLibrary& shaders);

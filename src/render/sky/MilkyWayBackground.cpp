@@ -10,6 +10,7 @@
 #include "data/InputFile.h"
 #include "data/MemoryBudget.h"
 #include "data/PngCheck.h"
+#include "render/core/CameraProjection.h"
 #include "render/core/GlEnums.h"
 #include "render/core/ShaderLibrary.h"
 
@@ -133,6 +134,15 @@ void MilkyWayBackground::drawImplementation(osg::RenderInfo& renderInfo) const
     set("u_dirCentre", centre);
     set("u_dirPerX", perX);
     set("u_dirPerY", perY);
+    if (applyProjectionUniforms(renderInfo, program).kind != ProjectionKind::Planar) {
+        const GLint location = program->getUniformLocation(osg::Uniform::getNameID("u_worldFromEyeDir"));
+        if (location >= 0) {
+            GLfloat m[9];  // OSG's row-vector matrix as GL's column-major: the rotation part
+            for (int row = 0; row < 3; ++row)
+                for (int col = 0; col < 3; ++col) m[row * 3 + col] = GLfloat(worldFromEye(row, col));
+            gl->glUniformMatrix3fv(location, 1, GL_FALSE, m);
+        }
+    }
     osg::Geometry::drawImplementation(renderInfo);
 }
 

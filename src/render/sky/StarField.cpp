@@ -18,6 +18,7 @@
 
 #include "physics/star_sprite.h"
 #include "render/core/GlEnums.h"
+#include "render/core/CameraProjection.h"
 #include "render/core/ShaderLibrary.h"
 
 namespace nebula {
@@ -126,7 +127,17 @@ void StarField::drawImplementation(osg::RenderInfo& renderInfo) const
                         float(n.extinctionRatio.y), float(n.extinctionRatio.z));
         state.applyTextureAttribute(unsigned(i), n.volume.get());
     }
+    const ImmersiveProjection projection = applyProjectionUniforms(renderInfo, program);
+    const GLint seamPass = location("u_seamPass");
+    if (seamPass >= 0) gl->glUniform1i(seamPass, 0);
     osg::Geometry::drawImplementation(renderInfo);
+    if (projection.kind == ProjectionKind::Equirectangular && seamPass >= 0) {
+        // A sprite that crosses the left or right edge is drawn again one image width over, so
+        // its light wraps around the seam (all other stars leave this pass before their
+        // transmittance march).
+        gl->glUniform1i(seamPass, 1);
+        osg::Geometry::drawImplementation(renderInfo);
+    }
 }
 
 std::vector<size_t> nearestNebulae(const std::vector<StarFieldNebula>& nebulae,

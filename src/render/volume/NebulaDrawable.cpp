@@ -5,13 +5,17 @@
 #include <osg/Depth>
 #include <osg/GLExtensions>
 #include <osg/Image>
+#include <osg/Viewport>
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 #include <cstring>
 #include <stdexcept>
 #include <string>
 
 #include "data/VolumeBounds.h"
+#include "render/core/CameraProjection.h"
 #include "render/core/GlEnums.h"
 #include "render/core/ShaderLibrary.h"
 
@@ -278,6 +282,23 @@ void NebulaDrawable::setJitterSeed(uint32_t seed)
     getOrCreateStateSet()->getOrCreateUniform("u_jitterSeed", osg::Uniform::UNSIGNED_INT)->set(unsigned(seed));
 }
 
+osg::Geometry* NebulaDrawable::screenTriangle() const
+{
+    if (!_screenTriangle) {
+        // Clockwise in the window, so the caster's front-face culling keeps it.
+        _screenTriangle = new osg::Geometry;
+        _screenTriangle->setUseDisplayList(false);
+        _screenTriangle->setUseVertexBufferObjects(false);
+        osg::ref_ptr<osg::Vec3Array> corners = new osg::Vec3Array;
+        corners->push_back(osg::Vec3(-1.0f, -1.0f, 0.0f));
+        corners->push_back(osg::Vec3(-1.0f, 3.0f, 0.0f));
+        corners->push_back(osg::Vec3(3.0f, -1.0f, 0.0f));
+        _screenTriangle->setVertexArray(corners.get());
+        _screenTriangle->addPrimitiveSet(new osg::DrawArrays(GL_TRIANGLES, 0, 3));
+    }
+    return _screenTriangle.get();
+}
+
 void NebulaDrawable::drawImplementation(osg::RenderInfo& renderInfo) const
 {
     osg::State& state = *renderInfo.getState();
@@ -303,6 +324,41 @@ void NebulaDrawable::drawImplementation(osg::RenderInfo& renderInfo) const
             }
             state.get<osg::GLExtensions>()->glUniform3f(orthoLocation, float(dir.x()),
                                                         float(dir.y()), float(dir.z()));
+        }
+        // Non-planar projections (render/core/CameraProjection.h): every pixel's ray comes from
+        // the projection, so the whole viewport is drawn (the ray misses of the box are
+        // discarded per pixel, as they are for the cube's own pixels).
+        if (applyProjectionUniforms(renderInfo, program).kind != ProjectionKind::Planar) {
+            static const unsigned dirId = osg::Uniform::getNameID("u_texFromEyeDir");
+            const GLint dirLocation = program->getUniformLocation(dirId);
+            if (dirLocation >= 0) {
+                // Row-vector OSG matrix handed over as GL's column-major: the 3x3 linear part.
+                GLfloat m[9];
+                for (int row = 0; row < 3; ++row)
+                    for (int col = 0; col < 3; ++col) m[row * 3 + col] = GLfloat(textureFromEye(row, col));
+                state.get<osg::GLExtensions>()->glUniformMatrix3fv(dirLocation, 1, GL_FALSE, m);
+            }
+            // Only the pixels whose rays can meet the cube's circumsphere are shaded (under a
+            // scissor): a full-viewport pass per nebula would cost every nebula the whole frame.
+            const osg::Matrixd& eyeFromTexture = state.getModelViewMatrix();
+            const osg::Vec3d centre = osg::Vec3d(0.5, 0.5, 0.5) * eyeFromTexture;
+            double radius = 0.0;
+            for (int i = 0; i < 8; ++i)
+                radius = std::max(radius, (osg::Vec3d(i & 1, (i >> 1) & 1, (i >> 2) & 1) * eyeFromTexture -
+                                           centre).length());
+            const osg::Viewport* vp = state.getCurrentViewport();
+            const int w = vp ? int(vp->width()) : 1, h = vp ? int(vp->height()) : 1;
+            const std::optional<WindowRect> bounds = windowBoundsOfSphere(
+                currentProjection(renderInfo), glm::dvec3(centre.x(), centre.y(), centre.z()), radius, w, h);
+            if (!bounds) return;
+            const int x0 = int(std::floor(bounds->x0)), y0 = int(std::floor(bounds->y0));
+            const int x1 = int(std::ceil(bounds->x1)), y1 = int(std::ceil(bounds->y1));
+            if (x1 <= x0 || y1 <= y0) return;
+            glScissor(GLint(vp ? vp->x() : 0) + x0, GLint(vp ? vp->y() : 0) + y0, x1 - x0, y1 - y0);
+            glEnable(GL_SCISSOR_TEST);
+            screenTriangle()->drawImplementation(renderInfo);
+            glDisable(GL_SCISSOR_TEST);
+            return;
         }
     }
     osg::Geometry::drawImplementation(renderInfo);

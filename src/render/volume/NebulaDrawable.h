@@ -98,10 +98,13 @@ protected:
 private:
     void buildCube();
     void buildState(osg::ref_ptr<osg::Program> program);
+    // The triangle covering the viewport that non-planar projections draw instead of the cube.
+    osg::Geometry* screenTriangle() const;
 
     osg::ref_ptr<osg::Texture3D> _texture;
     double _occupiedRadius;  // texture units; see data/VolumeBounds.h
     bool _timeBlend;
+    mutable osg::ref_ptr<osg::Geometry> _screenTriangle;  // made on first non-planar draw
 };
 
 // The #define line that compiles a caster's time-step blend in ("" without).

@@ -38,8 +38,6 @@ const ScatteringTable& table() {
     return t;
 }
 
-double columnCentre(const ScatteringTable& t, int j) { return (j + 0.5) * kPi / t.thetaBins(); }
-
 double q(const BandScatteringTable& band, int i, int j, int b) {
     return band.values[(size_t(i) * band.thetaBins + j) * 3 + b];
 }

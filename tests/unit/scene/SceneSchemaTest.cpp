@@ -29,17 +29,24 @@ std::string requiredStarKeysExcept(const std::string& except) {
 }
 
 // A scene file with the schema's own default for every key (and a name, which has none). The
-// [nebula.optics] table belongs to the other optics model than the default and is left out.
+// [nebula.optics] table belongs to the other optics model than the default and is left out. A
+// flight needs two keys that differ: [[flight.key]] is written twice, the second a second later
+// and elsewhere, each with every default.
 std::string sceneOfDefaults() {
     std::string text;
     for (const SchemaSectionInfo& info : sceneSchemaSections()) {
         if (info.section == SchemaSection::Optics) continue;
-        text += headerLine(info.section);
-        if (info.section == SchemaSection::Nebula) text += "name = \"defaults\"\n";
-        if (info.section == SchemaSection::Star) text += requiredStarKeysExcept("");
-        for (const SchemaKey& key : sceneSchemaKeys())
-            if (key.section == info.section && key.defaultValue)
-                text += key.name + " = " + formatSchemaValue(*key.defaultValue) + "\n";
+        const int copies = info.section == SchemaSection::FlightKey ? 2 : 1;
+        for (int copy = 0; copy < copies; ++copy) {
+            text += headerLine(info.section);
+            if (info.section == SchemaSection::Nebula) text += "name = \"defaults\"\n";
+            if (info.section == SchemaSection::Star) text += requiredStarKeysExcept("");
+            if (info.section == SchemaSection::FlightKey)
+                text += copy == 0 ? "time_s = 0.0\n" : "time_s = 1.0\nposition = [0.0, -20.0, 0.0]\n";
+            for (const SchemaKey& key : sceneSchemaKeys())
+                if (key.section == info.section && key.defaultValue)
+                    text += key.name + " = " + formatSchemaValue(*key.defaultValue) + "\n";
+        }
     }
     return text;
 }
@@ -108,12 +115,15 @@ TEST(SceneSchema, EveryKeyRefusesAWrongType) {
                       key.name;
         } else if (section == SchemaSection::Star) {
             keyPath = "star[0]." + key.name;
+        } else if (section == SchemaSection::FlightKey) {
+            keyPath = "flight.key[0]." + key.name;
         } else if (section != SchemaSection::Top) {
             keyPath = schemaSectionInfo(section).name + "." + key.name;
         }
         if (section != SchemaSection::Top && section != SchemaSection::Nebula)
             text += headerLine(section);
         if (section == SchemaSection::Star) text += requiredStarKeysExcept(key.name);
+        if (section == SchemaSection::FlightKey && key.name != "time_s") text += "time_s = 0.0\n";
         // A date is no key's type. Top-level keys must come before the first table.
         const std::string line = key.name + " = 1979-05-27\n";
         text = section == SchemaSection::Top ? line + text : text + line;

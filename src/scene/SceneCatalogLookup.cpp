@@ -1,0 +1,103 @@
+// Names looked up in the nebula catalogue ([[nebula]] catalog, [camera] look_at_catalog): the
+// catalogue found and read once per scene, unknown ids answered with the closest id.
+
+#include "scene/SceneValidator.h"
+
+#include <cctype>
+#include <filesystem>
+
+#include "scene/ScenePaths.h"
+#include "scene/SceneText.h"
+
+namespace nebula {
+
+const NebulaCatalog* SceneValidator::nebulaCatalog(const toml::table& root, Place usedAt,
+                                                   const std::string& usedPath) {
+    if (_catalogTried) return _catalog ? &_catalog->catalog : nullptr;
+    _catalogTried = true;
+    namespace fs = std::filesystem;
+    const Scene& scene = _result.scene;
+    std::string path;
+    std::error_code ec;
+    if (!scene.catalogs.nebulae.empty()) {
+        path = resolveScenePath(scene, scene.catalogs.nebulae);
+        if (!fs::is_regular_file(path, ec)) {
+            const toml::node* node = root.at_path("catalogs.nebulae").node();
+            report(node ? placeOf(*node) : usedAt, "catalogs.nebulae",
+                   "expected an existing nebula catalogue file, got " +
+                       quoteForMessage(scene.catalogs.nebulae) + " (looked for " +
+                       quoteForMessage(path, 200) + ")");
+            return nullptr;
+        }
+    } else {
+        // The repository's catalogue from scenes/, tests/scenes/ or any folder below the
+        // root, without the user having to write a path.
+        const fs::path start =
+            fs::absolute(scene.baseDirectory.empty() ? "." : scene.baseDirectory, ec);
+        for (fs::path dir = start.lexically_normal(); !dir.empty(); dir = dir.parent_path()) {
+            const fs::path candidate = dir / "catalogs" / "nebulae.csv";
+            if (fs::is_regular_file(candidate, ec)) {
+                path = candidate.string();
+                break;
+            }
+            if (dir == dir.parent_path()) break;
+        }
+        if (path.empty()) {
+            report(usedAt, usedPath,
+                   "no nebula catalogue found: expected catalogs/nebulae.csv in " +
+                       quoteForMessage(start.string(), 120) +
+                       " or a folder above it (or name one in [catalogs] nebulae)");
+            return nullptr;
+        }
+    }
+    _catalog = std::make_unique<NebulaCatalogLoad>(loadNebulaCatalog(path));
+    if (!_catalog->ok) {
+        report(usedAt, usedPath, "cannot read the nebula catalogue: " + _catalog->error);
+        _catalog.reset();
+        return nullptr;
+    }
+    return &_catalog->catalog;
+}
+
+const CatalogNebula* SceneValidator::findInCatalog(const toml::table& root,
+                                                   const toml::table& table,
+                                                   const std::string& key,
+                                                   const std::string& id,
+                                                   const std::string& keyPath) {
+    const Place at = placeOf(*table.get(key));
+    const NebulaCatalog* catalog = nebulaCatalog(root, at, keyPath);
+    if (!catalog) return nullptr;
+    if (const CatalogNebula* found = catalog->find(id)) return found;
+    if (const std::string why = catalog->rejection(id); !why.empty()) {
+        report(at, keyPath, "the nebula catalogue's row for " + quoteForMessage(id) +
+                                " was rejected: " + why);
+        return nullptr;
+    }
+    // Compared as the catalogue looks them up (no case, no spaces), shown as written.
+    auto squash = [](std::string_view text) {
+        std::string out;
+        for (unsigned char c : text)
+            if (!std::isspace(c)) out += static_cast<char>(std::tolower(c));
+        return out;
+    };
+    std::vector<std::string> keys, written;
+    for (const CatalogNebula& n : catalog->nebulae())
+        for (const std::string& k : n.ids) {
+            keys.push_back(squash(k));
+            written.push_back(k);
+        }
+    const std::string guessKey = closestName(squash(id), keys);
+    std::string guess;
+    for (size_t i = 0; i < keys.size() && !guessKey.empty(); ++i)
+        if (keys[i] == guessKey) {
+            guess = written[i];
+            break;
+        }
+    report(at, keyPath,
+           "expected an id of the nebula catalogue, got " + quoteForMessage(id) +
+               (guess.empty() ? " (see " + quoteForMessage(catalog->source(), 120) + ")"
+                              : "; did you mean \"" + guess + "\"?"));
+    return nullptr;
+}
+
+}  // namespace nebula

@@ -1,0 +1,138 @@
+// [[nebula]] beyond its schema keys: placement on the sky or by catalogue, the catalogue's type
+// and size, refusing the tables of the other optics model, and its [[nebula.star]] and
+// [nebula.hii_region] tables.
+
+#include "scene/SceneValidator.h"
+
+#include <cmath>
+
+#include "physics/reflection_optics.h"
+#include "scene/SceneText.h"
+
+namespace nebula {
+
+namespace {
+
+// Tables of the other optics model would be silently ignored: refuse them instead.
+void checkOpticsTables(SceneValidator& validator, const toml::table& table,
+                       const std::string& path, OpticsModel model) {
+    const bool reflection = model == OpticsModel::ReflectionEmission;
+    const char* const others[] = {"optics"};
+    const char* const reflectionOnly[] = {"dust", "emission", "star"};
+    auto refuse = [&](const char* key, const char* header) {
+        const toml::node* node = table.get(key);
+        if (!node) return;
+        validator.report(
+            placeOf(*node), joinPath(path, key),
+            std::string("expected no ") + header + " with optics_model = \"" +
+                opticsModelName(model) + "\" (it belongs to \"" +
+                (reflection ? "emission_absorption" : "reflection_emission") + "\"), got one" +
+                (reflection ? "; the reflection model reads [nebula.dust], "
+                              "[nebula.emission] and [[nebula.star]]"
+                            : "; set optics_model = \"reflection_emission\" to use it"));
+    };
+    if (reflection) {
+        for (const char* key : others) refuse(key, "[nebula.optics]");
+    } else {
+        for (const char* key : reflectionOnly)
+            refuse(key, std::string(key) == "star" ? "[[nebula.star]]"
+                        : std::string(key) == "dust" ? "[nebula.dust]" : "[nebula.emission]");
+    }
+}
+
+// The nebula's place (position, sky or catalogue), its catalogue type and size, and the
+// defaults that depend on them.
+void resolveNebula(SceneValidator& validator, const toml::table& root, const toml::table& table,
+                   size_t index) {
+    NebulaSettings& nebula = validator.scene().nebulae[index];
+    const std::string path = "nebula[" + std::to_string(index) + "]";
+    const bool hasName = table.contains("name");
+    const bool hasCatalog = table.contains("catalog");
+    if (!hasName && !hasCatalog)
+        validator.report(placeOf(table), path, "missing required key 'name' in [[nebula]]");
+
+    checkOpticsTables(validator, table, path, nebula.opticsModel);
+    const toml::table* emission = table["emission"].as_table();
+    nebula.emission.haStrengthDefault =
+        emission && emission->contains("halpha_strength") ? "" : "1: the default";
+    if (const auto data = table.find("data"); data != table.end()) {
+        const Place at = placeOf(data->first, data->second);
+        nebula.dataLocation = SceneError{validator.scene().sourcePath, at.line, at.column,
+                                         path + ".data", ""}
+                                  .format();
+        nebula.dataLocation.resize(nebula.dataLocation.size() - 2);  // format() ends in ": "
+    }
+
+    glm::dvec3 position{0.0};
+    bool onSky = false;
+    if (!validator.resolveSky(table, path, nebula.sky,
+                              {{"position"}, {"catalog"}, {"ra", "dec"},
+                               {"galactic_l_deg", "galactic_b_deg"}},
+                              position, onSky))
+        return;
+    if (onSky) nebula.position = position;
+    if (!hasCatalog || nebula.catalog.empty()) return;  // an empty one is reported already
+
+    const CatalogNebula* found =
+        validator.findInCatalog(root, table, "catalog", nebula.catalog, joinPath(path, "catalog"));
+    if (!found) return;
+    nebula.catalogType = nebulaTypeName(found->type);
+    if (!nebula.emission.haStrengthDefault.empty() &&
+        (found->type == NebulaType::Reflection || found->type == NebulaType::Dark)) {
+        nebula.emission.haStrength = 0.0;
+        nebula.emission.haStrengthDefault =
+            std::string("0: the catalogue's ") + nebulaTypeName(found->type) +
+            " nebula has no ionised gas";
+    }
+    CatalogNebula placed = *found;
+    if (nebula.sky.distancePc) placed.distancePc = *nebula.sky.distancePc;  // an override
+    nebula.position = placed.positionPc();
+    // The cube's edge spans the major axis so that the whole nebula fits inside it.
+    if (!table.contains("size_pc")) nebula.sizePc = placed.majorSizePc();
+    // A distance_pc override can still shrink a valid row's size to nothing.
+    if (!(nebula.sizePc >= kMinNebulaSizePc) || !std::isfinite(nebula.sizePc))
+        validator.report(placeOf(*table.get("catalog")), joinPath(path, "catalog"),
+                         "the nebula is " + formatNumber(nebula.sizePc) +
+                             " pc across at this distance; expected a finite size >= 1e-06 pc");
+    if (!hasName) {
+        nebula.name = found->name;
+        validator.noteNebulaName(nebula.name, placeOf(*table.get("catalog")), index);
+    }
+}
+
+void resolveNebulae(SceneValidator& validator, const toml::table& root) {
+    if (const toml::array* nebulae = root["nebula"].as_array()) {
+        for (size_t i = 0; i < nebulae->size() && i < validator.scene().nebulae.size(); ++i) {
+            const toml::table* table = nebulae->get(i)->as_table();
+            if (table) resolveNebula(validator, root, *table, i);
+        }
+    }
+    // After every placement: a nebula named by its catalogue entry gets its name there.
+    validator.checkUniqueNebulaNames();
+}
+
+}  // namespace
+
+std::vector<SectionLoader> nebulaSectionLoaders() {
+    SectionLoader nebula(SchemaSection::Nebula);
+    nebula.resolve = resolveNebulae;
+
+    SectionLoader star(SchemaSection::NebulaStar);
+    // As [[star]]: the keys store into stars.back().
+    star.beginTable = [](Scene&, NebulaSettings& nebula) { nebula.stars.emplace_back(); };
+    star.afterElement = [](SceneValidator& validator, const toml::node& element,
+                           const std::string& elementPath, size_t index, size_t count) {
+        if (index == size_t(kMaxIlluminatingStars))
+            validator.report(placeOf(element), elementPath,
+                             "expected at most " + std::to_string(kMaxIlluminatingStars) +
+                                 " [[nebula.star]] per nebula, got " + std::to_string(count));
+    };
+
+    SectionLoader hiiRegion(SchemaSection::HiiRegion);
+    hiiRegion.beginTable = [](Scene&, NebulaSettings& nebula) {
+        nebula.hiiRegion.present = true;
+    };
+    return {nebula, star, hiiRegion};
+}
+
+}  // namespace nebula

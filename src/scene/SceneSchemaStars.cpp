@@ -1,0 +1,120 @@
+// What is drawn behind and among the nebulae: [stars] (a catalogue), [[star]] (stars given in the
+// scene), [milky_way] (the panorama), and [catalogs] (the files names are looked up in).
+
+#include <filesystem>
+
+#include "scene/MilkyWayImagePath.h"
+#include "scene/SceneSchemaTable.h"
+#include "scene/ScenePaths.h"
+#include "scene/SceneText.h"
+
+namespace nebula {
+
+template <>
+struct SchemaPart<StarFieldSettings> {
+    static constexpr SchemaSection section = SchemaSection::Stars;
+    static StarFieldSettings& of(Scene& scene, NebulaSettings&) { return scene.stars; }
+};
+
+// The loader appends the [[star]] before reading its table.
+template <>
+struct SchemaPart<StarSettings> {
+    static constexpr SchemaSection section = SchemaSection::Star;
+    static StarSettings& of(Scene& scene, NebulaSettings&) { return scene.starList.back(); }
+};
+
+template <>
+struct SchemaPart<MilkyWaySettings> {
+    static constexpr SchemaSection section = SchemaSection::MilkyWay;
+    static MilkyWaySettings& of(Scene& scene, NebulaSettings&) { return scene.milkyWay; }
+};
+
+template <>
+struct SchemaPart<CatalogSettings> {
+    static constexpr SchemaSection section = SchemaSection::Catalogs;
+    static CatalogSettings& of(Scene& scene, NebulaSettings&) { return scene.catalogs; }
+};
+
+void addStarKeys(KeyTable& t) {
+    using T = SchemaType;
+    t.add(&StarFieldSettings::catalog, "catalog", T::String, "path",
+          "star catalogue (KStars stars.dat or the CSV format of catalogs/stars/README.md), "
+          "relative to the scene file's folder; \"\" draws only the [[star]] entries");
+    between(t.add(&StarFieldSettings::magLimit, "mag_limit", T::Number, "mag",
+                  "catalogue stars fainter than this apparent V magnitude (seen from the Sun) "
+                  "are left out"),
+            -30, 30);
+    between(t.add(&StarFieldSettings::brightness, "brightness", T::Number, "stops",
+                  "every star's flux (catalogue and [[star]]) is scaled by 2^brightness"),
+            -20, 20);
+    t.add(&StarFieldSettings::enabled, "enabled", T::Bool, "",
+          "false hides the catalogue and every [[star]]");
+
+    t.add(&StarSettings::name, "name", T::String, "", "names the star in messages");
+    SchemaKey& starPosition =
+        t.add(&StarSettings::position, "position", T::Vec3, "pc", "position of the star");
+    starPosition.required = true;
+    starPosition.defaultValue.reset();
+    SchemaKey& absMag = between(t.add(&StarSettings::absMag, "abs_mag", T::Number, "mag",
+                                      "absolute V magnitude (the Sun: 4.83)"),
+                                -30, 30);
+    absMag.required = true;
+    absMag.defaultValue.reset();
+    between(t.add(&StarSettings::bv, "bv", T::Number, "mag",
+                  "B-V colour index; sets the colour through a blackbody"),
+            kBvMin, kBvMax);
+}
+
+void addMilkyWayKeys(KeyTable& t) {
+    using T = SchemaType;
+    t.add(&MilkyWaySettings::image, "image", T::String, "path",
+          "all-sky panorama (PNG or JPEG), equatorial equirectangular: column 0 at RA 90 deg, "
+          "RA falling to the right, top row at Dec +90 (Stellarium's milkyway.png; "
+          "catalogs/sky/README.md); relative to the scene file's folder; \"\" uses "
+          "catalogs/sky/milkyway.png (tools/fetch-milky-way) from the scene file's folder or a "
+          "folder above it");
+    between(t.add(&MilkyWaySettings::brightness, "brightness", T::Number, "stops",
+                  "the image's linear radiance (sRGB decoded) is scaled by 2^brightness; the "
+                  "default is a dim night sky under exposures near 0"),
+            -30, 10);
+    t.add(&MilkyWaySettings::enabled, "enabled", T::Bool, "", "false draws no background");
+}
+
+void addCatalogKeys(KeyTable& t) {
+    using T = SchemaType;
+    t.add(&CatalogSettings::nebulae, "nebulae", T::String, "path",
+          "nebula catalogue (CSV, see catalogs/README.md), relative to the scene file's folder; "
+          "\"\" looks for catalogs/nebulae.csv in the scene file's folder and then in each "
+          "folder above it");
+}
+
+void addStarRules(std::vector<SchemaRule>& rules) {
+    rules.push_back({SchemaSection::Stars,
+                     {"catalog"},
+                     "`catalog`, when not empty, names an existing file (relative paths from "
+                     "the scene file's folder)",
+                     [](const Scene& scene, const NebulaSettings&) -> std::string {
+                         const std::string& catalog = scene.stars.catalog;
+                         if (catalog.empty()) return {};
+                         const std::string path = resolveScenePath(scene, catalog);
+                         std::error_code ec;
+                         if (std::filesystem::is_regular_file(path, ec)) return {};
+                         return "expected an existing star catalogue file, got " +
+                                quoteForMessage(catalog) + " (looked for " +
+                                quoteForMessage(path) + ")";
+                     }});
+}
+
+void addMilkyWayRules(std::vector<SchemaRule>& rules) {
+    rules.push_back({SchemaSection::MilkyWay,
+                     {"image", "enabled"},
+                     "`image` names an existing file (relative paths from the scene file's "
+                     "folder; when \"\", catalogs/sky/milkyway.png is found in the scene file's "
+                     "folder or a folder above it)",
+                     [](const Scene& scene, const NebulaSettings&) -> std::string {
+                         if (!scene.milkyWay.enabled) return {};
+                         return findMilkyWayImage(scene).error;
+                     }});
+}
+
+}  // namespace nebula

@@ -1,0 +1,19 @@
+# `nebula view` in a real X server (label viewer): Xvfb started by the test, real input events
+# from xdotool (tests/viewer/drive_view.sh), results checked by tests/viewer/check_view.py.
+# The scene is cheap (160x128, two small generated nebulae) so the window draws several frames a
+# second on llvmpipe even under a loaded ctest -j.
+add_test(NAME viewer.drive_under_xvfb
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/drive_view.sh $<TARGET_FILE:nebula>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/scenes/two_nebulae.toml ${CMAKE_CURRENT_BINARY_DIR}/viewer/drive)
+set_tests_properties(viewer.drive_under_xvfb PROPERTIES LABELS viewer TIMEOUT 240)
+# No X display: a clear message and exit 2, whatever DISPLAY the test itself runs under.
+add_test(NAME viewer.no_display
+         COMMAND env -u DISPLAY bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh 2
+                 "no X display .*use `nebula render`, or run under xvfb-run" $<TARGET_FILE:nebula>
+                 view ${CMAKE_CURRENT_SOURCE_DIR}/scenes/two_nebulae.toml)
+add_test(NAME viewer.help
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh 0 "--record.*" $<TARGET_FILE:nebula> view --help)
+add_test(NAME viewer.bad_size
+         COMMAND env DISPLAY=:0 bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh 2 "--size: expected WIDTHxHEIGHT"
+                 $<TARGET_FILE:nebula> view ${CMAKE_CURRENT_SOURCE_DIR}/scenes/two_nebulae.toml --size huge)
+set_tests_properties(viewer.no_display viewer.help viewer.bad_size PROPERTIES LABELS viewer TIMEOUT 60)
