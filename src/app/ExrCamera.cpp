@@ -24,7 +24,8 @@ glm::dmat4 exrWorldToCamera(const CameraPose& pose)
     return m;
 }
 
-glm::dmat4 exrWorldToNdc(const CameraPose& pose, double fovYDegrees, double aspect, double orthoHeightPc)
+glm::dmat4 exrWorldToNdc(const CameraPose& pose, double fovYDegrees, double aspect, double orthoHeightPc,
+                         double glNdcShiftX)
 {
     glm::dmat4 p(0.0);  // camera -> homogeneous NDC, p[column][row]
     if (orthoHeightPc > 0.0) {
@@ -34,13 +35,14 @@ glm::dmat4 exrWorldToNdc(const CameraPose& pose, double fovYDegrees, double aspe
         p[3][0] = 0.5;
         p[3][1] = 0.5;
         p[3][3] = 1.0;
+        p[3][0] += 0.5 * glNdcShiftX;  // EXR's NDC spans 1 where GL's spans 2
     } else {
         // x_ndc = 1/2 + x / (2 z tan_x), y_ndc = 1/2 - y / (2 z tan_y), w = z; z_ndc = 1/z.
         const double tanY = std::tan(glm::radians(fovYDegrees) / 2.0);
         const double tanX = tanY * aspect;
         p[0][0] = 0.5 / tanX;
         p[1][1] = -0.5 / tanY;
-        p[2][0] = 0.5;
+        p[2][0] = 0.5 + 0.5 * glNdcShiftX;  // EXR's NDC spans 1 where GL's spans 2
         p[2][1] = 0.5;
         p[3][2] = 1.0;
         p[2][3] = 1.0;

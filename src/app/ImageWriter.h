@@ -30,6 +30,7 @@ struct ExrFrameInfo {
     // panorama frame says its projection in nebulaProjection instead of a false matrix.
     std::optional<glm::dmat4> worldToNdc;
     std::string projection;          // [camera] projection, as nebulaProjection
+    std::string stereo;              // the stereo rig, as nebulaStereo ("" = none)
     int frame = 0;
     double timeSeconds = 0.0;
     double framesPerSecond = 30.0;

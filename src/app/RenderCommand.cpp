@@ -26,6 +26,7 @@
 #include "app/VideoEncoder.h"
 #include "app/ProgressLine.h"
 #include "app/SceneRenderer.h"
+#include "app/StereoFrames.h"
 #include "data/MemoryBudget.h"
 #include "data/TextHash.h"
 #include "render/core/HistogramCache.h"
@@ -52,6 +53,7 @@ struct RenderOptions {
     std::string videoCodec = "h264";
     std::string frameStats;    // --frame-stats: per-frame times and LOD figures as CSV
     std::string projection;    // --projection: overrides [camera] projection
+    std::string stereo;        // --stereo: overrides [camera] stereo
 };
 
 struct FrameRange {
@@ -81,6 +83,20 @@ void applyProjection(const std::string& name, CameraSettings& camera)
     if (name == "orthographic" && !(camera.orthoHeightPc > 0.0))
         throw InputError("--projection: orthographic needs [camera] ortho_height_pc in the scene");
     camera.projection = name;
+}
+
+// --stereo: as [camera] stereo; after --projection, so the pair is checked against the
+// projection the render uses.
+void applyStereo(const std::string& name, CameraSettings& camera)
+{
+    if (!name.empty()) {
+        if (name != "off" && name != "side_by_side" && name != "top_bottom" && name != "separate")
+            throw InputError("--stereo: expected off, side_by_side, top_bottom or separate, got '" + name + "'");
+        camera.stereo = name;
+    }
+    if (camera.stereo != "off" && camera.projection != "perspective")
+        throw InputError("stereo = \"" + camera.stereo + "\" needs the perspective projection, got " +
+                         camera.projection + " (omni-directional stereo for panoramas is not built yet)");
 }
 
 FrameRange parseFrames(const std::string& text, int frameCount)
@@ -142,12 +158,14 @@ void checkHistogramPath(const std::string& path)
 // memory budget before the GL context allocates them. Per pixel: the RGBA32F render target, the
 // post pass's RGBA32F and RGBA8 targets (software GL keeps them in RAM), the HDR and LDR
 // read-backs and the PNG encoder's copy: 16 + 16 + 4 + 16 + 4 + 4, rounded up to 64.
-void checkImageMemory(const std::string& scenePath, const RenderSettings& render)
+void checkImageMemory(const std::string& scenePath, const RenderSettings& render, bool stereo)
 {
     constexpr std::uint64_t kBytesPerPixel = 64;
     const double scale = std::max(1.0, render.resolutionScale);
+    // A stereo pair holds both eyes' read-backs and the joined image: twice the pixels.
+    const double eyes = stereo ? 2.0 : 1.0;
     const std::uint64_t pixels =
-        std::uint64_t(double(render.width) * render.height * scale * scale);
+        std::uint64_t(double(render.width) * render.height * scale * scale * eyes);
     const std::string problem = memoryBudgetProblem(
         saturatingMultiply(pixels, kBytesPerPixel),
         scenePath + ": a " + std::to_string(render.width) + "x" + std::to_string(render.height) + " image");
@@ -169,6 +187,7 @@ RenderManifest manifestOf(const RenderOptions& options, const Scene& scene)
     if (options.timeMyr) time << *options.timeMyr;
     manifest.set("time_myr", options.timeMyr ? time.str() : "scene clock");
     manifest.set("png_alpha", options.alpha ? "yes" : "no");
+    manifest.set("stereo", scene.camera.stereo);
     return manifest;
 }
 
@@ -178,14 +197,19 @@ std::vector<int> framesToRender(const RenderOptions& options, const Formats& for
                                 const std::string& stem, const FrameRange& range, const Scene& scene)
 {
     std::vector<int> frames;
-    const int w = scene.render.width, h = scene.render.height;
+    const std::vector<FrameOutput> outputs = frameOutputsOf(stem, scene);
     for (int frame = range.first; frame <= range.last; ++frame) {
         if (options.resume) {
-            const bool havePng = !formats.png ||
-                                 pngFrameProblem(framePath(options.outDir, stem, frame, "png"), w, h).empty();
-            const bool haveExr = !formats.exr ||
-                                 exrFrameProblem(framePath(options.outDir, stem, frame, "exr"), w, h).empty();
-            if (havePng && haveExr) continue;
+            bool complete = true;
+            for (const FrameOutput& o : outputs) {
+                complete = complete &&
+                           (!formats.png ||
+                            pngFrameProblem(framePath(options.outDir, o.stem, frame, "png"), o.width, o.height).empty());
+                complete = complete &&
+                           (!formats.exr ||
+                            exrFrameProblem(framePath(options.outDir, o.stem, frame, "exr"), o.width, o.height).empty());
+            }
+            if (complete) continue;
         }
         frames.push_back(frame);
     }
@@ -218,15 +242,33 @@ RenderManifest checkManifest(const RenderOptions& options, const std::string& st
 }
 
 ExrFrameInfo exrFrameInfo(const Scene& scene, int frame, const FrameView& view,
-                          const RenderOptions& options, std::optional<double> clockMyr)
+                          const RenderOptions& options, std::optional<double> clockMyr,
+                          const SceneRenderer& renderer, const FrameOutput& output)
 {
     const double aspect = double(scene.render.width) / scene.render.height;
     ExrFrameInfo info;
     info.worldToCamera = exrWorldToCamera(view.pose);
     info.projection = scene.camera.projection;
-    if (scene.camera.projection == "perspective" || scene.camera.orthographic())
+    const StereoLayout layout = stereoLayoutOf(scene.camera.stereo);
+    if (layout != StereoLayout::Off) {
+        // The scene's camera for a joined pair (no one matrix maps both halves), the eye's own
+        // camera and off-axis frustum for a separate eye.
+        const StereoRig rig = renderer.stereoRigOfFrame(frame);
+        std::ostringstream stereo;
+        stereo.precision(9);
+        stereo << scene.camera.stereo << " separation_pc=" << rig.separationPc
+               << " convergence_pc=" << rig.convergencePc;
+        if (output.eye) stereo << (*output.eye == EyeSide::Left ? " eye=left" : " eye=right");
+        info.stereo = stereo.str();
+        if (output.eye) {
+            const SceneRenderer::EyeView eye = renderer.eyeViewOfFrame(frame, *output.eye);
+            info.worldToCamera = exrWorldToCamera(eye.pose);
+            info.worldToNdc = exrWorldToNdc(eye.pose, view.fovDegrees, aspect, 0.0, eye.ndcShiftX);
+        }
+    } else if (scene.camera.projection == "perspective" || scene.camera.orthographic()) {
         info.worldToNdc = exrWorldToNdc(view.pose, view.fovDegrees, aspect,
                                         scene.camera.orthographic() ? scene.camera.orthoHeightPc : 0.0);
+    }
     info.frame = frame;
     info.framesPerSecond = scene.animation.framesPerSecond;
     info.timeSeconds = view.timeSeconds;
@@ -278,6 +320,8 @@ int renderFrames(const RenderOptions& options, const Scene& scene, const Formats
                   << " s (" << scene.nebulae.size() << " nebula(e))\n";
 
     ProgressLine progress("render", int(frames.size()), options.quiet, "frames");
+    const StereoLayout layout = stereoLayoutOf(scene.camera.stereo);
+    const std::vector<FrameOutput> outputs = frameOutputsOf(stem, scene);
     std::string lastWritten;
     HistogramCsv histogramCsv;
     HistogramCache& histogram = renderer.renderer().histogramCache();
@@ -289,18 +333,37 @@ int renderFrames(const RenderOptions& options, const Scene& scene, const Formats
     for (const int frame : frames) {
         doing = "rendering frame " + std::to_string(frame) + " of " + options.scenePath;
         const auto renderStart = std::chrono::steady_clock::now();
-        const FrameImages images = renderer.render(frame);  // read back: the frame is finished
+        // Read back: the frame is finished. A stereo pair is drawn eye by eye.
+        std::vector<FrameImages> images;
+        if (layout == StereoLayout::Off) {
+            images.push_back(renderer.render(frame));
+        } else {
+            renderer.setStereoEye(EyeSide::Left);
+            FrameImages left = renderer.render(frame);
+            renderer.setStereoEye(EyeSide::Right);
+            FrameImages right = renderer.render(frame);
+            if (layout == StereoLayout::Separate) {
+                images.push_back(std::move(left));
+                images.push_back(std::move(right));
+            } else {
+                images.push_back(joinStereoPair(left, right, layout));
+            }
+        }
         const auto writeStart = std::chrono::steady_clock::now();
         if (!options.histogramCsv.empty())
             histogramCsv.addFrame(frame, histogram.histogram(), histogram.range());
         doing = "writing frame " + std::to_string(frame) + " of " + options.scenePath;
         if (done == 0) manifest.write(RenderManifest::pathFor(options.outDir, stem));
-        if (formats.png)
-            writePng(lastWritten = framePath(options.outDir, stem, frame, "png"), images.ldr, options.alpha);
-        if (formats.exr) {
-            const ExrFrameInfo info =
-                exrFrameInfo(scene, frame, renderer.camera().at(frame), options, renderer.clockTimeOfFrame(frame));
-            writeExr(lastWritten = framePath(options.outDir, stem, frame, "exr"), images.hdr, &info);
+        for (size_t i = 0; i < outputs.size(); ++i) {
+            const FrameOutput& output = outputs[i];
+            if (formats.png)
+                writePng(lastWritten = framePath(options.outDir, output.stem, frame, "png"), images[i].ldr,
+                         options.alpha);
+            if (formats.exr) {
+                const ExrFrameInfo info = exrFrameInfo(scene, frame, renderer.camera().at(frame), options,
+                                                       renderer.clockTimeOfFrame(frame), renderer, output);
+                writeExr(lastWritten = framePath(options.outDir, output.stem, frame, "exr"), images[i].hdr, &info);
+            }
         }
         progress.update(++done, lastWritten);
         if (!options.frameStats.empty()) {
@@ -324,8 +387,8 @@ int renderFrames(const RenderOptions& options, const Scene& scene, const Formats
         });
     if (!options.histogramCsv.empty()) histogramCsv.write(options.histogramCsv);
     progress.finish("wrote " + std::to_string(frames.size()) + " frame(s) of " +
-                    std::to_string(scene.render.width) + "x" + std::to_string(scene.render.height) +
-                    " to " + options.outDir);
+                    std::to_string(outputs[0].width) + "x" + std::to_string(outputs[0].height) +
+                    (outputs.size() > 1 ? " per eye" : "") + " to " + options.outDir);
     return kExitOk;
 }
 
@@ -342,7 +405,8 @@ int runRender(const RenderOptions& options)
     try {
         if (!options.size.empty()) applySize(options.size, scene.render);
         if (!options.projection.empty()) applyProjection(options.projection, scene.camera);
-        checkImageMemory(options.scenePath, scene.render);
+        applyStereo(options.stereo, scene.camera);
+        checkImageMemory(options.scenePath, scene.render, scene.camera.stereo != "off");
         if (options.stepsGiven) {
             if (options.steps < 1 || options.steps > 4096)
                 throw InputError("--steps: expected 1..4096, got " + std::to_string(options.steps));
@@ -356,6 +420,9 @@ int runRender(const RenderOptions& options)
         if (!options.video.empty()) {
             if (!formats.png)
                 throw InputError("--video encodes the PNG frames: add png to --format");
+            if (scene.camera.stereo == "separate")
+                throw InputError("--video encodes one sequence; stereo = \"separate\" writes two: use "
+                                 "side_by_side or top_bottom for a stereo video");
             video.outputPath = options.video;
             video.codec = options.videoCodec;
             video.framesPerSecond = scene.animation.framesPerSecond;
@@ -382,9 +449,10 @@ int runRender(const RenderOptions& options)
         if (!options.video.empty()) {
             // Every frame of the range must be there now; a farm's encode job finds out here
             // when a task failed.
+            const FrameOutput sequence = frameOutputsOf(stem, scene).front();
             for (int frame = range.first; frame <= range.last; ++frame)
                 if (const std::string problem = pngFrameProblem(framePath(options.outDir, stem, frame, "png"),
-                                                                scene.render.width, scene.render.height);
+                                                                sequence.width, sequence.height);
                     !problem.empty())
                     throw InputError("--video: frame " + std::to_string(frame) + " is missing or incomplete (" +
                                      problem + "); render it (--resume) first");
@@ -435,6 +503,9 @@ void addRenderCommand(CLI::App& app, int& exitCode)
     cmd->add_option("--projection", options->projection,
                     "perspective, orthographic, fisheye (dome master) or equirectangular (360 x 180), "
                     "overriding [camera] projection");
+    cmd->add_option("--stereo", options->stereo,
+                    "off, side_by_side, top_bottom or separate (NAME-left/NAME-right files): a "
+                    "stereo pair of the perspective view, overriding [camera] stereo");
     cmd->add_option("--time", options->timeMyr,
                     "Every frame at this scene-clock time in Myr (time-evolving nebulae), "
                     "instead of the [clock]'s");

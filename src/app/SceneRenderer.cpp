@@ -58,6 +58,10 @@ SceneRenderer::SceneRenderer(const Scene& scene, ScatteringTableSource tables,
     _renderer->setBackground(scene.render.background);
     _renderer->setToneMapping(scene.render.exposure, scene.render.toneMap);
     _renderer->setPostGrading(postGradingFrom(scene.render));
+    // The separation and the convergence follow the distance to the nearest object unless fixed.
+    if (stereoLayoutOf(_scene.camera.stereo) != StereoLayout::Off &&
+        (!_scene.camera.eyeSeparationPc || !_scene.camera.convergencePc))
+        _stereoTargets = navigationTargets(_scene);
 }
 
 void SceneRenderer::setOpacity(double k)
@@ -164,9 +168,33 @@ std::optional<double> SceneRenderer::clockTimeOfFrame(int frame) const
     return _playback->clockTimeAtFrame(frame);
 }
 
+StereoRig SceneRenderer::stereoRigOfFrame(int frame) const
+{
+    return stereoRigOf(_scene.camera, cameraOfFrame(frame).pose, _stereoTargets);
+}
+
+SceneRenderer::EyeView SceneRenderer::eyeViewOfFrame(int frame, EyeSide side) const
+{
+    const FrameCamera camera = cameraOfFrame(frame);
+    const double aspect = double(_scene.render.width) / _scene.render.height;
+    const StereoEye eye = stereoEye(stereoRigOf(_scene.camera, camera.pose, _stereoTargets), side,
+                                    camera.pose, camera.fovYDeg, aspect);
+    EyeView view;
+    view.pose = camera.pose;
+    view.pose.eye += eye.offsetPc;  // parallel axes: look-at moves with the eye
+    view.pose.lookAt += eye.offsetPc;
+    view.ndcShiftX = eye.ndcShiftX;
+    return view;
+}
+
 void SceneRenderer::drawFrame(int frame, const FrameCamera& camera)
 {
-    _renderer->setCamera(camera.pose, camera.fovYDeg, camera.orthoHeightPc);
+    if (_stereoEye) {
+        const EyeView eye = eyeViewOfFrame(frame, *_stereoEye);
+        _renderer->setCamera(eye.pose, camera.fovYDeg, camera.orthoHeightPc, eye.ndcShiftX);
+    } else {
+        _renderer->setCamera(camera.pose, camera.fovYDeg, camera.orthoHeightPc);
+    }
     // Set every frame, so that a keyed exposure carries nothing over to the next frame.
     _renderer->setToneMapping(camera.exposureStops, _scene.render.toneMap);
     if (const std::optional<double> clock = clockTimeOfFrame(frame)) {

@@ -17,6 +17,7 @@
 #include "render/core/ShaderLibrary.h"
 #include "scene/CameraPath.h"
 #include "scene/Scene.h"
+#include "scene/Stereo.h"
 
 namespace nebula {
 
@@ -72,6 +73,17 @@ public:
     std::optional<double> clockTimeOfFrame(int frame) const;
     // The camera path of the animation (flight or orbit), for what is written beside frames.
     const SceneCamera& camera() const { return _camera; }
+    // Frames drawn from now on are seen by this eye of the [camera] stereo rig (scene/Stereo.h),
+    // or by the scene's camera itself (nullopt, the default). [lod] decides from the scene's
+    // camera either way, so both eyes see the same impostors and levels.
+    void setStereoEye(std::optional<EyeSide> eye) { _stereoEye = eye; }
+    // The rig of frame `frame` and the view of `eye` in it (what an EXR of that eye records).
+    StereoRig stereoRigOfFrame(int frame) const;
+    struct EyeView {
+        CameraPose pose;
+        double ndcShiftX = 0.0;
+    };
+    EyeView eyeViewOfFrame(int frame, EyeSide eye) const;
 
 private:
     // The camera of animation frame `frame`: the one place a sequence takes its per-frame
@@ -99,6 +111,8 @@ private:
     bool _sequenceMode = true;
     std::unique_ptr<ImpostorReplay> _replay;  // [lod] in sequence mode; made on first use
     std::optional<double> _fixedClockTime;
+    std::optional<EyeSide> _stereoEye;
+    std::vector<NavigationTarget> _stereoTargets;  // what the separation is measured to
 };
 
 }  // namespace nebula

@@ -94,11 +94,13 @@ std::vector<NavigationTarget> navigationTargets(const Scene& scene)
     return targets;
 }
 
-double nearestSurfaceDistance(const glm::dvec3& eye, const std::vector<NavigationTarget>& targets)
+double nearestSurfaceDistance(const glm::dvec3& eye, const std::vector<NavigationTarget>& targets,
+                              double ignoreStarsWithinPc)
 {
     double nearest = Navigator::kMaxDistancePc;
     for (const NavigationTarget& t : targets) {
         const double toCentre = glm::length(eye - t.centre);
+        if (t.radiusPc == 0.0 && toCentre < ignoreStarsWithinPc) continue;
         // Inside a nebula's sphere (or nearly): a tenth of its radius, so that crossing it takes
         // seconds and the speed does not drop to zero at its surface.
         const double d = t.radiusPc > 0.0 ? std::max(toCentre - t.radiusPc, 0.1 * t.radiusPc) : toCentre;

@@ -49,8 +49,10 @@ std::vector<NavigationTarget> navigationTargets(const Scene& scene);
 // Distance from eye to the nearest target's surface (its sphere; 0 radius for a star), at least
 // a tenth of a nebula's radius (inside it too),
 // so flying inside a nebula stays controllable. Clamped to [kMinDistancePc, kMaxDistancePc];
-// kMaxDistancePc with no targets.
-double nearestSurfaceDistance(const glm::dvec3& eye, const std::vector<NavigationTarget>& targets);
+// kMaxDistancePc with no targets. Stars closer than ignoreStarsWithinPc are left out (a camera
+// placed at the Sun is not 0 pc from the nearest object for a stereo rig).
+double nearestSurfaceDistance(const glm::dvec3& eye, const std::vector<NavigationTarget>& targets,
+                              double ignoreStarsWithinPc = 0.0);
 
 // Fly speed (pc/s) at that distance.
 double flySpeed(double surfaceDistancePc);

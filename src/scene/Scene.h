@@ -84,6 +84,13 @@ struct CameraSettings {
     // scene/Projection.h says which way is front and up.
     double fisheyeFovDeg = 180.0;
     double tiltDeg = 0.0;
+    // Stereo pairs (scene/Stereo.h): "off", "side_by_side", "top_bottom" or "separate"; the
+    // separation fixed in pc, else a fraction of the distance to the nearest object's surface;
+    // the zero-parallax plane at convergencePc, else at look_at.
+    std::string stereo = "off";
+    std::optional<double> eyeSeparationPc;
+    double eyeSeparationFraction = 1.0 / 30.0;
+    std::optional<double> convergencePc;
     bool orthographic() const { return projection == "orthographic"; }
     SkyPlacement sky;                      // when position was given on the sky
     std::string lookAtCatalog;             // catalogue id look_at came from; "" = none

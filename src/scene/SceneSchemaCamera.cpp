@@ -63,6 +63,28 @@ void addCameraKeys(KeyTable& t) {
                   "centre, toward the front (a dome tilted by tilt_deg; 90: the untilted dome "
                   "master with the forward on the front horizon)"),
             0, 90);
+    t.add(&CameraSettings::stereo, "stereo", T::String, "",
+          "a stereo pair of the perspective view (parallel eyes along the camera's right, "
+          "off-axis frusta meeting at the zero-parallax plane): \"side_by_side\" (left | "
+          "right, twice the width), \"top_bottom\" (left over right, twice the height), "
+          "\"separate\" (files NAME-left_NNNN and NAME-right_NNNN); \"off\"")
+        .choices = {"off", "side_by_side", "top_bottom", "separate"};
+    withoutDefault(positive(t.add(&CameraSettings::eyeSeparationPc, "eye_separation_pc", T::Number, "pc",
+                                  "stereo: a fixed distance between the eyes; not given: "
+                                  "eye_separation_fraction of the distance to the nearest "
+                                  "nebula's bounding sphere or star, frame by frame"),
+                            1e6));
+    between(t.add(&CameraSettings::eyeSeparationFraction, "eye_separation_fraction", T::Number, "",
+                  "stereo: the distance between the eyes as a fraction of the distance from the "
+                  "camera to the nearest nebula's bounding sphere or star (the stereographers' "
+                  "1/30 rule), so depth reads the same at 400 pc and at 0.01 pc"),
+            1e-4, 1.0);
+    withoutDefault(positive(t.add(&CameraSettings::convergencePc, "convergence_pc", T::Number, "pc",
+                                  "stereo: distance from the camera to the zero-parallax (screen) "
+                                  "plane; not given: the distance to the nearest nebula's "
+                                  "bounding sphere or star, frame by frame, so the nearest object "
+                                  "sits on the screen and the rest behind it"),
+                            1e7));
     SchemaKey& orthoHeight =
         positive(t.add(&CameraSettings::orthoHeightPc, "ortho_height_pc", T::Number, "pc",
                        "height of the orthographic view (required with projection = "
@@ -84,6 +106,17 @@ void addAnimationKeys(KeyTable& t) {
 }
 
 void addCameraRules(std::vector<SchemaRule>& rules) {
+    rules.push_back({SchemaSection::Camera,
+                     {"stereo", "projection"},
+                     "`stereo` needs projection = \"perspective\"",
+                     [](const Scene& scene, const NebulaSettings&) -> std::string {
+                         const CameraSettings& c = scene.camera;
+                         if (c.stereo == "off" || c.projection == "perspective") return {};
+                         // Omni-directional stereo for panoramas is not built yet; an
+                         // orthographic view has no eyes to separate.
+                         return "expected projection = \"perspective\" with stereo = \"" +
+                                c.stereo + "\", got \"" + c.projection + "\"";
+                     }});
     rules.push_back({SchemaSection::Camera,
                      {"look_at", "position"},
                      "`look_at` differs from `position`",

@@ -62,6 +62,14 @@ add_cli_test(render_bad_projection 2 "--projection: expected perspective, orthog
              render ${S}/outside.toml --projection cube --out ${O})
 add_cli_test(render_orthographic_without_height 2 "--projection: orthographic needs"
              render ${S}/outside.toml --projection orthographic --out ${O})
+add_cli_test(render_bad_stereo 2 "--stereo: expected off, side_by_side, top_bottom or separate"
+             render ${S}/outside.toml --stereo anaglyph --out ${O})
+add_cli_test(render_stereo_fisheye 2 "needs the perspective projection, got fisheye"
+             render ${S}/outside.toml --stereo side_by_side --projection fisheye --out ${O})
+add_cli_test(render_stereo_equirect_in_scene 2 "stereo_equirectangular.toml:[0-9]+:[0-9]+: camera.stereo: expected projection = \"perspective\""
+             render ${BAD}/stereo_equirectangular.toml --out ${O})
+add_cli_test(render_stereo_separate_video 2 "stereo = \"separate\" writes two"
+             render ${S}/outside.toml --stereo separate --video ${O}/v.mp4 --out ${O})
 add_cli_test(render_zero_steps 2 "--steps: expected 1..4096" render ${S}/outside.toml --steps 0 --out ${O})
 add_cli_test(render_bad_frames 2 "--frames: the scene has 1 frame" render ${S}/outside.toml --frames 3-5 --out ${O})
 add_cli_test(render_reversed_frames 2 "is after last frame" render ${S}/outside.toml --frames 5-3 --out ${O})

@@ -99,7 +99,8 @@ void OffscreenRenderer::setSceneContent(osg::Node* content)
     if (content) _content->addChild(content);
 }
 
-void OffscreenRenderer::setCamera(const CameraPose& pose, double fovYDegrees, double orthoHeightPc)
+void OffscreenRenderer::setCamera(const CameraPose& pose, double fovYDegrees, double orthoHeightPc,
+                                  double ndcShiftX)
 {
     osg::Camera* camera = _viewer->getCamera();
     auto vec = [](const glm::dvec3& v) { return osg::Vec3d(v.x, v.y, v.z); };
@@ -112,6 +113,10 @@ void OffscreenRenderer::setCamera(const CameraPose& pose, double fovYDegrees, do
     } else {
         camera->setProjectionMatrixAsPerspective(fovYDegrees, aspect, kNearPc, kFarPc);
     }
+    // OSG's row vectors: clip * T adds ndcShiftX * w to x, i.e. ndcShiftX to x after the divide.
+    if (ndcShiftX != 0.0)
+        camera->setProjectionMatrix(camera->getProjectionMatrix() *
+                                    osg::Matrixd::translate(ndcShiftX, 0.0, 0.0));
 }
 
 void OffscreenRenderer::setProjection(const ImmersiveProjection& projection)

@@ -30,7 +30,10 @@ public:
 
     void setSceneContent(osg::Node* content);
     // orthoHeightPc > 0: an orthographic view that tall (parallel rays), fovYDegrees unused.
-    void setCamera(const CameraPose& pose, double fovYDegrees, double orthoHeightPc = 0.0);
+    // ndcShiftX moves the image horizontally by that much NDC (an off-axis frustum: a stereo
+    // eye's, scene/Stereo.h); what is drawn and culled follows the shifted matrix.
+    void setCamera(const CameraPose& pose, double fovYDegrees, double orthoHeightPc = 0.0,
+                   double ndcShiftX = 0.0);
     // Fisheye dome master or equirectangular panorama (scene/Projection.h) instead of the planar
     // view setCamera's matrix gives; Planar (the default) goes back to it. Under a non-planar
     // one the casters, the Milky Way and the stars take rays and positions from the projection
