@@ -142,6 +142,7 @@ void addFrameAttributes(Imf::Header& header, const ExrFrameInfo& info)
     Imf::addWorldToCamera(header, toImath(info.worldToCamera));
     if (info.worldToNdc) Imf::addWorldToNDC(header, toImath(*info.worldToNdc));
     if (!info.projection.empty()) header.insert("nebulaProjection", Imf::StringAttribute(info.projection));
+    if (info.exposureStops) header.insert("nebulaExposureStops", Imf::DoubleAttribute(*info.exposureStops));
     if (!info.stereo.empty()) header.insert("nebulaStereo", Imf::StringAttribute(info.stereo));
     // Imf::Rational(double) finds the nearest small fraction: 30/1, 24000/1001 for 23.976...
     const Imf::Rational rate(info.framesPerSecond);

@@ -35,6 +35,7 @@ struct ExrFrameInfo {
     double timeSeconds = 0.0;
     double framesPerSecond = 30.0;
     std::optional<double> clockMyr;  // the scene clock of time-evolving nebulae
+    std::optional<double> exposureStops;  // what the PNG of the frame was exposed with (stops)
     std::string scene;               // the scene file
     std::string command;             // the command line that made it
 };

@@ -273,6 +273,7 @@ ExrFrameInfo exrFrameInfo(const Scene& scene, int frame, const FrameView& view,
     info.framesPerSecond = scene.animation.framesPerSecond;
     info.timeSeconds = view.timeSeconds;
     info.clockMyr = clockMyr;
+    info.exposureStops = renderer.lastExposureStops();
     info.scene = options.scenePath;
     info.command = currentCommandLine();
     return info;
@@ -328,7 +329,7 @@ int renderFrames(const RenderOptions& options, const Scene& scene, const Formats
     // Data for every frame; the normalisation range still changes only when asked.
     if (!options.histogramCsv.empty()) histogram.setMeasureEveryFrame(true);
     // One row per frame for benchmarks (tools/bench-flight): where a sequence's time goes.
-    std::string stats = "frame,render_ms,write_ms,impostor_captures,full_resolution_resident_mib\n";
+    std::string stats = "frame,render_ms,write_ms,impostor_captures,full_resolution_resident_mib,exposure_stops\n";
     int done = 0;
     for (const int frame : frames) {
         doing = "rendering frame " + std::to_string(frame) + " of " + options.scenePath;
@@ -373,8 +374,9 @@ int renderFrames(const RenderOptions& options, const Scene& scene, const Formats
             const int captures = renderer.impostors() ? renderer.impostors()->lastFrame().captures : 0;
             const double residentMib =
                 renderer.residency() ? renderer.residency()->stats().residentBytes / 1048576.0 : 0.0;
-            char row[160];
-            std::snprintf(row, sizeof row, "%d,%.3f,%.3f,%d,%.3f\n", frame, renderMs, writeMs, captures, residentMib);
+            char row[192];
+            std::snprintf(row, sizeof row, "%d,%.3f,%.3f,%d,%.3f,%.6f\n", frame, renderMs, writeMs, captures,
+                          residentMib, renderer.lastExposureStops());
             stats += row;
         }
     }

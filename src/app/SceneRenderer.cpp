@@ -51,6 +51,9 @@ SceneRenderer::SceneRenderer(const Scene& scene, ScatteringTableSource tables,
                                                    preferredVolumeTextureFormat());
     setExactTime(_exactTime);
     setOpacity(scene.render.opacity);
+    if (_scene.render.autoExposure)
+        _autoExposure = std::make_unique<AutoExposure>(_scene.render.autoExposureKey, _scene.render.autoExposureSeconds,
+                                                       _scene.animation.framesPerSecond);
     if (_impostors && !_playback->empty())
         _playback->followImpostors(_built, _scene, *_impostors, preferredVolumeTextureFormat());
     _renderer->setSceneContent(_built.root.get());
@@ -136,13 +139,38 @@ void SceneRenderer::renderFrame(int frame)
         renderFrame(frame, camera.pose);
         return;
     }
+    FrameCamera camera = cameraOfFrame(frame);
+    if (_autoExposure) {
+        // The probes first (each a sequence frame of its own), then this frame at their exposure.
+        camera.exposureStops += _autoExposure->exposureStops(frame, [this](int probe) { return probeLuminance(probe); });
+    }
+    _lastExposureStops = camera.exposureStops;
+    drawSequenceFrame(frame, camera);
+}
+
+std::optional<double> SceneRenderer::probeLuminance(int probe)
+{
+    if (const auto cached = _probeLuminance.find(probe); cached != _probeLuminance.end()) return cached->second;
+    // The HDR image is the same at any exposure (the post pass applies it after), so the probe
+    // is drawn at the scene's; from the scene's camera, whichever stereo eye is being drawn.
+    const std::optional<EyeSide> eye = _stereoEye;
+    _stereoEye.reset();
+    drawSequenceFrame(probe, cameraOfFrame(probe));
+    _stereoEye = eye;
+    const std::optional<double> measured = frameLog2Luminance(_renderer->readHdr());
+    _probeLuminance.emplace(probe, measured);
+    return measured;
+}
+
+void SceneRenderer::drawSequenceFrame(int frame, const FrameCamera& camera)
+{
     // The histogram normalisation range is kept from the frame that measured it, the first one
     // drawn: that must be frame 0 whichever frame a process starts with. Frame 0 is drawn
     // first for it (its images are then overwritten by frame `frame`'s).
     const PostGrading grading = postGradingFrom(_scene.render);
     if (frame != 0 && !_renderer->histogramCache().hasRange() &&
         (grading.normalization != HistogramNormalization::Off || grading.overlay))
-        renderFrame(0);
+        drawSequenceFrame(0, cameraOfFrame(0));
     if (_impostors) {
         if (!_replay) _replay = std::make_unique<ImpostorReplay>(_scene.lod, _impostors->spheres());
         const std::vector<LodDecision>& decisions =
@@ -150,7 +178,7 @@ void SceneRenderer::renderFrame(int frame)
         _impostors->setScriptedFrame(_renderer->viewer()->getCamera(), decisions, _replay->views(),
                                      _replay->states());
     }
-    drawFrame(frame, cameraOfFrame(frame));
+    drawFrame(frame, camera);
 }
 
 void SceneRenderer::renderFrame(int frame, const CameraPose& camera)

@@ -3,6 +3,7 @@
 // scene's [render] settings. Needs a current GL context (EglContext) on the calling thread.
 // Scattering tables come from ScatteringTableCache unless a source is given.
 
+#include <map>
 #include <memory>
 #include <optional>
 
@@ -15,6 +16,7 @@
 #include "render/core/SceneGraphBuilder.h"
 #include "render/stream/ScenePlayback.h"
 #include "render/core/ShaderLibrary.h"
+#include "scene/AutoExposure.h"
 #include "scene/CameraPath.h"
 #include "scene/Scene.h"
 #include "scene/Stereo.h"
@@ -77,6 +79,9 @@ public:
     // or by the scene's camera itself (nullopt, the default). [lod] decides from the scene's
     // camera either way, so both eyes see the same impostors and levels.
     void setStereoEye(std::optional<EyeSide> eye) { _stereoEye = eye; }
+    // The exposure (stops) the last renderFrame(frame) applied: keyed or [render] exposure, plus
+    // the adapted one under [render] auto_exposure (what an EXR of the frame records).
+    double lastExposureStops() const { return _lastExposureStops; }
     // The rig of frame `frame` and the view of `eye` in it (what an EXR of that eye records).
     StereoRig stereoRigOfFrame(int frame) const;
     struct EyeView {
@@ -96,7 +101,11 @@ private:
     };
     FrameCamera cameraOfFrame(int frame) const;
     LodCamera lodCameraOfFrame(int frame) const;
+    // A frame of the sequence: the [lod] replay of `frame`, then drawFrame.
+    void drawSequenceFrame(int frame, const FrameCamera& camera);
     void drawFrame(int frame, const FrameCamera& camera);
+    // [render] auto_exposure: the brightness of probe frame `probe`, drawn once per process.
+    std::optional<double> probeLuminance(int probe);
 
     Scene _scene;
     SceneCamera _camera;
@@ -112,6 +121,9 @@ private:
     std::unique_ptr<ImpostorReplay> _replay;  // [lod] in sequence mode; made on first use
     std::optional<double> _fixedClockTime;
     std::optional<EyeSide> _stereoEye;
+    std::unique_ptr<AutoExposure> _autoExposure;  // null without [render] auto_exposure
+    std::map<int, std::optional<double>> _probeLuminance;
+    double _lastExposureStops = 0.0;
     std::vector<NavigationTarget> _stereoTargets;  // what the separation is measured to
 };
 

@@ -26,6 +26,11 @@ struct RenderSettings {
     int steps = 128;             // ray segments per cube edge of each nebula
     double resolutionScale = 1.0;  // render target size / image size, up-sampled bilinearly
     double exposure = 0.0;       // photographic stops: HDR radiance is scaled by 2^exposure
+    // Eye adaptation along the animation (scene/AutoExposure.h): exposure (and a flight key's)
+    // then compensates on top of the adapted value.
+    bool autoExposure = false;
+    double autoExposureKey = 0.18;      // where the frame's mean log luminance is mapped
+    double autoExposureSeconds = 1.0;   // adaptation time (s of animation)
     ToneMap toneMap = ToneMap::Aces;
     bool jitter = true;          // per-pixel ray start offset (hides wood-grain banding)
     uint32_t jitterSeed = 0;     // a fixed seed gives identical frames (tests)

@@ -58,6 +58,20 @@ void addRenderKeys(KeyTable& t) {
     between(t.add(&RenderSettings::exposure, "exposure", T::Number, "stops",
                   "HDR radiance is scaled by 2^exposure before tone mapping"),
             -20, 20);
+    t.add(&RenderSettings::autoExposure, "auto_exposure", T::Bool, "",
+          "eye adaptation along the animation: the exposure follows the brightness of the view "
+          "(the mean log luminance of its lit pixels, measured every quarter of "
+          "auto_exposure_seconds and smoothed over that time), a function of the camera path "
+          "so that any frame range renders the same frames; `exposure` and a flight key's "
+          "exposure then add to it as a compensation");
+    positive(t.add(&RenderSettings::autoExposureKey, "auto_exposure_key", T::Number, "",
+                   "auto_exposure: the luminance the view's mean log luminance is exposed to "
+                   "(0.18: middle grey)"),
+             10);
+    between(t.add(&RenderSettings::autoExposureSeconds, "auto_exposure_seconds", T::Number, "s",
+                  "auto_exposure: the adaptation time: a step in brightness is followed to "
+                  "within 37 % after this long, to within 5 % after three times it"),
+            0.01, 600);
     t.add(&RenderSettings::toneMap, "tone_map", T::String, "", "tone curve from HDR to display")
         .choices = toneMapChoices();
     t.add(&RenderSettings::jitter, "jitter", T::Bool, "",

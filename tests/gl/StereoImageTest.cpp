@@ -138,6 +138,33 @@ TEST(StereoImage, StarsLandWhereTheDisparityLawPutsThemInEachEye)
     }
 }
 
+TEST(StereoImage, AStarAtInfinityHasNoDisparityWhenTheScreenIsAtInfinity)
+{
+    // convergence_pc at its largest (1e7 pc): parallel eyes with (next to) no frustum shift, the
+    // rig in which only depth makes disparity. A star at 1e6 pc: s f (1/D - 1/z) = -4.2e-5 px; a
+    // star at 20 pc: -s f / z = -2.3 px, within 0.1 px as above.
+    const std::string scene = header("side_by_side", 0.4) + "\n[[star]]\nname = \"far\"\n"
+                              "position = [100000.0, 1000000.0, 0.0]\nabs_mag = -25.0\nbv = 0.3\n"
+                              "\n[[star]]\nname = \"near\"\nposition = [-3.0, 20.0, 1.0]\n"
+                              "abs_mag = 0.0\nbv = 0.3\n";
+    const std::string atInfinity = scene.substr(0, scene.find("convergence_pc = 10.0")) + "convergence_pc = 1e7" +
+                                   scene.substr(scene.find("convergence_pc = 10.0") + std::string("convergence_pc = 10.0").size());
+    const fs::path out = renderScene("infinity", atInfinity, "");
+    const HdrImage pair = readExr((out / "infinity_0000.exr").string());
+    ASSERT_EQ(pair.width, 2 * kWidth);
+    const StereoRig rig{0.4, 1e7};
+    for (const Star& s : {Star{100000.0, 1000000.0, 0.0}, Star{-3.0, 20.0, 1.0}}) {
+        const glm::dvec2 c = centrePixel(s);
+        const double disparity = stereoDisparityPx(rig, s.depth, kFovDeg, kHeight);
+        const glm::dvec2 left = centroid(pair, 0, 0, c - glm::dvec2(0.5 * disparity, 0.0), 5);
+        const glm::dvec2 right = centroid(pair, kWidth, 0, c + glm::dvec2(0.5 * disparity, 0.0), 5);
+        std::cout << "[StereoImage] screen at infinity, depth " << s.depth << " pc: disparity predicted "
+                  << disparity << " px, measured " << right.x - left.x << " px\n";
+        EXPECT_NEAR(right.x - left.x, disparity, 0.1) << "depth " << s.depth;
+        EXPECT_NEAR(left.x, c.x - 0.5 * disparity, 0.1);
+    }
+}
+
 const char* kNebula = R"(
 [[nebula]]
 optics_model = "emission_absorption"

@@ -54,6 +54,8 @@ const BadCase kBadCases[] = {
     {"zero_up.toml", 2, "camera.up", "expected an array of 3 numbers, not all zero, got [0.0"},
     {"fisheye_fov_out_of_range.toml", 10, "camera.fisheye_fov_deg",
      "expected a number from 180 to 230, got 250.0"},
+    {"stereo_equirectangular.toml", 11, "camera.stereo",
+     "expected projection = \"perspective\" with stereo = \"top_bottom\", got \"equirectangular\""},
     {"ortho_without_height.toml", 3, "camera.projection",
      "expected ortho_height_pc (the view's height in pc) with projection = \"orthographic\", got none"},
     {"ortho_height_with_perspective.toml", 3, "camera.ortho_height_pc",
