@@ -37,13 +37,17 @@ void main()
 {
     RaySegments ray;
     vec3 texPos = v_texPos;
+    vec3 origin = u_cameraTex;
     if (u_projection != 0) {
-        // A point on this pixel's ray (the projection's, not the cube's), so beginRay is the same.
+        // A point on this pixel's ray (the projection's, not the cube's), so beginRay is the same;
+        // the ray starts off the camera for an ODS eye (u_texFromEyeDir is the linear part of
+        // texture-from-eye, so it carries offsets in pc as well as directions).
         vec3 eyeDir;
         if (!projectionEyeRay(gl_FragCoord.xy, eyeDir)) discard;
-        texPos = u_cameraTex + u_texFromEyeDir * eyeDir;
+        origin = u_cameraTex + u_texFromEyeDir * projectionEyeRayOrigin(gl_FragCoord.xy);
+        texPos = origin + u_texFromEyeDir * eyeDir;
     }
-    if (!beginRay(u_cameraTex, u_orthoDirTex, texPos, u_stepLength, u_occupiedRadius, u_jitterEnabled,
+    if (!beginRay(origin, u_orthoDirTex, texPos, u_stepLength, u_occupiedRadius, u_jitterEnabled,
                   u_jitterSeed, ray))
         discard;
     vec3 dir = ray.dir;

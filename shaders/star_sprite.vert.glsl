@@ -159,4 +159,12 @@ void main()
     // Covers the box with a pixel to spare on each side, whatever the rasteriser's rounding;
     // the fragment shader keeps exactly the box.
     gl_PointSize = 2.0 * r + 3.0;
+    if (u_seamPass != 0) {
+        // The wrapped copy's centre lies off the viewport, and GL discards a point whose centre
+        // is outside the clip volume: draw it from the nearest column inside, grown to still
+        // cover the box (the fragment shader keeps exactly the box).
+        float inside = clamp(window.x, u_viewport.x + 0.5, u_viewport.x + u_viewport.z - 0.5);
+        gl_Position.x = ((inside - u_viewport.x) / u_viewport.z * 2.0 - 1.0) * gl_Position.w;
+        gl_PointSize += 2.0 * abs(window.x - inside);
+    }
 }

@@ -6,6 +6,7 @@ uniform int u_projection;      // 0 planar, 1 angular fisheye, 2 equirectangular
 uniform vec4 u_projViewport;   // x, y, width, height of the viewport (pixels)
 uniform float u_projHalfFov;   // fisheye: half the field of view (rad)
 uniform float u_projTilt;      // fisheye: tilt of the dome's zenith from forward toward up (rad)
+uniform float u_projOdsOffset; // equirectangular: an ODS eye's circle radius, > 0 right, 0 none (pc)
 
 const float kProjPi = 3.14159265358979;
 
@@ -35,13 +36,30 @@ bool projectionEyeRay(vec2 window, out vec3 dir)
     return true;
 }
 
-// The window point where eye-frame position or direction `eye` lands; false outside the
-// fisheye's field of view.
+// Where the ray through window point `window` starts, in the eye frame (pc): the camera, or
+// for an ODS eye the point of its circle the column's ray is tangent at.
+vec3 projectionEyeRayOrigin(vec2 window)
+{
+    if (u_projection != 2 || u_projOdsOffset == 0.0) return vec3(0.0);
+    float lon = ((window.x - u_projViewport.x) / u_projViewport.z - 0.5) * 2.0 * kProjPi;
+    return u_projOdsOffset * vec3(cos(lon), 0.0, sin(lon));
+}
+
+// The window point where eye-frame position `eye` (pc; a direction where no ODS eye is drawn)
+// lands; false outside the fisheye's field of view or inside an ODS eye's blind cylinder.
 bool projectionWindowOf(vec3 eye, out vec2 window)
 {
     vec3 d = normalize(eye);
     vec2 q;
-    if (u_projection == 1) {
+    if (u_projection == 2 && u_projOdsOffset != 0.0) {
+        // The column whose tangent ray passes through the point: rho sin(lonPoint - lon) = r.
+        float rho = length(eye.xz);
+        if (rho <= abs(u_projOdsOffset)) return false;
+        float lon = atan(eye.x, -eye.z) - asin(u_projOdsOffset / rho);
+        lon = mod(lon + kProjPi, 2.0 * kProjPi) - kProjPi;
+        float lat = atan(eye.y, sqrt(rho * rho - u_projOdsOffset * u_projOdsOffset));
+        q = vec2(lon / (2.0 * kProjPi) + 0.5, lat / kProjPi + 0.5) * u_projViewport.zw;
+    } else if (u_projection == 1) {
         float a = d.x, b = dot(d, projDomeUp()), c = dot(d, projDomeZenith());
         float sinTheta = length(vec2(a, b));
         float theta = atan(sinTheta, c);

@@ -94,9 +94,9 @@ void applyStereo(const std::string& name, CameraSettings& camera)
             throw InputError("--stereo: expected off, side_by_side, top_bottom or separate, got '" + name + "'");
         camera.stereo = name;
     }
-    if (camera.stereo != "off" && camera.projection != "perspective")
-        throw InputError("stereo = \"" + camera.stereo + "\" needs the perspective projection, got " +
-                         camera.projection + " (omni-directional stereo for panoramas is not built yet)");
+    if (camera.stereo != "off" && camera.projection != "perspective" && camera.projection != "equirectangular")
+        throw InputError("stereo = \"" + camera.stereo + "\" needs the perspective or the equirectangular "
+                         "projection (omni-directional stereo), got " + camera.projection);
 }
 
 FrameRange parseFrames(const std::string& text, int frameCount)
@@ -260,7 +260,7 @@ ExrFrameInfo exrFrameInfo(const Scene& scene, int frame, const FrameView& view,
                << " convergence_pc=" << rig.convergencePc;
         if (output.eye) stereo << (*output.eye == EyeSide::Left ? " eye=left" : " eye=right");
         info.stereo = stereo.str();
-        if (output.eye) {
+        if (output.eye && scene.camera.projection == "perspective") {
             const SceneRenderer::EyeView eye = renderer.eyeViewOfFrame(frame, *output.eye);
             info.worldToCamera = exrWorldToCamera(eye.pose);
             info.worldToNdc = exrWorldToNdc(eye.pose, view.fovDegrees, aspect, 0.0, eye.ndcShiftX);

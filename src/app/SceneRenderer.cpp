@@ -62,8 +62,8 @@ SceneRenderer::SceneRenderer(const Scene& scene, ScatteringTableSource tables,
     _renderer->setToneMapping(scene.render.exposure, scene.render.toneMap);
     _renderer->setPostGrading(postGradingFrom(scene.render));
     // The separation and the convergence follow the distance to the nearest object unless fixed.
-    if (stereoLayoutOf(_scene.camera.stereo) != StereoLayout::Off &&
-        (!_scene.camera.eyeSeparationPc || !_scene.camera.convergencePc))
+    _stereo = stereoLayoutOf(_scene.camera.stereo) != StereoLayout::Off;
+    if (_stereo && (!_scene.camera.eyeSeparationPc || !_scene.camera.convergencePc))
         _stereoTargets = navigationTargets(_scene);
 }
 
@@ -204,6 +204,7 @@ StereoRig SceneRenderer::stereoRigOfFrame(int frame) const
 SceneRenderer::EyeView SceneRenderer::eyeViewOfFrame(int frame, EyeSide side) const
 {
     const FrameCamera camera = cameraOfFrame(frame);
+    if (_scene.camera.projection == "equirectangular") return EyeView{camera.pose, 0.0};  // ODS: one centre
     const double aspect = double(_scene.render.width) / _scene.render.height;
     const StereoEye eye = stereoEye(stereoRigOf(_scene.camera, camera.pose, _stereoTargets), side,
                                     camera.pose, camera.fovYDeg, aspect);
@@ -217,10 +218,17 @@ SceneRenderer::EyeView SceneRenderer::eyeViewOfFrame(int frame, EyeSide side) co
 
 void SceneRenderer::drawFrame(int frame, const FrameCamera& camera)
 {
-    if (_stereoEye) {
+    if (_stereoEye && _scene.camera.projection == "equirectangular") {
+        // Omni-directional stereo: the eye's rays start on its circle (Projection.h).
+        ImmersiveProjection ods = immersiveProjectionOf(_scene.camera);
+        ods.odsEyeOffsetPc = 0.5 * double(static_cast<int>(*_stereoEye)) * stereoRigOfFrame(frame).separationPc;
+        _renderer->setProjection(ods);
+        _renderer->setCamera(camera.pose, camera.fovYDeg, camera.orthoHeightPc);
+    } else if (_stereoEye) {
         const EyeView eye = eyeViewOfFrame(frame, *_stereoEye);
         _renderer->setCamera(eye.pose, camera.fovYDeg, camera.orthoHeightPc, eye.ndcShiftX);
     } else {
+        if (_stereo) _renderer->setProjection(immersiveProjectionOf(_scene.camera));  // no eye's
         _renderer->setCamera(camera.pose, camera.fovYDeg, camera.orthoHeightPc);
     }
     // Set every frame, so that a keyed exposure carries nothing over to the next frame.

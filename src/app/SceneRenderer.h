@@ -125,6 +125,7 @@ private:
     std::map<int, std::optional<double>> _probeLuminance;
     double _lastExposureStops = 0.0;
     std::vector<NavigationTarget> _stereoTargets;  // what the separation is measured to
+    bool _stereo = false;  // [camera] stereo is on
 };
 
 }  // namespace nebula

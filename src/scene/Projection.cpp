@@ -96,6 +96,30 @@ std::optional<glm::dvec2> pixelOfEyeDirection(const ImmersiveProjection& p, cons
     return std::nullopt;
 }
 
+glm::dvec3 eyeRayOriginOfPixel(const ImmersiveProjection& p, glm::dvec2 pixel, int width)
+{
+    if (p.kind != ProjectionKind::Equirectangular || p.odsEyeOffsetPc == 0.0) return glm::dvec3(0.0);
+    const double lon = (pixel.x / width - 0.5) * 2.0 * kPi;
+    return p.odsEyeOffsetPc * glm::dvec3(std::cos(lon), 0.0, std::sin(lon));
+}
+
+std::optional<glm::dvec2> pixelOfEyePoint(const ImmersiveProjection& p, const glm::dvec3& point,
+                                          int width, int height)
+{
+    if (p.kind != ProjectionKind::Equirectangular || p.odsEyeOffsetPc == 0.0)
+        return pixelOfEyeDirection(p, point, width, height);
+    // The column whose origin r right(lon) has the point on its ray: the horizontal part of the
+    // point has the component r along right(lon), i.e. rho sin(lonPoint - lon) = r.
+    const double r = p.odsEyeOffsetPc;
+    const double rho = std::hypot(point.x, point.z);
+    if (!(rho > std::abs(r))) return std::nullopt;
+    double lon = std::atan2(point.x, -point.z) - std::asin(r / rho);
+    if (lon < -kPi) lon += 2.0 * kPi;
+    if (lon >= kPi) lon -= 2.0 * kPi;
+    const double lat = std::atan2(point.y, std::sqrt(rho * rho - r * r));
+    return glm::dvec2((lon / (2.0 * kPi) + 0.5) * width, (0.5 - lat / kPi) * height);
+}
+
 glm::dvec2 pixelsPerRadian(const ImmersiveProjection& p, const glm::dvec3& dir, int width,
                            int height)
 {
@@ -118,6 +142,7 @@ std::optional<WindowRect> windowBoundsOfSphere(const ImmersiveProjection& p, con
                                                double radius, int width, int height)
 {
     const WindowRect all{0.0, 0.0, double(width), double(height)};
+    radius += std::abs(p.odsEyeOffsetPc);  // a ray from within r of the camera: within r more
     const double distance = glm::length(centre);
     if (!(distance > radius * 1.000001)) return all;
     const double alpha = std::asin(radius / distance);  // the cone's half-angle

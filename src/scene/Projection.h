@@ -41,6 +41,14 @@ struct ImmersiveProjection {
     ProjectionKind kind = ProjectionKind::Planar;
     double fisheyeFovDeg = 180.0;  // the angle across the dome's circle
     double tiltDeg = 0.0;          // fisheye: see above
+    // Equirectangular only: one eye of an omni-directional stereo (ODS) pair, 0 for none. Each
+    // column's rays start on the horizontal circle of this radius about the camera, tangent to
+    // it (Peleg, Ben-Ezra & Pritch 2001; Google's "Rendering omni-directional stereo content"):
+    // at longitude lon the origin is offset * right(lon), right(lon) = (cos lon, 0, sin lon) in
+    // the eye frame, the direction the column's usual one. > 0: the right eye (half the
+    // separation), < 0 the left. Points within the circle's radius of the vertical axis cannot
+    // be seen (ODS's blind cylinder); at infinity both eyes agree with the mono panorama.
+    double odsEyeOffsetPc = 0.0;
 };
 
 // From [camera] projection ("perspective" and "orthographic" are Planar).
@@ -56,6 +64,14 @@ std::optional<glm::dvec3> eyeDirectionOfPixel(const ImmersiveProjection& p, glm:
 // lands; nullopt outside the fisheye's field of view.
 std::optional<glm::dvec2> pixelOfEyeDirection(const ImmersiveProjection& p, const glm::dvec3& dir,
                                               int width, int height);
+
+// Where the ray through `pixel` starts, in the eye frame (pc): the origin, except for an ODS eye.
+glm::dvec3 eyeRayOriginOfPixel(const ImmersiveProjection& p, glm::dvec2 pixel, int width);
+// The image point where eye-frame point `point` (pc from the camera) lands: pixelOfEyeDirection
+// of its direction, or for an ODS eye the column whose tangent ray passes through it (nullopt
+// inside the blind cylinder).
+std::optional<glm::dvec2> pixelOfEyePoint(const ImmersiveProjection& p, const glm::dvec3& point,
+                                          int width, int height);
 
 // Pixels per radian at direction `dir`: the projection's local scale (radial, tangential). A
 // small disc of angular diameter a at dir is an ellipse of a * radial by a * tangential pixels.
@@ -73,7 +89,8 @@ struct WindowRect {
 // The window rectangle holding every pixel whose ray meets the sphere at eye-frame `centre` of
 // `radius` (exact bounds of the cone it subtends, padded by 2 px; the whole viewport when the eye
 // is inside it); nullopt when no pixel does (outside the fisheye's field). What a ray caster
-// must shade under a non-planar projection.
+// must shade under a non-planar projection; an ODS eye's rays, which start up to |offset| from
+// the camera, are bounded by the sphere grown by that much.
 std::optional<WindowRect> windowBoundsOfSphere(const ImmersiveProjection& p, const glm::dvec3& centre,
                                                double radius, int width, int height);
 

@@ -64,10 +64,12 @@ void addCameraKeys(KeyTable& t) {
                   "master with the forward on the front horizon)"),
             0, 90);
     t.add(&CameraSettings::stereo, "stereo", T::String, "",
-          "a stereo pair of the perspective view (parallel eyes along the camera's right, "
-          "off-axis frusta meeting at the zero-parallax plane): \"side_by_side\" (left | "
-          "right, twice the width), \"top_bottom\" (left over right, twice the height), "
-          "\"separate\" (files NAME-left_NNNN and NAME-right_NNNN); \"off\"")
+          "a stereo pair: of the perspective view, parallel eyes along the camera's right with "
+          "off-axis frusta meeting at the zero-parallax plane; of the equirectangular "
+          "panorama, omni-directional stereo (each column's rays tangent to the eyes' circle; "
+          "convergence_pc unused). \"side_by_side\" (left | right, twice the width), "
+          "\"top_bottom\" (left over right, twice the height: the usual 360-degree VR "
+          "layout), \"separate\" (files NAME-left_NNNN and NAME-right_NNNN); \"off\"")
         .choices = {"off", "side_by_side", "top_bottom", "separate"};
     withoutDefault(positive(t.add(&CameraSettings::eyeSeparationPc, "eye_separation_pc", T::Number, "pc",
                                   "stereo: a fixed distance between the eyes; not given: "
@@ -108,13 +110,15 @@ void addAnimationKeys(KeyTable& t) {
 void addCameraRules(std::vector<SchemaRule>& rules) {
     rules.push_back({SchemaSection::Camera,
                      {"stereo", "projection"},
-                     "`stereo` needs projection = \"perspective\"",
+                     "`stereo` needs projection = \"perspective\" or \"equirectangular\" (ODS)",
                      [](const Scene& scene, const NebulaSettings&) -> std::string {
                          const CameraSettings& c = scene.camera;
-                         if (c.stereo == "off" || c.projection == "perspective") return {};
-                         // Omni-directional stereo for panoramas is not built yet; an
-                         // orthographic view has no eyes to separate.
-                         return "expected projection = \"perspective\" with stereo = \"" +
+                         if (c.stereo == "off" || c.projection == "perspective" ||
+                             c.projection == "equirectangular")
+                             return {};
+                         // An orthographic view has no eyes to separate; a stereo dome master
+                         // is not built.
+                         return "expected projection = \"perspective\" or \"equirectangular\" with stereo = \"" +
                                 c.stereo + "\", got \"" + c.projection + "\"";
                      }});
     rules.push_back({SchemaSection::Camera,

@@ -64,10 +64,10 @@ add_cli_test(render_orthographic_without_height 2 "--projection: orthographic ne
              render ${S}/outside.toml --projection orthographic --out ${O})
 add_cli_test(render_bad_stereo 2 "--stereo: expected off, side_by_side, top_bottom or separate"
              render ${S}/outside.toml --stereo anaglyph --out ${O})
-add_cli_test(render_stereo_fisheye 2 "needs the perspective projection, got fisheye"
+add_cli_test(render_stereo_fisheye 2 "needs the perspective or the equirectangular projection .omni-directional stereo., got fisheye"
              render ${S}/outside.toml --stereo side_by_side --projection fisheye --out ${O})
-add_cli_test(render_stereo_equirect_in_scene 2 "stereo_equirectangular.toml:[0-9]+:[0-9]+: camera.stereo: expected projection = \"perspective\""
-             render ${BAD}/stereo_equirectangular.toml --out ${O})
+add_cli_test(render_stereo_fisheye_in_scene 2 "stereo_fisheye.toml:11:10: camera.stereo: expected projection = \"perspective\" or \"equirectangular\""
+             render ${BAD}/stereo_fisheye.toml --out ${O})
 add_cli_test(render_stereo_separate_video 2 "stereo = \"separate\" writes two"
              render ${S}/outside.toml --stereo separate --video ${O}/v.mp4 --out ${O})
 add_cli_test(render_zero_steps 2 "--steps: expected 1..4096" render ${S}/outside.toml --steps 0 --out ${O})

@@ -14,6 +14,7 @@
 
 #include "GlTestSupport.h"
 #include "app/ImageWriter.h"
+#include "scene/Projection.h"
 #include "scene/Stereo.h"
 
 namespace nebula::test {
@@ -230,6 +231,110 @@ TEST(StereoImage, LayoutsHoldTheSameEyesBitwise)
     // The PNG pair joins the same way.
     const LdrImage sidePng = readPng((sbs / "sbs_0000.png").string());
     EXPECT_EQ(sidePng.width, 2 * kWidth);
+}
+
+
+// --- omni-directional stereo (ODS) of the equirectangular panorama ---
+
+constexpr int kPanoWidth = 256, kPanoHeight = 128;
+
+std::string panoramaHeader(double separationPc)
+{
+    std::ostringstream s;
+    s << "[render]\nwidth = " << kPanoWidth << "\nheight = " << kPanoHeight << "\njitter = false\n\n"
+      << "[camera]\nposition = [0.0, 0.0, 0.0]\nlook_at = [0.0, 10.0, 0.0]\nup = [0.0, 0.0, 1.0]\n"
+      << "projection = \"equirectangular\"\nstereo = \"top_bottom\"\neye_separation_pc = " << separationPc << "\n";
+    return s.str();
+}
+
+// The camera's eye frame of these scenes: right +x, up +z, forward +y (eye -z).
+glm::dvec3 eyeFrame(const glm::dvec3& world) { return {world.x, world.z, -world.y}; }
+
+// Centroid weighted by radiance times each pixel's solid angle (what the star pass keeps a
+// star's flux in), of the eye whose rows start at y0, about `centre`, columns wrapping.
+glm::dvec2 panoramaCentroid(const HdrImage& image, int y0, glm::dvec2 centre, int half)
+{
+    ImmersiveProjection p;
+    p.kind = ProjectionKind::Equirectangular;
+    double sum = 0.0, sx = 0.0, sy = 0.0;
+    for (int j = int(centre.y) - half; j <= int(centre.y) + half; ++j)
+        for (int i = int(centre.x) - half; i <= int(centre.x) + half; ++i) {
+            if (j < 0 || j >= kPanoHeight) continue;
+            const int ii = (i % kPanoWidth + kPanoWidth) % kPanoWidth;
+            const float* px = &image.rgba[(size_t(y0 + j) * image.width + ii) * 4];
+            const double w = (px[0] + px[1] + px[2]) * pixelSolidAngle(p, {ii + 0.5, j + 0.5}, kPanoWidth, kPanoHeight);
+            sum += w;
+            sx += w * (i + 0.5);
+            sy += w * (j + 0.5);
+        }
+    return sum > 0.0 ? glm::dvec2(sx / sum, sy / sum) : glm::dvec2(-1.0);
+}
+
+TEST(StereoImage, OdsStarsLandOnTheColumnsWhoseTangentRaysMeetThem)
+{
+    // Stars all around, near and far: in front, to the sides, behind (across the seam), above.
+    // At least 25 px apart, so that no window holds another star's halo.
+    const glm::dvec3 stars[] = {{0.5, 3.0, 0.2}, {4.0, -1.0, 0.5}, {-2.5, 1.5, -0.8},
+                                {0.3, -6.0, 1.0}, {10.0, 10.0, 6.0}, {-1e5, -3e4, 0.0}};
+    std::ostringstream list;
+    for (size_t i = 0; i < std::size(stars); ++i)
+        list << "\n[[star]]\nname = \"s" << i << "\"\nposition = [" << stars[i].x << ", " << stars[i].y << ", "
+             << stars[i].z << "]\nabs_mag = " << (i == 5 ? -20.0 : 1.0) << "\nbv = 0.3\n";
+    const double separation = 0.3;
+    const fs::path out = renderScene("ods-stars", panoramaHeader(separation) + list.str(), "");
+    const HdrImage pair = readExr((out / "ods-stars_0000.exr").string());
+    ASSERT_EQ(pair.width, kPanoWidth);
+    ASSERT_EQ(pair.height, 2 * kPanoHeight);
+    for (const glm::dvec3& star : stars) {
+        for (const EyeSide side : {EyeSide::Left, EyeSide::Right}) {
+            ImmersiveProjection p;
+            p.kind = ProjectionKind::Equirectangular;
+            p.odsEyeOffsetPc = 0.5 * double(static_cast<int>(side)) * separation;
+            const std::optional<glm::dvec2> predicted = pixelOfEyePoint(p, eyeFrame(star), kPanoWidth, kPanoHeight);
+            ASSERT_TRUE(predicted);
+            const glm::dvec2 measured =
+                panoramaCentroid(pair, side == EyeSide::Left ? 0 : kPanoHeight, *predicted, 6);
+            double dx = measured.x - predicted->x;
+            dx -= kPanoWidth * std::round(dx / kPanoWidth);
+            std::cout << "[StereoImage] ODS star at " << glm::length(star) << " pc, "
+                      << (side == EyeSide::Left ? "left" : "right") << " eye: error " << dx << ", "
+                      << measured.y - predicted->y << " px\n";
+            // 0.1 px as for the flat pair: the centroid of the solid-angle-weighted PSF is its
+            // centre to float rounding; the star nearest the camera (3 pc) is 2.9 px apart
+            // between the eyes, so a mono placement would miss by 1.4 px in each.
+            EXPECT_NEAR(dx, 0.0, 0.1);
+            EXPECT_NEAR(measured.y, predicted->y, 0.1);
+        }
+    }
+}
+
+TEST(StereoImage, OdsNebulaShiftsByTheTangentAngleInEachEye)
+{
+    // A bright cloud 10 pc ahead, eyes 1 pc apart: each eye sees it asin(0.5 / 10) = 2.9 deg
+    // (2.04 px) to the side of the mono panorama, the right eye to the left.
+    const std::string nebula = R"(
+[[nebula]]
+optics_model = "emission_absorption"
+name = "ahead"
+position = [0.0, 10.0, 0.0]
+size_pc = 3.0
+[nebula.generator]
+seed = 5
+resolution = 32
+)";
+    const fs::path out = renderScene("ods-nebula", panoramaHeader(1.0) + nebula, "");
+    const HdrImage pair = readExr((out / "ods-nebula_0000.exr").string());
+    const glm::dvec2 middle(0.5 * kPanoWidth, 0.5 * kPanoHeight);
+    const glm::dvec2 left = panoramaCentroid(pair, 0, middle, 20);
+    const glm::dvec2 right = panoramaCentroid(pair, kPanoHeight, middle, 20);
+    const double predicted = -2.0 * std::asin(0.5 / 10.0) * kPanoWidth / (2.0 * 3.14159265358979323846);
+    std::cout << "[StereoImage] ODS nebula: right - left " << right.x - left.x << " px, predicted "
+              << predicted << " px (left at " << left.x << ", right at " << right.x << ")\n";
+    // 0.3 px: the eyes see the lumpy cloud from 0.5 pc either side, a 5.7 deg turn of it, which
+    // moves its radiance centroid by a fraction of a pixel beyond the shift of its centre.
+    EXPECT_NEAR(right.x - left.x, predicted, 0.3);
+    EXPECT_NEAR(left.x - middle.x, -0.5 * predicted, 0.3);
+    EXPECT_NEAR(left.y, right.y, 0.1);
 }
 
 }  // namespace

@@ -43,6 +43,7 @@ ImmersiveProjection applyProjectionUniforms(osg::RenderInfo& renderInfo,
     if (const GLint l = location("u_projHalfFov"); l >= 0)
         gl->glUniform1f(l, float(0.5 * p.fisheyeFovDeg * deg));
     if (const GLint l = location("u_projTilt"); l >= 0) gl->glUniform1f(l, float(p.tiltDeg * deg));
+    if (const GLint l = location("u_projOdsOffset"); l >= 0) gl->glUniform1f(l, float(p.odsEyeOffsetPc));
     return p;
 }
 

@@ -8,6 +8,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "scene/Projection.h"
 #include "scene/SceneLoader.h"
 #include "scene/Stereo.h"
 
@@ -149,7 +150,7 @@ TEST(Stereo, CameraKeysAreReadAndRefusedWithTheirLocation)
     };
     const Case cases[] = {
         {"stereo = \"anaglyph\"\n", "stereo.toml:2:10: camera.stereo"},
-        {"stereo = \"side_by_side\"\nprojection = \"fisheye\"\n", "expected projection = \"perspective\""},
+        {"stereo = \"side_by_side\"\nprojection = \"fisheye\"\n", "expected projection = \"perspective\" or"},
         {"eye_separation_pc = 0\n", "camera.eye_separation_pc"},
         {"eye_separation_fraction = 2\n", "camera.eye_separation_fraction"},
         {"convergence_pc = -1\n", "camera.convergence_pc"},
@@ -159,6 +160,51 @@ TEST(Stereo, CameraKeysAreReadAndRefusedWithTheirLocation)
         ASSERT_FALSE(r.errors.empty()) << c.body;
         EXPECT_NE(r.errors[0].format().find(c.message), std::string::npos) << c.body << " -> " << r.errors[0].format();
     }
+}
+
+
+TEST(Stereo, OdsColumnsSendTheirTangentRayThroughThePoint)
+{
+    // Brute force against pixelOfEyePoint: the ray of the pixel it returns (origin
+    // eyeRayOriginOfPixel, direction eyeDirectionOfPixel) passes through the point.
+    const int w = 1024, h = 512;
+    for (const double offset : {0.05, -0.05, 0.7, -0.7}) {
+        ImmersiveProjection p;
+        p.kind = ProjectionKind::Equirectangular;
+        p.odsEyeOffsetPc = offset;
+        for (const glm::dvec3 point : {glm::dvec3(0.3, 0.1, -2.0), glm::dvec3(-3.0, -1.0, 0.5),
+                                       glm::dvec3(1.5, 2.0, 1.5), glm::dvec3(0.01, 0.4, 0.9),
+                                       glm::dvec3(-0.2, 0.0, 5.0)}) {
+            const std::optional<glm::dvec2> pixel = pixelOfEyePoint(p, point, w, h);
+            ASSERT_TRUE(pixel);
+            const glm::dvec3 origin = eyeRayOriginOfPixel(p, *pixel, w);
+            const glm::dvec3 dir = *eyeDirectionOfPixel(p, *pixel, w, h);
+            const glm::dvec3 toPoint = point - origin;
+            const double miss = glm::length(toPoint - glm::dot(toPoint, dir) * dir);
+            EXPECT_LT(miss, 1e-12 * glm::length(point)) << "offset " << offset;
+            EXPECT_GT(glm::dot(toPoint, dir), 0.0);  // in front of the eye, not behind it
+            EXPECT_NEAR(glm::length(origin), std::abs(offset), 1e-15);
+        }
+        // Inside the blind cylinder: not seen.
+        EXPECT_FALSE(pixelOfEyePoint(p, glm::dvec3(0.5 * offset, 3.0, 0.0), w, h));
+    }
+    // Far away both eyes agree with the mono panorama; near, the right eye sees a point ahead
+    // further left (smaller longitude), by asin(r / rho) each.
+    ImmersiveProjection left, right, mono;
+    left.kind = right.kind = mono.kind = ProjectionKind::Equirectangular;
+    left.odsEyeOffsetPc = -0.1;
+    right.odsEyeOffsetPc = 0.1;
+    const glm::dvec3 far(1e5, 0.0, -1e6), near(0.0, 0.0, -2.0);
+    EXPECT_NEAR(pixelOfEyePoint(left, far, w, h)->x, pixelOfEyePoint(mono, far, w, h)->x, 1e-4);
+    EXPECT_NEAR(pixelOfEyePoint(right, far, w, h)->x, pixelOfEyePoint(mono, far, w, h)->x, 1e-4);
+    const double shift = std::asin(0.1 / 2.0) / (2.0 * 3.14159265358979323846) * w;
+    EXPECT_NEAR(pixelOfEyePoint(right, near, w, h)->x, 0.5 * w - shift, 1e-9);
+    EXPECT_NEAR(pixelOfEyePoint(left, near, w, h)->x, 0.5 * w + shift, 1e-9);
+    // What the caster shades grows by the offset.
+    const auto bounds = windowBoundsOfSphere(right, glm::dvec3(0.0, 0.0, -10.0), 1.0, w, h);
+    const auto monoBounds = windowBoundsOfSphere(mono, glm::dvec3(0.0, 0.0, -10.0), 1.0, w, h);
+    ASSERT_TRUE(bounds && monoBounds);
+    EXPECT_GT(bounds->x1 - bounds->x0, monoBounds->x1 - monoBounds->x0);
 }
 
 }  // namespace
