@@ -54,3 +54,9 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/farm/FarmTests.cmake)
 
 # `nebula view` under Xvfb with real input events (label viewer; tests/viewer).
 include(${CMAKE_CURRENT_SOURCE_DIR}/viewer/ViewerTests.cmake)
+
+# Style: every C++ file of src/ and tests/ is as the one .clang-format makes it (issue 14). A
+# machine without clang-format skips it (exit 77) rather than pass it.
+add_test(NAME style.clang_format
+         COMMAND bash -c "command -v clang-format >/dev/null || exit 77; cd '${PROJECT_SOURCE_DIR}' && git ls-files 'src/*.cpp' 'src/*.h' 'tests/*.cpp' 'tests/*.h' 'tests/*.c' | xargs clang-format --dry-run --Werror")
+set_tests_properties(style.clang_format PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 120)

@@ -15,21 +15,20 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <glm/common.hpp>
 #include <iostream>
 #include <memory>
 #include <thread>
 #include <vector>
 
-#include <glm/common.hpp>
-
 #include "app/Commands.h"
 #include "app/EglContext.h"
 #include "app/ExitCodes.h"
 #include "app/SceneRenderer.h"
-#include "scene/CameraPath.h"
-#include "scene/SceneLoader.h"
 #include "physics/extinction.h"
 #include "physics/star_transmittance.h"
+#include "scene/CameraPath.h"
+#include "scene/SceneLoader.h"
 
 namespace nebula {
 
@@ -41,10 +40,10 @@ struct BenchOptions {
     int resolution = 128;
     int frames = 30;
     int warmup = 3;
-    int height = 0;          // 0: square (size x size)
-    std::string stars;       // star catalogue drawn with every star; "" none
+    int height = 0;     // 0: square (size x size)
+    std::string stars;  // star catalogue drawn with every star; "" none
     bool noNebula = false;
-    std::string dumpVolume;  // raw float32 density, x fastest, for the VTK peer
+    std::string dumpVolume;         // raw float32 density, x fastest, for the VTK peer
     std::string optics = "single";  // single | multiple | emission-absorption
     bool timeIllumination = false;  // also time the star-transmittance sweep of the volume
     std::string scene;              // a scene file instead of the generated bench nebula
@@ -74,7 +73,8 @@ Scene benchScene(const BenchOptions& options)
     nebula.name = "bench";
     nebula.sizePc = 10.0;
     nebula.generator.resolution = options.resolution;
-    if (options.optics == "emission-absorption") nebula.opticsModel = OpticsModel::EmissionAbsorption;
+    if (options.optics == "emission-absorption")
+        nebula.opticsModel = OpticsModel::EmissionAbsorption;
     nebula.dust.multipleScattering = options.optics == "multiple";
     if (!options.noNebula) scene.nebulae.push_back(nebula);
     if (!options.stars.empty()) {
@@ -138,9 +138,11 @@ int runBench(const BenchOptions& options)
         if (!options.stars.empty())
             std::printf("stars: %u\n", renderer.built().starFields.front()->starCount());
         if (!options.dumpVolume.empty()) {
-            const auto& density = renderer.built().nebulae.front().volume->finest().density.values();
+            const auto& density =
+                renderer.built().nebulae.front().volume->finest().density.values();
             std::ofstream out(options.dumpVolume, std::ios::binary);
-            out.write(reinterpret_cast<const char*>(density.data()), density.size() * sizeof(float));
+            out.write(reinterpret_cast<const char*>(density.data()),
+                      density.size() * sizeof(float));
             if (!out) throw InputError("cannot write " + options.dumpVolume);
         }
         if (options.play && options.playExact)
@@ -164,31 +166,37 @@ int runBench(const BenchOptions& options)
                 renderer.playback().setClockTime(renderer.playback().clockTimeAtFrame(i), true);
                 renderer.renderFrame(i);  // the upload of what was just made resident
             }
-            const int frame = options.orbitDegPerFrame != 0.0 || options.play || options.playExact ? i : 0;
+            const int frame =
+                options.orbitDegPerFrame != 0.0 || options.play || options.playExact ? i : 0;
             CameraPose camera = cameraPoseAtFrame(scene, frame);
-            camera.eye = glm::mix(camera.eye, camera.lookAt, options.dolly * i / std::max(1, totalFrames - 1));
+            camera.eye = glm::mix(camera.eye, camera.lookAt,
+                                  options.dolly * i / std::max(1, totalFrames - 1));
             const auto start = Clock::now();
             renderer.renderFrame(frame, camera);
-            const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+            const double ms =
+                std::chrono::duration<double, std::milli>(Clock::now() - start).count();
             if (i == 0) firstFrame = ms;
             if (i >= options.warmup) times.push_back(ms);
             // A presentation rate (a dome recorder, a display's refresh): the rest of the period is
             // idle, time the background work (streaming) can use. Not counted in the frame time.
             if (options.paceMs > ms)
-                std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(options.paceMs - ms));
+                std::this_thread::sleep_for(
+                    std::chrono::duration<double, std::milli>(options.paceMs - ms));
         }
         std::printf("renderer: %s\n", context->description().c_str());
         if (options.scene.empty())
-            std::printf("workload: %d^3 volume, %dx%d, %d steps per edge, optics %s, %d frames after "
-                        "%d warm-up\n",
-                        options.resolution, scene.render.width, scene.render.height, options.steps,
-                        options.optics.c_str(), options.frames, options.warmup);
+            std::printf(
+                "workload: %d^3 volume, %dx%d, %d steps per edge, optics %s, %d frames after "
+                "%d warm-up\n",
+                options.resolution, scene.render.width, scene.render.height, options.steps,
+                options.optics.c_str(), options.frames, options.warmup);
         else
-            std::printf("workload: %s, %zu nebulae, %dx%d, %d steps per edge, orbit %g deg/frame, "
-                        "dolly %g, %d frames after %d warm-up\n",
-                        options.scene.c_str(), scene.nebulae.size(), scene.render.width,
-                        scene.render.height, scene.render.steps, options.orbitDegPerFrame,
-                        options.dolly, options.frames, options.warmup);
+            std::printf(
+                "workload: %s, %zu nebulae, %dx%d, %d steps per edge, orbit %g deg/frame, "
+                "dolly %g, %d frames after %d warm-up\n",
+                options.scene.c_str(), scene.nebulae.size(), scene.render.width,
+                scene.render.height, scene.render.steps, options.orbitDegPerFrame, options.dolly,
+                options.frames, options.warmup);
         std::printf("setup_ms %.2f\n", setupMs);
         if (options.timeIllumination && !scene.nebulae.empty()) {
             // The sweep the renderer runs when a star or the dust changes (one star, 3 bands,
@@ -214,10 +222,11 @@ int runBench(const BenchOptions& options)
         std::printf("max_ms %.2f\n", *std::max_element(times.begin(), times.end()));
         if (const FullResolutionResidency* residency = renderer.residency()) {
             const ResidencyStats& r = residency->stats();
-            std::printf("full_resolution: budget_bytes %zu, resident_bytes %zu, peak_bytes %zu, "
-                        "resident %d, loads %d, drops %d, coarse_frames %d\n",
-                        residency->budgetBytes(), r.residentBytes, r.peakResidentBytes, r.resident,
-                        r.loads, r.drops, r.coarseFrames);
+            std::printf(
+                "full_resolution: budget_bytes %zu, resident_bytes %zu, peak_bytes %zu, "
+                "resident %d, loads %d, drops %d, coarse_frames %d\n",
+                residency->budgetBytes(), r.residentBytes, r.peakResidentBytes, r.resident, r.loads,
+                r.drops, r.coarseFrames);
         }
         if (!renderer.playback().empty()) {
             const ScenePlayback& playback = renderer.playback();
@@ -225,16 +234,17 @@ int runBench(const BenchOptions& options)
                         playback.clockTimeAtFrame(totalFrames - 1), totalFrames - 1);
             for (const auto& nebula : playback.nebulae()) {
                 const PlaybackStats& stats = nebula->stats();
-                std::printf("playback %s: %zu steps of %d^3, resident_gpu_bytes %zu, steps_prepared "
-                            "%d, steps_uploaded %d, frames_held %d of %d\n",
-                            nebula->source().name.c_str(), nebula->source().timesMyr.size(),
-                            nebula->source().resolution, stats.residentBytes,
-                            nebula->stepsPrepared(), stats.stepsUploaded,
-                            stats.framesHeld, stats.framesShown);
+                std::printf(
+                    "playback %s: %zu steps of %d^3, resident_gpu_bytes %zu, steps_prepared "
+                    "%d, steps_uploaded %d, frames_held %d of %d\n",
+                    nebula->source().name.c_str(), nebula->source().timesMyr.size(),
+                    nebula->source().resolution, stats.residentBytes, nebula->stepsPrepared(),
+                    stats.stepsUploaded, stats.framesHeld, stats.framesShown);
                 if (!nebula->error().empty())
                     std::printf("playback error: %s\n", nebula->error().c_str());
             }
-            std::printf("upload_budget_bytes_per_frame %zu\n", playback.uploader()->bytesPerFrame());
+            std::printf("upload_budget_bytes_per_frame %zu\n",
+                        playback.uploader()->bytesPerFrame());
         }
         return kExitOk;
     } catch (const InputError& e) {
@@ -253,7 +263,8 @@ void addBenchCommand(CLI::App& app, int& exitCode)
     auto options = std::make_shared<BenchOptions>();
     CLI::App* cmd = app.add_subcommand("bench", "Time the nebula ray caster (median frame time)");
     cmd->add_option("--size", options->size, "Square image size in pixels")->capture_default_str();
-    cmd->add_option("--steps", options->steps, "Ray segments per volume edge")->capture_default_str();
+    cmd->add_option("--steps", options->steps, "Ray segments per volume edge")
+        ->capture_default_str();
     cmd->add_option("--resolution", options->resolution, "Volume resolution (power of two)")
         ->capture_default_str();
     cmd->add_option("--frames", options->frames, "Timed frames")->capture_default_str();

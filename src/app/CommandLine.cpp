@@ -12,8 +12,11 @@ std::string currentCommandLine()
     std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     std::string line, arg;
     auto flush = [&] {
-        const bool plain = !arg.empty() && arg.find_first_not_of(
-            "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-+=./,:@%") == std::string::npos;
+        const bool plain =
+            !arg.empty() &&
+            arg.find_first_not_of(
+                "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-+=./,:@%") ==
+                std::string::npos;
         std::string quoted = plain ? arg : "'";
         if (!plain) {
             for (char c : arg) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
@@ -23,8 +26,10 @@ std::string currentCommandLine()
         arg.clear();
     };
     for (char c : all) {
-        if (c == '\0') flush();
-        else arg += c;
+        if (c == '\0')
+            flush();
+        else
+            arg += c;
     }
     if (!arg.empty()) flush();
     return line;

@@ -1,13 +1,13 @@
 #include "app/EglContext.h"
 
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#include <GL/gl.h>
+
 #include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
-
-#include <EGL/egl.h>
-#include <EGL/eglext.h>
-#include <GL/gl.h>
 
 namespace nebula {
 
@@ -56,8 +56,8 @@ std::vector<Candidate> candidateDisplays(std::string& error)
         eglGetProcAddress("eglGetPlatformDisplayEXT"));
     EGLint count = 0;
     if (getPlatformDisplay && hasExtension(clientExtensions, "EGL_EXT_platform_device")) {
-        auto queryDevices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(
-            eglGetProcAddress("eglQueryDevicesEXT"));
+        auto queryDevices =
+            reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
         EGLDeviceEXT devices[8];
         if (queryDevices && queryDevices(8, devices, &count) && count > 0) {
             for (EGLint i = 0; i < count; ++i) {
@@ -69,13 +69,13 @@ std::vector<Candidate> candidateDisplays(std::string& error)
     }
     if (wanted >= 0) {
         if (result.empty())
-            error = "NEBULA_EGL_DEVICE=" + std::to_string(wanted) + ": there are " + std::to_string(count) +
-                    " EGL device(s), numbered from 0";
+            error = "NEBULA_EGL_DEVICE=" + std::to_string(wanted) + ": there are " +
+                    std::to_string(count) + " EGL device(s), numbered from 0";
         return result;
     }
     if (getPlatformDisplay && hasExtension(clientExtensions, "EGL_MESA_platform_surfaceless")) {
-        EGLDisplay d = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY,
-                                          nullptr);
+        EGLDisplay d =
+            getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
         if (d != EGL_NO_DISPLAY) result.push_back({"Mesa surfaceless", d});
     }
     EGLDisplay d = eglGetDisplay(EGL_DEFAULT_DISPLAY);
@@ -88,9 +88,13 @@ EGLContext createCompatibilityContext(EGLDisplay display, EGLConfig config)
     // Newest first: Mesa and NVIDIA give 4.x compatibility; 3.3 is the floor our shaders need.
     const EGLint versions[][2] = {{4, 5}, {4, 0}, {3, 3}};
     for (const auto& v : versions) {
-        const EGLint attributes[] = {EGL_CONTEXT_MAJOR_VERSION, v[0], EGL_CONTEXT_MINOR_VERSION,
-                                     v[1], EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                     EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT, EGL_NONE};
+        const EGLint attributes[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                     v[0],
+                                     EGL_CONTEXT_MINOR_VERSION,
+                                     v[1],
+                                     EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                     EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT,
+                                     EGL_NONE};
         EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, attributes);
         if (context != EGL_NO_CONTEXT) return context;
     }
@@ -121,10 +125,17 @@ std::unique_ptr<EglContext> EglContext::create(std::string& error)
 
         EGLConfig config = EGL_NO_CONFIG_KHR;
         if (!surfaceless || !noConfig) {
-            const EGLint configAttributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT,
-                                               EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
-                                               EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8,
-                                               EGL_BLUE_SIZE, 8, EGL_NONE};
+            const EGLint configAttributes[] = {EGL_SURFACE_TYPE,
+                                               EGL_PBUFFER_BIT,
+                                               EGL_RENDERABLE_TYPE,
+                                               EGL_OPENGL_BIT,
+                                               EGL_RED_SIZE,
+                                               8,
+                                               EGL_GREEN_SIZE,
+                                               8,
+                                               EGL_BLUE_SIZE,
+                                               8,
+                                               EGL_NONE};
             EGLint count = 0;
             if (!eglChooseConfig(candidate.display, configAttributes, &config, 1, &count) ||
                 count == 0) {

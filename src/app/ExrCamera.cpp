@@ -1,7 +1,6 @@
 #include "app/ExrCamera.h"
 
 #include <cmath>
-
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
@@ -24,8 +23,8 @@ glm::dmat4 exrWorldToCamera(const CameraPose& pose)
     return m;
 }
 
-glm::dmat4 exrWorldToNdc(const CameraPose& pose, double fovYDegrees, double aspect, double orthoHeightPc,
-                         double glNdcShiftX)
+glm::dmat4 exrWorldToNdc(const CameraPose& pose, double fovYDegrees, double aspect,
+                         double orthoHeightPc, double glNdcShiftX)
 {
     glm::dmat4 p(0.0);  // camera -> homogeneous NDC, p[column][row]
     if (orthoHeightPc > 0.0) {

@@ -18,7 +18,7 @@ glm::dmat4 exrWorldToCamera(const CameraPose& pose);
 // Perspective with vertical field of view fovYDegrees, or orthographic orthoHeightPc tall when
 // that is > 0; aspect = width / height. glNdcShiftX: the image shifted by that much of GL's
 // [-1, 1] NDC (a stereo eye's off-axis frustum, OffscreenRenderer::setCamera).
-glm::dmat4 exrWorldToNdc(const CameraPose& pose, double fovYDegrees, double aspect, double orthoHeightPc,
-                         double glNdcShiftX = 0.0);
+glm::dmat4 exrWorldToNdc(const CameraPose& pose, double fovYDegrees, double aspect,
+                         double orthoHeightPc, double glNdcShiftX = 0.0);
 
 }  // namespace nebula

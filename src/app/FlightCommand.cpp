@@ -47,14 +47,16 @@ int runFlightExport(const FlightExportOptions& options)
         }
         const std::string text = cameraPathText(
             samples, "camera of " + options.scenePath + ", " + std::to_string(samples.size()) +
-                         " frame(s) at " + std::to_string(scene.animation.framesPerSecond) + " frames/s");
+                         " frame(s) at " + std::to_string(scene.animation.framesPerSecond) +
+                         " frames/s");
         writeAtomically(options.output, [&](const std::string& tmp) {
             std::ofstream out(tmp, std::ios::binary);
             out << text;
             out.close();
             if (!out) throw InputError("cannot write " + options.output);
         });
-        std::cerr << "[flight] wrote " << samples.size() << " camera(s) to " << options.output << "\n";
+        std::cerr << "[flight] wrote " << samples.size() << " camera(s) to " << options.output
+                  << "\n";
         return kExitOk;
     } catch (const InputError& e) {
         std::cerr << "nebula flight export: " << e.what() << "\n";
@@ -72,12 +74,14 @@ int runFlightExport(const FlightExportOptions& options)
 
 void addFlightCommand(CLI::App& app, int& exitCode)
 {
-    CLI::App* flight = app.add_subcommand("flight", "Camera flights: export a scene's per-frame camera");
+    CLI::App* flight =
+        app.add_subcommand("flight", "Camera flights: export a scene's per-frame camera");
     flight->require_subcommand(1);
     auto options = std::make_shared<FlightExportOptions>();
     CLI::App* exportCmd = flight->add_subcommand(
-        "export", "Write the camera of every frame (flight, camera file or orbit) as a CSV file that "
-                  "[flight] camera_file plays back");
+        "export",
+        "Write the camera of every frame (flight, camera file or orbit) as a CSV file that "
+        "[flight] camera_file plays back");
     exportCmd->add_option("scene", options->scenePath, "Scene file (TOML)")->required();
     exportCmd->add_option("--out,-o", options->output, "CSV file to write")->required();
     exportCmd->callback([options, &exitCode] { exitCode = runFlightExport(*options); });

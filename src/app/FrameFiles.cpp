@@ -1,10 +1,10 @@
 #include "app/FrameFiles.h"
 
-#include <cstdio>
-#include <filesystem>
-
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
+
+#include <cstdio>
+#include <filesystem>
 
 #include "data/InputFile.h"
 #include "data/PngCheck.h"
@@ -51,7 +51,8 @@ std::string exrFrameProblem(const std::string& path, int width, int height)
         // Every scan line block present: a file cut short has a header but not its pixels.
         if (!file.isComplete()) return "its pixels are incomplete";
         const Imath::Box2i window = file.header().dataWindow();
-        return sizeProblem(window.max.x - window.min.x + 1, window.max.y - window.min.y + 1, width, height);
+        return sizeProblem(window.max.x - window.min.x + 1, window.max.y - window.min.y + 1, width,
+                           height);
     } catch (const std::exception& e) {
         return e.what();
     }

@@ -1,13 +1,13 @@
 #include "app/FrameRangeLock.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <string>
-
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include "app/ExitCodes.h"
 
@@ -19,23 +19,26 @@ namespace {
 // have done so between our open and our lock.
 bool stillNamed(int fd, const std::string& path)
 {
-    struct stat opened {}, named {};
+    struct stat opened {
+    }, named{};
     return ::fstat(fd, &opened) == 0 && ::stat(path.c_str(), &named) == 0 &&
            opened.st_dev == named.st_dev && opened.st_ino == named.st_ino;
 }
 
 }  // namespace
 
-FrameRangeLock::FrameRangeLock(const std::string& directory, const std::string& stem, int first, int last)
+FrameRangeLock::FrameRangeLock(const std::string& directory, const std::string& stem, int first,
+                               int last)
     : _path((std::filesystem::path(directory) / ("." + stem + ".lock")).string())
 {
-    const std::string frames = first == last ? "frame " + std::to_string(first)
-                                             : "frames " + std::to_string(first) + "-" + std::to_string(last);
+    const std::string frames = first == last
+                                   ? "frame " + std::to_string(first)
+                                   : "frames " + std::to_string(first) + "-" + std::to_string(last);
     for (;;) {
         _fd = ::open(_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
         if (_fd < 0)
-            throw InputError("cannot lock frames in output folder " + directory + ": " + _path + ": " +
-                             std::strerror(errno));
+            throw InputError("cannot lock frames in output folder " + directory + ": " + _path +
+                             ": " + std::strerror(errno));
         // One byte per frame number: overlapping frame ranges are overlapping byte ranges.
         struct flock range {};
         range.l_type = F_WRLCK;
@@ -47,10 +50,12 @@ FrameRangeLock::FrameRangeLock(const std::string& directory, const std::string& 
             ::close(_fd);
             _fd = -1;
             if (error == EAGAIN || error == EACCES)
-                throw InputError("output folder " + directory + ": " + frames + " of " + stem +
-                                 " overlap a nebula render running into it; wait for it, render other "
-                                 "--frames, or choose another --out");
-            throw InputError("cannot lock " + frames + " in " + _path + ": " + std::strerror(error));
+                throw InputError(
+                    "output folder " + directory + ": " + frames + " of " + stem +
+                    " overlap a nebula render running into it; wait for it, render other "
+                    "--frames, or choose another --out");
+            throw InputError("cannot lock " + frames + " in " + _path + ": " +
+                             std::strerror(error));
         }
         if (stillNamed(_fd, _path)) return;
         ::close(_fd);  // removed under us: lock the file that has the name now

@@ -50,8 +50,10 @@ std::string hiiRegionFile(const NebulaSettings& nebula, bool quiet)
     lit << std::setprecision(17);
     for (const glm::dvec3& p : stars.positions) lit << " star=" << p.x << "," << p.y << "," << p.z;
     if (!stars.empty()) lit << " sweep=" << opticalDepthSweepMethod();
-    const std::string description = "hii v" + std::to_string(kHiiCacheVersion) + " " +
-        hiiRegionDescription(params, region.timeSteps, region.startMyr, region.timeSpanMyr) + lit.str();
+    const std::string description =
+        "hii v" + std::to_string(kHiiCacheVersion) + " " +
+        hiiRegionDescription(params, region.timeSteps, region.startMyr, region.timeSpanMyr) +
+        lit.str();
     const std::filesystem::path folder(ScatteringTableCache::cacheDirectory());
     const std::string path = (folder / ("hii-" + fnv1aHex(description) + ".h5")).string();
     if (usable(path, times.size())) return path;
@@ -61,7 +63,8 @@ std::string hiiRegionFile(const NebulaSettings& nebula, bool quiet)
     // A generation interrupted by a signal removes its own temporary; one killed outright
     // (SIGKILL, a crash) leaves it, and this is the next writer into the cache.
     for (const std::string& stale : removeStaleTemporaries(folder.string()))
-        if (!quiet) std::cerr << "[hii] removed " << stale << ", left by a process that no longer runs\n";
+        if (!quiet)
+            std::cerr << "[hii] removed " << stale << ", left by a process that no longer runs\n";
     const auto start = std::chrono::steady_clock::now();
     if (!quiet)
         std::cerr << "[hii] generating the HII region once (" << times.size() << " steps of "
@@ -76,7 +79,8 @@ std::string hiiRegionFile(const NebulaSettings& nebula, bool quiet)
         [&](int step, const HiiStepReport&) {
             if (!quiet)
                 std::cerr << "[hii] step " << step + 1 << "/" << times.size() << " ("
-                          << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
+                          << std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+                                 .count()
                           << " s)\n";
         },
         [&](int, NebulaVolume& volume) { storeStarColumns(volume, stars); });
@@ -90,7 +94,8 @@ Scene withHiiRegionFiles(Scene scene, bool quiet)
         if (!nebula.hiiRegion.present) continue;
         nebula.dataFile = hiiRegionFile(nebula, quiet);
         // A problem found later in the cached file still points at the scene's table.
-        nebula.dataLocation = scene.sourcePath + ": nebula[" + std::to_string(i) + "].hii_region (cached as)";
+        nebula.dataLocation =
+            scene.sourcePath + ": nebula[" + std::to_string(i) + "].hii_region (cached as)";
     }
     return scene;
 }

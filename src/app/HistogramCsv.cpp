@@ -30,15 +30,17 @@ std::string channels(const Values& values)
 
 HistogramCsv::HistogramCsv() : _text("frame,row,lo,hi,r,v,b,luminance\n") {}
 
-void HistogramCsv::addFrame(int frame, const ImageHistogram& measured, const NormalizationRange& inUse)
+void HistogramCsv::addFrame(int frame, const ImageHistogram& measured,
+                            const NormalizationRange& inUse)
 {
     const std::string f = std::to_string(frame);
     for (size_t b = 0; b + 1 < measured.binEdges.size(); ++b) {
         std::string counts;
         for (int c = 0; c < kHistogramChannels; ++c)
-            counts += "," + std::to_string(b < measured.counts[c].size() ? measured.counts[c][b] : 0u);
-        _text += f + ",bin," + number(measured.binEdges[b]) + "," + number(measured.binEdges[b + 1]) +
-                 counts + "\n";
+            counts +=
+                "," + std::to_string(b < measured.counts[c].size() ? measured.counts[c][b] : 0u);
+        _text += f + ",bin," + number(measured.binEdges[b]) + "," +
+                 number(measured.binEdges[b + 1]) + counts + "\n";
     }
     _text += f + ",black,," + channels(measured.blackCounts) + "\n";
     _text += f + ",percentile_low,," + channels(measured.low) + "\n";

@@ -1,23 +1,22 @@
 #include "app/ImageWriter.h"
 
+#include <ImfChannelList.h>
+#include <ImfDoubleAttribute.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfInputFile.h>
+#include <ImfIntAttribute.h>
+#include <ImfOutputFile.h>
+#include <ImfStandardAttributes.h>
+#include <ImfStringAttribute.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-
-#include <unistd.h>
-
-#include <ImfChannelList.h>
-#include <ImfDoubleAttribute.h>
-#include <ImfIntAttribute.h>
-#include <ImfStandardAttributes.h>
-#include <ImfStringAttribute.h>
-#include <ImfFrameBuffer.h>
-#include <ImfHeader.h>
-#include <ImfInputFile.h>
-#include <ImfOutputFile.h>
 #include <osg/Image>
 #include <osgDB/ReadFile>
 #include <osgDB/Registry>
@@ -39,8 +38,7 @@ std::string temporaryPathFor(const std::string& path)
     // Same folder (so rename is atomic), hidden, unique per process, same extension (some
     // encoders choose by extension).
     return (target.parent_path() /
-            ("." + target.stem().string() + temporaryMarker() +
-             target.extension().string()))
+            ("." + target.stem().string() + temporaryMarker() + target.extension().string()))
         .string();
 }
 
@@ -68,9 +66,11 @@ void ensureWritableDirectory(const std::string& directory)
     std::error_code ec;
     fs::create_directories(directory, ec);
     if (ec) throw InputError("cannot create output folder " + directory + ": " + ec.message());
-    if (!fs::is_directory(directory)) throw InputError("output path " + directory + " is not a folder");
+    if (!fs::is_directory(directory))
+        throw InputError("output path " + directory + " is not a folder");
     if (::access(directory.c_str(), W_OK | X_OK) != 0)
-        throw InputError("output folder " + directory + " is not writable: " + std::strerror(errno));
+        throw InputError("output folder " + directory +
+                         " is not writable: " + std::strerror(errno));
     // What an interrupted or killed earlier run left here (a later run is where that is seen).
     for (const std::string& stale : removeStaleTemporaries(directory))
         std::cerr << "[nebula] removed " << stale << ", left by a process that no longer runs\n";
@@ -83,7 +83,8 @@ void writePng(const std::string& path, const LdrImage& image, bool withAlpha)
     // OSG images start at the bottom row; ours at the top.
     osg::ref_ptr<osg::Image> osgImage = new osg::Image;
     const int channels = withAlpha ? 4 : 3;
-    osgImage->allocateImage(image.width, image.height, 1, withAlpha ? GL_RGBA : GL_RGB, GL_UNSIGNED_BYTE);
+    osgImage->allocateImage(image.width, image.height, 1, withAlpha ? GL_RGBA : GL_RGB,
+                            GL_UNSIGNED_BYTE);
     for (int row = 0; row < image.height; ++row) {
         const uint8_t* from = &image.rgba[size_t(row) * image.width * 4];
         uint8_t* to = osgImage->data(0, image.height - 1 - row);
@@ -120,8 +121,7 @@ LdrImage readPng(const std::string& path)
         for (int x = 0; x < image.width; ++x) {
             const uint8_t* p = osgImage->data(x, row);
             uint8_t* q = &image.rgba[(size_t(row) * image.width + x) * 4];
-            for (int c = 0; c < 4; ++c)
-                q[c] = c < channels ? p[c] : (c == 3 ? 255 : p[0]);
+            for (int c = 0; c < 4; ++c) q[c] = c < channels ? p[c] : (c == 3 ? 255 : p[0]);
         }
     return image;
 }
@@ -141,8 +141,10 @@ void addFrameAttributes(Imf::Header& header, const ExrFrameInfo& info)
 {
     Imf::addWorldToCamera(header, toImath(info.worldToCamera));
     if (info.worldToNdc) Imf::addWorldToNDC(header, toImath(*info.worldToNdc));
-    if (!info.projection.empty()) header.insert("nebulaProjection", Imf::StringAttribute(info.projection));
-    if (info.exposureStops) header.insert("nebulaExposureStops", Imf::DoubleAttribute(*info.exposureStops));
+    if (!info.projection.empty())
+        header.insert("nebulaProjection", Imf::StringAttribute(info.projection));
+    if (info.exposureStops)
+        header.insert("nebulaExposureStops", Imf::DoubleAttribute(*info.exposureStops));
     if (!info.stereo.empty()) header.insert("nebulaStereo", Imf::StringAttribute(info.stereo));
     // Imf::Rational(double) finds the nearest small fraction: 30/1, 24000/1001 for 23.976...
     const Imf::Rational rate(info.framesPerSecond);
@@ -172,7 +174,8 @@ void writeExr(const std::string& path, const HdrImage& image, const ExrFrameInfo
         const size_t yStride = xStride * image.width;
         auto* base = const_cast<char*>(reinterpret_cast<const char*>(image.rgba.data()));
         for (int c = 0; c < 4; ++c)  // EXR's first line is the top line, as ours
-            frame.insert(names[c], Imf::Slice(Imf::FLOAT, base + c * sizeof(float), xStride, yStride));
+            frame.insert(names[c],
+                         Imf::Slice(Imf::FLOAT, base + c * sizeof(float), xStride, yStride));
         try {
             Imf::OutputFile file(tmp.c_str(), header);
             file.setFrameBuffer(frame);

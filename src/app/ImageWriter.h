@@ -12,10 +12,9 @@
 // band mapping is named in the `nebulaBands` attribute.
 
 #include <functional>
+#include <glm/mat4x4.hpp>
 #include <optional>
 #include <string>
-
-#include <glm/mat4x4.hpp>
 
 #include "render/core/FrameImages.h"
 
@@ -29,15 +28,15 @@ struct ExrFrameInfo {
     // Only for projections a matrix describes (perspective, orthographic); a fisheye or
     // panorama frame says its projection in nebulaProjection instead of a false matrix.
     std::optional<glm::dmat4> worldToNdc;
-    std::string projection;          // [camera] projection, as nebulaProjection
-    std::string stereo;              // the stereo rig, as nebulaStereo ("" = none)
+    std::string projection;  // [camera] projection, as nebulaProjection
+    std::string stereo;      // the stereo rig, as nebulaStereo ("" = none)
     int frame = 0;
     double timeSeconds = 0.0;
     double framesPerSecond = 30.0;
-    std::optional<double> clockMyr;  // the scene clock of time-evolving nebulae
+    std::optional<double> clockMyr;       // the scene clock of time-evolving nebulae
     std::optional<double> exposureStops;  // what the PNG of the frame was exposed with (stops)
-    std::string scene;               // the scene file
-    std::string command;             // the command line that made it
+    std::string scene;                    // the scene file
+    std::string command;                  // the command line that made it
 };
 
 // Throw InputError (target folder missing or unwritable) or std::runtime_error (encoder).

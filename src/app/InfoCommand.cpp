@@ -14,8 +14,8 @@
 #include "physics/illumination.h"
 #include "render/volume/ReflectionMedium.h"
 #include "scene/NebulaOptics.h"
-#include "scene/ScenePaths.h"
 #include "scene/SceneLoader.h"
+#include "scene/ScenePaths.h"
 #include "scene/SceneSchema.h"
 
 namespace nebula {
@@ -32,9 +32,11 @@ struct InfoOptions {
 std::string storedStarLightSummary(const Scene& scene)
 {
     std::ostringstream out;
-    std::map<std::string, NebulaFileReadResult> headers;  // each file read once (catalog_lod: 44 share one)
+    std::map<std::string, NebulaFileReadResult>
+        headers;  // each file read once (catalog_lod: 44 share one)
     for (const NebulaSettings& nebula : scene.nebulae) {
-        if (nebula.opticsModel != OpticsModel::ReflectionEmission || nebula.dataFile.empty()) continue;
+        if (nebula.opticsModel != OpticsModel::ReflectionEmission || nebula.dataFile.empty())
+            continue;
         if (out.tellp() == 0) out << "star light stored in nebula files:\n";
         const std::string path = resolveScenePath(scene, nebula.dataFile);
         auto known = headers.find(path);
@@ -55,10 +57,11 @@ std::string storedStarLightSummary(const Scene& scene)
                 }
         out << nebula.dataFile << " stores the light of " << stored << " of its " << stars.size()
             << " star(s)"
-            << (stored == int(stars.size())  ? ": loaded, not swept"
+            << (stored == int(stars.size())     ? ": loaded, not swept"
                 : read.info.storedStars.empty() ? ": swept at load (nebula prep --scene stores it)"
-                : stored == 0 ? ": swept at load (the file's are of stars elsewhere, or made another way)"
-                              : ": the others are swept at load")
+                : stored == 0
+                    ? ": swept at load (the file's are of stars elsewhere, or made another way)"
+                    : ": the others are swept at load")
             << "\n";
     }
     return out.str();
@@ -77,7 +80,8 @@ std::string dataChannelSummary(const Scene& scene)
             << " has an emission channel derived from its density by nebula prep (rho^2), not "
                "measured; H-alpha strength "
             << nebula.emission.haStrength
-            << (nebula.emission.haStrengthDefault.empty() ? " (set by the scene)" : " (the default for such files)")
+            << (nebula.emission.haStrengthDefault.empty() ? " (set by the scene)"
+                                                          : " (the default for such files)")
             << "\n";
     }
     return out.str();
@@ -123,8 +127,8 @@ int runInfo(const InfoOptions& options)
                           << star.positionTex.x << ", " << star.positionTex.y << ", "
                           << star.positionTex.z << ") of the cube";
         }
-        std::cout << "\n  channels: " << info.channels
-                  << (info.hasOiii ? "" : " (no oiii)") << "\n  levels:";
+        std::cout << "\n  channels: " << info.channels << (info.hasOiii ? "" : " (no oiii)")
+                  << "\n  levels:";
         auto stats = [](const GridF& grid, double& mean, double& peak) {
             double sum = 0.0;
             peak = 0.0;
@@ -142,7 +146,8 @@ int runInfo(const InfoOptions& options)
             const VolumeLevel& level = levelRead.volume.levels.front();
             double mean = 0.0, peak = 0.0;
             stats(level.density, mean, peak);
-            std::cout << "\n    " << level.resolution() << "^3: density mean " << mean << ", max " << peak;
+            std::cout << "\n    " << level.resolution() << "^3: density mean " << mean << ", max "
+                      << peak;
             stats(level.emission, mean, peak);
             std::cout << "; emission mean " << mean << ", max " << peak;
             if (level.hasOiii()) {
@@ -172,7 +177,8 @@ int runInfo(const InfoOptions& options)
 void addInfoCommand(CLI::App& app, int& exitCode)
 {
     auto options = std::make_shared<InfoOptions>();
-    CLI::App* cmd = app.add_subcommand("info", "Validate a scene file or a nebula file and summarise it");
+    CLI::App* cmd =
+        app.add_subcommand("info", "Validate a scene file or a nebula file and summarise it");
     cmd->add_option("file", options->path, "Scene file (TOML) or nebula file (HDF5)");
     cmd->add_flag("--schema", options->schema, "Print the scene-file reference (Markdown)");
     cmd->callback([options, &exitCode] {

@@ -12,7 +12,8 @@ namespace nebula {
 
 namespace {
 
-void writeText(const char* text) noexcept {
+void writeText(const char* text) noexcept
+{
     size_t left = std::strlen(text);
     while (left > 0) {
         const ssize_t n = ::write(STDERR_FILENO, text, left);
@@ -22,7 +23,8 @@ void writeText(const char* text) noexcept {
     }
 }
 
-extern "C" void onInterrupt(int signal) {
+extern "C" void onInterrupt(int signal)
+{
     const int removed = unlinkRegisteredTemporaries();
     // No std::string, no printf: only write(2) of fixed text is safe here.
     writeText(signal == SIGINT ? "\nnebula: interrupted (SIGINT)"
@@ -34,7 +36,8 @@ extern "C" void onInterrupt(int signal) {
 
 }  // namespace
 
-void installInterruptHandlers() {
+void installInterruptHandlers()
+{
     struct sigaction action {};
     action.sa_handler = onInterrupt;
     sigemptyset(&action.sa_mask);

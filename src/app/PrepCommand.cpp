@@ -36,7 +36,7 @@ struct PrepOptions {
     std::string normalize = "percentile", negative = "error", star = "0.5,0.5,0.5";
     bool noAntiAlias = false, noOiii = false, quiet = false;
     bool resolutionGiven = false;  // --resolution 0 is an error, not "the default"
-    StarLightOptions light;  // --scene, --nebula
+    StarLightOptions light;        // --scene, --nebula
     PrepParams params;
 };
 
@@ -53,7 +53,6 @@ std::array<T, 3> parseTriple(const std::string& text, const char* option)
                          text + "'");
     return values;
 }
-
 
 std::string absolutePath(const std::string& path)
 {
@@ -75,7 +74,8 @@ struct InputReader {
     {
         if (const std::string problem = regularFileProblem(o.input); !problem.empty())
             throw InputError(problem);
-        if (o.negative == "clamp") negatives = NegativeValues::Clamp;
+        if (o.negative == "clamp")
+            negatives = NegativeValues::Clamp;
         else if (o.negative != "error")
             throw InputError("--negative: expected error or clamp, got '" + o.negative + "'");
         raw = !o.rawDims.empty();
@@ -84,19 +84,22 @@ struct InputReader {
             checkImportDims("--raw-dims", d[0], d[1], d[2]);
             layout.nx = int(d[0]), layout.ny = int(d[1]), layout.nz = int(d[2]);
             if (!parseRawElementType(o.rawType, layout.type))
-                throw InputError("--raw-type: expected uint8, uint16, int16, float32 or float64, got '" +
-                                 o.rawType + "'");
+                throw InputError(
+                    "--raw-type: expected uint8, uint16, int16, float32 or float64, got '" +
+                    o.rawType + "'");
             if (!parseByteOrder(o.rawEndian, layout.byteOrder))
                 throw InputError("--raw-endian: expected little or big, got '" + o.rawEndian + "'");
             layout.headerBytes = o.rawOffset;
             if (!o.dataset.empty() || !o.emissionDataset.empty())
-                throw InputError("--dataset and --emission-dataset are for HDF5 input, not with --raw-dims");
+                throw InputError(
+                    "--dataset and --emission-dataset are for HDF5 input, not with --raw-dims");
             return;
         }
         if (!looksLikeHdf5(o.input)) {
             std::ifstream probe(o.input, std::ios::binary);
-            throw InputError(o.input + (probe ? ": not an HDF5 file; for a raw file give --raw-dims X,Y,Z"
-                                              : ": cannot open"));
+            throw InputError(o.input +
+                             (probe ? ": not an HDF5 file; for a raw file give --raw-dims X,Y,Z"
+                                    : ": cannot open"));
         }
         density = o.dataset.empty() ? findOnlyHdf5Volume(o.input) : o.dataset;
         const Hdf5VolumeShape shape = inspectHdf5Volume(o.input, density);
@@ -104,7 +107,8 @@ struct InputReader {
         if (!o.emissionDataset.empty()) {
             emission = o.emissionDataset;
             const Hdf5VolumeShape e = inspectHdf5Volume(o.input, emission);
-            if (e.nx != shape.nx || e.ny != shape.ny || e.nz != shape.nz || e.timeSteps != timeSteps)
+            if (e.nx != shape.nx || e.ny != shape.ny || e.nz != shape.nz ||
+                e.timeSteps != timeSteps)
                 throw InputError(o.input + ":" + emission + ": shape differs from the density's " +
                                  density + " (" + std::to_string(timeSteps) + " steps of " +
                                  std::to_string(shape.nx) + "x" + std::to_string(shape.ny) + "x" +
@@ -121,12 +125,16 @@ struct InputReader {
             return in;
         }
         in.density = readHdf5Volume(options.input, density, step);
-        checkImportValues(in.density, options.input + ":" + density + " (density, time step " +
-                                          std::to_string(step) + ")", negatives);
+        checkImportValues(
+            in.density,
+            options.input + ":" + density + " (density, time step " + std::to_string(step) + ")",
+            negatives);
         if (!emission.empty()) {
             in.emission = readHdf5Volume(options.input, emission, step);
-            checkImportValues(in.emission, options.input + ":" + emission + " (emission, time step " +
-                                               std::to_string(step) + ")", negatives);
+            checkImportValues(in.emission,
+                              options.input + ":" + emission + " (emission, time step " +
+                                  std::to_string(step) + ")",
+                              negatives);
         }
         return in;
     }
@@ -136,9 +144,9 @@ struct InputReader {
         std::ostringstream s;
         s << absolutePath(options.input);
         if (raw) {
-            s << " (raw " << rawElementTypeName(layout.type) << " " << options.rawEndian << "-endian, "
-              << layout.nx << "x" << layout.ny << "x" << layout.nz << ", header " << layout.headerBytes
-              << " bytes)";
+            s << " (raw " << rawElementTypeName(layout.type) << " " << options.rawEndian
+              << "-endian, " << layout.nx << "x" << layout.ny << "x" << layout.nz << ", header "
+              << layout.headerBytes << " bytes)";
         } else {
             s << ":" << density;
             if (!emission.empty()) s << " (density), " << emission << " (emission)";
@@ -153,7 +161,8 @@ struct InputReader {
 std::string describeParams(const PrepParams& p, const PrepReport& r, const std::string& steps)
 {
     std::ostringstream s;
-    s << "nebula prep: resolution=" << r.resolution << " anti_alias_sigma_input_voxels=" << r.antiAliasSigma
+    s << "nebula prep: resolution=" << r.resolution
+      << " anti_alias_sigma_input_voxels=" << r.antiAliasSigma
       << " lowpass_sigma=" << p.lowpassSigma << " normalize="
       << (p.normalization == Normalization::Percentile ? "percentile"
           : p.normalization == Normalization::Max      ? "max"
@@ -161,11 +170,15 @@ std::string describeParams(const PrepParams& p, const PrepReport& r, const std::
     if (p.normalization == Normalization::Percentile) s << " percentile=" << p.percentile;
     s << " density_scale=" << r.densityScale << " edge_fade=" << p.edgeFade
       << " emission=" << (r.emissionDerived ? "rho^2" : "from input");
-    if (r.emissionDerived) s << " ionized_radius=" << p.ionizedRadius;
-    else s << " emission_scale=" << r.emissionScale;
+    if (r.emissionDerived)
+        s << " ionized_radius=" << p.ionizedRadius;
+    else
+        s << " emission_scale=" << r.emissionScale;
     s << " star=" << p.star[0] << "," << p.star[1] << "," << p.star[2];
-    if (p.oiii) s << " oiii_radius=" << p.oiiiRadius;
-    else s << " oiii=none";
+    if (p.oiii)
+        s << " oiii_radius=" << p.oiiiRadius;
+    else
+        s << " oiii=none";
     s << " time_step" << (steps.find("..") == std::string::npos ? "=" : "s=") << steps;
     return s.str();
 }
@@ -175,10 +188,15 @@ int runPrep(PrepOptions options)
     const char* const tag = "nebula prep: ";
     try {
         PrepParams& params = options.params;
-        if (options.normalize == "percentile") params.normalization = Normalization::Percentile;
-        else if (options.normalize == "max") params.normalization = Normalization::Max;
-        else if (options.normalize == "none") params.normalization = Normalization::None;
-        else throw InputError("--normalize: expected percentile, max or none, got '" + options.normalize + "'");
+        if (options.normalize == "percentile")
+            params.normalization = Normalization::Percentile;
+        else if (options.normalize == "max")
+            params.normalization = Normalization::Max;
+        else if (options.normalize == "none")
+            params.normalization = Normalization::None;
+        else
+            throw InputError("--normalize: expected percentile, max or none, got '" +
+                             options.normalize + "'");
         params.antiAlias = !options.noAntiAlias;
         params.oiii = !options.noOiii;
         params.star = parseTriple<double>(options.star, "--star");
@@ -220,8 +238,9 @@ int runPrep(PrepOptions options)
         std::unique_ptr<NebulaFileWriter> writer;
         PrepReport report;
         for (int t = 0; t < count; ++t) {
-            const std::string stepLabel =
-                count > 1 ? " (time step " + std::to_string(t + 1) + "/" + std::to_string(count) + ")" : "";
+            const std::string stepLabel = count > 1 ? " (time step " + std::to_string(t + 1) + "/" +
+                                                          std::to_string(count) + ")"
+                                                    : "";
             // Stage 8 sweeps the stored star light (--scene), when there is any.
             const int writing = stars.empty() ? 8 : 9;
             ProgressLine progress("prep", writing + 1, options.quiet);
@@ -229,43 +248,48 @@ int runPrep(PrepOptions options)
             PrepInput input = reader.read(first + t);
             NebulaVolume volume;
             try {
-                volume = prepareVolume(std::move(input), params,
-                                       [&](const std::string& name, int done, int total) {
-                                           if (done < total) progress.update(1 + done, name + stepLabel);
-                                       },
-                                       &report);
+                volume = prepareVolume(
+                    std::move(input), params,
+                    [&](const std::string& name, int done, int total) {
+                        if (done < total) progress.update(1 + done, name + stepLabel);
+                    },
+                    &report);
             } catch (const std::invalid_argument& e) {
                 throw InputError(options.input + ": " + e.what());
             }
             if (!stars.empty())
-                storeStarColumns(volume, stars, [&](int done, int total, const std::string& detail) {
-                    progress.update(8, detail + " (" + std::to_string(done + 1) + "/" +
-                                           std::to_string(total) + ")" + stepLabel);
-                });
+                storeStarColumns(
+                    volume, stars, [&](int done, int total, const std::string& detail) {
+                        progress.update(8, detail + " (" + std::to_string(done + 1) + "/" +
+                                               std::to_string(total) + ")" + stepLabel);
+                    });
             // Every later step is scaled as the first, so changes in brightness over time stay.
             params.densityScale = report.densityScale;
             params.emissionScale = report.emissionScale;
             if (!writer) {
                 metadata.description = describeParams(
-                    params, report, count > 1 ? std::to_string(first) + ".." + std::to_string(first + count - 1)
-                                              : std::to_string(first));
+                    params, report,
+                    count > 1 ? std::to_string(first) + ".." + std::to_string(first + count - 1)
+                              : std::to_string(first));
                 writer = std::make_unique<NebulaFileWriter>(options.out, metadata, count);
             }
             progress.update(writing, "writing " + options.out + stepLabel);
             writer->writeTimeStep(t, volume);
-            progress.finish("step done" + stepLabel + ": " + std::to_string(report.resolution) + "^3, " +
-                            std::to_string(volume.levels.size()) + " levels");
+            progress.finish("step done" + stepLabel + ": " + std::to_string(report.resolution) +
+                            "^3, " + std::to_string(volume.levels.size()) + " levels");
         }
         writer->commit();
         if (!options.quiet)
-            std::cerr << "[prep] wrote " << options.out << " (" << report.resolution << "^3, " << count
-                      << " time step" << (count > 1 ? "s" : "") << ", channels density,emission"
-                      << (params.oiii ? ",oiii" : "")
-                      << (stars.empty() ? std::string()
-                                        : "; star light of " + std::to_string(stars.positions.size()) + " star(s)")
-                      << ") in "
-                      << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
-                      << " s\n";
+            std::cerr
+                << "[prep] wrote " << options.out << " (" << report.resolution << "^3, " << count
+                << " time step" << (count > 1 ? "s" : "") << ", channels density,emission"
+                << (params.oiii ? ",oiii" : "")
+                << (stars.empty()
+                        ? std::string()
+                        : "; star light of " + std::to_string(stars.positions.size()) + " star(s)")
+                << ") in "
+                << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
+                << " s\n";
         return kExitOk;
     } catch (const InputError& e) {
         std::cerr << tag << e.what() << "\n";
@@ -296,28 +320,71 @@ void addPrepCommand(CLI::App& app, int& exitCode)
         "normalise, fade to 0 at the faces, emission = density^2 unless given, [OIII] = emission x "
         "exp(-(r/R)^2) around the star, mip pyramid down to 16^3. Distances are fractions of the "
         "cube edge (the input's longest extent).");
-    cmd->add_option("input", options->input, "Input: an HDF5 file, or a raw file with --raw-dims")->required();
-    cmd->add_option("--out,-o", options->out, "Output nebula file (.h5); written atomically")->required();
+    cmd->add_option("input", options->input, "Input: an HDF5 file, or a raw file with --raw-dims")
+        ->required();
+    cmd->add_option("--out,-o", options->out, "Output nebula file (.h5); written atomically")
+        ->required();
     // Grouped in --help. A raw file is headerless binary, x varying fastest, then y, then z.
     const std::string raw = "Raw input (headerless binary, x fastest, then y, z)";
-    cmd->add_option("--raw-dims", options->rawDims, "Voxels along x,y,z, e.g. 128,128,96 (each 1..1024); makes INPUT a raw file")->group(raw);
-    cmd->add_option("--raw-type", options->rawType, "Element type: uint8, uint16, int16, float32, float64")->capture_default_str()->group(raw);
-    cmd->add_option("--raw-endian", options->rawEndian, "Byte order: little or big")->capture_default_str()->group(raw);
-    cmd->add_option("--raw-offset", options->rawOffset, "Header bytes to skip before the data")->capture_default_str()->group(raw);
-    const std::string h5 = "HDF5 input (datasets 3D [z][y][x] or 4D [t][z][y][x], any integer or float type)";
-    cmd->add_option("--dataset", options->dataset, "Density dataset, e.g. /density (default: the file's only 3D/4D dataset)")->group(h5);
-    cmd->add_option("--emission-dataset", options->emissionDataset, "Emission dataset, same shape (default: emission = density^2)")->group(h5);
-    cmd->add_option("--time-step", options->timeStep, "Time step of a 4D dataset: a number from 0, or 'all' for a time series")->capture_default_str()->group(h5);
-    CLI::Option* resolution = cmd->add_option("--resolution", p.resolution, "Cube voxels per edge, a power of two 16..512 (default: the next power of two >= the largest input dim, at most 256)");
-    cmd->add_option("--lowpass", p.lowpassSigma, "Gaussian low-pass after resampling, sigma in output voxels (0: none)")->capture_default_str();
-    cmd->add_flag("--no-antialias", options->noAntiAlias, "No Gaussian before down-sampling (default: sigma = 0.5 x input voxels per output voxel)");
-    cmd->add_option("--normalize", options->normalize, "Density scaling: percentile (the --percentile of positive voxels = 1), max (max = 1), none")->capture_default_str();
-    cmd->add_option("--percentile", p.percentile, "Percentile for --normalize percentile, (0, 100]")->capture_default_str();
-    cmd->add_option("--negative", options->negative, "Negative input values: error, or clamp (to 0)")->capture_default_str();
-    cmd->add_option("--edge-fade", p.edgeFade, "Smoothstep fade to 0 at the faces over this fraction of the cube edge, [0, 0.5)")->capture_default_str();
-    cmd->add_option("--star", options->star, "Ionising star at x,y,z, fractions 0..1 of the input's extent (default: its centre)")->capture_default_str();
-    cmd->add_option("--ionized-radius", p.ionizedRadius, "Derived emission only within this distance of the star, fraction of the cube edge (0: everywhere)")->capture_default_str();
-    cmd->add_option("--oiii-radius", p.oiiiRadius, "[OIII] zone: oiii = emission x exp(-(r/R)^2), R a fraction of the cube edge")->capture_default_str();
+    cmd->add_option("--raw-dims", options->rawDims,
+                    "Voxels along x,y,z, e.g. 128,128,96 (each 1..1024); makes INPUT a raw file")
+        ->group(raw);
+    cmd->add_option("--raw-type", options->rawType,
+                    "Element type: uint8, uint16, int16, float32, float64")
+        ->capture_default_str()
+        ->group(raw);
+    cmd->add_option("--raw-endian", options->rawEndian, "Byte order: little or big")
+        ->capture_default_str()
+        ->group(raw);
+    cmd->add_option("--raw-offset", options->rawOffset, "Header bytes to skip before the data")
+        ->capture_default_str()
+        ->group(raw);
+    const std::string h5 =
+        "HDF5 input (datasets 3D [z][y][x] or 4D [t][z][y][x], any integer or float type)";
+    cmd->add_option("--dataset", options->dataset,
+                    "Density dataset, e.g. /density (default: the file's only 3D/4D dataset)")
+        ->group(h5);
+    cmd->add_option("--emission-dataset", options->emissionDataset,
+                    "Emission dataset, same shape (default: emission = density^2)")
+        ->group(h5);
+    cmd->add_option("--time-step", options->timeStep,
+                    "Time step of a 4D dataset: a number from 0, or 'all' for a time series")
+        ->capture_default_str()
+        ->group(h5);
+    CLI::Option* resolution =
+        cmd->add_option("--resolution", p.resolution,
+                        "Cube voxels per edge, a power of two 16..512 (default: the next power of "
+                        "two >= the largest input dim, at most 256)");
+    cmd->add_option("--lowpass", p.lowpassSigma,
+                    "Gaussian low-pass after resampling, sigma in output voxels (0: none)")
+        ->capture_default_str();
+    cmd->add_flag(
+        "--no-antialias", options->noAntiAlias,
+        "No Gaussian before down-sampling (default: sigma = 0.5 x input voxels per output voxel)");
+    cmd->add_option("--normalize", options->normalize,
+                    "Density scaling: percentile (the --percentile of positive voxels = 1), max "
+                    "(max = 1), none")
+        ->capture_default_str();
+    cmd->add_option("--percentile", p.percentile, "Percentile for --normalize percentile, (0, 100]")
+        ->capture_default_str();
+    cmd->add_option("--negative", options->negative,
+                    "Negative input values: error, or clamp (to 0)")
+        ->capture_default_str();
+    cmd->add_option(
+           "--edge-fade", p.edgeFade,
+           "Smoothstep fade to 0 at the faces over this fraction of the cube edge, [0, 0.5)")
+        ->capture_default_str();
+    cmd->add_option(
+           "--star", options->star,
+           "Ionising star at x,y,z, fractions 0..1 of the input's extent (default: its centre)")
+        ->capture_default_str();
+    cmd->add_option("--ionized-radius", p.ionizedRadius,
+                    "Derived emission only within this distance of the star, fraction of the cube "
+                    "edge (0: everywhere)")
+        ->capture_default_str();
+    cmd->add_option("--oiii-radius", p.oiiiRadius,
+                    "[OIII] zone: oiii = emission x exp(-(r/R)^2), R a fraction of the cube edge")
+        ->capture_default_str();
     cmd->add_flag("--no-oiii", options->noOiii, "Write no oiii channel");
     addStarLightOptions(*cmd, options->light, "every level");
     cmd->add_flag("--quiet,-q", options->quiet, "No progress output");

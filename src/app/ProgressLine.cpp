@@ -1,8 +1,8 @@
 #include "app/ProgressLine.h"
 
-#include <cstdio>
-
 #include <unistd.h>
+
+#include <cstdio>
 
 namespace nebula {
 

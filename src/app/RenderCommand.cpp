@@ -13,20 +13,20 @@
 #include <sstream>
 #include <vector>
 
+#include "app/CommandLine.h"
 #include "app/Commands.h"
 #include "app/EglContext.h"
 #include "app/ExitCodes.h"
-#include "app/HistogramCsv.h"
-#include "app/ImageWriter.h"
-#include "app/CommandLine.h"
 #include "app/ExrCamera.h"
 #include "app/FrameFiles.h"
 #include "app/FrameRangeLock.h"
-#include "app/RenderManifest.h"
-#include "app/VideoEncoder.h"
+#include "app/HistogramCsv.h"
+#include "app/ImageWriter.h"
 #include "app/ProgressLine.h"
+#include "app/RenderManifest.h"
 #include "app/SceneRenderer.h"
 #include "app/StereoFrames.h"
+#include "app/VideoEncoder.h"
 #include "data/MemoryBudget.h"
 #include "data/TextHash.h"
 #include "render/core/HistogramCache.h"
@@ -39,21 +39,21 @@ namespace {
 struct RenderOptions {
     std::string scenePath;
     std::string outDir = "out";
-    std::string size;     // "WxH", empty: the scene's
-    std::string frames;   // "A-B" or "N", empty: all
+    std::string size;    // "WxH", empty: the scene's
+    std::string frames;  // "A-B" or "N", empty: all
     std::string formats = "png,exr";
     int steps = 0;
     bool stepsGiven = false;
     bool quiet = false;
-    std::string histogramCsv;  // --histogram: "" writes none
+    std::string histogramCsv;       // --histogram: "" writes none
     std::optional<double> timeMyr;  // --time: every frame at this clock time
-    bool resume = false;       // skip the frames already complete in outDir
-    bool alpha = false;        // RGBA PNGs instead of RGB
-    std::string video;         // --video: encode the range's PNGs into this file
+    bool resume = false;            // skip the frames already complete in outDir
+    bool alpha = false;             // RGBA PNGs instead of RGB
+    std::string video;              // --video: encode the range's PNGs into this file
     std::string videoCodec = "h264";
-    std::string frameStats;    // --frame-stats: per-frame times and LOD figures as CSV
-    std::string projection;    // --projection: overrides [camera] projection
-    std::string stereo;        // --stereo: overrides [camera] stereo
+    std::string frameStats;  // --frame-stats: per-frame times and LOD figures as CSV
+    std::string projection;  // --projection: overrides [camera] projection
+    std::string stereo;      // --stereo: overrides [camera] stereo
 };
 
 struct FrameRange {
@@ -78,8 +78,10 @@ void applyProjection(const std::string& name, CameraSettings& camera)
 {
     if (name != "perspective" && name != "orthographic" && name != "fisheye" &&
         name != "equirectangular")
-        throw InputError("--projection: expected perspective, orthographic, fisheye or "
-                         "equirectangular, got '" + name + "'");
+        throw InputError(
+            "--projection: expected perspective, orthographic, fisheye or "
+            "equirectangular, got '" +
+            name + "'");
     if (name == "orthographic" && !(camera.orthoHeightPc > 0.0))
         throw InputError("--projection: orthographic needs [camera] ortho_height_pc in the scene");
     camera.projection = name;
@@ -91,12 +93,16 @@ void applyStereo(const std::string& name, CameraSettings& camera)
 {
     if (!name.empty()) {
         if (name != "off" && name != "side_by_side" && name != "top_bottom" && name != "separate")
-            throw InputError("--stereo: expected off, side_by_side, top_bottom or separate, got '" + name + "'");
+            throw InputError("--stereo: expected off, side_by_side, top_bottom or separate, got '" +
+                             name + "'");
         camera.stereo = name;
     }
-    if (camera.stereo != "off" && camera.projection != "perspective" && camera.projection != "equirectangular")
-        throw InputError("stereo = \"" + camera.stereo + "\" needs the perspective or the equirectangular "
-                         "projection (omni-directional stereo), got " + camera.projection);
+    if (camera.stereo != "off" && camera.projection != "perspective" &&
+        camera.projection != "equirectangular")
+        throw InputError("stereo = \"" + camera.stereo +
+                         "\" needs the perspective or the equirectangular "
+                         "projection (omni-directional stereo), got " +
+                         camera.projection);
 }
 
 FrameRange parseFrames(const std::string& text, int frameCount)
@@ -117,7 +123,8 @@ FrameRange parseFrames(const std::string& text, int frameCount)
                          " is after last frame " + std::to_string(range.last));
     if (range.last >= frameCount)
         throw InputError("--frames: the scene has " + std::to_string(frameCount) +
-                         " frame(s), numbered 0-" + std::to_string(frameCount - 1) + ", got " + text);
+                         " frame(s), numbered 0-" + std::to_string(frameCount - 1) + ", got " +
+                         text);
     return range;
 }
 
@@ -132,9 +139,12 @@ Formats parseFormats(const std::string& text)
     std::stringstream list(text);
     std::string item;
     while (std::getline(list, item, ',')) {
-        if (item == "png") formats.png = true;
-        else if (item == "exr") formats.exr = true;
-        else throw InputError("--format: expected a list of png and exr, got '" + item + "'");
+        if (item == "png")
+            formats.png = true;
+        else if (item == "exr")
+            formats.exr = true;
+        else
+            throw InputError("--format: expected a list of png and exr, got '" + item + "'");
     }
     if (!formats.png && !formats.exr) throw InputError("--format: name at least one of png, exr");
     return formats;
@@ -166,9 +176,10 @@ void checkImageMemory(const std::string& scenePath, const RenderSettings& render
     const double eyes = stereo ? 2.0 : 1.0;
     const std::uint64_t pixels =
         std::uint64_t(double(render.width) * render.height * scale * scale * eyes);
-    const std::string problem = memoryBudgetProblem(
-        saturatingMultiply(pixels, kBytesPerPixel),
-        scenePath + ": a " + std::to_string(render.width) + "x" + std::to_string(render.height) + " image");
+    const std::string problem =
+        memoryBudgetProblem(saturatingMultiply(pixels, kBytesPerPixel),
+                            scenePath + ": a " + std::to_string(render.width) + "x" +
+                                std::to_string(render.height) + " image");
     if (!problem.empty()) throw InputError(problem + "; render a smaller --size");
 }
 
@@ -180,7 +191,8 @@ RenderManifest manifestOf(const RenderOptions& options, const Scene& scene)
     std::ostringstream text;
     text << in.rdbuf();
     manifest.set("scene_fnv1a", fnv1aHex(text.str()));
-    manifest.set("size", std::to_string(scene.render.width) + "x" + std::to_string(scene.render.height));
+    manifest.set("size",
+                 std::to_string(scene.render.width) + "x" + std::to_string(scene.render.height));
     manifest.set("steps", std::to_string(scene.render.steps));
     std::ostringstream time;
     time.precision(17);
@@ -194,7 +206,8 @@ RenderManifest manifestOf(const RenderOptions& options, const Scene& scene)
 // The frames of `range` whose files (every requested format) are not all complete yet; with
 // `resume` false, every frame.
 std::vector<int> framesToRender(const RenderOptions& options, const Formats& formats,
-                                const std::string& stem, const FrameRange& range, const Scene& scene)
+                                const std::string& stem, const FrameRange& range,
+                                const Scene& scene)
 {
     std::vector<int> frames;
     const std::vector<FrameOutput> outputs = frameOutputsOf(stem, scene);
@@ -202,12 +215,16 @@ std::vector<int> framesToRender(const RenderOptions& options, const Formats& for
         if (options.resume) {
             bool complete = true;
             for (const FrameOutput& o : outputs) {
-                complete = complete &&
-                           (!formats.png ||
-                            pngFrameProblem(framePath(options.outDir, o.stem, frame, "png"), o.width, o.height).empty());
-                complete = complete &&
-                           (!formats.exr ||
-                            exrFrameProblem(framePath(options.outDir, o.stem, frame, "exr"), o.width, o.height).empty());
+                complete =
+                    complete && (!formats.png ||
+                                 pngFrameProblem(framePath(options.outDir, o.stem, frame, "png"),
+                                                 o.width, o.height)
+                                     .empty());
+                complete =
+                    complete && (!formats.exr ||
+                                 exrFrameProblem(framePath(options.outDir, o.stem, frame, "exr"),
+                                                 o.width, o.height)
+                                     .empty());
             }
             if (complete) continue;
         }
@@ -219,7 +236,8 @@ std::vector<int> framesToRender(const RenderOptions& options, const Formats& for
 // With --resume, frames of another render in the folder are refused rather than mixed in.
 // Returns the manifest of this render, which is written with its first frame (a render that
 // fails before leaves the folder as it found it).
-RenderManifest checkManifest(const RenderOptions& options, const std::string& stem, const Scene& scene)
+RenderManifest checkManifest(const RenderOptions& options, const std::string& stem,
+                             const Scene& scene)
 {
     const RenderManifest mine = manifestOf(options, scene);
     const std::string path = RenderManifest::pathFor(options.outDir, stem);
@@ -234,10 +252,11 @@ RenderManifest checkManifest(const RenderOptions& options, const std::string& st
     // This render's manifest replaces theirs, so frames of theirs outside this range would pass
     // for this render's under a later --resume: say so rather than let it happen silently.
     if (!options.quiet)
-        std::cerr << "[render] warning: " << options.outDir << " held frames of " << stem
-                  << " from another render (" << differences
-                  << "); any outside this render's frames are still theirs, and a later --resume could "
-                     "take them for this render's\n";
+        std::cerr
+            << "[render] warning: " << options.outDir << " held frames of " << stem
+            << " from another render (" << differences
+            << "); any outside this render's frames are still theirs, and a later --resume could "
+               "take them for this render's\n";
     return mine;
 }
 
@@ -266,8 +285,9 @@ ExrFrameInfo exrFrameInfo(const Scene& scene, int frame, const FrameView& view,
             info.worldToNdc = exrWorldToNdc(eye.pose, view.fovDegrees, aspect, 0.0, eye.ndcShiftX);
         }
     } else if (scene.camera.projection == "perspective" || scene.camera.orthographic()) {
-        info.worldToNdc = exrWorldToNdc(view.pose, view.fovDegrees, aspect,
-                                        scene.camera.orthographic() ? scene.camera.orthoHeightPc : 0.0);
+        info.worldToNdc =
+            exrWorldToNdc(view.pose, view.fovDegrees, aspect,
+                          scene.camera.orthographic() ? scene.camera.orthoHeightPc : 0.0);
     }
     info.frame = frame;
     info.framesPerSecond = scene.animation.framesPerSecond;
@@ -282,8 +302,8 @@ ExrFrameInfo exrFrameInfo(const Scene& scene, int frame, const FrameView& view,
 // Renders `frames` (ascending) of the scene into outDir: the scene is set up once, then each
 // frame is rendered, read back and written (temporary + rename) before the next.
 int renderFrames(const RenderOptions& options, const Scene& scene, const Formats& formats,
-                 const std::string& stem, const std::vector<int>& frames, const RenderManifest& manifest,
-                 std::string& doing)
+                 const std::string& stem, const std::vector<int>& frames,
+                 const RenderManifest& manifest, std::string& doing)
 {
     std::string glError;
     std::unique_ptr<EglContext> context = EglContext::create(glError);
@@ -303,22 +323,25 @@ int renderFrames(const RenderOptions& options, const Scene& scene, const Formats
         if (options.quiet || now - setupStart < std::chrono::seconds(2) ||
             (setupProgress && now - lastReport < std::chrono::seconds(1) && done < total))
             return;
-        if (!setupProgress) setupProgress = std::make_unique<ProgressLine>("render", int(total), false);
+        if (!setupProgress)
+            setupProgress = std::make_unique<ProgressLine>("render", int(total), false);
         setupProgress->update(int(done), "setting up nebulae");
         lastReport = now;
     });
-    if (setupProgress) setupProgress->finish("set up " + std::to_string(scene.nebulae.size()) + " nebulae");
+    if (setupProgress)
+        setupProgress->finish("set up " + std::to_string(scene.nebulae.size()) + " nebulae");
     renderer.setFixedClockTime(options.timeMyr);
     if (!options.quiet && !renderer.playback().empty()) {
         const ClockRange range = renderer.playback().clock().range();
         std::cerr << "[render] " << renderer.playback().nebulae().size()
-                  << " time-evolving nebula(e); clock " << range.beginMyr << " .. "
-                  << range.endMyr << " Myr\n";
+                  << " time-evolving nebula(e); clock " << range.beginMyr << " .. " << range.endMyr
+                  << " Myr\n";
     }
     if (!options.quiet)
-        std::cerr << "[render] scene ready in "
-                  << std::chrono::duration<double>(std::chrono::steady_clock::now() - setupStart).count()
-                  << " s (" << scene.nebulae.size() << " nebula(e))\n";
+        std::cerr
+            << "[render] scene ready in "
+            << std::chrono::duration<double>(std::chrono::steady_clock::now() - setupStart).count()
+            << " s (" << scene.nebulae.size() << " nebula(e))\n";
 
     ProgressLine progress("render", int(frames.size()), options.quiet, "frames");
     const StereoLayout layout = stereoLayoutOf(scene.camera.stereo);
@@ -329,7 +352,8 @@ int renderFrames(const RenderOptions& options, const Scene& scene, const Formats
     // Data for every frame; the normalisation range still changes only when asked.
     if (!options.histogramCsv.empty()) histogram.setMeasureEveryFrame(true);
     // One row per frame for benchmarks (tools/bench-flight): where a sequence's time goes.
-    std::string stats = "frame,render_ms,write_ms,impostor_captures,full_resolution_resident_mib,exposure_stops\n";
+    std::string stats =
+        "frame,render_ms,write_ms,impostor_captures,full_resolution_resident_mib,exposure_stops\n";
     int done = 0;
     for (const int frame : frames) {
         doing = "rendering frame " + std::to_string(frame) + " of " + options.scenePath;
@@ -358,25 +382,31 @@ int renderFrames(const RenderOptions& options, const Scene& scene, const Formats
         for (size_t i = 0; i < outputs.size(); ++i) {
             const FrameOutput& output = outputs[i];
             if (formats.png)
-                writePng(lastWritten = framePath(options.outDir, output.stem, frame, "png"), images[i].ldr,
-                         options.alpha);
+                writePng(lastWritten = framePath(options.outDir, output.stem, frame, "png"),
+                         images[i].ldr, options.alpha);
             if (formats.exr) {
-                const ExrFrameInfo info = exrFrameInfo(scene, frame, renderer.camera().at(frame), options,
-                                                       renderer.clockTimeOfFrame(frame), renderer, output);
-                writeExr(lastWritten = framePath(options.outDir, output.stem, frame, "exr"), images[i].hdr, &info);
+                const ExrFrameInfo info =
+                    exrFrameInfo(scene, frame, renderer.camera().at(frame), options,
+                                 renderer.clockTimeOfFrame(frame), renderer, output);
+                writeExr(lastWritten = framePath(options.outDir, output.stem, frame, "exr"),
+                         images[i].hdr, &info);
             }
         }
         progress.update(++done, lastWritten);
         if (!options.frameStats.empty()) {
             const auto end = std::chrono::steady_clock::now();
-            const double renderMs = std::chrono::duration<double, std::milli>(writeStart - renderStart).count();
-            const double writeMs = std::chrono::duration<double, std::milli>(end - writeStart).count();
-            const int captures = renderer.impostors() ? renderer.impostors()->lastFrame().captures : 0;
-            const double residentMib =
-                renderer.residency() ? renderer.residency()->stats().residentBytes / 1048576.0 : 0.0;
+            const double renderMs =
+                std::chrono::duration<double, std::milli>(writeStart - renderStart).count();
+            const double writeMs =
+                std::chrono::duration<double, std::milli>(end - writeStart).count();
+            const int captures =
+                renderer.impostors() ? renderer.impostors()->lastFrame().captures : 0;
+            const double residentMib = renderer.residency()
+                                           ? renderer.residency()->stats().residentBytes / 1048576.0
+                                           : 0.0;
             char row[192];
-            std::snprintf(row, sizeof row, "%d,%.3f,%.3f,%d,%.3f,%.6f\n", frame, renderMs, writeMs, captures,
-                          residentMib, renderer.lastExposureStops());
+            std::snprintf(row, sizeof row, "%d,%.3f,%.3f,%d,%.3f,%.6f\n", frame, renderMs, writeMs,
+                          captures, residentMib, renderer.lastExposureStops());
             stats += row;
         }
     }
@@ -423,8 +453,9 @@ int runRender(const RenderOptions& options)
             if (!formats.png)
                 throw InputError("--video encodes the PNG frames: add png to --format");
             if (scene.camera.stereo == "separate")
-                throw InputError("--video encodes one sequence; stereo = \"separate\" writes two: use "
-                                 "side_by_side or top_bottom for a stereo video");
+                throw InputError(
+                    "--video encodes one sequence; stereo = \"separate\" writes two: use "
+                    "side_by_side or top_bottom for a stereo video");
             video.outputPath = options.video;
             video.codec = options.videoCodec;
             video.framesPerSecond = scene.animation.framesPerSecond;
@@ -442,10 +473,12 @@ int runRender(const RenderOptions& options)
         const int skipped = range.last - range.first + 1 - int(pending.size());
         if (!options.quiet && options.resume)
             std::cerr << "[render] --resume: " << skipped << " of " << range.last - range.first + 1
-                      << " frame(s) already complete in " << options.outDir << ", " << pending.size()
-                      << " to render\n";
+                      << " frame(s) already complete in " << options.outDir << ", "
+                      << pending.size() << " to render\n";
         if (!pending.empty()) {
-            if (const int status = renderFrames(options, scene, formats, stem, pending, manifest, doing); status != kExitOk)
+            if (const int status =
+                    renderFrames(options, scene, formats, stem, pending, manifest, doing);
+                status != kExitOk)
                 return status;
         }
         if (!options.video.empty()) {
@@ -453,16 +486,20 @@ int runRender(const RenderOptions& options)
             // when a task failed.
             const FrameOutput sequence = frameOutputsOf(stem, scene).front();
             for (int frame = range.first; frame <= range.last; ++frame)
-                if (const std::string problem = pngFrameProblem(framePath(options.outDir, stem, frame, "png"),
-                                                                sequence.width, sequence.height);
+                if (const std::string problem =
+                        pngFrameProblem(framePath(options.outDir, stem, frame, "png"),
+                                        sequence.width, sequence.height);
                     !problem.empty())
-                    throw InputError("--video: frame " + std::to_string(frame) + " is missing or incomplete (" +
-                                     problem + "); render it (--resume) first");
+                    throw InputError("--video: frame " + std::to_string(frame) +
+                                     " is missing or incomplete (" + problem +
+                                     "); render it (--resume) first");
             video.framePattern = framePattern(options.outDir, stem, "png");
             video.firstFrame = range.first;
             video.frameCount = range.last - range.first + 1;
             doing = "encoding " + options.video;
-            if (!options.quiet) std::cerr << "[render] encoding " << video.frameCount << " frame(s) into " << options.video << "\n";
+            if (!options.quiet)
+                std::cerr << "[render] encoding " << video.frameCount << " frame(s) into "
+                          << options.video << "\n";
             encodeVideo(video);
             if (!options.quiet) std::cerr << "[render] wrote " << options.video << "\n";
         }
@@ -488,23 +525,27 @@ int runRender(const RenderOptions& options)
 void addRenderCommand(CLI::App& app, int& exitCode)
 {
     auto options = std::make_shared<RenderOptions>();
-    CLI::App* cmd = app.add_subcommand("render", "Render a scene file's frames to PNG/EXR, headless (EGL)");
+    CLI::App* cmd =
+        app.add_subcommand("render", "Render a scene file's frames to PNG/EXR, headless (EGL)");
     cmd->add_option("scene", options->scenePath, "Scene file (TOML); see docs/scene-reference.md")
         ->required();
     cmd->add_option("--out,-o", options->outDir, "Output folder (created if missing)")
         ->capture_default_str();
     cmd->add_option("--size", options->size, "Image size WIDTHxHEIGHT, overriding [render]");
-    cmd->add_option("--frames", options->frames, "Frames to render: A-B or N (0-based); default all");
-    cmd->add_option("--format", options->formats, "Comma-separated: png (sRGB, tone-mapped), exr (linear HDR)")
+    cmd->add_option("--frames", options->frames,
+                    "Frames to render: A-B or N (0-based); default all");
+    cmd->add_option("--format", options->formats,
+                    "Comma-separated: png (sRGB, tone-mapped), exr (linear HDR)")
         ->capture_default_str();
-    CLI::Option* steps =
-        cmd->add_option("--steps", options->steps, "Ray segments per volume edge, overriding [render].steps");
+    CLI::Option* steps = cmd->add_option("--steps", options->steps,
+                                         "Ray segments per volume edge, overriding [render].steps");
     cmd->add_option("--histogram", options->histogramCsv,
                     "Write each frame's histogram (bin edges, counts per band, K_min/K_max) to "
                     "this CSV file");
-    cmd->add_option("--projection", options->projection,
-                    "perspective, orthographic, fisheye (dome master) or equirectangular (360 x 180), "
-                    "overriding [camera] projection");
+    cmd->add_option(
+        "--projection", options->projection,
+        "perspective, orthographic, fisheye (dome master) or equirectangular (360 x 180), "
+        "overriding [camera] projection");
     cmd->add_option("--stereo", options->stereo,
                     "off, side_by_side, top_bottom or separate (NAME-left/NAME-right files): a "
                     "stereo pair of the perspective view, overriding [camera] stereo");

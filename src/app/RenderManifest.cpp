@@ -12,7 +12,8 @@ namespace nebula {
 
 namespace {
 
-constexpr const char* kHeader = "# nebula render: what made the frames of this sequence (--resume compares it)";
+constexpr const char* kHeader =
+    "# nebula render: what made the frames of this sequence (--resume compares it)";
 constexpr std::uintmax_t kMaxBytes = 64 * 1024;  // a few lines; anything larger is not ours
 
 }  // namespace
@@ -43,13 +44,16 @@ bool RenderManifest::read(const std::string& path)
 {
     std::error_code ec;
     if (!std::filesystem::exists(std::filesystem::symlink_status(path, ec))) return false;
-    if (const std::string problem = regularFileProblem(path); !problem.empty()) throw InputError(problem);
+    if (const std::string problem = regularFileProblem(path); !problem.empty())
+        throw InputError(problem);
     if (std::filesystem::file_size(path, ec) > kMaxBytes)
-        throw InputError(path + ": larger than a render manifest can be; remove it to render afresh");
+        throw InputError(path +
+                         ": larger than a render manifest can be; remove it to render afresh");
     std::ifstream in(path);
     std::string line;
     if (!std::getline(in, line) || line != kHeader)
-        throw InputError(path + ": not a nebula render manifest (first line); remove it to render afresh");
+        throw InputError(path +
+                         ": not a nebula render manifest (first line); remove it to render afresh");
     _fields.clear();
     int number = 1;
     while (std::getline(in, line)) {

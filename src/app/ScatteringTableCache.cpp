@@ -1,13 +1,13 @@
 #include "app/ScatteringTableCache.h"
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
-
-#include <unistd.h>
 
 #include "app/ExitCodes.h"
 #include "app/ScatteringTableFile.h"
@@ -103,7 +103,9 @@ ScatteringTableCache::Table ScatteringTableCache::loadOrBuild(double albedo, dou
         try {
             auto cached = std::make_shared<ScatteringTable>(readScatteringTableExr(path.string()));
             if (matches(*cached, wanted)) return cached;
-            if (!_quiet) std::cerr << "[table] recomputing " << path.string() << ": made with other parameters\n";
+            if (!_quiet)
+                std::cerr << "[table] recomputing " << path.string()
+                          << ": made with other parameters\n";
         } catch (const std::exception& e) {
             if (!_quiet) std::cerr << "[table] recomputing: " << e.what() << "\n";
         }

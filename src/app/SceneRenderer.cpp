@@ -1,7 +1,7 @@
 #include "app/SceneRenderer.h"
 
-#include "app/ExitCodes.h"
 #include "app/EmissionDefaults.h"
+#include "app/ExitCodes.h"
 #include "app/HiiRegionCache.h"
 #include "render/core/HistogramCache.h"
 #include "render/core/PostGrading.h"
@@ -52,7 +52,8 @@ SceneRenderer::SceneRenderer(const Scene& scene, ScatteringTableSource tables,
     setExactTime(_exactTime);
     setOpacity(scene.render.opacity);
     if (_scene.render.autoExposure)
-        _autoExposure = std::make_unique<AutoExposure>(_scene.render.autoExposureKey, _scene.render.autoExposureSeconds,
+        _autoExposure = std::make_unique<AutoExposure>(_scene.render.autoExposureKey,
+                                                       _scene.render.autoExposureSeconds,
                                                        _scene.animation.framesPerSecond);
     if (_impostors && !_playback->empty())
         _playback->followImpostors(_built, _scene, *_impostors, preferredVolumeTextureFormat());
@@ -95,7 +96,8 @@ DeferredLight SceneRenderer::deferredLight(size_t nebula) const
     links.sceneIndex = nebula;
     links.impostors = _impostors.get();
     links.residency = _residency.get();
-    for (const osg::ref_ptr<StarField>& field : _built.starFields) links.starFields.push_back(field.get());
+    for (const osg::ref_ptr<StarField>& field : _built.starFields)
+        links.starFields.push_back(field.get());
     return links;
 }
 
@@ -142,7 +144,8 @@ void SceneRenderer::renderFrame(int frame)
     FrameCamera camera = cameraOfFrame(frame);
     if (_autoExposure) {
         // The probes first (each a sequence frame of its own), then this frame at their exposure.
-        camera.exposureStops += _autoExposure->exposureStops(frame, [this](int probe) { return probeLuminance(probe); });
+        camera.exposureStops += _autoExposure->exposureStops(
+            frame, [this](int probe) { return probeLuminance(probe); });
     }
     _lastExposureStops = camera.exposureStops;
     drawSequenceFrame(frame, camera);
@@ -150,7 +153,8 @@ void SceneRenderer::renderFrame(int frame)
 
 std::optional<double> SceneRenderer::probeLuminance(int probe)
 {
-    if (const auto cached = _probeLuminance.find(probe); cached != _probeLuminance.end()) return cached->second;
+    if (const auto cached = _probeLuminance.find(probe); cached != _probeLuminance.end())
+        return cached->second;
     // The HDR image is the same at any exposure (the post pass applies it after), so the probe
     // is drawn at the scene's; from the scene's camera, whichever stereo eye is being drawn.
     const std::optional<EyeSide> eye = _stereoEye;
@@ -204,7 +208,8 @@ StereoRig SceneRenderer::stereoRigOfFrame(int frame) const
 SceneRenderer::EyeView SceneRenderer::eyeViewOfFrame(int frame, EyeSide side) const
 {
     const FrameCamera camera = cameraOfFrame(frame);
-    if (_scene.camera.projection == "equirectangular") return EyeView{camera.pose, 0.0};  // ODS: one centre
+    if (_scene.camera.projection == "equirectangular")
+        return EyeView{camera.pose, 0.0};  // ODS: one centre
     const double aspect = double(_scene.render.width) / _scene.render.height;
     const StereoEye eye = stereoEye(stereoRigOf(_scene.camera, camera.pose, _stereoTargets), side,
                                     camera.pose, camera.fovYDeg, aspect);
@@ -221,7 +226,8 @@ void SceneRenderer::drawFrame(int frame, const FrameCamera& camera)
     if (_stereoEye && _scene.camera.projection == "equirectangular") {
         // Omni-directional stereo: the eye's rays start on its circle (Projection.h).
         ImmersiveProjection ods = immersiveProjectionOf(_scene.camera);
-        ods.odsEyeOffsetPc = 0.5 * double(static_cast<int>(*_stereoEye)) * stereoRigOfFrame(frame).separationPc;
+        ods.odsEyeOffsetPc =
+            0.5 * double(static_cast<int>(*_stereoEye)) * stereoRigOfFrame(frame).separationPc;
         _renderer->setProjection(ods);
         _renderer->setCamera(camera.pose, camera.fovYDeg, camera.orthoHeightPc);
     } else if (_stereoEye) {

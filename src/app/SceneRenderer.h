@@ -9,13 +9,13 @@
 
 #include "app/ScatteringTableCache.h"
 #include "render/core/FrameImages.h"
-#include "render/lod/FullResolutionResidency.h"
-#include "render/stream/IlluminationUpdater.h"
-#include "render/lod/ImpostorManager.h"
 #include "render/core/OffscreenRenderer.h"
 #include "render/core/SceneGraphBuilder.h"
-#include "render/stream/ScenePlayback.h"
 #include "render/core/ShaderLibrary.h"
+#include "render/lod/FullResolutionResidency.h"
+#include "render/lod/ImpostorManager.h"
+#include "render/stream/IlluminationUpdater.h"
+#include "render/stream/ScenePlayback.h"
 #include "scene/AutoExposure.h"
 #include "scene/CameraPath.h"
 #include "scene/Scene.h"
@@ -125,7 +125,7 @@ private:
     std::map<int, std::optional<double>> _probeLuminance;
     double _lastExposureStops = 0.0;
     std::vector<NavigationTarget> _stereoTargets;  // what the separation is measured to
-    bool _stereo = false;  // [camera] stereo is on
+    bool _stereo = false;                          // [camera] stereo is on
 };
 
 }  // namespace nebula

@@ -9,9 +9,12 @@ std::vector<FrameOutput> frameOutputsOf(const std::string& stem, const Scene& sc
 {
     const int w = scene.render.width, h = scene.render.height;
     switch (stereoLayoutOf(scene.camera.stereo)) {
-        case StereoLayout::Off: return {{stem, w, h, std::nullopt}};
-        case StereoLayout::SideBySide: return {{stem, 2 * w, h, std::nullopt}};
-        case StereoLayout::TopBottom: return {{stem, w, 2 * h, std::nullopt}};
+        case StereoLayout::Off:
+            return {{stem, w, h, std::nullopt}};
+        case StereoLayout::SideBySide:
+            return {{stem, 2 * w, h, std::nullopt}};
+        case StereoLayout::TopBottom:
+            return {{stem, w, 2 * h, std::nullopt}};
         case StereoLayout::Separate:
             return {{stem + "-left", w, h, EyeSide::Left}, {stem + "-right", w, h, EyeSide::Right}};
     }

@@ -39,16 +39,22 @@ bool named(const NebulaSettings& nebula, const std::string& name)
 
 }  // namespace
 
-void addStarLightOptions(CLI::App& command, StarLightOptions& options, const std::string& sweptThrough)
+void addStarLightOptions(CLI::App& command, StarLightOptions& options,
+                         const std::string& sweptThrough)
 {
-    const std::string group = "Stored star light (the renderer then loads it instead of sweeping it)";
-    command.add_option("--scene", options.scene,
-                       "Scene file whose nebulae will read OUT: the light of their illuminating stars is swept through " +
-                           sweptThrough + " and stored")
+    const std::string group =
+        "Stored star light (the renderer then loads it instead of sweeping it)";
+    command
+        .add_option("--scene", options.scene,
+                    "Scene file whose nebulae will read OUT: the light of their illuminating stars "
+                    "is swept through " +
+                        sweptThrough + " and stored")
         ->group(group);
-    command.add_option("--nebula", options.nebulae,
-                       "With --scene: a nebula (name or catalog id) whose stars to store, repeatable (default: every "
-                       "reflection/emission nebula whose data is OUT)")
+    command
+        .add_option("--nebula", options.nebulae,
+                    "With --scene: a nebula (name or catalog id) whose stars to store, repeatable "
+                    "(default: every "
+                    "reflection/emission nebula whose data is OUT)")
         ->group(group);
 }
 
@@ -56,7 +62,8 @@ StarsToStore starsToStore(const StarLightOptions& options, const std::string& ou
 {
     if (!options.nebulae.empty() && options.scene.empty())
         throw InputError("--nebula names a nebula of a scene: give the scene with --scene FILE");
-    return options.scene.empty() ? StarsToStore{} : starsToStore(options.scene, options.nebulae, outputPath);
+    return options.scene.empty() ? StarsToStore{}
+                                 : starsToStore(options.scene, options.nebulae, outputPath);
 }
 
 StarsToStore starsToStore(const std::string& scenePath, const std::vector<std::string>& nebulaNames,
@@ -75,8 +82,9 @@ StarsToStore starsToStore(const std::string& scenePath, const std::vector<std::s
         for (const NebulaSettings& n : scene.nebulae)
             if (named(n, name)) found = found ? found : &n;
         if (!found)
-            throw InputError("--nebula " + name + ": " + scenePath + " has no such [[nebula]] (name or catalog); it has: " +
-                             nebulaList(scene));
+            throw InputError(
+                "--nebula " + name + ": " + scenePath +
+                " has no such [[nebula]] (name or catalog); it has: " + nebulaList(scene));
         if (found->opticsModel != OpticsModel::ReflectionEmission)
             throw InputError("--nebula " + name + ": " + scenePath +
                              ": uses emission-absorption optics, which has no illuminating stars");
@@ -88,8 +96,9 @@ StarsToStore starsToStore(const std::string& scenePath, const std::vector<std::s
                 samePath(resolveScenePath(scene, n.dataFile), outputPath))
                 chosen.push_back(&n);
         if (chosen.empty())
-            throw InputError("--scene " + scenePath + ": no reflection/emission [[nebula]] has data = " +
-                             outputPath + "; name the nebulae to light it with --nebula NAME (the scene has: " +
+            throw InputError("--scene " + scenePath +
+                             ": no reflection/emission [[nebula]] has data = " + outputPath +
+                             "; name the nebulae to light it with --nebula NAME (the scene has: " +
                              nebulaList(scene) + ")");
     }
 
@@ -98,7 +107,8 @@ StarsToStore starsToStore(const std::string& scenePath, const std::vector<std::s
     if (int(stars.positions.size()) > kNebulaFileMaxStoredStars)
         throw InputError("--scene " + scenePath + ": " + std::to_string(stars.positions.size()) +
                          " distinct illuminating stars; a nebula file stores at most " +
-                         std::to_string(kNebulaFileMaxStoredStars) + " (name fewer nebulae with --nebula)");
+                         std::to_string(kNebulaFileMaxStoredStars) +
+                         " (name fewer nebulae with --nebula)");
     return stars;
 }
 
@@ -130,7 +140,8 @@ StarsToStore starsOf(const std::vector<const NebulaSettings*>& nebulae, const st
     return stars;
 }
 
-void storeStarColumns(NebulaVolume& volume, const StarsToStore& stars, const StarLightProgress& progress)
+void storeStarColumns(NebulaVolume& volume, const StarsToStore& stars,
+                      const StarLightProgress& progress)
 {
     const std::string method = opticalDepthSweepMethod();
     const int total = int(volume.levels.size() * stars.positions.size());
@@ -144,8 +155,9 @@ void storeStarColumns(NebulaVolume& volume, const StarsToStore& stars, const Sta
         level.starColumns.clear();
         for (size_t s = 0; s < stars.positions.size(); ++s) {
             if (progress)
-                progress(done, total, "star light: " + stars.names[s] + " through " +
-                                          std::to_string(level.resolution()) + "^3");
+                progress(done, total,
+                         "star light: " + stars.names[s] + " through " +
+                             std::to_string(level.resolution()) + "^3");
             StoredStarColumn stored;
             stored.positionTex = stars.positions[s];
             stored.method = method;

@@ -4,12 +4,11 @@
 // to every voxel of every level (data/NebulaVolume.h StoredStarColumn), so that the renderer
 // loads it instead of sweeping the light (docs/nebula-file.md, "Stored star light").
 
+#include <CLI/CLI.hpp>
 #include <functional>
+#include <glm/vec3.hpp>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
-#include <glm/vec3.hpp>
 
 #include "data/NebulaFile.h"
 #include "data/NebulaVolume.h"
@@ -32,7 +31,8 @@ struct StarLightOptions {
 
 // Adds them to `command` in their own help group; `sweptThrough` says what is swept ("every
 // level", "every level (and step)").
-void addStarLightOptions(CLI::App& command, StarLightOptions& options, const std::string& sweptThrough);
+void addStarLightOptions(CLI::App& command, StarLightOptions& options,
+                         const std::string& sweptThrough);
 
 // The stars they name for `outputPath` (none without --scene). Throws InputError for --nebula
 // without --scene, and for what the overload below refuses.

@@ -41,15 +41,18 @@ int runTable(TableOptions options)
         const std::filesystem::path out(options.out);
         ensureWritableDirectory(out.has_parent_path() ? out.parent_path().string() : ".");
         if (!options.quiet)
-            std::cerr << "[table] tracing " << p.photonsPerTau << " photons for each of " << p.tauBins
-                      << " scattering depths (g " << p.g << ", albedo " << p.albedo << ") ...\n";
+            std::cerr << "[table] tracing " << p.photonsPerTau << " photons for each of "
+                      << p.tauBins << " scattering depths (g " << p.g << ", albedo " << p.albedo
+                      << ") ...\n";
         const auto start = std::chrono::steady_clock::now();
         const ScatteringTable table = buildScatteringTable(p);
         writeScatteringTableExr(options.out, table);
         if (!options.quiet)
-            std::cerr << "[table] wrote " << options.out << " (" << p.thetaBins << "x" << p.tauBins
-                      << ") in " << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
-                      << " s\n";
+            std::cerr
+                << "[table] wrote " << options.out << " (" << p.thetaBins << "x" << p.tauBins
+                << ") in "
+                << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
+                << " s\n";
         return kExitOk;
     } catch (const InputError& e) {
         std::cerr << "nebula table: " << e.what() << "\n";
@@ -66,15 +69,20 @@ void addTableCommand(CLI::App& app, int& exitCode)
 {
     auto options = std::make_shared<TableOptions>();
     ScatteringTableParams& p = options->params;
-    CLI::App* cmd = app.add_subcommand("table", "Monte-Carlo scattering table P(tau, theta) as EXR");
+    CLI::App* cmd =
+        app.add_subcommand("table", "Monte-Carlo scattering table P(tau, theta) as EXR");
     cmd->add_option("--out,-o", options->out, "Output EXR file")->required();
     cmd->add_option("--g", p.g, "Henyey-Greenstein anisotropy")->capture_default_str();
     cmd->add_option("--albedo", p.albedo, "Single-scattering albedo")->capture_default_str();
     cmd->add_option("--tau-bins", p.tauBins, "Rows (scattering depths)")->capture_default_str();
-    cmd->add_option("--theta-bins", p.thetaBins, "Columns (angle bins over [0, pi))")->capture_default_str();
-    cmd->add_option("--tau-min", p.tauMin, "Scattering depth of the first row")->capture_default_str();
-    cmd->add_option("--tau-max", p.tauMax, "Scattering depth of the last row")->capture_default_str();
-    cmd->add_option("--spacing", options->spacing, "Row spacing: log or linear")->capture_default_str();
+    cmd->add_option("--theta-bins", p.thetaBins, "Columns (angle bins over [0, pi))")
+        ->capture_default_str();
+    cmd->add_option("--tau-min", p.tauMin, "Scattering depth of the first row")
+        ->capture_default_str();
+    cmd->add_option("--tau-max", p.tauMax, "Scattering depth of the last row")
+        ->capture_default_str();
+    cmd->add_option("--spacing", options->spacing, "Row spacing: log or linear")
+        ->capture_default_str();
     cmd->add_option("--photons", p.photonsPerTau, "Photons per row")->capture_default_str();
     cmd->add_option("--seed", p.seed, "Random seed")->capture_default_str();
     cmd->add_flag("--quiet,-q", options->quiet, "No progress output");

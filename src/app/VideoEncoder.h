@@ -19,7 +19,8 @@ struct VideoRequest {
     int firstFrame = 0;
     int frameCount = 0;
     double framesPerSecond = 30.0;
-    std::string codec = "h264";  // h264 (libx264, yuv420p), hevc (libx265), prores (prores_ks 4:2:2 10 bit)
+    std::string codec =
+        "h264";  // h264 (libx264, yuv420p), hevc (libx265), prores (prores_ks 4:2:2 10 bit)
 };
 
 // Codecs encodeVideo knows, and "" or why `codec` / the output's extension is not one of them.

@@ -8,9 +8,10 @@
 // Navigation is scene/Navigation.h (pure math; go-to is a FlightPath FlyTo, i.e. ZoomPanPath).
 // Keys: W/S A/D R/F and the arrows fly (or, orbiting, zoom, turn and rise), Q/E roll, left-drag
 // looks (orbiting: turns about the centre), N flies to the next nebula, O orbits the selected or
-// nearest nebula (again: back to flying), a click flies to what is under the pointer, G types a name (Tab completes, Return flies there,
-// Escape cancels), L toggles the labels, F11 full screen, P writes a screenshot of the window (the frame, before
-// the labels are drawn over it), Escape quits.
+// nearest nebula (again: back to flying), a click flies to what is under the pointer, G types a
+// name (Tab completes, Return flies there, Escape cancels), L toggles the labels, F11 full screen,
+// P writes a screenshot of the window (the frame, before the labels are drawn over it), Escape
+// quits.
 
 #include <algorithm>
 #include <chrono>
@@ -22,17 +23,16 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
-#include <regex>
-#include <set>
-#include <sstream>
-#include <vector>
-
 #include <osg/GL>
 #include <osg/GLExtensions>
 #include <osg/GraphicsContext>
 #include <osgGA/EventQueue>
 #include <osgGA/GUIEventAdapter>
 #include <osgViewer/GraphicsWindow>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <vector>
 
 #include "app/Commands.h"
 #include "app/ExitCodes.h"
@@ -45,6 +45,7 @@
 
 // Last: Xlib's macros (Success, None, Status, ...) would break the headers above.
 #include <GL/glx.h>
+
 #include <osgViewer/api/X11/GraphicsWindowX11>
 
 namespace nebula {
@@ -53,13 +54,13 @@ namespace {
 
 struct ViewOptions {
     std::string scenePath;
-    std::string size;            // "WxH", empty: the scene's
-    std::string record;          // per-frame camera CSV written at exit
+    std::string size;                     // "WxH", empty: the scene's
+    std::string record;                   // per-frame camera CSV written at exit
     std::string screenshotStem = "view";  // P writes STEM-0001.png (+ STEM-0001.csv, its camera)
     double exitAfterSeconds = 0.0;        // > 0: quit after that long (benchmarks, tests)
-    std::string goTo;            // fly to this target at start
-    double targetMs = 80.0;      // dynamic resolution: the frame time held while moving
-    bool fixedQuality = false;   // no dynamic resolution
+    std::string goTo;                     // fly to this target at start
+    double targetMs = 80.0;               // dynamic resolution: the frame time held while moving
+    bool fixedQuality = false;            // no dynamic resolution
     bool noLabels = false;
     bool vsync = true;
     bool quiet = false;
@@ -185,12 +186,14 @@ Labels makeLabels(const Window& window)
 double labelAlpha(double radiusPc, double distancePc)
 {
     const double a = glm::degrees(std::atan2(radiusPc, distancePc));
-    auto ramp = [](double x, double x0, double x1) { return std::clamp((x - x0) / (x1 - x0), 0.0, 1.0); };
+    auto ramp = [](double x, double x0, double x1) {
+        return std::clamp((x - x0) / (x1 - x0), 0.0, 1.0);
+    };
     return ramp(a, 0.3, 1.0) * (1.0 - ramp(a, 30.0, 60.0));
 }
 
-void drawLabels(const Labels& labels, const Navigator& nav, double aspect, double x0, double y0, double w,
-                double h, const Window& window)
+void drawLabels(const Labels& labels, const Navigator& nav, double aspect, double x0, double y0,
+                double w, double h, const Window& window)
 {
     if (!labels.lists || !labels.shown) return;
     glEnable(GL_BLEND);
@@ -199,11 +202,13 @@ void drawLabels(const Labels& labels, const Navigator& nav, double aspect, doubl
     for (const NavigationTarget& t : nav.targets()) {
         if (!t.nebula) continue;
         const double alpha = labelAlpha(t.radiusPc, glm::length(t.centre - nav.eye()));
-        const std::optional<glm::dvec2> at = projectToView(t.centre, nav.pose(), nav.fovDegrees(), aspect);
+        const std::optional<glm::dvec2> at =
+            projectToView(t.centre, nav.pose(), nav.fovDegrees(), aspect);
         if (alpha <= 0.0 || !at || std::abs(at->x) > 1.0 || std::abs(at->y) > 1.0) continue;
         const double px = x0 + 0.5 * (at->x + 1.0) * w, py = y0 + 0.5 * (at->y + 1.0) * h;
         glColor4f(0.85f, 0.92f, 1.0f, float(alpha));
-        glRasterPos2d(2.0 * (px + 4.0) / window.width - 1.0, 2.0 * (py + 4.0) / window.height - 1.0);
+        glRasterPos2d(2.0 * (px + 4.0) / window.width - 1.0,
+                      2.0 * (py + 4.0) / window.height - 1.0);
         std::string text;
         for (char c : t.name) text += (c > 0 && c < 127) ? c : '?';
         glCallLists(GLsizei(text.size()), GL_UNSIGNED_BYTE, text.data());
@@ -234,9 +239,9 @@ void present(const LdrImage& frame, const Window& window, osg::State& sceneState
     gl->glActiveTexture(GL_TEXTURE0);
     glPushAttrib(GL_ALL_ATTRIB_BITS);
     glPushClientAttrib(GL_CLIENT_PIXEL_STORE_BIT);
-    for (GLenum cap : {GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_DEPTH_TEST, GL_BLEND,
-                       GL_SCISSOR_TEST, GL_STENCIL_TEST, GL_ALPHA_TEST, GL_LIGHTING, GL_FOG,
-                       GL_CULL_FACE, GL_FRAMEBUFFER_SRGB})
+    for (GLenum cap :
+         {GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_DEPTH_TEST, GL_BLEND, GL_SCISSOR_TEST,
+          GL_STENCIL_TEST, GL_ALPHA_TEST, GL_LIGHTING, GL_FOG, GL_CULL_FACE, GL_FRAMEBUFFER_SRGB})
         glDisable(cap);
     glDrawBuffer(GL_BACK);
     glViewport(0, 0, window.width, window.height);
@@ -249,7 +254,8 @@ void present(const LdrImage& frame, const Window& window, osg::State& sceneState
     glPushMatrix();
     glLoadIdentity();
     // Fit, keeping the aspect ratio, centred (exactly 1:1 at the scene's size).
-    const double scale = std::min(double(window.width) / frame.width, double(window.height) / frame.height);
+    const double scale =
+        std::min(double(window.width) / frame.width, double(window.height) / frame.height);
     const double w = frame.width * scale, h = frame.height * scale;
     const double x0 = 0.5 * (window.width - w), y0 = 0.5 * (window.height - h);
     glRasterPos2d(2.0 * x0 / window.width - 1.0, 2.0 * y0 / window.height - 1.0);
@@ -277,9 +283,12 @@ void present(const LdrImage& frame, const Window& window, osg::State& sceneState
 const char* modeName(NavigationMode mode)
 {
     switch (mode) {
-    case NavigationMode::Fly: return "fly";
-    case NavigationMode::Orbit: return "orbit";
-    case NavigationMode::GoTo: return "go-to";
+        case NavigationMode::Fly:
+            return "fly";
+        case NavigationMode::Orbit:
+            return "orbit";
+        case NavigationMode::GoTo:
+            return "go-to";
     }
     return "";
 }
@@ -288,8 +297,10 @@ std::string formatDistance(double pc)
 {
     std::ostringstream s;
     s << std::setprecision(3);
-    if (pc >= 0.1) s << pc << " pc";
-    else s << pc * 206264.806 << " au";
+    if (pc >= 0.1)
+        s << pc << " pc";
+    else
+        s << pc * 206264.806 << " au";
     return s.str();
 }
 
@@ -310,7 +321,8 @@ int runView(const ViewOptions& options)
     try {
         if (!options.size.empty()) applySize(options.size, scene.render);
         if (!options.record.empty()) {
-            const std::filesystem::path parent = std::filesystem::path(options.record).parent_path();
+            const std::filesystem::path parent =
+                std::filesystem::path(options.record).parent_path();
             if (!parent.empty() && !std::filesystem::is_directory(parent))
                 throw InputError("--record: folder " + parent.string() + " does not exist");
         }
@@ -333,16 +345,19 @@ int runView(const ViewOptions& options)
         Navigator nav(start.pose, start.fovDegrees, navigationTargets(renderer.scene()));
         if (!options.goTo.empty()) {
             const int target = findTarget(nav.targets(), options.goTo);
-            if (target < 0) throw InputError("--goto: no nebula or star named '" + options.goTo + "'");
+            if (target < 0)
+                throw InputError("--goto: no nebula or star named '" + options.goTo + "'");
             nav.goTo(size_t(target));
         }
-        osg::State& sceneState = *renderer.renderer().viewer()->getCamera()->getGraphicsContext()->getState();
+        osg::State& sceneState =
+            *renderer.renderer().viewer()->getCamera()->getGraphicsContext()->getState();
 
         // Dynamic resolution (scene/DynamicQuality.h): steps through the casters' uniform, the
         // resolution through OffscreenRenderer::setResolutionScale; impostors keep theirs.
         const RenderSettings& full = renderer.scene().render;
         DynamicQuality dynamic(options.targetMs, full.steps);
-        const bool usesHistogram = full.histogramNormalization != HistogramNormalization::Off || full.histogramOverlay;
+        const bool usesHistogram =
+            full.histogramNormalization != HistogramNormalization::Off || full.histogramOverlay;
         FrameQuality applied = dynamic.quality();
         auto applyQuality = [&](const FrameQuality& q) {
             if (q.steps != applied.steps) {
@@ -350,7 +365,8 @@ int runView(const ViewOptions& options)
                 cast.steps = q.steps;
                 cast.jitter = full.jitter;
                 cast.jitterSeed = full.jitterSeed;
-                for (const NebulaNode& node : renderer.built().nebulae) node.drawable->setQuality(cast);
+                for (const NebulaNode& node : renderer.built().nebulae)
+                    node.drawable->setQuality(cast);
             }
             // The histogram sampler keeps the size it was made for: with a histogram in use only
             // the steps change (OffscreenRenderer::setResolutionScale).
@@ -381,7 +397,8 @@ int runView(const ViewOptions& options)
             if (nav.selected() >= 0) title << " " << nav.targets()[size_t(nav.selected())].name;
             title << " | nearest " << formatDistance(nav.surfaceDistance()) << " | "
                   << std::setprecision(3) << fps << " fps";
-            if (!applied.full) title << " | " << applied.resolutionScale << "x, " << applied.steps << " steps";
+            if (!applied.full)
+                title << " | " << applied.resolutionScale << "x, " << applied.steps << " steps";
             if (typing) title << " | go to: " << typed << "_";
             window.window->setWindowName(title.str());
         };
@@ -396,122 +413,147 @@ int runView(const ViewOptions& options)
                 if (!ea) continue;
                 using E = osgGA::GUIEventAdapter;
                 switch (ea->getEventType()) {
-                case E::KEYDOWN: {
-                    const int key = ea->getKey();
-                    if (typing) {
-                        if (key == E::KEY_Escape) typing = false;
-                        else if (key == E::KEY_Return || key == E::KEY_KP_Enter) {
-                            typing = false;
-                            const int target = findTarget(nav.targets(), typed);
-                            if (target >= 0) nav.goTo(size_t(target));
-                            if (!options.quiet)
-                                std::cerr << "[view] go to '" << typed << "': "
-                                          << (target >= 0 ? nav.targets()[size_t(target)].name : "not found") << "\n";
-                        } else if (key == E::KEY_Tab) typed = completeTargetName(nav.targets(), typed);
-                        else if (key == E::KEY_BackSpace) {
-                            if (!typed.empty()) typed.pop_back();
-                        } else if (key >= 32 && key < 127) typed += char(key);
-                        status(lastFps);
+                    case E::KEYDOWN: {
+                        const int key = ea->getKey();
+                        if (typing) {
+                            if (key == E::KEY_Escape)
+                                typing = false;
+                            else if (key == E::KEY_Return || key == E::KEY_KP_Enter) {
+                                typing = false;
+                                const int target = findTarget(nav.targets(), typed);
+                                if (target >= 0) nav.goTo(size_t(target));
+                                if (!options.quiet)
+                                    std::cerr << "[view] go to '" << typed << "': "
+                                              << (target >= 0 ? nav.targets()[size_t(target)].name
+                                                              : "not found")
+                                              << "\n";
+                            } else if (key == E::KEY_Tab)
+                                typed = completeTargetName(nav.targets(), typed);
+                            else if (key == E::KEY_BackSpace) {
+                                if (!typed.empty()) typed.pop_back();
+                            } else if (key >= 32 && key < 127)
+                                typed += char(key);
+                            status(lastFps);
+                            break;
+                        }
+                        keys.press(key);
+                        if (key == E::KEY_Escape)
+                            quit = true;
+                        else if (key == 'n' || key == 'N') {
+                            const int next = nav.nextNebula();
+                            if (next >= 0) nav.goTo(size_t(next));
+                            if (next >= 0 && !options.quiet)
+                                std::cerr << "[view] go to " << nav.targets()[size_t(next)].name
+                                          << " (" << nav.goToDuration() << " s)\n";
+                        } else if (key == 'o' || key == 'O') {
+                            if (nav.mode() == NavigationMode::Orbit)
+                                nav.fly();
+                            else {
+                                int target = nav.selected();
+                                if (target < 0) {  // the nearest nebula
+                                    double best = 1e300;
+                                    for (size_t i = 0; i < nav.targets().size(); ++i)
+                                        if (nav.targets()[i].nebula) {
+                                            const double d =
+                                                glm::length(nav.targets()[i].centre - nav.eye());
+                                            if (d < best) best = d, target = int(i);
+                                        }
+                                }
+                                if (target >= 0) nav.orbit(size_t(target));
+                            }
+                        } else if (key == 'g' || key == 'G') {
+                            typing = true;
+                            typed.clear();
+                            keys.clear();
+                        } else if (key == 'p' || key == 'P')
+                            screenshot = true;
+                        else if (key == 'l' || key == 'L')
+                            labels.shown = !labels.shown;
+                        else if (key == E::KEY_F11) {
+                            // Full screen: the whole screen without decoration, and back.
+                            unsigned int sw = 0, sh = 0;
+                            if (osg::GraphicsContext::WindowingSystemInterface* wsi =
+                                    osg::GraphicsContext::getWindowingSystemInterface())
+                                wsi->getScreenResolution(*window.context->getTraits(), sw, sh);
+                            fullScreen = !fullScreen && sw > 0 && sh > 0;
+                            if (fullScreen) {
+                                int x = 0, y = 0, w = 0, h = 0;
+                                window.window->getWindowRectangle(x, y, w, h);
+                                windowedX = x, windowedY = y, windowedW = w, windowedH = h;
+                                window.window->setWindowDecoration(false);
+                                window.window->setWindowRectangle(0, 0, int(sw), int(sh));
+                            } else {
+                                window.window->setWindowDecoration(true);
+                                window.window->setWindowRectangle(windowedX, windowedY, windowedW,
+                                                                  windowedH);
+                            }
+                        }
                         break;
                     }
-                    keys.press(key);
-                    if (key == E::KEY_Escape) quit = true;
-                    else if (key == 'n' || key == 'N') {
-                        const int next = nav.nextNebula();
-                        if (next >= 0) nav.goTo(size_t(next));
-                        if (next >= 0 && !options.quiet)
-                            std::cerr << "[view] go to " << nav.targets()[size_t(next)].name << " ("
-                                      << nav.goToDuration() << " s)\n";
-                    } else if (key == 'o' || key == 'O') {
-                        if (nav.mode() == NavigationMode::Orbit) nav.fly();
-                        else {
-                            int target = nav.selected();
-                            if (target < 0) {  // the nearest nebula
-                                double best = 1e300;
-                                for (size_t i = 0; i < nav.targets().size(); ++i)
-                                    if (nav.targets()[i].nebula) {
-                                        const double d = glm::length(nav.targets()[i].centre - nav.eye());
-                                        if (d < best) best = d, target = int(i);
-                                    }
+                    case E::KEYUP:
+                        keys.release(ea->getKey());
+                        break;
+                    case E::PUSH:
+                        if (ea->getButton() == E::LEFT_MOUSE_BUTTON) {
+                            dragging = true;
+                            lastX = pressX = ea->getX();
+                            lastY = pressY = ea->getY();
+                        }
+                        break;
+                    case E::RELEASE:
+                        if (ea->getButton() == E::LEFT_MOUSE_BUTTON) {
+                            dragging = false;
+                            // A click (not a drag): go to what is under the pointer. OSG's y is up;
+                            // the frame is fitted into the window as present() draws it.
+                            if (std::hypot(ea->getX() - pressX, ea->getY() - pressY) < 3.0f) {
+                                const double w = renderer.scene().render.width,
+                                             h = renderer.scene().render.height;
+                                const double scale = std::min(window.width / w, window.height / h);
+                                const double x0 = 0.5 * (window.width - w * scale),
+                                             y0 = 0.5 * (window.height - h * scale);
+                                const double ndcX = 2.0 * (ea->getX() - x0) / (w * scale) - 1.0;
+                                const double ndcY = 2.0 * (ea->getY() - y0) / (h * scale) - 1.0;
+                                const int target = pickTarget(nav.targets(), nav.pose(),
+                                                              nav.fovDegrees(), w / h, ndcX, ndcY);
+                                if (target >= 0) nav.goTo(size_t(target));
+                                if (!options.quiet)
+                                    std::cerr
+                                        << "[view] clicked (" << ndcX << ", " << ndcY << "): "
+                                        << (target >= 0
+                                                ? "go to " + nav.targets()[size_t(target)].name
+                                                : "nothing")
+                                        << "\n";
                             }
-                            if (target >= 0) nav.orbit(size_t(target));
                         }
-                    } else if (key == 'g' || key == 'G') {
-                        typing = true;
-                        typed.clear();
-                        keys.clear();
-                    } else if (key == 'p' || key == 'P') screenshot = true;
-                    else if (key == 'l' || key == 'L') labels.shown = !labels.shown;
-                    else if (key == E::KEY_F11) {
-                        // Full screen: the whole screen without decoration, and back.
-                        unsigned int sw = 0, sh = 0;
-                        if (osg::GraphicsContext::WindowingSystemInterface* wsi =
-                                osg::GraphicsContext::getWindowingSystemInterface())
-                            wsi->getScreenResolution(*window.context->getTraits(), sw, sh);
-                        fullScreen = !fullScreen && sw > 0 && sh > 0;
-                        if (fullScreen) {
-                            int x = 0, y = 0, w = 0, h = 0;
-                            window.window->getWindowRectangle(x, y, w, h);
-                            windowedX = x, windowedY = y, windowedW = w, windowedH = h;
-                            window.window->setWindowDecoration(false);
-                            window.window->setWindowRectangle(0, 0, int(sw), int(sh));
-                        } else {
-                            window.window->setWindowDecoration(true);
-                            window.window->setWindowRectangle(windowedX, windowedY, windowedW, windowedH);
+                        break;
+                    case E::DRAG:
+                        if (dragging) {
+                            // One pixel of motion turns the view by one pixel's angle. OSG's y is
+                            // up.
+                            const double degreesPerPixel = nav.fovDegrees() / window.height;
+                            input.yawDegrees += (ea->getX() - lastX) * degreesPerPixel;
+                            input.pitchDegrees += (ea->getY() - lastY) * degreesPerPixel;
+                            lastX = ea->getX();
+                            lastY = ea->getY();
                         }
-                    }
-                    break;
-                }
-                case E::KEYUP: keys.release(ea->getKey()); break;
-                case E::PUSH:
-                    if (ea->getButton() == E::LEFT_MOUSE_BUTTON) {
-                        dragging = true;
-                        lastX = pressX = ea->getX();
-                        lastY = pressY = ea->getY();
-                    }
-                    break;
-                case E::RELEASE:
-                    if (ea->getButton() == E::LEFT_MOUSE_BUTTON) {
-                        dragging = false;
-                        // A click (not a drag): go to what is under the pointer. OSG's y is up; the
-                        // frame is fitted into the window as present() draws it.
-                        if (std::hypot(ea->getX() - pressX, ea->getY() - pressY) < 3.0f) {
-                            const double w = renderer.scene().render.width, h = renderer.scene().render.height;
-                            const double scale = std::min(window.width / w, window.height / h);
-                            const double x0 = 0.5 * (window.width - w * scale), y0 = 0.5 * (window.height - h * scale);
-                            const double ndcX = 2.0 * (ea->getX() - x0) / (w * scale) - 1.0;
-                            const double ndcY = 2.0 * (ea->getY() - y0) / (h * scale) - 1.0;
-                            const int target = pickTarget(nav.targets(), nav.pose(), nav.fovDegrees(), w / h, ndcX, ndcY);
-                            if (target >= 0) nav.goTo(size_t(target));
-                            if (!options.quiet)
-                                std::cerr << "[view] clicked (" << ndcX << ", " << ndcY << "): "
-                                          << (target >= 0 ? "go to " + nav.targets()[size_t(target)].name : "nothing") << "\n";
-                        }
-                    }
-                    break;
-                case E::DRAG:
-                    if (dragging) {
-                        // One pixel of motion turns the view by one pixel's angle. OSG's y is up.
-                        const double degreesPerPixel = nav.fovDegrees() / window.height;
-                        input.yawDegrees += (ea->getX() - lastX) * degreesPerPixel;
-                        input.pitchDegrees += (ea->getY() - lastY) * degreesPerPixel;
-                        lastX = ea->getX();
-                        lastY = ea->getY();
-                    }
-                    break;
-                case E::RESIZE:
-                    window.width = std::max(1, ea->getWindowWidth());
-                    window.height = std::max(1, ea->getWindowHeight());
-                    break;
-                case E::CLOSE_WINDOW:
-                case E::QUIT_APPLICATION: quit = true; break;
-                default: break;
+                        break;
+                    case E::RESIZE:
+                        window.width = std::max(1, ea->getWindowWidth());
+                        window.height = std::max(1, ea->getWindowHeight());
+                        break;
+                    case E::CLOSE_WINDOW:
+                    case E::QUIT_APPLICATION:
+                        quit = true;
+                        break;
+                    default:
+                        break;
                 }
             }
             if (quit) break;
             using E = osgGA::GUIEventAdapter;
             auto axis = [&](int plus1, int plus2, int minus1, int minus2) {
-                return double(keys.held(plus1) || keys.held(plus2)) - double(keys.held(minus1) || keys.held(minus2));
+                return double(keys.held(plus1) || keys.held(plus2)) -
+                       double(keys.held(minus1) || keys.held(minus2));
             };
             input.forward = axis('w', E::KEY_Up, 's', E::KEY_Down);
             input.right = axis('d', E::KEY_Right, 'a', E::KEY_Left);
@@ -525,12 +567,14 @@ int runView(const ViewOptions& options)
             const double t = std::chrono::duration<double>(now - t0).count();
 
             const CameraPose pose = nav.pose();
-            const bool moving = pose.eye != lastPose.eye || pose.lookAt - pose.eye != lastPose.lookAt - lastPose.eye ||
+            const bool moving = pose.eye != lastPose.eye ||
+                                pose.lookAt - pose.eye != lastPose.lookAt - lastPose.eye ||
                                 pose.up != lastPose.up;
             lastPose = pose;
             if (!options.fixedQuality) {
                 FrameQuality q = dynamic.update(frameMs.empty() ? 0.0 : frameMs.back(), moving, t);
-                if (screenshot) q = FrameQuality{1.0, full.steps, true};  // screenshots at full quality
+                if (screenshot)
+                    q = FrameQuality{1.0, full.steps, true};  // screenshots at full quality
                 applyQuality(q);
             }
 
@@ -547,12 +591,14 @@ int runView(const ViewOptions& options)
                 const std::string stem = options.screenshotStem + name;
                 writePng(stem + ".png", shown, false);
                 writePng(stem + "-labels.png", shownWithLabels, false);
-                writeTextAtomically(stem + ".csv", cameraPathText({nav.sample(0.0)},
-                                                                  "the camera of " + stem + ".png"));
+                writeTextAtomically(
+                    stem + ".csv",
+                    cameraPathText({nav.sample(0.0)}, "the camera of " + stem + ".png"));
                 if (!options.quiet) std::cerr << "[view] wrote " << stem << ".png\n";
             }
             window.window->swapBuffers();
-            frameMs.push_back(1e3 * std::chrono::duration<double>(Clock::now() - drawStart).count());
+            frameMs.push_back(1e3 *
+                              std::chrono::duration<double>(Clock::now() - drawStart).count());
             if (moving) movingMs.push_back(frameMs.back());
             if (!options.record.empty() && (recorded.empty() || t > recorded.back().timeSeconds))
                 recorded.push_back(nav.sample(t));
@@ -565,19 +611,22 @@ int runView(const ViewOptions& options)
 
         if (!options.record.empty()) {
             if (recorded.empty()) recorded.push_back(nav.sample(0.0));
-            writeTextAtomically(options.record,
-                                cameraPathText(recorded, "recorded by nebula view " + options.scenePath));
+            writeTextAtomically(
+                options.record,
+                cameraPathText(recorded, "recorded by nebula view " + options.scenePath));
             if (!options.quiet)
-                std::cerr << "[view] recorded " << recorded.size() << " camera(s) to " << options.record << "\n";
+                std::cerr << "[view] recorded " << recorded.size() << " camera(s) to "
+                          << options.record << "\n";
         }
         auto summary = [&](std::vector<double> ms, const char* what) {
             if (ms.empty()) return;
             std::sort(ms.begin(), ms.end());
             const double median = ms[ms.size() / 2];
             const double p95 = ms[std::min(ms.size() - 1, size_t(0.95 * ms.size()))];
-            std::cerr << "[view] " << ms.size() << " " << what << " at " << scene.render.width << "x"
-                      << scene.render.height << ": median " << median << " ms (" << 1e3 / median
-                      << " fps), p95 " << p95 << " ms, worst " << ms.back() << " ms\n";
+            std::cerr << "[view] " << ms.size() << " " << what << " at " << scene.render.width
+                      << "x" << scene.render.height << ": median " << median << " ms ("
+                      << 1e3 / median << " fps), p95 " << p95 << " ms, worst " << ms.back()
+                      << " ms\n";
         };
         if (!options.quiet) {
             summary(frameMs, "frames");
@@ -603,27 +652,36 @@ void addViewCommand(CLI::App& app, int& exitCode)
 {
     auto options = std::make_shared<ViewOptions>();
     CLI::App* cmd = app.add_subcommand(
-        "view", "Explore a scene in an X11 window: fly (WASD, arrows, R/F, Q/E, mouse drag), orbit (O), "
-                "go to the next nebula (N), a clicked one or a named one (G, Tab completes), "
-                "labels (L), full screen (F11), screenshot (P), quit (Esc)");
-    cmd->add_option("scene", options->scenePath, "Scene file (TOML); see docs/scene-reference.md")->required();
-    cmd->add_option("--size", options->size, "Window and image size WIDTHxHEIGHT, overriding [render]");
-    cmd->add_option("--record", options->record,
-                    "At exit, write the camera of every frame flown to this CSV file (the per-frame "
-                    "camera format of `nebula flight export`, for [flight] camera_file)");
-    cmd->add_option("--screenshot", options->screenshotStem,
-                    "P writes STEM-0001.png (the window's pixels before the labels), STEM-0001-labels.png "
-                    "(with them) and STEM-0001.csv (its camera)")
+        "view",
+        "Explore a scene in an X11 window: fly (WASD, arrows, R/F, Q/E, mouse drag), orbit (O), "
+        "go to the next nebula (N), a clicked one or a named one (G, Tab completes), "
+        "labels (L), full screen (F11), screenshot (P), quit (Esc)");
+    cmd->add_option("scene", options->scenePath, "Scene file (TOML); see docs/scene-reference.md")
+        ->required();
+    cmd->add_option("--size", options->size,
+                    "Window and image size WIDTHxHEIGHT, overriding [render]");
+    cmd->add_option(
+        "--record", options->record,
+        "At exit, write the camera of every frame flown to this CSV file (the per-frame "
+        "camera format of `nebula flight export`, for [flight] camera_file)");
+    cmd->add_option(
+           "--screenshot", options->screenshotStem,
+           "P writes STEM-0001.png (the window's pixels before the labels), STEM-0001-labels.png "
+           "(with them) and STEM-0001.csv (its camera)")
         ->capture_default_str();
-    cmd->add_option("--goto", options->goTo, "Fly to this nebula or star (name or catalogue id) at start");
-    cmd->add_option("--exit-after", options->exitAfterSeconds, "Quit after this many seconds (benchmarks, tests)");
+    cmd->add_option("--goto", options->goTo,
+                    "Fly to this nebula or star (name or catalogue id) at start");
+    cmd->add_option("--exit-after", options->exitAfterSeconds,
+                    "Quit after this many seconds (benchmarks, tests)");
     cmd->add_option("--target-ms", options->targetMs,
                     "Dynamic resolution: the frame time to hold while moving (resolution and steps "
                     "drop; full quality once still)")
         ->capture_default_str()
         ->check(CLI::Range(1.0, 10000.0));
-    cmd->add_flag("--no-labels", options->noLabels, "Start with the nebula labels hidden (L toggles them)");
-    cmd->add_flag("--fixed-quality", options->fixedQuality, "No dynamic resolution: always the scene's quality");
+    cmd->add_flag("--no-labels", options->noLabels,
+                  "Start with the nebula labels hidden (L toggles them)");
+    cmd->add_flag("--fixed-quality", options->fixedQuality,
+                  "No dynamic resolution: always the scene's quality");
     cmd->add_flag("!--no-vsync", options->vsync, "Do not wait for the display's refresh");
     cmd->add_flag("--quiet,-q", options->quiet, "No progress output");
     cmd->callback([options, &exitCode] { exitCode = runView(*options); });

@@ -9,9 +9,10 @@
 int main(int argc, char** argv)
 {
     nebula::installInterruptHandlers();
-    CLI::App app{"nebula-sandbox: physically lit nebulae among real stars, rendered with "
-                 "OpenSceneGraph (headless by default)",
-                 "nebula"};
+    CLI::App app{
+        "nebula-sandbox: physically lit nebulae among real stars, rendered with "
+        "OpenSceneGraph (headless by default)",
+        "nebula"};
     app.set_version_flag("--version", std::string("nebula ") + NEBULA_VERSION);
     app.require_subcommand(1);
     int exitCode = nebula::kExitOk;

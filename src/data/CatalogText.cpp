@@ -1,11 +1,8 @@
 #include "data/CatalogText.h"
 
-#include "data/MemoryBudget.h"
-
-#include <algorithm>
-
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -13,14 +10,18 @@
 #include <fstream>
 #include <system_error>
 
+#include "data/MemoryBudget.h"
+
 namespace nebula {
 
-void CatalogLoadStats::reject(const std::string& where, const std::string& reason) {
+void CatalogLoadStats::reject(const std::string& where, const std::string& reason)
+{
     ++rowsRejected;
     if (rejections.size() < kMaxReportedRejections) rejections.push_back(where + ": " + reason);
 }
 
-std::string CatalogLoadStats::summary() const {
+std::string CatalogLoadStats::summary() const
+{
     std::string s =
         std::to_string(rowsRead) + " rows, " + std::to_string(rowsRejected) + " rejected";
     for (const std::string& r : rejections) s += "\n  " + r;
@@ -31,19 +32,22 @@ std::string CatalogLoadStats::summary() const {
     return s;
 }
 
-std::string CatalogLoadStats::rejectionWarning(const std::string& path, std::size_t shown) const {
+std::string CatalogLoadStats::rejectionWarning(const std::string& path, std::size_t shown) const
+{
     if (rowsRejected == 0) return std::string();
     std::string s = path + ": " + std::to_string(rowsRejected) + " of " + std::to_string(rowsRead) +
                     " rows skipped as bad: ";
     const std::size_t listed = std::min(shown, rejections.size());
     for (std::size_t i = 0; i < listed; ++i) s += (i ? "; " : "") + rejections[i];
-    if (rowsRejected > listed) s += "; ... (and " + std::to_string(rowsRejected - listed) + " more)";
+    if (rowsRejected > listed)
+        s += "; ... (and " + std::to_string(rowsRejected - listed) + " more)";
     return s;
 }
 
 namespace {
 
-FileBytes readFile(const std::string& path, std::uint64_t maxBytes, bool headOnly) {
+FileBytes readFile(const std::string& path, std::uint64_t maxBytes, bool headOnly)
+{
     FileBytes out;
     struct stat st {};
     // stat first: opening a FIFO for reading would block, and a directory "opens" on Linux.
@@ -92,15 +96,18 @@ FileBytes readFile(const std::string& path, std::uint64_t maxBytes, bool headOnl
 
 }  // namespace
 
-FileBytes readCatalogFile(const std::string& path, std::uint64_t maxBytes) {
+FileBytes readCatalogFile(const std::string& path, std::uint64_t maxBytes)
+{
     return readFile(path, maxBytes, false);
 }
 
-FileBytes readCatalogFileHead(const std::string& path, std::uint64_t maxBytes) {
+FileBytes readCatalogFileHead(const std::string& path, std::uint64_t maxBytes)
+{
     return readFile(path, maxBytes, true);
 }
 
-bool LineCursor::next(std::string_view& line) {
+bool LineCursor::next(std::string_view& line)
+{
     if (_pos >= _text.size()) return false;
     const std::size_t end = _text.find('\n', _pos);
     const std::size_t stop = end == std::string_view::npos ? _text.size() : end;
@@ -115,13 +122,15 @@ namespace {
 bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f'; }
 }  // namespace
 
-std::string_view trim(std::string_view s) {
+std::string_view trim(std::string_view s)
+{
     while (!s.empty() && isSpace(s.front())) s.remove_prefix(1);
     while (!s.empty() && isSpace(s.back())) s.remove_suffix(1);
     return s;
 }
 
-std::string lowerAscii(std::string_view s) {
+std::string lowerAscii(std::string_view s)
+{
     std::string out(s);
     for (char& c : out) {
         if (c >= 'A' && c <= 'Z') c = char(c - 'A' + 'a');
@@ -129,7 +138,8 @@ std::string lowerAscii(std::string_view s) {
     return out;
 }
 
-std::string identifierKey(std::string_view s) {
+std::string identifierKey(std::string_view s)
+{
     std::string out;
     out.reserve(s.size());
     for (char c : s) {
@@ -139,12 +149,14 @@ std::string identifierKey(std::string_view s) {
     return out;
 }
 
-bool isBlankOrComment(std::string_view line) {
+bool isBlankOrComment(std::string_view line)
+{
     const std::string_view t = trim(line);
     return t.empty() || t.front() == '#';
 }
 
-bool splitCsvLine(std::string_view line, std::vector<std::string>& fields, std::string& error) {
+bool splitCsvLine(std::string_view line, std::vector<std::string>& fields, std::string& error)
+{
     fields.clear();
     std::size_t i = 0;
     const std::size_t n = line.size();
@@ -193,7 +205,8 @@ bool splitCsvLine(std::string_view line, std::vector<std::string>& fields, std::
     return true;
 }
 
-bool parseFiniteNumber(std::string_view text, double& value) {
+bool parseFiniteNumber(std::string_view text, double& value)
+{
     std::string_view t = trim(text);
     if (!t.empty() && t.front() == '+') t.remove_prefix(1);  // from_chars refuses a '+'
     if (t.empty()) return false;
@@ -212,13 +225,15 @@ bool parseFiniteNumber(std::string_view text, double& value) {
     return true;
 }
 
-std::string location(const std::string& path, std::size_t line) {
+std::string location(const std::string& path, std::size_t line)
+{
     return path + ":" + std::to_string(line);
 }
 
 bool mapCsvHeader(const std::vector<std::string>& fields, const char* const* columnNames,
                   int columnCount, int optionalColumn, const char* expectedHeader, int* columnAt,
-                  std::string& error) {
+                  std::string& error)
+{
     std::fill(columnAt, columnAt + columnCount, -1);
     for (std::size_t i = 0; i < fields.size(); ++i) {
         const std::string name = lowerAscii(trim(fields[i]));
@@ -246,7 +261,8 @@ bool mapCsvHeader(const std::vector<std::string>& fields, const char* const* col
 }
 
 std::string readCsvCatalog(const std::string& path, const CsvSchema& schema, int* columnAt,
-                           CatalogLoadStats& stats, const CsvRowHandler& row) {
+                           CatalogLoadStats& stats, const CsvRowHandler& row)
+{
     const FileBytes file = readCatalogFile(path);
     if (!file.ok) return file.error;
     if (file.bytes.empty()) return path + ": file is empty";

@@ -5,9 +5,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <vector>
-
 #include <glm/vec3.hpp>
+#include <vector>
 
 namespace nebula {
 

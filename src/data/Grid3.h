@@ -12,7 +12,9 @@ class Grid3 {
 public:
     Grid3() = default;
     Grid3(int nx, int ny, int nz, T value = T{})
-        : _nx(nx), _ny(ny), _nz(nz), _values(size_t(nx) * ny * nz, value) {}
+        : _nx(nx), _ny(ny), _nz(nz), _values(size_t(nx) * ny * nz, value)
+    {
+    }
 
     int nx() const { return _nx; }
     int ny() const { return _ny; }

@@ -3,9 +3,9 @@
 // HDF5 identifier, the switch that keeps HDF5's own error stack off stderr, and the lock that
 // serialises HDF5 calls when the library is not thread-safe (Hdf5Library.h).
 
-#include <mutex>
-
 #include <hdf5.h>
+
+#include <mutex>
 
 namespace nebula {
 
@@ -20,7 +20,10 @@ public:
     Hdf5Handle(const Hdf5Handle&) = delete;
     Hdf5Handle& operator=(const Hdf5Handle&) = delete;
     // Movable, so a function can open and return one.
-    Hdf5Handle(Hdf5Handle&& other) noexcept : _id(other._id), _close(other._close) { other._id = -1; }
+    Hdf5Handle(Hdf5Handle&& other) noexcept : _id(other._id), _close(other._close)
+    {
+        other._id = -1;
+    }
     Hdf5Handle& operator=(Hdf5Handle&&) = delete;
     hid_t get() const { return _id; }
     bool valid() const { return _id >= 0; }

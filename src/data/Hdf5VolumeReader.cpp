@@ -19,18 +19,28 @@ std::string typeName(hid_t type)
 {
     const size_t bits = H5Tget_size(type) * 8;
     switch (H5Tget_class(type)) {
-    case H5T_INTEGER:
-        return (H5Tget_sign(type) == H5T_SGN_NONE ? "uint" : "int") + std::to_string(bits);
-    case H5T_FLOAT: return "float" + std::to_string(bits);
-    case H5T_STRING: return "string";
-    case H5T_COMPOUND: return "compound";
-    case H5T_ENUM: return "enum";
-    case H5T_ARRAY: return "array";
-    case H5T_VLEN: return "variable-length";
-    case H5T_OPAQUE: return "opaque";
-    case H5T_BITFIELD: return "bitfield";
-    case H5T_REFERENCE: return "reference";
-    default: return "unknown type";
+        case H5T_INTEGER:
+            return (H5Tget_sign(type) == H5T_SGN_NONE ? "uint" : "int") + std::to_string(bits);
+        case H5T_FLOAT:
+            return "float" + std::to_string(bits);
+        case H5T_STRING:
+            return "string";
+        case H5T_COMPOUND:
+            return "compound";
+        case H5T_ENUM:
+            return "enum";
+        case H5T_ARRAY:
+            return "array";
+        case H5T_VLEN:
+            return "variable-length";
+        case H5T_OPAQUE:
+            return "opaque";
+        case H5T_BITFIELD:
+            return "bitfield";
+        case H5T_REFERENCE:
+            return "reference";
+        default:
+            return "unknown type";
     }
 }
 
@@ -41,11 +51,12 @@ Hdf5Handle openFile(const std::string& file)
         throw VolumeImportError(file + ": cannot open: " + special);
     if (!looksLikeHdf5(file)) {
         std::ifstream probe(file, std::ios::binary);
-        throw VolumeImportError(file + (probe ? ": not an HDF5 file (no HDF5 signature)"
-                                              : ": cannot open"));
+        throw VolumeImportError(
+            file + (probe ? ": not an HDF5 file (no HDF5 signature)" : ": cannot open"));
     }
     Hdf5Handle handle(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-    if (!handle.valid()) throw VolumeImportError(file + ": cannot open as HDF5 (truncated or corrupt?)");
+    if (!handle.valid())
+        throw VolumeImportError(file + ": cannot open as HDF5 (truncated or corrupt?)");
     return handle;
 }
 
@@ -197,10 +208,11 @@ std::string findOnlyHdf5Volume(const std::string& file)
         }
     }
     if (volumes.size() == 1) return volumes.front().path;
-    throw VolumeImportError(file + ": " +
-                            (volumes.empty() ? std::string("no 3D or 4D numeric dataset; ") + listing(all)
-                                             : "several volume datasets, name one with --dataset; " +
-                                                   listing(volumes)));
+    throw VolumeImportError(
+        file + ": " +
+        (volumes.empty()
+             ? std::string("no 3D or 4D numeric dataset; ") + listing(all)
+             : "several volume datasets, name one with --dataset; " + listing(volumes)));
 }
 
 GridF readHdf5Volume(const std::string& file, const std::string& dataset, int timeStep)
@@ -228,8 +240,9 @@ GridF readHdf5Volume(const std::string& file, const std::string& dataset, int ti
     GridF grid(shape.nx, shape.ny, shape.nz);
     if (H5Dread(data.get(), H5T_NATIVE_FLOAT, memory.get(), space.get(), H5P_DEFAULT,
                 grid.values().data()) < 0)
-        throw VolumeImportError(where + ": cannot read the values (truncated or corrupt file, or "
-                                        "a compression filter this HDF5 library lacks?)");
+        throw VolumeImportError(where +
+                                ": cannot read the values (truncated or corrupt file, or "
+                                "a compression filter this HDF5 library lacks?)");
     return grid;
 }
 

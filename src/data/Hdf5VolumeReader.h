@@ -15,10 +15,10 @@
 namespace nebula {
 
 struct Hdf5DatasetSummary {
-    std::string path;           // absolute: "/fields/rho"
-    std::vector<uint64_t> dims;  // HDF5 order, slowest first
-    std::string type;           // "float32", "int16", "string", ...
-    bool numeric = false;       // integer or floating point: readable as a volume
+    std::string path;              // absolute: "/fields/rho"
+    std::vector<uint64_t> dims;    // HDF5 order, slowest first
+    std::string type;              // "float32", "int16", "string", ...
+    bool numeric = false;          // integer or floating point: readable as a volume
     std::string describe() const;  // "/fields/rho [64][64][64] float32"
 };
 
@@ -26,8 +26,8 @@ struct Hdf5DatasetSummary {
 std::vector<Hdf5DatasetSummary> listHdf5Datasets(const std::string& file);
 
 struct Hdf5VolumeShape {
-    int timeSteps = 1;          // dims[0] of a 4D dataset, 1 for a 3D one
-    bool hasTimeAxis = false;   // 4D
+    int timeSteps = 1;         // dims[0] of a 4D dataset, 1 for a 3D one
+    bool hasTimeAxis = false;  // 4D
     int nx = 0, ny = 0, nz = 0;
 };
 

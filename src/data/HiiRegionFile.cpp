@@ -21,9 +21,9 @@ std::string hiiRegionDescription(const HiiRegionParams& p, int timeSteps, double
 }
 
 size_t writeHiiRegionFile(const std::string& path, const HiiRegionGenerator& generator,
-                        const std::vector<double>& timesMyr, NebulaFileMetadata metadata,
-                        const std::function<void(int step, const HiiStepReport&)>& onStep,
-                        const std::function<void(int step, NebulaVolume&)>& beforeWrite)
+                          const std::vector<double>& timesMyr, NebulaFileMetadata metadata,
+                          const std::function<void(int step, const HiiStepReport&)>& onStep,
+                          const std::function<void(int step, NebulaVolume&)>& beforeWrite)
 {
     metadata.timesMyr = timesMyr;
     const int steps = int(timesMyr.size());

@@ -23,8 +23,8 @@ std::string hiiRegionDescription(const HiiRegionParams& params, int timeSteps, d
 // parameters, std::runtime_error naming the file when it cannot be written. Returns the levels
 // per step.
 size_t writeHiiRegionFile(const std::string& path, const HiiRegionGenerator& generator,
-                        const std::vector<double>& timesMyr, NebulaFileMetadata metadata,
-                        const std::function<void(int step, const HiiStepReport&)>& onStep = {},
-                        const std::function<void(int step, NebulaVolume&)>& beforeWrite = {});
+                          const std::vector<double>& timesMyr, NebulaFileMetadata metadata,
+                          const std::function<void(int step, const HiiStepReport&)>& onStep = {},
+                          const std::function<void(int step, NebulaVolume&)>& beforeWrite = {});
 
 }  // namespace nebula

@@ -3,12 +3,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
-
-#include <glm/geometric.hpp>
 
 #include "data/DirectionMap.h"
 #include "data/HiiRegionModel.h"

@@ -9,7 +9,8 @@ namespace nebula {
 
 namespace {
 
-std::string describeType(mode_t mode) {
+std::string describeType(mode_t mode)
+{
     if (S_ISREG(mode)) return std::string();
     const char* kind = S_ISDIR(mode)    ? "a directory"
                        : S_ISFIFO(mode) ? "a FIFO (named pipe)"
@@ -22,7 +23,8 @@ std::string describeType(mode_t mode) {
 
 }  // namespace
 
-std::string regularFileProblem(const std::string& path) {
+std::string regularFileProblem(const std::string& path)
+{
     struct stat st {};
     if (::stat(path.c_str(), &st) != 0)
         return path + ": cannot open (" + std::strerror(errno) + ")";
@@ -30,7 +32,8 @@ std::string regularFileProblem(const std::string& path) {
     return type.empty() ? type : path + ": cannot open: " + type;
 }
 
-std::string nonRegularFileProblem(const std::string& path) {
+std::string nonRegularFileProblem(const std::string& path)
+{
     struct stat st {};
     if (::stat(path.c_str(), &st) != 0) return std::string();
     return describeType(st.st_mode);

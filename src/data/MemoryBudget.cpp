@@ -14,7 +14,8 @@ namespace {
 
 constexpr std::uint64_t kMiB = std::uint64_t(1) << 20;
 
-std::uint64_t physicalMemoryBytes() {
+std::uint64_t physicalMemoryBytes()
+{
     const long pages = ::sysconf(_SC_PHYS_PAGES);
     const long pageSize = ::sysconf(_SC_PAGESIZE);
     if (pages <= 0 || pageSize <= 0) return std::uint64_t(4) << 30;  // unknown: assume 4 GiB
@@ -23,7 +24,8 @@ std::uint64_t physicalMemoryBytes() {
 
 // What this process may really have: physical memory, or less under `ulimit -v` / `-d` or a
 // container's cgroup limit (memory.max), where allocations fail long before RAM runs out.
-std::uint64_t availableMemoryBytes(std::string& limitedBy) {
+std::uint64_t availableMemoryBytes(std::string& limitedBy)
+{
     std::uint64_t bytes = physicalMemoryBytes();
     limitedBy = "physical memory";
     for (int resource : {RLIMIT_AS, RLIMIT_DATA}) {
@@ -46,18 +48,21 @@ std::uint64_t availableMemoryBytes(std::string& limitedBy) {
 
 }  // namespace
 
-std::uint64_t saturatingMultiply(std::uint64_t a, std::uint64_t b) {
+std::uint64_t saturatingMultiply(std::uint64_t a, std::uint64_t b)
+{
     std::uint64_t product = 0;
     return __builtin_mul_overflow(a, b, &product) ? std::numeric_limits<std::uint64_t>::max()
                                                   : product;
 }
 
-std::uint64_t saturatingAdd(std::uint64_t a, std::uint64_t b) {
+std::uint64_t saturatingAdd(std::uint64_t a, std::uint64_t b)
+{
     std::uint64_t sum = 0;
     return __builtin_add_overflow(a, b, &sum) ? std::numeric_limits<std::uint64_t>::max() : sum;
 }
 
-MemoryBudget memoryBudget() {
+MemoryBudget memoryBudget()
+{
     if (const char* text = std::getenv("NEBULA_MEMORY_BUDGET_MIB"); text && *text) {
         char* end = nullptr;
         errno = 0;
@@ -71,12 +76,14 @@ MemoryBudget memoryBudget() {
             "half of the " + limitedBy + "; set NEBULA_MEMORY_BUDGET_MIB to change it"};
 }
 
-std::string formatMiB(std::uint64_t bytes) {
+std::string formatMiB(std::uint64_t bytes)
+{
     if (bytes == std::numeric_limits<std::uint64_t>::max()) return "more than 16 EiB";
     return std::to_string(bytes / kMiB + (bytes % kMiB ? 1 : 0)) + " MiB";
 }
 
-std::string memoryBudgetProblem(std::uint64_t bytes, const std::string& what) {
+std::string memoryBudgetProblem(std::uint64_t bytes, const std::string& what)
+{
     const MemoryBudget budget = memoryBudget();
     if (bytes <= budget.bytes) return std::string();
     return what + " needs " + formatMiB(bytes) + " of memory; the budget is " +

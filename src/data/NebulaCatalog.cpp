@@ -44,7 +44,8 @@ constexpr TypeName kTypeNames[] = {{NebulaType::Emission, "emission"},
                                    {NebulaType::Planetary, "planetary"},
                                    {NebulaType::SupernovaRemnant, "supernova_remnant"}};
 
-NebulaCatalogLoad failed(std::string error) {
+NebulaCatalogLoad failed(std::string error)
+{
     NebulaCatalogLoad r;
     r.error = std::move(error);
     return r;
@@ -52,7 +53,8 @@ NebulaCatalogLoad failed(std::string error) {
 
 // A positive number no larger than `limit`; `what` names it in the reason.
 bool positiveNumber(const std::string& text, const char* what, double limit, double& value,
-                    std::string& reason) {
+                    std::string& reason)
+{
     if (!parseFiniteNumber(text, value)) {
         reason = std::string(what) + " '" + text + "' is not a number";
         return false;
@@ -65,7 +67,8 @@ bool positiveNumber(const std::string& text, const char* what, double limit, dou
     return true;
 }
 
-std::vector<std::string> splitIds(const std::string& text) {
+std::vector<std::string> splitIds(const std::string& text)
+{
     std::vector<std::string> ids;
     std::size_t start = 0;
     while (start <= text.size()) {
@@ -78,7 +81,8 @@ std::vector<std::string> splitIds(const std::string& text) {
 }
 
 bool parseRow(const std::vector<std::string>& f, const std::array<int, kColumnCount>& at,
-              CatalogNebula& n, std::string& reason) {
+              CatalogNebula& n, std::string& reason)
+{
     n.name = std::string(trim(f[at[kName]]));
     if (n.name.empty()) {
         reason = "name is empty";
@@ -143,8 +147,8 @@ bool parseRow(const std::vector<std::string>& f, const std::array<int, kColumnCo
         if (!std::isfinite(size.sizePc) || !(size.sizePc >= kMinNebulaSizePc)) {
             char pc[32];
             std::snprintf(pc, sizeof pc, "%.3g", size.sizePc);
-            reason = std::string(size.column) + " " + std::string(trim(size.text)) + " at distance_pc " +
-                     std::string(trim(f[at[kDistance]])) + " is " + pc +
+            reason = std::string(size.column) + " " + std::string(trim(size.text)) +
+                     " at distance_pc " + std::string(trim(f[at[kDistance]])) + " is " + pc +
                      " pc across; expected a finite size >= 1e-06 pc";
             return false;
         }
@@ -153,14 +157,16 @@ bool parseRow(const std::vector<std::string>& f, const std::array<int, kColumnCo
 
 }  // namespace
 
-const char* nebulaTypeName(NebulaType type) {
+const char* nebulaTypeName(NebulaType type)
+{
     for (const TypeName& t : kTypeNames) {
         if (t.type == type) return t.name;
     }
     return "unknown";
 }
 
-bool parseNebulaType(std::string_view text, NebulaType& type) {
+bool parseNebulaType(std::string_view text, NebulaType& type)
+{
     const std::string key = lowerAscii(text);
     for (const TypeName& t : kTypeNames) {
         if (key == t.name) {
@@ -171,30 +177,36 @@ bool parseNebulaType(std::string_view text, NebulaType& type) {
     return false;
 }
 
-double physicalSizePc(double thetaArcmin, double distancePc) {
+double physicalSizePc(double thetaArcmin, double distancePc)
+{
     const double theta = thetaArcmin / 60.0 * kPi / 180.0;
     return 2.0 * distancePc * std::tan(0.5 * theta);
 }
 
-glm::dvec3 CatalogNebula::positionPc() const {
+glm::dvec3 CatalogNebula::positionPc() const
+{
     return positionPcFromRaDec(raDeg, decDeg, distancePc);
 }
 
-const CatalogNebula* NebulaCatalog::find(std::string_view id) const {
+const CatalogNebula* NebulaCatalog::find(std::string_view id) const
+{
     const auto it = _byId.find(identifierKey(id));
     return it == _byId.end() ? nullptr : &_nebulae[it->second];
 }
 
-std::string NebulaCatalog::rejection(std::string_view id) const {
+std::string NebulaCatalog::rejection(std::string_view id) const
+{
     const auto it = _rejectedById.find(identifierKey(id));
     return it == _rejectedById.end() ? std::string() : it->second;
 }
 
-void NebulaCatalog::addRejection(const std::vector<std::string>& ids, const std::string& why) {
+void NebulaCatalog::addRejection(const std::vector<std::string>& ids, const std::string& why)
+{
     for (const std::string& id : ids) _rejectedById.emplace(identifierKey(id), why);
 }
 
-bool NebulaCatalog::add(CatalogNebula nebula, std::string& clash, const CatalogNebula*& owner) {
+bool NebulaCatalog::add(CatalogNebula nebula, std::string& clash, const CatalogNebula*& owner)
+{
     for (const std::string& id : nebula.ids) {
         const auto it = _byId.find(identifierKey(id));
         if (it != _byId.end()) {
@@ -209,7 +221,8 @@ bool NebulaCatalog::add(CatalogNebula nebula, std::string& clash, const CatalogN
     return true;
 }
 
-NebulaCatalogLoad loadNebulaCatalog(const std::string& path) {
+NebulaCatalogLoad loadNebulaCatalog(const std::string& path)
+{
     NebulaCatalogLoad r;
     r.catalog.setSource(path);
     std::array<int, kColumnCount> at{};

@@ -70,7 +70,7 @@ public:
 
 private:
     std::vector<CatalogNebula> _nebulae;
-    std::unordered_map<std::string, std::size_t> _byId;  // identifierKey -> index
+    std::unordered_map<std::string, std::size_t> _byId;          // identifierKey -> index
     std::unordered_map<std::string, std::string> _rejectedById;  // identifierKey -> why
     CatalogLoadStats _stats;
     std::string _source;

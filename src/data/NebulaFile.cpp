@@ -1,5 +1,7 @@
 #include "data/NebulaFile.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -7,10 +9,8 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
-#include <vector>
 #include <utility>
-
-#include <unistd.h>
+#include <vector>
 
 #include "data/Hdf5Handle.h"
 #include "data/InputFile.h"
@@ -61,7 +61,8 @@ void writeIntAttribute(hid_t object, const char* name, long long value)
 
 std::string readStringAttribute(hid_t object, const std::string& where, const char* name)
 {
-    if (H5Aexists(object, name) <= 0) throw FileProblem(where + ": missing attribute '" + name + "'");
+    if (H5Aexists(object, name) <= 0)
+        throw FileProblem(where + ": missing attribute '" + name + "'");
     Handle attribute(H5Aopen(object, name, H5P_DEFAULT), H5Aclose);
     Handle type(H5Aget_type(attribute.get()), H5Tclose);
     Handle space(H5Aget_space(attribute.get()), H5Sclose);
@@ -102,7 +103,8 @@ std::string readStringAttribute(hid_t object, const std::string& where, const ch
 
 long long readIntAttribute(hid_t object, const std::string& where, const char* name)
 {
-    if (H5Aexists(object, name) <= 0) throw FileProblem(where + ": missing attribute '" + name + "'");
+    if (H5Aexists(object, name) <= 0)
+        throw FileProblem(where + ": missing attribute '" + name + "'");
     Handle attribute(H5Aopen(object, name, H5P_DEFAULT), H5Aclose);
     Handle type(H5Aget_type(attribute.get()), H5Tclose);
     Handle space(H5Aget_space(attribute.get()), H5Sclose);
@@ -162,8 +164,9 @@ GridF readLevelGrid(hid_t group, const std::string& where, const std::string& da
     // after we allocated the whole grid for them. That is an incomplete file, not a nebula of 0.
     const hsize_t stored = H5Dget_storage_size(dataset.get());
     if (stored == 0)
-        throw FileProblem(name + ": holds no data (the dataset was created but never written: "
-                                 "an incomplete file?)");
+        throw FileProblem(name +
+                          ": holds no data (the dataset was created but never written: "
+                          "an incomplete file?)");
     // The stored size is the sum of what the chunk index declares for each chunk, and HDF5
     // allocates a filtered chunk's buffer at its declared size before reading it (a 39 KB file
     // whose index declared a 4 GB chunk: found by fuzzing, regressions/nebula_file/). Chunks lie
@@ -199,9 +202,9 @@ GridF readLevelGrid(hid_t group, const std::string& where, const std::string& da
         const float v = grid.values()[i];
         if (!std::isfinite(v) || v < 0.0f) {
             const size_t x = i % n, y = (i / n) % n, z = i / (size_t(n) * n);
-            throw FileProblem(name + ": voxel [" + std::to_string(step) + "][" + std::to_string(z) + "][" + std::to_string(y) +
-                              "][" + std::to_string(x) + "] is " + std::to_string(v) +
-                              "; expected a finite value >= 0");
+            throw FileProblem(name + ": voxel [" + std::to_string(step) + "][" + std::to_string(z) +
+                              "][" + std::to_string(y) + "][" + std::to_string(x) + "] is " +
+                              std::to_string(v) + "; expected a finite value >= 0");
         }
     }
     return grid;
@@ -251,9 +254,10 @@ void readStoredStars(hid_t file, NebulaFileInfo& info)
     Handle space(H5Dget_space(dataset.get()), H5Sclose);
     hsize_t dims[2] = {0, 0};
     if (H5Tget_class(type.get()) != H5T_FLOAT || H5Sget_simple_extent_ndims(space.get()) != 2 ||
-        H5Sget_simple_extent_dims(space.get(), dims, nullptr) != 2 || dims[1] != 3 ||
-        dims[0] < 1 || dims[0] > hsize_t(kNebulaFileMaxStoredStars))
-        throw FileProblem(positions + ": expected floats of shape [S][3] (x, y, z of each star), S in 1.." +
+        H5Sget_simple_extent_dims(space.get(), dims, nullptr) != 2 || dims[1] != 3 || dims[0] < 1 ||
+        dims[0] > hsize_t(kNebulaFileMaxStoredStars))
+        throw FileProblem(positions +
+                          ": expected floats of shape [S][3] (x, y, z of each star), S in 1.." +
                           std::to_string(kNebulaFileMaxStoredStars));
     std::vector<double> xyz(size_t(dims[0]) * 3);
     if (H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, xyz.data()) < 0)
@@ -268,12 +272,13 @@ void readStoredStars(hid_t file, NebulaFileInfo& info)
     if (H5Aexists(group.get(), "star_names") > 0) {
         names = splitLines(readStringAttribute(group.get(), where, "star_names"));
         if (names.size() != dims[0])
-            throw FileProblem(where + ": attribute 'star_names' has " + std::to_string(names.size()) +
-                              " line(s), expected one per star (" + std::to_string(dims[0]) + ")");
+            throw FileProblem(where + ": attribute 'star_names' has " +
+                              std::to_string(names.size()) + " line(s), expected one per star (" +
+                              std::to_string(dims[0]) + ")");
     }
     for (size_t s = 0; s < dims[0]; ++s)
-        info.storedStars.push_back(
-            {glm::dvec3(xyz[s * 3], xyz[s * 3 + 1], xyz[s * 3 + 2]), names.empty() ? "" : names[s]});
+        info.storedStars.push_back({glm::dvec3(xyz[s * 3], xyz[s * 3 + 1], xyz[s * 3 + 2]),
+                                    names.empty() ? "" : names[s]});
     info.starLightMethod = method;
     info.starLightSource = readOptionalStringAttribute(group.get(), where, "source");
 }
@@ -285,15 +290,16 @@ void checkStarColumnsPresent(hid_t group, const std::string& where, const Nebula
     const int stars = int(info.storedStars.size());
     for (int s = 0; s < stars; ++s)
         if (H5Lexists(group, starColumnName(s).c_str(), H5P_DEFAULT) <= 0)
-            throw FileProblem(where + "/" + starColumnName(s) + ": missing dataset (/illumination lists " +
-                              std::to_string(stars) + " star(s))");
+            throw FileProblem(where + "/" + starColumnName(s) +
+                              ": missing dataset (/illumination lists " + std::to_string(stars) +
+                              " star(s))");
     H5G_info_t groupInfo{};
     if (H5Gget_info(group, &groupInfo) < 0) throw FileProblem(where + ": cannot list its datasets");
     // A level holds 2 or 3 channels and at most 16 columns; thousands of links is a hostile file.
     constexpr hsize_t kMaxLinks = 1024;
     if (groupInfo.nlinks > kMaxLinks)
-        throw FileProblem(where + ": " + std::to_string(groupInfo.nlinks) + " entries, expected at most " +
-                          std::to_string(kMaxLinks));
+        throw FileProblem(where + ": " + std::to_string(groupInfo.nlinks) +
+                          " entries, expected at most " + std::to_string(kMaxLinks));
     const std::string prefix = "star_column_";
     for (hsize_t i = 0; i < groupInfo.nlinks; ++i) {
         char name[64] = {};
@@ -306,8 +312,9 @@ void checkStarColumnsPresent(hid_t group, const std::string& where, const Nebula
         for (int s = 0; s < stars && !listed; ++s) listed = entry == starColumnName(s);
         if (!listed)
             throw FileProblem(where + "/" + entry + ": present, but " +
-                              (stars == 0 ? std::string("the file has no /illumination")
-                                          : "/illumination lists " + std::to_string(stars) + " star(s)"));
+                              (stars == 0
+                                   ? std::string("the file has no /illumination")
+                                   : "/illumination lists " + std::to_string(stars) + " star(s)"));
     }
 }
 
@@ -331,7 +338,8 @@ std::vector<double> readTimes(hid_t file, int timeSteps)
     for (size_t i = 0; i < times.size(); ++i)
         if (!std::isfinite(times[i]) || (i > 0 && !(times[i] > times[i - 1])))
             throw FileProblem("/time_myr: value [" + std::to_string(i) + "] is " +
-                              std::to_string(times[i]) + "; expected finite and strictly increasing");
+                              std::to_string(times[i]) +
+                              "; expected finite and strictly increasing");
     return times;
 }
 
@@ -377,8 +385,9 @@ NebulaFileReadResult read(const std::string& path, bool voxels, int step = 0,
         info.timesMyr = readTimes(file.get(), info.timeSteps);
         readStoredStars(file.get(), info);
         if (info.formatVersion == 1 && !info.storedStars.empty())
-            throw FileProblem("/illumination: present, but format_version is 1 (stored star light "
-                              "came with version 2)");
+            throw FileProblem(
+                "/illumination: present, but format_version is 1 (stored star light "
+                "came with version 2)");
         info.channels = readStringAttribute(file.get(), "/", "channels");
         if (info.formatVersion == 1 && info.channels != kChannelsWithoutOiii)
             throw FileProblem("/: channels '" + info.channels + "', expected '" +
@@ -415,12 +424,14 @@ NebulaFileReadResult read(const std::string& path, bool voxels, int step = 0,
                     bytes = saturatingAdd(bytes, saturatingMultiply(std::uint64_t(n) * n * n,
                                                                     4u * std::uint64_t(perLevel)));
             const int largest = onlyResolution > 0 ? std::min(onlyResolution, finest) : finest;
-            bytes = saturatingAdd(bytes, std::uint64_t(largest) * largest * largest * 2);  // half bits
-            const std::string levels =
-                onlyResolution > 0 ? "level " + std::to_string(onlyResolution) + "^3"
-                                   : "levels " + std::to_string(finest) + "^3.." + "16^3";
-            const std::string problem = memoryBudgetProblem(
-                bytes, "reading " + levels + " (" + std::to_string(perLevel) + " volumes of one time step)");
+            bytes =
+                saturatingAdd(bytes, std::uint64_t(largest) * largest * largest * 2);  // half bits
+            const std::string levels = onlyResolution > 0
+                                           ? "level " + std::to_string(onlyResolution) + "^3"
+                                           : "levels " + std::to_string(finest) + "^3.." + "16^3";
+            const std::string problem =
+                memoryBudgetProblem(bytes, "reading " + levels + " (" + std::to_string(perLevel) +
+                                               " volumes of one time step)");
             if (!problem.empty()) throw FileProblem(problem);
         }
         for (int n = finest; n >= 16; n /= 2) {
@@ -433,7 +444,8 @@ NebulaFileReadResult read(const std::string& path, bool voxels, int step = 0,
                 throw FileProblem(where + ": attribute 'resolution' does not match the name");
             // A dataset the channel list does not name is a file that says two things.
             if (!info.hasOiii && H5Lexists(group.get(), kChannelNames[Oiii], H5P_DEFAULT) > 0)
-                throw FileProblem(where + "/oiii: present, but /channels is '" + info.channels + "'");
+                throw FileProblem(where + "/oiii: present, but /channels is '" + info.channels +
+                                  "'");
             checkStarColumnsPresent(group.get(), where, info);
             info.resolutions.push_back(n);
             if (!voxels || (onlyResolution > 0 && n != onlyResolution)) continue;
@@ -445,7 +457,8 @@ NebulaFileReadResult read(const std::string& path, bool voxels, int step = 0,
             for (size_t s = 0; s < info.storedStars.size(); ++s)
                 level.starColumns.push_back(
                     {info.storedStars[s].positionTex, info.starLightMethod,
-                     readLevelGrid(group.get(), where, starColumnName(int(s)), n, info.timeSteps, step)});
+                     readLevelGrid(group.get(), where, starColumnName(int(s)), n, info.timeSteps,
+                                   step)});
             result.volume.levels.push_back(std::move(level));
         }
         if (voxels && onlyResolution > 0 && result.volume.levels.empty())
@@ -556,7 +569,8 @@ void createLayout(hid_t file, const NebulaFileMetadata& metadata, int timeSteps,
     writeStringAttribute(file, "channels", hasOiii ? kChannelsWithOiii : kChannelsWithoutOiii);
     writeStringAttribute(file, "creator", metadata.creator);
     writeStringAttribute(file, "provenance", metadata.description);
-    if (!metadata.commandLine.empty()) writeStringAttribute(file, "command_line", metadata.commandLine);
+    if (!metadata.commandLine.empty())
+        writeStringAttribute(file, "command_line", metadata.commandLine);
     if (!metadata.source.empty()) writeStringAttribute(file, "source", metadata.source);
     if (!metadata.timesMyr.empty()) {
         const hsize_t dims[1] = {hsize_t(metadata.timesMyr.size())};
@@ -573,7 +587,8 @@ void createLayout(hid_t file, const NebulaFileMetadata& metadata, int timeSteps,
     for (const VolumeLevel& level : volume.levels) {
         const int n = level.resolution();
         const std::string name = "level_" + std::to_string(n);
-        Handle group(H5Gcreate2(file, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+        Handle group(H5Gcreate2(file, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                     H5Gclose);
         if (!group.valid()) throw FileProblem("cannot create group " + name);
         writeIntAttribute(group.get(), "resolution", n);
         const hsize_t dims[4] = {hsize_t(timeSteps), hsize_t(n), hsize_t(n), hsize_t(n)};
@@ -622,8 +637,8 @@ void createLayout(hid_t file, const NebulaFileMetadata& metadata, int timeSteps,
     Handle positions(H5Dcreate2(group.get(), "star_position", H5T_IEEE_F64LE, space.get(),
                                 H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                      H5Dclose);
-    if (!positions.valid() || H5Dwrite(positions.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL,
-                                       H5P_DEFAULT, xyz.data()) < 0)
+    if (!positions.valid() ||
+        H5Dwrite(positions.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, xyz.data()) < 0)
         throw FileProblem("cannot write dataset illumination/star_position");
     writeStringAttribute(positions.get(), "units", "unit-cube coordinates of the nebula (x, y, z)");
 }
@@ -682,14 +697,17 @@ struct StoredStars {
 StoredStars storedStarsToWrite(const NebulaVolume& volume, const NebulaFileMetadata& metadata)
 {
     std::vector<glm::dvec3> starPositions;
-    for (const StoredStarColumn& star : volume.finest().starColumns) starPositions.push_back(star.positionTex);
-    const std::string starMethod = starPositions.empty() ? "" : volume.finest().starColumns.front().method;
+    for (const StoredStarColumn& star : volume.finest().starColumns)
+        starPositions.push_back(star.positionTex);
+    const std::string starMethod =
+        starPositions.empty() ? "" : volume.finest().starColumns.front().method;
     for (const glm::dvec3& p : starPositions)
         for (int a = 0; a < 3; ++a)
             if (!std::isfinite(p[a]) || std::abs(p[a]) > kNebulaFileMaxStarCoordinate)
                 throw FileProblem("a stored star at coordinate " + std::to_string(p[a]) +
-                                "; expected finite and within +-" +
-                                std::to_string(int(kNebulaFileMaxStarCoordinate)) + " cube edges");
+                                  "; expected finite and within +-" +
+                                  std::to_string(int(kNebulaFileMaxStarCoordinate)) +
+                                  " cube edges");
     for (const VolumeLevel& level : volume.levels) {
         bool same = level.starColumns.size() == starPositions.size();
         for (size_t i = 0; same && i < starPositions.size(); ++i) {
@@ -701,26 +719,28 @@ StoredStars storedStarsToWrite(const NebulaVolume& volume, const NebulaFileMetad
         }
         if (!same)
             throw FileProblem("level " + std::to_string(level.resolution()) +
-                            ": star columns must be of the same stars and method on every level, "
-                            "each the level's shape");
+                              ": star columns must be of the same stars and method on every level, "
+                              "each the level's shape");
     }
     for (const std::string& name : metadata.starNames)
         if (name.find_first_of("\r\n") != std::string::npos)
-            throw FileProblem("star name '" + name + "': names are stored one per line, without line breaks");
+            throw FileProblem("star name '" + name +
+                              "': names are stored one per line, without line breaks");
     // What the reader would refuse is not written: every column voxel finite and >= 0.
     for (const VolumeLevel& level : volume.levels)
         for (const StoredStarColumn& star : level.starColumns)
             for (float v : star.column.values())
                 if (!std::isfinite(v) || v < 0.0f)
                     throw FileProblem("level " + std::to_string(level.resolution()) +
-                                    ": a star column holds " + std::to_string(v) +
-                                    "; expected finite values >= 0");
+                                      ": a star column holds " + std::to_string(v) +
+                                      "; expected finite values >= 0");
     if (int(starPositions.size()) > kNebulaFileMaxStoredStars)
         throw FileProblem("star columns of " + std::to_string(starPositions.size()) +
-                        " stars; at most " + std::to_string(kNebulaFileMaxStoredStars) + " are stored");
+                          " stars; at most " + std::to_string(kNebulaFileMaxStoredStars) +
+                          " are stored");
     if (!metadata.starNames.empty() && metadata.starNames.size() != starPositions.size())
-        throw FileProblem("star names: " + std::to_string(metadata.starNames.size()) +
-                        " for " + std::to_string(starPositions.size()) + " stored star(s)");
+        throw FileProblem("star names: " + std::to_string(metadata.starNames.size()) + " for " +
+                          std::to_string(starPositions.size()) + " stored star(s)");
     return {starPositions, starMethod};
 }
 
@@ -747,9 +767,7 @@ void NebulaFileWriter::writeTimeStep(int step, const NebulaVolume& volume)
     for (const VolumeLevel& level : volume.levels) {
         const int n = level.resolution();
         const bool cubic = level.density.ny() == n && level.density.nz() == n;
-        auto sameShape = [&](const GridF& g) {
-            return g.nx() == n && g.ny() == n && g.nz() == n;
-        };
+        auto sameShape = [&](const GridF& g) { return g.nx() == n && g.ny() == n && g.nz() == n; };
         if (!cubic || !sameShape(level.emission) || (level.hasOiii() && !sameShape(level.oiii)) ||
             level.hasOiii() != volume.levels.front().hasOiii())
             throw s.failure("level " + std::to_string(n) +

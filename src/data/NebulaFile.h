@@ -93,7 +93,8 @@ struct NebulaFileInfo {
 // the path on failure.
 class NebulaFileWriter {
 public:
-    NebulaFileWriter(const std::string& path, const NebulaFileMetadata& metadata, int timeSteps = 1);
+    NebulaFileWriter(const std::string& path, const NebulaFileMetadata& metadata,
+                     int timeSteps = 1);
     ~NebulaFileWriter();
     NebulaFileWriter(const NebulaFileWriter&) = delete;
     NebulaFileWriter& operator=(const NebulaFileWriter&) = delete;
@@ -115,7 +116,7 @@ void writeNebulaFile(const std::string& path, const NebulaVolume& volume,
 struct NebulaFileReadResult {
     NebulaVolume volume;  // time step 0, all levels (oiii filled when the file has it)
     NebulaFileInfo info;
-    std::string error;    // empty on success: "file: what is wrong"
+    std::string error;  // empty on success: "file: what is wrong"
     bool ok() const { return error.empty(); }
 };
 

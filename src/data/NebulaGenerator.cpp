@@ -1,21 +1,19 @@
 #include "data/NebulaGenerator.h"
 
-#include "data/ParallelFor.h"
-
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
-#include <glm/geometric.hpp>
-
 #include "data/DirectionMap.h"
 #include "data/IonizedEmission.h"
 #include "data/Noise.h"
+#include "data/ParallelFor.h"
 
 namespace nebula {
 
@@ -23,7 +21,6 @@ namespace {
 
 // Independent noise streams of one seed; the numbers only need to differ.
 enum Stream : uint32_t { Warp = 1, Dust, Lanes, ShellShape, CavityShape, EnvelopeShape, CloudSide };
-
 
 // Large-scale shapes, as functions of direction, normalised to unit rms (fbm's rms is ~0.17)
 // so that amplitudes in the generator read directly as fractions of a radius.
@@ -220,8 +217,8 @@ void checkParams(const GeneratorParams& p)
             p.cavityRadius);
     require(p.shellRadius >= 0.0 && p.shellRadius < 1.0, "shellRadius must be in [0, 1)",
             p.shellRadius);
-    require(p.shellThickness >= 0.0 && p.shellThickness < 1.0,
-            "shellThickness must be in [0, 1)", p.shellThickness);
+    require(p.shellThickness >= 0.0 && p.shellThickness < 1.0, "shellThickness must be in [0, 1)",
+            p.shellThickness);
     require(p.shellDensity >= 0.0 && p.shellDensity < 1e3, "shellDensity must be in [0, 1e3)",
             p.shellDensity);
     require(p.emissionStrength >= 0.0 && p.emissionStrength < 1e6,
@@ -259,7 +256,8 @@ NebulaVolume generateNebula(const GeneratorParams& params)
                 const double r = glm::length(q);
                 const double ionised = 1.0 - smoothstep(frontR - edge, frontR + edge, r);
                 level.density.at(x, y, z) = float(rho);
-                const float e = float(params.emissionStrength * kEmissionScale * ionised * rho * rho);
+                const float e =
+                    float(params.emissionStrength * kEmissionScale * ionised * rho * rho);
                 level.emission.at(x, y, z) = e;
                 // The star sits at the cube centre: the inner, highly ionised zone glows in [OIII].
                 level.oiii.at(x, y, z) = float(e * oiiiWeight(r, kDefaultOiiiRadius));

@@ -18,7 +18,7 @@ struct GeneratorParams {
     double cavityRadius = 0.16;  // fraction of the cube edge: the bubble blown by the star
     double shellRadius = 0.27;   // fraction of the cube edge: centre of the swept-up shell
     double shellThickness = 0.07;
-    double shellDensity = 1.6;   // shell density relative to the ambient cloud
+    double shellDensity = 1.6;      // shell density relative to the ambient cloud
     double emissionStrength = 1.0;  // scale of the ionised-gas channel
 };
 

@@ -1,10 +1,9 @@
 #pragma once
 // A nebula's volume data: channels at several resolutions (a mip pyramid, finest first).
 
+#include <glm/vec3.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/vec3.hpp>
 
 #include "data/Grid3.h"
 

@@ -29,10 +29,9 @@ inline float lerp(float a, float b, float t) { return a + t * (b - a); }
 
 // Perlin's 12 cube-edge gradients, four repeated to make 16. A table lookup instead of his
 // branches: those are unpredictable and cost more than the whole dot product.
-const float kGradients[16][3] = {{1, 1, 0},  {-1, 1, 0}, {1, -1, 0}, {-1, -1, 0},
-                                 {1, 0, 1},  {-1, 0, 1}, {1, 0, -1}, {-1, 0, -1},
-                                 {0, 1, 1},  {0, -1, 1}, {0, 1, -1}, {0, -1, -1},
-                                 {1, 1, 0},  {0, -1, 1}, {-1, 1, 0}, {0, -1, -1}};
+const float kGradients[16][3] = {
+    {1, 1, 0}, {-1, 1, 0}, {1, -1, 0}, {-1, -1, 0}, {1, 0, 1}, {-1, 0, 1}, {1, 0, -1}, {-1, 0, -1},
+    {0, 1, 1}, {0, -1, 1}, {0, 1, -1}, {0, -1, -1}, {1, 1, 0}, {0, -1, 1}, {-1, 1, 0}, {0, -1, -1}};
 
 // floor() without a libm call (baseline x86-64 has no SSE4.1 round instruction).
 inline float floorFast(float a)
@@ -129,8 +128,8 @@ Fbm::Fbm(uint32_t seed, const FbmSettings& settings) : _settings(settings)
         // Band limit: full weight up to half of maxFrequency, none at or above it.
         float band = 1.0f;
         if (settings.maxFrequency > 0.0f) {
-            band = float(1.0 - smoothstep(0.5 * settings.maxFrequency, settings.maxFrequency,
-                                          frequency));
+            band = float(1.0 -
+                         smoothstep(0.5 * settings.maxFrequency, settings.maxFrequency, frequency));
         }
         _octaves.emplace_back(deriveSeed(seed, uint32_t(o)));
         _weights.push_back(amplitude * band);
@@ -175,17 +174,17 @@ glm::vec3 Fbm::sample3(const glm::vec3& p) const
 FbmRidged Fbm::sampleRidged(const glm::vec3& p) const
 {
     float sumF = 0.0f, sumR = 0.0f;
-    forEachOctave(p, [&](const GradientNoise& n, const glm::vec3& q, float amplitude,
-                         float weight) {
-        float ridge = kRidgeMean;
-        if (weight > 0.0f) {
-            const glm::vec2 v = n.sample2(q);
-            const float r = 1.0f - std::fabs(v.y);
-            sumF += weight * v.x;
-            ridge = lerp(kRidgeMean, r * r, weight / amplitude);
-        }
-        sumR += amplitude * ridge;
-    });
+    forEachOctave(p,
+                  [&](const GradientNoise& n, const glm::vec3& q, float amplitude, float weight) {
+                      float ridge = kRidgeMean;
+                      if (weight > 0.0f) {
+                          const glm::vec2 v = n.sample2(q);
+                          const float r = 1.0f - std::fabs(v.y);
+                          sumF += weight * v.x;
+                          ridge = lerp(kRidgeMean, r * r, weight / amplitude);
+                      }
+                      sumR += amplitude * ridge;
+                  });
     const float ridged = sumR * _norm;
     return {sumF * _norm, ridged < 0.0f ? 0.0f : (ridged > 1.0f ? 1.0f : ridged)};
 }

@@ -4,10 +4,9 @@
 // between standard libraries), so a seed gives the same volume on every machine.
 
 #include <cstdint>
-#include <vector>
-
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <vector>
 
 namespace nebula {
 

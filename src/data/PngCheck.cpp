@@ -12,7 +12,8 @@ namespace nebula {
 namespace {
 
 // CRC-32 as PNG (ISO 3309) defines it: polynomial 0xEDB88320, reflected, inverted.
-const std::array<std::uint32_t, 256>& crcTable() {
+const std::array<std::uint32_t, 256>& crcTable()
+{
     static const std::array<std::uint32_t, 256> table = [] {
         std::array<std::uint32_t, 256> t{};
         for (std::uint32_t n = 0; n < 256; ++n) {
@@ -25,13 +26,15 @@ const std::array<std::uint32_t, 256>& crcTable() {
     return table;
 }
 
-std::uint32_t updateCrc(std::uint32_t crc, const unsigned char* data, std::size_t size) {
+std::uint32_t updateCrc(std::uint32_t crc, const unsigned char* data, std::size_t size)
+{
     const auto& table = crcTable();
     for (std::size_t i = 0; i < size; ++i) crc = table[(crc ^ data[i]) & 0xFF] ^ (crc >> 8);
     return crc;
 }
 
-std::uint32_t bigEndian32(const unsigned char* p) {
+std::uint32_t bigEndian32(const unsigned char* p)
+{
     return std::uint32_t(p[0]) << 24 | std::uint32_t(p[1]) << 16 | std::uint32_t(p[2]) << 8 | p[3];
 }
 
@@ -39,7 +42,8 @@ bool isLetter(unsigned char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c
 
 }  // namespace
 
-PngCheck checkPngStructure(const std::string& path) {
+PngCheck checkPngStructure(const std::string& path)
+{
     static const unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
     PngCheck result;
     std::ifstream in(path, std::ios::binary);

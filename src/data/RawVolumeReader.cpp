@@ -1,12 +1,12 @@
 #include "data/RawVolumeReader.h"
 
-#include "data/InputFile.h"
-
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <vector>
+
+#include "data/InputFile.h"
 
 namespace nebula {
 
@@ -36,11 +36,15 @@ float decode(const unsigned char* bytes, bool swap)
 size_t rawElementSize(RawElementType type)
 {
     switch (type) {
-    case RawElementType::UInt8: return 1;
-    case RawElementType::UInt16:
-    case RawElementType::Int16: return 2;
-    case RawElementType::Float32: return 4;
-    case RawElementType::Float64: return 8;
+        case RawElementType::UInt8:
+            return 1;
+        case RawElementType::UInt16:
+        case RawElementType::Int16:
+            return 2;
+        case RawElementType::Float32:
+            return 4;
+        case RawElementType::Float64:
+            return 8;
     }
     return 0;
 }
@@ -48,11 +52,16 @@ size_t rawElementSize(RawElementType type)
 const char* rawElementTypeName(RawElementType type)
 {
     switch (type) {
-    case RawElementType::UInt8: return "uint8";
-    case RawElementType::UInt16: return "uint16";
-    case RawElementType::Int16: return "int16";
-    case RawElementType::Float32: return "float32";
-    case RawElementType::Float64: return "float64";
+        case RawElementType::UInt8:
+            return "uint8";
+        case RawElementType::UInt16:
+            return "uint16";
+        case RawElementType::Int16:
+            return "int16";
+        case RawElementType::Float32:
+            return "float32";
+        case RawElementType::Float64:
+            return "float64";
     }
     return "?";
 }
@@ -70,9 +79,12 @@ bool parseRawElementType(const std::string& name, RawElementType& type)
 
 bool parseByteOrder(const std::string& name, ByteOrder& order)
 {
-    if (name == "little") order = ByteOrder::Little;
-    else if (name == "big") order = ByteOrder::Big;
-    else return false;
+    if (name == "little")
+        order = ByteOrder::Little;
+    else if (name == "big")
+        order = ByteOrder::Big;
+    else
+        return false;
     return true;
 }
 
@@ -119,11 +131,21 @@ GridF readRawVolume(const std::string& path, const RawVolumeLayout& layout)
         const unsigned char* in = bytes.data();
         for (size_t i = 0; i < sliceVoxels; ++i, in += elementSize) {
             switch (layout.type) {
-            case RawElementType::UInt8: out[i] = float(*in); break;
-            case RawElementType::UInt16: out[i] = decode<uint16_t>(in, swap); break;
-            case RawElementType::Int16: out[i] = decode<int16_t>(in, swap); break;
-            case RawElementType::Float32: out[i] = decode<float>(in, swap); break;
-            case RawElementType::Float64: out[i] = decode<double>(in, swap); break;
+                case RawElementType::UInt8:
+                    out[i] = float(*in);
+                    break;
+                case RawElementType::UInt16:
+                    out[i] = decode<uint16_t>(in, swap);
+                    break;
+                case RawElementType::Int16:
+                    out[i] = decode<int16_t>(in, swap);
+                    break;
+                case RawElementType::Float32:
+                    out[i] = decode<float>(in, swap);
+                    break;
+                case RawElementType::Float64:
+                    out[i] = decode<double>(in, swap);
+                    break;
             }
         }
     }

@@ -8,7 +8,8 @@
 namespace nebula {
 
 Star makeStar(std::string name, std::string designation, double raDeg, double decDeg,
-              double parallaxMas, double vMag, double bMinusV, std::string spectralType) {
+              double parallaxMas, double vMag, double bMinusV, std::string spectralType)
+{
     Star s;
     s.name = std::move(name);
     s.designation = std::move(designation);
@@ -27,7 +28,8 @@ Star makeStar(std::string name, std::string designation, double raDeg, double de
     return s;
 }
 
-const Star* StarCatalog::findByName(std::string_view name) const {
+const Star* StarCatalog::findByName(std::string_view name) const
+{
     const std::string key = identifierKey(name);
     if (key.empty()) return nullptr;
     for (const Star& s : _stars) {
@@ -44,12 +46,14 @@ constexpr std::string_view kNamesMagic = "KStars Star Name Data";
 // Enough to get past the comment block at the top of stars.dat (about 600 bytes) to data.
 constexpr std::uint64_t kSniffBytes = 64 * 1024;
 
-bool startsWith(std::string_view s, std::string_view prefix) {
+bool startsWith(std::string_view s, std::string_view prefix)
+{
     return s.substr(0, prefix.size()) == prefix;
 }
 
 // The shape of a KStars text line: "hhmmss.ss sddmmss.s ..." at fixed columns.
-bool looksLikeKStarsTextLine(std::string_view line) {
+bool looksLikeKStarsTextLine(std::string_view line)
+{
     if (line.size() < 60) return false;
     for (int i : {0, 1, 2, 3, 4, 5, 7, 8, 11, 12, 13, 14, 15, 16, 18}) {
         if (line[i] < '0' || line[i] > '9') return false;
@@ -58,7 +62,8 @@ bool looksLikeKStarsTextLine(std::string_view line) {
            line[17] == '.';
 }
 
-StarCatalogLoad failed(std::string error) {
+StarCatalogLoad failed(std::string error)
+{
     StarCatalogLoad r;
     r.error = std::move(error);
     return r;
@@ -66,7 +71,8 @@ StarCatalogLoad failed(std::string error) {
 
 }  // namespace
 
-StarCatalogLoad loadStarCatalog(const std::string& path, StarCatalogFormat format) {
+StarCatalogLoad loadStarCatalog(const std::string& path, StarCatalogFormat format)
+{
     switch (format) {
         case StarCatalogFormat::KStarsText:
             return readKStarsTextCatalog(path);

@@ -26,14 +26,16 @@ constexpr std::array<const char*, kColumnCount> kColumnNames = {
     "name", "ra", "dec", "parallax_mas", "vmag", "bv", "spectral_type"};
 constexpr const char* kExpectedHeader = "name,ra,dec,parallax_mas,vmag,bv[,spectral_type]";
 
-StarCatalogLoad failed(std::string error) {
+StarCatalogLoad failed(std::string error)
+{
     StarCatalogLoad r;
     r.error = std::move(error);
     return r;
 }
 
 // An optional number: empty is NaN; anything else must be a finite decimal.
-bool optionalNumber(const std::string& text, const char* what, double& value, std::string& reason) {
+bool optionalNumber(const std::string& text, const char* what, double& value, std::string& reason)
+{
     if (trim(text).empty()) {
         value = kNaN;
         return true;
@@ -46,7 +48,8 @@ bool optionalNumber(const std::string& text, const char* what, double& value, st
 }
 
 bool parseRow(const std::vector<std::string>& f, const std::array<int, kColumnCount>& at,
-              Star& star, std::string& reason) {
+              Star& star, std::string& reason)
+{
     const AngleParse ra = parseRightAscension(f[at[kRa]]);
     if (!ra.ok) {
         reason = ra.error;
@@ -80,7 +83,8 @@ bool parseRow(const std::vector<std::string>& f, const std::array<int, kColumnCo
 
 }  // namespace
 
-StarCatalogLoad readStarCsv(const std::string& path) {
+StarCatalogLoad readStarCsv(const std::string& path)
+{
     StarCatalogLoad r;
     r.catalog.setSource(path);
     std::array<int, kColumnCount> at{};

@@ -18,20 +18,23 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Reservation cap, in stars: the real catalogues have 126k; more grows as they are read.
 constexpr std::size_t kMaxReserve = std::size_t(1) << 20;
 
-StarCatalogLoad failed(std::string error) {
+StarCatalogLoad failed(std::string error)
+{
     StarCatalogLoad r;
     r.error = std::move(error);
     return r;
 }
 
-std::string formatNumber(double x) {
+std::string formatNumber(double x)
+{
     char buffer[64];
     std::snprintf(buffer, sizeof buffer, "%g", x);
     return buffer;
 }
 
 // A whole file that has no valid rows is the wrong file, not a catalogue with bad rows.
-bool finishLoad(StarCatalogLoad& r, const std::string& path, const char* rowWord) {
+bool finishLoad(StarCatalogLoad& r, const std::string& path, const char* rowWord)
+{
     const CatalogLoadStats& stats = r.catalog.stats();
     if (stats.rowsRead == 0) {
         r.error = path + ": no star " + rowWord + "s in the file";
@@ -51,7 +54,8 @@ bool finishLoad(StarCatalogLoad& r, const std::string& path, const char* rowWord
 // Lines this long are not star records (the longest in stars.dat is 101 characters).
 constexpr std::size_t kMaxTextLineLength = 4096;
 
-bool twoDigits(std::string_view line, std::size_t at, int& value) {
+bool twoDigits(std::string_view line, std::size_t at, int& value)
+{
     if (line[at] < '0' || line[at] > '9' || line[at + 1] < '0' || line[at + 1] > '9') {
         return false;
     }
@@ -59,13 +63,15 @@ bool twoDigits(std::string_view line, std::size_t at, int& value) {
     return true;
 }
 
-bool column(std::string_view line, std::size_t at, std::size_t width, double& value) {
+bool column(std::string_view line, std::size_t at, std::size_t width, double& value)
+{
     return parseFiniteNumber(line.substr(at, width), value);
 }
 
 std::string quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
 
-bool parseKStarsLine(std::string_view line, Star& star, std::string& reason) {
+bool parseKStarsLine(std::string_view line, Star& star, std::string& reason)
+{
     if (line.size() > kMaxTextLineLength) {
         reason = "line longer than " + std::to_string(kMaxTextLineLength) + " characters";
         return false;
@@ -169,7 +175,8 @@ enum DataType : std::uint8_t {
 class ByteOrder {
 public:
     explicit ByteOrder(bool bigEndian) : _bigEndian(bigEndian) {}
-    std::uint64_t unsignedAt(const unsigned char* p, int bytes) const {
+    std::uint64_t unsignedAt(const unsigned char* p, int bytes) const
+    {
         std::uint64_t v = 0;
         for (int i = 0; i < bytes; ++i) {
             const int k = _bigEndian ? i : bytes - 1 - i;
@@ -177,7 +184,8 @@ public:
         }
         return v;
     }
-    std::int64_t signedAt(const unsigned char* p, int bytes) const {
+    std::int64_t signedAt(const unsigned char* p, int bytes) const
+    {
         const std::uint64_t u = unsignedAt(p, bytes);
         const std::uint64_t signBit = std::uint64_t(1) << (8 * bytes - 1);
         return (u & signBit) ? std::int64_t(u) - std::int64_t(signBit << 1) : std::int64_t(u);
@@ -206,7 +214,8 @@ struct BinaryLayout {
     std::vector<IndexEntry> index;
     std::uint64_t recordCount = 0;
 
-    const FieldDescriptor* field(std::string_view name) const {
+    const FieldDescriptor* field(std::string_view name) const
+    {
         for (const FieldDescriptor& f : fields) {
             if (f.name == name) return &f;
         }
@@ -217,7 +226,8 @@ struct BinaryLayout {
 // Parses header, field descriptors and index; checks that every indexed record lies inside the
 // file, so later record reads need no further checks. Errors name the path.
 bool parseLayout(const std::string& path, std::string_view bytes, std::string_view magic,
-                 BinaryLayout& layout, std::string& error) {
+                 BinaryLayout& layout, std::string& error)
+{
     const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
     const std::uint64_t size = bytes.size();
     const std::size_t preamble = kHeaderTextBytes + 2 + 1 + 2;  // text, marker, version, nfields
@@ -318,7 +328,8 @@ bool parseLayout(const std::string& path, std::string_view bytes, std::string_vi
     return true;
 }
 
-bool isIntegerType(std::uint8_t type, int size) {
+bool isIntegerType(std::uint8_t type, int size)
+{
     switch (type) {
         case kInt8:
         case kUInt8:
@@ -335,13 +346,15 @@ bool isIntegerType(std::uint8_t type, int size) {
 }
 
 std::int64_t integerField(const BinaryLayout& layout, const FieldDescriptor& f,
-                          const unsigned char* record) {
+                          const unsigned char* record)
+{
     const bool isSigned = f.type == kInt8 || f.type == kInt16 || f.type == kInt32;
     return isSigned ? layout.order.signedAt(record + f.offset, f.size)
                     : std::int64_t(layout.order.unsignedAt(record + f.offset, f.size));
 }
 
-std::string textField(const FieldDescriptor& f, const unsigned char* record) {
+std::string textField(const FieldDescriptor& f, const unsigned char* record)
+{
     const char* p = reinterpret_cast<const char*>(record + f.offset);
     std::string s(p, std::find(p, p + f.size, '\0'));
     return std::string(trim(s));
@@ -351,7 +364,8 @@ struct NameRecord {
     std::string designation, longName;
 };
 
-bool readNames(const std::string& path, std::vector<NameRecord>& names, std::string& error) {
+bool readNames(const std::string& path, std::vector<NameRecord>& names, std::string& error)
+{
     const FileBytes file = readCatalogFile(path);
     if (!file.ok) {
         error = file.error;
@@ -379,7 +393,8 @@ bool readNames(const std::string& path, std::vector<NameRecord>& names, std::str
 
 }  // namespace
 
-StarCatalogLoad readKStarsTextCatalog(const std::string& path) {
+StarCatalogLoad readKStarsTextCatalog(const std::string& path)
+{
     const FileBytes file = readCatalogFile(path);
     if (!file.ok) return failed(file.error);
     if (file.bytes.empty()) return failed(path + ": file is empty");
@@ -409,7 +424,8 @@ StarCatalogLoad readKStarsTextCatalog(const std::string& path) {
     return r;
 }
 
-StarCatalogLoad readKStarsBinaryCatalog(const std::string& path, const std::string& namesPath) {
+StarCatalogLoad readKStarsBinaryCatalog(const std::string& path, const std::string& namesPath)
+{
     const FileBytes file = readCatalogFile(path);
     if (!file.ok) return failed(file.error);
     if (file.bytes.empty()) return failed(path + ": file is empty");

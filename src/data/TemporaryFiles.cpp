@@ -27,7 +27,8 @@ struct Slot {
 // Zero-initialised static storage: no constructor runs before a signal can arrive.
 Slot g_slots[kSlots];
 
-int registerPath(const std::string& path) {
+int registerPath(const std::string& path)
+{
     if (path.empty() || path.size() >= kPathBytes) return -1;
     for (int i = 0; i < kSlots; ++i) {
         int expected = kFree;
@@ -42,19 +43,24 @@ int registerPath(const std::string& path) {
 }  // namespace
 
 TemporaryFileRegistration::TemporaryFileRegistration(const std::string& path)
-    : _slot(registerPath(path)) {}
+    : _slot(registerPath(path))
+{
+}
 
-TemporaryFileRegistration::~TemporaryFileRegistration() {
+TemporaryFileRegistration::~TemporaryFileRegistration()
+{
     if (_slot >= 0) g_slots[_slot].state.store(kFree);
 }
 
 TemporaryFileRegistration::TemporaryFileRegistration(TemporaryFileRegistration&& other) noexcept
-    : _slot(other._slot) {
+    : _slot(other._slot)
+{
     other._slot = -1;
 }
 
 TemporaryFileRegistration& TemporaryFileRegistration::operator=(
-    TemporaryFileRegistration&& other) noexcept {
+    TemporaryFileRegistration&& other) noexcept
+{
     if (this != &other) {
         if (_slot >= 0) g_slots[_slot].state.store(kFree);
         _slot = other._slot;
@@ -63,7 +69,8 @@ TemporaryFileRegistration& TemporaryFileRegistration::operator=(
     return *this;
 }
 
-int unlinkRegisteredTemporaries() noexcept {
+int unlinkRegisteredTemporaries() noexcept
+{
     int removed = 0;
     for (Slot& slot : g_slots)
         if (slot.state.load() == kRegistered && ::unlink(slot.path) == 0) ++removed;
@@ -72,7 +79,8 @@ int unlinkRegisteredTemporaries() noexcept {
 
 std::string temporaryMarker() { return ".partial-" + std::to_string(::getpid()); }
 
-std::vector<std::string> removeStaleTemporaries(const std::string& directory) {
+std::vector<std::string> removeStaleTemporaries(const std::string& directory)
+{
     namespace fs = std::filesystem;
     std::vector<std::string> removed;
     std::error_code ec;

@@ -10,7 +10,8 @@ namespace nebula {
 
 namespace {
 
-void requireIncreasing(const std::vector<double>& times, const char* what) {
+void requireIncreasing(const std::vector<double>& times, const char* what)
+{
     if (times.empty()) throw std::invalid_argument(std::string(what) + ": no time steps");
     for (size_t k = 0; k < times.size(); ++k) {
         if (!std::isfinite(times[k]))
@@ -24,7 +25,8 @@ void requireIncreasing(const std::vector<double>& times, const char* what) {
 
 }  // namespace
 
-TimeBracket bracketTime(const std::vector<double>& timesMyr, double tMyr) {
+TimeBracket bracketTime(const std::vector<double>& timesMyr, double tMyr)
+{
     // A full check per call: a file has at most kNebulaFileMaxTimeSteps steps, nothing beside
     // a frame's ray casting, and a silently wrong bracket would be far harder to find.
     requireIncreasing(timesMyr, "bracketTime");
@@ -46,7 +48,8 @@ TimeBracket bracketTime(const std::vector<double>& timesMyr, double tMyr) {
     return {lower, upper, blend};
 }
 
-std::vector<double> stepTimesMyr(const std::vector<double>& fileTimesMyr, int timeSteps) {
+std::vector<double> stepTimesMyr(const std::vector<double>& fileTimesMyr, int timeSteps)
+{
     if (timeSteps < 1)
         throw std::invalid_argument("stepTimesMyr: expected at least 1 time step, got " +
                                     std::to_string(timeSteps));

@@ -1,9 +1,9 @@
 #include "data/VolumeImport.h"
 
-#include "data/MemoryBudget.h"
-
 #include <cmath>
 #include <sstream>
+
+#include "data/MemoryBudget.h"
 
 namespace nebula {
 
@@ -22,9 +22,10 @@ void checkImportDims(const std::string& where, int64_t nx, int64_t ny, int64_t n
     // The input is held as float, with the prepared cube and its filters beside it: refuse
     // what cannot fit before anything is allocated. 4 bytes a voxel for the input alone, the
     // least it takes.
-    const std::string problem = memoryBudgetProblem(
-        std::uint64_t(nx * ny * nz) * 4, where + ": a " + std::to_string(nx) + "x" +
-                                             std::to_string(ny) + "x" + std::to_string(nz) + " volume");
+    const std::string problem =
+        memoryBudgetProblem(std::uint64_t(nx * ny * nz) * 4, where + ": a " + std::to_string(nx) +
+                                                                 "x" + std::to_string(ny) + "x" +
+                                                                 std::to_string(nz) + " volume");
     if (!problem.empty()) throw VolumeImportError(problem);
 }
 

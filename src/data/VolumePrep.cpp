@@ -111,10 +111,9 @@ void scale(GridF& grid, double factor)
 double normalisationFactor(const GridF& grid, const PrepParams& params)
 {
     if (params.normalization == Normalization::None) return 1.0;
-    const float reference =
-        params.normalization == Normalization::Max
-            ? *std::max_element(grid.values().begin(), grid.values().end())
-            : percentileOfPositive(grid, params.percentile);
+    const float reference = params.normalization == Normalization::Max
+                                ? *std::max_element(grid.values().begin(), grid.values().end())
+                                : percentileOfPositive(grid, params.percentile);
     return reference > 0.0f ? 1.0 / reference : 1.0;
 }
 
@@ -130,7 +129,8 @@ int defaultPrepResolution(int nx, int ny, int nz)
 
 void checkPrepParams(const PrepParams& p)
 {
-    require(p.resolution == 0 || (isPowerOfTwo(p.resolution) && p.resolution >= 16 && p.resolution <= 512),
+    require(p.resolution == 0 ||
+                (isPowerOfTwo(p.resolution) && p.resolution >= 16 && p.resolution <= 512),
             "resolution must be a power of two in 16..512, got " + std::to_string(p.resolution));
     // Each check is written so that NaN fails it too.
     require(p.lowpassSigma >= 0.0 && p.lowpassSigma <= 64.0,
@@ -140,8 +140,9 @@ void checkPrepParams(const PrepParams& p)
     require(p.edgeFade >= 0.0 && p.edgeFade < 0.5,
             "edge fade must be in [0, 0.5), got " + std::to_string(p.edgeFade));
     for (double s : p.star)
-        require(s >= 0.0 && s <= 1.0, "star position must be fractions in 0..1 of the input's extent, got " +
-                                          std::to_string(s));
+        require(s >= 0.0 && s <= 1.0,
+                "star position must be fractions in 0..1 of the input's extent, got " +
+                    std::to_string(s));
     require(p.ionizedRadius >= 0.0 && p.ionizedRadius <= 2.0,
             "ionised radius must be in 0..2 cube edges, got " + std::to_string(p.ionizedRadius));
     require(!p.oiii || (p.oiiiRadius > 0.0 && p.oiiiRadius <= 2.0),
@@ -247,7 +248,8 @@ GridF emissionFromDensity(const GridF& density, const std::array<double, 3>& sta
         for (int y = 0; y < density.ny(); ++y)
             for (int x = 0; x < density.nx(); ++x) {
                 const double rho = density.at(x, y, z);
-                e.at(x, y, z) = float(rho * rho * ionizedFraction(distance(x, y, z, n, star), ionizedRadius));
+                e.at(x, y, z) =
+                    float(rho * rho * ionizedFraction(distance(x, y, z, n, star), ionizedRadius));
             }
     });
     return e;
@@ -260,7 +262,8 @@ GridF oiiiFromEmission(const GridF& emission, const std::array<double, 3>& star,
     parallelForEach(emission.nz(), [&](int z) {
         for (int y = 0; y < emission.ny(); ++y)
             for (int x = 0; x < emission.nx(); ++x)
-                o.at(x, y, z) = float(emission.at(x, y, z) * oiiiWeight(distance(x, y, z, n, star), oiiiRadius));
+                o.at(x, y, z) = float(emission.at(x, y, z) *
+                                      oiiiWeight(distance(x, y, z, n, star), oiiiRadius));
     });
     return o;
 }
@@ -276,7 +279,8 @@ NebulaVolume prepareVolume(PrepInput input, const PrepParams& params, const Prep
                               input.emission.nz() == rho.nz()),
             "the emission volume must have the density's dims");
     PrepReport report;
-    const int n = params.resolution ? params.resolution : defaultPrepResolution(rho.nx(), rho.ny(), rho.nz());
+    const int n =
+        params.resolution ? params.resolution : defaultPrepResolution(rho.nx(), rho.ny(), rho.nz());
     report.resolution = n;
     report.emissionDerived = !haveEmission;
     const int total = 7;
@@ -310,13 +314,15 @@ NebulaVolume prepareVolume(PrepInput input, const PrepParams& params, const Prep
 
     step("normalise");
     if (*std::max_element(level.density.values().begin(), level.density.values().end()) <= 0.0f)
-        throw std::invalid_argument("the density is 0 everywhere (after resampling): nothing to show");
+        throw std::invalid_argument(
+            "the density is 0 everywhere (after resampling): nothing to show");
     report.densityScale = params.densityScale > 0.0 ? params.densityScale
                                                     : normalisationFactor(level.density, params);
     scale(level.density, report.densityScale);
     if (haveEmission) {
-        report.emissionScale = params.emissionScale > 0.0 ? params.emissionScale
-                                                          : normalisationFactor(level.emission, params);
+        report.emissionScale = params.emissionScale > 0.0
+                                   ? params.emissionScale
+                                   : normalisationFactor(level.emission, params);
         scale(level.emission, report.emissionScale);
     }
 
@@ -327,7 +333,8 @@ NebulaVolume prepareVolume(PrepInput input, const PrepParams& params, const Prep
     step("emission");
     const std::array<double, 3> star = starInCube(params, box);
     // Derived from the faded density, so it is 0 on the faces too.
-    if (!haveEmission) level.emission = emissionFromDensity(level.density, star, params.ionizedRadius);
+    if (!haveEmission)
+        level.emission = emissionFromDensity(level.density, star, params.ionizedRadius);
     if (params.oiii) level.oiii = oiiiFromEmission(level.emission, star, params.oiiiRadius);
 
     step("mip pyramid");

@@ -33,16 +33,16 @@ namespace nebula {
 enum class Normalization { Percentile, Max, None };
 
 struct PrepParams {
-    int resolution = 0;          // 0: next power of two >= the largest input dim, 16..256
-    bool antiAlias = true;       // step 1
-    double lowpassSigma = 0.0;   // step 3, output voxels; 0: none
+    int resolution = 0;         // 0: next power of two >= the largest input dim, 16..256
+    bool antiAlias = true;      // step 1
+    double lowpassSigma = 0.0;  // step 3, output voxels; 0: none
     Normalization normalization = Normalization::Percentile;
-    double percentile = 99.5;    // for Normalization::Percentile, (0, 100]
+    double percentile = 99.5;  // for Normalization::Percentile, (0, 100]
     // > 0: this factor instead of the normalisation's own (a time series applies step 0's to
     // every step, so brightness changes over time stay real).
     double densityScale = 0.0;
     double emissionScale = 0.0;
-    double edgeFade = 0.08;      // fraction of the cube edge, [0, 0.5)
+    double edgeFade = 0.08;                       // fraction of the cube edge, [0, 0.5)
     std::array<double, 3> star{{0.5, 0.5, 0.5}};  // fractions of the input extent
     double ionizedRadius = 0.0;  // fraction of the cube edge; 0: ionised everywhere
     bool oiii = true;
@@ -57,8 +57,8 @@ struct PrepInput {
 // What prepareVolume did, for the provenance and the progress output.
 struct PrepReport {
     int resolution = 0;
-    double antiAliasSigma = 0.0;     // input voxels; 0 when none
-    double densityScale = 1.0;       // the factor normalisation applied
+    double antiAliasSigma = 0.0;  // input voxels; 0 when none
+    double densityScale = 1.0;    // the factor normalisation applied
     double emissionScale = 1.0;
     bool emissionDerived = false;
 };

@@ -37,7 +37,8 @@ bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
 // Matches a unit mark at text[i], returning how many bytes it spans (0: none). Besides ASCII,
 // the marks people paste from papers and web pages: degree sign, primes, typographic quotes.
-std::size_t matchMark(std::string_view text, std::size_t i, Mark& mark) {
+std::size_t matchMark(std::string_view text, std::size_t i, Mark& mark)
+{
     const std::string_view rest = text.substr(i);
     struct Spelling {
         std::string_view bytes;
@@ -73,7 +74,8 @@ std::size_t matchMark(std::string_view text, std::size_t i, Mark& mark) {
     return 0;
 }
 
-std::string describeChar(std::string_view text, std::size_t i) {
+std::string describeChar(std::string_view text, std::size_t i)
+{
     const unsigned char c = static_cast<unsigned char>(text[i]);
     if (c >= 0x20 && c < 0x7F) return "'" + std::string(1, char(c)) + "'";
     char buffer[16];
@@ -81,12 +83,14 @@ std::string describeChar(std::string_view text, std::size_t i) {
     return buffer;
 }
 
-std::string unexpectedAt(std::string_view text, std::size_t i) {
+std::string unexpectedAt(std::string_view text, std::size_t i)
+{
     return "unexpected " + describeChar(text, i) + " at position " + std::to_string(i + 1);
 }
 
 // Splits "-05d23m28.5s" into sign and (number, mark) fields; checks only the lexical shape.
-Fields tokenise(std::string_view text) {
+Fields tokenise(std::string_view text)
+{
     Fields out;
     std::size_t i = 0;
     const std::size_t n = text.size();
@@ -153,7 +157,8 @@ Fields tokenise(std::string_view text) {
     return out;
 }
 
-std::string formatNumber(double x) {
+std::string formatNumber(double x)
+{
     char buffer[64];
     std::snprintf(buffer, sizeof buffer, "%g", x);
     return buffer;
@@ -167,7 +172,8 @@ struct Sexagesimal {
     int count = 0;  // fields present, 1..3
 };
 
-int rankOf(Mark m) {
+int rankOf(Mark m)
+{
     switch (m) {
         case Mark::Hours:
         case Mark::Degrees:
@@ -182,7 +188,8 @@ int rankOf(Mark m) {
 }
 
 // Interprets the fields as (lead, minutes, seconds); empty string on success, else the reason.
-std::string interpret(const Fields& f, AngleKind kind, Sexagesimal& out) {
+std::string interpret(const Fields& f, AngleKind kind, Sexagesimal& out)
+{
     const bool ra = kind == AngleKind::RightAscension;
     const std::vector<Field>& v = f.fields;
     if (v.empty()) return "no number";
@@ -251,7 +258,8 @@ std::string interpret(const Fields& f, AngleKind kind, Sexagesimal& out) {
     return {};
 }
 
-AngleParse failure(AngleKind kind, std::string_view text, const std::string& reason) {
+AngleParse failure(AngleKind kind, std::string_view text, const std::string& reason)
+{
     AngleParse r;
     r.ok = false;
     r.value = std::numeric_limits<double>::quiet_NaN();
@@ -260,7 +268,8 @@ AngleParse failure(AngleKind kind, std::string_view text, const std::string& rea
     return r;
 }
 
-AngleParse parseAngle(std::string_view text, AngleKind kind) {
+AngleParse parseAngle(std::string_view text, AngleKind kind)
+{
     if (text.size() > kMaxAngleTextLength) {
         return failure(kind, std::string(text.substr(0, 20)) + "...",
                        "too long to be an angle (" + std::to_string(text.size()) + " bytes)");
@@ -302,7 +311,8 @@ AngleParse parseAngle(std::string_view text, AngleKind kind) {
     return r;
 }
 
-glm::dmat3 buildIcrsToGalactic() {
+glm::dmat3 buildIcrsToGalactic()
+{
     // Rows of the rotation are the galactic axes in ICRS. Built from the three defining angles
     // rather than typed in, so it is orthonormal to rounding; the test compares it with the
     // matrix printed in Hipparcos vol. 1 eq. 1.5.11.
@@ -323,7 +333,8 @@ glm::dmat3 buildIcrsToGalactic() {
     return g * glm::transpose(e);
 }
 
-double wrapDegrees360(double deg) {
+double wrapDegrees360(double deg)
+{
     double r = std::fmod(deg, 360.0);
     if (r < 0.0) r += 360.0;
     if (r >= 360.0) r -= 360.0;  // -1e-17 + 360 rounds to 360
@@ -332,35 +343,42 @@ double wrapDegrees360(double deg) {
 
 }  // namespace
 
-AngleParse parseRightAscension(std::string_view text) {
+AngleParse parseRightAscension(std::string_view text)
+{
     return parseAngle(text, AngleKind::RightAscension);
 }
 
-AngleParse parseDeclination(std::string_view text) {
+AngleParse parseDeclination(std::string_view text)
+{
     return parseAngle(text, AngleKind::Declination);
 }
 
-const glm::dmat3& icrsToGalacticRotation() {
+const glm::dmat3& icrsToGalacticRotation()
+{
     static const glm::dmat3 rotation = buildIcrsToGalactic();
     return rotation;
 }
 
 glm::dvec3 icrsToGalactic(const glm::dvec3& icrs) { return icrsToGalacticRotation() * icrs; }
 
-glm::dvec3 galacticToIcrs(const glm::dvec3& galactic) {
+glm::dvec3 galacticToIcrs(const glm::dvec3& galactic)
+{
     return glm::transpose(icrsToGalacticRotation()) * galactic;
 }
 
-glm::dvec3 unitVectorFromLonLat(double lonDeg, double latDeg) {
+glm::dvec3 unitVectorFromLonLat(double lonDeg, double latDeg)
+{
     const double lon = lonDeg * kDegToRad, lat = latDeg * kDegToRad;
     return {std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)};
 }
 
-glm::dvec3 unitVectorFromRaDec(double raDeg, double decDeg) {
+glm::dvec3 unitVectorFromRaDec(double raDeg, double decDeg)
+{
     return unitVectorFromLonLat(raDeg, decDeg);
 }
 
-Equatorial raDecFromVector(const glm::dvec3& v) {
+Equatorial raDecFromVector(const glm::dvec3& v)
+{
     Equatorial eq;
     if (v.x == 0.0 && v.y == 0.0 && v.z == 0.0) return eq;
     eq.raDeg = wrapDegrees360(std::atan2(v.y, v.x) * kRadToDeg);
@@ -369,21 +387,25 @@ Equatorial raDecFromVector(const glm::dvec3& v) {
     return eq;
 }
 
-Galactic equatorialToGalactic(const Equatorial& eq) {
+Galactic equatorialToGalactic(const Equatorial& eq)
+{
     const Equatorial lonLat =
         raDecFromVector(icrsToGalactic(unitVectorFromRaDec(eq.raDeg, eq.decDeg)));
     return {lonLat.raDeg, lonLat.decDeg};
 }
 
-Equatorial galacticToEquatorial(const Galactic& gal) {
+Equatorial galacticToEquatorial(const Galactic& gal)
+{
     return raDecFromVector(galacticToIcrs(unitVectorFromLonLat(gal.lDeg, gal.bDeg)));
 }
 
-glm::dvec3 positionPcFromRaDec(double raDeg, double decDeg, double distancePc) {
+glm::dvec3 positionPcFromRaDec(double raDeg, double decDeg, double distancePc)
+{
     return unitVectorFromRaDec(raDeg, decDeg) * distancePc;
 }
 
-double distancePcFromParallaxMas(double parallaxMas) {
+double distancePcFromParallaxMas(double parallaxMas)
+{
     if (!std::isfinite(parallaxMas) || parallaxMas <= 0.0) {
         return std::numeric_limits<double>::quiet_NaN();
     }

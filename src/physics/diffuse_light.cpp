@@ -2,10 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
-
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
+#include <stdexcept>
 
 #include "physics/constants.h"
 #include "physics/extinction.h"
@@ -32,7 +31,8 @@ struct Moments {
     std::vector<glm::vec3> fluence, flux, diagonal, offDiagonal;
     void resize(size_t voxels)
     {
-        for (auto* m : {&fluence, &flux, &diagonal, &offDiagonal}) m->assign(voxels, glm::vec3(0.0f));
+        for (auto* m : {&fluence, &flux, &diagonal, &offDiagonal})
+            m->assign(voxels, glm::vec3(0.0f));
     }
     void add(const Moments& o)
     {
@@ -110,7 +110,8 @@ glm::vec3 sourceAt(const SweepContext& ctx, size_t v, const glm::vec3& omega)
         return l.scale[v] * phase;
     }
     for (int band = 0; band < 3; ++band)
-        s[band] = l.scale[v][band] * diffusePhaseFloat(mu, l.shape[v].x, l.shape[v].y, float(m.g[band]));
+        s[band] =
+            l.scale[v][band] * diffusePhaseFloat(mu, l.shape[v].x, l.shape[v].y, float(m.g[band]));
     return s;
 }
 
@@ -182,8 +183,8 @@ void sweepDirection(const SweepContext& ctx, const glm::vec3& omega, float weigh
                                             w01 * prevS[l + o01] + w11 * prevS[l + o11];
                 const glm::vec3 sigmaFar = w00 * prevSigma[l + o00] + w10 * prevSigma[l + o10] +
                                            w01 * prevSigma[l + o01] + w11 * prevSigma[l + o11];
-                const glm::vec3 I = stepRadiance(inFar, sourceFar, sourceHere,
-                                                 0.5f * (sigmaHere + sigmaFar), s);
+                const glm::vec3 I =
+                    stepRadiance(inFar, sourceFar, sourceHere, 0.5f * (sigmaHere + sigmaFar), s);
                 curI[l] = I;
                 curS[l] = sourceHere;
                 curSigma[l] = sigmaHere;
@@ -191,7 +192,8 @@ void sweepDirection(const SweepContext& ctx, const glm::vec3& omega, float weigh
                 out.fluence[v] += wI;
                 out.flux[v] += wI.y * omega;
                 out.diagonal[v] += wI.y * omega * omega;
-                out.offDiagonal[v] += wI.y * glm::vec3(omega.x * omega.y, omega.x * omega.z, omega.y * omega.z);
+                out.offDiagonal[v] +=
+                    wI.y * glm::vec3(omega.x * omega.y, omega.x * omega.z, omega.y * omega.z);
             }
         }
         std::swap(prevI, curI);
@@ -209,11 +211,14 @@ Moments sweepOrder(const SweepContext& ctx, const std::vector<glm::dvec3>& direc
     const float weight = float(4.0 * kPi / double(directions.size()));
     ParallelOptions parallel;
     parallel.threads = threads;
-    parallelFor(chunks, [&](int64_t chunk) {
-        partial[chunk].resize(voxels);
-        for (size_t k = size_t(chunk); k < directions.size(); k += size_t(chunks))
-            sweepDirection(ctx, glm::vec3(directions[k]), weight, partial[chunk]);
-    }, parallel);
+    parallelFor(
+        chunks,
+        [&](int64_t chunk) {
+            partial[chunk].resize(voxels);
+            for (size_t k = size_t(chunk); k < directions.size(); k += size_t(chunks))
+                sweepDirection(ctx, glm::vec3(directions[k]), weight, partial[chunk]);
+        },
+        parallel);
     Moments sum = std::move(partial[0]);
     for (int chunk = 1; chunk < chunks; ++chunk) sum.add(partial[chunk]);
     return sum;
@@ -232,9 +237,9 @@ DiffuseLobe diffuseLobe(const glm::vec3& fluence, const glm::vec3& flux, const g
     if (!(len > 1e-6f * phi)) return lobe;  // isotropic as far as the moments tell
     const glm::vec3 u = flux / len;
     lobe.flow = u * std::min(1.0f, len / phi);
-    const float q = u.x * u.x * diagonal.x + u.y * u.y * diagonal.y + u.z * u.z * diagonal.z +
-                    2.0f * (u.x * u.y * offDiagonal.x + u.x * u.z * offDiagonal.y +
-                            u.y * u.z * offDiagonal.z);
+    const float q =
+        u.x * u.x * diagonal.x + u.y * u.y * diagonal.y + u.z * u.z * diagonal.z +
+        2.0f * (u.x * u.y * offDiagonal.x + u.x * u.z * offDiagonal.y + u.y * u.z * offDiagonal.z);
     // P_2 averages lie in [-1/2, 1].
     lobe.k2 = std::clamp(0.5f * (3.0f * q / phi - 1.0f), -0.5f, 1.0f);
     return lobe;
@@ -261,7 +266,8 @@ DiffuseLobe sampleDiffuseLobes(const std::vector<DiffuseLobe>& lobes, int n, con
     double k2 = 0.0;
     for (int c = 0; c < 8; ++c) {
         const int x = c & 1 ? i1.x : i0.x, y = c & 2 ? i1.y : i0.y, z = c & 4 ? i1.z : i0.z;
-        const double wt = (c & 1 ? w.x : 1 - w.x) * (c & 2 ? w.y : 1 - w.y) * (c & 4 ? w.z : 1 - w.z);
+        const double wt =
+            (c & 1 ? w.x : 1 - w.x) * (c & 2 ? w.y : 1 - w.y) * (c & 4 ? w.z : 1 - w.z);
         const DiffuseLobe& l = lobes[(size_t(z) * n + y) * n + x];
         fluence += wt * glm::dvec3(l.fluence);
         flow += wt * glm::dvec3(l.flow);
@@ -280,15 +286,16 @@ double diffusePhase(double mu, double meanCosine, double k2, double g)
     return std::max(0.0, henyeyGreenstein(mu, g * a) + 1.25 / kPi * g * g * (k2 - a * a) * p2);
 }
 
-glm::dvec3 diffuseInScattering(const glm::dvec3& sigmaS, const DiffuseLobe& lobe, const glm::dvec3& g,
-                               const glm::dvec3& direction)
+glm::dvec3 diffuseInScattering(const glm::dvec3& sigmaS, const DiffuseLobe& lobe,
+                               const glm::dvec3& g, const glm::dvec3& direction)
 {
     const glm::dvec3 flow(lobe.flow);
     const double a = glm::length(flow);
     const double mu = a > 0.0 ? glm::dot(flow, direction) / a : 0.0;
     glm::dvec3 j;
     for (int b = 0; b < 3; ++b)
-        j[b] = sigmaS[b] * std::max(0.0, double(lobe.fluence[b])) * diffusePhase(mu, a, lobe.k2, g[b]);
+        j[b] =
+            sigmaS[b] * std::max(0.0, double(lobe.fluence[b])) * diffusePhase(mu, a, lobe.k2, g[b]);
     return j;
 }
 
@@ -300,7 +307,8 @@ DiffuseLightMedium makeDiffuseLightMedium(const DensityGridView& density,
 {
     const int fine = density.nx;
     if (density.ny != fine || density.nz != fine || resolution < 1 || fine % resolution != 0)
-        throw std::invalid_argument("makeDiffuseLightMedium: a cube whose edge is a multiple of the resolution");
+        throw std::invalid_argument(
+            "makeDiffuseLightMedium: a cube whose edge is a multiple of the resolution");
     if (transmittance.size() != stars.size())
         throw std::invalid_argument("makeDiffuseLightMedium: one transmittance field per star");
     for (const StarTransmittanceField& t : transmittance)
@@ -352,7 +360,8 @@ std::vector<glm::dvec3> fibonacciDirections(int count)
     return dirs;
 }
 
-DiffuseLightField solveDiffuseLight(const DiffuseLightMedium& medium, const DiffuseLightOptions& options)
+DiffuseLightField solveDiffuseLight(const DiffuseLightMedium& medium,
+                                    const DiffuseLightOptions& options)
 {
     const int n = medium.n;
     const size_t voxels = size_t(n) * n * n;

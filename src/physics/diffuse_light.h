@@ -10,7 +10,8 @@
 // The equation (per band b, lengths in cube edges, directions omega of propagation):
 //
 //   omega . grad I(x, omega) = -sigma_t I + sigma_s [ p_HG(omega . omega_*(x)) E_*(x)
-//                                                    + integral p_HG(omega . omega') I(x, omega') domega' ]
+//                                                    + integral p_HG(omega . omega') I(x, omega')
+//                                                    domega' ]
 //
 // I is the scattered radiance (orders >= 1; the direct beam E_* = Phi / (4 pi r^2) exp(-tau)
 // is the star sweep's, eq. 2.6), sigma_s = densityScale rho A_b/A_V, sigma_t = sigma_s / a.
@@ -53,9 +54,8 @@
 // buffers summed in chunk order: the field is bitwise identical for any thread count.
 
 #include <cstdint>
-#include <vector>
-
 #include <glm/vec3.hpp>
+#include <vector>
 
 #include "physics/illumination.h"
 #include "physics/reflection_optics.h"
@@ -66,9 +66,9 @@ namespace nebula {
 // The medium on the solve's grid of n^3 voxels (unit cube, voxel centres at (i + 0.5) / n).
 struct DiffuseLightMedium {
     int n = 0;
-    std::vector<glm::vec3> sigmaS;       // per voxel, per band, per cube edge
-    double albedo = 0.6;                 // sigma_t = sigma_s / albedo
-    glm::dvec3 g{0.6};                   // HG asymmetry per band
+    std::vector<glm::vec3> sigmaS;  // per voxel, per band, per cube edge
+    double albedo = 0.6;            // sigma_t = sigma_s / albedo
+    glm::dvec3 g{0.6};              // HG asymmetry per band
     // The direct light's first scattering, per star: sigma_s E_* averaged over each voxel
     // (L_sun pc^-2 per cube edge), and the star's position in the unit cube.
     struct Star {
@@ -79,22 +79,22 @@ struct DiffuseLightMedium {
 };
 
 struct DiffuseLightOptions {
-    int directions = 64;           // discrete ordinates of orders >= 2
+    int directions = 64;             // discrete ordinates of orders >= 2
     int firstOrderDirections = 256;  // of order 1, whose point-like source shows ray effects first
     int maxOrders = 200;
-    double tolerance = 1e-4;       // stop when an order adds less than this of the total
-    int threads = 0;               // <= 0: the process's thread count (parallel.h)
+    double tolerance = 1e-4;  // stop when an order adds less than this of the total
+    int threads = 0;          // <= 0: the process's thread count (parallel.h)
 };
 
 // The solve's moments: linear in the stars' light, so the fields of several stars add.
 struct DiffuseLightField {
     int n = 0;
-    std::vector<glm::vec3> fluence;         // phi_b, L_sun pc^-2, orders >= 1
-    std::vector<glm::vec3> flux;            // F, V band
-    std::vector<glm::vec3> momentDiagonal;  // K_xx, K_yy, K_zz, V band
+    std::vector<glm::vec3> fluence;            // phi_b, L_sun pc^-2, orders >= 1
+    std::vector<glm::vec3> flux;               // F, V band
+    std::vector<glm::vec3> momentDiagonal;     // K_xx, K_yy, K_zz, V band
     std::vector<glm::vec3> momentOffDiagonal;  // K_xy, K_xz, K_yz
-    int orders = 0;                         // orders summed
-    std::vector<double> fluenceByOrder;     // sum over voxels of phi_V, per order (1 ...)
+    int orders = 0;                            // orders summed
+    std::vector<double> fluenceByOrder;        // sum over voxels of phi_V, per order (1 ...)
 };
 
 // The angular model of one voxel: what the caster's textures hold.
@@ -115,8 +115,8 @@ DiffuseLobe sampleDiffuseLobes(const std::vector<DiffuseLobe>& lobes, int n, con
 double diffusePhase(double mu, double meanCosine, double k2, double g);
 
 // J_b of a lobe toward `direction` (unit), per band, per unit length.
-glm::dvec3 diffuseInScattering(const glm::dvec3& sigmaS, const DiffuseLobe& lobe, const glm::dvec3& g,
-                               const glm::dvec3& direction);
+glm::dvec3 diffuseInScattering(const glm::dvec3& sigmaS, const DiffuseLobe& lobe,
+                               const glm::dvec3& g, const glm::dvec3& direction);
 
 // The medium of a nebula on a grid of `resolution`^3 voxels from a finer density grid (its
 // dimensions a multiple of resolution): sigma_s box-averaged, and each star's first scattering

@@ -9,7 +9,8 @@ namespace {
 
 // Horner evaluation of c[0] + c[1] y + ... + c[n-1] y^(n-1).
 template <size_t N>
-double poly(const double (&c)[N], double y) {
+double poly(const double (&c)[N], double y)
+{
     double r = 0.0;
     for (size_t i = N; i-- > 0;) r = r * y + c[i];
     return r;
@@ -19,7 +20,8 @@ struct AB {
     double a, b;
 };
 
-AB ccmOpticalNir(double x, ExtinctionLaw law) {
+AB ccmOpticalNir(double x, ExtinctionLaw law)
+{
     const double y = x - 1.82;
     if (law == ExtinctionLaw::ODonnell94) {
         // O'Donnell 1994 eq. 2 (optical, 1.1 <= x <= 3.3).
@@ -39,7 +41,8 @@ AB ccmOpticalNir(double x, ExtinctionLaw law) {
 
 }  // namespace
 
-double A_lambda_over_A_V(double wavelengthNm, double R_V, ExtinctionLaw law) {
+double A_lambda_over_A_V(double wavelengthNm, double R_V, ExtinctionLaw law)
+{
     const double x = std::clamp(1000.0 / wavelengthNm, 0.3, 10.0);  // um^-1
     AB ab{};
     if (x < 1.1) {
@@ -68,21 +71,21 @@ double A_lambda_over_A_V(double wavelengthNm, double R_V, ExtinctionLaw law) {
 }
 
 std::vector<double> relativeExtinction(const std::vector<Band>& bands, double R_V,
-                                       ExtinctionLaw law) {
+                                       ExtinctionLaw law)
+{
     std::vector<double> r;
     r.reserve(bands.size());
     for (const Band& band : bands) r.push_back(A_lambda_over_A_V(band.wavelengthNm, R_V, law));
     return r;
 }
 
-glm::dvec3 relativeExtinctionRgb(double R_V, ExtinctionLaw law) {
+glm::dvec3 relativeExtinctionRgb(double R_V, ExtinctionLaw law)
+{
     glm::dvec3 r;
     for (int c = 0; c < 3; ++c) r[c] = A_lambda_over_A_V(kRgbBands[c].wavelengthNm, R_V, law);
     return r;
 }
 
-double tau_opt(double tau_sct, double albedo) {
-    return tau_sct / clampAlbedo(albedo);
-}
+double tau_opt(double tau_sct, double albedo) { return tau_sct / clampAlbedo(albedo); }
 
 }  // namespace nebula

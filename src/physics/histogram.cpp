@@ -8,19 +8,26 @@ namespace nebula {
 
 bool parseHistogramNormalization(const std::string& name, HistogramNormalization& out)
 {
-    if (name == "off") out = HistogramNormalization::Off;
-    else if (name == "luminance") out = HistogramNormalization::Luminance;
-    else if (name == "per_band") out = HistogramNormalization::PerBand;
-    else return false;
+    if (name == "off")
+        out = HistogramNormalization::Off;
+    else if (name == "luminance")
+        out = HistogramNormalization::Luminance;
+    else if (name == "per_band")
+        out = HistogramNormalization::PerBand;
+    else
+        return false;
     return true;
 }
 
 const char* histogramNormalizationName(HistogramNormalization mode)
 {
     switch (mode) {
-        case HistogramNormalization::Off: return "off";
-        case HistogramNormalization::Luminance: return "luminance";
-        case HistogramNormalization::PerBand: return "per_band";
+        case HistogramNormalization::Off:
+            return "off";
+        case HistogramNormalization::Luminance:
+            return "luminance";
+        case HistogramNormalization::PerBand:
+            return "per_band";
     }
     return "unknown";
 }
@@ -39,7 +46,8 @@ double percentileOfSorted(const std::vector<double>& sorted, double percent)
     return sorted[below] + t * (sorted[below + 1] - sorted[below]);
 }
 
-ImageHistogram measureHistogram(const float* rgba, size_t pixelCount, const HistogramSettings& settings)
+ImageHistogram measureHistogram(const float* rgba, size_t pixelCount,
+                                const HistogramSettings& settings)
 {
     ImageHistogram h;
     h.settings = settings;
@@ -51,8 +59,10 @@ ImageHistogram measureHistogram(const float* rgba, size_t pixelCount, const Hist
         const double channel[kHistogramChannels] = {rgb.r, rgb.g, rgb.b, luminance(rgb)};
         for (int c = 0; c < kHistogramChannels; ++c) {
             // `!(v > 0)` also catches NaN: a broken pixel must not become K_min.
-            if (!(channel[c] > 0.0) || !std::isfinite(channel[c])) ++h.blackCounts[c];
-            else positive[c].push_back(channel[c]);
+            if (!(channel[c] > 0.0) || !std::isfinite(channel[c]))
+                ++h.blackCounts[c];
+            else
+                positive[c].push_back(channel[c]);
         }
     }
 

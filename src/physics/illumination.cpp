@@ -26,7 +26,8 @@ namespace {
 // alone cost ~20 % of a 256^3 illumination on the VMs we run on. Asking for transparent huge
 // pages (where the kernel offers them on request, "madvise" mode) removes most of that. Only
 // the whole 2 MiB pages inside the buffer are advised; a hint, harmless where unsupported.
-void adviseHugePages(void* data, size_t bytes) {
+void adviseHugePages(void* data, size_t bytes)
+{
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
     constexpr uintptr_t kHuge = uintptr_t(2) << 20;
     const uintptr_t begin = (reinterpret_cast<uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
@@ -39,7 +40,8 @@ void adviseHugePages(void* data, size_t bytes) {
 }
 
 template <class T>
-std::unique_ptr<T[]> hugeBuffer(size_t count) {
+std::unique_ptr<T[]> hugeBuffer(size_t count)
+{
     std::unique_ptr<T[]> p(new T[count]);  // uninitialised: every element is written first
     adviseHugePages(p.get(), count * sizeof(T));
     return p;
@@ -50,12 +52,14 @@ int resolveThreads(int threads) { return threads > 0 ? threads : processThreadCo
 // Runs fn(begin, end) over [0, count) split into `threads` contiguous blocks, the calling thread
 // taking the first. Blocks are independent, so the split never changes the result.
 template <class Fn>
-void parallelBlocks(int count, int threads, Fn fn) {
+void parallelBlocks(int count, int threads, Fn fn)
+{
     threads = std::max(1, std::min(threads, count));
     auto block = [&](int64_t t) { return int(int64_t(count) * t / threads); };
     ParallelOptions parallel;
     parallel.threads = threads;
-    parallelFor(threads, [&](int64_t t) { fn(block(t), block(t + 1)); }, parallel);
+    parallelFor(
+        threads, [&](int64_t t) { fn(block(t), block(t + 1)); }, parallel);
 }
 
 // The density in index coordinates q = uvw * n - 0.5, in which voxel centres are the integers
@@ -64,14 +68,16 @@ class IndexSampler {
 public:
     explicit IndexSampler(const DensityGridView& d) : _d(d), _n{d.nx, d.ny, d.nz} {}
 
-    bool insideCube(const glm::dvec3& q) const {
+    bool insideCube(const glm::dvec3& q) const
+    {
         for (int j = 0; j < 3; ++j)
             if (q[j] < -0.5 || q[j] > _n[j] - 0.5) return false;
         return true;
     }
 
     // Trilinear with clamp-to-edge inside the cube, 0 outside (closed cube).
-    double operator()(const glm::dvec3& q) const {
+    double operator()(const glm::dvec3& q) const
+    {
         if (!insideCube(q)) return 0.0;
         int i0[3], i1[3];
         double f[3];
@@ -92,20 +98,23 @@ public:
         return c0 + f[2] * (c1 - c0);
     }
 
-    bool insideCentres(const glm::dvec3& q) const {
+    bool insideCentres(const glm::dvec3& q) const
+    {
         for (int j = 0; j < 3; ++j)
             if (q[j] < 0.0 || q[j] > _n[j] - 1) return false;
         return true;
     }
 
     // Length in cube edges of an index-space displacement.
-    double cubeLength(const glm::dvec3& dq) const {
+    double cubeLength(const glm::dvec3& dq) const
+    {
         const glm::dvec3 u(dq.x / _n[0], dq.y / _n[1], dq.z / _n[2]);
         return std::sqrt(u.x * u.x + u.y * u.y + u.z * u.z);
     }
 
     // Parameter interval [t0, t1] within [0, 1] of a + t (b - a) inside the cube; false if none.
-    bool clip(const glm::dvec3& a, const glm::dvec3& b, double& t0, double& t1) const {
+    bool clip(const glm::dvec3& a, const glm::dvec3& b, double& t0, double& t1) const
+    {
         t0 = 0.0;
         t1 = 1.0;
         for (int j = 0; j < 3; ++j) {
@@ -125,7 +134,8 @@ public:
     // Exact integral of rho ds (cube edges) from a to b, index coordinates. Between the planes
     // q_j = integer (and the cube faces) the trilinear density is a product of three linear
     // functions of t, a cubic, which 2-point Gauss-Legendre integrates exactly.
-    double lineIntegral(const glm::dvec3& a, const glm::dvec3& b) const {
+    double lineIntegral(const glm::dvec3& a, const glm::dvec3& b) const
+    {
         double t0, t1;
         if (!clip(a, b, t0, t1)) return 0.0;
         const glm::dvec3 d = b - a;
@@ -199,7 +209,8 @@ struct InteriorSampler {
     size_t next[3];    // stride to the neighbour along each axis (0 if none)
 
     InteriorSampler(const float* v, const int (&n)[3], size_t sx, size_t sy, size_t sz)
-        : values(v), stride{sx, sy, sz} {
+        : values(v), stride{sx, sy, sz}
+    {
         for (int j = 0; j < 3; ++j) {
             lastCell[j] = std::max(0, n[j] - 2);
             hasNext[j] = n[j] > 1 ? 1.0f : 0.0f;
@@ -207,7 +218,8 @@ struct InteriorSampler {
         }
     }
 
-    float operator()(float qx, float qy, float qz) const {
+    float operator()(float qx, float qy, float qz) const
+    {
         const int ix = std::min(int(qx), lastCell[0]);
         const int iy = std::min(int(qy), lastCell[1]);
         const int iz = std::min(int(qz), lastCell[2]);
@@ -224,7 +236,8 @@ struct InteriorSampler {
     }
 };
 
-glm::dvec3 toIndex(const DensityGridView& d, const glm::dvec3& uvw) {
+glm::dvec3 toIndex(const DensityGridView& d, const glm::dvec3& uvw)
+{
     return {uvw.x * d.nx - 0.5, uvw.y * d.ny - 0.5, uvw.z * d.nz - 0.5};
 }
 
@@ -233,7 +246,8 @@ glm::dvec3 toIndex(const DensityGridView& d, const glm::dvec3& uvw) {
 class Barrier {
 public:
     explicit Barrier(int count) : _count(count) {}
-    void arriveAndWait() {
+    void arriveAndWait()
+    {
         std::unique_lock<std::mutex> lock(_mutex);
         const long generation = _generation;
         if (++_arrived == _count) {
@@ -267,23 +281,26 @@ struct SweepEntry {
 
 }  // namespace
 
-double sampleDensity(const DensityGridView& density, const glm::dvec3& uvw) {
+double sampleDensity(const DensityGridView& density, const glm::dvec3& uvw)
+{
     if (density.size() == 0) return 0.0;
     return IndexSampler(density)(toIndex(density, uvw));
 }
 
-double densityLineIntegral(const DensityGridView& density, const glm::dvec3& a,
-                           const glm::dvec3& b) {
+double densityLineIntegral(const DensityGridView& density, const glm::dvec3& a, const glm::dvec3& b)
+{
     if (density.size() == 0) return 0.0;
     return IndexSampler(density).lineIntegral(toIndex(density, a), toIndex(density, b));
 }
 
-double L_ill(double Phi_star, double r, double tau_opt) {
+double L_ill(double Phi_star, double r, double tau_opt)
+{
     // Thesis eq. 2.6.
     return Phi_star / (4.0 * kPi * r * r) * std::exp(-tau_opt);
 }
 
-double minimumStarDistance(const DensityGridView& d) {
+double minimumStarDistance(const DensityGridView& d)
+{
     return 0.5 / double(std::max({d.nx, d.ny, d.nz, 1}));
 }
 
@@ -297,7 +314,8 @@ struct RhoBarField {
 };
 
 RhoBarField sweepRhoBar(const DensityGridView& density, const glm::dvec3& s, double sigmaOptScale,
-                        const IlluminationOptions& options) {
+                        const IlluminationOptions& options)
+{
     const IndexSampler rho(density);
     const int n[3] = {density.nx, density.ny, density.nz};
     // Extended grid: index -1 .. n per axis. Index m in 0 .. n-1 is the voxel centre at m; the
@@ -558,7 +576,8 @@ RhoBarField sweepRhoBar(const DensityGridView& density, const glm::dvec3& s, dou
 }  // namespace
 
 std::vector<float> opticalDepthSweep(const DensityGridView& density, const glm::dvec3& star,
-                                     double sigmaOptScale, const IlluminationOptions& options) {
+                                     double sigmaOptScale, const IlluminationOptions& options)
+{
     if (density.size() == 0) return {};
     const glm::dvec3 s = toIndex(density, star);
     const RhoBarField field = sweepRhoBar(density, s, sigmaOptScale, options);
@@ -575,7 +594,8 @@ std::vector<float> opticalDepthSweep(const DensityGridView& density, const glm::
 }
 
 std::vector<float> opticalDepthBruteForce(const DensityGridView& density, const glm::dvec3& star,
-                                          double sigmaOptScale, int threads) {
+                                          double sigmaOptScale, int threads)
+{
     if (density.size() == 0) return {};
     const IndexSampler rho(density);
     const glm::dvec3 s = toIndex(density, star);
@@ -596,7 +616,8 @@ namespace {
 // float: the result is stored as float anyway, and expf is several times cheaper than exp.
 template <class TauAt>
 void addStar(IlluminationField& field, const DensityGridView& density, const PointStar& star,
-             const IlluminationMedium& medium, int threads, TauAt tauAt) {
+             const IlluminationMedium& medium, int threads, TauAt tauAt)
+{
     const glm::dvec3 s = toIndex(density, star.position);
     const glm::dvec3 invN(1.0 / density.nx, 1.0 / density.ny, 1.0 / density.nz);
     const double rMin = minimumStarDistance(density);
@@ -623,7 +644,8 @@ void addStar(IlluminationField& field, const DensityGridView& density, const Poi
     });
 }
 
-IlluminationField emptyField(const DensityGridView& density, const IlluminationMedium& medium) {
+IlluminationField emptyField(const DensityGridView& density, const IlluminationMedium& medium)
+{
     IlluminationField field;
     field.nx = density.nx;
     field.ny = density.ny;
@@ -637,7 +659,8 @@ IlluminationField emptyField(const DensityGridView& density, const IlluminationM
 
 }  // namespace
 
-std::string opticalDepthSweepMethod(const IlluminationOptions& options) {
+std::string opticalDepthSweepMethod(const IlluminationOptions& options)
+{
     // "v1" names the scheme above; a change that alters its results must change it.
     std::ostringstream name;
     name << "short-characteristics sweep v1, samples_per_voxel " << options.samplesPerVoxel
@@ -646,7 +669,8 @@ std::string opticalDepthSweepMethod(const IlluminationOptions& options) {
 }
 
 IlluminationField illuminate(const DensityGridView& density, const std::vector<PointStar>& stars,
-                             const IlluminationMedium& medium, const IlluminationOptions& options) {
+                             const IlluminationMedium& medium, const IlluminationOptions& options)
+{
     IlluminationField field = emptyField(density, medium);
     if (density.size() == 0 || field.bands == 0) return field;
     const double sigmaOptScale = tau_opt(medium.sigmaSctScale, medium.albedo);
@@ -663,7 +687,8 @@ IlluminationField illuminate(const DensityGridView& density, const std::vector<P
 
 IlluminationField illuminateBruteForce(const DensityGridView& density,
                                        const std::vector<PointStar>& stars,
-                                       const IlluminationMedium& medium, int threads) {
+                                       const IlluminationMedium& medium, int threads)
+{
     IlluminationField field = emptyField(density, medium);
     if (density.size() == 0 || field.bands == 0) return field;
     const double sigmaOptScale = tau_opt(medium.sigmaSctScale, medium.albedo);

@@ -49,8 +49,8 @@
 // outside) at 40^3, 0.2 % at 64^3; exact (1e-7) in a homogeneous medium.
 
 #include <cstddef>
-#include <string>
 #include <glm/vec3.hpp>
+#include <string>
 #include <vector>
 
 namespace nebula {
@@ -99,7 +99,8 @@ struct IlluminationOptions {
 struct IlluminationField {
     int nx = 0, ny = 0, nz = 0, bands = 0;
     std::vector<float> values;
-    float at(int x, int y, int z, int b) const {
+    float at(int x, int y, int z, int b) const
+    {
         return values[((size_t(z) * ny + y) * nx + x) * bands + b];
     }
 };

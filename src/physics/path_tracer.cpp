@@ -54,7 +54,8 @@ constexpr double kRouletteWeight = 0.1;  // below this throughput a path plays r
 // One generator per path, seeded from (seed, stream, band, path): path i of a pixel draws the
 // same numbers whatever maxOrder is, so renders with maxOrder = 1 and 0 share their first
 // scattering exactly and differ only by the higher orders (a noise-free comparison).
-Xoshiro256 pathGenerator(uint64_t seed, uint64_t stream, int band, uint64_t path) {
+Xoshiro256 pathGenerator(uint64_t seed, uint64_t stream, int band, uint64_t path)
+{
     uint64_t state = seed;
     state = splitMix64(state) ^ ((stream << 2) | uint64_t(band));
     state = splitMix64(state) ^ path;
@@ -69,7 +70,8 @@ struct BandMedium {
 
 // One path's contribution (the sum of its NEE terms) for one band.
 double tracePath(const PathTracerVolume& v, const BandMedium& m, int band, glm::dvec3 x,
-                 glm::dvec3 w, int maxOrder, Xoshiro256& rng) {
+                 glm::dvec3 w, int maxOrder, Xoshiro256& rng)
+{
     const PathTracerMedium& med = v.medium;
     const double majorant = m.sigmaPerRho * med.maxDensity;
     if (!(majorant > 0.0)) return 0.0;
@@ -119,7 +121,8 @@ double tracePath(const PathTracerVolume& v, const BandMedium& m, int band, glm::
 
 }  // namespace
 
-PathTracerMedium gridMedium(const DensityGridView& grid) {
+PathTracerMedium gridMedium(const DensityGridView& grid)
+{
     PathTracerMedium m;
     m.density = [grid](const glm::dvec3& uvw) { return sampleDensity(grid, uvw); };
     m.densityLineIntegral = [grid](const glm::dvec3& a, const glm::dvec3& b) {
@@ -135,7 +138,8 @@ PathTracerMedium gridMedium(const DensityGridView& grid) {
 
 RadianceEstimate pathTraceRay(const PathTracerVolume& volume, const glm::dvec3& origin,
                               const glm::dvec3& unitDir, int samples, uint64_t seed,
-                              uint64_t stream, int maxOrder) {
+                              uint64_t stream, int maxOrder)
+{
     RadianceEstimate est;
     const glm::dmat4 textureFromWorld = glm::inverse(volume.worldFromTexture);
     const glm::dvec4 o4 = textureFromWorld * glm::dvec4(origin, 1.0);
@@ -170,7 +174,8 @@ RadianceEstimate pathTraceRay(const PathTracerVolume& volume, const glm::dvec3& 
 }
 
 HdrImage renderPathTraced(const PathTracerVolume& volume, const PinholeCamera& camera,
-                          const PathTracerOptions& options, std::vector<float>* standardErrorRgb) {
+                          const PathTracerOptions& options, std::vector<float>* standardErrorRgb)
+{
     HdrImage image;
     image.width = camera.width;
     image.height = camera.height;
@@ -199,7 +204,8 @@ HdrImage renderPathTraced(const PathTracerVolume& volume, const PinholeCamera& c
     // in which threads take rows never shows in the image.
     ParallelOptions parallel;
     parallel.threads = options.threads;
-    parallelFor(camera.height, [&](int64_t row) { renderRow(int(row)); }, parallel);
+    parallelFor(
+        camera.height, [&](int64_t row) { renderRow(int(row)); }, parallel);
     return image;
 }
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <glm/geometric.hpp>
 
 #include "physics/constants.h"
@@ -15,14 +14,16 @@ double clampG(double g) { return std::clamp(g, -kMaxAbsG, kMaxAbsG); }
 double clampCos(double c) { return std::clamp(c, -1.0, 1.0); }
 
 // 1 + g^2 - 2 g mu as a sum of non-negative terms (no cancellation at its minimum).
-double hgDenominator(double mu, double g) {
+double hgDenominator(double mu, double g)
+{
     return g >= 0.0 ? (1.0 - g) * (1.0 - g) + 2.0 * g * (1.0 - mu)
                     : (1.0 + g) * (1.0 + g) - 2.0 * g * (1.0 + mu);
 }
 
 }  // namespace
 
-double henyeyGreenstein(double cosTheta, double g) {
+double henyeyGreenstein(double cosTheta, double g)
+{
     // Henyey & Greenstein 1941; thesis eq. 2.7 divided by 2 pi (sphere normalisation).
     g = clampG(g);
     const double mu = clampCos(cosTheta);
@@ -30,14 +31,16 @@ double henyeyGreenstein(double cosTheta, double g) {
     return (1.0 - g) * (1.0 + g) / (4.0 * kPi * d2 * std::sqrt(d2));
 }
 
-double henyeyGreensteinCdf(double cosTheta, double g) {
+double henyeyGreensteinCdf(double cosTheta, double g)
+{
     g = clampG(g);
     const double mu = clampCos(cosTheta);
     const double d = std::sqrt(hgDenominator(mu, g));
     return std::clamp((1.0 - g) * (1.0 + mu) / (d * (1.0 + g + d)), 0.0, 1.0);
 }
 
-double sampleHenyeyGreenstein(double u, double g) {
+double sampleHenyeyGreenstein(double u, double g)
+{
     g = clampG(g);
     u = std::clamp(u, 0.0, 1.0);
     // Inverse of henyeyGreensteinCdf: F = u  <=>  d = (1 - g^2) / (1 - g + 2 g u).
@@ -46,7 +49,8 @@ double sampleHenyeyGreenstein(double u, double g) {
     return clampCos(onePlusMu - 1.0);
 }
 
-double rayleigh(double cosTheta) {
+double rayleigh(double cosTheta)
+{
     const double mu = clampCos(cosTheta);
     return 3.0 / (16.0 * kPi) * (1.0 + mu * mu);
 }

@@ -4,7 +4,8 @@
 
 namespace nebula {
 
-double B_lambda(double wavelengthM, double temperatureK) {
+double B_lambda(double wavelengthM, double temperatureK)
+{
     if (!(temperatureK > 0.0) || !(wavelengthM > 0.0)) return 0.0;
     const double x = kPlanckH * kSpeedOfLight / (wavelengthM * kBoltzmannK * temperatureK);
     // exp overflows past x ~ 709; B_lambda is below 1e-290 of its peak there anyway.
@@ -16,7 +17,8 @@ double B_lambda(double wavelengthM, double temperatureK) {
 namespace {
 
 // B_lambda(lambda) / B_lambda(reference) at temperature T.
-double planckRatio(double wavelengthNm, double referenceNm, double temperatureK) {
+double planckRatio(double wavelengthNm, double referenceNm, double temperatureK)
+{
     if (!(temperatureK > 0.0)) return 0.0;
     const double hcOverK = kPlanckH * kSpeedOfLight / kBoltzmannK;  // m K
     const double x = hcOverK / (wavelengthNm * 1e-9 * temperatureK);
@@ -30,7 +32,8 @@ double planckRatio(double wavelengthNm, double referenceNm, double temperatureK)
 
 }  // namespace
 
-std::vector<double> starColour(const std::vector<Band>& bands, double temperatureK) {
+std::vector<double> starColour(const std::vector<Band>& bands, double temperatureK)
+{
     std::vector<double> c;
     c.reserve(bands.size());
     for (const Band& b : bands)
@@ -38,7 +41,8 @@ std::vector<double> starColour(const std::vector<Band>& bands, double temperatur
     return c;
 }
 
-glm::dvec3 starColourRgb(double temperatureK) {
+glm::dvec3 starColourRgb(double temperatureK)
+{
     glm::dvec3 c;
     for (int i = 0; i < 3; ++i)
         c[i] = planckRatio(kRgbBands[i].wavelengthNm, kBandV.wavelengthNm, temperatureK);
@@ -46,13 +50,15 @@ glm::dvec3 starColourRgb(double temperatureK) {
 }
 
 std::vector<double> starSpectrum(const std::vector<Band>& bands, double temperatureK,
-                                 double luminosity) {
+                                 double luminosity)
+{
     std::vector<double> s = starColour(bands, temperatureK);
     for (double& v : s) v *= luminosity;
     return s;
 }
 
-glm::dvec3 starSpectrumRgb(double temperatureK, double luminosity) {
+glm::dvec3 starSpectrumRgb(double temperatureK, double luminosity)
+{
     return luminosity * starColourRgb(temperatureK);
 }
 

@@ -6,7 +6,8 @@
 namespace nebula {
 
 RaySpan intersectRayBox(const glm::dvec3& origin, const glm::dvec3& dir, const glm::dvec3& boxMin,
-                        const glm::dvec3& boxMax) {
+                        const glm::dvec3& boxMax)
+{
     constexpr double kInf = std::numeric_limits<double>::infinity();
     double tNear = -kInf;
     double tFar = kInf;

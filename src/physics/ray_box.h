@@ -15,7 +15,7 @@ struct RaySpan {
 
 // Box [boxMin, boxMax]; direction need not be normalised (t is in units of |dir|).
 // Components of dir equal to zero are handled (IEEE infinities in the slab test).
-RaySpan intersectRayBox(const glm::dvec3& origin, const glm::dvec3& dir,
-                        const glm::dvec3& boxMin, const glm::dvec3& boxMax);
+RaySpan intersectRayBox(const glm::dvec3& origin, const glm::dvec3& dir, const glm::dvec3& boxMin,
+                        const glm::dvec3& boxMax);
 
 }  // namespace nebula

@@ -16,12 +16,14 @@
 
 namespace nebula {
 
-glm::dvec3 HdrImage::pixel(int x, int row) const {
+glm::dvec3 HdrImage::pixel(int x, int row) const
+{
     const size_t i = 4 * (static_cast<size_t>(row) * width + x);
     return {rgba[i], rgba[i + 1], rgba[i + 2]};
 }
 
-glm::dvec3 pixelRayDirection(const PinholeCamera& camera, double x, double yFromBottom) {
+glm::dvec3 pixelRayDirection(const PinholeCamera& camera, double x, double yFromBottom)
+{
     // Same basis as a gluLookAt view matrix, so GL and CPU agree on which way is right.
     const glm::dvec3 right = glm::normalize(glm::cross(camera.forward, camera.up));
     const glm::dvec3 trueUp = glm::cross(right, camera.forward);
@@ -34,7 +36,8 @@ glm::dvec3 pixelRayDirection(const PinholeCamera& camera, double x, double yFrom
 }
 
 RayResult integrateRay(const ReferenceVolume& volume, const glm::dvec3& origin,
-                       const glm::dvec3& unitDir, double jitter, const IntegratorOptions& options) {
+                       const glm::dvec3& unitDir, double jitter, const IntegratorOptions& options)
+{
     // March in texture space: optical depths (densityScale) are defined per cube edge there,
     // so a stretched or rotated box changes the path length in texture units, not the optics.
     const glm::dmat4 textureFromWorld = glm::inverse(volume.worldFromTexture);
@@ -64,7 +67,8 @@ RayResult integrateRay(const ReferenceVolume& volume, const glm::dvec3& origin,
 }
 
 std::vector<size_t> backToFrontOrder(const std::vector<glm::dmat4>& worldFromTexture,
-                                     const PinholeCamera& camera) {
+                                     const PinholeCamera& camera)
+{
     std::vector<size_t> order(worldFromTexture.size());
     std::iota(order.begin(), order.end(), size_t{0});
     std::vector<double> depth(worldFromTexture.size());
@@ -78,7 +82,8 @@ std::vector<size_t> backToFrontOrder(const std::vector<glm::dmat4>& worldFromTex
 }
 
 HdrImage renderReference(const std::vector<ReferenceVolume>& volumes, const PinholeCamera& camera,
-                         const IntegratorOptions& options) {
+                         const IntegratorOptions& options)
+{
     HdrImage image;
     image.width = camera.width;
     image.height = camera.height;

@@ -5,10 +5,9 @@
 
 #include <cstdint>
 #include <functional>
-#include <vector>
-
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
+#include <vector>
 
 #include "physics/emission_absorption.h"
 
@@ -34,8 +33,8 @@ struct PinholeCamera {
 };
 
 struct IntegratorOptions {
-    int stepsPerUnit = 128;          // segments per cube edge (texture space), as the GL caster
-    bool jitter = false;             // per-pixel start offset; false: offset 0.5
+    int stepsPerUnit = 128;  // segments per cube edge (texture space), as the GL caster
+    bool jitter = false;     // per-pixel start offset; false: offset 0.5
     uint32_t jitterSeed = 0;
     bool earlyTermination = true;
 };

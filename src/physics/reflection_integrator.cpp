@@ -20,7 +20,8 @@ namespace nebula {
 
 ReflectionSampleFunction trilinearReflectionSampler(const DensityGridView& density,
                                                     const DensityGridView& eHa,
-                                                    const DensityGridView& eO3) {
+                                                    const DensityGridView& eO3)
+{
     // sampleDensity is the GL_LINEAR / CLAMP_TO_EDGE rule of illumination.h and reads 0 from
     // an empty view, so a missing emission channel costs nothing to describe.
     return [density, eHa, eO3](const glm::dvec3& uvw) {
@@ -29,7 +30,8 @@ ReflectionSampleFunction trilinearReflectionSampler(const DensityGridView& densi
     };
 }
 
-glm::dvec3 sampleStarTransmittance(const StarTransmittanceField& field, const glm::dvec3& uvw) {
+glm::dvec3 sampleStarTransmittance(const StarTransmittanceField& field, const glm::dvec3& uvw)
+{
     const int n[3] = {field.nx, field.ny, field.nz};
     if (n[0] <= 0 || n[1] <= 0 || n[2] <= 0) return glm::dvec3(1.0);
     int i0[3], i1[3];
@@ -56,7 +58,8 @@ namespace {
 
 // The caster cannot check these (it trusts its uniforms), so the mirror does: a mismatch would
 // give a plausible but wrong image.
-void validate(const ReflectionVolume& v, const ReflectionTables& t) {
+void validate(const ReflectionVolume& v, const ReflectionTables& t)
+{
     if (!t.table || !t.band) throw std::invalid_argument("reflection integrator: tables missing");
     if (int(v.stars.size()) > kMaxIlluminatingStars)
         throw std::invalid_argument("reflection integrator: more than " +
@@ -85,7 +88,8 @@ struct Shading {
     glm::dvec3 exposure;
 };
 
-Shading makeShading(const ReflectionVolume& v) {
+Shading makeShading(const ReflectionVolume& v)
+{
     Shading s;
     s.relExt = relativeExtinctionRgb(v.optics.R_V);
     s.albedo = clampAlbedo(v.optics.albedo);
@@ -100,7 +104,8 @@ Shading makeShading(const ReflectionVolume& v) {
 
 RayResult integrateValidated(const ReflectionVolume& volume, const ReflectionTables& tables,
                              const glm::dvec3& origin, const glm::dvec3& unitDir, double jitter,
-                             const IntegratorOptions& options) {
+                             const IntegratorOptions& options)
+{
     // Texture space, as integrateRay: densityScale and cell are per cube edge.
     const glm::dmat4 textureFromWorld = glm::inverse(volume.worldFromTexture);
     const glm::dvec4 o4 = textureFromWorld * glm::dvec4(origin, 1.0);
@@ -159,14 +164,16 @@ RayResult integrateValidated(const ReflectionVolume& volume, const ReflectionTab
 
 RayResult integrateReflectionRay(const ReflectionVolume& volume, const ReflectionTables& tables,
                                  const glm::dvec3& origin, const glm::dvec3& unitDir, double jitter,
-                                 const IntegratorOptions& options) {
+                                 const IntegratorOptions& options)
+{
     validate(volume, tables);
     return integrateValidated(volume, tables, origin, unitDir, jitter, options);
 }
 
 HdrImage renderReflectionReference(const std::vector<ReflectionVolume>& volumes,
                                    const ReflectionTables& tables, const PinholeCamera& camera,
-                                   const IntegratorOptions& options) {
+                                   const IntegratorOptions& options)
+{
     for (const ReflectionVolume& v : volumes) validate(v, tables);
 
     HdrImage image;

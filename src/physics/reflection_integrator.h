@@ -6,7 +6,8 @@
 //
 // Per sample x of a view ray (unit direction d, texture space):
 //   rho, e_Ha, e_O3                     from the volume's sample function (trilinear)
-//   T_s,b                               exp(-tau_s A_b/A_V), tau_s trilinear (GL_LINEAR) from the grid
+//   T_s,b                               exp(-tau_s A_b/A_V), tau_s trilinear (GL_LINEAR) from the
+//   grid
 //                                       with clamp-to-edge (voxel centres at (i + 0.5) / n)
 //   L_ill,s,b = Phi_s,b / (4 pi max(r, r_min)^2) T_s,b       eq. 2.6, r and r_min in parsecs
 //   Q_b       = bandTable(tau_cell,V, cos theta_s),  tau_cell,V = densityScale rho cell

@@ -8,10 +8,7 @@
 
 namespace nebula {
 
-double bandThetaTexCoord(double cosTheta)
-{
-    return std::sqrt(std::max(0.0, 0.5 - 0.5 * cosTheta));
-}
+double bandThetaTexCoord(double cosTheta) { return std::sqrt(std::max(0.0, 0.5 - 0.5 * cosTheta)); }
 
 double bandColumnTheta(int column, int columns)
 {
@@ -61,12 +58,15 @@ BandScatteringTable makeBandScatteringTable(const ScatteringTable* tablePerBand[
             if (!(s1 > 0.0)) continue;
             defined[i] = true;
             for (int j = 0; j < m; ++j)
-                qRows[size_t(i) * m + j] = double(useFirst ? t.firstOrderAt(i, j) : t.at(i, j)) / s1;
+                qRows[size_t(i) * m + j] =
+                    double(useFirst ? t.firstOrderAt(i, j) : t.at(i, j)) / s1;
         }
         for (int i = 0; i < n; ++i) {
             if (defined[i]) continue;
             for (int d = 1; d < n; ++d) {
-                const int k = i + d < n && defined[i + d] ? i + d : (i - d >= 0 && defined[i - d] ? i - d : -1);
+                const int k = i + d < n && defined[i + d]
+                                  ? i + d
+                                  : (i - d >= 0 && defined[i - d] ? i - d : -1);
                 if (k < 0) continue;
                 std::copy_n(&qRows[size_t(k) * m], m, &qRows[size_t(i) * m]);
                 break;
@@ -81,8 +81,8 @@ BandScatteringTable makeBandScatteringTable(const ScatteringTable* tablePerBand[
         };
         for (int i = 0; i < n; ++i) {
             // Row coordinate of tau_i * A_b / A_V in the table, clamped to the end rows.
-            const double fr = std::clamp(
-                t.tauTexCoord(t.tau[i] * relativeExtinction[b]) * n - 0.5, 0.0, double(n - 1));
+            const double fr = std::clamp(t.tauTexCoord(t.tau[i] * relativeExtinction[b]) * n - 0.5,
+                                         0.0, double(n - 1));
             const int r0 = std::min(int(fr), n - 1), r1 = std::min(r0 + 1, n - 1);
             const double w = fr - r0;
             for (int j = 0; j < columns; ++j) {

@@ -36,9 +36,9 @@
 // its diameter) sends toward theta per unit power of a thin beam through it, all orders of
 // scattering inside it. Q (below) turns it into a phase function, and Q * sigma_sct is a
 // coefficient per unit length: as cell -> 0 it tends to sigma_sct p_HG(theta), exact single
-// scattering (eq. 2.7/2.8), so the image converges with resolution. `cell` is the voxel size of the level being rendered
-// (1 / resolution), so coarser levels see deeper cells with more in-cell multiple scattering:
-// the "density rescaled per level" of thesis 3.4.2.
+// scattering (eq. 2.7/2.8), so the image converges with resolution. `cell` is the voxel size of the
+// level being rendered (1 / resolution), so coarser levels see deeper cells with more in-cell
+// multiple scattering: the "density rescaled per level" of thesis 3.4.2.
 //
 // The in-cell attenuation. P(tau) already includes the extinction of the beam and of the
 // scattered light inside the cell, and the caster applies the same dust's extinction again
@@ -63,9 +63,8 @@
 // unit: L_sun pc^-2 sr^-1 per cube edge of path for the source j, so emission strengths are
 // radiances per cube edge at e = 1 in that unit.
 
-#include <vector>
-
 #include <glm/vec3.hpp>
+#include <vector>
 
 #include "physics/scattering_table.h"
 
@@ -78,17 +77,17 @@ struct ReflectionEmissionOptics {
     double albedo = 0.6;        // Magnor et al. 2005; the table must be made with the same a, g
     glm::dvec3 g{0.6};          // Henyey-Greenstein asymmetry per band (R, V, B)
     double R_V = 3.1;
-    glm::dvec3 haColor{1.0, 0.12, 0.16};   // linear RGB of H-alpha (656 nm, with a little H-beta)
+    glm::dvec3 haColor{1.0, 0.12, 0.16};  // linear RGB of H-alpha (656 nm, with a little H-beta)
     double haStrength = 1.0;
     glm::dvec3 o3Color{0.10, 0.85, 0.75};  // linear RGB of [OIII] 496/501 nm
     double o3Strength = 0.0;
-    glm::dvec3 bandExposure{0.0};          // stops per band (R, V, B)
-    double viewOpacity = 1.0;              // the opacity control above ([render] opacity)
+    glm::dvec3 bandExposure{0.0};  // stops per band (R, V, B)
+    double viewOpacity = 1.0;      // the opacity control above ([render] opacity)
 };
 
 // An illuminating star in texture space, with its light per band.
 struct IlluminatingStar {
-    glm::dvec3 positionTex{0.5};  // unit-cube coordinates of the nebula
+    glm::dvec3 positionTex{0.5};    // unit-cube coordinates of the nebula
     glm::dvec3 luminosityRgb{0.0};  // Phi_b per band, L_sun (photometry.h starSpectrumRgb)
 };
 

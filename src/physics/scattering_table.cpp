@@ -32,7 +32,8 @@ struct ChunkResult {
 // Photons of one chunk through the unit sphere (radius 1), entering at (0, 0, -1) along +z.
 // sigma = tau_opt / 2: the extinction coefficient per unit length for a diameter of depth tau_opt.
 void traceChunk(const ScatteringTableParams& p, double tauOpt, uint64_t photons, Xoshiro256& rng,
-                ChunkResult& out) {
+                ChunkResult& out)
+{
     out.sum.assign(p.thetaBins, 0.0);
     out.sumSq.assign(p.thetaBins, 0.0);
     out.sumFirst.assign(p.thetaBins, 0.0);
@@ -81,19 +82,22 @@ void traceChunk(const ScatteringTableParams& p, double tauOpt, uint64_t photons,
 
 }  // namespace
 
-uint64_t splitMix64(uint64_t& state) {
+uint64_t splitMix64(uint64_t& state)
+{
     uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
     z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
     z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
     return z ^ (z >> 31);
 }
 
-Xoshiro256::Xoshiro256(uint64_t seed) {
+Xoshiro256::Xoshiro256(uint64_t seed)
+{
     uint64_t state = seed;
     for (uint64_t& s : _s) s = splitMix64(state);
 }
 
-uint64_t Xoshiro256::next() {
+uint64_t Xoshiro256::next()
+{
     const uint64_t result = rotl(_s[1] * 5, 7) * 9;
     const uint64_t t = _s[1] << 17;
     _s[2] ^= _s[0];
@@ -107,11 +111,13 @@ uint64_t Xoshiro256::next() {
 
 double ScatteringTable::thetaEdge(int j) const { return kPi * j / params.thetaBins; }
 
-double ScatteringTable::solidAngle(int j) const {
+double ScatteringTable::solidAngle(int j) const
+{
     return 2.0 * kPi * (std::cos(thetaEdge(j)) - std::cos(thetaEdge(j + 1)));
 }
 
-double ScatteringTable::tauTexCoord(double tau_sct) const {
+double ScatteringTable::tauTexCoord(double tau_sct) const
+{
     const int n = params.tauBins;
     if (n <= 1) return 0.5;
     double f;
@@ -124,11 +130,13 @@ double ScatteringTable::tauTexCoord(double tau_sct) const {
     return (std::clamp(f, 0.0, 1.0) * (n - 1) + 0.5) / n;
 }
 
-double ScatteringTable::thetaTexCoord(double cosTheta) const {
+double ScatteringTable::thetaTexCoord(double cosTheta) const
+{
     return std::acos(std::clamp(cosTheta, -1.0, 1.0)) / kPi;
 }
 
-double ScatteringTable::lookup(double tau_sct, double cosTheta) const {
+double ScatteringTable::lookup(double tau_sct, double cosTheta) const
+{
     const int n = params.tauBins, m = params.thetaBins;
     const double fr = std::clamp(tauTexCoord(tau_sct) * n - 0.5, 0.0, double(n - 1));
     const double fc = std::clamp(thetaTexCoord(cosTheta) * m - 0.5, 0.0, double(m - 1));
@@ -141,7 +149,8 @@ double ScatteringTable::lookup(double tau_sct, double cosTheta) const {
     return v;
 }
 
-ScatteringTable buildScatteringTable(const ScatteringTableParams& params) {
+ScatteringTable buildScatteringTable(const ScatteringTableParams& params)
+{
     if (params.tauBins < 1 || params.thetaBins < 1)
         throw std::invalid_argument("scattering table: tauBins and thetaBins must be >= 1");
     if (params.tauSpacing == TauSpacing::Log && !(params.tauMin > 0.0))
@@ -169,16 +178,19 @@ ScatteringTable buildScatteringTable(const ScatteringTableParams& params) {
     std::vector<ChunkResult> results(items);
     ParallelOptions parallel;
     parallel.threads = params.threads;
-    parallelFor(int64_t(items), [&](int64_t i) {
-        const uint64_t item = uint64_t(i);
-        const int row = int(item / chunks);
-        const uint64_t chunk = item % chunks;
-        uint64_t state = params.seed;
-        state = splitMix64(state) ^ (uint64_t(row) << 40) ^ chunk;
-        Xoshiro256 rng(splitMix64(state));
-        traceChunk(params, tau_opt(table.tau[row], params.albedo), kPhotonsPerChunk, rng,
-                   results[item]);
-    }, parallel);
+    parallelFor(
+        int64_t(items),
+        [&](int64_t i) {
+            const uint64_t item = uint64_t(i);
+            const int row = int(item / chunks);
+            const uint64_t chunk = item % chunks;
+            uint64_t state = params.seed;
+            state = splitMix64(state) ^ (uint64_t(row) << 40) ^ chunk;
+            Xoshiro256 rng(splitMix64(state));
+            traceChunk(params, tau_opt(table.tau[row], params.albedo), kPhotonsPerChunk, rng,
+                       results[item]);
+        },
+        parallel);
 
     table.P.assign(size_t(rows) * cols, 0.0f);
     table.standardError.assign(size_t(rows) * cols, 0.0f);

@@ -26,20 +26,23 @@ struct GaussLegendreRule {
 };
 
 // Nodes and weights on [-1, 1], Newton's iteration run to rounding.
-GaussLegendreRule makeRule() {
+GaussLegendreRule makeRule()
+{
     GaussLegendreRule r;
     gaussLegendre(kOrder, 1e-16, r.x.data(), r.w.data());
     return r;
 }
 
-const GaussLegendreRule& rule() {
+const GaussLegendreRule& rule()
+{
     static const GaussLegendreRule r = makeRule();  // immutable once built
     return r;
 }
 
 using Integrand = std::function<glm::dvec3(double)>;
 
-glm::dvec3 panel(const Integrand& f, double a, double b) {
+glm::dvec3 panel(const Integrand& f, double a, double b)
+{
     const GaussLegendreRule& r = rule();
     const double h = 0.5 * (b - a), m = 0.5 * (a + b);
     glm::dvec3 sum(0.0);
@@ -48,7 +51,8 @@ glm::dvec3 panel(const Integrand& f, double a, double b) {
 }
 
 // Bisects until the two halves agree with the whole to kRelativeTol in every band.
-glm::dvec3 adaptive(const Integrand& f, double a, double b, const glm::dvec3& whole, int depth) {
+glm::dvec3 adaptive(const Integrand& f, double a, double b, const glm::dvec3& whole, int depth)
+{
     const double m = 0.5 * (a + b);
     const glm::dvec3 left = panel(f, a, m), right = panel(f, m, b), both = left + right;
     bool converged = true;
@@ -58,7 +62,8 @@ glm::dvec3 adaptive(const Integrand& f, double a, double b, const glm::dvec3& wh
     return adaptive(f, a, m, left, depth + 1) + adaptive(f, m, b, right, depth + 1);
 }
 
-glm::dvec3 integrate(const Integrand& f, double a, double b) {
+glm::dvec3 integrate(const Integrand& f, double a, double b)
+{
     if (!(b > a)) return glm::dvec3(0.0);
     return adaptive(f, a, b, panel(f, a, b), 0);
 }
@@ -66,7 +71,8 @@ glm::dvec3 integrate(const Integrand& f, double a, double b) {
 }  // namespace
 
 glm::dvec3 singleScatteringSphereRadiance(const HomogeneousSphereScene& scene,
-                                          const glm::dvec3& origin, const glm::dvec3& unitDir) {
+                                          const glm::dvec3& origin, const glm::dvec3& unitDir)
+{
     const ReflectionEmissionOptics& op = scene.optics;
     const glm::dvec3 centre(0.5);
     const glm::dvec3 relExt = relativeExtinctionRgb(op.R_V);

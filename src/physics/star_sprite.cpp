@@ -22,8 +22,7 @@ double visibleRadius(double energy, double sigma)
 
 double starSpriteFlux(double apparentMagnitude, double brightnessStops)
 {
-    return fluxRatioFromMagnitude(apparentMagnitude) * std::exp2(brightnessStops) *
-           kStarFluxScale;
+    return fluxRatioFromMagnitude(apparentMagnitude) * std::exp2(brightnessStops) * kStarFluxScale;
 }
 
 double starSpriteRadiusPx(double flux)

@@ -16,7 +16,7 @@ namespace nebula {
 // a V = 6.5 star peaks near 3e-3, one or two 8-bit levels above black after sRGB encoding.
 constexpr double kStarFluxScale = 4.0;
 
-constexpr double kStarCoreSigmaPx = 0.7;   // about the width of a well-sampled star image
+constexpr double kStarCoreSigmaPx = 0.7;  // about the width of a well-sampled star image
 constexpr double kStarHaloSigmaPx = 3.0;
 constexpr double kStarHaloFraction = 0.1;  // of the flux, in the halo
 // The sprite reaches out to where the point-spread falls below this HDR radiance (below one

@@ -8,9 +8,8 @@
 // so a star's luminosity changes without a recomputation and its 1 / r^2 peak is not smeared.
 
 #include <cmath>
-#include <vector>
-
 #include <glm/vec3.hpp>
+#include <vector>
 
 #include "physics/illumination.h"
 
@@ -24,7 +23,8 @@ struct StarTransmittanceField {
     float tauAt(int x, int y, int z) const { return opticalDepthV[(size_t(z) * ny + y) * nx + x]; }
     // Per-band transmittance at a voxel centre.
     glm::dvec3 at(int x, int y, int z) const { return transmittanceFromTau(tauAt(x, y, z)); }
-    glm::dvec3 transmittanceFromTau(double tauV) const {
+    glm::dvec3 transmittanceFromTau(double tauV) const
+    {
         return {std::exp(-tauV * relativeExtinction.x), std::exp(-tauV * relativeExtinction.y),
                 std::exp(-tauV * relativeExtinction.z)};
     }

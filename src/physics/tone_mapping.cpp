@@ -5,7 +5,8 @@
 
 namespace nebula {
 
-bool parseToneMap(const std::string& name, ToneMap& out) {
+bool parseToneMap(const std::string& name, ToneMap& out)
+{
     if (name == "linear") {
         out = ToneMap::Linear;
     } else if (name == "reinhard") {
@@ -18,7 +19,8 @@ bool parseToneMap(const std::string& name, ToneMap& out) {
     return true;
 }
 
-const char* toneMapName(ToneMap op) {
+const char* toneMapName(ToneMap op)
+{
     switch (op) {
         case ToneMap::Linear:
             return "linear";
@@ -32,7 +34,8 @@ const char* toneMapName(ToneMap op) {
 
 double exposureScale(double exposureStops) { return std::exp2(exposureStops); }
 
-double applyToneCurve(ToneMap op, double x) {
+double applyToneCurve(ToneMap op, double x)
+{
     x = std::max(x, 0.0);  // negative radiance is a numerical artefact, never a colour
     switch (op) {
         case ToneMap::Linear:
@@ -49,20 +52,23 @@ double applyToneCurve(ToneMap op, double x) {
     return 0.0;
 }
 
-double linearToSrgb(double x) {
+double linearToSrgb(double x)
+{
     // IEC 61966-2-1 transfer function.
     x = std::clamp(x, 0.0, 1.0);
     if (x <= 0.0031308) return 12.92 * x;
     return 1.055 * std::pow(x, 1.0 / 2.4) - 0.055;
 }
 
-double srgbToLinear(double x) {
+double srgbToLinear(double x)
+{
     x = std::clamp(x, 0.0, 1.0);  // pow of a negative base would be NaN
     if (x <= 0.04045) return x / 12.92;
     return std::pow((x + 0.055) / 1.055, 2.4);
 }
 
-glm::dvec3 toneMapPixel(const glm::dvec3& hdr, double exposureStops, ToneMap op) {
+glm::dvec3 toneMapPixel(const glm::dvec3& hdr, double exposureStops, ToneMap op)
+{
     const double scale = exposureScale(exposureStops);
     glm::dvec3 out;
     for (int c = 0; c < 3; ++c) {

@@ -10,7 +10,8 @@ std::optional<double> frameLog2Luminance(const HdrImage& image)
     std::vector<float> luminance;
     luminance.reserve(image.rgba.size() / 4);
     for (size_t i = 0; i + 3 < image.rgba.size(); i += 4) {
-        const float y = 0.2126f * image.rgba[i] + 0.7152f * image.rgba[i + 1] + 0.0722f * image.rgba[i + 2];
+        const float y =
+            0.2126f * image.rgba[i] + 0.7152f * image.rgba[i + 1] + 0.0722f * image.rgba[i + 2];
         if (std::isfinite(y) && y > 0.0f) luminance.push_back(y);
     }
     if (luminance.empty()) return std::nullopt;
@@ -47,7 +48,8 @@ std::vector<int> AutoExposure::probeFrames(int frame) const
     return frames;
 }
 
-double AutoExposure::adaptedAtGridPoint(int k, const std::function<std::optional<double>(int)>& probe) const
+double AutoExposure::adaptedAtGridPoint(
+    int k, const std::function<std::optional<double>(int)>& probe) const
 {
     double sum = 0.0, weights = 0.0, weight = 1.0;
     for (int age = 0; age < _window; ++age, weight *= _decay) {
@@ -58,7 +60,8 @@ double AutoExposure::adaptedAtGridPoint(int k, const std::function<std::optional
     return sum / weights;
 }
 
-double AutoExposure::exposureStops(int frame, const std::function<std::optional<double>(int)>& probe) const
+double AutoExposure::exposureStops(int frame,
+                                   const std::function<std::optional<double>(int)>& probe) const
 {
     const int k = frame / _step;
     const double t = double(frame - k * _step) / _step;

@@ -40,15 +40,16 @@ public:
     std::vector<int> probeFrames(int frame) const;
     // The adapted exposure of `frame` in stops (before compensation); probeLog2Luminance(p)
     // gives the measure of probe frame p (nullopt: nothing lit, counted as exactly at the key).
-    double exposureStops(int frame, const std::function<std::optional<double>(int)>& probeLog2Luminance) const;
+    double exposureStops(int frame,
+                         const std::function<std::optional<double>(int)>& probeLog2Luminance) const;
 
 private:
     double adaptedAtGridPoint(int k, const std::function<std::optional<double>(int)>& probe) const;
 
     double _log2Key;
-    int _step;          // G: frames between probes
-    int _window;        // grid points averaged (ages 0 .. _window - 1)
-    double _decay;      // weight ratio between neighbouring grid points
+    int _step;      // G: frames between probes
+    int _window;    // grid points averaged (ages 0 .. _window - 1)
+    double _decay;  // weight ratio between neighbouring grid points
 };
 
 }  // namespace nebula

@@ -17,14 +17,16 @@ glm::dvec3 CameraPose::trueUp() const
 
 namespace {
 
-CameraPose orbitPoseAtFrame(const CameraSettings& camera, const AnimationSettings& animation, int frame)
+CameraPose orbitPoseAtFrame(const CameraSettings& camera, const AnimationSettings& animation,
+                            int frame)
 {
     CameraPose pose{camera.position, camera.lookAt, camera.up};
     const int frames = animation.frames > 0 ? animation.frames : 1;
     const double angle = glm::radians(animation.orbitDegrees) * frame / frames;
     if (angle != 0.0) {
         const glm::dmat4 rotation = glm::rotate(glm::dmat4(1.0), angle, glm::normalize(camera.up));
-        pose.eye = camera.lookAt + glm::dvec3(rotation * glm::dvec4(camera.position - camera.lookAt, 0.0));
+        pose.eye =
+            camera.lookAt + glm::dvec3(rotation * glm::dvec4(camera.position - camera.lookAt, 0.0));
     }
     return pose;
 }

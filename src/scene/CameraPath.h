@@ -2,10 +2,9 @@
 // The camera of each frame of a scene's animation: the scripted flight ([flight], FlightPath)
 // when the scene has one, otherwise the orbit of [animation] about [camera] look_at.
 
+#include <glm/vec3.hpp>
 #include <memory>
 #include <optional>
-
-#include <glm/vec3.hpp>
 
 #include "scene/Scene.h"
 
@@ -17,8 +16,8 @@ struct CameraPose {
     glm::dvec3 eye{0.0};
     glm::dvec3 lookAt{0.0};
     glm::dvec3 up{0.0, 0.0, 1.0};
-    glm::dvec3 forward() const;    // unit, eye -> lookAt
-    glm::dvec3 trueUp() const;     // unit, orthogonal to forward, in the plane of up
+    glm::dvec3 forward() const;  // unit, eye -> lookAt
+    glm::dvec3 trueUp() const;   // unit, orthogonal to forward, in the plane of up
 };
 
 // Everything of one frame that the camera path decides.
@@ -29,10 +28,11 @@ struct FrameView {
     // from lookAt - eye could differ in the last bit.
     glm::dvec3 forward{0.0, 1.0, 0.0};
     glm::dvec3 up{0.0, 0.0, 1.0};
-    double fovDegrees = 45.0;             // vertical
-    std::optional<double> exposureStops;  // a flight's keyed (or played-back) exposure, replacing [render] exposure
-    std::optional<double> clockMyr;       // a flight's keyed scene-clock time
-    double timeSeconds = 0.0;             // of animation: frame / frames_per_second
+    double fovDegrees = 45.0;  // vertical
+    std::optional<double>
+        exposureStops;  // a flight's keyed (or played-back) exposure, replacing [render] exposure
+    std::optional<double> clockMyr;  // a flight's keyed scene-clock time
+    double timeSeconds = 0.0;        // of animation: frame / frames_per_second
 };
 
 // Set up once per scene (a flight's splines and arc lengths), then asked per frame.

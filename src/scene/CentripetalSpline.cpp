@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
-
 #include <glm/geometric.hpp>
+#include <stdexcept>
 
 namespace nebula {
 namespace {

@@ -26,9 +26,8 @@
 // converges also where the speed vanishes.
 
 #include <cstddef>
-#include <vector>
-
 #include <glm/vec3.hpp>
+#include <vector>
 
 namespace nebula {
 

@@ -4,11 +4,10 @@
 // looked up), or of a per-frame camera CSV. FlightPath (same folder) evaluates it at any time.
 // Times are seconds of animation: frame f is at f / frames_per_second.
 
+#include <glm/vec3.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <glm/vec3.hpp>
 
 namespace nebula {
 
@@ -32,15 +31,20 @@ enum class FlightSegmentKind {
 // Easing at the ends of a segment: the speed falls smoothly to zero there. A key is at rest when
 // the segment leaving it eases in or the one arriving eases out; FlightPath then brings every
 // segment touching that key (of any kind) to rest there, so no segment starts with a jump.
-enum class FlightEase { None, In, Out, InOut };  // In: leaves this key from rest; Out: arrives at rest
+enum class FlightEase {
+    None,
+    In,
+    Out,
+    InOut
+};  // In: leaves this key from rest; Out: arrives at rest
 
 struct FlightKey {
     double timeSeconds = 0.0;
-    glm::dvec3 eye{0.0};           // pc
-    glm::dvec3 lookAt{0.0};        // pc
-    glm::dvec3 up{0.0, 0.0, 1.0};  // need not be orthogonal to the view direction
-    double rollDegrees = 0.0;      // about the view direction, after up; > 0 banks right
-    double fovDegrees = 45.0;      // vertical; geometric in tan(fov / 2) between keys
+    glm::dvec3 eye{0.0};                  // pc
+    glm::dvec3 lookAt{0.0};               // pc
+    glm::dvec3 up{0.0, 0.0, 1.0};         // need not be orthogonal to the view direction
+    double rollDegrees = 0.0;             // about the view direction, after up; > 0 banks right
+    double fovDegrees = 45.0;             // vertical; geometric in tan(fov / 2) between keys
     std::optional<double> exposureStops;  // keyed exposure; linear in stops between keyed keys
     std::optional<double> clockMyr;       // scene-clock time at this key; linear between keyed keys
     // The segment that leaves this key (unused on the last key).
@@ -56,10 +60,10 @@ struct FlightKey {
 // One row of a per-frame camera file (`nebula flight export`, the viewer's recordings).
 struct CameraSample {
     double timeSeconds = 0.0;
-    glm::dvec3 eye{0.0};                // pc
-    glm::dvec3 forward{0.0, 1.0, 0.0};  // unit
-    glm::dvec3 up{0.0, 0.0, 1.0};       // unit, orthogonal to forward
-    double fovDegrees = 45.0;           // vertical
+    glm::dvec3 eye{0.0};                  // pc
+    glm::dvec3 forward{0.0, 1.0, 0.0};    // unit
+    glm::dvec3 up{0.0, 0.0, 1.0};         // unit, orthogonal to forward
+    double fovDegrees = 45.0;             // vertical
     std::optional<double> exposureStops;  // the frame's exposure, when the file has the column
 };
 

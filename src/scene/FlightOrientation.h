@@ -14,10 +14,9 @@
 // take the angle from atan2 (exact near 0 and near pi), renormalise, and make the hemispheres
 // consistent before any log.
 
-#include <vector>
-
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
+#include <vector>
 
 namespace nebula {
 

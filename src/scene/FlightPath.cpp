@@ -2,10 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <stdexcept>
 #include <string>
-
-#include <glm/geometric.hpp>
 
 #include "scene/FlightOrientation.h"
 

@@ -35,11 +35,10 @@
 // Camera samples (a per-frame camera file) replace the keys when present: eye linear, orientation
 // slerp, fov linear between the samples around t; each sample exactly at its time.
 
-#include <optional>
-#include <vector>
-
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
+#include <optional>
+#include <vector>
 
 #include "scene/CentripetalSpline.h"
 #include "scene/Flight.h"

@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
-
 #include <glm/geometric.hpp>
+#include <limits>
 
 namespace nebula {
 
@@ -103,7 +102,8 @@ std::vector<LodDecision> ImpostorPolicy::decideFrame(const std::vector<ImpostorV
         ImpostorRecord& record = states[i].impostor;
         record.made = true;
         record.distance = glm::length(offset);
-        record.direction = record.distance > 0.0 ? offset / record.distance : glm::dvec3(0.0, 0.0, 1.0);
+        record.direction =
+            record.distance > 0.0 ? offset / record.distance : glm::dvec3(0.0, 0.0, 1.0);
         record.version = views[i].version;
         record.frame = frame;
         record.eye = views[i].eye;
@@ -155,7 +155,8 @@ std::vector<ImpostorView> viewsFrom(const LodCamera& camera, const std::vector<L
         v.visible = sphereInView(camera, nebulae[i]);
         if (immersive) {
             const glm::dvec3 d = v.centre - camera.eye;
-            const glm::dvec3 eyeDir(glm::dot(d, right), glm::dot(d, camera.up), -glm::dot(d, camera.forward));
+            const glm::dvec3 eyeDir(glm::dot(d, right), glm::dot(d, camera.up),
+                                    -glm::dot(d, camera.forward));
             v.focalPx = immersiveFocalPx(camera.projection, eyeDir, camera.viewportWidthPx,
                                          camera.viewportHeightPx);
             // As the main camera culls under these projections: nothing (every direction).

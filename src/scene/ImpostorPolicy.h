@@ -22,9 +22,8 @@
 
 #include <cstdint>
 #include <functional>
-#include <vector>
-
 #include <glm/vec3.hpp>
+#include <vector>
 
 #include "scene/LodSettings.h"
 #include "scene/Projection.h"
@@ -37,10 +36,10 @@ enum class LodMode { Full, CrossFade, Impostor };
 struct ImpostorView {
     glm::dvec3 eye{0.0};
     glm::dvec3 centre{0.0};
-    double radius = 1.0;    // of the sphere holding the nebula's non-zero voxels
-    double focalPx = 1.0;   // viewport height / (2 tan(fov_y / 2)): pixels per unit of tangent
-    bool visible = true;    // intersects the view frustum
-    uint64_t version = 0;   // changes whenever the nebula's parameters or time step change
+    double radius = 1.0;   // of the sphere holding the nebula's non-zero voxels
+    double focalPx = 1.0;  // viewport height / (2 tan(fov_y / 2)): pixels per unit of tangent
+    bool visible = true;   // intersects the view frustum
+    uint64_t version = 0;  // changes whenever the nebula's parameters or time step change
     glm::dvec3 up{0.0, 0.0, 1.0};  // the camera's up: the capture's roll (ImpostorCapture::aim)
 };
 
@@ -50,8 +49,8 @@ struct ImpostorRecord {
     glm::dvec3 direction{0.0};  // unit, eye -> centre
     double distance = 0.0;
     uint64_t version = 0;
-    int64_t frame = 0;          // the frame it was made in
-    glm::dvec3 eye{0.0};        // the eye and up it was made from (view.eye, view.up)
+    int64_t frame = 0;    // the frame it was made in
+    glm::dvec3 eye{0.0};  // the eye and up it was made from (view.eye, view.up)
     glm::dvec3 up{0.0, 0.0, 1.0};
 };
 
@@ -90,7 +89,8 @@ double angleBetweenDeg(const glm::dvec3& a, const glm::dvec3& b);
 
 // Whether the impostor of `record` no longer shows the nebula as seen in `view` closely enough
 // (the refresh rules above; true when none was made).
-bool impostorIsStale(const ImpostorRecord& record, const ImpostorView& view, const LodSettings& lod);
+bool impostorIsStale(const ImpostorRecord& record, const ImpostorView& view,
+                     const LodSettings& lod);
 
 class ImpostorPolicy {
 public:
@@ -132,9 +132,9 @@ struct LodCamera {
     glm::dvec3 forward{0.0, 1.0, 0.0};  // unit
     glm::dvec3 up{0.0, 0.0, 1.0};       // unit, orthogonal to forward
     double fovYDeg = 50.0;
-    double aspect = 1.0;                // width / height
-    double orthoHeight = 0.0;           // > 0: orthographic, this tall (world units)
-    double viewportHeightPx = 1.0;      // the height the frame is drawn at (render size)
+    double aspect = 1.0;            // width / height
+    double orthoHeight = 0.0;       // > 0: orthographic, this tall (world units)
+    double viewportHeightPx = 1.0;  // the height the frame is drawn at (render size)
     // Fisheye or equirectangular (fovYDeg, aspect and orthoHeight then unused): a nebula's
     // footprint is the projection's own local scale at its direction (immersiveFocalPx).
     ImmersiveProjection projection;

@@ -17,7 +17,7 @@ struct LodSettings {
     int impostorLevel = 32;         // voxels per edge of the level the impostor ray-casts
     double refreshAngleDeg = 1.0;   // re-made when the direction to the nebula turned this much
     double refreshDistanceFraction = 0.05;  // .. or its distance changed by this fraction
-    int refreshesPerFrame = 8;      // re-makes per frame and camera, oldest first
+    int refreshesPerFrame = 8;              // re-makes per frame and camera, oldest first
     // Full-resolution data (render/lod/FullResolutionResidency.h): prepared in the background for a
     // nebula within preloadPx of impostorBelowPx, resident on the GPU for at most this many
     // MiB over all nebulae, the least recently needed dropped first.

@@ -18,7 +18,8 @@ MilkyWayImageLookup findMilkyWayImage(const Scene& scene)
         return {"", "expected an existing image file, got " + quoteForMessage(written) +
                         " (looked for " + quoteForMessage(path, 200) + ")"};
     }
-    const fs::path start = fs::absolute(scene.baseDirectory.empty() ? "." : scene.baseDirectory, ec);
+    const fs::path start =
+        fs::absolute(scene.baseDirectory.empty() ? "." : scene.baseDirectory, ec);
     for (fs::path dir = start.lexically_normal(); !dir.empty(); dir = dir.parent_path()) {
         const fs::path candidate = dir / kDefaultMilkyWayImage;
         if (fs::is_regular_file(candidate, ec)) return {candidate.string(), ""};

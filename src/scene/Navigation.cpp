@@ -3,10 +3,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <limits>
-
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
+#include <limits>
 
 #include "data/StarCatalog.h"
 #include "scene/ScenePaths.h"
@@ -40,7 +39,8 @@ glm::dmat3 nebulaRotation(const glm::dvec3& degrees)
 glm::dvec3 rotateAbout(const glm::dvec3& v, const glm::dvec3& axis, double degrees)
 {
     if (degrees == 0.0) return v;
-    return glm::dvec3(glm::rotate(glm::dmat4(1.0), glm::radians(degrees), axis) * glm::dvec4(v, 0.0));
+    return glm::dvec3(glm::rotate(glm::dmat4(1.0), glm::radians(degrees), axis) *
+                      glm::dvec4(v, 0.0));
 }
 
 }  // namespace
@@ -103,7 +103,8 @@ double nearestSurfaceDistance(const glm::dvec3& eye, const std::vector<Navigatio
         if (t.radiusPc == 0.0 && toCentre < ignoreStarsWithinPc) continue;
         // Inside a nebula's sphere (or nearly): a tenth of its radius, so that crossing it takes
         // seconds and the speed does not drop to zero at its surface.
-        const double d = t.radiusPc > 0.0 ? std::max(toCentre - t.radiusPc, 0.1 * t.radiusPc) : toCentre;
+        const double d =
+            t.radiusPc > 0.0 ? std::max(toCentre - t.radiusPc, 0.1 * t.radiusPc) : toCentre;
         nearest = std::min(nearest, d);
     }
     return std::clamp(nearest, Navigator::kMinDistancePc, Navigator::kMaxDistancePc);
@@ -129,7 +130,8 @@ int findTarget(const std::vector<NavigationTarget>& targets, const std::string& 
     const std::string key = lower(text);
     if (key.empty()) return -1;
     for (size_t i = 0; i < targets.size(); ++i)
-        if (lower(targets[i].name) == key || (!targets[i].catalog.empty() && lower(targets[i].catalog) == key))
+        if (lower(targets[i].name) == key ||
+            (!targets[i].catalog.empty() && lower(targets[i].catalog) == key))
             return int(i);
     for (size_t i = 0; i < targets.size(); ++i)
         if (startsWith(lower(targets[i].name), key) ||
@@ -138,7 +140,8 @@ int findTarget(const std::vector<NavigationTarget>& targets, const std::string& 
     return -1;
 }
 
-std::string completeTargetName(const std::vector<NavigationTarget>& targets, const std::string& text)
+std::string completeTargetName(const std::vector<NavigationTarget>& targets,
+                               const std::string& text)
 {
     const std::string key = lower(text);
     std::optional<std::string> common;
@@ -160,8 +163,8 @@ std::string completeTargetName(const std::vector<NavigationTarget>& targets, con
     return *common;
 }
 
-int pickTarget(const std::vector<NavigationTarget>& targets, const CameraPose& pose, double fovDegrees,
-               double aspect, double ndcX, double ndcY, double pickDegrees)
+int pickTarget(const std::vector<NavigationTarget>& targets, const CameraPose& pose,
+               double fovDegrees, double aspect, double ndcX, double ndcY, double pickDegrees)
 {
     const glm::dvec3 f = pose.forward(), u = pose.trueUp(), r = glm::normalize(glm::cross(f, u));
     const double t = std::tan(glm::radians(0.5 * fovDegrees));
@@ -178,7 +181,9 @@ int pickTarget(const std::vector<NavigationTarget>& targets, const CameraPose& p
                              ? across <= targets[i].radiusPc
                              : std::atan2(across, along) <= glm::radians(pickDegrees);
         // A sphere is entered at along - sqrt(r^2 - across^2); a star is a point.
-        const double enter = along - std::sqrt(std::max(0.0, targets[i].radiusPc * targets[i].radiusPc - across * across));
+        const double enter =
+            along -
+            std::sqrt(std::max(0.0, targets[i].radiusPc * targets[i].radiusPc - across * across));
         if (hit && enter < bestAlong) {
             bestAlong = enter;
             best = int(i);
@@ -187,8 +192,8 @@ int pickTarget(const std::vector<NavigationTarget>& targets, const CameraPose& p
     return best;
 }
 
-std::optional<glm::dvec2> projectToView(const glm::dvec3& point, const CameraPose& pose, double fovDegrees,
-                                        double aspect)
+std::optional<glm::dvec2> projectToView(const glm::dvec3& point, const CameraPose& pose,
+                                        double fovDegrees, double aspect)
 {
     const glm::dvec3 f = pose.forward(), u = pose.trueUp(), r = glm::normalize(glm::cross(f, u));
     const glm::dvec3 d = point - pose.eye;
@@ -198,8 +203,12 @@ std::optional<glm::dvec2> projectToView(const glm::dvec3& point, const CameraPos
     return glm::dvec2(glm::dot(d, r) / (z * t * aspect), glm::dot(d, u) / (z * t));
 }
 
-Navigator::Navigator(const CameraPose& start, double fovDegrees, std::vector<NavigationTarget> targets)
-    : _eye(start.eye), _forward(start.forward()), _up(start.trueUp()), _fov(fovDegrees),
+Navigator::Navigator(const CameraPose& start, double fovDegrees,
+                     std::vector<NavigationTarget> targets)
+    : _eye(start.eye),
+      _forward(start.forward()),
+      _up(start.trueUp()),
+      _fov(fovDegrees),
       _targets(std::move(targets))
 {
 }
@@ -243,52 +252,53 @@ void Navigator::update(double dt, const NavigationInput& input)
 {
     dt = std::max(0.0, dt);
     switch (_mode) {
-    case NavigationMode::Fly: {
-        turn(input.yawDegrees, input.pitchDegrees, input.roll * kRollDegreesPerSecond * dt);
-        const glm::dvec3 right = glm::normalize(glm::cross(_forward, _up));
-        glm::dvec3 direction = input.forward * _forward + input.right * right + input.up * _up;
-        const double len = glm::length(direction);
-        if (len > 1.0) direction /= len;
-        // At most a fraction dt / kSecondsToSurface of the distance per frame, however long the
-        // frame: a slow frame never throws the camera through a surface.
-        const double step = flySpeed(surfaceDistance()) * std::min(dt, 0.5 * kSecondsToSurface);
-        _eye += step * direction;
-        break;
-    }
-    case NavigationMode::Orbit: {
-        const glm::dvec3 centre = _targets[size_t(_selected)].centre;
-        glm::dvec3 offset = _eye - centre;
-        double distance = glm::length(offset);
-        // Turning the whole view rigidly about the centre keeps the camera looking where it did.
-        const glm::dvec3 right = glm::normalize(glm::cross(_forward, _up));
-        const double yaw = -input.yawDegrees - input.right * 45.0 * dt;
-        const double pitch = -input.pitchDegrees + input.up * 45.0 * dt;
-        auto rigid = [&](const glm::dvec3& axis, double degrees) {
-            offset = rotateAbout(offset, axis, degrees);
-            _forward = rotateAbout(_forward, axis, degrees);
-            _up = rotateAbout(_up, axis, degrees);
-        };
-        rigid(_up, yaw);
-        rigid(right, pitch);
-        distance *= std::exp(-input.forward * kOrbitZoomPerSecond * dt);
-        distance = std::max(distance, kMinDistancePc);
-        _eye = centre + distance * glm::normalize(offset);
-        orthonormalise();
-        break;
-    }
-    case NavigationMode::GoTo: {
-        _flightTime = std::min(_flightTime + dt, _flightSeconds);
-        const FlightPose p = _flight->at(_flightTime);
-        _eye = p.eye;
-        _forward = p.forward;
-        _up = p.up;
-        orthonormalise();
-        if (_flightTime >= _flightSeconds) {
-            _flight.reset();
-            _mode = _orbitAfter ? NavigationMode::Orbit : NavigationMode::Fly;
+        case NavigationMode::Fly: {
+            turn(input.yawDegrees, input.pitchDegrees, input.roll * kRollDegreesPerSecond * dt);
+            const glm::dvec3 right = glm::normalize(glm::cross(_forward, _up));
+            glm::dvec3 direction = input.forward * _forward + input.right * right + input.up * _up;
+            const double len = glm::length(direction);
+            if (len > 1.0) direction /= len;
+            // At most a fraction dt / kSecondsToSurface of the distance per frame, however long the
+            // frame: a slow frame never throws the camera through a surface.
+            const double step = flySpeed(surfaceDistance()) * std::min(dt, 0.5 * kSecondsToSurface);
+            _eye += step * direction;
+            break;
         }
-        break;
-    }
+        case NavigationMode::Orbit: {
+            const glm::dvec3 centre = _targets[size_t(_selected)].centre;
+            glm::dvec3 offset = _eye - centre;
+            double distance = glm::length(offset);
+            // Turning the whole view rigidly about the centre keeps the camera looking where it
+            // did.
+            const glm::dvec3 right = glm::normalize(glm::cross(_forward, _up));
+            const double yaw = -input.yawDegrees - input.right * 45.0 * dt;
+            const double pitch = -input.pitchDegrees + input.up * 45.0 * dt;
+            auto rigid = [&](const glm::dvec3& axis, double degrees) {
+                offset = rotateAbout(offset, axis, degrees);
+                _forward = rotateAbout(_forward, axis, degrees);
+                _up = rotateAbout(_up, axis, degrees);
+            };
+            rigid(_up, yaw);
+            rigid(right, pitch);
+            distance *= std::exp(-input.forward * kOrbitZoomPerSecond * dt);
+            distance = std::max(distance, kMinDistancePc);
+            _eye = centre + distance * glm::normalize(offset);
+            orthonormalise();
+            break;
+        }
+        case NavigationMode::GoTo: {
+            _flightTime = std::min(_flightTime + dt, _flightSeconds);
+            const FlightPose p = _flight->at(_flightTime);
+            _eye = p.eye;
+            _forward = p.forward;
+            _up = p.up;
+            orthonormalise();
+            if (_flightTime >= _flightSeconds) {
+                _flight.reset();
+                _mode = _orbitAfter ? NavigationMode::Orbit : NavigationMode::Fly;
+            }
+            break;
+        }
     }
 }
 
@@ -298,7 +308,8 @@ void Navigator::goTo(size_t index, bool orbitAfter)
     const NavigationTarget& target = _targets[index];
     // Where the view starts from: the point it looks at, as far ahead as the nearest surface
     // (what the eye "looks at" while flying has no other natural distance).
-    const double w0 = std::max(surfaceDistance(), 1e-3 * glm::length(target.centre - _eye) + kMinDistancePc);
+    const double w0 =
+        std::max(surfaceDistance(), 1e-3 * glm::length(target.centre - _eye) + kMinDistancePc);
     const glm::dvec3 lookAt0 = _eye + w0 * _forward;
     const double w1 = goToDistance(target.radiusPc, _fov);
     glm::dvec3 approach = target.centre - _eye;

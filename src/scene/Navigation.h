@@ -19,13 +19,12 @@
 // about its right axis) and zooms geometrically (its distance times e^(zoom * dt)), so orbiting
 // a 0.01 pc disc and a 20 pc cloud feel the same.
 
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <glm/vec2.hpp>
-#include <glm/vec3.hpp>
 
 #include "scene/CameraPath.h"
 #include "scene/FlightPath.h"
@@ -67,25 +66,27 @@ double goToSeconds(double zoomPanLength);
 // id starts with `text`; -1 when none.
 int findTarget(const std::vector<NavigationTarget>& targets, const std::string& text);
 // The longest common extension of `text` among the names and ids it begins (Tab completion).
-std::string completeTargetName(const std::vector<NavigationTarget>& targets, const std::string& text);
+std::string completeTargetName(const std::vector<NavigationTarget>& targets,
+                               const std::string& text);
 
 // The target under a point of the view (click to go to): ndc in [-1, 1] (x right, y up) of a
 // perspective view of vertical fovDegrees and this aspect (width / height). The first sphere the
 // ray through it enters, or a star within pickDegrees of it; spheres around the eye are skipped
 // (the nebula one is inside is not what one clicks). -1 when none.
-int pickTarget(const std::vector<NavigationTarget>& targets, const CameraPose& pose, double fovDegrees,
-               double aspect, double ndcX, double ndcY, double pickDegrees = 0.5);
+int pickTarget(const std::vector<NavigationTarget>& targets, const CameraPose& pose,
+               double fovDegrees, double aspect, double ndcX, double ndcY,
+               double pickDegrees = 0.5);
 // Where a point appears in that view (ndc); nullopt behind the camera.
-std::optional<glm::dvec2> projectToView(const glm::dvec3& point, const CameraPose& pose, double fovDegrees,
-                                        double aspect);
+std::optional<glm::dvec2> projectToView(const glm::dvec3& point, const CameraPose& pose,
+                                        double fovDegrees, double aspect);
 
 // One frame's input: axes in [-1, 1] (held keys), angles in degrees (mouse motion this frame).
 struct NavigationInput {
-    double forward = 0.0;  // W/S, up/down arrows
-    double right = 0.0;    // D/A, right/left arrows
-    double up = 0.0;       // R/F (page up/down)
-    double roll = 0.0;     // E/Q: degrees per second * kRollDegreesPerSecond
-    double yawDegrees = 0.0;    // mouse look (fly) or turn about the centre (orbit); > 0 turns right
+    double forward = 0.0;     // W/S, up/down arrows
+    double right = 0.0;       // D/A, right/left arrows
+    double up = 0.0;          // R/F (page up/down)
+    double roll = 0.0;        // E/Q: degrees per second * kRollDegreesPerSecond
+    double yawDegrees = 0.0;  // mouse look (fly) or turn about the centre (orbit); > 0 turns right
     double pitchDegrees = 0.0;  // > 0 looks up
 };
 

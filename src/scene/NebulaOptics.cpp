@@ -11,7 +11,7 @@ namespace {
 // The Sun's absolute V magnitude (Willmer 2018, ApJS 236, 47: 4.81; 4.83 is the classic value
 // that photometry_stars.h and most catalogues use).
 constexpr double kSunAbsoluteV = 4.83;
-}
+}  // namespace
 
 ReflectionEmissionOptics reflectionOptics(const NebulaSettings& nebula)
 {
@@ -45,8 +45,8 @@ std::vector<IlluminatingStar> illuminatingStars(const NebulaSettings& nebula)
 {
     std::vector<IlluminatingStar> stars;
     for (const NebulaStarSettings& s : effectiveIlluminatingStars(nebula))
-        stars.push_back({starPositionTex(nebula, s),
-                         starSpectrumRgb(s.temperatureK, s.luminosityLsun)});
+        stars.push_back(
+            {starPositionTex(nebula, s), starSpectrumRgb(s.temperatureK, s.luminosityLsun)});
     return stars;
 }
 

@@ -3,9 +3,8 @@
 // optics, its illuminating stars in texture space, and the extinction the star sprites behind
 // it see. One place, used by the scene graph, the CPU reference and `nebula info`.
 
-#include <vector>
-
 #include <glm/vec3.hpp>
+#include <vector>
 
 #include "physics/reflection_optics.h"
 #include "scene/Scene.h"

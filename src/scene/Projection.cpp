@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <glm/geometric.hpp>
 
 namespace nebula {
@@ -58,13 +57,13 @@ std::optional<glm::dvec3> eyeDirectionOfPixel(const ImmersiveProjection& p, glm:
         const double theta = rho * 0.5 * p.fisheyeFovDeg * kDeg;
         const DomeFrame f = domeFrame(p.tiltDeg);
         if (rho == 0.0) return f.zenith;
-        return std::cos(theta) * f.zenith +
-               std::sin(theta) / rho * (s.x * f.right + s.y * f.up);
+        return std::cos(theta) * f.zenith + std::sin(theta) / rho * (s.x * f.right + s.y * f.up);
     }
     if (p.kind == ProjectionKind::Equirectangular) {
         const double lon = (pixel.x / width - 0.5) * 2.0 * kPi;
         const double lat = (0.5 - pixel.y / height) * kPi;
-        return glm::dvec3(std::cos(lat) * std::sin(lon), std::sin(lat), -std::cos(lat) * std::cos(lon));
+        return glm::dvec3(std::cos(lat) * std::sin(lon), std::sin(lat),
+                          -std::cos(lat) * std::cos(lon));
     }
     return std::nullopt;
 }
@@ -98,7 +97,8 @@ std::optional<glm::dvec2> pixelOfEyeDirection(const ImmersiveProjection& p, cons
 
 glm::dvec3 eyeRayOriginOfPixel(const ImmersiveProjection& p, glm::dvec2 pixel, int width)
 {
-    if (p.kind != ProjectionKind::Equirectangular || p.odsEyeOffsetPc == 0.0) return glm::dvec3(0.0);
+    if (p.kind != ProjectionKind::Equirectangular || p.odsEyeOffsetPc == 0.0)
+        return glm::dvec3(0.0);
     const double lon = (pixel.x / width - 0.5) * 2.0 * kPi;
     return p.odsEyeOffsetPc * glm::dvec3(std::cos(lon), 0.0, std::sin(lon));
 }
@@ -138,8 +138,9 @@ glm::dvec2 pixelsPerRadian(const ImmersiveProjection& p, const glm::dvec3& dir, 
     return {0.0, 0.0};
 }
 
-std::optional<WindowRect> windowBoundsOfSphere(const ImmersiveProjection& p, const glm::dvec3& centre,
-                                               double radius, int width, int height)
+std::optional<WindowRect> windowBoundsOfSphere(const ImmersiveProjection& p,
+                                               const glm::dvec3& centre, double radius, int width,
+                                               int height)
 {
     const WindowRect all{0.0, 0.0, double(width), double(height)};
     radius += std::abs(p.odsEyeOffsetPc);  // a ray from within r of the camera: within r more

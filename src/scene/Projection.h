@@ -25,11 +25,10 @@
 // grows to the right toward the camera's right, +-180 deg at the left and right edges (the seam,
 // behind the camera); latitude +90 deg (top row) is the camera's up: the pole.
 
-#include <optional>
-#include <string>
-
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <optional>
+#include <string>
 
 #include "scene/Scene.h"
 
@@ -91,8 +90,9 @@ struct WindowRect {
 // is inside it); nullopt when no pixel does (outside the fisheye's field). What a ray caster
 // must shade under a non-planar projection; an ODS eye's rays, which start up to |offset| from
 // the camera, are bounded by the sphere grown by that much.
-std::optional<WindowRect> windowBoundsOfSphere(const ImmersiveProjection& p, const glm::dvec3& centre,
-                                               double radius, int width, int height);
+std::optional<WindowRect> windowBoundsOfSphere(const ImmersiveProjection& p,
+                                               const glm::dvec3& centre, double radius, int width,
+                                               int height);
 
 // The solid angle (sr) of one pixel at image point `pixel`, to first order (the inverse of the
 // product of pixelsPerRadian): what a pixel's radiance is weighted by to sum a flux.

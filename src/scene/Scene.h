@@ -3,17 +3,16 @@
 // no OSG: render/ turns this into a scene graph.
 
 #include <cstdint>
+#include <glm/vec3.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <glm/vec3.hpp>
-
 #include "data/HiiRegionGenerator.h"
 #include "data/NebulaGenerator.h"
 #include "physics/emission_absorption.h"
-#include "physics/photometry_stars.h"
 #include "physics/histogram.h"
+#include "physics/photometry_stars.h"
 #include "physics/tone_mapping.h"
 #include "scene/Flight.h"
 #include "scene/LodSettings.h"
@@ -23,14 +22,14 @@ namespace nebula {
 struct RenderSettings {
     int width = 512;
     int height = 512;
-    int steps = 128;             // ray segments per cube edge of each nebula
+    int steps = 128;               // ray segments per cube edge of each nebula
     double resolutionScale = 1.0;  // render target size / image size, up-sampled bilinearly
-    double exposure = 0.0;       // photographic stops: HDR radiance is scaled by 2^exposure
+    double exposure = 0.0;         // photographic stops: HDR radiance is scaled by 2^exposure
     // Eye adaptation along the animation (scene/AutoExposure.h): exposure (and a flight key's)
     // then compensates on top of the adapted value.
     bool autoExposure = false;
-    double autoExposureKey = 0.18;      // where the frame's mean log luminance is mapped
-    double autoExposureSeconds = 1.0;   // adaptation time (s of animation)
+    double autoExposureKey = 0.18;     // where the frame's mean log luminance is mapped
+    double autoExposureSeconds = 1.0;  // adaptation time (s of animation)
     ToneMap toneMap = ToneMap::Aces;
     bool jitter = true;          // per-pixel ray start offset (hides wood-grain banding)
     uint32_t jitterSeed = 0;     // a fixed seed gives identical frames (tests)
@@ -59,27 +58,27 @@ struct SkyPlacement {
 // What one [[flight.key]] says, before SceneLoader resolves it into a FlightKey (Flight.h): the
 // ways a position, a look-at point and an orbit centre can be given, kept as written.
 struct FlightKeyInput {
-    std::optional<glm::dvec3> position;    // pc
-    SkyPlacement sky;                      // ra/dec or galactic l/b with distance_pc
-    std::string near;                      // a nebula or star by name: the eye is near it
-    std::optional<double> nearDistancePc;  // from its centre
+    std::optional<glm::dvec3> position;       // pc
+    SkyPlacement sky;                         // ra/dec or galactic l/b with distance_pc
+    std::string near;                         // a nebula or star by name: the eye is near it
+    std::optional<double> nearDistancePc;     // from its centre
     std::optional<double> nearDistanceRadii;  // in its radii (nebulae: half of size_pc)
-    std::string nearSide = "sun";          // "sun" (the side facing the Sun) or "away"
+    std::string nearSide = "sun";             // "sun" (the side facing the Sun) or "away"
     std::optional<glm::dvec3> nearDirection;  // instead of near_side: from the object to the eye
-    std::optional<glm::dvec3> lookAt;      // pc
-    std::string lookAtName;                // a nebula or star by name
+    std::optional<glm::dvec3> lookAt;         // pc
+    std::string lookAtName;                   // a nebula or star by name
     std::optional<glm::dvec3> up;
-    std::optional<double> fovDegrees;      // unset: the previous key's, or [camera]'s
-    std::string segment = "spline";        // spline, fly_to, orbit
-    std::string ease = "none";             // none, in, out, in_out
-    std::string orbitAround;               // a nebula or star by name; default: look_at
+    std::optional<double> fovDegrees;  // unset: the previous key's, or [camera]'s
+    std::string segment = "spline";    // spline, fly_to, orbit
+    std::string ease = "none";         // none, in, out, in_out
+    std::string orbitAround;           // a nebula or star by name; default: look_at
 };
 
 struct CameraSettings {
     glm::dvec3 position{0.0, -30.0, 0.0};  // pc
     glm::dvec3 lookAt{0.0};                // pc
     glm::dvec3 up{0.0, 0.0, 1.0};
-    double fovDegrees = 45.0;              // vertical field of view (perspective)
+    double fovDegrees = 45.0;  // vertical field of view (perspective)
     // "perspective" or "orthographic" (parallel rays, as a telescope's narrow field is nearly:
     // physics comparisons and scientific views need no far-away camera); the orthographic view
     // is orthoHeightPc tall at any distance.
@@ -97,8 +96,8 @@ struct CameraSettings {
     double eyeSeparationFraction = 1.0 / 30.0;
     std::optional<double> convergencePc;
     bool orthographic() const { return projection == "orthographic"; }
-    SkyPlacement sky;                      // when position was given on the sky
-    std::string lookAtCatalog;             // catalogue id look_at came from; "" = none
+    SkyPlacement sky;           // when position was given on the sky
+    std::string lookAtCatalog;  // catalogue id look_at came from; "" = none
 };
 
 // Frames of an animation: the camera orbits lookAt about up by orbitDegrees over all frames.
@@ -114,9 +113,9 @@ enum class ClockMode { Loop, Once, Bounce };
 // [clock]: nebula time (Myr) as a function of animation time (frame / frames_per_second).
 // SceneClock (same folder) turns it into a time per frame.
 struct ClockSettings {
-    bool present = false;               // the file has a [clock] table
-    std::optional<double> startMyr;     // time at frame 0; default: begin of the range
-    double rateMyrPerSecond = 0.0;      // nebula Myr per second of animation; < 0 plays backward
+    bool present = false;            // the file has a [clock] table
+    std::optional<double> startMyr;  // time at frame 0; default: begin of the range
+    double rateMyrPerSecond = 0.0;   // nebula Myr per second of animation; < 0 plays backward
     ClockMode mode = ClockMode::Loop;
     std::optional<double> beginMyr, endMyr;  // range played; default: the data's time span
 };
@@ -129,13 +128,13 @@ enum class OpticsModel { ReflectionEmission, EmissionAbsorption };
 
 // [nebula.dust]: the dust of the reflection/emission model.
 struct DustSettings {
-    double densityScale = 4.0;  // V-band scattering depth of one cube edge at density 1
-    double albedo = 0.6;        // Magnor et al. 2005
-    double g = 0.6;             // Henyey-Greenstein asymmetry, every band
+    double densityScale = 4.0;           // V-band scattering depth of one cube edge at density 1
+    double albedo = 0.6;                 // Magnor et al. 2005
+    double g = 0.6;                      // Henyey-Greenstein asymmetry, every band
     std::optional<glm::dvec3> gPerBand;  // (R, V, B); replaces g when given
-    double R_V = 3.1;           // ratio of total to selective extinction (extinction.h)
-    bool multipleScattering = false;  // the transport solve of physics/diffuse_light.h
-    std::string scatteringTable;      // EXR from `nebula table`; "" = computed once and cached
+    double R_V = 3.1;                    // ratio of total to selective extinction (extinction.h)
+    bool multipleScattering = false;     // the transport solve of physics/diffuse_light.h
+    std::string scatteringTable;         // EXR from `nebula table`; "" = computed once and cached
 };
 
 // [nebula.emission]: the ionised gas's two lines.
@@ -173,23 +172,23 @@ struct HiiRegionSettings {
 
 struct NebulaSettings {
     std::string name;
-    glm::dvec3 position{0.0};        // pc, centre of the volume
-    glm::dvec3 rotationDegrees{0.0}; // about world x, then world y, then world z (degrees)
-    double sizePc = 10.0;            // edge length of the volume cube
-    std::string catalog;             // catalogue id the position came from; "" = none
-    std::string catalogType;         // that entry's type ("emission", "reflection", ...); "" = none
-    SkyPlacement sky;                // when the position was given on the sky
+    glm::dvec3 position{0.0};         // pc, centre of the volume
+    glm::dvec3 rotationDegrees{0.0};  // about world x, then world y, then world z (degrees)
+    double sizePc = 10.0;             // edge length of the volume cube
+    std::string catalog;              // catalogue id the position came from; "" = none
+    std::string catalogType;  // that entry's type ("emission", "reflection", ...); "" = none
+    SkyPlacement sky;         // when the position was given on the sky
     GeneratorParams generator;
-    std::string dataFile;            // nebula file (.h5) instead of the generator; "" = generate
+    std::string dataFile;  // nebula file (.h5) instead of the generator; "" = generate
     // Where dataFile was written, "scene.toml:12:5: nebula[2].data", so that a problem found in
     // the file later (at render) also names the scene line that led there; "" = not from a file.
     std::string dataLocation;
-    HiiRegionSettings hiiRegion;     // present: generated into a cached file, read as dataFile
+    HiiRegionSettings hiiRegion;  // present: generated into a cached file, read as dataFile
     OpticsModel opticsModel = OpticsModel::ReflectionEmission;
-    EmissionAbsorption optics;       // [nebula.optics], the emission-absorption model
-    DustSettings dust;               // [nebula.dust]
-    EmissionLineSettings emission;   // [nebula.emission]
-    glm::dvec3 bandExposure{0.0};    // stops per band (R, V, B) on this nebula's light
+    EmissionAbsorption optics;      // [nebula.optics], the emission-absorption model
+    DustSettings dust;              // [nebula.dust]
+    EmissionLineSettings emission;  // [nebula.emission]
+    glm::dvec3 bandExposure{0.0};   // stops per band (R, V, B) on this nebula's light
     // [[nebula.star]]; a generated nebula without any is lit by one default star at its
     // centre, where the generator blew its cavity.
     std::vector<NebulaStarSettings> stars;
@@ -200,29 +199,29 @@ struct NebulaSettings {
 
 // The [stars] table: a star catalogue drawn as point sprites.
 struct StarFieldSettings {
-    bool present = false;    // the file has a [stars] table
-    std::string catalog;     // path as written (relative to Scene::baseDirectory); "" = none
-    double magLimit = 7.0;   // apparent V from the Sun; fainter catalogue stars are left out
-    double brightness = 0.0; // stops: every star's flux is scaled by 2^brightness
-    bool enabled = true;     // false hides the catalogue and every [[star]]
+    bool present = false;     // the file has a [stars] table
+    std::string catalog;      // path as written (relative to Scene::baseDirectory); "" = none
+    double magLimit = 7.0;    // apparent V from the Sun; fainter catalogue stars are left out
+    double brightness = 0.0;  // stops: every star's flux is scaled by 2^brightness
+    bool enabled = true;      // false hides the catalogue and every [[star]]
 };
 
 // The [milky_way] table: an all-sky panorama drawn behind everything, as HDR radiance that the
 // nebulae in front dim through their transmittance. The image is equatorial equirectangular
 // (catalogs/sky/README.md): column 0 at RA 90 deg, RA falling to the right, top row Dec +90.
 struct MilkyWaySettings {
-    bool present = false;     // the file has a [milky_way] table
-    std::string image;        // as written (relative to Scene::baseDirectory); "" = the fetched
-                              // catalogs/sky/milkyway.png, searched upward (MilkyWayImagePath.h)
-    double brightness = -2.5; // stops: the image's linear (sRGB-decoded) values times 2^brightness
-    bool enabled = true;      // false draws no background
+    bool present = false;      // the file has a [milky_way] table
+    std::string image;         // as written (relative to Scene::baseDirectory); "" = the fetched
+                               // catalogs/sky/milkyway.png, searched upward (MilkyWayImagePath.h)
+    double brightness = -2.5;  // stops: the image's linear (sRGB-decoded) values times 2^brightness
+    bool enabled = true;       // false draws no background
 };
 
 // One [[star]]: a star given directly in the scene (a nebula's illuminating star, tests).
 struct StarSettings {
     std::string name;
-    glm::dvec3 position{0.0};  // pc
-    double absMag = 0.0;       // absolute V magnitude
+    glm::dvec3 position{0.0};    // pc
+    double absMag = 0.0;         // absolute V magnitude
     double bv = kDefaultStarBv;  // B-V colour index
 };
 
@@ -240,9 +239,9 @@ struct Scene {
     RenderSettings render;
     CameraSettings camera;
     AnimationSettings animation;
-    FlightSettings flight;               // [flight]: a scripted camera path instead of the orbit
+    FlightSettings flight;  // [flight]: a scripted camera path instead of the orbit
     std::vector<FlightKeyInput> flightKeyInputs;  // the [[flight.key]] entries as written
-    ClockSettings clock;                 // [clock]: the nebulae's time per frame
+    ClockSettings clock;                          // [clock]: the nebulae's time per frame
     std::vector<NebulaSettings> nebulae;
     StarFieldSettings stars;
     CatalogSettings catalogs;

@@ -7,8 +7,8 @@ namespace nebula {
 
 namespace {
 
-void resolveCamera(SceneValidator& validator, const toml::table& root,
-                   const toml::table& table) {
+void resolveCamera(SceneValidator& validator, const toml::table& root, const toml::table& table)
+{
     CameraSettings& camera = validator.scene().camera;
     if (camera.orthographic() && !table.contains("ortho_height_pc"))
         validator.report(placeOf(*table.get("projection")), "camera.projection",
@@ -32,9 +32,9 @@ void resolveCamera(SceneValidator& validator, const toml::table& root,
             ok = false;
         } else if (camera.lookAtCatalog.empty()) {
             ok = false;  // refused already
-        } else if (const CatalogNebula* found = validator.findInCatalog(
-                       root, table, "look_at_catalog", camera.lookAtCatalog,
-                       "camera.look_at_catalog")) {
+        } else if (const CatalogNebula* found =
+                       validator.findInCatalog(root, table, "look_at_catalog", camera.lookAtCatalog,
+                                               "camera.look_at_catalog")) {
             camera.lookAt = found->positionPc();
         } else {
             ok = false;
@@ -50,7 +50,8 @@ void resolveCamera(SceneValidator& validator, const toml::table& root,
 
 }  // namespace
 
-std::vector<SectionLoader> cameraSectionLoaders() {
+std::vector<SectionLoader> cameraSectionLoaders()
+{
     SectionLoader camera(SchemaSection::Camera);
     // A camera placed on the sky or by catalogue has its real position only in resolve.
     camera.rulesWaitForResolve = SceneValidator::hasSkyOrCatalogKeys;

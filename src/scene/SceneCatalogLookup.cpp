@@ -1,18 +1,18 @@
 // Names looked up in the nebula catalogue ([[nebula]] catalog, [camera] look_at_catalog): the
 // catalogue found and read once per scene, unknown ids answered with the closest id.
 
-#include "scene/SceneValidator.h"
-
 #include <cctype>
 #include <filesystem>
 
 #include "scene/ScenePaths.h"
 #include "scene/SceneText.h"
+#include "scene/SceneValidator.h"
 
 namespace nebula {
 
 const NebulaCatalog* SceneValidator::nebulaCatalog(const toml::table& root, Place usedAt,
-                                                   const std::string& usedPath) {
+                                                   const std::string& usedPath)
+{
     if (_catalogTried) return _catalog ? &_catalog->catalog : nullptr;
     _catalogTried = true;
     namespace fs = std::filesystem;
@@ -60,17 +60,17 @@ const NebulaCatalog* SceneValidator::nebulaCatalog(const toml::table& root, Plac
 }
 
 const CatalogNebula* SceneValidator::findInCatalog(const toml::table& root,
-                                                   const toml::table& table,
-                                                   const std::string& key,
+                                                   const toml::table& table, const std::string& key,
                                                    const std::string& id,
-                                                   const std::string& keyPath) {
+                                                   const std::string& keyPath)
+{
     const Place at = placeOf(*table.get(key));
     const NebulaCatalog* catalog = nebulaCatalog(root, at, keyPath);
     if (!catalog) return nullptr;
     if (const CatalogNebula* found = catalog->find(id)) return found;
     if (const std::string why = catalog->rejection(id); !why.empty()) {
-        report(at, keyPath, "the nebula catalogue's row for " + quoteForMessage(id) +
-                                " was rejected: " + why);
+        report(at, keyPath,
+               "the nebula catalogue's row for " + quoteForMessage(id) + " was rejected: " + why);
         return nullptr;
     }
     // Compared as the catalogue looks them up (no case, no spaces), shown as written.

@@ -10,13 +10,15 @@ namespace {
 // x mod period in [0, period), exactly 0 at every whole multiple of period (also negative ones:
 // std::fmod is exact, and its -0 for negative multiples is not < 0). Adding period to a tiny
 // negative remainder can round up to period itself, which belongs to the next period: 0.
-double floorMod(double x, double period) {
+double floorMod(double x, double period)
+{
     double r = std::fmod(x, period);
     if (r < 0.0) r += period;
     return r < period ? r : 0.0;
 }
 
-ClockRange resolveRange(const ClockSettings& settings, ClockRange data) {
+ClockRange resolveRange(const ClockSettings& settings, ClockRange data)
+{
     ClockRange range{settings.beginMyr.value_or(data.beginMyr),
                      settings.endMyr.value_or(data.endMyr)};
     if (range.endMyr >= range.beginMyr) return range;
@@ -34,9 +36,12 @@ SceneClock::SceneClock(const ClockSettings& settings, ClockRange dataRange)
     : _range(resolveRange(settings, dataRange)),
       _startMyr(settings.startMyr.value_or(_range.beginMyr)),
       _rateMyrPerSecond(settings.rateMyrPerSecond),
-      _mode(settings.mode) {}
+      _mode(settings.mode)
+{
+}
 
-double SceneClock::timeAtSeconds(double seconds) const {
+double SceneClock::timeAtSeconds(double seconds) const
+{
     const double begin = _range.beginMyr, end = _range.endMyr;
     const double length = end - begin;
     if (!(length > 0.0)) return begin;
@@ -60,7 +65,8 @@ double SceneClock::timeAtSeconds(double seconds) const {
     return begin;
 }
 
-double SceneClock::timeAtFrame(int frame, double framesPerSecond) const {
+double SceneClock::timeAtFrame(int frame, double framesPerSecond) const
+{
     if (!(framesPerSecond > 0.0)) return timeAtSeconds(0.0);
     return timeAtSeconds(double(frame) / framesPerSecond);
 }

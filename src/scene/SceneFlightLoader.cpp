@@ -5,10 +5,9 @@
 // star, frames past the end). Runs after the nebulae and the camera are placed.
 
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <limits>
 #include <memory>
-
-#include <glm/geometric.hpp>
 
 #include "data/StarCatalog.h"
 #include "scene/CameraPathFile.h"
@@ -40,7 +39,8 @@ std::vector<std::pair<std::string, glm::dvec3>> sceneStars(const Scene& scene)
     for (const NebulaSettings& nebula : scene.nebulae)
         for (const NebulaStarSettings& star : effectiveIlluminatingStars(nebula))
             stars.emplace_back(star.name,
-                               glm::dvec3(worldFromTexture(nebula) * glm::dvec4(starPositionTex(nebula, star), 1.0)));
+                               glm::dvec3(worldFromTexture(nebula) *
+                                          glm::dvec4(starPositionTex(nebula, star), 1.0)));
     return stars;
 }
 
@@ -48,7 +48,10 @@ std::vector<std::pair<std::string, glm::dvec3>> sceneStars(const Scene& scene)
 // ([[star]], [[nebula.star]]), the [stars] catalogue, then the nebula catalogue.
 class FlightNames {
 public:
-    FlightNames(SceneValidator& validator, const toml::table& root) : _validator(validator), _root(root) {}
+    FlightNames(SceneValidator& validator, const toml::table& root)
+        : _validator(validator), _root(root)
+    {
+    }
 
     // Null, with the problem reported at table[key], when nothing has this name.
     std::unique_ptr<NamedObject> find(const toml::table& table, const std::string& key,
@@ -59,18 +62,21 @@ public:
         std::vector<std::string> candidates;
         for (const NebulaSettings& nebula : scene.nebulae) {
             candidates.push_back(nebula.name);
-            if (identifierKey(nebula.name) == wanted || (!nebula.catalog.empty() && identifierKey(nebula.catalog) == wanted))
-                return std::make_unique<NamedObject>(
-                    NamedObject{"nebula '" + nebula.name + "'", nebula.position, 0.5 * nebula.sizePc, false});
+            if (identifierKey(nebula.name) == wanted ||
+                (!nebula.catalog.empty() && identifierKey(nebula.catalog) == wanted))
+                return std::make_unique<NamedObject>(NamedObject{
+                    "nebula '" + nebula.name + "'", nebula.position, 0.5 * nebula.sizePc, false});
         }
         for (const auto& [starName, position] : sceneStars(scene)) {
             candidates.push_back(starName);
             if (!starName.empty() && identifierKey(starName) == wanted)
-                return std::make_unique<NamedObject>(NamedObject{"star '" + starName + "'", position, 0.0, true});
+                return std::make_unique<NamedObject>(
+                    NamedObject{"star '" + starName + "'", position, 0.0, true});
         }
         if (const Star* star = catalogueStar(name))
             if (!star->atInfinity)
-                return std::make_unique<NamedObject>(NamedObject{"star '" + star->name + "'", star->positionPc, 0.0, true});
+                return std::make_unique<NamedObject>(
+                    NamedObject{"star '" + star->name + "'", star->positionPc, 0.0, true});
         // A near miss of a name in the scene is more likely meant than a catalogue entry.
         const std::string guess = closestName(name, candidates);
         if (!guess.empty() && identifierKey(guess) != wanted) {
@@ -81,8 +87,9 @@ public:
         }
         const CatalogNebula* found = _validator.findInCatalog(_root, table, key, name, keyPath);
         if (!found) return nullptr;
-        return std::make_unique<NamedObject>(
-            NamedObject{"nebula '" + found->name + "'", found->positionPc(), 0.5 * found->majorSizePc(), false});
+        return std::make_unique<NamedObject>(NamedObject{"nebula '" + found->name + "'",
+                                                         found->positionPc(),
+                                                         0.5 * found->majorSizePc(), false});
     }
 
 private:
@@ -92,7 +99,8 @@ private:
         if (scene.stars.catalog.empty()) return nullptr;
         if (!_starsTried) {
             _starsTried = true;
-            _stars = std::make_unique<StarCatalogLoad>(loadStarCatalog(resolveScenePath(scene, scene.stars.catalog)));
+            _stars = std::make_unique<StarCatalogLoad>(
+                loadStarCatalog(resolveScenePath(scene, scene.stars.catalog)));
         }
         return _stars && _stars->ok ? _stars->catalog.findByName(name) : nullptr;
     }
@@ -144,18 +152,22 @@ bool resolveKey(SceneValidator& v, FlightNames& names, const toml::table& table,
     std::vector<const char*> ways;
     if (table.contains("position")) ways.push_back("position");
     if (table.contains("ra") || table.contains("dec")) ways.push_back("ra");
-    if (table.contains("galactic_l_deg") || table.contains("galactic_b_deg")) ways.push_back("galactic_l_deg");
+    if (table.contains("galactic_l_deg") || table.contains("galactic_b_deg"))
+        ways.push_back("galactic_l_deg");
     if (table.contains("near")) ways.push_back("near");
     if (ways.size() > 1) {
         v.report(placeIn(table, ways[1]), keyPathOf(i, ways[1]),
-                 std::string("expected one way of placing the eye, got '") + ways[0] + "' and '" + ways[1] +
-                     "'; give one of 'position', 'ra'/'dec', 'galactic_l_deg'/'galactic_b_deg' or 'near'");
+                 std::string("expected one way of placing the eye, got '") + ways[0] + "' and '" +
+                     ways[1] +
+                     "'; give one of 'position', 'ra'/'dec', 'galactic_l_deg'/'galactic_b_deg' or "
+                     "'near'");
         return false;
     }
     if (afterOrbit && !ways.empty()) {
         v.report(placeIn(table, ways[0]), keyPathOf(i, ways[0]),
                  "expected no eye placement on the key after an orbit segment (it starts where the "
-                 "orbit ends), got '" + std::string(ways[0]) + "'");
+                 "orbit ends), got '" +
+                     std::string(ways[0]) + "'");
         return false;
     }
     std::unique_ptr<NamedObject> nearObject;
@@ -172,7 +184,8 @@ bool resolveKey(SceneValidator& v, FlightNames& names, const toml::table& table,
         } else if (input.nearDistanceRadii) {
             if (nearObject->isStar) {
                 v.report(placeIn(table, "near_distance_radii"), keyPathOf(i, "near_distance_radii"),
-                         "expected near_distance_pc for " + nearObject->what + " (a star has no radius)");
+                         "expected near_distance_pc for " + nearObject->what +
+                             " (a star has no radius)");
                 return false;
             }
             distance = *input.nearDistanceRadii * nearObject->radius;
@@ -193,8 +206,9 @@ bool resolveKey(SceneValidator& v, FlightNames& names, const toml::table& table,
             // Towards the Sun (the origin) from the object; an object at the Sun has no such side.
             const double fromSun = glm::length(nearObject->centre);
             if (!(fromSun > 0.0)) {
-                v.report(placeIn(table, "near"), keyPathOf(i, "near"),
-                         nearObject->what + " is at the Sun: give near_direction instead of near_side");
+                v.report(
+                    placeIn(table, "near"), keyPathOf(i, "near"),
+                    nearObject->what + " is at the Sun: give near_direction instead of near_side");
                 return false;
             }
             direction = -nearObject->centre / fromSun * (input.nearSide == "away" ? -1.0 : 1.0);
@@ -206,8 +220,8 @@ bool resolveKey(SceneValidator& v, FlightNames& names, const toml::table& table,
                table.contains("galactic_b_deg") || table.contains("distance_pc")) {
         glm::dvec3 onSky{0.0};
         bool placed = false;
-        if (!v.resolveSky(table, keyPathOf(i, ""), input.sky, {{"ra", "dec"}, {"galactic_l_deg", "galactic_b_deg"}},
-                          onSky, placed))
+        if (!v.resolveSky(table, keyPathOf(i, ""), input.sky,
+                          {{"ra", "dec"}, {"galactic_l_deg", "galactic_b_deg"}}, onSky, placed))
             return false;
         if (!placed) {
             v.report(placeIn(table, "distance_pc"), keyPathOf(i, "distance_pc"),
@@ -230,7 +244,8 @@ bool resolveKey(SceneValidator& v, FlightNames& names, const toml::table& table,
     if (input.lookAt) {
         key.lookAt = *input.lookAt;
     } else if (!input.lookAtName.empty()) {
-        const std::unique_ptr<NamedObject> target = names.find(table, "look_at_name", input.lookAtName, keyPathOf(i, "look_at_name"));
+        const std::unique_ptr<NamedObject> target =
+            names.find(table, "look_at_name", input.lookAtName, keyPathOf(i, "look_at_name"));
         if (!target) return false;
         key.lookAt = target->centre;
     } else if (nearObject) {
@@ -241,16 +256,20 @@ bool resolveKey(SceneValidator& v, FlightNames& names, const toml::table& table,
         key.lookAt = previous ? previous->lookAt : scene.camera.lookAt;
     }
     key.up = input.up ? *input.up : previous ? previous->up : scene.camera.up;
-    key.fovDegrees = input.fovDegrees ? *input.fovDegrees : previous ? previous->fovDegrees : scene.camera.fovDegrees;
+    key.fovDegrees = input.fovDegrees ? *input.fovDegrees
+                     : previous       ? previous->fovDegrees
+                                      : scene.camera.fovDegrees;
     key.segment = segmentKindOf(input.segment);
     key.ease = easeOf(input.ease);
 
     const glm::dvec3 view = key.lookAt - key.eye;
     if (!(glm::length(view) > 0.0)) {
-        v.report(placeOf(table), keyPathOf(i, ""), "expected the eye to differ from the point looked at, got both at " +
-                                                       formatVec3(key.eye));
+        v.report(placeOf(table), keyPathOf(i, ""),
+                 "expected the eye to differ from the point looked at, got both at " +
+                     formatVec3(key.eye));
         ok = false;
-    } else if (!(glm::length(glm::cross(view, key.up)) > 1e-6 * glm::length(view) * glm::length(key.up))) {
+    } else if (!(glm::length(glm::cross(view, key.up)) >
+                 1e-6 * glm::length(view) * glm::length(key.up))) {
         v.report(placeIn(table, "up"), keyPathOf(i, "up"),
                  "expected up not parallel to the view direction, got up " + formatVec3(key.up) +
                      " along look_at - eye = " + formatVec3(view));
@@ -260,7 +279,8 @@ bool resolveKey(SceneValidator& v, FlightNames& names, const toml::table& table,
     // The orbit this key starts.
     if (key.segment == FlightSegmentKind::Orbit) {
         if (!input.orbitAround.empty()) {
-            const std::unique_ptr<NamedObject> around = names.find(table, "orbit_around", input.orbitAround, keyPathOf(i, "orbit_around"));
+            const std::unique_ptr<NamedObject> around =
+                names.find(table, "orbit_around", input.orbitAround, keyPathOf(i, "orbit_around"));
             if (!around) return false;
             key.orbitCentre = around->centre;
             if (!input.lookAt && input.lookAtName.empty()) key.lookAt = key.orbitCentre;
@@ -269,22 +289,23 @@ bool resolveKey(SceneValidator& v, FlightNames& names, const toml::table& table,
         }
         key.orbitAxis = glm::normalize(key.orbitAxis);
         if (key.orbitDegrees == 0.0) {
-            v.report(placeIn(table, "segment"), keyPathOf(i, "orbit_deg"),
-                     "expected a non-zero orbit_deg with segment = \"orbit\" (a zero-length segment)");
+            v.report(
+                placeIn(table, "segment"), keyPathOf(i, "orbit_deg"),
+                "expected a non-zero orbit_deg with segment = \"orbit\" (a zero-length segment)");
             ok = false;
         }
     } else {
         // Written out at their defaults they change nothing; otherwise segment = "orbit" was
         // most likely forgotten.
         const FlightKey defaults;
-        const char* orbitOnly = !input.orbitAround.empty()                 ? "orbit_around"
+        const char* orbitOnly = !input.orbitAround.empty()                  ? "orbit_around"
                                 : key.orbitDegrees != defaults.orbitDegrees ? "orbit_deg"
                                 : key.orbitAxis != defaults.orbitAxis       ? "orbit_axis"
                                                                             : nullptr;
         if (orbitOnly) {
             v.report(placeIn(table, orbitOnly), keyPathOf(i, orbitOnly),
-                     std::string("expected ") + orbitOnly + " only with segment = \"orbit\", got segment = \"" +
-                         input.segment + "\"");
+                     std::string("expected ") + orbitOnly +
+                         " only with segment = \"orbit\", got segment = \"" + input.segment + "\"");
             ok = false;
         }
     }
@@ -303,14 +324,17 @@ bool checkKeySequence(SceneValidator& v, const std::vector<const toml::table*>& 
         const FlightKey& b = keys[i];
         if (!(b.timeSeconds > a.timeSeconds)) {
             v.report(placeIn(*tables[i], "time_s"), keyPathOf(i, "time_s"),
-                     "expected a time after the previous key's " + formatNumber(a.timeSeconds) + " s, got " +
-                         formatNumber(b.timeSeconds) + " s (keys in increasing time)");
+                     "expected a time after the previous key's " + formatNumber(a.timeSeconds) +
+                         " s, got " + formatNumber(b.timeSeconds) + " s (keys in increasing time)");
             ok = false;
-        } else if (a.segment != FlightSegmentKind::Orbit && a.eye == b.eye && a.lookAt == b.lookAt &&
-                   a.fovDegrees == b.fovDegrees && a.up == b.up && a.rollDegrees == b.rollDegrees) {
+        } else if (a.segment != FlightSegmentKind::Orbit && a.eye == b.eye &&
+                   a.lookAt == b.lookAt && a.fovDegrees == b.fovDegrees && a.up == b.up &&
+                   a.rollDegrees == b.rollDegrees) {
             v.report(placeOf(*tables[i]), keyPathOf(i, ""),
-                     "expected the camera to move, turn or zoom between key[" + std::to_string(i - 1) +
-                         "] and this key, got the same eye, look_at, up, roll and fov (a zero-length segment)");
+                     "expected the camera to move, turn or zoom between key[" +
+                         std::to_string(i - 1) +
+                         "] and this key, got the same eye, look_at, up, roll and fov (a "
+                         "zero-length segment)");
             ok = false;
         }
     }
@@ -328,14 +352,17 @@ void checkPathMissesStars(SceneValidator& v, const FlightPath& path, const toml:
     const std::vector<FlightKey>& keys = scene.flight.keys;
     for (size_t k = 0; k + 1 < keys.size(); ++k)
         for (int s = 0; s <= 200; ++s) {
-            const double t = keys[k].timeSeconds + (keys[k + 1].timeSeconds - keys[k].timeSeconds) * s / 200.0;
+            const double t =
+                keys[k].timeSeconds + (keys[k + 1].timeSeconds - keys[k].timeSeconds) * s / 200.0;
             const glm::dvec3 eye = path.at(t).eye;
             for (const auto& [name, position] : stars)
                 if (glm::length(eye - position) <= 1e-9 * std::max(1.0, glm::length(position))) {
                     v.report(placeOf(flightTable), "flight",
-                             "expected the flight to pass beside star '" + name + "', got the eye on it at t = " +
-                                 formatNumber(t) + " s (between key[" + std::to_string(k) + "] and key[" +
-                                 std::to_string(k + 1) + "]); move the keys or give near_distance_pc");
+                             "expected the flight to pass beside star '" + name +
+                                 "', got the eye on it at t = " + formatNumber(t) +
+                                 " s (between key[" + std::to_string(k) + "] and key[" +
+                                 std::to_string(k + 1) +
+                                 "]); move the keys or give near_distance_pc");
                     return;
                 }
         }
@@ -359,9 +386,10 @@ void resolveFrames(SceneValidator& v, const toml::table& root, double endSeconds
     }
     if (scene.animation.frames > flightFrames)
         v.report(placeOf(*frames), "animation.frames",
-                 "expected at most " + std::to_string(flightFrames) + " frames (the flight ends at " +
-                     formatNumber(endSeconds) + " s, frame " + std::to_string(flightFrames - 1) + " at " +
-                     formatNumber(fps) + " frames/s), got " + std::to_string(scene.animation.frames));
+                 "expected at most " + std::to_string(flightFrames) +
+                     " frames (the flight ends at " + formatNumber(endSeconds) + " s, frame " +
+                     std::to_string(flightFrames - 1) + " at " + formatNumber(fps) +
+                     " frames/s), got " + std::to_string(scene.animation.frames));
 }
 
 void resolveFlight(SceneValidator& v, const toml::table& root)
@@ -378,7 +406,8 @@ void resolveFlight(SceneValidator& v, const toml::table& root)
                      "expected either camera_file or [[flight.key]]s, got both");
             return;
         }
-        const CameraPathReadResult read = readCameraPathFile(resolveScenePath(scene, scene.flight.cameraFile));
+        const CameraPathReadResult read =
+            readCameraPathFile(resolveScenePath(scene, scene.flight.cameraFile));
         if (!read.ok()) {
             v.report(placeOf(*flight->get("camera_file")), "flight.camera_file", read.error);
             return;
@@ -392,8 +421,9 @@ void resolveFlight(SceneValidator& v, const toml::table& root)
         for (const toml::node& element : *keyArray) tables.push_back(element.as_table());
     if (tables.size() != scene.flight.keys.size()) return;  // an element that is no table: reported
     if (tables.size() < 2) {
-        v.report(placeOf(*flight), "flight", "expected at least 2 [[flight.key]]s (or a camera_file), got " +
-                                                 std::to_string(tables.size()));
+        v.report(placeOf(*flight), "flight",
+                 "expected at least 2 [[flight.key]]s (or a camera_file), got " +
+                     std::to_string(tables.size()));
         return;
     }
     FlightNames names(v, root);

@@ -23,7 +23,8 @@ namespace {
 // far more memory than its size.
 constexpr std::uintmax_t kMaxSceneFileBytes = 16u << 20;
 
-SceneLoadResult fileLevelError(const std::string& path, std::string message) {
+SceneLoadResult fileLevelError(const std::string& path, std::string message)
+{
     SceneLoadResult result;
     result.scene.sourcePath = path;
     result.errors.push_back({path, 0, 0, "", std::move(message)});
@@ -31,7 +32,8 @@ SceneLoadResult fileLevelError(const std::string& path, std::string message) {
 }
 
 // `bytes` is 0 when the input has no known size (a pipe, /dev/zero) and reading was cut off.
-std::string tooLargeMessage(std::uintmax_t bytes) {
+std::string tooLargeMessage(std::uintmax_t bytes)
+{
     const std::string size = bytes ? std::to_string(bytes) + " bytes" : std::string("endless");
     return "scene file is too large (" + size + "; the limit is " +
            std::to_string(kMaxSceneFileBytes >> 20) + " MiB): is this really a scene file?";
@@ -39,7 +41,8 @@ std::string tooLargeMessage(std::uintmax_t bytes) {
 
 }  // namespace
 
-std::string SceneError::format() const {
+std::string SceneError::format() const
+{
     std::string out = file;
     if (line > 0) {
         out += ":" + std::to_string(line);
@@ -51,7 +54,8 @@ std::string SceneError::format() const {
 }
 
 SceneLoadResult loadSceneString(const std::string& text, const std::string& sourceName,
-                                const std::string& baseDirectory) {
+                                const std::string& baseDirectory)
+{
     SceneLoadResult result;
     result.scene.sourcePath = sourceName;
     result.scene.baseDirectory = baseDirectory;
@@ -88,7 +92,8 @@ SceneLoadResult loadSceneString(const std::string& text, const std::string& sour
     return result;
 }
 
-SceneLoadResult loadSceneFile(const std::string& path) {
+SceneLoadResult loadSceneFile(const std::string& path)
+{
     namespace fs = std::filesystem;
     std::error_code ec;
     if (fs::is_directory(path, ec))

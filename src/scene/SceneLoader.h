@@ -12,8 +12,8 @@ namespace nebula {
 
 struct SceneError {
     std::string file;
-    int line = 0;    // 1-based; 0 when the problem has no single place (e.g. file missing)
-    int column = 0;  // 1-based; 0 when unknown
+    int line = 0;         // 1-based; 0 when the problem has no single place (e.g. file missing)
+    int column = 0;       // 1-based; 0 when unknown
     std::string keyPath;  // e.g. "nebula[2].size_pc"; empty for file-level problems
     std::string message;  // what was expected (and what was found)
     std::string format() const;  // "file:line:col: key.path: message"

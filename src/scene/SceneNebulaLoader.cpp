@@ -2,20 +2,20 @@
 // and size, refusing the tables of the other optics model, and its [[nebula.star]] and
 // [nebula.hii_region] tables.
 
-#include "scene/SceneValidator.h"
-
 #include <cmath>
 
 #include "physics/reflection_optics.h"
 #include "scene/SceneText.h"
+#include "scene/SceneValidator.h"
 
 namespace nebula {
 
 namespace {
 
 // Tables of the other optics model would be silently ignored: refuse them instead.
-void checkOpticsTables(SceneValidator& validator, const toml::table& table,
-                       const std::string& path, OpticsModel model) {
+void checkOpticsTables(SceneValidator& validator, const toml::table& table, const std::string& path,
+                       OpticsModel model)
+{
     const bool reflection = model == OpticsModel::ReflectionEmission;
     const char* const others[] = {"optics"};
     const char* const reflectionOnly[] = {"dust", "emission", "star"};
@@ -35,15 +35,17 @@ void checkOpticsTables(SceneValidator& validator, const toml::table& table,
         for (const char* key : others) refuse(key, "[nebula.optics]");
     } else {
         for (const char* key : reflectionOnly)
-            refuse(key, std::string(key) == "star" ? "[[nebula.star]]"
-                        : std::string(key) == "dust" ? "[nebula.dust]" : "[nebula.emission]");
+            refuse(key, std::string(key) == "star"   ? "[[nebula.star]]"
+                        : std::string(key) == "dust" ? "[nebula.dust]"
+                                                     : "[nebula.emission]");
     }
 }
 
 // The nebula's place (position, sky or catalogue), its catalogue type and size, and the
 // defaults that depend on them.
 void resolveNebula(SceneValidator& validator, const toml::table& root, const toml::table& table,
-                   size_t index) {
+                   size_t index)
+{
     NebulaSettings& nebula = validator.scene().nebulae[index];
     const std::string path = "nebula[" + std::to_string(index) + "]";
     const bool hasName = table.contains("name");
@@ -57,18 +59,18 @@ void resolveNebula(SceneValidator& validator, const toml::table& root, const tom
         emission && emission->contains("halpha_strength") ? "" : "1: the default";
     if (const auto data = table.find("data"); data != table.end()) {
         const Place at = placeOf(data->first, data->second);
-        nebula.dataLocation = SceneError{validator.scene().sourcePath, at.line, at.column,
-                                         path + ".data", ""}
-                                  .format();
+        nebula.dataLocation =
+            SceneError{validator.scene().sourcePath, at.line, at.column, path + ".data", ""}
+                .format();
         nebula.dataLocation.resize(nebula.dataLocation.size() - 2);  // format() ends in ": "
     }
 
     glm::dvec3 position{0.0};
     bool onSky = false;
-    if (!validator.resolveSky(table, path, nebula.sky,
-                              {{"position"}, {"catalog"}, {"ra", "dec"},
-                               {"galactic_l_deg", "galactic_b_deg"}},
-                              position, onSky))
+    if (!validator.resolveSky(
+            table, path, nebula.sky,
+            {{"position"}, {"catalog"}, {"ra", "dec"}, {"galactic_l_deg", "galactic_b_deg"}},
+            position, onSky))
         return;
     if (onSky) nebula.position = position;
     if (!hasCatalog || nebula.catalog.empty()) return;  // an empty one is reported already
@@ -80,9 +82,9 @@ void resolveNebula(SceneValidator& validator, const toml::table& root, const tom
     if (!nebula.emission.haStrengthDefault.empty() &&
         (found->type == NebulaType::Reflection || found->type == NebulaType::Dark)) {
         nebula.emission.haStrength = 0.0;
-        nebula.emission.haStrengthDefault =
-            std::string("0: the catalogue's ") + nebulaTypeName(found->type) +
-            " nebula has no ionised gas";
+        nebula.emission.haStrengthDefault = std::string("0: the catalogue's ") +
+                                            nebulaTypeName(found->type) +
+                                            " nebula has no ionised gas";
     }
     CatalogNebula placed = *found;
     if (nebula.sky.distancePc) placed.distancePc = *nebula.sky.distancePc;  // an override
@@ -100,7 +102,8 @@ void resolveNebula(SceneValidator& validator, const toml::table& root, const tom
     }
 }
 
-void resolveNebulae(SceneValidator& validator, const toml::table& root) {
+void resolveNebulae(SceneValidator& validator, const toml::table& root)
+{
     if (const toml::array* nebulae = root["nebula"].as_array()) {
         for (size_t i = 0; i < nebulae->size() && i < validator.scene().nebulae.size(); ++i) {
             const toml::table* table = nebulae->get(i)->as_table();
@@ -113,7 +116,8 @@ void resolveNebulae(SceneValidator& validator, const toml::table& root) {
 
 }  // namespace
 
-std::vector<SectionLoader> nebulaSectionLoaders() {
+std::vector<SectionLoader> nebulaSectionLoaders()
+{
     SectionLoader nebula(SchemaSection::Nebula);
     nebula.resolve = resolveNebulae;
 
@@ -129,9 +133,7 @@ std::vector<SectionLoader> nebulaSectionLoaders() {
     };
 
     SectionLoader hiiRegion(SchemaSection::HiiRegion);
-    hiiRegion.beginTable = [](Scene&, NebulaSettings& nebula) {
-        nebula.hiiRegion.present = true;
-    };
+    hiiRegion.beginTable = [](Scene&, NebulaSettings& nebula) { nebula.hiiRegion.present = true; };
     return {nebula, star, hiiRegion};
 }
 

@@ -1,19 +1,19 @@
 // The checks that span keys: the schema's SchemaRules within a table, and nebula names unique
 // across [[nebula]] (known only once catalogue names are filled in).
 
-#include "scene/SceneValidator.h"
-
 #include <algorithm>
 #include <map>
 
 #include "scene/SceneText.h"
+#include "scene/SceneValidator.h"
 
 namespace nebula {
 
 void SceneValidator::checkRules(const toml::table& table, SchemaSection section,
                                 const std::string& path, const NebulaSettings& nebula,
                                 const std::set<std::string>& present,
-                                const std::set<std::string>& failed) {
+                                const std::set<std::string>& failed)
+{
     for (const SchemaRule& rule : sceneSchemaRules()) {
         if (rule.section != section) continue;
         // A key that was wrong already has its message; the rule would only repeat it.
@@ -36,11 +36,13 @@ void SceneValidator::checkRules(const toml::table& table, SchemaSection section,
     }
 }
 
-void SceneValidator::noteNebulaName(std::string name, Place place, size_t index) {
+void SceneValidator::noteNebulaName(std::string name, Place place, size_t index)
+{
     _names.push_back({std::move(name), place, index});
 }
 
-void SceneValidator::checkUniqueNebulaNames() {
+void SceneValidator::checkUniqueNebulaNames()
+{
     // Names from the catalogue are added after the file's own; "already the name of" must
     // still point at the earlier nebula.
     std::stable_sort(_names.begin(), _names.end(),
@@ -52,8 +54,8 @@ void SceneValidator::checkUniqueNebulaNames() {
         const NameSeen& earlier = *it->second;
         report(seen.place, "nebula[" + std::to_string(seen.index) + "].name",
                "expected a name not used by another nebula, got " + quoteForMessage(seen.name) +
-                   " (already the name of nebula[" + std::to_string(earlier.index) +
-                   "] at line " + std::to_string(earlier.place.line) + ")");
+                   " (already the name of nebula[" + std::to_string(earlier.index) + "] at line " +
+                   std::to_string(earlier.place.line) + ")");
     }
 }
 

@@ -13,7 +13,8 @@ namespace nebula {
 
 namespace {
 
-std::vector<SchemaKey> makeKeys() {
+std::vector<SchemaKey> makeKeys()
+{
     using T = SchemaType;
     KeyTable t;
 
@@ -54,7 +55,8 @@ std::vector<SchemaKey> makeKeys() {
     return keys;
 }
 
-std::vector<SchemaRule> makeRules() {
+std::vector<SchemaRule> makeRules()
+{
     std::vector<SchemaRule> rules;
     addCameraRules(rules);
     addRenderRules(rules);
@@ -68,7 +70,8 @@ std::vector<SchemaRule> makeRules() {
 
 }  // namespace
 
-const std::vector<SchemaSectionInfo>& sceneSchemaSections() {
+const std::vector<SchemaSectionInfo>& sceneSchemaSections()
+{
     using S = SchemaSection;
     static const std::vector<SchemaSectionInfo> sections = {
         {S::Top, S::Top, "", "top level", false, true, "keys outside any table"},
@@ -127,23 +130,27 @@ const std::vector<SchemaSectionInfo>& sceneSchemaSections() {
     return sections;
 }
 
-const std::vector<SchemaKey>& sceneSchemaKeys() {
+const std::vector<SchemaKey>& sceneSchemaKeys()
+{
     static const std::vector<SchemaKey> keys = makeKeys();
     return keys;
 }
 
-const std::vector<SchemaRule>& sceneSchemaRules() {
+const std::vector<SchemaRule>& sceneSchemaRules()
+{
     static const std::vector<SchemaRule> rules = makeRules();
     return rules;
 }
 
-const SchemaSectionInfo& schemaSectionInfo(SchemaSection section) {
+const SchemaSectionInfo& schemaSectionInfo(SchemaSection section)
+{
     for (const SchemaSectionInfo& info : sceneSchemaSections())
         if (info.section == section) return info;
     throw std::logic_error("schemaSectionInfo: section missing from the schema table");
 }
 
-std::string schemaSectionPath(SchemaSection section) {
+std::string schemaSectionPath(SchemaSection section)
+{
     const SchemaSectionInfo& info = schemaSectionInfo(section);
     if (section == SchemaSection::Top) return {};
     const std::string parent = schemaSectionPath(info.parent);

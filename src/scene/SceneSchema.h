@@ -37,14 +37,25 @@ enum class AngleKind { RightAscension, Declination };
 // Which table a key lives in; Nebula, Generator and Optics repeat once per [[nebula]].
 // Stars is [stars]; Star repeats once per [[star]].
 enum class SchemaSection {
-    Top, Render, Camera, Animation, Nebula, Generator, Optics, Dust, Emission, NebulaStar, Stars, Star,
+    Top,
+    Render,
+    Camera,
+    Animation,
+    Nebula,
+    Generator,
+    Optics,
+    Dust,
+    Emission,
+    NebulaStar,
+    Stars,
+    Star,
     Catalogs,
-    MilkyWay,  // [milky_way]
-    Lod,       // [lod]
-    Clock,     // [clock]
-    HiiRegion, // [nebula.hii_region]
-    Flight,    // [flight]
-    FlightKey, // [[flight.key]]
+    MilkyWay,   // [milky_way]
+    Lod,        // [lod]
+    Clock,      // [clock]
+    HiiRegion,  // [nebula.hii_region]
+    Flight,     // [flight]
+    FlightKey,  // [[flight.key]]
 };
 
 struct SchemaSectionInfo {
@@ -73,9 +84,9 @@ struct SchemaKey {
     std::vector<std::string> choices;     // for strings: the only accepted values
     bool powerOfTwo = false;
     AngleKind angleKind = AngleKind::RightAscension;  // for Angle keys
-    bool nonZero = false;             // a Vec3 that must not be [0, 0, 0]
-    bool nonEmpty = false;            // a String that must not be ""
-    bool required = false;            // no default: the file must say it
+    bool nonZero = false;                             // a Vec3 that must not be [0, 0, 0]
+    bool nonEmpty = false;                            // a String that must not be ""
+    bool required = false;                            // no default: the file must say it
     // Optional but without a default: absent means "not given" (the sky placement keys, the
     // catalogue ids; a nebula's name, which a catalogue entry can supply).
     bool noDefault = false;

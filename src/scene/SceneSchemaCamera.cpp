@@ -21,7 +21,8 @@ struct SchemaPart<AnimationSettings> {
     static AnimationSettings& of(Scene& scene, NebulaSettings&) { return scene.animation; }
 };
 
-void addCameraKeys(KeyTable& t) {
+void addCameraKeys(KeyTable& t)
+{
     using T = SchemaType;
     t.add(&CameraSettings::position, "position", T::Vec3, "pc",
           "camera position (ICRS Cartesian from the Sun: x toward RA 0 Dec 0, z toward the "
@@ -29,13 +30,12 @@ void addCameraKeys(KeyTable& t) {
           "with `distance_pc` instead");
     addSkyKeys(
         t, SchemaSection::Camera,
-        [](Scene& scene, NebulaSettings&) -> SkyPlacement& { return scene.camera.sky; },
-        "camera");
+        [](Scene& scene, NebulaSettings&) -> SkyPlacement& { return scene.camera.sky; }, "camera");
     t.add(&CameraSettings::lookAt, "look_at", T::Vec3, "pc", "the point the camera looks at");
-    SchemaKey& lookAtCatalog = t.add(
-        &CameraSettings::lookAtCatalog, "look_at_catalog", T::String, "",
-          "instead of `look_at`: look at this nebula of the nebula catalogue ([catalogs]), "
-          "by any of its ids (\"M42\", \"NGC 2024\", \"Horsehead Nebula\")");
+    SchemaKey& lookAtCatalog =
+        t.add(&CameraSettings::lookAtCatalog, "look_at_catalog", T::String, "",
+              "instead of `look_at`: look at this nebula of the nebula catalogue ([catalogs]), "
+              "by any of its ids (\"M42\", \"NGC 2024\", \"Horsehead Nebula\")");
     lookAtCatalog.nonEmpty = true;
     withoutDefault(lookAtCatalog);
     t.add(&CameraSettings::up, "up", T::Vec3, "",
@@ -71,11 +71,12 @@ void addCameraKeys(KeyTable& t) {
           "\"top_bottom\" (left over right, twice the height: the usual 360-degree VR "
           "layout), \"separate\" (files NAME-left_NNNN and NAME-right_NNNN); \"off\"")
         .choices = {"off", "side_by_side", "top_bottom", "separate"};
-    withoutDefault(positive(t.add(&CameraSettings::eyeSeparationPc, "eye_separation_pc", T::Number, "pc",
-                                  "stereo: a fixed distance between the eyes; not given: "
-                                  "eye_separation_fraction of the distance to the nearest "
-                                  "nebula's bounding sphere or star, frame by frame"),
-                            1e6));
+    withoutDefault(
+        positive(t.add(&CameraSettings::eyeSeparationPc, "eye_separation_pc", T::Number, "pc",
+                       "stereo: a fixed distance between the eyes; not given: "
+                       "eye_separation_fraction of the distance to the nearest "
+                       "nebula's bounding sphere or star, frame by frame"),
+                 1e6));
     between(t.add(&CameraSettings::eyeSeparationFraction, "eye_separation_fraction", T::Number, "",
                   "stereo: the distance between the eyes as a fraction of the distance from the "
                   "camera to the nearest nebula's bounding sphere or star (the stereographers' "
@@ -95,7 +96,8 @@ void addCameraKeys(KeyTable& t) {
     withoutDefault(orthoHeight);
 }
 
-void addAnimationKeys(KeyTable& t) {
+void addAnimationKeys(KeyTable& t)
+{
     using T = SchemaType;
     between(t.add(&AnimationSettings::frames, "frames", T::Int, "", "number of frames rendered"), 1,
             100000);
@@ -107,7 +109,8 @@ void addAnimationKeys(KeyTable& t) {
              1000);
 }
 
-void addCameraRules(std::vector<SchemaRule>& rules) {
+void addCameraRules(std::vector<SchemaRule>& rules)
+{
     rules.push_back({SchemaSection::Camera,
                      {"stereo", "projection"},
                      "`stereo` needs projection = \"perspective\" or \"equirectangular\" (ODS)",
@@ -118,7 +121,8 @@ void addCameraRules(std::vector<SchemaRule>& rules) {
                              return {};
                          // An orthographic view has no eyes to separate; a stereo dome master
                          // is not built.
-                         return "expected projection = \"perspective\" or \"equirectangular\" with stereo = \"" +
+                         return "expected projection = \"perspective\" or \"equirectangular\" with "
+                                "stereo = \"" +
                                 c.stereo + "\", got \"" + c.projection + "\"";
                      }});
     rules.push_back({SchemaSection::Camera,

@@ -11,7 +11,8 @@ struct SchemaPart<ClockSettings> {
     static ClockSettings& of(Scene& scene, NebulaSettings&) { return scene.clock; }
 };
 
-void addClockKeys(KeyTable& t) {
+void addClockKeys(KeyTable& t)
+{
     using T = SchemaType;
     // start_myr, begin_myr and end_myr are "from the data" when absent, which no number can
     // stand for.
@@ -36,7 +37,8 @@ void addClockKeys(KeyTable& t) {
                          "given"));
 }
 
-void addClockRules(std::vector<SchemaRule>& rules) {
+void addClockRules(std::vector<SchemaRule>& rules)
+{
     rules.push_back({SchemaSection::Clock,
                      {"begin_myr", "end_myr"},
                      "`begin_myr` < `end_myr` when both are given",

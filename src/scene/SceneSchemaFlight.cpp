@@ -21,16 +21,20 @@ struct SchemaPart<FlightKey> {
 template <>
 struct SchemaPart<FlightKeyInput> {
     static constexpr SchemaSection section = SchemaSection::FlightKey;
-    static FlightKeyInput& of(Scene& scene, NebulaSettings&) { return scene.flightKeyInputs.back(); }
+    static FlightKeyInput& of(Scene& scene, NebulaSettings&)
+    {
+        return scene.flightKeyInputs.back();
+    }
 };
 
 void addFlightKeys(KeyTable& t)
 {
     using T = SchemaType;
-    SchemaKey& file = t.add(&FlightSettings::cameraFile, "camera_file", T::String, "",
-                            "instead of [[flight.key]]s: a per-frame camera file (CSV: time_s, eye "
-                            "x/y/z pc, forward x/y/z, up x/y/z, fov_deg; what `nebula flight export` "
-                            "writes), played back with linear eye and slerped orientation between rows");
+    SchemaKey& file =
+        t.add(&FlightSettings::cameraFile, "camera_file", T::String, "",
+              "instead of [[flight.key]]s: a per-frame camera file (CSV: time_s, eye "
+              "x/y/z pc, forward x/y/z, up x/y/z, fov_deg; what `nebula flight export` "
+              "writes), played back with linear eye and slerped orientation between rows");
     file.nonEmpty = true;
     withoutDefault(file);
 
@@ -46,34 +50,41 @@ void addFlightKeys(KeyTable& t)
                          "[camera] position)"));
     addSkyKeys(
         t, SchemaSection::FlightKey,
-        [](Scene& scene, NebulaSettings&) -> SkyPlacement& { return scene.flightKeyInputs.back().sky; },
+        [](Scene& scene, NebulaSettings&) -> SkyPlacement& {
+            return scene.flightKeyInputs.back().sky;
+        },
         "eye");
-    SchemaKey& near = t.add(&FlightKeyInput::near, "near", T::String, "",
-                            "place the eye near this nebula (its scene name or a catalogue id such "
-                            "as \"M42\") or star (a [[star]] or [[nebula.star]] name, or a name of "
-                            "the [stars] catalogue), near_distance_pc or near_distance_radii from its "
-                            "centre, on its near_side; it is then also the default look_at");
+    SchemaKey& near =
+        t.add(&FlightKeyInput::near, "near", T::String, "",
+              "place the eye near this nebula (its scene name or a catalogue id such "
+              "as \"M42\") or star (a [[star]] or [[nebula.star]] name, or a name of "
+              "the [stars] catalogue), near_distance_pc or near_distance_radii from its "
+              "centre, on its near_side; it is then also the default look_at");
     near.nonEmpty = true;
     withoutDefault(near);
-    withoutDefault(positive(t.add(&FlightKeyInput::nearDistancePc, "near_distance_pc", T::Number, "pc",
-                                  "with `near`: the eye's distance from the object's centre"),
+    withoutDefault(positive(t.add(&FlightKeyInput::nearDistancePc, "near_distance_pc", T::Number,
+                                  "pc", "with `near`: the eye's distance from the object's centre"),
                             1e6));
-    withoutDefault(positive(t.add(&FlightKeyInput::nearDistanceRadii, "near_distance_radii", T::Number, "",
-                                  "with `near` (a nebula): the distance in its radii (half its size_pc)"),
-                            1e6));
+    withoutDefault(
+        positive(t.add(&FlightKeyInput::nearDistanceRadii, "near_distance_radii", T::Number, "",
+                       "with `near` (a nebula): the distance in its radii (half its size_pc)"),
+                 1e6));
     t.add(&FlightKeyInput::nearSide, "near_side", T::String, "",
-          "with `near`: \"sun\", the side facing the Sun (as seen from Earth), or \"away\", the far side")
+          "with `near`: \"sun\", the side facing the Sun (as seen from Earth), or \"away\", the "
+          "far side")
         .choices = {"sun", "away"};
-    SchemaKey& nearDirection = t.add(&FlightKeyInput::nearDirection, "near_direction", T::Vec3, "",
-                                     "with `near`, instead of near_side: the direction from the object "
-                                     "to the eye");
+    SchemaKey& nearDirection =
+        t.add(&FlightKeyInput::nearDirection, "near_direction", T::Vec3, "",
+              "with `near`, instead of near_side: the direction from the object "
+              "to the eye");
     nearDirection.nonZero = true;
     withoutDefault(nearDirection);
     withoutDefault(t.add(&FlightKeyInput::lookAt, "look_at", T::Vec3, "pc",
                          "the point looked at; or look_at_name; left out: the `near` object, else "
                          "the previous key's (the first key: [camera] look_at)"));
-    SchemaKey& lookAtName = t.add(&FlightKeyInput::lookAtName, "look_at_name", T::String, "",
-                                  "instead of look_at: look at this nebula or star (names as `near`)");
+    SchemaKey& lookAtName =
+        t.add(&FlightKeyInput::lookAtName, "look_at_name", T::String, "",
+              "instead of look_at: look at this nebula or star (names as `near`)");
     lookAtName.nonEmpty = true;
     withoutDefault(lookAtName);
     SchemaKey& up = t.add(&FlightKeyInput::up, "up", T::Vec3, "",
@@ -87,10 +98,11 @@ void addFlightKeys(KeyTable& t)
                                  "vertical field of view; left out: the previous key's ([camera] "
                                  "fov_deg); between keys geometric in tan(fov / 2)"),
                            0.01, 179));
-    withoutDefault(between(t.add(&FlightKey::exposureStops, "exposure", T::Number, "stops",
-                                 "exposure at this key, replacing [render] exposure; linear in stops "
-                                 "between keys that give it, held before the first and after the last"),
-                           -60, 60));
+    withoutDefault(
+        between(t.add(&FlightKey::exposureStops, "exposure", T::Number, "stops",
+                      "exposure at this key, replacing [render] exposure; linear in stops "
+                      "between keys that give it, held before the first and after the last"),
+                -60, 60));
     withoutDefault(t.add(&FlightKey::clockMyr, "clock_myr", T::Number, "Myr",
                          "scene-clock time of time-evolving nebulae at this key, replacing the "
                          "[clock]'s; linear between keys that give it"));
@@ -117,7 +129,8 @@ void addFlightKeys(KeyTable& t)
     between(t.add(&FlightKey::orbitDegrees, "orbit_deg", T::Number, "deg",
                   "orbit: the angle turned, right-handed about orbit_axis"),
             -36000, 36000);
-    t.add(&FlightKey::orbitAxis, "orbit_axis", T::Vec3, "", "orbit: the axis turned about (need not be unit)")
+    t.add(&FlightKey::orbitAxis, "orbit_axis", T::Vec3, "",
+          "orbit: the axis turned about (need not be unit)")
         .nonZero = true;
 }
 

@@ -17,7 +17,8 @@ struct SchemaPart<HiiRegionParams> {
     static HiiRegionParams& of(Scene&, NebulaSettings& nebula) { return nebula.hiiRegion.params; }
 };
 
-void addHiiRegionKeys(KeyTable& t) {
+void addHiiRegionKeys(KeyTable& t)
+{
     using T = SchemaType;
     between(t.add(&HiiRegionParams::seed, "seed", T::Int, "",
                   "seed of the turbulent cloud; the same seed gives the same region everywhere"),
@@ -32,9 +33,10 @@ void addHiiRegionKeys(KeyTable& t) {
     between(t.add(&HiiRegionParams::cloudDensity, "cloud_density_cm3", T::Number, "cm^-3",
                   "mean hydrogen density n0 of the cloud"),
             1e-3, 1e8);
-    between(t.add(&HiiRegionParams::mach, "mach", T::Number, "",
-                  "sonic Mach number of the cloud's turbulence (the log-normal's width; 0: uniform)"),
-            0, 100);
+    between(
+        t.add(&HiiRegionParams::mach, "mach", T::Number, "",
+              "sonic Mach number of the cloud's turbulence (the log-normal's width; 0: uniform)"),
+        0, 100);
     between(t.add(&HiiRegionParams::spectralSlope, "spectral_slope", T::Number, "",
                   "beta of the log-density power spectrum P(k) ~ k^-beta (11/3: Kolmogorov)"),
             2, 6);
@@ -65,7 +67,8 @@ void addHiiRegionKeys(KeyTable& t) {
             0, 1000);
 }
 
-void addHiiRegionRules(std::vector<SchemaRule>& rules) {
+void addHiiRegionRules(std::vector<SchemaRule>& rules)
+{
     rules.push_back({SchemaSection::HiiRegion,
                      {"time_steps", "time_span_myr"},
                      "`time_span_myr` > 0 with more than one time step",

@@ -10,7 +10,8 @@ struct SchemaPart<LodSettings> {
     static LodSettings& of(Scene& scene, NebulaSettings&) { return scene.lod; }
 };
 
-void addLodKeys(KeyTable& t) {
+void addLodKeys(KeyTable& t)
+{
     using T = SchemaType;
     t.add(&LodSettings::enabled, "enabled", T::Bool, "",
           "false ray-casts every nebula in full, as without [lod]");
@@ -39,22 +40,22 @@ void addLodKeys(KeyTable& t) {
                    "an impostor is re-made when the direction from the camera to the nebula "
                    "has turned by more than this since it was made"),
              180);
-    positive(t.add(&LodSettings::refreshDistanceFraction, "refresh_distance_fraction",
-                   T::Number, "",
-                   "an impostor is re-made when the camera's distance to the nebula changed by "
-                   "more than this fraction since it was made"),
-             10);
+    positive(
+        t.add(&LodSettings::refreshDistanceFraction, "refresh_distance_fraction", T::Number, "",
+              "an impostor is re-made when the camera's distance to the nebula changed by "
+              "more than this fraction since it was made"),
+        10);
     between(t.add(&LodSettings::refreshesPerFrame, "refreshes_per_frame", T::Int, "",
                   "at most this many impostors are re-made per frame, those made longest ago "
                   "first (a nebula without an impostor always gets one)"),
             0, 1000000);
-    between(t.add(&LodSettings::fullResolutionBudgetMib, "full_resolution_budget_mib",
-                  T::Number, "MiB",
-                  "GPU memory for the full-resolution textures of all nebulae together; a "
-                  "nebula far away holds only its impostor level, and what no longer fits is "
-                  "dropped, least recently needed first (0: every nebula ray-casts its impostor "
-                  "level)"),
-            0, 1048576);
+    between(
+        t.add(&LodSettings::fullResolutionBudgetMib, "full_resolution_budget_mib", T::Number, "MiB",
+              "GPU memory for the full-resolution textures of all nebulae together; a "
+              "nebula far away holds only its impostor level, and what no longer fits is "
+              "dropped, least recently needed first (0: every nebula ray-casts its impostor "
+              "level)"),
+        0, 1048576);
     between(t.add(&LodSettings::preloadPx, "preload_px", T::Number, "px",
                   "a nebula's full-resolution data is prepared in the background once its "
                   "projected size comes within this many pixels of `impostor_below_px`, so that "

@@ -10,23 +10,27 @@ namespace nebula {
 
 namespace {
 
-std::string tableHeaderFor(const SchemaSectionInfo& info) {
+std::string tableHeaderFor(const SchemaSectionInfo& info)
+{
     return info.section == SchemaSection::Top ? "Top level" : "`" + info.header + "`";
 }
 
-std::string defaultText(const SchemaKey& key) {
+std::string defaultText(const SchemaKey& key)
+{
     if (key.noDefault) return "not given";
     if (key.required || !key.defaultValue) return "required";
     return "`" + formatSchemaValue(*key.defaultValue) + "`";
 }
 
-std::string expectedText(const SchemaKey& key) {
+std::string expectedText(const SchemaKey& key)
+{
     std::string text = describeExpectation(key);
     if (key.unique) text += ", unique among `[[nebula]]`";
     return text;
 }
 
-void writeSection(std::ostringstream& out, const SchemaSectionInfo& info) {
+void writeSection(std::ostringstream& out, const SchemaSectionInfo& info)
+{
     out << "## " << tableHeaderFor(info) << "\n\n";
     std::string description = info.description;
     if (!description.empty()) description[0] = static_cast<char>(std::toupper(description[0]));
@@ -58,7 +62,8 @@ void writeSection(std::ostringstream& out, const SchemaSectionInfo& info) {
 
 }  // namespace
 
-std::string sceneSchemaMarkdown() {
+std::string sceneSchemaMarkdown()
+{
     std::ostringstream out;
     out << "# Scene file reference\n\n"
         << "<!-- Generated from the schema table in src/scene/SceneSchema.cpp by "

@@ -24,7 +24,8 @@ struct SchemaPart<EmissionAbsorption> {
     static EmissionAbsorption& of(Scene&, NebulaSettings& nebula) { return nebula.optics; }
 };
 
-void addNebulaKeys(KeyTable& t) {
+void addNebulaKeys(KeyTable& t)
+{
     using T = SchemaType;
     SchemaKey& name = t.add(&NebulaSettings::name, "name", T::String, "",
                             "names the nebula in messages and in the viewer; required unless "
@@ -35,11 +36,12 @@ void addNebulaKeys(KeyTable& t) {
     t.add(&NebulaSettings::position, "position", T::Vec3, "pc",
           "centre of the volume cube (ICRS Cartesian from the Sun); exactly one of `position`, "
           "`catalog`, `ra`/`dec` and `galactic_l_deg`/`galactic_b_deg` may be given");
-    SchemaKey& catalog = t.add(&NebulaSettings::catalog, "catalog", T::String, "",
-          "place the nebula as the nebula catalogue ([catalogs]) says, by any of its ids "
-          "(\"M42\", \"NGC 1976\", \"Orion Nebula\"): position from its RA/Dec and "
-          "distance (or `distance_pc`, which overrides the catalogue's), `size_pc` (unless "
-          "given) from its major angular size");
+    SchemaKey& catalog =
+        t.add(&NebulaSettings::catalog, "catalog", T::String, "",
+              "place the nebula as the nebula catalogue ([catalogs]) says, by any of its ids "
+              "(\"M42\", \"NGC 1976\", \"Orion Nebula\"): position from its RA/Dec and "
+              "distance (or `distance_pc`, which overrides the catalogue's), `size_pc` (unless "
+              "given) from its major angular size");
     catalog.nonEmpty = true;
     withoutDefault(catalog);
     addSkyKeys(
@@ -114,7 +116,8 @@ void addNebulaKeys(KeyTable& t) {
             0, 1e6);
 }
 
-void addNebulaRules(std::vector<SchemaRule>& rules) {
+void addNebulaRules(std::vector<SchemaRule>& rules)
+{
     rules.push_back({SchemaSection::Nebula,
                      {"data"},
                      "`data` and [nebula.hii_region] exclude each other",

@@ -23,7 +23,8 @@ struct SchemaPart<NebulaStarSettings> {
     static NebulaStarSettings& of(Scene&, NebulaSettings& nebula) { return nebula.stars.back(); }
 };
 
-void addReflectionKeys(KeyTable& t) {
+void addReflectionKeys(KeyTable& t)
+{
     using T = SchemaType;
     between(t.add(&DustSettings::densityScale, "density_scale", T::Number, "",
                   "V-band scattering depth of one cube edge at density 1 (the extinction depth "

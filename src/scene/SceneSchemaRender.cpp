@@ -14,7 +14,8 @@ struct SchemaPart<RenderSettings> {
 namespace {
 
 // [render] post-processing (thesis 3.4.3): src/physics/histogram.h, src/render/core/PostGrading.h.
-void addPostProcessingKeys(KeyTable& t) {
+void addPostProcessingKeys(KeyTable& t)
+{
     using T = SchemaType;
     between(t.add(&RenderSettings::opacity, "opacity", T::Number, "",
                   "opacity control (thesis 3.4.3): the dust every view ray (and the star light "
@@ -34,8 +35,8 @@ void addPostProcessingKeys(KeyTable& t) {
     between(t.add(&RenderSettings::histogramLowPercentile, "histogram_low_percentile", T::Number,
                   "%", "K_min: this percentage of the non-black pixels is darker"),
             0, 100);
-    between(t.add(&RenderSettings::histogramHighPercentile, "histogram_high_percentile",
-                  T::Number, "%", "K_max: this percentage of the non-black pixels is darker"),
+    between(t.add(&RenderSettings::histogramHighPercentile, "histogram_high_percentile", T::Number,
+                  "%", "K_max: this percentage of the non-black pixels is darker"),
             0, 100);
     t.add(&RenderSettings::histogramOverlay, "histogram_overlay", T::Bool, "",
           "draw the luminance histogram (log counts over log radiance, K_min and K_max marked) "
@@ -44,7 +45,8 @@ void addPostProcessingKeys(KeyTable& t) {
 
 }  // namespace
 
-void addRenderKeys(KeyTable& t) {
+void addRenderKeys(KeyTable& t)
+{
     using T = SchemaType;
     between(t.add(&RenderSettings::width, "width", T::Int, "px", "image width"), 16, 16384);
     between(t.add(&RenderSettings::height, "height", T::Int, "px", "image height"), 16, 16384);
@@ -84,7 +86,8 @@ void addRenderKeys(KeyTable& t) {
     addPostProcessingKeys(t);
 }
 
-void addRenderRules(std::vector<SchemaRule>& rules) {
+void addRenderRules(std::vector<SchemaRule>& rules)
+{
     rules.push_back({SchemaSection::Render,
                      {"histogram_low_percentile", "histogram_high_percentile"},
                      "`histogram_low_percentile` < `histogram_high_percentile`",
@@ -92,8 +95,9 @@ void addRenderRules(std::vector<SchemaRule>& rules) {
                          const RenderSettings& r = scene.render;
                          if (r.histogramLowPercentile < r.histogramHighPercentile) return {};
                          return "expected histogram_low_percentile < histogram_high_percentile, "
-                                "got " + formatNumber(r.histogramLowPercentile) + " >= " +
-                                formatNumber(r.histogramHighPercentile);
+                                "got " +
+                                formatNumber(r.histogramLowPercentile) +
+                                " >= " + formatNumber(r.histogramHighPercentile);
                      }});
 }
 

@@ -5,7 +5,8 @@
 
 namespace nebula {
 
-void addSkyKeys(KeyTable& t, SchemaSection section, SkyPlacementOf skyOf, const std::string& what) {
+void addSkyKeys(KeyTable& t, SchemaSection section, SkyPlacementOf skyOf, const std::string& what)
+{
     auto add = [&](std::string name, SchemaType type, std::string unit, std::string description,
                    std::optional<double> SkyPlacement::*member) -> SchemaKey& {
         SchemaKey key;

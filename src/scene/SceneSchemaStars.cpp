@@ -4,8 +4,8 @@
 #include <filesystem>
 
 #include "scene/MilkyWayImagePath.h"
-#include "scene/SceneSchemaTable.h"
 #include "scene/ScenePaths.h"
+#include "scene/SceneSchemaTable.h"
 #include "scene/SceneText.h"
 
 namespace nebula {
@@ -35,7 +35,8 @@ struct SchemaPart<CatalogSettings> {
     static CatalogSettings& of(Scene& scene, NebulaSettings&) { return scene.catalogs; }
 };
 
-void addStarKeys(KeyTable& t) {
+void addStarKeys(KeyTable& t)
+{
     using T = SchemaType;
     t.add(&StarFieldSettings::catalog, "catalog", T::String, "path",
           "star catalogue (KStars stars.dat or the CSV format of catalogs/stars/README.md), "
@@ -65,7 +66,8 @@ void addStarKeys(KeyTable& t) {
             kBvMin, kBvMax);
 }
 
-void addMilkyWayKeys(KeyTable& t) {
+void addMilkyWayKeys(KeyTable& t)
+{
     using T = SchemaType;
     t.add(&MilkyWaySettings::image, "image", T::String, "path",
           "all-sky panorama (PNG or JPEG), equatorial equirectangular: column 0 at RA 90 deg, "
@@ -80,7 +82,8 @@ void addMilkyWayKeys(KeyTable& t) {
     t.add(&MilkyWaySettings::enabled, "enabled", T::Bool, "", "false draws no background");
 }
 
-void addCatalogKeys(KeyTable& t) {
+void addCatalogKeys(KeyTable& t)
+{
     using T = SchemaType;
     t.add(&CatalogSettings::nebulae, "nebulae", T::String, "path",
           "nebula catalogue (CSV, see catalogs/README.md), relative to the scene file's folder; "
@@ -88,7 +91,8 @@ void addCatalogKeys(KeyTable& t) {
           "folder above it");
 }
 
-void addStarRules(std::vector<SchemaRule>& rules) {
+void addStarRules(std::vector<SchemaRule>& rules)
+{
     rules.push_back({SchemaSection::Stars,
                      {"catalog"},
                      "`catalog`, when not empty, names an existing file (relative paths from "
@@ -100,12 +104,13 @@ void addStarRules(std::vector<SchemaRule>& rules) {
                          std::error_code ec;
                          if (std::filesystem::is_regular_file(path, ec)) return {};
                          return "expected an existing star catalogue file, got " +
-                                quoteForMessage(catalog) + " (looked for " +
-                                quoteForMessage(path) + ")";
+                                quoteForMessage(catalog) + " (looked for " + quoteForMessage(path) +
+                                ")";
                      }});
 }
 
-void addMilkyWayRules(std::vector<SchemaRule>& rules) {
+void addMilkyWayRules(std::vector<SchemaRule>& rules)
+{
     rules.push_back({SchemaSection::MilkyWay,
                      {"image", "enabled"},
                      "`image` names an existing file (relative paths from the scene file's "

@@ -65,7 +65,8 @@ class KeyTable {
 public:
     template <class Part, class Member>
     SchemaKey& add(Member Part::*member, std::string name, SchemaType type, std::string unit,
-                   std::string description) {
+                   std::string description)
+    {
         SchemaKey key;
         key.section = SchemaPart<Part>::section;
         key.name = std::move(name);
@@ -82,7 +83,8 @@ public:
     }
 
     // A key with no struct member of its own (`format`, the sky placement keys).
-    SchemaKey& addUnbound(SchemaKey key) {
+    SchemaKey& addUnbound(SchemaKey key)
+    {
         _keys.push_back(std::move(key));
         return _keys.back();
     }
@@ -92,7 +94,8 @@ public:
 private:
     // One default [[star]] and [[flight.key]], so that their keys' defaults can be read like
     // any other's.
-    static Scene defaultScene() {
+    static Scene defaultScene()
+    {
         Scene scene;
         scene.starList.emplace_back();
         scene.flight.keys.emplace_back();
@@ -101,7 +104,8 @@ private:
     }
 
     // One default [[nebula.star]] likewise.
-    static NebulaSettings defaultNebula() {
+    static NebulaSettings defaultNebula()
+    {
         NebulaSettings nebula;
         nebula.stars.emplace_back();
         return nebula;
@@ -112,13 +116,15 @@ private:
     std::vector<SchemaKey> _keys;
 };
 
-inline SchemaKey& between(SchemaKey& key, double lo, double hi) {
+inline SchemaKey& between(SchemaKey& key, double lo, double hi)
+{
     key.min = SchemaBound{lo, false};
     key.max = SchemaBound{hi, false};
     return key;
 }
 
-inline SchemaKey& positive(SchemaKey& key, double hi) {
+inline SchemaKey& positive(SchemaKey& key, double hi)
+{
     key.min = SchemaBound{0.0, true};
     key.max = SchemaBound{hi, false};
     return key;
@@ -126,7 +132,8 @@ inline SchemaKey& positive(SchemaKey& key, double hi) {
 
 // Optional keys whose absence means something no value can stand for ("from the data", "not
 // placed this way"): the reference says "not given".
-inline SchemaKey& withoutDefault(SchemaKey& key) {
+inline SchemaKey& withoutDefault(SchemaKey& key)
+{
     key.noDefault = true;
     key.defaultValue.reset();
     return key;

@@ -10,7 +10,8 @@ namespace nebula {
 
 namespace {
 
-std::string describeBounds(const SchemaKey& key) {
+std::string describeBounds(const SchemaKey& key)
+{
     // Bounds read as plain numbers ("> 0"), whichever type the key has.
     auto number = [](double v) {
         return v == std::floor(v) && std::fabs(v) < 1e15 ? std::to_string(static_cast<int64_t>(v))
@@ -29,7 +30,8 @@ std::string describeBounds(const SchemaKey& key) {
 
 }  // namespace
 
-std::string describeExpectation(const SchemaKey& key) {
+std::string describeExpectation(const SchemaKey& key)
+{
     if (!key.expectationOverride.empty()) return key.expectationOverride;
     switch (key.type) {
         case SchemaType::Int: {
@@ -67,7 +69,8 @@ std::string describeExpectation(const SchemaKey& key) {
     return "a value";
 }
 
-std::string formatSchemaValue(const SchemaValue& value) {
+std::string formatSchemaValue(const SchemaValue& value)
+{
     struct Formatter {
         std::string operator()(int64_t v) const { return std::to_string(v); }
         std::string operator()(double v) const { return formatNumber(v); }
@@ -78,7 +81,8 @@ std::string formatSchemaValue(const SchemaValue& value) {
     return std::visit(Formatter{}, value);
 }
 
-std::string minimalSceneExample() {
+std::string minimalSceneExample()
+{
     return "format = 1\n"
            "\n"
            "[render]\n"

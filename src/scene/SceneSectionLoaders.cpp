@@ -10,7 +10,8 @@ namespace {
 
 // The optional tables whose mere presence changes what is drawn, and [[star]], whose keys store
 // into the element appended for them.
-std::vector<SectionLoader> presentAndAppendLoaders() {
+std::vector<SectionLoader> presentAndAppendLoaders()
+{
     auto marks = [](SchemaSection section, std::function<void(Scene&)> mark) {
         SectionLoader loader(section);
         loader.beginTable = [mark](Scene& scene, NebulaSettings&) { mark(scene); };
@@ -28,14 +29,15 @@ std::vector<SectionLoader> presentAndAppendLoaders() {
 
 }  // namespace
 
-const std::vector<SectionLoader>& sceneSectionLoaders() {
+const std::vector<SectionLoader>& sceneSectionLoaders()
+{
     static const std::vector<SectionLoader> loaders = [] {
         std::vector<SectionLoader> all;
         // Nebulae before the camera: resolving them first keeps the errors of a scene whose
         // catalogue is missing at the first nebula that needs it. The flight last: its keys name
         // nebulae, stars and the camera's defaults.
-        for (auto sectionLoaders : {nebulaSectionLoaders, cameraSectionLoaders, presentAndAppendLoaders,
-                                    flightSectionLoaders})
+        for (auto sectionLoaders : {nebulaSectionLoaders, cameraSectionLoaders,
+                                    presentAndAppendLoaders, flightSectionLoaders})
             for (SectionLoader& loader : sectionLoaders()) all.push_back(std::move(loader));
         return all;
     }();

@@ -1,16 +1,16 @@
 // SceneValidator::resolveSky: the ways of placing a thing (a `position`, a `catalog` id, ra/dec or
 // galactic l/b with distance_pc) checked against each other, and the sky ones turned into pc.
 
-#include "scene/SceneValidator.h"
-
 #include "physics/coordinates.h"
+#include "scene/SceneValidator.h"
 
 namespace nebula {
 
 bool SceneValidator::resolveSky(const toml::table& table, const std::string& path,
                                 const SkyPlacement& sky,
                                 const std::vector<std::vector<std::string>>& groups,
-                                glm::dvec3& positionOut, bool& placedOnSky) {
+                                glm::dvec3& positionOut, bool& placedOnSky)
+{
     placedOnSky = false;
     // Keys given but refused already have their message; do not pile on.
     auto given = [&](const char* k) { return table.contains(k); };
@@ -75,8 +75,7 @@ bool SceneValidator::resolveSky(const toml::table& table, const std::string& pat
     bool ok = true;
     if (equatorial) ok = need("ra", "dec") && need("dec", "ra");
     if (galactic)
-        ok = need("galactic_l_deg", "galactic_b_deg") &&
-             need("galactic_b_deg", "galactic_l_deg");
+        ok = need("galactic_l_deg", "galactic_b_deg") && need("galactic_b_deg", "galactic_l_deg");
     if (ok && !given("distance_pc")) {
         report(tablePlace, path,
                std::string("missing key 'distance_pc' (a position on the sky needs a "
@@ -88,15 +87,15 @@ bool SceneValidator::resolveSky(const toml::table& table, const std::string& pat
     if (equatorial)
         positionOut = positionPcFromRaDec(*sky.raDeg, *sky.decDeg, *sky.distancePc);
     else
-        positionOut =
-            galacticToIcrs(unitVectorFromLonLat(*sky.lDeg, *sky.bDeg) * *sky.distancePc);
+        positionOut = galacticToIcrs(unitVectorFromLonLat(*sky.lDeg, *sky.bDeg) * *sky.distancePc);
     placedOnSky = true;
     return true;
 }
 
-bool SceneValidator::hasSkyOrCatalogKeys(const toml::table& table) {
-    for (const char* k : {"ra", "dec", "galactic_l_deg", "galactic_b_deg", "distance_pc",
-                          "look_at_catalog"})
+bool SceneValidator::hasSkyOrCatalogKeys(const toml::table& table)
+{
+    for (const char* k :
+         {"ra", "dec", "galactic_l_deg", "galactic_b_deg", "distance_pc", "look_at_catalog"})
         if (table.contains(k)) return true;
     return false;
 }

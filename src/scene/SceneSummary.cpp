@@ -15,7 +15,8 @@ namespace nebula {
 namespace {
 
 // Six significant digits: a summary is for reading, the file has the exact values.
-std::string plain(double v) {
+std::string plain(double v)
+{
     char text[32];
     std::snprintf(text, sizeof text, "%.6g", v);
     return text;
@@ -24,13 +25,15 @@ std::string plain(double v) {
 // With its sign: offsets and rates read better as +2 / -2.
 std::string signedPlain(double v) { return (v > 0 ? "+" : "") + plain(v); }
 
-std::string plain(const glm::dvec3& v) {
+std::string plain(const glm::dvec3& v)
+{
     return "(" + plain(v.x) + ", " + plain(v.y) + ", " + plain(v.z) + ")";
 }
 
 }  // namespace
 
-std::string describeScene(const Scene& scene) {
+std::string describeScene(const Scene& scene)
+{
     const RenderSettings& r = scene.render;
     const CameraSettings& c = scene.camera;
     const AnimationSettings& a = scene.animation;
@@ -92,27 +95,32 @@ std::string describeScene(const Scene& scene) {
         else if (!n.dataFile.empty())
             out << "data " << escapeForMessage(n.dataFile, 120);
         else
-            out << "generator seed " << n.generator.seed << " resolution "
-                << n.generator.resolution << "^3";
+            out << "generator seed " << n.generator.seed << " resolution " << n.generator.resolution
+                << "^3";
         if (n.timeOffsetMyr != 0.0)
             out << ", time offset " << signedPlain(n.timeOffsetMyr) << " Myr";
         if (n.opticsModel == OpticsModel::EmissionAbsorption) {
             out << ", emission_absorption, density_scale " << plain(n.optics.densityScale) << "\n";
             continue;
         }
-        out << ", reflection_emission: density_scale " << plain(n.dust.densityScale)
-            << ", albedo " << plain(n.dust.albedo) << ", g "
+        out << ", reflection_emission: density_scale " << plain(n.dust.densityScale) << ", albedo "
+            << plain(n.dust.albedo) << ", g "
             << (n.dust.gPerBand ? plain(*n.dust.gPerBand) : plain(n.dust.g)) << ", R_V "
             << plain(n.dust.R_V) << (n.dust.multipleScattering ? ", multiple scattering" : "")
             << "\n";
         out << "    H-alpha strength " << plain(n.emission.haStrength)
-            << (n.emission.haStrengthDefault.empty() ? "" : " (default " + n.emission.haStrengthDefault + ")")
+            << (n.emission.haStrengthDefault.empty()
+                    ? ""
+                    : " (default " + n.emission.haStrengthDefault + ")")
             << ", [OIII] strength " << plain(n.emission.o3Strength) << "\n";
         for (const NebulaStarSettings& star : effectiveIlluminatingStars(n))
-            out << "    lit by " << (star.name.empty() ? std::string("a star") : escapeForMessage(star.name, 80))
+            out << "    lit by "
+                << (star.name.empty() ? std::string("a star") : escapeForMessage(star.name, 80))
                 << ": " << plain(star.temperatureK) << " K, " << plain(star.luminosityLsun)
                 << " L_sun, offset " << plain(star.offsetPc) << " pc"
-                << (n.stars.empty() ? " (the default star: the scene gives no [[nebula.star]])" : "") << "\n";
+                << (n.stars.empty() ? " (the default star: the scene gives no [[nebula.star]])"
+                                    : "")
+                << "\n";
     }
     return out.str();
 }

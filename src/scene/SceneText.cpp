@@ -9,7 +9,8 @@
 
 namespace nebula {
 
-std::string formatNumber(double value) {
+std::string formatNumber(double value)
+{
     if (std::isnan(value)) return "nan";
     if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
 
@@ -26,11 +27,13 @@ std::string formatNumber(double value) {
     return text;
 }
 
-std::string formatVec3(const glm::dvec3& v) {
+std::string formatVec3(const glm::dvec3& v)
+{
     return "[" + formatNumber(v.x) + ", " + formatNumber(v.y) + ", " + formatNumber(v.z) + "]";
 }
 
-std::string escapeForMessage(std::string_view text, size_t maxLength) {
+std::string escapeForMessage(std::string_view text, size_t maxLength)
+{
     std::string out;
     const size_t shown = std::min(text.size(), maxLength);
     for (size_t i = 0; i < shown; ++i) {
@@ -50,14 +53,16 @@ std::string escapeForMessage(std::string_view text, size_t maxLength) {
     return out;
 }
 
-std::string quoteForMessage(std::string_view text, size_t maxLength) {
+std::string quoteForMessage(std::string_view text, size_t maxLength)
+{
     const bool cut = text.size() > maxLength;
     std::string inner = escapeForMessage(text, maxLength);
     if (cut) inner.resize(inner.size() - 3);
     return "\"" + inner + "\"" + (cut ? "..." : "");
 }
 
-size_t editDistance(std::string_view a, std::string_view b) {
+size_t editDistance(std::string_view a, std::string_view b)
+{
     // Three rolling rows: the transposition step looks two rows back.
     std::vector<size_t> before(b.size() + 1), previous(b.size() + 1), current(b.size() + 1);
     for (size_t j = 0; j <= b.size(); ++j) previous[j] = j;
@@ -75,7 +80,8 @@ size_t editDistance(std::string_view a, std::string_view b) {
     return previous[b.size()];
 }
 
-std::string closestName(std::string_view wrong, const std::vector<std::string>& candidates) {
+std::string closestName(std::string_view wrong, const std::vector<std::string>& candidates)
+{
     // A 16 MiB key would make the quadratic distance slow, and nobody mistypes that much.
     constexpr size_t kLongestTypo = 64;
     if (wrong.empty() || wrong.size() > kLongestTypo) return {};

@@ -17,20 +17,23 @@ constexpr size_t kMaxReportedErrors = 100;
 
 std::string keyForMessage(std::string_view key) { return "'" + escapeForMessage(key) + "'"; }
 
-const SchemaKey* findKey(SchemaSection section, std::string_view name) {
+const SchemaKey* findKey(SchemaSection section, std::string_view name)
+{
     for (const SchemaKey& key : sceneSchemaKeys())
         if (key.section == section && key.name == name) return &key;
     return nullptr;
 }
 
-const SchemaSectionInfo* findChild(SchemaSection section, std::string_view name) {
+const SchemaSectionInfo* findChild(SchemaSection section, std::string_view name)
+{
     for (const SchemaSectionInfo& info : sceneSchemaSections())
         if (info.section != SchemaSection::Top && info.parent == section && info.name == name)
             return &info;
     return nullptr;
 }
 
-const SectionLoader* sectionLoaderOf(SchemaSection section) {
+const SectionLoader* sectionLoaderOf(SchemaSection section)
+{
     for (const SectionLoader& loader : sceneSectionLoaders())
         if (loader.section == section) return &loader;
     return nullptr;
@@ -38,21 +41,25 @@ const SectionLoader* sectionLoaderOf(SchemaSection section) {
 
 }  // namespace
 
-Place placeOf(const toml::source_region& region) {
+Place placeOf(const toml::source_region& region)
+{
     return {static_cast<int>(region.begin.line), static_cast<int>(region.begin.column)};
 }
 
 Place placeOf(const toml::node& node) { return placeOf(node.source()); }
 
-Place placeOf(const toml::key& key, const toml::node& node) {
+Place placeOf(const toml::key& key, const toml::node& node)
+{
     return key.source().begin.line ? placeOf(key.source()) : placeOf(node);
 }
 
-std::string joinPath(const std::string& prefix, const std::string& name) {
+std::string joinPath(const std::string& prefix, const std::string& name)
+{
     return prefix.empty() ? name : prefix + "." + name;
 }
 
-void SceneValidator::validate(const toml::table& root) {
+void SceneValidator::validate(const toml::table& root)
+{
     NebulaSettings unused;
     readTable(root, SchemaSection::Top, "", unused);
     // After every table is read: toml++ visits [camera] before [catalogs] (key order).
@@ -60,14 +67,16 @@ void SceneValidator::validate(const toml::table& root) {
         if (loader.resolve) loader.resolve(*this, root);
 }
 
-void SceneValidator::finish() {
+void SceneValidator::finish()
+{
     trimErrors(kMaxReportedErrors);
     if (_dropped > 0)
         _result.errors.push_back({_result.scene.sourcePath, 0, 0, "",
                                   std::to_string(_dropped) + " more errors not shown"});
 }
 
-void SceneValidator::report(Place at, std::string keyPath, std::string message) {
+void SceneValidator::report(Place at, std::string keyPath, std::string message)
+{
     _result.errors.push_back(
         {_result.scene.sourcePath, at.line, at.column, std::move(keyPath), std::move(message)});
     // toml++ iterates tables in key order, not file order, so the first errors in the file
@@ -75,13 +84,13 @@ void SceneValidator::report(Place at, std::string keyPath, std::string message) 
     if (_result.errors.size() >= 4 * kMaxReportedErrors) trimErrors(kMaxReportedErrors);
 }
 
-void SceneValidator::trimErrors(size_t keep) {
+void SceneValidator::trimErrors(size_t keep)
+{
     auto order = [](const SceneError& e) {
         return std::make_pair(e.line > 0 ? e.line : INT_MAX, e.column);
     };
-    std::stable_sort(
-        _result.errors.begin(), _result.errors.end(),
-        [&](const SceneError& a, const SceneError& b) { return order(a) < order(b); });
+    std::stable_sort(_result.errors.begin(), _result.errors.end(),
+                     [&](const SceneError& a, const SceneError& b) { return order(a) < order(b); });
     if (_result.errors.size() > keep) {
         _dropped += _result.errors.size() - keep;
         _result.errors.resize(keep);
@@ -89,7 +98,8 @@ void SceneValidator::trimErrors(size_t keep) {
 }
 
 void SceneValidator::readTable(const toml::table& table, SchemaSection section,
-                               const std::string& path, NebulaSettings& nebula) {
+                               const std::string& path, NebulaSettings& nebula)
+{
     std::set<std::string> present, failed;
     for (auto&& [key, node] : table) {
         const std::string name(key.str());
@@ -130,7 +140,8 @@ void SceneValidator::readTable(const toml::table& table, SchemaSection section,
 
 void SceneValidator::readChild(const toml::key& key, const toml::node& node,
                                const SchemaSectionInfo& child, const std::string& keyPath,
-                               NebulaSettings& nebula) {
+                               NebulaSettings& nebula)
+{
     const SectionLoader* loader = sectionLoaderOf(child.section);
     if (!child.array) {
         if (const toml::table* t = node.as_table()) {
@@ -171,7 +182,8 @@ void SceneValidator::readChild(const toml::key& key, const toml::node& node,
 }
 
 void SceneValidator::readArrayElement(const toml::node& element, const SchemaSectionInfo& child,
-                                      const std::string& elementPath, NebulaSettings& nebula) {
+                                      const std::string& elementPath, NebulaSettings& nebula)
+{
     if (const toml::table* t = element.as_table())
         readTable(*t, child.section, elementPath, nebula);
     else
@@ -179,7 +191,8 @@ void SceneValidator::readArrayElement(const toml::node& element, const SchemaSec
 }
 
 void SceneValidator::reportUnknown(const toml::key& key, const toml::node& node,
-                                   SchemaSection section, const std::string& path) {
+                                   SchemaSection section, const std::string& path)
+{
     const SchemaSectionInfo& info = schemaSectionInfo(section);
     const std::string name(key.str());
     const std::string sectionPath = schemaSectionPath(section);
@@ -191,8 +204,7 @@ void SceneValidator::reportUnknown(const toml::key& key, const toml::node& node,
     for (const SchemaKey& k : sceneSchemaKeys())
         if (k.section == section) keyNames.push_back(k.name);
     for (const SchemaSectionInfo& c : sceneSchemaSections())
-        if (c.section != SchemaSection::Top && c.parent == section)
-            childNames.push_back(c.name);
+        if (c.section != SchemaSection::Top && c.parent == section) childNames.push_back(c.name);
 
     const bool isTable = node.is_table() || node.is_array_of_tables();
     std::string message = isTable ? "unknown table " + headerOf(escapeForMessage(name))
@@ -205,8 +217,7 @@ void SceneValidator::reportUnknown(const toml::key& key, const toml::node& node,
     if (!guess.empty()) {
         const bool guessIsTable =
             std::find(childNames.begin(), childNames.end(), guess) != childNames.end();
-        message +=
-            "; did you mean " + (guessIsTable ? headerOf(guess) : "'" + guess + "'") + "?";
+        message += "; did you mean " + (guessIsTable ? headerOf(guess) : "'" + guess + "'") + "?";
     } else if (!isTable) {
         // `steps = 64` above every table header lands at the top level, not in [render].
         for (const SchemaKey& k : sceneSchemaKeys())

@@ -19,14 +19,14 @@
 // the sky or by a name, a key appended per element), a SceneFlightLoader.cpp returning its
 // SectionLoaders, declared below and listed in sceneSectionLoaders().
 
+#include <toml++/toml.h>
+
 #include <functional>
 #include <memory>
 #include <set>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <toml++/toml.h>
 
 #include "data/NebulaCatalog.h"
 #include "scene/SceneLoader.h"

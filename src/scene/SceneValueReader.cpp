@@ -1,19 +1,19 @@
 // SceneValidator::readValue: a TOML value checked against its SchemaKey (type, bounds, choices,
 // sky angles) with an "expected ..., got ..." message at the value when it does not fit.
 
-#include "scene/SceneValidator.h"
-
 #include <algorithm>
 #include <cmath>
 
 #include "physics/coordinates.h"
 #include "scene/SceneText.h"
+#include "scene/SceneValidator.h"
 
 namespace nebula {
 
 namespace {
 
-bool withinBounds(const SchemaKey& key, double v) {
+bool withinBounds(const SchemaKey& key, double v)
+{
     if (key.min && (key.min->exclusive ? !(v > key.min->value) : !(v >= key.min->value)))
         return false;
     if (key.max && (key.max->exclusive ? !(v < key.max->value) : !(v <= key.max->value)))
@@ -22,7 +22,8 @@ bool withinBounds(const SchemaKey& key, double v) {
 }
 
 // Accepts integers where a number is expected; `text` is the value as the user wrote it.
-bool readNumber(const toml::node& node, double& out, std::string& text) {
+bool readNumber(const toml::node& node, double& out, std::string& text)
+{
     if (const auto* i = node.as_integer()) {
         out = static_cast<double>(i->get());
         text = std::to_string(i->get());
@@ -39,7 +40,8 @@ bool readNumber(const toml::node& node, double& out, std::string& text) {
 }  // namespace
 
 // What was found, for "expected X, got Y" when the type is wrong.
-std::string describeFound(const toml::node& node) {
+std::string describeFound(const toml::node& node)
+{
     switch (node.type()) {
         case toml::node_type::integer:
             return "an integer (" + std::to_string(**node.as_integer()) + ")";
@@ -68,7 +70,8 @@ std::string describeFound(const toml::node& node) {
 }
 
 bool SceneValidator::readValue(const toml::node& node, const SchemaKey& key,
-                               const std::string& path, SchemaValue& out) {
+                               const std::string& path, SchemaValue& out)
+{
     const Place at = placeOf(node);
     auto fail = [&](const std::string& found) {
         report(at, path, "expected " + describeExpectation(key) + ", got " + found);
@@ -146,8 +149,9 @@ bool SceneValidator::readValue(const toml::node& node, const SchemaKey& key,
     return false;
 }
 
-bool SceneValidator::readVec3(const toml::node& node, const SchemaKey& key,
-                              const std::string& path, SchemaValue& out) {
+bool SceneValidator::readVec3(const toml::node& node, const SchemaKey& key, const std::string& path,
+                              SchemaValue& out)
+{
     const toml::array* array = node.as_array();
     if (!array || array->size() != 3) {
         report(placeOf(node), path,

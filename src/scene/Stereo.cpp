@@ -1,9 +1,8 @@
 #include "scene/Stereo.h"
 
 #include <cmath>
-#include <stdexcept>
-
 #include <glm/geometric.hpp>
+#include <stdexcept>
 
 namespace nebula {
 
@@ -26,9 +25,11 @@ StereoRig stereoRigOf(const CameraSettings& camera, const CameraPose& pose,
     // A star the camera sits at (a flight that starts at the Sun) is the observer's own.
     constexpr double kOwnStarPc = 1e-6;
     const bool needNearest = !camera.eyeSeparationPc || !camera.convergencePc;
-    const double nearest = needNearest ? nearestSurfaceDistance(pose.eye, targets, kOwnStarPc) : 0.0;
+    const double nearest =
+        needNearest ? nearestSurfaceDistance(pose.eye, targets, kOwnStarPc) : 0.0;
     StereoRig rig;
-    rig.separationPc = camera.eyeSeparationPc ? *camera.eyeSeparationPc : camera.eyeSeparationFraction * nearest;
+    rig.separationPc =
+        camera.eyeSeparationPc ? *camera.eyeSeparationPc : camera.eyeSeparationFraction * nearest;
     rig.convergencePc = camera.convergencePc ? *camera.convergencePc : nearest;
     return rig;
 }

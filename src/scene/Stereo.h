@@ -23,10 +23,9 @@
 // convergence distance): zero at D, s * f / D at infinity (uncrossed: behind the screen),
 // negative in front of the zero-parallax plane.
 
+#include <glm/vec3.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/vec3.hpp>
 
 #include "scene/CameraPath.h"
 #include "scene/Navigation.h"

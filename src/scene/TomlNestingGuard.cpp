@@ -6,7 +6,8 @@ namespace nebula {
 
 namespace {
 
-bool isBareChar(char c) {
+bool isBareChar(char c)
+{
     // Bare keys plus what numbers and dates are made of: a token of these is either a key
     // (possibly dotted) or a value such as 1.5, 6.6e-34 or 1979-05-27T07:32:00.999.
     const auto u = static_cast<unsigned char>(c);
@@ -14,7 +15,8 @@ bool isBareChar(char c) {
 }
 
 // Key dots in one bare token: all of them, except the single decimal point of a number.
-size_t keyDotsIn(std::string_view token) {
+size_t keyDotsIn(std::string_view token)
+{
     size_t dots = 0, lastDot = 0;
     for (size_t i = 0; i < token.size(); ++i)
         if (token[i] == '.') {
@@ -29,7 +31,8 @@ size_t keyDotsIn(std::string_view token) {
 
 }  // namespace
 
-size_t findOverNestedLine(std::string_view text, size_t maxDots) {
+size_t findOverNestedLine(std::string_view text, size_t maxDots)
+{
     enum class State { Normal, Comment, Basic, Literal, MultiBasic, MultiLiteral };
     State state = State::Normal;
     size_t line = 1, dotsOnLine = 0, tokenStart = 0;

@@ -1,6 +1,5 @@
 // The nebula catalogue CSV (catalogs/nebulae.csv's format).
 #include "FuzzTarget.h"
-
 #include "data/NebulaCatalog.h"
 
 NEBULA_FUZZ_TARGET(nebula_catalog)

@@ -1,7 +1,6 @@
 // The scattering table's EXR file (src/app/ScatteringTableFile.cpp): OpenEXR parses, we check
 // version, sizes, channels and values; everything wrong is an InputError.
 #include "FuzzTarget.h"
-
 #include "app/ExitCodes.h"
 #include "app/ScatteringTableFile.h"
 

@@ -1,6 +1,5 @@
 // The star CSV format, and the content sniffing of loadStarCatalog (Auto) on the same bytes.
 #include "FuzzTarget.h"
-
 #include "data/StarCatalog.h"
 
 NEBULA_FUZZ_TARGET(stars_csv)

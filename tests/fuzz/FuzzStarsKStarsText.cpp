@@ -1,6 +1,5 @@
 // KStars' fixed-width text star catalogue (stars.dat).
 #include "FuzzTarget.h"
-
 #include "data/StarCatalog.h"
 
 NEBULA_FUZZ_TARGET(stars_kstars_text)

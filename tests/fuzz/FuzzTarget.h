@@ -3,12 +3,12 @@
 // compiled with NEBULA_FUZZ_REGRESSION, a plain function the GCC regression test feeds every file
 // in tests/fuzz/regressions/<target>/ and tests/fuzz/corpus/<target>/ to.
 
+#include <unistd.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <string>
-
-#include <unistd.h>
 
 #ifdef NEBULA_FUZZ_REGRESSION
 #define NEBULA_FUZZ_TARGET(name) int nebulaFuzz_##name(const std::uint8_t* data, std::size_t size)
@@ -25,10 +25,10 @@ inline std::string writeInputFile(const char* target, const std::uint8_t* data, 
                                   const char* suffix = "")
 {
     static const std::string dir = access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp";
-    const std::string path = dir + "/nebula-fuzz-" + std::to_string(getpid()) + "-" + target + suffix;
+    const std::string path =
+        dir + "/nebula-fuzz-" + std::to_string(getpid()) + "-" + target + suffix;
     if (std::FILE* f = std::fopen(path.c_str(), "wb")) {
-        if (size > 0)
-            std::fwrite(data, 1, size, f);
+        if (size > 0) std::fwrite(data, 1, size, f);
         std::fclose(f);
     }
     return path;
@@ -37,8 +37,11 @@ inline std::string writeInputFile(const char* target, const std::uint8_t* data, 
 // Removes the file at scope exit, so neither a fuzzing run nor the regression test leaves any.
 struct InputFile {
     std::string path;
-    InputFile(const char* target, const std::uint8_t* data, std::size_t size, const char* suffix = "")
-        : path(writeInputFile(target, data, size, suffix)) {}
+    InputFile(const char* target, const std::uint8_t* data, std::size_t size,
+              const char* suffix = "")
+        : path(writeInputFile(target, data, size, suffix))
+    {
+    }
     ~InputFile() { std::remove(path.c_str()); }
 };
 

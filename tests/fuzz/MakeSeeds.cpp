@@ -18,13 +18,14 @@ int main(int argc, char** argv)
     nebula::GeneratorParams generator;
     generator.resolution = 16;
     generator.octaves = 2;
-    nebula::writeNebulaFile(dir + "/nebula_file/gen16.h5", nebula::generateNebula(generator), "fuzz",
-                            "seed for tests/fuzz");
+    nebula::writeNebulaFile(dir + "/nebula_file/gen16.h5", nebula::generateNebula(generator),
+                            "fuzz", "seed for tests/fuzz");
     nebula::ScatteringTableParams table;
     table.tauBins = 3;
     table.thetaBins = 4;
     table.photonsPerTau = 256;
     table.seed = 1;
-    nebula::writeScatteringTableExr(dir + "/scattering_exr/table-3x4.exr", nebula::buildScatteringTable(table));
+    nebula::writeScatteringTableExr(dir + "/scattering_exr/table-3x4.exr",
+                                    nebula::buildScatteringTable(table));
     return 0;
 }

@@ -32,13 +32,12 @@ int runAll(const std::string& name, Target target)
     int count = 0;
     for (const char* kind : {"regressions", "corpus"}) {
         const fs::path dir = fs::path(NEBULA_FUZZ_DIR) / kind / name;
-        if (!fs::is_directory(dir))
-            continue;
+        if (!fs::is_directory(dir)) continue;
         for (const fs::directory_entry& entry : fs::directory_iterator(dir)) {
-            if (!entry.is_regular_file() || entry.path().filename().string()[0] == '.')
-                continue;
+            if (!entry.is_regular_file() || entry.path().filename().string()[0] == '.') continue;
             std::ifstream in(entry.path(), std::ios::binary);
-            const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+            const std::vector<char> bytes((std::istreambuf_iterator<char>(in)),
+                                          std::istreambuf_iterator<char>());
             SCOPED_TRACE(entry.path().string());
             target(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
             ++count;
@@ -47,8 +46,11 @@ int runAll(const std::string& name, Target target)
     return count;
 }
 
-#define NEBULA_FUZZ_TEST(name) \
-    TEST(FuzzRegressions, name) { EXPECT_GT(runAll(#name, nebulaFuzz_##name), 0) << "no inputs for " #name; }
+#define NEBULA_FUZZ_TEST(name)                                                    \
+    TEST(FuzzRegressions, name)                                                   \
+    {                                                                             \
+        EXPECT_GT(runAll(#name, nebulaFuzz_##name), 0) << "no inputs for " #name; \
+    }
 
 NEBULA_FUZZ_TEST(scene_toml)
 NEBULA_FUZZ_TEST(nebula_file)

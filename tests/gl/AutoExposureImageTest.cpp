@@ -61,14 +61,18 @@ std::string flightScene(bool autoExposure)
       << (autoExposure ? "auto_exposure = true\nauto_exposure_seconds = 0.25\n" : "")
       << "[camera]\nposition = [0.0, -8.0, 0.0]\nlook_at = [0.0, 0.0, 0.0]\nfov_deg = 40.0\n"
          "[animation]\nframes_per_second = 16.0\n";
-    for (const auto& [name, x, emission] : {std::tuple{"dim", 0.0, 0.05}, std::tuple{"bright", 6.5, 5.0}})
-        s << "[[nebula]]\nname = \"" << name << "\"\nposition = [" << x << ", 0.0, 0.0]\nsize_pc = 6.0\n"
-          << "optics_model = \"emission_absorption\"\n[nebula.generator]\nseed = 5\nresolution = 32\n"
+    for (const auto& [name, x, emission] :
+         {std::tuple{"dim", 0.0, 0.05}, std::tuple{"bright", 6.5, 5.0}})
+        s << "[[nebula]]\nname = \"" << name << "\"\nposition = [" << x
+          << ", 0.0, 0.0]\nsize_pc = 6.0\n"
+          << "optics_model = \"emission_absorption\"\n[nebula.generator]\nseed = 5\nresolution = "
+             "32\n"
           << "[nebula.optics]\nemission_strength = " << emission << "\ndensity_scale = 0.01\n";
     s << "[flight]\n"
          "[[flight.key]]\ntime_s = 0.0\nposition = [0.0, -8.0, 0.0]\nlook_at = [0.0, 0.0, 0.0]\n"
          "[[flight.key]]\ntime_s = 0.5\nposition = [6.5, -8.0, 0.0]\nlook_at = [6.5, 0.0, 0.0]\n"
-         "[[flight.key]]\ntime_s = 1.4375\nposition = [6.5, -7.9, 0.0]\nlook_at = [6.5, 0.0, 0.0]\n";
+         "[[flight.key]]\ntime_s = 1.4375\nposition = [6.5, -7.9, 0.0]\nlook_at = [6.5, 0.0, "
+         "0.0]\n";
     return s.str();
 }
 
@@ -83,7 +87,8 @@ std::vector<double> exposures(const fs::path& csv)
         int frame = 0;
         double a, b, d, stops;
         int c;
-        if (std::sscanf(line.c_str(), "%d,%lf,%lf,%d,%lf,%lf", &frame, &a, &b, &c, &d, &stops) == 6 &&
+        if (std::sscanf(line.c_str(), "%d,%lf,%lf,%d,%lf,%lf", &frame, &a, &b, &c, &d, &stops) ==
+                6 &&
             frame >= 0 && frame < kFrames)
             e[size_t(frame)] = stops;
     }
@@ -103,13 +108,15 @@ TEST(AutoExposureImage, FramesAreTheSameWhateverTheRangeAndTheViewIsExposedToThe
     const fs::path autoScene = workFolder() / "auto.toml", fixedScene = workFolder() / "fixed.toml";
     std::ofstream(autoScene) << flightScene(true);
     std::ofstream(fixedScene) << flightScene(false);
-    const std::string common = "render '" + autoScene.string() + "' --format png,exr --quiet --out '";
+    const std::string common =
+        "render '" + autoScene.string() + "' --format png,exr --quiet --out '";
     ASSERT_EQ(runNebula(common + (workFolder() / "all").string() + "' --frame-stats '" +
                         (workFolder() / "all.csv").string() + "'"),
               0);
-    ASSERT_EQ(runNebula(common + (workFolder() / "late").string() + "' --frames 13-15 --frame-stats '" +
-                        (workFolder() / "late.csv").string() + "'"),
-              0);
+    ASSERT_EQ(
+        runNebula(common + (workFolder() / "late").string() + "' --frames 13-15 --frame-stats '" +
+                  (workFolder() / "late.csv").string() + "'"),
+        0);
     ASSERT_EQ(runNebula("render '" + fixedScene.string() + "' --format png,exr --quiet --out '" +
                         (workFolder() / "fixed").string() + "'"),
               0);
@@ -129,13 +136,16 @@ TEST(AutoExposureImage, FramesAreTheSameWhateverTheRangeAndTheViewIsExposedToThe
     const double key = std::log2(0.18);
     double previousDeviation = 1e9, autoEnd = 0.0, fixedEnd = 0.0, fixedStart = 0.0;
     for (int f = 0; f < kFrames; ++f) {
-        const std::optional<double> measured = frameLog2Luminance(readExr(frameFile(workFolder() / "all", "auto", f, "exr")));
-        const std::optional<double> fixed = frameLog2Luminance(readExr(frameFile(workFolder() / "fixed", "fixed", f, "exr")));
+        const std::optional<double> measured =
+            frameLog2Luminance(readExr(frameFile(workFolder() / "all", "auto", f, "exr")));
+        const std::optional<double> fixed =
+            frameLog2Luminance(readExr(frameFile(workFolder() / "fixed", "fixed", f, "exr")));
         ASSERT_TRUE(measured && fixed) << "frame " << f;
         const double exposed = *measured + all[size_t(f)];
-        std::printf("[AutoExposureImage] frame %2d: brightness %+.2f stops, exposure %+.2f, exposed %+.2f "
-                    "(key %+.2f); fixed exposure: exposed %+.2f\n",
-                    f, *measured, all[size_t(f)], exposed, key, *fixed);
+        std::printf(
+            "[AutoExposureImage] frame %2d: brightness %+.2f stops, exposure %+.2f, exposed %+.2f "
+            "(key %+.2f); fixed exposure: exposed %+.2f\n",
+            f, *measured, all[size_t(f)], exposed, key, *fixed);
         // From the arrival (0.5 s, frame 8) on, the view is still: the adaptation closes in on
         // the key without ringing (0.03 stops: the held view still drifts by the last 0.1 pc).
         const double deviation = std::abs(exposed - key);

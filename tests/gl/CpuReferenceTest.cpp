@@ -1,9 +1,9 @@
 // GL ray caster against the double-precision CPU reference integrator (src/physics), on the
 // very volume that was uploaded (half-rounded) and the same camera, step rule and jitter.
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "GlTestSupport.h"
 #include "ReflectionTestSupport.h"
@@ -48,7 +48,7 @@ HdrImage cpuReference(const SceneRenderer& renderer, int stepsPerUnit)
 struct RadianceError {
     double relativeRmse = 0.0;  // sqrt(sum |gl - ref|^2 / sum |ref|^2) over all RGB values
     double meanReference = 0.0;
-    double coverage = 0.0;      // fraction of pixels with reference radiance > 1e-4
+    double coverage = 0.0;  // fraction of pixels with reference radiance > 1e-4
 };
 
 RadianceError radianceError(const HdrImage& gl, const HdrImage& ref)

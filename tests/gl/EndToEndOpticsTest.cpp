@@ -9,13 +9,13 @@
 // single scattering and negative at the rims, while in-process tests that built the table in
 // memory stayed green.)
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-
-#include <gtest/gtest.h>
 
 #include "GlTestSupport.h"
 #include "ReflectionTestSupport.h"
@@ -34,7 +34,7 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr int kVoxels = 128;
-constexpr double kRadius = 0.4;   // cube edges: R = 1 pc in a 2.5 pc cube
+constexpr double kRadius = 0.4;  // cube edges: R = 1 pc in a 2.5 pc cube
 constexpr double kSizePc = 2.5;
 constexpr int kPixels = 128;
 
@@ -43,7 +43,9 @@ constexpr int kPixels = 128;
 fs::path workFolder()
 {
     static const fs::path folder = [] {
-        const fs::path f = outputPath("end-to-end-optics-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+        const fs::path f = outputPath(
+            "end-to-end-optics-" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
         fs::remove_all(f);
         fs::create_directories(f);
         return f;
@@ -55,8 +57,8 @@ fs::path workFolder()
 int runNebula(const std::string& environment, const std::string& arguments)
 {
     const std::string log = (workFolder() / "nebula.log").string();
-    const std::string command = "env -u NEBULA_CACHE_DIR " + environment + " '" NEBULA_EXECUTABLE "' " +
-                                arguments + " >>'" + log + "' 2>&1";
+    const std::string command = "env -u NEBULA_CACHE_DIR " + environment +
+                                " '" NEBULA_EXECUTABLE "' " + arguments + " >>'" + log + "' 2>&1";
     const int status = std::system(command.c_str());
     if (status != 0) {
         std::ifstream in(log);
@@ -83,13 +85,17 @@ std::string preparedSphere()
                         const double dz = (z + (s / (kSub * kSub) + 0.5) / kSub) / kVoxels - 0.5;
                         inside += dx * dx + dy * dy + dz * dz < kRadius * kRadius;
                     }
-                    rho[(size_t(z) * kVoxels + y) * kVoxels + x] = float(inside) / (kSub * kSub * kSub);
+                    rho[(size_t(z) * kVoxels + y) * kVoxels + x] =
+                        float(inside) / (kSub * kSub * kSub);
                 }
-        std::ofstream(raw, std::ios::binary).write(reinterpret_cast<const char*>(rho.data()),
-                                                   std::streamsize(rho.size() * sizeof(float)));
+        std::ofstream(raw, std::ios::binary)
+            .write(reinterpret_cast<const char*>(rho.data()),
+                   std::streamsize(rho.size() * sizeof(float)));
         const fs::path out = workFolder() / "sphere.h5";
-        EXPECT_EQ(runNebula("", "prep '" + raw.string() + "' --raw-dims 128,128,128 --raw-type float32 "
-                                "--normalize none --edge-fade 0 --quiet -o '" + out.string() + "'"),
+        EXPECT_EQ(runNebula("", "prep '" + raw.string() +
+                                    "' --raw-dims 128,128,128 --raw-type float32 "
+                                    "--normalize none --edge-fade 0 --quiet -o '" +
+                                    out.string() + "'"),
                   0);
         return out.string();
     }();
@@ -101,15 +107,17 @@ std::string sceneText(double kappaR, bool multiple, const std::string& table = "
 {
     const double densityScale = kappaR / (kRadius / 1.0) * 0.6;  // sigma_s per cube edge at rho 1
     char camera[256];
-    std::snprintf(camera, sizeof camera,
-                  "[camera]\nposition = [0.0, -100.0, 0.0]\nlook_at = [0.0, 0.0, 0.0]\nfov_deg = %.6f\n",
-                  2.0 * std::atan(0.55 * kSizePc / 100.0) * 180.0 / 3.14159265358979);
-    return "[render]\nwidth = " + std::to_string(kPixels) + "\nheight = " + std::to_string(kPixels) +
+    std::snprintf(
+        camera, sizeof camera,
+        "[camera]\nposition = [0.0, -100.0, 0.0]\nlook_at = [0.0, 0.0, 0.0]\nfov_deg = %.6f\n",
+        2.0 * std::atan(0.55 * kSizePc / 100.0) * 180.0 / 3.14159265358979);
+    return "[render]\nwidth = " + std::to_string(kPixels) +
+           "\nheight = " + std::to_string(kPixels) +
            "\nsteps = 128\njitter = false\ntone_map = \"linear\"\n" + camera +
            "[[nebula]]\nname = \"sphere\"\nsize_pc = " + std::to_string(kSizePc) + "\ndata = \"" +
            preparedSphere() + "\"\n[nebula.dust]\ndensity_scale = " + std::to_string(densityScale) +
-           "\nalbedo = 0.6\ng = 0.6\nmultiple_scattering = " + (multiple ? "true" : "false") + "\n" +
-           (table.empty() ? "" : "scattering_table = \"" + table + "\"\n") +
+           "\nalbedo = 0.6\ng = 0.6\nmultiple_scattering = " + (multiple ? "true" : "false") +
+           "\n" + (table.empty() ? "" : "scattering_table = \"" + table + "\"\n") +
            "[nebula.emission]\nhalpha_strength = 0.0\n"
            "[[nebula.star]]\ntemperature_k = 10000.0\nluminosity_lsun = 100.0\nvisible = false\n";
 }
@@ -120,9 +128,10 @@ HdrImage renderWithCli(const std::string& name, const std::string& text, const s
     const fs::path scene = workFolder() / (name + ".toml");
     std::ofstream(scene) << text;
     const fs::path out = workFolder() / name;
-    EXPECT_EQ(runNebula("XDG_CACHE_HOME='" + cache + "'",
-                        "render '" + scene.string() + "' --out '" + out.string() + "' --format exr --quiet"),
-              0);
+    EXPECT_EQ(
+        runNebula("XDG_CACHE_HOME='" + cache + "'", "render '" + scene.string() + "' --out '" +
+                                                        out.string() + "' --format exr --quiet"),
+        0);
     return readExr((out / (name + "_0000.exr")).string());
 }
 
@@ -134,7 +143,8 @@ Scene loaded(const std::string& text)
 }
 
 // Impact parameter of a pixel's ray about the sphere's centre, in units of R.
-double impactParameter(const PinholeCamera& camera, const glm::dvec3& eyeTex, int x, int row, int height)
+double impactParameter(const PinholeCamera& camera, const glm::dvec3& eyeTex, int x, int row,
+                       int height)
 {
     const glm::dvec3 d = pixelRayDirection(camera, x + 0.5, height - 1 - row + 0.5);
     const glm::dvec3 toCentre = glm::dvec3(0.5) - eyeTex;
@@ -167,13 +177,15 @@ Renders renders(double kappaR)
     Renders r;
     r.single = renderWithCli("single-fresh-" + k, sceneText(kappaR, false), cache);
     const HdrImage again = renderWithCli("single-cached-" + k, sceneText(kappaR, false), cache);
-    EXPECT_EQ(again.rgba, r.single.rgba) << "the cached table draws another image than the fresh one";
+    EXPECT_EQ(again.rgba, r.single.rgba)
+        << "the cached table draws another image than the fresh one";
     static const std::string tableFile = [] {
         const std::string file = (workFolder() / "table.exr").string();
         EXPECT_EQ(runNebula("", "table --out '" + file + "' --g 0.6 --albedo 0.6 --quiet"), 0);
         return file;
     }();
-    const HdrImage fromFile = renderWithCli("single-file-" + k, sceneText(kappaR, false, tableFile), cache);
+    const HdrImage fromFile =
+        renderWithCli("single-file-" + k, sceneText(kappaR, false, tableFile), cache);
     EXPECT_EQ(fromFile.rgba, r.single.rgba) << "scattering_table = FILE draws another image";
     r.multiple = renderWithCli("multiple-" + k, sceneText(kappaR, true), cache);
     return r;
@@ -198,7 +210,8 @@ void expectSingleScatteringIsAbsolute(double kappaR, const HdrImage& rendered)
         for (int x = 0; x < rendered.width; ++x) {
             const double f = (impactParameter(camera, eye, x, row, rendered.height) - 0.1) / 0.8;
             if (f < 0.0 || f >= 1.0) continue;
-            const glm::dvec3 d = pixelRayDirection(camera, x + 0.5, rendered.height - 1 - row + 0.5);
+            const glm::dvec3 d =
+                pixelRayDirection(camera, x + 0.5, rendered.height - 1 - row + 0.5);
             const glm::dvec3 want = singleScatteringSphereRadiance(exact, eye, d);
             const glm::dvec3 got = rendered.pixel(x, row);
             sumRendered[int(f * kBins)] += got;
@@ -294,8 +307,8 @@ void expectPhysicalMultipleScattering(double kappaR, const Renders& r)
     EXPECT_EQ(darker, 0u);
     const Ratios truth = pathTracedRatios(kappaR), ours = renderedRatios(kappaR, r);
     std::cout << "[EndToEnd] kappa R " << kappaR << ": multiple / single, whole disc " << ours.disc
-              << " (path tracer " << truth.disc << "), ring b = 0.9 R " << ours.rim << " (path tracer "
-              << truth.rim << ")\n";
+              << " (path tracer " << truth.disc << "), ring b = 0.9 R " << ours.rim
+              << " (path tracer " << truth.rim << ")\n";
     // The issue's bounds: 10 % over the disc, 20 % near the rim (where the light scattered many
     // times dominates and the solve's angular model matters most); the path tracer's own noise at
     // 128 paths a pixel is ~0.4 % of the disc sum.

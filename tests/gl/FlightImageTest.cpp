@@ -23,7 +23,8 @@ TEST(FlightImage, EveryFrameMatchesItsReference)
     SceneRenderer renderer(scene);
     bool rewritten = false;
     for (int frame = 0; frame < scene.animation.frames; ++frame)
-        rewritten |= expectMatchesSceneReference("flight_" + std::to_string(frame), renderer.render(frame).ldr);
+        rewritten |= expectMatchesSceneReference("flight_" + std::to_string(frame),
+                                                 renderer.render(frame).ldr);
     // Comparing just-written references with themselves would prove nothing.
     if (rewritten) GTEST_SKIP() << "references rewritten (NEBULA_UPDATE_REFERENCES): flight_*";
 }

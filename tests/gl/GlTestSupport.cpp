@@ -1,5 +1,7 @@
 #include "GlTestSupport.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -8,8 +10,6 @@
 #include <iomanip>
 #include <memory>
 #include <thread>
-
-#include <gtest/gtest.h>
 
 #include "app/EglContext.h"
 #include "app/ImageWriter.h"
@@ -25,8 +25,10 @@ public:
     {
         std::string error;
         context = EglContext::create(error);
-        if (!context) std::fprintf(stderr, "[gl tests] %s\n", error.c_str());
-        else std::fprintf(stderr, "[gl tests] %s\n", context->description().c_str());
+        if (!context)
+            std::fprintf(stderr, "[gl tests] %s\n", error.c_str());
+        else
+            std::fprintf(stderr, "[gl tests] %s\n", context->description().c_str());
     }
     void TearDown() override { context.reset(); }
     std::unique_ptr<EglContext> context;
@@ -132,13 +134,15 @@ ImageDifference compareWithReference(const std::string& name, const LdrImage& ca
     }
     const LdrImage reference = readPng(referencePath);
     const ImageDifference d = compareLdr(candidate, reference, perPixelThreshold);
-    if (d.maxAbs > 0 && reference.width == candidate.width && reference.height == candidate.height) {
+    if (d.maxAbs > 0 && reference.width == candidate.width &&
+        reference.height == candidate.height) {
         // Amplified absolute difference: x8 so that a few 8-bit levels are visible.
         LdrImage diff = candidate;
         for (size_t i = 0; i < diff.rgba.size(); ++i)
-            diff.rgba[i] = i % 4 == 3 ? 255
-                                      : uint8_t(std::min(255, 8 * std::abs(int(candidate.rgba[i]) -
-                                                                           int(reference.rgba[i]))));
+            diff.rgba[i] = i % 4 == 3
+                               ? 255
+                               : uint8_t(std::min(255, 8 * std::abs(int(candidate.rgba[i]) -
+                                                                    int(reference.rgba[i]))));
         writePng(outputPath(name + ".candidate.png"), candidate);
         writePng(outputPath(name + ".diff.png"), diff);
     }

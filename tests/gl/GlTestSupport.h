@@ -22,8 +22,8 @@ bool isLlvmpipe();
 Scene loadTestScene(const std::string& relativePath);  // relative to tests/; asserts it loads
 
 struct ImageDifference {
-    double rmse = 0.0;        // over all RGB channels, in 8-bit units
-    int maxAbs = 0;           // largest channel difference, 8-bit units
+    double rmse = 0.0;          // over all RGB channels, in 8-bit units
+    int maxAbs = 0;             // largest channel difference, 8-bit units
     double fractionOver = 0.0;  // fraction of pixels with any channel differing by > maxAbsAllowed
 };
 

@@ -3,13 +3,13 @@
 // the histogram overlay. Scenes are small emission_absorption ones: the whole file runs in
 // seconds on llvmpipe.
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iostream>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "GlTestSupport.h"
 #include "app/SceneRenderer.h"
@@ -21,7 +21,8 @@ namespace {
 
 Scene histogramScene(HistogramNormalization mode)
 {
-    Scene scene = loadTestScene("scenes/outside.toml");  // 160 x 128, one emission_absorption nebula
+    Scene scene =
+        loadTestScene("scenes/outside.toml");  // 160 x 128, one emission_absorption nebula
     scene.render.toneMap = ToneMap::Linear;  // the PNG then shows eq. 3.1 itself: 0 -> 0, 1 -> 255
     scene.render.exposure = 0.0;
     scene.render.histogramNormalization = mode;
@@ -114,10 +115,10 @@ TEST(HistogramNormalization, MapsTheMeasuredPercentilesToZeroAndOne)
             double below = 0.0, above = 0.0;
             fractionsOutside(raw.hdr, c, range.Kmin[c], range.Kmax[c], below, above);
             std::cout << "[HistogramTest] " << histogramNormalizationName(mode) << " channel " << c
-                      << ": K_min " << range.Kmin[c] << " K_max " << range.Kmax[c] << "; full frame "
-                      << 100 * below << " % below, " << 100 * above << " % above ("
-                      << cache.sampleWidth() << "x" << cache.sampleHeight() << " samples of "
-                      << nonBlack << " non-black pixels)\n";
+                      << ": K_min " << range.Kmin[c] << " K_max " << range.Kmax[c]
+                      << "; full frame " << 100 * below << " % below, " << 100 * above
+                      << " % above (" << cache.sampleWidth() << "x" << cache.sampleHeight()
+                      << " samples of " << nonBlack << " non-black pixels)\n";
             EXPECT_NEAR(below, 0.05, 0.01) << "channel " << c;
             EXPECT_NEAR(above, 0.05, 0.01) << "channel " << c;
         }
@@ -129,7 +130,8 @@ TEST(HistogramCache, MeasuresOnceThenOnlyWhenAsked)
     ASSERT_TRUE(haveGlContext());
     Scene scene = histogramScene(HistogramNormalization::Luminance);
     scene.animation.frames = 2;
-    scene.animation.orbitDegrees = 120.0;  // frame 1 sees the nebula from elsewhere: another histogram
+    scene.animation.orbitDegrees =
+        120.0;  // frame 1 sees the nebula from elsewhere: another histogram
     SceneRenderer renderer(scene);
     HistogramCache& cache = renderer.renderer().histogramCache();
     EXPECT_EQ(cache.readbackCount(), 0);
@@ -137,7 +139,8 @@ TEST(HistogramCache, MeasuresOnceThenOnlyWhenAsked)
     auto timed = [&](int frame) {
         const auto start = std::chrono::steady_clock::now();
         renderer.renderFrame(frame);
-        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+            .count();
     };
     timed(0);
     EXPECT_EQ(cache.readbackCount(), 1);  // the first frame measures
@@ -169,7 +172,9 @@ TEST(HistogramCache, MeasuresOnceThenOnlyWhenAsked)
         for (int i = 0; i < 7; ++i) {
             const auto start = std::chrono::steady_clock::now();
             r.renderFrame(1);
-            ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+            ms.push_back(
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                    .count());
         }
         std::nth_element(ms.begin(), ms.begin() + 3, ms.end());
         return ms[3];
@@ -225,8 +230,8 @@ TEST(HistogramOverlay, ChangesOnlyTheCorner)
     for (int y = 0; y < plain.ldr.height; ++y)
         for (int x = 0; x < plain.ldr.width; ++x) {
             const size_t i = 4 * (size_t(y) * plain.ldr.width + x);
-            const bool changed = !std::equal(&plain.ldr.rgba[i], &plain.ldr.rgba[i] + 3,
-                                             &overlaid.ldr.rgba[i]);
+            const bool changed =
+                !std::equal(&plain.ldr.rgba[i], &plain.ldr.rgba[i] + 3, &overlaid.ldr.rgba[i]);
             (rect.contains(x, y) ? changedInside : changedOutside) += changed;
         }
     EXPECT_EQ(changedOutside, 0u);

@@ -18,7 +18,8 @@ std::string sceneText(bool multipleScattering)
     return std::string(
                "[render]\nwidth = 48\nheight = 32\nsteps = 64\njitter = false\n"
                "[camera]\nposition = [0.0, -20.0, 2.0]\nlook_at = [0.0, 0.0, 0.0]\nfov_deg = 35.0\n"
-               "[[nebula]]\nname = \"n\"\nsize_pc = 10.0\n[nebula.generator]\nseed = 5\nresolution = 64\n"
+               "[[nebula]]\nname = \"n\"\nsize_pc = 10.0\n[nebula.generator]\nseed = 5\nresolution "
+               "= 64\n"
                "[nebula.dust]\ndensity_scale = 5.0\nmultiple_scattering = ") +
            (multipleScattering ? "true" : "false") +
            "\n[[nebula.star]]\noffset_pc = [0.0, 0.0, 0.0]\nvisible = false\n";
@@ -51,8 +52,8 @@ void expectMovedStarIsSweptInTheBackgroundAndSwappedIn(bool multipleScattering)
     Scene moved = scene;
     moved.nebulae[0].stars[0].offsetPc = {2.0, -1.5, 1.0};
     IlluminationUpdater updater = updaterOf(renderer, scene);
-    EXPECT_TRUE(updater.request(reflectionOptics(moved.nebulae[0]),
-                                illuminatingStars(moved.nebulae[0])));
+    EXPECT_TRUE(
+        updater.request(reflectionOptics(moved.nebulae[0]), illuminatingStars(moved.nebulae[0])));
     // Until poll() swaps it in, frames draw the old light (nothing waits for the sweep).
     EXPECT_EQ(maxDifference(renderer.render(0).hdr, before), 0.0);
     updater.finish();
@@ -97,11 +98,11 @@ void expectLuminosityAndDustChangesReachTheImage(bool multipleScattering)
     // Albedo and R_V: a new sweep and new tables; two requests in a row keep only the last.
     Scene dusty = brighter;
     dusty.nebulae[0].dust.albedo = 0.45;
-    EXPECT_TRUE(updater.request(reflectionOptics(dusty.nebulae[0]),
-                                illuminatingStars(dusty.nebulae[0])));
+    EXPECT_TRUE(
+        updater.request(reflectionOptics(dusty.nebulae[0]), illuminatingStars(dusty.nebulae[0])));
     dusty.nebulae[0].dust.R_V = 5.0;
-    EXPECT_TRUE(updater.request(reflectionOptics(dusty.nebulae[0]),
-                                illuminatingStars(dusty.nebulae[0])));
+    EXPECT_TRUE(
+        updater.request(reflectionOptics(dusty.nebulae[0]), illuminatingStars(dusty.nebulae[0])));
     updater.finish();
     EXPECT_EQ(maxDifference(renderer.render(0).hdr,
                             SceneRenderer(dusty, testTableSource()).render(0).hdr),
@@ -129,21 +130,23 @@ void expectLuminosityDuringASweepAppliesAtOnce(bool multipleScattering)
     IlluminationUpdater updater = updaterOf(renderer, scene);
     Scene dusty = scene;
     dusty.nebulae[0].dust.densityScale = 2.5;
-    EXPECT_TRUE(updater.request(reflectionOptics(dusty.nebulae[0]), illuminatingStars(dusty.nebulae[0])));
+    EXPECT_TRUE(
+        updater.request(reflectionOptics(dusty.nebulae[0]), illuminatingStars(dusty.nebulae[0])));
     ASSERT_TRUE(updater.busy());  // poll() is never called here: the sweep cannot land early
 
     Scene brighter = scene;  // the old dust, four times the light
     brighter.nebulae[0].stars[0].luminosityLsun *= 4.0;
     Scene both = dusty;
     both.nebulae[0].stars[0].luminosityLsun *= 4.0;
-    EXPECT_FALSE(updater.request(reflectionOptics(both.nebulae[0]), illuminatingStars(both.nebulae[0])));
+    EXPECT_FALSE(
+        updater.request(reflectionOptics(both.nebulae[0]), illuminatingStars(both.nebulae[0])));
     EXPECT_EQ(maxDifference(renderer.render(0).hdr,
                             SceneRenderer(brighter, testTableSource()).render(0).hdr),
               0.0);
     updater.finish();
-    EXPECT_EQ(maxDifference(renderer.render(0).hdr,
-                            SceneRenderer(both, testTableSource()).render(0).hdr),
-              0.0);
+    EXPECT_EQ(
+        maxDifference(renderer.render(0).hdr, SceneRenderer(both, testTableSource()).render(0).hdr),
+        0.0);
 }
 
 TEST(IlluminationUpdater, LuminosityDuringASweepAppliesAtOnce)

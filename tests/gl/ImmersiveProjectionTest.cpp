@@ -13,10 +13,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <glm/geometric.hpp>
 #include <iostream>
 #include <sstream>
-
-#include <glm/geometric.hpp>
 
 #include "GlTestSupport.h"
 #include "app/ImageWriter.h"
@@ -118,9 +117,9 @@ Blob measure(const HdrImage& image, const ImmersiveProjection& p, glm::dvec2 cen
             if (wrap) ii = (i % image.width + image.width) % image.width;
             if (ii < 0 || ii >= image.width || j < 0 || j >= image.height) continue;
             const float* px = &image.rgba[(size_t(j) * image.width + ii) * 4];
-            const double weight = (px[0] + px[1] + px[2]) *
-                                  pixelSolidAngle(p, {ii + 0.5, j + 0.5}, image.width, image.height) /
-                                  unitSolidAngle;
+            const double weight =
+                (px[0] + px[1] + px[2]) *
+                pixelSolidAngle(p, {ii + 0.5, j + 0.5}, image.width, image.height) / unitSolidAngle;
             const double x = i + 0.5, y = j + 0.5;
             b.flux += weight;
             sx += weight * x;
@@ -142,8 +141,8 @@ glm::dvec3 fisheyeStar(double thetaDeg, double azimuthDeg, double distance)
 {
     // theta from the dome's zenith (the forward, tilt 0), azimuth from the image's right toward up.
     const double t = thetaDeg * kDeg, a = azimuthDeg * kDeg;
-    return distance * (std::cos(t) * kForward +
-                       std::sin(t) * (std::cos(a) * kRight + std::sin(a) * kUp));
+    return distance *
+           (std::cos(t) * kForward + std::sin(t) * (std::cos(a) * kRight + std::sin(a) * kUp));
 }
 
 TEST(ImmersiveProjection, FisheyeStarFluxAndPsfSameAtZenithAndRim)
@@ -154,10 +153,10 @@ TEST(ImmersiveProjection, FisheyeStarFluxAndPsfSameAtZenithAndRim)
     p.fisheyeFovDeg = 180.0;
     const double unit = pixelSolidAngle(p, {0.5 * n, 0.5 * n}, n, n);  // the centre pixel's
     const glm::dvec3 zenith = fisheyeStar(4.0, 30.0, 10.0), rim = fisheyeStar(84.0, 40.0, 10.0);
-    const HdrImage dome = renderScene("fisheye-stars", starScene("fisheye", n, n, {zenith, rim}), "");
+    const HdrImage dome =
+        renderScene("fisheye-stars", starScene("fisheye", n, n, {zenith, rim}), "");
     // The same star near the centre of a flat view: its sprite's pixels sum to its flux.
-    const HdrImage flat =
-        renderScene("flat-star", starScene("perspective", n, n, {zenith}), "");
+    const HdrImage flat = renderScene("flat-star", starScene("perspective", n, n, {zenith}), "");
     ASSERT_EQ(dome.width, n);
 
     const glm::dvec2 zenithPx = *pixelOfEyeDirection(p, eyeOf(zenith), n, n);
@@ -165,7 +164,8 @@ TEST(ImmersiveProjection, FisheyeStarFluxAndPsfSameAtZenithAndRim)
     const Blob a = measure(dome, p, zenithPx, 14, unit), b = measure(dome, p, rimPx, 14, unit);
     // The flat view's pixels: weight 1 each (what its sprites are normalised to).
     double flatFlux = 0.0;
-    for (size_t i = 0; i < flat.rgba.size(); i += 4) flatFlux += flat.rgba[i] + flat.rgba[i + 1] + flat.rgba[i + 2];
+    for (size_t i = 0; i < flat.rgba.size(); i += 4)
+        flatFlux += flat.rgba[i] + flat.rgba[i + 1] + flat.rgba[i + 2];
     std::cout << "[ImmersiveProjection] flux zenith " << a.flux << " rim " << b.flux << " flat "
               << flatFlux << "; rim / zenith " << b.flux / a.flux << "; roundness zenith "
               << a.roundness() << " rim " << b.roundness() << "; moments zenith " << a.xx << " "
@@ -189,7 +189,8 @@ TEST(ImmersiveProjection, FisheyeStarFluxAndPsfSameAtZenithAndRim)
     EXPECT_LT(glm::length(b.centroid - rimPx), 0.5);
     // Outside the circle: nothing, alpha 0.
     for (const int corner : {0, n - 1})
-        for (int c = 0; c < 4; ++c) EXPECT_EQ(dome.rgba[(size_t(corner) * n + corner) * 4 + c], 0.0f);
+        for (int c = 0; c < 4; ++c)
+            EXPECT_EQ(dome.rgba[(size_t(corner) * n + corner) * 4 + c], 0.0f);
 }
 
 const char* kSeamNebula = R"(
@@ -247,10 +248,11 @@ TEST(ImmersiveProjection, EquirectangularStarWrapsAroundTheSeam)
     ImmersiveProjection p;
     p.kind = ProjectionKind::Equirectangular;
     const glm::dvec3 star(0.0, -30.0, 8.0);  // behind the camera: longitude 180, the seam
-    const HdrImage seam = renderScene("equirect-star-seam", starScene("equirectangular", w, h, {star}), "");
+    const HdrImage seam =
+        renderScene("equirect-star-seam", starScene("equirectangular", w, h, {star}), "");
     // The same star seen from a camera turned round: in the centre column.
-    const HdrImage centre = renderScene(
-        "equirect-star-centre", starScene("equirectangular", w, h, {star}, -kForward), "");
+    const HdrImage centre = renderScene("equirect-star-centre",
+                                        starScene("equirectangular", w, h, {star}, -kForward), "");
     const double unit = pixelSolidAngle(p, {0.5 * w, 0.5 * h}, w, h);
     const glm::dvec2 px = *pixelOfEyeDirection(p, eyeOf(star), w, h);
     const Blob a = measure(seam, p, {0.0, px.y}, 14, unit, true);

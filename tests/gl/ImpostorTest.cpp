@@ -88,9 +88,10 @@ TEST(Impostor, MatchesTheFullRayCastAtTheSwitchSize)
                 shifted.rgba[(size_t(y) * kImage + x) * 4 + c] =
                     reference.rgba[(size_t(y) * kImage + x - 1) * 4 + c];
     const double shiftRmse = peakRelativeRmse(shifted, reference);
-    std::printf("[ImpostorTest] impostor vs full at %.1f px (%.1f pc): RMSE %.4f of the peak "
-                "(a 1 px shift of the full: %.4f)\n",
-                LodSettings{}.impostorBelowPx, distance, rmse, shiftRmse);
+    std::printf(
+        "[ImpostorTest] impostor vs full at %.1f px (%.1f pc): RMSE %.4f of the peak "
+        "(a 1 px shift of the full: %.4f)\n",
+        LodSettings{}.impostorBelowPx, distance, rmse, shiftRmse);
     // Measured 0.0100 on llvmpipe: the 32^3 level's blur against 64^3 and the 64^2 image
     // resampled onto ~48 px. 2 % leaves room for other GPUs' filtering and fails a misplaced,
     // mis-sized or wrongly composited impostor; it must also stay below a 1 px shift.
@@ -106,7 +107,8 @@ TEST(Impostor, CrossFadeMatchesTheFullRayCastMidway)
     const LodSettings defaults;
     const double radius = nebulaRadius(lod);
     // A first frame takes the unshifted curve: w = 1/2 halfway through the fade.
-    const double distance = distanceForSize(defaults.impostorBelowPx + 0.5 * defaults.fadePx, radius);
+    const double distance =
+        distanceForSize(defaults.impostorBelowPx + 0.5 * defaults.fadePx, radius);
     SceneRenderer withLod(sceneFromText(sceneText(lod)), testTableSource());
     const HdrImage faded = renderAt(withLod, distance);
     ASSERT_EQ(withLod.impostors()->lastFrame().crossFade, 1);
@@ -125,7 +127,8 @@ struct DollyFrame {
     HdrImage image;
 };
 
-std::vector<DollyFrame> dolly(const std::string& lod, double radius, int frames, double fromPx, double toPx)
+std::vector<DollyFrame> dolly(const std::string& lod, double radius, int frames, double fromPx,
+                              double toPx)
 {
     SceneRenderer renderer(sceneFromText(sceneText(lod)), testTableSource());
     std::vector<DollyFrame> out;
@@ -149,16 +152,18 @@ double worstPopExcess(const std::vector<DollyFrame>& frames, int& switches)
         change[k] = peakRelativeRmse(frames[k].image, frames[k - 1].image);
     if (std::getenv("NEBULA_IMPOSTOR_TRACE"))
         for (size_t k = 1; k < frames.size(); ++k)
-            std::printf("[ImpostorTest]   frame %zu: w %.3f change %.4f\n", k, frames[k].weight, change[k]);
+            std::printf("[ImpostorTest]   frame %zu: w %.3f change %.4f\n", k, frames[k].weight,
+                        change[k]);
     double worst = -1e9;
     switches = 0;
     for (size_t k = 2; k + 1 < frames.size(); ++k) {
         if (lodModeOf(frames[k].weight) == lodModeOf(frames[k - 1].weight)) continue;
         ++switches;
         const double neighbours = std::max(change[k - 1], change[k + 1]);
-        std::printf("[ImpostorTest]   switch at frame %zu (w %.2f -> %.2f): change %.4f, "
-                    "neighbours %.4f\n", k, frames[k - 1].weight, frames[k].weight, change[k],
-                    neighbours);
+        std::printf(
+            "[ImpostorTest]   switch at frame %zu (w %.2f -> %.2f): change %.4f, "
+            "neighbours %.4f\n",
+            k, frames[k - 1].weight, frames[k].weight, change[k], neighbours);
         worst = std::max(worst, change[k] - neighbours);
     }
     return worst;
@@ -167,7 +172,8 @@ double worstPopExcess(const std::vector<DollyFrame>& frames, int& switches)
 TEST(Impostor, DollyThroughTheFadeHasNoPop)
 {
     ASSERT_TRUE(haveGlContext());
-    const std::string lod = "[lod]\nimpostor_below_px = 40.0\nfade_px = 24.0\nhysteresis_px = 4.0\n";
+    const std::string lod =
+        "[lod]\nimpostor_below_px = 40.0\nfade_px = 24.0\nhysteresis_px = 4.0\n";
     const double radius = nebulaRadius(lod);
     // 30 -> 80 px in 26 frames (2 px a frame): all impostor, the fade (44 .. 68 px growing),
     // all full.
@@ -176,7 +182,8 @@ TEST(Impostor, DollyThroughTheFadeHasNoPop)
     ASSERT_EQ(frames.back().weight, 0.0);
     int switches = 0;
     const double excess = worstPopExcess(frames, switches);
-    std::printf("[ImpostorTest] cross-fade: worst switch change above its neighbours %.4f\n", excess);
+    std::printf("[ImpostorTest] cross-fade: worst switch change above its neighbours %.4f\n",
+                excess);
     EXPECT_EQ(switches, 2);  // impostor -> cross-fade -> full
     // The nebula grows by 2 px a frame, which changes the image by 0.5-0.9 % of its peak a
     // frame; measured excess at the switches 0.0001. A switch may add 0.003: the transmittance
@@ -187,7 +194,8 @@ TEST(Impostor, DollyThroughTheFadeHasNoPop)
     // The control: a hard switch (no fade) at the same place pops by the impostor's whole
     // error at once, which the bound above must catch.
     const std::vector<DollyFrame> hard =
-        dolly("[lod]\nimpostor_below_px = 56.0\nfade_px = 0.0\nhysteresis_px = 0.0\n", radius, 26, 30.0, 80.0);
+        dolly("[lod]\nimpostor_below_px = 56.0\nfade_px = 0.0\nhysteresis_px = 0.0\n", radius, 26,
+              30.0, 80.0);
     int hardSwitches = 0;
     const double hardExcess = worstPopExcess(hard, hardSwitches);
     std::printf("[ImpostorTest] hard switch: change above its neighbours %.4f\n", hardExcess);

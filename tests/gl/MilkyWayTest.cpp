@@ -4,13 +4,13 @@
 // direction renders as that function everywhere, across the image's RA seam, the atan branch
 // cut and at both poles (no mip-level line, no NaN).
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <filesystem>
-#include <string>
-
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
-#include <gtest/gtest.h>
+#include <string>
 
 #include "GlTestSupport.h"
 #include "SkyProjection.h"
@@ -97,8 +97,9 @@ TEST(MilkyWay, GalacticCentreIsBrighterThanTheGalacticPole)
     const glm::dvec3 pole = unitVectorFromRaDec(kNgpRaDeg, kNgpDecDeg);
     const double atCentre = meanLuminance(renderSky(skyScene(image, centre, 30.0)));
     const double atPole = meanLuminance(renderSky(skyScene(image, pole, 30.0)));
-    std::printf("[MilkyWay] mean linear luminance: galactic centre %.3g, north galactic pole %.3g\n",
-                atCentre, atPole);
+    std::printf(
+        "[MilkyWay] mean linear luminance: galactic centre %.3g, north galactic pole %.3g\n",
+        atCentre, atPole);
     // The bulge behind Sagittarius is the brightest part of the panorama and the pole among the
     // darkest; a flipped RA or Dec, or an offset by a quarter turn, puts the 30-degree view off
     // the band, where it is as dark as the pole. 5x leaves room for any honest panorama.
@@ -115,13 +116,12 @@ TEST(MilkyWay, MarkerLandsOnThePixelPredictedFromItsRaDec)
         double lookRa, lookDec;  // off the marker, so it does not sit on the symmetry axis
     };
     const Marker markers[] = {{100, 60, 23.0, 44.0}, {400, 200, 163.0, -48.0}};
-    const std::string path = writePanorama("milky-way-markers.png", w, h,
-                                           [&](int c, int r, const glm::dvec3&) {
-                                               for (const Marker& m : markers)
-                                                   if (c == m.column && r == m.row)
-                                                       return glm::dvec3(1.0);
-                                               return glm::dvec3(0.0);
-                                           });
+    const std::string path =
+        writePanorama("milky-way-markers.png", w, h, [&](int c, int r, const glm::dvec3&) {
+            for (const Marker& m : markers)
+                if (c == m.column && r == m.row) return glm::dvec3(1.0);
+            return glm::dvec3(0.0);
+        });
     for (const Marker& m : markers) {
         const double ra = std::fmod((0.25 - (m.column + 0.5) / w) * 360.0 + 720.0, 360.0);
         const double dec = 90.0 - (m.row + 0.5) / h * 180.0;
@@ -130,10 +130,12 @@ TEST(MilkyWay, MarkerLandsOnThePixelPredictedFromItsRaDec)
         double weight = 0.0;
         const glm::dvec2 seen = brightCentroid(image, 1, 0.0, weight);
         const ScreenPoint expected =
-            projectDirection(cameraPoseAtFrame(scene, 0), scene.camera.fovDegrees, kWidth,
-                             kHeight, unitVectorFromRaDec(ra, dec));
-        std::printf("[MilkyWay] marker RA %.3f Dec %.3f: expected pixel (%.2f, %.2f), centroid "
-                    "(%.2f, %.2f)\n", ra, dec, expected.pixel.x, expected.pixel.y, seen.x, seen.y);
+            projectDirection(cameraPoseAtFrame(scene, 0), scene.camera.fovDegrees, kWidth, kHeight,
+                             unitVectorFromRaDec(ra, dec));
+        std::printf(
+            "[MilkyWay] marker RA %.3f Dec %.3f: expected pixel (%.2f, %.2f), centroid "
+            "(%.2f, %.2f)\n",
+            ra, dec, expected.pixel.x, expected.pixel.y, seen.x, seen.y);
         ASSERT_TRUE(expected.inFront);
         ASSERT_GT(weight, 0.0) << "marker not drawn";
         // The texel (0.7 deg) covers ~3.5 pixels and bilinear filtering spreads it into a
@@ -151,9 +153,9 @@ glm::dvec3 directionColour(const glm::dvec3& d) { return glm::dvec3(0.5) + 0.4 *
 TEST(MilkyWay, SmoothSkyStaysSmoothAcrossTheSeamsAndAtThePoles)
 {
     ASSERT_TRUE(haveGlContext());
-    const std::string path = writePanorama(
-        "milky-way-smooth.png", 256, 128,
-        [](int, int, const glm::dvec3& d) { return directionColour(d); });
+    const std::string path =
+        writePanorama("milky-way-smooth.png", 256, 128,
+                      [](int, int, const glm::dvec3& d) { return directionColour(d); });
     struct View {
         const char* what;
         glm::dvec3 look, up;

@@ -3,11 +3,11 @@
 // rays, and a telescope's field of 0.01 deg from 400 pc against the orthographic view of the
 // same height, which it must approach (its rays spread by 0.01 deg).
 
-#include <cmath>
-#include <iostream>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <glm/geometric.hpp>
+#include <iostream>
 
 #include "GlTestSupport.h"
 #include "ReflectionTestSupport.h"
@@ -19,7 +19,6 @@
 namespace nebula::test {
 namespace {
 
-
 TEST(Orthographic, SphereProfileAlongParallelRaysMatchesExactSingleScattering)
 {
     ASSERT_TRUE(haveGlContext());
@@ -30,7 +29,9 @@ TEST(Orthographic, SphereProfileAlongParallelRaysMatchesExactSingleScattering)
         "[render]\nwidth = 64\nheight = 64\nsteps = 128\njitter = false\ntone_map = \"linear\"\n"
         "[camera]\nposition = [0.0, -6.0, 0.0]\nlook_at = [0.0, 0.0, 0.0]\n"
         "projection = \"orthographic\"\northo_height_pc = 1.8\n"
-        "[[nebula]]\nname = \"sphere\"\nsize_pc = 2.0\ndata = \"" + file + "\"\n"
+        "[[nebula]]\nname = \"sphere\"\nsize_pc = 2.0\ndata = \"" +
+        file +
+        "\"\n"
         "[nebula.dust]\ndensity_scale = 2.0\nalbedo = 0.6\ng = 0.6\n"
         "[[nebula.star]]\ntemperature_k = 10000.0\nluminosity_lsun = 100.0\nvisible = false\n");
     const HdrImage gl = renderHdr(scene);
@@ -63,7 +64,8 @@ TEST(Orthographic, SphereProfileAlongParallelRaysMatchesExactSingleScattering)
     for (int bin = 0; bin < kBins; ++bin)
         for (int c = 0; c < 3; ++c) {
             const double ratio = sumGl[bin][c] / sumExact[bin][c];
-            std::cout << "[Orthographic] ring " << bin << " band " << c << ": rendered / exact = " << ratio << "\n";
+            std::cout << "[Orthographic] ring " << bin << " band " << c
+                      << ": rendered / exact = " << ratio << "\n";
             // 6 %, as the perspective sphere test (ReflectionOpticsTest): the 64^3 staircase,
             // 128 steps, the sweep's interpolation. Rays through the eye instead of parallel
             // ones are 10-30 % off in the outer rings (the chord seen from 6 pc is tilted).
@@ -81,8 +83,10 @@ TEST(Orthographic, ATelescopesFieldOfAHundredthOfADegreeApproachesTheOrthographi
     const double heightPc = 2.0 * 400.0 * std::tan(0.005 * 3.14159265358979 / 180.0);
     auto scene = [&](const std::string& projection) {
         return sceneFromText(
-            "[render]\nwidth = 64\nheight = 64\nsteps = 128\njitter = false\ntone_map = \"linear\"\n"
-            "[camera]\nposition = [0.1, -400.0, 0.05]\nlook_at = [0.1, 0.0, 0.05]\n" + projection +
+            "[render]\nwidth = 64\nheight = 64\nsteps = 128\njitter = false\ntone_map = "
+            "\"linear\"\n"
+            "[camera]\nposition = [0.1, -400.0, 0.05]\nlook_at = [0.1, 0.0, 0.05]\n" +
+            projection +
             "[[nebula]]\nname = \"cloud\"\nsize_pc = 2.0\n"
             "[nebula.generator]\nseed = 7\nresolution = 64\n"
             "[nebula.dust]\ndensity_scale = 3.0\n"
@@ -90,8 +94,8 @@ TEST(Orthographic, ATelescopesFieldOfAHundredthOfADegreeApproachesTheOrthographi
             "luminosity_lsun = 1000.0\nvisible = false\n");
     };
     const HdrImage narrow = renderHdr(scene("fov_deg = 0.01\n"));
-    const HdrImage parallel = renderHdr(
-        scene("projection = \"orthographic\"\northo_height_pc = " + std::to_string(heightPc) + "\n"));
+    const HdrImage parallel = renderHdr(scene(
+        "projection = \"orthographic\"\northo_height_pc = " + std::to_string(heightPc) + "\n"));
     const double error = peakRelativeRmse(narrow, parallel);
     double brightest = 0.0;
     for (float v : parallel.rgba) brightest = std::max(brightest, double(v));

@@ -8,10 +8,9 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
-#include <string>
-
 #include <osg/ContextData>
 #include <osg/Texture>
+#include <string>
 
 #include "GlTestSupport.h"
 #include "ReflectionTestSupport.h"
@@ -74,8 +73,7 @@ std::string sceneText(const std::string& file, const std::string& dustExtra = ""
     return "[render]\nwidth = 48\nheight = 40\nsteps = 48\njitter = false\n"
            "[camera]\nposition = [3.0, -22.0, 4.0]\nlook_at = [0.0, 0.0, 0.0]\nfov_deg = 35.0\n"
            "[[nebula]]\nname = \"evolving\"\nsize_pc = 10.0\ndata = \"" +
-           file +
-           "\"\n[nebula.dust]\ndensity_scale = 4.0\n" + dustExtra +
+           file + "\"\n[nebula.dust]\ndensity_scale = 4.0\n" + dustExtra +
            "[nebula.emission]\noiii_strength = 0.5\n"
            "[[nebula.star]]\noffset_pc = [0.0, 0.0, 0.0]\nvisible = false\n"
            "[[nebula.star]]\noffset_pc = [2.0, -1.0, 1.5]\nluminosity_lsun = 3000.0\n"
@@ -129,8 +127,9 @@ bool streamUntilShown(SceneRenderer& renderer, double timeMyr, HdrImage& frame)
     };
     renderer.renderFrame(0);
     // The prefetcher runs at nice 19: leave it the CPU a real frame's wait would.
-    const bool ok = waitUntil("time " + std::to_string(timeMyr) + " Myr is shown", shown,
-                              [&] { renderer.renderFrame(0); }, std::chrono::milliseconds(5));
+    const bool ok = waitUntil(
+        "time " + std::to_string(timeMyr) + " Myr is shown", shown,
+        [&] { renderer.renderFrame(0); }, std::chrono::milliseconds(5));
     // Shown now; after held frames, one more frame so that the image is drawn with it.
     if (ok && playback.stats().framesHeld != 0) renderer.renderFrame(0);
     frame = renderer.readFrame().hdr;
@@ -267,8 +266,8 @@ TEST(Playback, GpuMemoryDoesNotGrowWithTheNumberOfSteps)
     EXPECT_EQ(many.residentBytes, two.residentBytes);
     const size_t texel = preferredVolumeTextureFormat() == VolumeTextureFormat::Half ? 2 : 4;
     EXPECT_EQ(many.residentBytes, 3u * 32 * 32 * 32 * (4 + 3) * texel);
-    std::cout << "[ PLAYBACK ] 40 steps: " << many.stepsUploaded << " uploaded, "
-              << many.framesHeld << " frames held, resident " << many.residentBytes << " bytes\n";
+    std::cout << "[ PLAYBACK ] 40 steps: " << many.stepsUploaded << " uploaded, " << many.framesHeld
+              << " frames held, resident " << many.residentBytes << " bytes\n";
 }
 
 TEST(Playback, StreamingForwardBackwardAndScrubbingEndsOnTheExactFrame)
@@ -281,7 +280,8 @@ TEST(Playback, StreamingForwardBackwardAndScrubbingEndsOnTheExactFrame)
     // Forward, then backward, then jumps both ways (scrubbing).
     for (double t : {0.5, 1.25, 2.0, 1.5, 0.75, 6.5, 3.25, 7.0, 0.0}) {
         HdrImage streamed;
-        ASSERT_TRUE(streamUntilShown(streaming, t, streamed)) << "time " << t << " never became resident";
+        ASSERT_TRUE(streamUntilShown(streaming, t, streamed))
+            << "time " << t << " never became resident";
         // The streamed slots hold the same texels as the waited-for ones.
         EXPECT_EQ(maxDifference(streamed, renderAt(exact, t)), 0.0) << "time " << t;
     }
@@ -298,7 +298,9 @@ TEST(Playback, AFrameNeverShowsAStepThatIsStillUploading)
     renderer.setExactTime(false);
     renderer.setFixedClockTime(5.5);  // a scrub to steps 5 and 6: nothing of them is resident
     const NebulaPlayback& playback = *renderer.playback().nebulae().front();
-    const auto bothShown = [&] { return playback.shown().lower == 5 && playback.shown().upper == 6; };
+    const auto bothShown = [&] {
+        return playback.shown().lower == 5 && playback.shown().upper == 6;
+    };
     int frames = 0;  // drawn before both were shown
     const bool arrived = waitUntil(
         "steps 5 and 6 are shown", bothShown,
@@ -307,8 +309,10 @@ TEST(Playback, AFrameNeverShowsAStepThatIsStillUploading)
             if (bothShown()) return;
             // Until both are in, frames show step 0 (still resident), then step 5 alone (held).
             const TimeBracket shown = playback.shown();
-            if (shown.lower == 0) EXPECT_EQ(maxDifference(frame, before), 0.0) << "frame " << frames;
-            else EXPECT_EQ(shown.lower, shown.upper) << "frame " << frames;
+            if (shown.lower == 0)
+                EXPECT_EQ(maxDifference(frame, before), 0.0) << "frame " << frames;
+            else
+                EXPECT_EQ(shown.lower, shown.upper) << "frame " << frames;
             ++frames;
         },
         std::chrono::milliseconds(1));
@@ -373,7 +377,10 @@ TEST(Playback, AFarEvolvingNebulaHoldsNoFullResolutionSlots)
     // The first near frame still follows the last far one (it was not wanted in full then).
     waitUntil(
         "the near frame streamed equals the offline one",
-        [&] { return !full.suspended() && maxDifference(streamed, reference) <= 1e-6 * peak(reference); },
+        [&] {
+            return !full.suspended() &&
+                   maxDifference(streamed, reference) <= 1e-6 * peak(reference);
+        },
         nearFrame, std::chrono::milliseconds(5));  // the nice-19 reader
     EXPECT_FALSE(full.suspended());
     EXPECT_GT(full.stats().residentBytes, 0u);

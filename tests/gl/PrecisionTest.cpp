@@ -4,12 +4,12 @@
 // 1e-6 pc changes the image by a float rounding, not by a visible jump (no jitter from float
 // world coordinates: every per-object transform is camera-relative and formed in double).
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-
 #include <glm/geometric.hpp>
-#include <gtest/gtest.h>
 
 #include "GlTestSupport.h"
 #include "SkyProjection.h"
@@ -31,7 +31,8 @@ HdrImage renderFrom(SceneRenderer& renderer, const CameraPose& pose)
 
 bool allFinite(const HdrImage& image)
 {
-    return std::all_of(image.rgba.begin(), image.rgba.end(), [](float v) { return std::isfinite(v); });
+    return std::all_of(image.rgba.begin(), image.rgba.end(),
+                       [](float v) { return std::isfinite(v); });
 }
 
 double maxRed(const HdrImage& image)
@@ -56,10 +57,11 @@ glm::dvec2 predictedCentroid(const SceneRenderer& renderer, const CameraPose& po
             for (int x = 0; x < n; ++x) {
                 const double e = level.emission.at(x, y, z);
                 if (e <= 0.0) continue;
-                const glm::dvec3 p(world * glm::dvec4((x + 0.5) / n, (y + 0.5) / n, (z + 0.5) / n, 1.0));
+                const glm::dvec3 p(world *
+                                   glm::dvec4((x + 0.5) / n, (y + 0.5) / n, (z + 0.5) / n, 1.0));
                 const double r2 = glm::dot(p - pose.eye, p - pose.eye);
-                const ScreenPoint s = projectPoint(pose, scene.camera.fovDegrees, scene.render.width,
-                                                   scene.render.height, p);
+                const ScreenPoint s = projectPoint(pose, scene.camera.fovDegrees,
+                                                   scene.render.width, scene.render.height, p);
                 sum += (e / r2) * s.pixel;
                 weight += e / r2;
             }
@@ -73,12 +75,12 @@ void expectM42WherePredicted(SceneRenderer& renderer, const CameraPose& pose, co
     double weight = 0.0;
     const glm::dvec2 seen = brightCentroid(image, 0, 0.0, weight);
     const glm::dvec2 want = predictedCentroid(renderer, pose);
-    const ScreenPoint centre = projectPoint(pose, renderer.scene().camera.fovDegrees,
-                                            image.width, image.height,
-                                            renderer.scene().nebulae[0].position);
-    std::printf("[Precision] %s: cube centre at (%.2f, %.2f), emission centroid predicted (%.2f, "
-                "%.2f), rendered (%.2f, %.2f)\n", what, centre.pixel.x, centre.pixel.y, want.x,
-                want.y, seen.x, seen.y);
+    const ScreenPoint centre = projectPoint(pose, renderer.scene().camera.fovDegrees, image.width,
+                                            image.height, renderer.scene().nebulae[0].position);
+    std::printf(
+        "[Precision] %s: cube centre at (%.2f, %.2f), emission centroid predicted (%.2f, "
+        "%.2f), rendered (%.2f, %.2f)\n",
+        what, centre.pixel.x, centre.pixel.y, want.x, want.y, seen.x, seen.y);
     ASSERT_GT(weight, 0.0) << what << ": nothing drawn";
     // The tolerance. The ray caster's 64 steps per edge and the 32^3 voxels make the
     // rendered light a sampled version of the predicted one; measured error < 0.25 px.
@@ -92,7 +94,9 @@ TEST(Precision, FromTheSunM42IsWhereItsRaDecPutsIt)
     Scene scene = m42Scene();
     ASSERT_EQ(scene.nebulae.size(), 1u);
     // M42's place, from the catalogue: RA 83.8221, Dec -5.3911, 414 pc.
-    EXPECT_LT(glm::distance(scene.nebulae[0].position, positionPcFromRaDec(83.8221, -5.3911, 414.0)), 1e-9);
+    EXPECT_LT(
+        glm::distance(scene.nebulae[0].position, positionPcFromRaDec(83.8221, -5.3911, 414.0)),
+        1e-9);
     SceneRenderer renderer(scene);
     // Looking 2.5 deg east and 1.5 deg north of it, so M42 sits off-centre, where a wrong axis
     // or sign would move it.
@@ -141,9 +145,10 @@ TEST(Precision, InsideM42TheImageIsStableUnderMicroparsecMoves)
     double worst = 0.0;
     for (size_t i = 0; i < here.rgba.size(); ++i)
         worst = std::max(worst, double(std::fabs(here.rgba[i] - there.rgba[i])));
-    std::printf("[Precision] inside M42: peak %.4g, lit fraction %.3f, largest change for a 1e-6 pc "
-                "move %.3g (%.3g of the peak)\n", peak, double(lit) / (here.rgba.size() / 4), worst,
-                worst / peak);
+    std::printf(
+        "[Precision] inside M42: peak %.4g, lit fraction %.3f, largest change for a 1e-6 pc "
+        "move %.3g (%.3g of the peak)\n",
+        peak, double(lit) / (here.rgba.size() / 4), worst, worst / peak);
     // 1e-6 pc is 1.25e-7 cube edges: about one float ulp of the camera in texture space, so
     // at most the last bits of some samples change. A camera stored in float world
     // coordinates at 414 pc (ulp 3e-5 pc) would instead move every ray by 30 times the step.

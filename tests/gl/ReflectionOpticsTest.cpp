@@ -3,10 +3,10 @@
 // the semi-analytic single-scattering sphere, the extinction law through a slab, the colour of
 // forward against backward scattering, and the Monte-Carlo path tracer for multiple scattering.
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <iostream>
-
-#include <gtest/gtest.h>
 
 #include "GlTestSupport.h"
 #include "ReflectionTestSupport.h"
@@ -20,7 +20,6 @@
 
 namespace nebula::test {
 namespace {
-
 
 // A 2 pc cube at the origin seen from 6 pc along +y; one nebula of `dust` and `stars` from
 // `file`; HDR straight (exposure 0, no jitter so every comparison is per pixel).
@@ -47,8 +46,8 @@ TEST(ReflectionOptics, HomogeneousSphereProfileMatchesExactSingleScattering)
 {
     ASSERT_TRUE(haveGlContext());
     const std::string file = writeAnalyticNebula("sphere64.h5", 64, sphereDensity);
-    const Scene scene =
-        sceneFromText(sphereScene(file, "density_scale = 2.0\nalbedo = 0.6\ng = 0.6", kCentralStar));
+    const Scene scene = sceneFromText(
+        sphereScene(file, "density_scale = 2.0\nalbedo = 0.6\ng = 0.6", kCentralStar));
     const HdrImage gl = renderHdr(scene);
 
     HomogeneousSphereScene exact;
@@ -91,7 +90,8 @@ TEST(ReflectionOptics, HomogeneousSphereProfileMatchesExactSingleScattering)
             // tens of per cent off.
             EXPECT_NEAR(ratio, 1.0, 0.06) << "bin " << bin << " band " << c;
         }
-    std::cout << "[ReflectionOptics] sphere profile: worst |rendered / exact - 1| = " << worst << "\n";
+    std::cout << "[ReflectionOptics] sphere profile: worst |rendered / exact - 1| = " << worst
+              << "\n";
 }
 
 // The GL image of a generated nebula lit by two stars against the CPU mirror on the same
@@ -101,7 +101,9 @@ void expectGlMatchesTheCpuMirror(double opacity)
     ASSERT_TRUE(haveGlContext());
     const Scene scene = sceneFromText(
         "[render]\nwidth = 96\nheight = 64\nsteps = 96\njitter = true\njitter_seed = 3\n"
-        "opacity = " + std::to_string(opacity) + "\n"
+        "opacity = " +
+        std::to_string(opacity) +
+        "\n"
         "[camera]\nposition = [4.0, -17.0, 3.0]\nlook_at = [0.0, 0.0, 0.0]\nfov_deg = 40.0\n"
         "[[nebula]]\nname = \"generated\"\nsize_pc = 10.0\nrotation_deg = [0.0, 0.0, 20.0]\n"
         "[nebula.generator]\nseed = 11\nresolution = 64\n"
@@ -122,7 +124,9 @@ void expectGlMatchesTheCpuMirror(double opacity)
     quantizeToHalf(emission);
     if (oiii.empty()) oiii = emission;
     quantizeToHalf(oiii);
-    auto view = [](const GridF& g) { return DensityGridView{g.nx(), g.ny(), g.nz(), g.values().data()}; };
+    auto view = [](const GridF& g) {
+        return DensityGridView{g.nx(), g.ny(), g.nz(), g.values().data()};
+    };
     ReflectionVolume volume;
     volume.sample = trilinearReflectionSampler(view(density), view(emission), view(oiii));
     volume.worldFromTexture = worldFromTexture(scene.nebulae[0]);
@@ -143,8 +147,8 @@ void expectGlMatchesTheCpuMirror(double opacity)
     options.stepsPerUnit = scene.render.steps;
     options.jitter = true;
     options.jitterSeed = scene.render.jitterSeed;
-    const HdrImage cpu = renderReflectionReference({volume}, {perBand[0], &band},
-                                                   sceneCamera(scene), options);
+    const HdrImage cpu =
+        renderReflectionReference({volume}, {perBand[0], &band}, sceneCamera(scene), options);
     double diff2 = 0.0, ref2 = 0.0;
     for (int row = 0; row < gl.height; ++row)
         for (int x = 0; x < gl.width; ++x) {
@@ -165,7 +169,10 @@ void expectGlMatchesTheCpuMirror(double opacity)
     EXPECT_LT(relativeRmse, isLlvmpipe() ? 5e-5 : 2e-2);
 }
 
-TEST(ReflectionOptics, GlMatchesTheCpuMirrorOnTheUploadedVolume) { expectGlMatchesTheCpuMirror(1.0); }
+TEST(ReflectionOptics, GlMatchesTheCpuMirrorOnTheUploadedVolume)
+{
+    expectGlMatchesTheCpuMirror(1.0);
+}
 
 // The opacity control (reflection_optics.h) in the shader is the mirror's: the view ray's dust
 // scaled, the star light as swept. A shader that ignores it is 0.50 from this mirror (measured),
@@ -186,9 +193,8 @@ void expectSlabTransmissionFollowsTheExtinctionLaw(double opacity)
 {
     ASSERT_TRUE(haveGlContext());
     // A slab across the view (0.3 < v < 0.7: 0.4 cube edges = 0.8 pc thick), density 1.
-    const std::string file = writeAnalyticNebula("slab32.h5", 32, [](double, double v, double) {
-        return v > 0.3 && v < 0.7 ? 1.0 : 0.0;
-    });
+    const std::string file = writeAnalyticNebula(
+        "slab32.h5", 32, [](double, double v, double) { return v > 0.3 && v < 0.7 ? 1.0 : 0.0; });
     // The nebula's own star is far and faint: the slab scatters nothing visible.
     const std::string dust = "density_scale = 1.2\nalbedo = 0.6\nr_v = 3.1";
     const std::string faint =
@@ -213,8 +219,7 @@ void expectSlabTransmissionFollowsTheExtinctionLaw(double opacity)
         const double expected = std::exp(-tauV * relExt[b]);
         const double measured = through[b] / free[b];
         std::cout << "[ReflectionOptics] slab, opacity " << opacity << ", band " << b
-                  << ": transmitted " << measured
-                  << ", extinction law " << expected << "\n";
+                  << ": transmitted " << measured << ", extinction law " << expected << "\n";
         // 5 % (the bound for star fluxes); the sprite is attenuated by the
         // transmittance at its centre computed by the star pass itself, so the measured
         // error is float rounding (~1e-4).
@@ -249,8 +254,10 @@ TEST(ReflectionOptics, ForwardScatteredLightIsBluerThanBackScattered)
                ", 0.0]\ntemperature_k = 10000.0\nluminosity_lsun = 100.0\nvisible = false\n";
     };
     // Behind the cloud (seen through it: forward scattering) and in front (backward).
-    const glm::dvec3 forward = imageSum(renderHdr(sceneFromText(sphereScene(file, dust, starAt(0.95)))));
-    const glm::dvec3 backward = imageSum(renderHdr(sceneFromText(sphereScene(file, dust, starAt(-0.95)))));
+    const glm::dvec3 forward =
+        imageSum(renderHdr(sceneFromText(sphereScene(file, dust, starAt(0.95)))));
+    const glm::dvec3 backward =
+        imageSum(renderHdr(sceneFromText(sphereScene(file, dust, starAt(-0.95)))));
     const double forwardColour = forward.b / forward.r;
     const double backwardColour = backward.b / backward.r;
     std::cout << "[ReflectionOptics] B/R forward " << forwardColour << ", backward "
@@ -262,7 +269,8 @@ TEST(ReflectionOptics, ForwardScatteredLightIsBluerThanBackScattered)
     // 1.02 leaves the table's noise.
     const std::string grey = "density_scale = 0.5\nalbedo = 0.6\ng = 0.55";
     const glm::dvec3 f1 = imageSum(renderHdr(sceneFromText(sphereScene(file, grey, starAt(0.95)))));
-    const glm::dvec3 b1 = imageSum(renderHdr(sceneFromText(sphereScene(file, grey, starAt(-0.95)))));
+    const glm::dvec3 b1 =
+        imageSum(renderHdr(sceneFromText(sphereScene(file, grey, starAt(-0.95)))));
     std::cout << "[ReflectionOptics] one g: B/R forward " << f1.b / f1.r << ", backward "
               << b1.b / b1.r << "\n";
     EXPECT_LT((f1.b / f1.r) / (b1.b / b1.r), 1.02);
@@ -297,14 +305,16 @@ TEST(ReflectionOptics, MultipleScatteringIsCloserToThePathTracerThanSingleScatte
     PathTracerOptions once = options;
     once.maxOrder = 1;
     const HdrImage truthSingle = renderPathTraced(volume, sceneCamera(single), once);
-    std::cout << "[ReflectionOptics] path tracer single scattering V " << imageSum(truthSingle).g << "\n";
+    std::cout << "[ReflectionOptics] path tracer single scattering V " << imageSum(truthSingle).g
+              << "\n";
 
     // Compared as centre-to-edge profiles (rings of the impact parameter, all bands): a
     // ring averages ~40 pixels, so the path tracer's noise is far below the differences.
     constexpr int kRings = 8;
     const PinholeCamera camera = sceneCamera(single);
     const glm::dvec3 eyeTex = textureFromWorld(single, camera.eye);
-    glm::dvec3 ringTruth[kRings] = {}, ringSs[kRings] = {}, ringMs[kRings] = {}, ringVar[kRings] = {};
+    glm::dvec3 ringTruth[kRings] = {}, ringSs[kRings] = {}, ringMs[kRings] = {},
+               ringVar[kRings] = {};
     for (int row = 0; row < truth.height; ++row)
         for (int x = 0; x < truth.width; ++x) {
             const glm::dvec3 d = pixelRayDirection(camera, x + 0.5, truth.height - 1 - row + 0.5);

@@ -1,14 +1,12 @@
 #include "ReflectionTestSupport.h"
 
+#include <gtest/gtest.h>
+
 #include <cstdio>
-
-#include "app/ScatteringTableFile.h"
-
 #include <map>
 #include <mutex>
 
-#include <gtest/gtest.h>
-
+#include "app/ScatteringTableFile.h"
 #include "data/NebulaFile.h"
 #include "scene/CameraPath.h"
 #include "scene/SceneLoader.h"
@@ -35,7 +33,8 @@ ScatteringTableSource testTableSource()
             char name[96];
             std::snprintf(name, sizeof name, "test-table-a%.6f-g%+.6f.exr", albedo, g);
             writeScatteringTableExr(outputPath(name), buildScatteringTable(p));
-            slot = std::make_shared<const ScatteringTable>(readScatteringTableExr(outputPath(name)));
+            slot =
+                std::make_shared<const ScatteringTable>(readScatteringTableExr(outputPath(name)));
         }
         return slot;
     };

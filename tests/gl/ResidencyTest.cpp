@@ -10,11 +10,10 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
-#include <sstream>
-#include <string>
-
 #include <osg/ContextData>
 #include <osg/Texture>
+#include <sstream>
+#include <string>
 
 #include "ReflectionTestSupport.h"
 #include "render/lod/FullResolutionResidency.h"
@@ -48,8 +47,8 @@ std::string sceneText(int count, const std::string& optics, const std::string& l
         if (optics == "emission_absorption") {
             s << "[nebula.optics]\ndensity_scale = 3.0\nemission_strength = 3.0\n";
         } else {
-            s << "[nebula.dust]\ndensity_scale = 3.0\n" << dustExtra
-              << "[[nebula.star]]\noffset_pc = [0.0, 0.0, 0.0]\n"
+            s << "[nebula.dust]\ndensity_scale = 3.0\n"
+              << dustExtra << "[[nebula.star]]\noffset_pc = [0.0, 0.0, 0.0]\n"
               << "[[nebula.star]]\noffset_pc = [3.0, -2.0, 1.0]\ntemperature_k = 6000.0\n";
         }
     }
@@ -113,7 +112,8 @@ TEST(Residency, FarNebulaeHoldOnlyTheirImpostorLevelOnTheGpu)
     ASSERT_NE(renderer.residency(), nullptr);
     renderer.setExactTime(false);
     // From 8 kpc every nebula is a few pixels: impostors, nothing requested.
-    for (int frame = 0; frame < 5; ++frame) renderFrom(renderer, {1500.0, -8000.0, 0.0}, {1500.0, 0.0, 0.0});
+    for (int frame = 0; frame < 5; ++frame)
+        renderFrom(renderer, {1500.0, -8000.0, 0.0}, {1500.0, 0.0, 0.0});
     const size_t far = texturePoolBytes();
     EXPECT_EQ(renderer.residency()->stats().loads, 0);
     EXPECT_EQ(renderer.residency()->stats().residentBytes, 0u);
@@ -250,7 +250,8 @@ TEST(Residency, AMovedStarReachesTheImpostorAndTheFullResolution)
     auto moveStarTo = [&](const glm::dvec3& offset) {
         Scene moved = scene;
         moved.nebulae[0].stars[0].offsetPc = offset;
-        EXPECT_TRUE(updater.request(reflectionOptics(moved.nebulae[0]), illuminatingStars(moved.nebulae[0])));
+        EXPECT_TRUE(updater.request(reflectionOptics(moved.nebulae[0]),
+                                    illuminatingStars(moved.nebulae[0])));
         updater.finish();
         return moved;
     };
@@ -284,7 +285,8 @@ TEST(Residency, AZeroBudgetDrawsTheImpostorLevel)
 {
     ASSERT_TRUE(haveGlContext());
     const std::string lod = kLod + "full_resolution_budget_mib = 0\n";
-    SceneRenderer renderer(sceneFromText(sceneText(1, "emission_absorption", lod)), testTableSource());
+    SceneRenderer renderer(sceneFromText(sceneText(1, "emission_absorption", lod)),
+                           testTableSource());
     ASSERT_NE(renderer.residency(), nullptr);
     const HdrImage image = renderNear(renderer, 0);
     EXPECT_FALSE(renderer.residency()->resident(0));

@@ -1,9 +1,9 @@
 // render.resolution_scale: the scene drawn at a fraction of the image size and up-sampled by
 // the post-process must still be the same picture, only softer.
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "GlTestSupport.h"
 #include "app/SceneRenderer.h"

@@ -68,10 +68,12 @@ std::string orbitScene(const std::string& renderExtra)
         EXPECT_NE(at, std::string::npos) << from;
         if (at != std::string::npos) s.replace(at, from.size(), to);
     };
-    replace("width = 160\nheight = 96\nsteps = 64", "width = 96\nheight = 64\nsteps = 48" + renderExtra);
-    replace("[lod]\nimpostor_below_px = 40.0\nfade_px = 16.0",
-            "[animation]\nframes = 6\norbit_deg = 60.0\n\n[lod]\nimpostor_below_px = 24.0\n"
-            "fade_px = 16.0\nhysteresis_px = 6.0\nrefreshes_per_frame = 1\nrefresh_angle_deg = 2.0");
+    replace("width = 160\nheight = 96\nsteps = 64",
+            "width = 96\nheight = 64\nsteps = 48" + renderExtra);
+    replace(
+        "[lod]\nimpostor_below_px = 40.0\nfade_px = 16.0",
+        "[animation]\nframes = 6\norbit_deg = 60.0\n\n[lod]\nimpostor_below_px = 24.0\n"
+        "fade_px = 16.0\nhysteresis_px = 6.0\nrefreshes_per_frame = 1\nrefresh_angle_deg = 2.0");
     return s;
 }
 
@@ -120,14 +122,18 @@ void expectSameFramesWhateverTheRange(const std::string& name, const std::string
         const HdrImage whole = frame("all", f);
         ASSERT_GT(whole.width, 0);
         const Difference late = compare(frame("late", f), whole);
-        std::printf("[SequenceDeterminismTest] %s frame %d: 3-5 vs 0-5: %zu pixels differ, up to "
-                    "%.4f of the peak\n", name.c_str(), f, late.pixels, late.peakShare);
+        std::printf(
+            "[SequenceDeterminismTest] %s frame %d: 3-5 vs 0-5: %zu pixels differ, up to "
+            "%.4f of the peak\n",
+            name.c_str(), f, late.pixels, late.peakShare);
         // Bitwise: the same executable, scene and machine; any difference is carried state.
         EXPECT_EQ(late.pixels, 0u) << "frame " << f;
         if (f == 5) {
             const Difference last = compare(frame("last", f), whole);
-            std::printf("[SequenceDeterminismTest] %s frame 5 alone vs 0-5: %zu pixels differ, up "
-                        "to %.4f of the peak\n", name.c_str(), last.pixels, last.peakShare);
+            std::printf(
+                "[SequenceDeterminismTest] %s frame 5 alone vs 0-5: %zu pixels differ, up "
+                "to %.4f of the peak\n",
+                name.c_str(), last.pixels, last.peakShare);
             EXPECT_EQ(last.pixels, 0u);
         }
     }
@@ -148,8 +154,10 @@ TEST(SequenceDeterminism, LodOrbitFramesDoNotDependOnTheRangeRendered)
         impostors += counts.impostor;
         if (f > 0) captures += counts.captures;
     }
-    std::printf("[SequenceDeterminismTest] orbit: %d cross-fading, %d impostor nebula-frames, %d "
-                "re-makes after frame 0\n", crossFades, impostors, captures);
+    std::printf(
+        "[SequenceDeterminismTest] orbit: %d cross-fading, %d impostor nebula-frames, %d "
+        "re-makes after frame 0\n",
+        crossFades, impostors, captures);
     EXPECT_GT(crossFades, 0);
     EXPECT_GT(impostors, 0);
     EXPECT_GT(captures, 0);
@@ -177,9 +185,11 @@ std::string approachScene(const std::string& lod, int frames)
     std::ostringstream s;
     s << "[render]\nwidth = " << kImage << "\nheight = " << kImage
       << "\nsteps = 64\njitter = false\nbackground = [0.05, 0.05, 0.05]\n"
-         "[camera]\nposition = [70.71067811865476, -70.71067811865476, 0.0]\nlook_at = [0.0, 0.0, 0.0]\n"
+         "[camera]\nposition = [70.71067811865476, -70.71067811865476, 0.0]\nlook_at = [0.0, 0.0, "
+         "0.0]\n"
          "up = [0.0, 0.0, 1.0]\nfov_deg = 90.0\n"
-         "[animation]\nframes = " << frames << "\norbit_deg = " << 30.0 * frames / (frames - 1) << "\n"
+         "[animation]\nframes = "
+      << frames << "\norbit_deg = " << 30.0 * frames / (frames - 1) << "\n"
       << "[[nebula]]\nname = \"cloud\"\nposition = [50.0, 0.0, 0.0]\nsize_pc = 40.0\n"
          "optics_model = \"emission_absorption\"\n"
          "[nebula.generator]\nseed = 5\nresolution = 64\n"
@@ -211,7 +221,7 @@ std::vector<ApproachFrame> approach(const std::string& lod, int frames, bool bac
 
 struct FadeFigures {
     int switches = 0;
-    double worstSwitch = 0.0;    // largest change (RMSE of the peak) into a frame whose mode differs
+    double worstSwitch = 0.0;  // largest change (RMSE of the peak) into a frame whose mode differs
     double worstOrdinary = 0.0;  // largest change between frames of the same mode
     // Largest excess of a switch's change over the larger of its neighbours' (ImpostorTest's
     // measure: the camera's own motion changes every frame, a pop only the switch's).
@@ -233,7 +243,8 @@ FadeFigures fadeFigures(const std::vector<ApproachFrame>& frames)
         if (isSwitch) {
             ++out.switches;
             out.worstSwitch = std::max(out.worstSwitch, change);
-            out.worstExcess = std::max(out.worstExcess, change - std::max(changes[k - 1], changes[k + 1]));
+            out.worstExcess =
+                std::max(out.worstExcess, change - std::max(changes[k - 1], changes[k + 1]));
         } else {
             out.worstOrdinary = std::max(out.worstOrdinary, change);
         }
@@ -247,7 +258,8 @@ TEST(SequenceDeterminism, ReplayedFadesStaySmooth)
     constexpr int kFrames = 30;
     // Growing from ~33 to ~49 px (~0.55 px a frame): all impostor below 36, all full from 46 px
     // (the fade 34 .. 44 shifted by the hysteresis).
-    const std::string lod = "[lod]\nimpostor_below_px = 34.0\nfade_px = 10.0\nhysteresis_px = 2.0\n";
+    const std::string lod =
+        "[lod]\nimpostor_below_px = 34.0\nfade_px = 10.0\nhysteresis_px = 2.0\n";
     const std::vector<ApproachFrame> forwards = approach(lod, kFrames, false);
     const std::vector<ApproachFrame> backwards = approach(lod, kFrames, true);
     for (int f = 0; f < kFrames; ++f) {
@@ -258,10 +270,11 @@ TEST(SequenceDeterminism, ReplayedFadesStaySmooth)
     ASSERT_EQ(forwards.front().weight, 1.0);
     ASSERT_EQ(forwards.back().weight, 0.0);
     const FadeFigures fade = fadeFigures(backwards);
-    std::printf("[SequenceDeterminismTest] fade (rendered backwards): %d switches, largest change "
-                "at a switch %.4f, largest between ordinary frames %.4f (RMSE of the peak); worst "
-                "switch above its neighbours %.4f\n",
-                fade.switches, fade.worstSwitch, fade.worstOrdinary, fade.worstExcess);
+    std::printf(
+        "[SequenceDeterminismTest] fade (rendered backwards): %d switches, largest change "
+        "at a switch %.4f, largest between ordinary frames %.4f (RMSE of the peak); worst "
+        "switch above its neighbours %.4f\n",
+        fade.switches, fade.worstSwitch, fade.worstOrdinary, fade.worstExcess);
     EXPECT_EQ(fade.switches, 2);  // impostor -> cross-fade -> full
     // A switch may add 0.003 to its neighbours' change: the bound of ImpostorTest's dolly, for
     // the same reasons (the transmittance step where the fade meets the impostor on the 0.05
@@ -271,11 +284,12 @@ TEST(SequenceDeterminism, ReplayedFadesStaySmooth)
     EXPECT_LT(fade.worstSwitch, fade.worstOrdinary + 0.003);
 
     // The control: no fade, so the switch pops by the impostor's whole error at once.
-    const FadeFigures hard = fadeFigures(
-        approach("[lod]\nimpostor_below_px = 41.0\nfade_px = 0.0\nhysteresis_px = 0.0\n", kFrames, true));
-    std::printf("[SequenceDeterminismTest] hard switch: %d switches, change at the switch %.4f, "
-                "largest between ordinary frames %.4f, above its neighbours %.4f\n", hard.switches,
-                hard.worstSwitch, hard.worstOrdinary, hard.worstExcess);
+    const FadeFigures hard = fadeFigures(approach(
+        "[lod]\nimpostor_below_px = 41.0\nfade_px = 0.0\nhysteresis_px = 0.0\n", kFrames, true));
+    std::printf(
+        "[SequenceDeterminismTest] hard switch: %d switches, change at the switch %.4f, "
+        "largest between ordinary frames %.4f, above its neighbours %.4f\n",
+        hard.switches, hard.worstSwitch, hard.worstOrdinary, hard.worstExcess);
     EXPECT_EQ(hard.switches, 1);
     EXPECT_GT(hard.worstExcess, 0.003);
 }

@@ -3,7 +3,6 @@
 // builds (OSG's look-at and symmetric perspective, as gluLookAt/gluPerspective), in double.
 
 #include <cmath>
-
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>

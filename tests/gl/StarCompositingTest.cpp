@@ -7,15 +7,15 @@
 // through StarField, so the optical depth is known exactly: tau_b = density_scale * ratio_b *
 // (path length inside the cube) / size.
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <string>
-
 #include <glm/exponential.hpp>
 #include <glm/geometric.hpp>
-#include <gtest/gtest.h>
 #include <osg/Group>
+#include <string>
 
 #include "GlTestSupport.h"
 #include "physics/photometry_stars.h"
@@ -34,7 +34,7 @@ constexpr int kHeight = 128;
 constexpr double kFovDeg = 40.0;
 const glm::dvec3 kEye(-30.0, 0.0, 0.0);
 const glm::dvec3 kRatio(0.75, 1.0, 1.32);  // R_V = 3.1 (DESIGN.md): A_R/A_V, 1, A_B/A_V
-constexpr double kDensityScale = 1.0;       // tau_V = 1 across the slab
+constexpr double kDensityScale = 1.0;      // tau_V = 1 across the slab
 
 NebulaSettings slabSettings()
 {
@@ -183,10 +183,11 @@ TEST(StarCompositing, FrontInsideBehindSlabMatchCpuTransmittancePerBand)
         const glm::dvec3 transmittance = glm::exp(-tauV * kRatio);
         const glm::dvec3 expected = expectedFlux(star, transmittance);
         const glm::dvec3 got = scene.renderedFlux(star);
-        std::printf("[ StarCompositing ] %-6s tau_V %.4f  flux error per band R %+.1e%% G %+.1e%% "
-                    "B %+.1e%%\n",
-                    c.name, tauV, 100.0 * (got.r / expected.r - 1.0),
-                    100.0 * (got.g / expected.g - 1.0), 100.0 * (got.b / expected.b - 1.0));
+        std::printf(
+            "[ StarCompositing ] %-6s tau_V %.4f  flux error per band R %+.1e%% G %+.1e%% "
+            "B %+.1e%%\n",
+            c.name, tauV, 100.0 * (got.r / expected.r - 1.0), 100.0 * (got.g / expected.g - 1.0),
+            100.0 * (got.b / expected.b - 1.0));
         expectBandsNear(got, expected, 0.05, c.name);
         if (std::string(c.name) == "front") {
             EXPECT_EQ(tauV, 0.0);

@@ -29,7 +29,8 @@ fs::path workFolder()
 {
     static const fs::path folder = [] {
         const fs::path f = outputPath(
-            "stereo-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+            "stereo-" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
         fs::remove_all(f);
         fs::create_directories(f);
         return f;
@@ -45,8 +46,8 @@ fs::path renderScene(const std::string& name, const std::string& toml, const std
     const fs::path out = workFolder() / (name + "-out");
     const std::string log = (workFolder() / (name + ".log")).string();
     const std::string command = "'" NEBULA_EXECUTABLE "' render '" + scene.string() + "' --out '" +
-                                out.string() + "' --format exr,png --quiet " + arguments + " >'" + log +
-                                "' 2>&1";
+                                out.string() + "' --format exr,png --quiet " + arguments + " >'" +
+                                log + "' 2>&1";
     const int status = std::system(command.c_str());
     if (status != 0) {
         std::ifstream in(log);
@@ -73,17 +74,17 @@ struct Star {
     double x, depth, z;  // pc: right, forward, up
 };
 const Star kStars[] = {
-    {1.0, 10.0, 0.5},     // on the zero-parallax plane: no disparity
-    {-8.0, 40.0, -3.0},   // behind the screen: uncrossed
-    {0.6, 4.0, -0.4},     // in front of it: crossed
+    {1.0, 10.0, 0.5},    // on the zero-parallax plane: no disparity
+    {-8.0, 40.0, -3.0},  // behind the screen: uncrossed
+    {0.6, 4.0, -0.4},    // in front of it: crossed
 };
 
 std::string starList()
 {
     std::ostringstream s;
     for (size_t i = 0; i < std::size(kStars); ++i)
-        s << "\n[[star]]\nname = \"s" << i << "\"\nposition = [" << kStars[i].x << ", " << kStars[i].depth
-          << ", " << kStars[i].z << "]\nabs_mag = 0.0\nbv = 0.3\n";
+        s << "\n[[star]]\nname = \"s" << i << "\"\nposition = [" << kStars[i].x << ", "
+          << kStars[i].depth << ", " << kStars[i].z << "]\nabs_mag = 0.0\nbv = 0.3\n";
     return s.str();
 }
 
@@ -91,7 +92,8 @@ std::string starList()
 glm::dvec2 centrePixel(const Star& s)
 {
     const double t = std::tan(0.5 * kFovDeg * kDeg), aspect = double(kWidth) / kHeight;
-    return {0.5 * kWidth * (1.0 + s.x / (s.depth * t * aspect)), 0.5 * kHeight * (1.0 - s.z / (s.depth * t))};
+    return {0.5 * kWidth * (1.0 + s.x / (s.depth * t * aspect)),
+            0.5 * kHeight * (1.0 - s.z / (s.depth * t))};
 }
 
 // Radiance-weighted centroid (R+G+B) of the (2 half + 1)^2 pixels about `centre` of the
@@ -126,8 +128,9 @@ TEST(StereoImage, StarsLandWhereTheDisparityLawPutsThemInEachEye)
         const glm::dvec2 right = centroid(pair, kWidth, 0, c + glm::dvec2(0.5 * disparity, 0.0), 5);
         std::cout << "[StereoImage] depth " << s.depth << " pc: disparity predicted " << disparity
                   << " px, measured " << right.x - left.x << " px; left error "
-                  << left.x - (c.x - 0.5 * disparity) << ", right error " << right.x - (c.x + 0.5 * disparity)
-                  << ", vertical parallax " << right.y - left.y << " px\n";
+                  << left.x - (c.x - 0.5 * disparity) << ", right error "
+                  << right.x - (c.x + 0.5 * disparity) << ", vertical parallax " << right.y - left.y
+                  << " px\n";
         // 0.1 px: a sprite's PSF is symmetric about its float vertex position and sampled at
         // pixel centres, so its centroid is unbiased to float rounding; the 11 x 11 window holds
         // its core and all but the faint halo tail. A rig without the off-axis shift would miss
@@ -144,12 +147,15 @@ TEST(StereoImage, AStarAtInfinityHasNoDisparityWhenTheScreenIsAtInfinity)
     // convergence_pc at its largest (1e7 pc): parallel eyes with (next to) no frustum shift, the
     // rig in which only depth makes disparity. A star at 1e6 pc: s f (1/D - 1/z) = -4.2e-5 px; a
     // star at 20 pc: -s f / z = -2.3 px, within 0.1 px as above.
-    const std::string scene = header("side_by_side", 0.4) + "\n[[star]]\nname = \"far\"\n"
+    const std::string scene = header("side_by_side", 0.4) +
+                              "\n[[star]]\nname = \"far\"\n"
                               "position = [100000.0, 1000000.0, 0.0]\nabs_mag = -25.0\nbv = 0.3\n"
                               "\n[[star]]\nname = \"near\"\nposition = [-3.0, 20.0, 1.0]\n"
                               "abs_mag = 0.0\nbv = 0.3\n";
-    const std::string atInfinity = scene.substr(0, scene.find("convergence_pc = 10.0")) + "convergence_pc = 1e7" +
-                                   scene.substr(scene.find("convergence_pc = 10.0") + std::string("convergence_pc = 10.0").size());
+    const std::string atInfinity = scene.substr(0, scene.find("convergence_pc = 10.0")) +
+                                   "convergence_pc = 1e7" +
+                                   scene.substr(scene.find("convergence_pc = 10.0") +
+                                                std::string("convergence_pc = 10.0").size());
     const fs::path out = renderScene("infinity", atInfinity, "");
     const HdrImage pair = readExr((out / "infinity_0000.exr").string());
     ASSERT_EQ(pair.width, 2 * kWidth);
@@ -159,8 +165,9 @@ TEST(StereoImage, AStarAtInfinityHasNoDisparityWhenTheScreenIsAtInfinity)
         const double disparity = stereoDisparityPx(rig, s.depth, kFovDeg, kHeight);
         const glm::dvec2 left = centroid(pair, 0, 0, c - glm::dvec2(0.5 * disparity, 0.0), 5);
         const glm::dvec2 right = centroid(pair, kWidth, 0, c + glm::dvec2(0.5 * disparity, 0.0), 5);
-        std::cout << "[StereoImage] screen at infinity, depth " << s.depth << " pc: disparity predicted "
-                  << disparity << " px, measured " << right.x - left.x << " px\n";
+        std::cout << "[StereoImage] screen at infinity, depth " << s.depth
+                  << " pc: disparity predicted " << disparity << " px, measured "
+                  << right.x - left.x << " px\n";
         EXPECT_NEAR(right.x - left.x, disparity, 0.1) << "depth " << s.depth;
         EXPECT_NEAR(left.x, c.x - 0.5 * disparity, 0.1);
     }
@@ -191,8 +198,8 @@ TEST(StereoImage, TheNebulaAtTheZeroParallaxPlaneStaysWhereTheSceneCameraSeesIt)
     const glm::dvec2 middle(0.5 * kWidth, 0.5 * kHeight);
     const glm::dvec2 c = centroid(centre, 0, 0, middle, 40), l = centroid(left, 0, 0, middle, 40),
                      r = centroid(right, 0, 0, middle, 40);
-    std::cout << "[StereoImage] nebula centroid: mono " << c.x << ", left " << l.x << ", right " << r.x
-              << " px\n";
+    std::cout << "[StereoImage] nebula centroid: mono " << c.x << ", left " << l.x << ", right "
+              << r.x << " px\n";
     // 0.3 px: the eyes see the cloud from 0.25 pc either side of the centre, a 1.4 deg turn of a
     // lumpy 3 pc volume, which moves its radiance centroid by a fraction of a pixel (its depth
     // spread of +-1.5 pc about D gives disparities of +-0.9 px at its front and back faces,
@@ -209,7 +216,8 @@ TEST(StereoImage, LayoutsHoldTheSameEyesBitwise)
     const std::string body = starList() + kNebula;
     const fs::path separate = renderScene("separate", header("separate", 0.3) + body, "");
     // The same pair joined, asked for on the command line over the scene's layout.
-    const fs::path sbs = renderScene("sbs", header("separate", 0.3) + body, "--stereo side_by_side");
+    const fs::path sbs =
+        renderScene("sbs", header("separate", 0.3) + body, "--stereo side_by_side");
     const fs::path tb = renderScene("tb", header("separate", 0.3) + body, "--stereo top_bottom");
     const HdrImage left = readExr((separate / "separate-left_0000.exr").string());
     const HdrImage right = readExr((separate / "separate-right_0000.exr").string());
@@ -223,7 +231,8 @@ TEST(StereoImage, LayoutsHoldTheSameEyesBitwise)
             for (int c = 0; c < 4; ++c) {
                 const size_t eye = (size_t(j) * kWidth + i) * 4 + c;
                 differing += left.rgba[eye] != side.rgba[(size_t(j) * 2 * kWidth + i) * 4 + c];
-                differing += right.rgba[eye] != side.rgba[(size_t(j) * 2 * kWidth + kWidth + i) * 4 + c];
+                differing +=
+                    right.rgba[eye] != side.rgba[(size_t(j) * 2 * kWidth + kWidth + i) * 4 + c];
                 differing += left.rgba[eye] != top.rgba[eye];
                 differing += right.rgba[eye] != top.rgba[(size_t(kHeight) * kWidth * 4) + eye];
             }
@@ -233,7 +242,6 @@ TEST(StereoImage, LayoutsHoldTheSameEyesBitwise)
     EXPECT_EQ(sidePng.width, 2 * kWidth);
 }
 
-
 // --- omni-directional stereo (ODS) of the equirectangular panorama ---
 
 constexpr int kPanoWidth = 256, kPanoHeight = 128;
@@ -241,9 +249,11 @@ constexpr int kPanoWidth = 256, kPanoHeight = 128;
 std::string panoramaHeader(double separationPc)
 {
     std::ostringstream s;
-    s << "[render]\nwidth = " << kPanoWidth << "\nheight = " << kPanoHeight << "\njitter = false\n\n"
+    s << "[render]\nwidth = " << kPanoWidth << "\nheight = " << kPanoHeight
+      << "\njitter = false\n\n"
       << "[camera]\nposition = [0.0, 0.0, 0.0]\nlook_at = [0.0, 10.0, 0.0]\nup = [0.0, 0.0, 1.0]\n"
-      << "projection = \"equirectangular\"\nstereo = \"top_bottom\"\neye_separation_pc = " << separationPc << "\n";
+      << "projection = \"equirectangular\"\nstereo = \"top_bottom\"\neye_separation_pc = "
+      << separationPc << "\n";
     return s.str();
 }
 
@@ -262,7 +272,8 @@ glm::dvec2 panoramaCentroid(const HdrImage& image, int y0, glm::dvec2 centre, in
             if (j < 0 || j >= kPanoHeight) continue;
             const int ii = (i % kPanoWidth + kPanoWidth) % kPanoWidth;
             const float* px = &image.rgba[(size_t(y0 + j) * image.width + ii) * 4];
-            const double w = (px[0] + px[1] + px[2]) * pixelSolidAngle(p, {ii + 0.5, j + 0.5}, kPanoWidth, kPanoHeight);
+            const double w = (px[0] + px[1] + px[2]) *
+                             pixelSolidAngle(p, {ii + 0.5, j + 0.5}, kPanoWidth, kPanoHeight);
             sum += w;
             sx += w * (i + 0.5);
             sy += w * (j + 0.5);
@@ -274,12 +285,13 @@ TEST(StereoImage, OdsStarsLandOnTheColumnsWhoseTangentRaysMeetThem)
 {
     // Stars all around, near and far: in front, to the sides, behind (across the seam), above.
     // At least 25 px apart, so that no window holds another star's halo.
-    const glm::dvec3 stars[] = {{0.5, 3.0, 0.2}, {4.0, -1.0, 0.5}, {-2.5, 1.5, -0.8},
+    const glm::dvec3 stars[] = {{0.5, 3.0, 0.2},  {4.0, -1.0, 0.5},  {-2.5, 1.5, -0.8},
                                 {0.3, -6.0, 1.0}, {10.0, 10.0, 6.0}, {-1e5, -3e4, 0.0}};
     std::ostringstream list;
     for (size_t i = 0; i < std::size(stars); ++i)
-        list << "\n[[star]]\nname = \"s" << i << "\"\nposition = [" << stars[i].x << ", " << stars[i].y << ", "
-             << stars[i].z << "]\nabs_mag = " << (i == 5 ? -20.0 : 1.0) << "\nbv = 0.3\n";
+        list << "\n[[star]]\nname = \"s" << i << "\"\nposition = [" << stars[i].x << ", "
+             << stars[i].y << ", " << stars[i].z << "]\nabs_mag = " << (i == 5 ? -20.0 : 1.0)
+             << "\nbv = 0.3\n";
     const double separation = 0.3;
     const fs::path out = renderScene("ods-stars", panoramaHeader(separation) + list.str(), "");
     const HdrImage pair = readExr((out / "ods-stars_0000.exr").string());
@@ -290,7 +302,8 @@ TEST(StereoImage, OdsStarsLandOnTheColumnsWhoseTangentRaysMeetThem)
             ImmersiveProjection p;
             p.kind = ProjectionKind::Equirectangular;
             p.odsEyeOffsetPc = 0.5 * double(static_cast<int>(side)) * separation;
-            const std::optional<glm::dvec2> predicted = pixelOfEyePoint(p, eyeFrame(star), kPanoWidth, kPanoHeight);
+            const std::optional<glm::dvec2> predicted =
+                pixelOfEyePoint(p, eyeFrame(star), kPanoWidth, kPanoHeight);
             ASSERT_TRUE(predicted);
             const glm::dvec2 measured =
                 panoramaCentroid(pair, side == EyeSide::Left ? 0 : kPanoHeight, *predicted, 6);
@@ -327,7 +340,8 @@ resolution = 32
     const glm::dvec2 middle(0.5 * kPanoWidth, 0.5 * kPanoHeight);
     const glm::dvec2 left = panoramaCentroid(pair, 0, middle, 20);
     const glm::dvec2 right = panoramaCentroid(pair, kPanoHeight, middle, 20);
-    const double predicted = -2.0 * std::asin(0.5 / 10.0) * kPanoWidth / (2.0 * 3.14159265358979323846);
+    const double predicted =
+        -2.0 * std::asin(0.5 / 10.0) * kPanoWidth / (2.0 * 3.14159265358979323846);
     std::cout << "[StereoImage] ODS nebula: right - left " << right.x - left.x << " px, predicted "
               << predicted << " px (left at " << left.x << ", right at " << right.x << ")\n";
     // 0.3 px: the eyes see the lumpy cloud from 0.5 pc either side, a 5.7 deg turn of it, which

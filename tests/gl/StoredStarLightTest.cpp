@@ -34,9 +34,9 @@ std::string sceneText(const std::string& file, const std::string& dust = "densit
     s << "[render]\nwidth = 64\nheight = 64\nsteps = 64\njitter = false\n"
          "[camera]\nposition = [4.0, -30.0, 5.0]\nlook_at = [0.0, 0.0, 0.0]\nfov_deg = 30.0\n"
       << extra << "[[nebula]]\nname = \"cloud\"\nsize_pc = 10.0\ndata = \"" << file
-      << "\"\n[nebula.dust]\n" << dust
-      << "[[nebula.star]]\nname = \"A\"\noffset_pc = [" << kStarA.x << ", " << kStarA.y << ", "
-      << kStarA.z << "]\nvisible = false\n"
+      << "\"\n[nebula.dust]\n"
+      << dust << "[[nebula.star]]\nname = \"A\"\noffset_pc = [" << kStarA.x << ", " << kStarA.y
+      << ", " << kStarA.z << "]\nvisible = false\n"
       << "[[nebula.star]]\nname = \"B\"\noffset_pc = [" << starB.x << ", " << starB.y << ", "
       << starB.z << "]\ntemperature_k = 6000.0\nluminosity_lsun = 3000.0\nvisible = false\n";
     return s.str();
@@ -118,7 +118,10 @@ void expectDrawnAsSwept(const std::string& name, const NebulaVolume& volume,
     EXPECT_EQ(maxDifference(pair.stored, pair.plain), 0.0) << name;
 }
 
-void zeroColumn(StoredStarColumn& c) { std::fill(c.column.values().begin(), c.column.values().end(), 0.0f); }
+void zeroColumn(StoredStarColumn& c)
+{
+    std::fill(c.column.values().begin(), c.column.values().end(), 0.0f);
+}
 
 TEST(StoredStarLight, DrawsWhatTheSweepDrawsToTheBit)
 {
@@ -167,7 +170,8 @@ TEST(StoredStarLight, AMovedStarIsSweptAndTheOtherStillRead)
     });
     const Pair moved = renderPair("stored-moved", "density_scale = 3.0\n", "", {-2.0, 1.0, 2.5});
     EXPECT_GT(maxDifference(moved.stored, moved.plain), 0.0) << "star A's column was not read";
-    expectDrawnAsSwept("stored-moved-exact", cloud(64), "density_scale = 3.0\n", "", {-2.0, 1.0, 2.5});
+    expectDrawnAsSwept("stored-moved-exact", cloud(64), "density_scale = 3.0\n", "",
+                       {-2.0, 1.0, 2.5});
 }
 
 // Multiple scattering sweeps the stars through coarse levels: the file's own 32^3 and 16^3
@@ -204,8 +208,8 @@ TEST(StoredStarLight, TimeStepsDrawWhatTheSweepDraws)
         metadata.creator = "StoredStarLightTest";
         metadata.timesMyr = {0.0, 1.0, 2.0};
         if (store) describeStoredStars(metadata, stars);
-        NebulaFileWriter writer(outputPath(store ? "stored-steps-stored.h5" : "stored-steps-plain.h5"),
-                                metadata, 3);
+        NebulaFileWriter writer(
+            outputPath(store ? "stored-steps-stored.h5" : "stored-steps-plain.h5"), metadata, 3);
         for (int t = 0; t < 3; ++t) {
             NebulaVolume volume = cloud(32, uint32_t(20 + t));
             if (store) storeStarColumns(volume, stars);

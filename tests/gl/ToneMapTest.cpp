@@ -1,9 +1,9 @@
 // The GPU post-process (exposure, tone curve, sRGB) against src/physics/tone_mapping on the
 // frame's own HDR readback.
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "GlTestSupport.h"
 #include "app/SceneRenderer.h"

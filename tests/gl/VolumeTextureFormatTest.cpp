@@ -1,10 +1,10 @@
 // Half and float volume textures hold the same half-rounded values, so the choice made per
 // renderer (preferredVolumeTextureFormat) must not change a single pixel beyond filtering noise.
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <gtest/gtest.h>
 
 #include "GlTestSupport.h"
 #include "render/core/OffscreenRenderer.h"

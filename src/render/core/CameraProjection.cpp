@@ -1,7 +1,6 @@
 #include "render/core/CameraProjection.h"
 
 #include <cmath>
-
 #include <osg/GLExtensions>
 #include <osg/Viewport>
 
@@ -9,8 +8,8 @@ namespace nebula {
 
 void setCameraProjection(osg::Camera& camera, const ImmersiveProjection& projection)
 {
-    camera.setUserData(projection.kind == ProjectionKind::Planar ? nullptr
-                                                                 : new CameraProjectionTag(projection));
+    camera.setUserData(
+        projection.kind == ProjectionKind::Planar ? nullptr : new CameraProjectionTag(projection));
 }
 
 ImmersiveProjection currentProjection(osg::RenderInfo& renderInfo)
@@ -43,7 +42,8 @@ ImmersiveProjection applyProjectionUniforms(osg::RenderInfo& renderInfo,
     if (const GLint l = location("u_projHalfFov"); l >= 0)
         gl->glUniform1f(l, float(0.5 * p.fisheyeFovDeg * deg));
     if (const GLint l = location("u_projTilt"); l >= 0) gl->glUniform1f(l, float(p.tiltDeg * deg));
-    if (const GLint l = location("u_projOdsOffset"); l >= 0) gl->glUniform1f(l, float(p.odsEyeOffsetPc));
+    if (const GLint l = location("u_projOdsOffset"); l >= 0)
+        gl->glUniform1f(l, float(p.odsEyeOffsetPc));
     return p;
 }
 

@@ -6,7 +6,7 @@
 namespace nebula {
 
 struct EmbeddedShader {
-    const char* name;    // path relative to shaders/, e.g. "common/compositing.glsl"
+    const char* name;  // path relative to shaders/, e.g. "common/compositing.glsl"
     const char* source;
 };
 

@@ -3,11 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <exception>
-#include <vector>
-
 #include <osg/Depth>
 #include <osg/Geometry>
 #include <osg/Notify>
+#include <vector>
 
 #include "render/core/GlEnums.h"
 #include "render/core/ShaderLibrary.h"
@@ -21,7 +20,8 @@ osg::ref_ptr<osg::Geometry> viewportQuad()
 {
     osg::ref_ptr<osg::Geometry> quad = new osg::Geometry;
     osg::ref_ptr<osg::Vec3Array> corners = new osg::Vec3Array;
-    for (const auto& c : {osg::Vec3(-1, -1, 0), osg::Vec3(1, -1, 0), osg::Vec3(1, 1, 0), osg::Vec3(-1, 1, 0)})
+    for (const auto& c :
+         {osg::Vec3(-1, -1, 0), osg::Vec3(1, -1, 0), osg::Vec3(1, 1, 0), osg::Vec3(-1, 1, 0)})
         corners->push_back(c);
     quad->setVertexArray(corners.get());
     quad->addPrimitiveSet(new osg::DrawArrays(GL_TRIANGLE_FAN, 0, 4));
@@ -85,8 +85,8 @@ HistogramCache::HistogramCache(osg::Texture2D* hdr, const ShaderLibrary& shaders
     _camera->setPostDrawCallback(_callback.get());
 
     osg::StateSet* state = _camera->getOrCreateStateSet();
-    state->setAttributeAndModes(shaders.program("histogram_sample", "fullscreen.vert.glsl",
-                                                "histogram_sample.frag.glsl"));
+    state->setAttributeAndModes(
+        shaders.program("histogram_sample", "fullscreen.vert.glsl", "histogram_sample.frag.glsl"));
     state->setTextureAttributeAndModes(0, hdr);
     state->addUniform(new osg::Uniform("u_hdr", 0));
     state->addUniform(new osg::Uniform("u_stride", _stride));
@@ -116,8 +116,8 @@ void HistogramCache::setBandScale(const glm::dvec3& scale)
 
 void HistogramCache::beforeFrame()
 {
-    const bool due = (_active || _measureEveryFrame) &&
-                     (!_hasRange || _updateRequested || _measureEveryFrame);
+    const bool due =
+        (_active || _measureEveryFrame) && (!_hasRange || _updateRequested || _measureEveryFrame);
     _camera->setNodeMask(due ? ~0u : 0u);
 }
 

@@ -13,7 +13,6 @@
 // frame by frame. Used from the GL thread (single-threaded viewer).
 
 #include <functional>
-
 #include <glm/vec3.hpp>
 #include <osg/Camera>
 #include <osg/Texture2D>
@@ -27,7 +26,8 @@ class ShaderLibrary;
 class HistogramCache {
 public:
     // measured: this measurement; inUse: the range the post pass should normalise with.
-    using Listener = std::function<void(const ImageHistogram& measured, const NormalizationRange& inUse)>;
+    using Listener =
+        std::function<void(const ImageHistogram& measured, const NormalizationRange& inUse)>;
 
     static constexpr int kMaxSamplesPerEdge = 128;
 

@@ -25,7 +25,8 @@ OverlayGraph histogramOverlayGraph(const ImageHistogram& histogram, const Normal
     if (counts.size() != size_t(kHistogramBins) || histogram.binEdges.size() < 2) return graph;
     const uint32_t most = *std::max_element(counts.begin(), counts.end());
     for (int b = 0; b < kHistogramBins; ++b)
-        graph.bars[b] = most ? float(std::log1p(double(counts[b])) / std::log1p(double(most))) : 0.0f;
+        graph.bars[b] =
+            most ? float(std::log1p(double(counts[b])) / std::log1p(double(most))) : 0.0f;
     const double lo = std::log2(histogram.binEdges.front());
     const double span = std::log2(histogram.binEdges.back()) - lo;
     auto across = [&](double K) {

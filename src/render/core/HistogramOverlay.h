@@ -30,6 +30,7 @@ struct OverlayGraph {
     float markerMax = 1.0f;
 };
 
-OverlayGraph histogramOverlayGraph(const ImageHistogram& histogram, const NormalizationRange& range);
+OverlayGraph histogramOverlayGraph(const ImageHistogram& histogram,
+                                   const NormalizationRange& range);
 
 }  // namespace nebula

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <osg/GL>
 #include <osgViewer/GraphicsWindow>
 
@@ -46,7 +45,8 @@ OffscreenRenderer::OffscreenRenderer(int width, int height, double resolutionSca
 {
     const bool scaled = resolutionScale < 1.0;
     const int renderWidth = scaled ? std::max(1, int(std::lround(width * resolutionScale))) : width;
-    const int renderHeight = scaled ? std::max(1, int(std::lround(height * resolutionScale))) : height;
+    const int renderHeight =
+        scaled ? std::max(1, int(std::lround(height * resolutionScale))) : height;
     _viewer = new osgViewer::Viewer;
     _viewer->setThreadingModel(osgViewer::Viewer::SingleThreaded);
     _viewer->setUpViewerAsEmbeddedInWindow(0, 0, renderWidth, renderHeight);
@@ -78,10 +78,11 @@ OffscreenRenderer::OffscreenRenderer(int width, int height, double resolutionSca
     _post = std::make_unique<PostProcess>(_hdr.get(), width, height, scaled, shaders);
     _histogram = std::make_unique<HistogramCache>(_hdr.get(), shaders);
     PostProcess* post = _post.get();
-    _histogram->setListener([post](const ImageHistogram& measured, const NormalizationRange& inUse) {
-        post->setNormalizationRange(inUse);
-        post->setOverlayHistogram(measured, inUse);
-    });
+    _histogram->setListener(
+        [post](const ImageHistogram& measured, const NormalizationRange& inUse) {
+            post->setNormalizationRange(inUse);
+            post->setOverlayHistogram(measured, inUse);
+        });
     _content = new osg::Group;
     _root = new osg::Group;
     _root->addChild(_content.get());
@@ -125,8 +126,8 @@ void OffscreenRenderer::setProjection(const ImmersiveProjection& projection)
     osg::Camera* camera = _viewer->getCamera();
     setCameraProjection(*camera, projection);
     // Every direction can be in view: no frustum (the matrix's) may cull what is behind it.
-    camera->setCullingMode(projection.kind == ProjectionKind::Planar ? _planarCulling
-                                                                      : osg::CullSettings::NO_CULLING);
+    camera->setCullingMode(
+        projection.kind == ProjectionKind::Planar ? _planarCulling : osg::CullSettings::NO_CULLING);
 }
 
 void OffscreenRenderer::setBackground(const glm::dvec3& radiance)
@@ -189,8 +190,10 @@ void OffscreenRenderer::setResolutionScale(double resolutionScale)
 {
     // As the constructor sizes it.
     const bool scaled = resolutionScale < 1.0;
-    const int renderWidth = scaled ? std::max(1, int(std::lround(_width * resolutionScale))) : _width;
-    const int renderHeight = scaled ? std::max(1, int(std::lround(_height * resolutionScale))) : _height;
+    const int renderWidth =
+        scaled ? std::max(1, int(std::lround(_width * resolutionScale))) : _width;
+    const int renderHeight =
+        scaled ? std::max(1, int(std::lround(_height * resolutionScale))) : _height;
     if (renderWidth == _hdr->getTextureWidth() && renderHeight == _hdr->getTextureHeight()) return;
     _hdr->setTextureSize(renderWidth, renderHeight);
     const auto filter = scaled ? osg::Texture::LINEAR : osg::Texture::NEAREST;

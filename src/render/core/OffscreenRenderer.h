@@ -3,9 +3,8 @@
 // already-current GL context (EGL surfaceless: there is no default framebuffer), and reads the
 // frame back. One instance per context, used from the context's thread.
 
-#include <memory>
-
 #include <glm/vec3.hpp>
+#include <memory>
 #include <osg/Texture2D>
 #include <osgViewer/Viewer>
 

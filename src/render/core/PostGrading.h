@@ -13,8 +13,8 @@ namespace nebula {
 struct PostGrading {
     glm::dvec3 bandExposureStops{0.0};  // R, V, B; on top of the scene exposure
     HistogramNormalization normalization = HistogramNormalization::Off;
-    HistogramSettings histogram;        // the percentiles that become K_min and K_max
-    bool overlay = false;               // histogram graph in the LDR image's corner
+    HistogramSettings histogram;  // the percentiles that become K_min and K_max
+    bool overlay = false;         // histogram graph in the LDR image's corner
 };
 
 inline PostGrading postGradingFrom(const RenderSettings& render)

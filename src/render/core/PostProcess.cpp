@@ -135,22 +135,25 @@ void PostProcess::uploadNormalization()
     state->getOrCreateUniform("u_normalization", osg::Uniform::INT)->set(code);
     const auto& m = _range.maps;
     const bool luminance = _normalization == HistogramNormalization::Luminance;
-    const osg::Vec3 offset = luminance ? osg::Vec3(m[kChannelLuminance].offset, 0, 0)
-                                       : osg::Vec3(m[kChannelR].offset, m[kChannelV].offset,
-                                                   m[kChannelB].offset);
-    const osg::Vec3 scale = luminance ? osg::Vec3(m[kChannelLuminance].scale, 1, 1)
-                                      : osg::Vec3(m[kChannelR].scale, m[kChannelV].scale,
-                                                  m[kChannelB].scale);
+    const osg::Vec3 offset =
+        luminance ? osg::Vec3(m[kChannelLuminance].offset, 0, 0)
+                  : osg::Vec3(m[kChannelR].offset, m[kChannelV].offset, m[kChannelB].offset);
+    const osg::Vec3 scale =
+        luminance ? osg::Vec3(m[kChannelLuminance].scale, 1, 1)
+                  : osg::Vec3(m[kChannelR].scale, m[kChannelV].scale, m[kChannelB].scale);
     state->getOrCreateUniform("u_normOffset", osg::Uniform::FLOAT_VEC3)->set(offset);
     state->getOrCreateUniform("u_normScale", osg::Uniform::FLOAT_VEC3)->set(scale);
 }
 
 void PostProcess::setOverlay(bool enabled)
 {
-    _camera->getOrCreateStateSet()->getOrCreateUniform("u_overlay", osg::Uniform::BOOL)->set(enabled);
+    _camera->getOrCreateStateSet()
+        ->getOrCreateUniform("u_overlay", osg::Uniform::BOOL)
+        ->set(enabled);
 }
 
-void PostProcess::setOverlayHistogram(const ImageHistogram& histogram, const NormalizationRange& range)
+void PostProcess::setOverlayHistogram(const ImageHistogram& histogram,
+                                      const NormalizationRange& range)
 {
     const OverlayGraph graph = histogramOverlayGraph(histogram, range);
     osg::StateSet* state = _camera->getOrCreateStateSet();

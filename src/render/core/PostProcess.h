@@ -3,10 +3,9 @@
 // texture and writes exposed, tone-mapped sRGB into an 8-bit texture (thesis 3.4.3), and the
 // linear HDR at output size into a float texture (for EXR), up-sampling a scaled render.
 
+#include <glm/vec3.hpp>
 #include <osg/Camera>
 #include <osg/Texture2D>
-
-#include <glm/vec3.hpp>
 
 #include "physics/histogram.h"
 #include "physics/tone_mapping.h"

@@ -1,28 +1,26 @@
 #include "render/core/SceneGraphBuilder.h"
 
 #include <algorithm>
-#include <map>
-#include <tuple>
-
 #include <cmath>
-#include <stdexcept>
-
 #include <glm/geometric.hpp>
+#include <map>
 #include <osg/Notify>
+#include <stdexcept>
+#include <tuple>
 
 #include "data/MemoryBudget.h"
 #include "data/NebulaFile.h"
 #include "data/NebulaGenerator.h"
+#include "data/StarCatalog.h"
 #include "data/TimeSteps.h"
 #include "physics/extinction.h"
+#include "physics/photometry_stars.h"
 #include "render/volume/LevelTexels.h"
 #include "render/volume/MultipleScattering.h"
 #include "render/volume/ReflectionMedium.h"
 #include "render/volume/ReflectionNebulaDrawable.h"
-#include "scene/NebulaOptics.h"
-#include "data/StarCatalog.h"
-#include "physics/photometry_stars.h"
 #include "scene/MilkyWayImagePath.h"
+#include "scene/NebulaOptics.h"
 #include "scene/NebulaPlacement.h"
 #include "scene/ScenePaths.h"
 
@@ -96,7 +94,8 @@ void addMilkyWay(BuiltScene& built, const Scene& scene, const ShaderLibrary& sha
     const MilkyWaySettings& settings = scene.milkyWay;
     if (!settings.present || !settings.enabled) return;
     const MilkyWayImageLookup lookup = findMilkyWayImage(scene);
-    if (lookup.path.empty()) throw SceneDataError(scene.sourcePath + ": milky_way.image: " + lookup.error);
+    if (lookup.path.empty())
+        throw SceneDataError(scene.sourcePath + ": milky_way.image: " + lookup.error);
     std::string error;
     osg::ref_ptr<osg::Image> image = readMilkyWayImage(lookup.path, error);
     if (!image) throw SceneDataError(scene.sourcePath + ": milky_way.image: " + error);
@@ -111,15 +110,12 @@ void setMediumOf(ReflectionNebulaDrawable& drawable, const NebulaNode& node,
                  const NebulaSettings& settings)
 {
     const ReflectionEmissionOptics optics = reflectionOptics(settings);
-    drawable.setMedium(optics, *node.tables[0], bandTableOf(node.tables, optics),
-                       settings.sizePc, illuminatingStars(settings));
+    drawable.setMedium(optics, *node.tables[0], bandTableOf(node.tables, optics), settings.sizePc,
+                       illuminatingStars(settings));
     if (node.multipleScattering) node.multipleScattering->attach(drawable);
 }
 
-bool defersFullResolution(const Scene& scene)
-{
-    return scene.lod.present && scene.lod.enabled;
-}
+bool defersFullResolution(const Scene& scene) { return scene.lod.present && scene.lod.enabled; }
 
 // The scene's own scale, checked against the memory budget before anything is built: the
 // number of [[nebula]] entries is the scene's word (100 000 nebulae of 16^3 each ask for ~12 GB).
@@ -141,7 +137,9 @@ void checkSceneMemory(const Scene& scene)
             auto known = files.find(path);
             if (known == files.end()) {
                 const NebulaFileReadResult header = readNebulaFileInfo(path);
-                const int finest = header.ok() && !header.info.resolutions.empty() ? header.info.resolutions.front() : 0;
+                const int finest = header.ok() && !header.info.resolutions.empty()
+                                       ? header.info.resolutions.front()
+                                       : 0;
                 known = files.emplace(path, finest).first;
                 bytes = saturatingAdd(bytes, cube(std::uint64_t(finest)) * 8 / 7 * 3 * 4);
             }
@@ -150,22 +148,29 @@ void checkSceneMemory(const Scene& scene)
             const auto key = generatorKey(settings.generator);
             if (!generated.count(key)) {
                 generated.emplace(key, settings.generator.resolution);
-                bytes = saturatingAdd(bytes, cube(std::uint64_t(std::max(0, settings.generator.resolution))) * 8 / 7 * 3 * 4);
+                bytes = saturatingAdd(
+                    bytes, cube(std::uint64_t(std::max(0, settings.generator.resolution))) * 8 / 7 *
+                               3 * 4);
             }
             n = std::uint64_t(std::max(0, settings.generator.resolution));
         }
-        if (n > largest) largest = n, largestName = settings.dataFile.empty() ? settings.name : settings.dataFile;
-        if (defersFullResolution(scene)) n = std::min<std::uint64_t>(n, std::uint64_t(scene.lod.impostorLevel));
+        if (n > largest)
+            largest = n,
+            largestName = settings.dataFile.empty() ? settings.name : settings.dataFile;
+        if (defersFullResolution(scene))
+            n = std::min<std::uint64_t>(n, std::uint64_t(scene.lod.impostorLevel));
         bytes = saturatingAdd(bytes, cube(n) * 16 + 16 * 1024);
     }
     const std::string problem = memoryBudgetProblem(
         bytes, scene.sourcePath + ": " + std::to_string(scene.nebulae.size()) + " nebula(e) of " +
-                   std::to_string(generated.size() + files.size()) + " distinct volume(s), the largest " +
-                   largestName + " (" + std::to_string(largest) + "^3),");
+                   std::to_string(generated.size() + files.size()) +
+                   " distinct volume(s), the largest " + largestName + " (" +
+                   std::to_string(largest) + "^3),");
     if (!problem.empty()) throw SceneDataError(problem);
 }
 
-osg::ref_ptr<NebulaDrawable> makeCoarseDrawable(const NebulaNode& node, const NebulaSettings& settings,
+osg::ref_ptr<NebulaDrawable> makeCoarseDrawable(const NebulaNode& node,
+                                                const NebulaSettings& settings,
                                                 const ShaderLibrary& shaders)
 {
     if (settings.opticsModel != OpticsModel::ReflectionEmission) {
@@ -173,10 +178,9 @@ osg::ref_ptr<NebulaDrawable> makeCoarseDrawable(const NebulaNode& node, const Ne
         drawable->setOptics(settings.optics);
         return drawable;
     }
-    osg::ref_ptr<ReflectionNebulaDrawable> drawable =
-        new ReflectionNebulaDrawable(node.coarse, node.coarseResolution,
-                                     illuminatingStars(settings).size(), shaders,
-                                     node.tables[0]->params.tauSpacing);
+    osg::ref_ptr<ReflectionNebulaDrawable> drawable = new ReflectionNebulaDrawable(
+        node.coarse, node.coarseResolution, illuminatingStars(settings).size(), shaders,
+        node.tables[0]->params.tauSpacing);
     setMediumOf(*drawable, node, settings);
     return drawable;
 }
@@ -215,7 +219,8 @@ std::vector<StarSprite> sceneStarSprites(const Scene& scene)
         const glm::dmat4 toWorld = worldFromTexture(nebula);
         for (const NebulaStarSettings& star : effectiveIlluminatingStars(nebula)) {
             if (!star.visible) continue;
-            const glm::dvec3 world = glm::dvec3(toWorld * glm::dvec4(starPositionTex(nebula, star), 1.0));
+            const glm::dvec3 world =
+                glm::dvec3(toWorld * glm::dvec4(starPositionTex(nebula, star), 1.0));
             sprites.push_back({world, absoluteMagnitudeFromLuminosity(star.luminosityLsun),
                                blackbodyLinearSrgb(star.temperatureK)});
         }
@@ -254,8 +259,9 @@ BuiltScene buildSceneGraph(const Scene& scene, VolumeTextureFormat textureFormat
             if (!loaded.volume) {
                 NebulaFileReadResult read = readNebulaFile(path);
                 if (!read.ok())
-                    throw SceneDataError(settings.dataLocation.empty() ? read.error
-                                                                       : settings.dataLocation + ": " + read.error);
+                    throw SceneDataError(settings.dataLocation.empty()
+                                             ? read.error
+                                             : settings.dataLocation + ": " + read.error);
                 loaded.volume = std::make_shared<const NebulaVolume>(std::move(read.volume));
                 loaded.stepTimesMyr = stepTimesMyr(read.info.timesMyr, read.info.timeSteps);
             }
@@ -265,7 +271,8 @@ BuiltScene buildSceneGraph(const Scene& scene, VolumeTextureFormat textureFormat
         } else {
             auto& generated = cache[generatorKey(settings.generator)];
             if (!generated)
-                generated = std::make_shared<const NebulaVolume>(generateNebula(settings.generator));
+                generated =
+                    std::make_shared<const NebulaVolume>(generateNebula(settings.generator));
             volume = generated;
         }
 
@@ -281,15 +288,18 @@ BuiltScene buildSceneGraph(const Scene& scene, VolumeTextureFormat textureFormat
             if (!reflection && shared.volume) {
                 node.coarse = shared;
             } else {
-                node.coarse = texturesOf(levelTexels(level, settings, textureFormat, 0),
-                                         level.resolution(), volumeChannelsOf(settings), textureFormat);
+                node.coarse =
+                    texturesOf(levelTexels(level, settings, textureFormat, 0), level.resolution(),
+                               volumeChannelsOf(settings), textureFormat);
                 if (!reflection) shared = node.coarse;
             }
             node.drawable = makeCoarseDrawable(node, settings, shaders);
         } else if (reflection) {
-            node.drawable = makeReflectionNebula(node, settings, textureFormat, shaders, node.evolves());
+            node.drawable =
+                makeReflectionNebula(node, settings, textureFormat, shaders, node.evolves());
         } else {
-            node.drawable = new NebulaDrawable(volume->finest(), textureFormat, shaders, node.evolves());
+            node.drawable =
+                new NebulaDrawable(volume->finest(), textureFormat, shaders, node.evolves());
             node.drawable->setOptics(settings.optics);
         }
         node.drawable->setName(settings.name);

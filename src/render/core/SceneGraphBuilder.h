@@ -7,19 +7,18 @@
 #include <array>
 #include <functional>
 #include <memory>
+#include <osg/Group>
+#include <osg/MatrixTransform>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <osg/Group>
-#include <osg/MatrixTransform>
 
 #include "data/NebulaVolume.h"
 #include "physics/scattering_table.h"
 #include "physics/star_transmittance.h"
 #include "render/sky/MilkyWayBackground.h"
-#include "render/volume/NebulaDrawable.h"
 #include "render/sky/StarField.h"
+#include "render/volume/NebulaDrawable.h"
 #include "scene/Scene.h"
 
 namespace nebula {
@@ -61,9 +60,8 @@ struct NebulaNode {
 // Where the Monte-Carlo scattering tables come from: (albedo, g, file named by the scene or
 // "") -> table. The app reads the file or a cache and computes what is missing; tests build
 // small tables in memory. Throws SceneDataError for a bad or mismatched file.
-using ScatteringTableSource =
-    std::function<std::shared_ptr<const ScatteringTable>(double albedo, double g,
-                                                         const std::string& file)>;
+using ScatteringTableSource = std::function<std::shared_ptr<const ScatteringTable>(
+    double albedo, double g, const std::string& file)>;
 
 struct BuiltScene {
     osg::ref_ptr<osg::Group> root;
@@ -95,7 +93,8 @@ bool defersFullResolution(const Scene& scene);
 
 // A drawable of the nebula's kind over node.coarse: what a nebula whose full resolution is
 // deferred draws first, and what its impostor draws.
-osg::ref_ptr<NebulaDrawable> makeCoarseDrawable(const NebulaNode& node, const NebulaSettings& settings,
+osg::ref_ptr<NebulaDrawable> makeCoarseDrawable(const NebulaNode& node,
+                                                const NebulaSettings& settings,
                                                 const ShaderLibrary& shaders);
 
 // Called after each nebula is set up (done of total), so a scene of many thousands can say how

@@ -2,10 +2,9 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <osg/Shader>
 #include <sstream>
 #include <stdexcept>
-
-#include <osg/Shader>
 
 #include "data/InputFile.h"
 #include "render/core/EmbeddedShaders.h"

@@ -5,10 +5,9 @@
 
 #include <map>
 #include <mutex>
-#include <string>
-
 #include <osg/Program>
 #include <osg/ref_ptr>
+#include <string>
 
 namespace nebula {
 

@@ -4,8 +4,8 @@
 #include <stdexcept>
 
 #include "render/lod/ImpostorManager.h"
-#include "render/volume/LevelTexels.h"
 #include "render/stream/ScenePlayback.h"
+#include "render/volume/LevelTexels.h"
 
 namespace nebula {
 
@@ -39,7 +39,8 @@ FullResolutionResidency::FullResolutionResidency(std::vector<DeferredNebula> neb
         if (!nebula.drawable || !nebula.coarse.volume || !nebula.prepare)
             throw std::invalid_argument("FullResolutionResidency: incomplete nebula");
         Entry entry;
-        entry.bytes = fullBytes(nebula.resolution, nebula.volumeChannels, nebula.starDepths, format);
+        entry.bytes =
+            fullBytes(nebula.resolution, nebula.volumeChannels, nebula.starDepths, format);
         entry.nebula = std::move(nebula);
         _entryOfScene[entry.nebula.sceneIndex] = int(_entries.size());
         _entries.push_back(std::move(entry));
@@ -134,7 +135,8 @@ void FullResolutionResidency::loadNow(Entry& entry)
     }
     if (entry.state == State::Absent) {
         const PreparedTimeStep prepared = entry.nebula.prepare(0);  // the frame waits: every core
-        entry.full = texturesOf(prepared, entry.nebula.resolution, entry.nebula.volumeChannels, _format);
+        entry.full =
+            texturesOf(prepared, entry.nebula.resolution, entry.nebula.volumeChannels, _format);
         account((long long)entry.bytes);
     } else {
         // Loading: this frame's uploads complete before the nebulae draw (the uploader's bin
@@ -231,8 +233,10 @@ void FullResolutionResidency::replaceLight(size_t sceneIndex, const TimeStepText
     show(entry, entry.full, entry.nebula.resolution);
 }
 
-std::shared_ptr<FullResolutionResidency> attachFullResolutionResidency(
-    BuiltScene& built, const Scene& scene, ImpostorManager& impostors, VolumeTextureFormat format)
+std::shared_ptr<FullResolutionResidency> attachFullResolutionResidency(BuiltScene& built,
+                                                                       const Scene& scene,
+                                                                       ImpostorManager& impostors,
+                                                                       VolumeTextureFormat format)
 {
     std::vector<DeferredNebula> deferred;
     for (size_t i = 0; i < built.nebulae.size(); ++i) {
@@ -255,9 +259,9 @@ std::shared_ptr<FullResolutionResidency> attachFullResolutionResidency(
     }
     if (deferred.empty()) return nullptr;
     const double budgetMib = scene.lod.fullResolutionBudgetMib;
-    auto residency = std::make_shared<FullResolutionResidency>(
-        std::move(deferred), size_t(budgetMib * 1024.0 * 1024.0), format,
-        kDefaultUploadBytesPerFrame);
+    auto residency = std::make_shared<FullResolutionResidency>(std::move(deferred),
+                                                               size_t(budgetMib * 1024.0 * 1024.0),
+                                                               format, kDefaultUploadBytesPerFrame);
     for (const osg::ref_ptr<StarField>& field : built.starFields) residency->addStarField(field);
     built.root->insertChild(0, residency->uploader());
     impostors.setResidency(residency);

@@ -35,11 +35,11 @@
 #include <mutex>
 #include <vector>
 
-#include "render/volume/NebulaDrawable.h"
 #include "render/core/SceneGraphBuilder.h"
 #include "render/sky/StarField.h"
 #include "render/stream/TimeStepPrefetcher.h"
 #include "render/stream/TimeStepUploader.h"
+#include "render/volume/NebulaDrawable.h"
 
 namespace nebula {
 
@@ -49,21 +49,21 @@ class ImpostorManager;
 struct DeferredNebula {
     size_t sceneIndex = 0;
     osg::ref_ptr<NebulaDrawable> drawable;
-    TimeStepTextures coarse;   // what the drawable draws while the full resolution is not resident
+    TimeStepTextures coarse;  // what the drawable draws while the full resolution is not resident
     int coarseResolution = 0;
-    int resolution = 0;        // of the finest level
+    int resolution = 0;  // of the finest level
     int volumeChannels = 2;
-    bool starDepths = false;   // reflection/emission with two or more stars
+    bool starDepths = false;  // reflection/emission with two or more stars
     // The finest level's texels, its star light swept on sweepThreads (0: all cores); any thread.
     std::function<PreparedTimeStep(int sweepThreads)> prepare;
 };
 
 struct ResidencyStats {
-    size_t residentBytes = 0;      // GPU bytes of the full-resolution textures now (loading too)
+    size_t residentBytes = 0;  // GPU bytes of the full-resolution textures now (loading too)
     size_t peakResidentBytes = 0;
-    int resident = 0;              // nebulae whose full resolution is drawn now
+    int resident = 0;  // nebulae whose full resolution is drawn now
     int loads = 0, drops = 0;
-    int coarseFrames = 0;          // nebula-frames drawn in full from the impostor level
+    int coarseFrames = 0;  // nebula-frames drawn in full from the impostor level
 };
 
 class FullResolutionResidency {
@@ -121,7 +121,10 @@ private:
 
     int entryOf(size_t sceneIndex) const;
     // The prefetcher's key of an entry's current light.
-    int prefetchKey(int entry) const { return entry + _entries[size_t(entry)].generation * int(_entries.size()); }
+    int prefetchKey(int entry) const
+    {
+        return entry + _entries[size_t(entry)].generation * int(_entries.size());
+    }
     void show(Entry& entry, const TimeStepTextures& textures, int resolution);
     void swapIn(Entry& entry);
     void drop(Entry& entry);
@@ -150,7 +153,9 @@ private:
 // With [lod]: a residency for the nebulae the builder deferred (NebulaNode::coarse) whose
 // finest level is finer than their impostor level, its uploader added to built.root and given
 // to `impostors`; null when there are none.
-std::shared_ptr<FullResolutionResidency> attachFullResolutionResidency(
-    BuiltScene& built, const Scene& scene, ImpostorManager& impostors, VolumeTextureFormat format);
+std::shared_ptr<FullResolutionResidency> attachFullResolutionResidency(BuiltScene& built,
+                                                                       const Scene& scene,
+                                                                       ImpostorManager& impostors,
+                                                                       VolumeTextureFormat format);
 
 }  // namespace nebula

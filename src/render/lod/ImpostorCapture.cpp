@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <osg/BlendFunc>
 
 #include "render/core/GlEnums.h"
@@ -29,7 +28,8 @@ osg::ref_ptr<osg::Texture2D> makeImage(int size)
     return texture;
 }
 
-osg::ref_ptr<osg::Camera> makePass(osg::Texture2D* target, const osg::Vec4& clear, osg::Node* nebula)
+osg::ref_ptr<osg::Camera> makePass(osg::Texture2D* target, const osg::Vec4& clear,
+                                   osg::Node* nebula)
 {
     osg::ref_ptr<osg::Camera> camera = new osg::Camera;
     camera->setName("ImpostorCapture");
@@ -68,7 +68,8 @@ double ImpostorCapture::aim(const osg::Vec3d& eye, const osg::Vec3d& centre, dou
     // Any up not along the view will do; the quad carries it, so the image is never rolled.
     osg::Vec3d trueUp = up - forward * (up * forward);
     if (trueUp.length2() < 1e-12) {
-        const osg::Vec3d other = std::fabs(forward.z()) < 0.9 ? osg::Vec3d(0, 0, 1) : osg::Vec3d(1, 0, 0);
+        const osg::Vec3d other =
+            std::fabs(forward.z()) < 0.9 ? osg::Vec3d(0, 0, 1) : osg::Vec3d(1, 0, 0);
         trueUp = other - forward * (other * forward);
     }
     trueUp.normalize();

@@ -2,17 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
-
-
 #include <osg/BlendFunc>
 #include <osgUtil/CullVisitor>
-
-#include "render/core/CameraProjection.h"
+#include <stdexcept>
 
 #include "data/VolumeBounds.h"
-#include "render/lod/FullResolutionResidency.h"
+#include "render/core/CameraProjection.h"
 #include "render/core/GlEnums.h"
+#include "render/lod/FullResolutionResidency.h"
 #include "render/lod/ImpostorNebula.h"
 
 namespace nebula {
@@ -37,12 +34,15 @@ std::vector<double> ImpostorManager::weights(const osg::Camera* camera) const
     std::vector<double> out;
     const auto found = _cameras.find(camera);
     if (found == _cameras.end()) return out;
-    for (const NebulaLodState& state : found->second.states) out.push_back(std::max(0.0, state.weight));
+    for (const NebulaLodState& state : found->second.states)
+        out.push_back(std::max(0.0, state.weight));
     return out;
 }
 
-void ImpostorManager::setScriptedFrame(const osg::Camera* camera, std::vector<LodDecision> decisions,
-                                       std::vector<ImpostorView> views, std::vector<NebulaLodState> states)
+void ImpostorManager::setScriptedFrame(const osg::Camera* camera,
+                                       std::vector<LodDecision> decisions,
+                                       std::vector<ImpostorView> views,
+                                       std::vector<NebulaLodState> states)
 {
     if (decisions.size() != _nebulae.size() || views.size() != _nebulae.size() ||
         states.size() != _nebulae.size())
@@ -85,9 +85,10 @@ void ImpostorManager::operator()(osg::Node* node, osg::NodeVisitor* nv)
             const osg::Vec3d recordEye(record.eye.x, record.eye.y, record.eye.z);
             const osg::Vec3d recordUp(record.up.x, record.up.y, record.up.z);
             // Re-made exactly when what it holds is not the record's image (see the header).
-            decision.capture = decision.mode != LodMode::Full && record.made &&
-                               !(mine.held && mine.heldEye == recordEye && mine.heldUp == recordUp &&
-                                 mine.heldVersion == _nebulae[i].version);
+            decision.capture =
+                decision.mode != LodMode::Full && record.made &&
+                !(mine.held && mine.heldEye == recordEye && mine.heldUp == recordUp &&
+                  mine.heldVersion == _nebulae[i].version);
             cullNebula(*cv, i, decision, mine, recordEye, recordUp);
         }
         return;
@@ -121,7 +122,8 @@ void ImpostorManager::operator()(osg::Node* node, osg::NodeVisitor* nv)
         }
         v.version = n.version;
     }
-    const std::vector<LodDecision> decisions = _policy.decideFrame(views, camera.states, camera.frame++);
+    const std::vector<LodDecision> decisions =
+        _policy.decideFrame(views, camera.states, camera.frame++);
     noteFullResolutionWanted(*cv, views, decisions);
 
     _lastFrame = FrameCounts{};
@@ -148,7 +150,8 @@ void ImpostorManager::noteFullResolutionWanted(const osgUtil::CullVisitor& cv,
         if (!decision.wantsFullResolution) continue;
         _lastWanted[i] = _culledFrames;
         if (_residency)
-            _residency->request(i, decision.sizePx, views[i].visible && decision.mode != LodMode::Impostor);
+            _residency->request(i, decision.sizePx,
+                                views[i].visible && decision.mode != LodMode::Impostor);
     }
 }
 
@@ -163,12 +166,13 @@ void ImpostorManager::cullNebula(osgUtil::CullVisitor& cv, size_t i, const LodDe
     }
     if (decision.capture) {
         if (!mine.capture) {
-            mine.capture = new ImpostorCapture(nebula.coarse.get(), _policy.settings().impostorSize);
+            mine.capture =
+                new ImpostorCapture(nebula.coarse.get(), _policy.settings().impostorSize);
             mine.quad = new ImpostorQuad(mine.capture->radiance(), mine.capture->transmittance(),
                                          _quadProgram);
         }
-        const double halfSize = mine.capture->aim(eye, nebula.centre, nebula.radius,
-                                                  nebula.cubeRadius, up);
+        const double halfSize =
+            mine.capture->aim(eye, nebula.centre, nebula.radius, nebula.cubeRadius, up);
         mine.quad->setCapture(mine.capture->up(), halfSize);
         mine.capture->cull(cv);
         mine.held = true;
@@ -200,7 +204,8 @@ osg::StateSet* ImpostorManager::fadeState(CameraNebula& mine, double impostorWei
         mine.fadeColor = new osg::BlendColor;
         // dst = (1 - w) C + T dst: the constant colour scales the radiance only.
         const auto override = osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE;
-        mine.fade->setAttributeAndModes(new osg::BlendFunc(GL_CONSTANT_COLOR, GL_SRC1_COLOR), override);
+        mine.fade->setAttributeAndModes(new osg::BlendFunc(GL_CONSTANT_COLOR, GL_SRC1_COLOR),
+                                        override);
         mine.fade->setAttributeAndModes(mine.fadeColor.get(), override);
     }
     const float keep = float(1.0 - impostorWeight);
@@ -232,7 +237,8 @@ osg::ref_ptr<ImpostorManager> attachImpostors(BuiltScene& built, const Scene& sc
         const NebulaNode& node = built.nebulae[i];
         const osg::Matrixd& worldFromTex = node.transform->getMatrix();
         // The cube's edge in world units (worldFromTexture scales uniformly by size_pc).
-        const double edge = (osg::Vec3d(1, 0, 0) * worldFromTex - osg::Vec3d(0, 0, 0) * worldFromTex).length();
+        const double edge =
+            (osg::Vec3d(1, 0, 0) * worldFromTex - osg::Vec3d(0, 0, 0) * worldFromTex).length();
         const double cubeRadius = 0.5 * std::sqrt(3.0) * edge;
         // The coarse level's footprint is the wider one; either is capped by the cube.
         const double occupied = std::max(occupiedRadius(node.volume->finest()),

@@ -20,9 +20,9 @@
 // Cross-fade with weight w: the full ray cast is drawn with its radiance scaled by 1 - w (blend
 // colour, overriding its blend function) and its own transmittance T_full, then the square adds
 // w C_impostor. The radiance is exactly the linear mix; the transmittance is T_full throughout
-// the fade and becomes T_impostor where the fade meets pure impostor (w = 1). The exact mix of both would need T_full per
-// pixel in the square's pass; the step it leaves is |T_impostor - T_full| times what lies
-// behind, which tests/gl/ImpostorTest measures.
+// the fade and becomes T_impostor where the fade meets pure impostor (w = 1). The exact mix of both
+// would need T_full per pixel in the square's pass; the step it leaves is |T_impostor - T_full|
+// times what lies behind, which tests/gl/ImpostorTest measures.
 //
 // Memory (GPU, per nebula): the coarse level (32^3 RG float: 256 KiB; shared by the nebulae of
 // one volume), which the impostor and, until its full resolution is resident, the full drawable
@@ -34,14 +34,13 @@
 #include <cstdint>
 #include <map>
 #include <memory>
-#include <vector>
-
 #include <osg/BlendColor>
 #include <osg/NodeCallback>
+#include <vector>
 
+#include "render/core/SceneGraphBuilder.h"
 #include "render/lod/ImpostorCapture.h"
 #include "render/lod/ImpostorQuad.h"
-#include "render/core/SceneGraphBuilder.h"
 #include "scene/ImpostorPolicy.h"
 
 namespace nebula {
@@ -74,7 +73,10 @@ public:
     void invalidate(size_t nebula) { ++_nebulae.at(nebula).version; }
 
     // Requests full resolution from `residency` each frame (attachFullResolutionResidency).
-    void setResidency(std::shared_ptr<FullResolutionResidency> residency) { _residency = std::move(residency); }
+    void setResidency(std::shared_ptr<FullResolutionResidency> residency)
+    {
+        _residency = std::move(residency);
+    }
     FullResolutionResidency* residency() const { return _residency.get(); }
     // Whether, in the last frame culled, nebula i was drawn in full (or cross-fading) or came
     // within preload_px of that, for any camera: what needs its full resolution now or soon.
@@ -120,7 +122,8 @@ private:
         std::unique_ptr<Script> script;  // the next cull's, if any
     };
 
-    void noteFullResolutionWanted(const osgUtil::CullVisitor& cv, const std::vector<ImpostorView>& views,
+    void noteFullResolutionWanted(const osgUtil::CullVisitor& cv,
+                                  const std::vector<ImpostorView>& views,
                                   const std::vector<LodDecision>& decisions);
     // captureEye/captureUp: where a capture of this frame is made from.
     void cullNebula(osgUtil::CullVisitor& cv, size_t i, const LodDecision& decision,

@@ -56,7 +56,8 @@ osg::ref_ptr<osg::MatrixTransform> makeImpostorNebula(const NebulaNode& node,
     quality.jitterSeed = scene.render.jitterSeed;
     drawable->setQuality(quality);
     drawable->setName(settings.name + " (impostor)");
-    osg::ref_ptr<osg::MatrixTransform> transform = new osg::MatrixTransform(node.transform->getMatrix());
+    osg::ref_ptr<osg::MatrixTransform> transform =
+        new osg::MatrixTransform(node.transform->getMatrix());
     transform->addChild(drawable.get());
     return transform;
 }

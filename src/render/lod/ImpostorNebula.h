@@ -8,8 +8,8 @@
 
 #include <osg/MatrixTransform>
 
-#include "render/volume/NebulaDrawable.h"
 #include "render/core/SceneGraphBuilder.h"
+#include "render/volume/NebulaDrawable.h"
 #include "scene/LodSettings.h"
 #include "scene/Scene.h"
 

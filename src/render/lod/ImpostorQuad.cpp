@@ -21,8 +21,8 @@ ImpostorQuad::ImpostorQuad(osg::Texture2D* radiance, osg::Texture2D* transmittan
     setUseDisplayList(false);
     setUseVertexBufferObjects(true);
     osg::ref_ptr<osg::Vec3Array> corners = new osg::Vec3Array;
-    for (const auto& c : {osg::Vec3(-1, -1, 0), osg::Vec3(1, -1, 0), osg::Vec3(1, 1, 0),
-                          osg::Vec3(-1, 1, 0)})
+    for (const auto& c :
+         {osg::Vec3(-1, -1, 0), osg::Vec3(1, -1, 0), osg::Vec3(1, 1, 0), osg::Vec3(-1, 1, 0)})
         corners->push_back(c);
     setVertexArray(corners.get());
     addPrimitiveSet(new osg::DrawArrays(GL_TRIANGLE_FAN, 0, 4));

@@ -1,7 +1,6 @@
 #include "render/sky/MilkyWayBackground.h"
 
 #include <cmath>
-
 #include <osg/BlendFunc>
 #include <osg/Depth>
 #include <osg/GLExtensions>
@@ -23,8 +22,8 @@ namespace {
 void addNdcQuad(osg::Geometry* quad)
 {
     osg::ref_ptr<osg::Vec3Array> corners = new osg::Vec3Array;
-    for (const auto& c : {osg::Vec3(-1, -1, 0), osg::Vec3(1, -1, 0), osg::Vec3(1, 1, 0),
-                          osg::Vec3(-1, 1, 0)})
+    for (const auto& c :
+         {osg::Vec3(-1, -1, 0), osg::Vec3(1, -1, 0), osg::Vec3(1, 1, 0), osg::Vec3(-1, 1, 0)})
         corners->push_back(c);
     quad->setVertexArray(corners.get());
     quad->addPrimitiveSet(new osg::DrawArrays(GL_TRIANGLE_FAN, 0, 4));
@@ -47,10 +46,10 @@ osg::ref_ptr<osg::Image> readMilkyWayImage(const std::string& path, std::string&
     }
     // Decoded RGBA, mip-mapped on the GPU (4/3), and the driver's copy: 4 * 2.5 bytes a texel.
     if (png.isPng) {
-        const std::string tooLarge = memoryBudgetProblem(
-            saturatingMultiply(std::uint64_t(png.width) * png.height, 10),
-            path + ": the " + std::to_string(png.width) + "x" + std::to_string(png.height) +
-                " Milky Way image");
+        const std::string tooLarge =
+            memoryBudgetProblem(saturatingMultiply(std::uint64_t(png.width) * png.height, 10),
+                                path + ": the " + std::to_string(png.width) + "x" +
+                                    std::to_string(png.height) + " Milky Way image");
         if (!tooLarge.empty()) {
             error = tooLarge;
             return nullptr;
@@ -84,14 +83,15 @@ MilkyWayBackground::MilkyWayBackground(osg::Image* image, const ShaderLibrary& s
     _texture->setInternalFormat(image->getPixelFormat() == GL_RGBA ? GL_SRGB8_ALPHA8 : GL_SRGB8);
     _texture->setFilter(osg::Texture::MIN_FILTER, osg::Texture::LINEAR_MIPMAP_LINEAR);
     _texture->setFilter(osg::Texture::MAG_FILTER, osg::Texture::LINEAR);
-    _texture->setWrap(osg::Texture::WRAP_S, osg::Texture::REPEAT);  // RA wraps around
+    _texture->setWrap(osg::Texture::WRAP_S, osg::Texture::REPEAT);         // RA wraps around
     _texture->setWrap(osg::Texture::WRAP_T, osg::Texture::CLAMP_TO_EDGE);  // the poles do not
     // No anisotropic filtering: the shader sizes the footprint itself (milky_way.frag.glsl).
     _texture->setResizeNonPowerOfTwoHint(false);
     _texture->setUnRefImageDataAfterApply(true);
 
     osg::StateSet* state = getOrCreateStateSet();
-    state->setAttributeAndModes(shaders.program("milky_way", "milky_way.vert.glsl", "milky_way.frag.glsl"));
+    state->setAttributeAndModes(
+        shaders.program("milky_way", "milky_way.vert.glsl", "milky_way.frag.glsl"));
     state->setTextureAttributeAndModes(0, _texture.get());
     state->addUniform(new osg::Uniform("u_sky", 0));
     state->setAttributeAndModes(new osg::BlendFunc(GL_ONE, GL_ONE));
@@ -105,7 +105,9 @@ MilkyWayBackground::MilkyWayBackground(osg::Image* image, const ShaderLibrary& s
 
 void MilkyWayBackground::setBrightness(double stops)
 {
-    getOrCreateStateSet()->getOrCreateUniform("u_scale", osg::Uniform::FLOAT)->set(float(std::exp2(stops)));
+    getOrCreateStateSet()
+        ->getOrCreateUniform("u_scale", osg::Uniform::FLOAT)
+        ->set(float(std::exp2(stops)));
 }
 
 void MilkyWayBackground::drawImplementation(osg::RenderInfo& renderInfo) const
@@ -135,11 +137,13 @@ void MilkyWayBackground::drawImplementation(osg::RenderInfo& renderInfo) const
     set("u_dirPerX", perX);
     set("u_dirPerY", perY);
     if (applyProjectionUniforms(renderInfo, program).kind != ProjectionKind::Planar) {
-        const GLint location = program->getUniformLocation(osg::Uniform::getNameID("u_worldFromEyeDir"));
+        const GLint location =
+            program->getUniformLocation(osg::Uniform::getNameID("u_worldFromEyeDir"));
         if (location >= 0) {
             GLfloat m[9];  // OSG's row-vector matrix as GL's column-major: the rotation part
             for (int row = 0; row < 3; ++row)
-                for (int col = 0; col < 3; ++col) m[row * 3 + col] = GLfloat(worldFromEye(row, col));
+                for (int col = 0; col < 3; ++col)
+                    m[row * 3 + col] = GLfloat(worldFromEye(row, col));
             gl->glUniformMatrix3fv(location, 1, GL_FALSE, m);
         }
     }

@@ -7,11 +7,10 @@
 // The sky is fixed to the frame of the node's parent: put the node at the scene root, whose
 // frame is ICRS. Only the view's rotation is used, never its translation.
 
-#include <string>
-
 #include <osg/Geometry>
 #include <osg/Image>
 #include <osg/Texture2D>
+#include <string>
 
 namespace nebula {
 

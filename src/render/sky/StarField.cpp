@@ -1,12 +1,7 @@
 #include "render/sky/StarField.h"
 
-#include <stdexcept>
-
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
-#include <string>
-
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/matrix.hpp>
@@ -15,10 +10,12 @@
 #include <osg/GLExtensions>
 #include <osg/Point>
 #include <osg/PointSprite>
+#include <stdexcept>
+#include <string>
 
 #include "physics/star_sprite.h"
-#include "render/core/GlEnums.h"
 #include "render/core/CameraProjection.h"
+#include "render/core/GlEnums.h"
 #include "render/core/ShaderLibrary.h"
 
 namespace nebula {
@@ -50,8 +47,8 @@ StarField::StarField(const std::vector<StarSprite>& stars, const glm::dvec3& ori
     for (const StarSprite& star : stars) {
         const glm::dvec3 local = star.positionPc - _origin;  // double, then float
         positions->push_back(osg::Vec3(float(local.x), float(local.y), float(local.z)));
-        colours->push_back(osg::Vec3(float(star.colour.x), float(star.colour.y),
-                                     float(star.colour.z)));
+        colours->push_back(
+            osg::Vec3(float(star.colour.x), float(star.colour.y), float(star.colour.z)));
         absMags->push_back(float(star.absMag));
     }
     setVertexArray(positions.get());
@@ -80,7 +77,8 @@ void StarField::setNebulae(std::vector<StarFieldNebula> nebulae) { _nebulae = st
 
 void StarField::setNebulaVolume(size_t index, osg::ref_ptr<osg::Texture3D> volume)
 {
-    if (index >= _nebulae.size()) throw std::out_of_range("StarField::setNebulaVolume: no such nebula");
+    if (index >= _nebulae.size())
+        throw std::out_of_range("StarField::setNebulaVolume: no such nebula");
     _nebulae[index].volume = std::move(volume);
 }
 
@@ -119,7 +117,8 @@ void StarField::drawImplementation(osg::RenderInfo& renderInfo) const
         const glm::mat4 texFromLocal(textureFromWorld * worldFromLocal);
         const glm::dvec3 cameraTex(textureFromWorld * glm::dvec4(eyeWorld, 1.0));
         const std::string index = "[" + std::to_string(i) + "]";
-        gl->glUniformMatrix4fv(location("u_texFromLocal" + index), 1, GL_FALSE, &texFromLocal[0][0]);
+        gl->glUniformMatrix4fv(location("u_texFromLocal" + index), 1, GL_FALSE,
+                               &texFromLocal[0][0]);
         gl->glUniform3f(location("u_cameraTex" + index), float(cameraTex.x), float(cameraTex.y),
                         float(cameraTex.z));
         gl->glUniform1f(location("u_densityScale" + index), float(_viewOpacity * n.densityScale));

@@ -10,13 +10,12 @@
 // frame and in each nebula's texture space is computed per draw in double precision from the
 // model-view matrix, so only differences of nearby values are ever formed in float.
 
-#include <vector>
-
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <osg/Geometry>
 #include <osg/MatrixTransform>
 #include <osg/Texture3D>
+#include <vector>
 
 #include "render/core/ShaderConstants.h"
 

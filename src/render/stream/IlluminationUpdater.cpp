@@ -4,11 +4,11 @@
 
 #include "render/lod/FullResolutionResidency.h"
 #include "render/lod/ImpostorManager.h"
+#include "render/sky/StarField.h"
 #include "render/stream/TimeStepPrefetcher.h"
 #include "render/volume/LevelTexels.h"
 #include "render/volume/MultipleScattering.h"
 #include "render/volume/ReflectionMedium.h"
-#include "render/sky/StarField.h"
 
 namespace nebula {
 
@@ -30,7 +30,8 @@ bool samePositions(const std::vector<IlluminatingStar>& a, const std::vector<Ill
 // `base` with what needs no sweep taken from `from`: luminosities, colours, emission, band
 // exposure and the view opacity. The dust and the stars' positions stay base's.
 void takeUniformsOf(ReflectionEmissionOptics& base, std::vector<IlluminatingStar>& baseStars,
-                    const ReflectionEmissionOptics& from, const std::vector<IlluminatingStar>& fromStars)
+                    const ReflectionEmissionOptics& from,
+                    const std::vector<IlluminatingStar>& fromStars)
 {
     base.haColor = from.haColor;
     base.haStrength = from.haStrength;
@@ -59,9 +60,8 @@ void IlluminationUpdater::applyUniforms(const Request& request)
 }
 
 IlluminationUpdater::IlluminationUpdater(NebulaNode& node, const ReflectionEmissionOptics& optics,
-                                         const std::vector<IlluminatingStar>& stars,
-                                         double sizePc, VolumeTextureFormat format,
-                                         ScatteringTableSource tables)
+                                         const std::vector<IlluminatingStar>& stars, double sizePc,
+                                         VolumeTextureFormat format, ScatteringTableSource tables)
     : _node(node),
       _drawable(dynamic_cast<ReflectionNebulaDrawable*>(node.drawable.get())),
       _sizePc(sizePc),
@@ -137,9 +137,11 @@ void IlluminationUpdater::start(const Request& request)
         if (deferred) {
             result.coarse = levelTexels(volume->levelAtMost(coarseResolution), request.optics,
                                         request.stars, format, threads);
-            result.finest = levelTexels(volume->finest(), request.optics, request.stars, format, threads);
+            result.finest =
+                levelTexels(volume->finest(), request.optics, request.stars, format, threads);
         } else {
-            result.transmittance = sweepStars(volume->finest(), request.stars, request.optics, threads);
+            result.transmittance =
+                sweepStars(volume->finest(), request.stars, request.optics, threads);
         }
         if (diffuseSource)
             result.multipleScattering = solveNebulaDiffuseLight(*diffuseSource, request.optics,
@@ -152,8 +154,8 @@ void IlluminationUpdater::start(const Request& request)
 
 ReflectionNebulaDrawable* IlluminationUpdater::impostorDrawable() const
 {
-    auto* transform = dynamic_cast<osg::Group*>(
-        _deferred->impostors->nebula(_deferred->sceneIndex).coarse.get());
+    auto* transform =
+        dynamic_cast<osg::Group*>(_deferred->impostors->nebula(_deferred->sceneIndex).coarse.get());
     return transform && transform->getNumChildren() > 0
                ? dynamic_cast<ReflectionNebulaDrawable*>(transform->getChild(0))
                : nullptr;
@@ -170,16 +172,19 @@ void IlluminationUpdater::applyDeferred(const Request& request, const Result& re
         links.residency->replaceLight(
             links.sceneIndex, _node.coarse,
             [volume, request, format](int threads) {
-                return levelTexels(volume->finest(), request.optics, request.stars, format, threads);
+                return levelTexels(volume->finest(), request.optics, request.stars, format,
+                                   threads);
             },
             result.finest);
     } else {  // the impostor level is the finest: the drawable shows it, as the stars' pass
         _drawable->setResidentTextures(_node.coarse, n);
-        for (StarField* field : links.starFields) field->setNebulaVolume(links.sceneIndex, _node.coarse.volume);
+        for (StarField* field : links.starFields)
+            field->setNebulaVolume(links.sceneIndex, _node.coarse.volume);
     }
     if (ReflectionNebulaDrawable* impostor = impostorDrawable()) {
         impostor->setResidentTextures(_node.coarse, n);
-        impostor->setMedium(request.optics, *_node.tables[0], result.bandTable, _sizePc, request.stars);
+        impostor->setMedium(request.optics, *_node.tables[0], result.bandTable, _sizePc,
+                            request.stars);
     }
     links.impostors->invalidate(links.sceneIndex);
 }

@@ -12,9 +12,9 @@
 // with [lod] to its impostor level (impostor re-made) and its finest level wherever it is
 // resident (setDeferredLight).
 //
-// Cost (at nice 19, on the cores the frames leave: backgroundSweepThreads): one O(N^3) sweep per star (128^3, one star: ~0.2-0.5 s on 2 cores, see
-// `nebula bench --time-illumination`; multiple scattering adds its solve, ~1-2 s a star at 32^3)
-// plus the upload of the new volume textures.
+// Cost (at nice 19, on the cores the frames leave: backgroundSweepThreads): one O(N^3) sweep per
+// star (128^3, one star: ~0.2-0.5 s on 2 cores, see `nebula bench --time-illumination`; multiple
+// scattering adds its solve, ~1-2 s a star at 32^3) plus the upload of the new volume textures.
 
 #include <future>
 #include <memory>
@@ -22,10 +22,10 @@
 #include <vector>
 
 #include "physics/reflection_optics.h"
-#include "render/volume/MultipleScattering.h"
-#include "render/volume/ReflectionNebulaDrawable.h"
 #include "render/core/SceneGraphBuilder.h"
 #include "render/stream/TimeStepPrefetcher.h"
+#include "render/volume/MultipleScattering.h"
+#include "render/volume/ReflectionNebulaDrawable.h"
 
 namespace nebula {
 
@@ -37,9 +37,9 @@ class StarField;
 // (SceneRenderer::deferredLight gathers them).
 struct DeferredLight {
     size_t sceneIndex = 0;
-    ImpostorManager* impostors = nullptr;           // its impostor: new drawable textures, re-made
-    FullResolutionResidency* residency = nullptr;   // null when the impostor level is the finest
-    std::vector<StarField*> starFields;             // dim the stars behind it
+    ImpostorManager* impostors = nullptr;          // its impostor: new drawable textures, re-made
+    FullResolutionResidency* residency = nullptr;  // null when the impostor level is the finest
+    std::vector<StarField*> starFields;            // dim the stars behind it
 };
 
 class IlluminationUpdater {
@@ -57,7 +57,8 @@ public:
 
     // Asks for new optics and stars (same number of stars). Returns true when a background
     // sweep was started or queued, false when the change was applied at once.
-    bool request(const ReflectionEmissionOptics& optics, const std::vector<IlluminatingStar>& stars);
+    bool request(const ReflectionEmissionOptics& optics,
+                 const std::vector<IlluminatingStar>& stars);
 
     // Call once per frame (before drawing): swaps in a finished sweep and starts a queued one.
     // True when new illumination was swapped in this call.
@@ -91,7 +92,7 @@ private:
     double _sizePc;
     VolumeTextureFormat _format;
     ScatteringTableSource _tables;
-    Request _current;                 // what is drawn (or being computed for)
+    Request _current;  // what is drawn (or being computed for)
     std::future<Result> _running;
     Request _runningRequest;
     std::optional<Request> _queued;

@@ -4,8 +4,8 @@
 #include <stdexcept>
 
 #include "data/NebulaFile.h"
-#include "render/volume/LevelTexels.h"
 #include "render/stream/TimeStepPrefetcher.h"
+#include "render/volume/LevelTexels.h"
 #include "scene/NebulaOptics.h"
 
 namespace nebula {
@@ -35,7 +35,8 @@ MultipleScatteringPlayback::Prepared MultipleScatteringPlayback::prepare(int ste
     NebulaFileReadResult read = readNebulaFileLevel(_path, step, _solve->source().resolution());
     if (!read.ok()) throw std::runtime_error(read.error);
     prepared.source = std::move(read.volume.levels.front());
-    prepared.fields = solveNebulaDiffuseLight(prepared.source, _optics, _stars, _sizePc, sweepThreads);
+    prepared.fields =
+        solveNebulaDiffuseLight(prepared.source, _optics, _stars, _sizePc, sweepThreads);
     return prepared;
 }
 

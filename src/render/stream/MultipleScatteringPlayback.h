@@ -31,7 +31,7 @@ public:
     // a background preparation is started or taken in, never waited for.
     void follow(const TimeBracket& shown, bool exact);
 
-    int step() const { return _step; }    // the step whose solve is drawn
+    int step() const { return _step; }            // the step whose solve is drawn
     std::string error() const { return _error; }  // a step that could not be read while streaming
 
 private:

@@ -3,9 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <stdexcept>
-
 #include <osg/StateSet>
+#include <stdexcept>
 
 #include "render/volume/ReflectionNebulaDrawable.h"
 
@@ -153,9 +152,10 @@ void NebulaPlayback::show(int earlierSlot, int laterSlot, float blend)
     _drawable->setTimeSteps(_slots[earlierSlot].textures, _slots[laterSlot].textures, blend);
     for (auto& [field, index] : _starFields)
         field->setNebulaVolume(index, _slots[earlierSlot].textures.volume);
-    _shown = {_slots[earlierSlot].step >= 0 ? _slots[earlierSlot].step : _slots[earlierSlot].loading,
-              _slots[laterSlot].step >= 0 ? _slots[laterSlot].step : _slots[laterSlot].loading,
-              double(blend)};
+    _shown = {
+        _slots[earlierSlot].step >= 0 ? _slots[earlierSlot].step : _slots[earlierSlot].loading,
+        _slots[laterSlot].step >= 0 ? _slots[laterSlot].step : _slots[laterSlot].loading,
+        double(blend)};
     ++_stats.framesShown;
 }
 
@@ -188,8 +188,10 @@ void NebulaPlayback::trackClockRate(double timeMyr)
         const double wall = std::chrono::duration<double>(now - _lastWall).count();
         const double dt = timeMyr - _lastTime;
         const std::vector<double>& times = _source.timesMyr;
-        const double spacing = times.size() > 1 ? (times.back() - times.front()) / double(times.size() - 1) : 0.0;
-        if (wall > 0.0) _frameSeconds = _frameSeconds > 0.0 ? 0.8 * _frameSeconds + 0.2 * wall : wall;
+        const double spacing =
+            times.size() > 1 ? (times.back() - times.front()) / double(times.size() - 1) : 0.0;
+        if (wall > 0.0)
+            _frameSeconds = _frameSeconds > 0.0 ? 0.8 * _frameSeconds + 0.2 * wall : wall;
         if (wall > 0.0 && std::fabs(dt) <= 2.0 * spacing)
             _clockRateMyrPerSecond = 0.8 * _clockRateMyrPerSecond + 0.2 * (dt / wall);
         else
@@ -204,8 +206,8 @@ int NebulaPlayback::nearestResidentSlot(double timeMyr) const
 {
     int nearest = -1;
     for (int s = 0; s < kSlots; ++s)
-        if (_slots[s].step >= 0 &&
-            (nearest < 0 || distanceTo(_slots[s].step, timeMyr) < distanceTo(_slots[nearest].step, timeMyr)))
+        if (_slots[s].step >= 0 && (nearest < 0 || distanceTo(_slots[s].step, timeMyr) <
+                                                       distanceTo(_slots[nearest].step, timeMyr)))
             nearest = s;
     return nearest;
 }
@@ -252,7 +254,8 @@ void NebulaPlayback::update(double timeMyr)
         if (slotHolding(step) < 0 && slotLoading(step) < 0 &&
             (late < 0 || distanceTo(step, timeMyr) < distanceTo(late, timeMyr)))
             late = step;
-    if (late >= 0 && (nearest < 0 || distanceTo(late, timeMyr) < distanceTo(_slots[nearest].step, timeMyr))) {
+    if (late >= 0 &&
+        (nearest < 0 || distanceTo(late, timeMyr) < distanceTo(_slots[nearest].step, timeMyr))) {
         const int slot = freeSlot(keep);
         if (slot >= 0)
             if (std::shared_ptr<PreparedTimeStep> prepared = _prefetcher.take(late))

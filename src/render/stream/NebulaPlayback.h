@@ -19,27 +19,27 @@
 #include <vector>
 
 #include "data/TimeSteps.h"
-#include "render/volume/NebulaDrawable.h"
 #include "render/sky/StarField.h"
 #include "render/stream/TimeStepPrefetcher.h"
 #include "render/stream/TimeStepUploader.h"
+#include "render/volume/NebulaDrawable.h"
 
 namespace nebula {
 
 struct PlaybackSource {
-    std::string name;                // for messages: the nebula
-    std::vector<double> timesMyr;    // time of each step, strictly increasing
-    int resolution = 0;              // of the level streamed (the drawable's)
-    int volumeChannels = 4;          // 2 emission-absorption, 4 reflection/emission
-    bool starDepths = false;         // reflection/emission with two or more stars
+    std::string name;              // for messages: the nebula
+    std::vector<double> timesMyr;  // time of each step, strictly increasing
+    int resolution = 0;            // of the level streamed (the drawable's)
+    int volumeChannels = 4;        // 2 emission-absorption, 4 reflection/emission
+    bool starDepths = false;       // reflection/emission with two or more stars
     VolumeTextureFormat format = VolumeTextureFormat::Float;
-    PrepareTimeStep prepare;         // makes step k (runs on the prefetch thread)
-    int initialStep = 0;             // the step the drawable's own textures hold
+    PrepareTimeStep prepare;  // makes step k (runs on the prefetch thread)
+    int initialStep = 0;      // the step the drawable's own textures hold
 };
 
 struct PlaybackStats {
     int framesShown = 0;
-    int framesHeld = 0;       // frames that showed another time than asked (not resident yet)
+    int framesHeld = 0;  // frames that showed another time than asked (not resident yet)
     int stepsUploaded = 0;
     size_t residentBytes = 0;  // GPU bytes of the slots' textures, fixed for the nebula
 };
@@ -63,7 +63,10 @@ public:
     // What the next frame draws: step `lower` blended toward `upper` by `blend`.
     const TimeBracket& shown() const { return _shown; }
     // The textures of the pair shown (the earlier and the later step).
-    const TimeStepTextures& shownTextures(int which) const { return _slots[_shownSlots[which & 1]].textures; }
+    const TimeStepTextures& shownTextures(int which) const
+    {
+        return _slots[_shownSlots[which & 1]].textures;
+    }
 
     // Streaming under [lod], for a nebula seen only as an impostor: the slots' textures are
     // released (GPU memory of the nebula: none but its impostor's) and the drawable and star
@@ -95,7 +98,7 @@ private:
     };
     FrameRequest beginFrame(double timeMyr);
     std::vector<int> wantedSteps(const TimeBracket& bracket, int direction) const;
-    int slotHolding(int step) const;   // resident
+    int slotHolding(int step) const;  // resident
     int slotLoading(int step) const;
     int freeSlot(const std::vector<int>& keep, bool interruptUploads = false) const;
     void finishUploads();

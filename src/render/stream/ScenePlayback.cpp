@@ -36,8 +36,9 @@ PrepareTimeStep nebulaFileTimeSteps(const std::string& path, int resolution,
     return [=](int step) {
         NebulaFileReadResult read = readNebulaFileLevel(path, step, resolution);
         if (!read.ok())
-            throw std::runtime_error(settings.dataLocation.empty() ? read.error
-                                                                   : settings.dataLocation + ": " + read.error);
+            throw std::runtime_error(settings.dataLocation.empty()
+                                         ? read.error
+                                         : settings.dataLocation + ": " + read.error);
         PreparedTimeStep prepared =
             levelTexels(read.volume.levels.front(), settings, format, backgroundSweepThreads());
         prepared.step = step;
@@ -66,16 +67,17 @@ ScenePlayback::ScenePlayback(BuiltScene& built, const Scene& scene, VolumeTextur
         source.format = format;
         source.prepare = nebulaFileTimeSteps(node.dataPath, source.resolution, settings, format);
         source.initialStep = 0;
-        auto playback = std::make_unique<NebulaPlayback>(std::move(source), node.drawable, _uploader);
-        for (const osg::ref_ptr<StarField>& field : built.starFields) playback->addStarField(field, i);
+        auto playback =
+            std::make_unique<NebulaPlayback>(std::move(source), node.drawable, _uploader);
+        for (const osg::ref_ptr<StarField>& field : built.starFields)
+            playback->addStarField(field, i);
         _nebulae.push_back(std::move(playback));
         _offsetsMyr.push_back(settings.timeOffsetMyr);
         _sceneIndex.push_back(i);
-        _multipleScattering.push_back(
-            node.multipleScattering
-                ? std::make_unique<MultipleScatteringPlayback>(node.multipleScattering,
-                                                               node.dataPath, settings)
-                : nullptr);
+        _multipleScattering.push_back(node.multipleScattering
+                                          ? std::make_unique<MultipleScatteringPlayback>(
+                                                node.multipleScattering, node.dataPath, settings)
+                                          : nullptr);
     }
     if (!_nebulae.empty()) built.root->insertChild(0, _uploader.get());
 }
@@ -98,11 +100,13 @@ void ScenePlayback::followImpostors(const BuiltScene& built, const Scene& scene,
                 ? dynamic_cast<NebulaDrawable*>(transform->getChild(0))
                 : nullptr;
         if (!drawable || !drawable->blendsTimeSteps())
-            throw std::logic_error("ScenePlayback: an evolving nebula's impostor does not blend steps");
+            throw std::logic_error(
+                "ScenePlayback: an evolving nebula's impostor does not blend steps");
         PlaybackSource source = _nebulae[k]->source();
         source.name += " (impostor)";
         source.resolution = impostorLevel(node, scene.lod).resolution();
-        source.prepare = nebulaFileTimeSteps(node.dataPath, source.resolution, scene.nebulae[i], format);
+        source.prepare =
+            nebulaFileTimeSteps(node.dataPath, source.resolution, scene.nebulae[i], format);
         FollowedImpostor followed;
         followed.coarse = std::make_unique<NebulaPlayback>(std::move(source), drawable, _uploader);
         followed.sceneIndex = i;

@@ -9,11 +9,11 @@
 #include <optional>
 #include <vector>
 
+#include "render/core/SceneGraphBuilder.h"
 #include "render/lod/ImpostorManager.h"
 #include "render/lod/ImpostorNebula.h"
 #include "render/stream/MultipleScatteringPlayback.h"
 #include "render/stream/NebulaPlayback.h"
-#include "render/core/SceneGraphBuilder.h"
 #include "scene/SceneClock.h"
 
 namespace nebula {

@@ -1,12 +1,12 @@
 #include "render/stream/TimeStepPrefetcher.h"
 
-#include <algorithm>
-#include <chrono>
-#include <stdexcept>
-
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
 
 namespace nebula {
 

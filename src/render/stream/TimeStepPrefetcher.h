@@ -3,7 +3,8 @@
 // reads a step from its nebula file, sweeps the star light through it and packs the texels,
 // ahead of the frame that needs it. The worker runs at the lowest priority but one (nice 19,
 // inherited by the sweep's threads) so that on a machine whose cores the renderer also uses
-// (llvmpipe) the frames keep them; on a GPU machine the cores are free and it runs at full speed. Memory stays bounded: only steps still wanted are kept once prepared.
+// (llvmpipe) the frames keep them; on a GPU machine the cores are free and it runs at full speed.
+// Memory stays bounded: only steps still wanted are kept once prepared.
 
 #include <condition_variable>
 #include <functional>

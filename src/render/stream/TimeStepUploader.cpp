@@ -1,11 +1,10 @@
 #include "render/stream/TimeStepUploader.h"
 
 #include <algorithm>
-#include <stdexcept>
-
 #include <osg/FrameStamp>
 #include <osg/GLExtensions>
 #include <osg/State>
+#include <stdexcept>
 
 namespace nebula {
 
@@ -63,7 +62,8 @@ UploadTasks TimeStepUploader::enqueueStep(const TimeStepTextures& into,
 
 bool allFinished(const UploadTasks& tasks)
 {
-    return std::all_of(tasks.begin(), tasks.end(), [](const auto& task) { return task->finished(); });
+    return std::all_of(tasks.begin(), tasks.end(),
+                       [](const auto& task) { return task->finished(); });
 }
 
 void cancelAll(UploadTasks& tasks)
@@ -117,9 +117,10 @@ void TimeStepUploader::drawImplementation(osg::RenderInfo& renderInfo) const
         if (!unlimited && budget == 0) break;
     }
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    _tasks.erase(std::remove_if(_tasks.begin(), _tasks.end(),
-                                [](const auto& task) { return task->finished() || task->cancelled; }),
-                 _tasks.end());
+    _tasks.erase(
+        std::remove_if(_tasks.begin(), _tasks.end(),
+                       [](const auto& task) { return task->finished() || task->cancelled; }),
+        _tasks.end());
 }
 
 }  // namespace nebula

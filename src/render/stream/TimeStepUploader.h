@@ -10,13 +10,12 @@
 #include <algorithm>
 #include <deque>
 #include <memory>
-#include <vector>
-
 #include <osg/Drawable>
 #include <osg/Texture3D>
+#include <vector>
 
-#include "render/volume/NebulaDrawable.h"
 #include "render/stream/TimeStepPrefetcher.h"
+#include "render/volume/NebulaDrawable.h"
 
 namespace nebula {
 
@@ -26,7 +25,7 @@ struct TextureUploadTask {
     osg::ref_ptr<osg::Texture3D> texture;
     std::shared_ptr<const TexelUpload> texels;
     int n = 0;
-    int slicesDone = 0;  // z slices uploaded so far
+    int slicesDone = 0;      // z slices uploaded so far
     bool cancelled = false;  // the slot was given another step: stop writing into it
     bool finished() const { return slicesDone >= n; }
 };
@@ -61,7 +60,10 @@ public:
     // has them; throws std::logic_error when `prepared` lacks what `into` holds.
     UploadTasks enqueueStep(const TimeStepTextures& into, const PreparedTimeStep& prepared, int n);
     // Allocates the texture's storage in the next frame, whatever the budget.
-    void allocate(osg::ref_ptr<osg::Texture3D> texture) { _toAllocate.push_back(std::move(texture)); }
+    void allocate(osg::ref_ptr<osg::Texture3D> texture)
+    {
+        _toAllocate.push_back(std::move(texture));
+    }
     size_t pendingTasks() const { return _tasks.size(); }
     size_t bytesLastFrame() const { return _bytesLastFrame; }
 

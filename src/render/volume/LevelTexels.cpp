@@ -55,7 +55,8 @@ TimeStepTextures texturesOf(const PreparedTimeStep& texels, int n, int volumeCha
     TimeStepTextures textures;
     textures.occupiedRadius = texels.occupiedRadius;
     textures.volume = makeTexture3D(n, n, n, volumeChannels, *texels.volume, format);
-    if (texels.starDepths) textures.starDepths = makeTexture3D(n, n, n, 3, *texels.starDepths, format);
+    if (texels.starDepths)
+        textures.starDepths = makeTexture3D(n, n, n, 3, *texels.starDepths, format);
     return textures;
 }
 

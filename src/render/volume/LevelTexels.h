@@ -6,8 +6,8 @@
 // the frame's thread, and what the impostor level's textures are made from.
 
 #include "physics/reflection_optics.h"
-#include "render/volume/NebulaDrawable.h"
 #include "render/stream/TimeStepPrefetcher.h"
+#include "render/volume/NebulaDrawable.h"
 #include "scene/Scene.h"
 
 namespace nebula {

@@ -93,7 +93,8 @@ MultipleScattering::MultipleScattering(const VolumeLevel& source, DiffuseLightFi
     setFields(std::move(fields), stars);
 }
 
-void MultipleScattering::setFields(DiffuseLightFields fields, const std::vector<IlluminatingStar>& stars)
+void MultipleScattering::setFields(DiffuseLightFields fields,
+                                   const std::vector<IlluminatingStar>& stars)
 {
     _fields = std::move(fields);
     setLuminosities(stars);
@@ -143,7 +144,8 @@ int attachMultipleScattering(BuiltScene& built, const Scene& scene)
         const std::vector<IlluminatingStar> stars = illuminatingStars(settings);
         const VolumeLevel& source = diffuseLightSourceLevel(*node.volume);
         node.multipleScattering = std::make_shared<MultipleScattering>(
-            source, solveNebulaDiffuseLight(source, reflectionOptics(settings), stars, settings.sizePc),
+            source,
+            solveNebulaDiffuseLight(source, reflectionOptics(settings), stars, settings.sizePc),
             stars);
         node.multipleScattering->attach(*main);
         ++attached;

@@ -13,10 +13,9 @@
 // first scattering) from the pyramid level of twice that resolution, swept for the stars.
 
 #include <memory>
-#include <vector>
-
 #include <osg/Texture3D>
 #include <osg/observer_ptr>
+#include <vector>
 
 #include "physics/diffuse_light.h"
 #include "physics/reflection_optics.h"

@@ -1,16 +1,15 @@
 #include "render/volume/NebulaDrawable.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <optional>
 #include <osg/BlendFunc>
 #include <osg/CullFace>
 #include <osg/Depth>
 #include <osg/GLExtensions>
 #include <osg/Image>
 #include <osg/Viewport>
-
-#include <algorithm>
-#include <cmath>
-#include <optional>
-#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -26,7 +25,8 @@ namespace {
 // Linear filtering, clamp to edge (what the CPU references mirror), no mipmaps.
 osg::ref_ptr<osg::Texture3D> volumeTextureOf(osg::ref_ptr<osg::Image> image)
 {
-    osg::ref_ptr<osg::Texture3D> texture = image ? new osg::Texture3D(image.get()) : new osg::Texture3D;
+    osg::ref_ptr<osg::Texture3D> texture =
+        image ? new osg::Texture3D(image.get()) : new osg::Texture3D;
     texture->setFilter(osg::Texture::MIN_FILTER, osg::Texture::LINEAR);
     texture->setFilter(osg::Texture::MAG_FILTER, osg::Texture::LINEAR);
     texture->setWrap(osg::Texture::WRAP_S, osg::Texture::CLAMP_TO_EDGE);
@@ -57,8 +57,9 @@ TexelChannels densityEmissionChannels(const VolumeLevel& level)
 osg::ref_ptr<osg::Texture3D> makeVolumeTexture(const VolumeLevel& level, VolumeTextureFormat format)
 {
     const int n = level.resolution();
-    return makeTexture3D(n, n, n, 2, interleavedTexelUpload(densityEmissionChannels(level),
-                                                            level.density.values().size(), format),
+    return makeTexture3D(n, n, n, 2,
+                         interleavedTexelUpload(densityEmissionChannels(level),
+                                                level.density.values().size(), format),
                          format);
 }
 
@@ -197,8 +198,8 @@ void NebulaDrawable::buildCube()
     for (int i = 0; i < 8; ++i) corners->push_back(osg::Vec3(i & 1, (i >> 1) & 1, (i >> 2) & 1));
     setVertexArray(corners.get());
     // Two counter-clockwise (outward-facing) triangles per face.
-    const GLubyte faces[] = {0, 2, 3, 0, 3, 1,  4, 5, 7, 4, 7, 6,  0, 1, 5, 0, 5, 4,
-                             2, 6, 7, 2, 7, 3,  0, 4, 6, 0, 6, 2,  1, 3, 7, 1, 7, 5};
+    const GLubyte faces[] = {0, 2, 3, 0, 3, 1, 4, 5, 7, 4, 7, 6, 0, 1, 5, 0, 5, 4,
+                             2, 6, 7, 2, 7, 3, 0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5};
     addPrimitiveSet(new osg::DrawElementsUByte(GL_TRIANGLES, 36, faces));
 }
 
@@ -233,12 +234,14 @@ void NebulaDrawable::setVolumeTexture(osg::ref_ptr<osg::Texture3D> volume)
 void NebulaDrawable::setTimeSteps(const TimeStepTextures& earlier, const TimeStepTextures& later,
                                   float blend)
 {
-    if (!_timeBlend) throw std::logic_error("setTimeSteps: drawable not compiled to blend time steps");
+    if (!_timeBlend)
+        throw std::logic_error("setTimeSteps: drawable not compiled to blend time steps");
     if (!earlier.volume || !later.volume) throw std::invalid_argument("setTimeSteps: no volume");
     osg::StateSet* state = getOrCreateStateSet();
     setVolumeTexture(earlier.volume);
     state->setTextureAttributeAndModes(kUnitVolumeNext, later.volume.get());
-    state->getOrCreateUniform("u_timeBlend", osg::Uniform::FLOAT)->set(std::clamp(blend, 0.0f, 1.0f));
+    state->getOrCreateUniform("u_timeBlend", osg::Uniform::FLOAT)
+        ->set(std::clamp(blend, 0.0f, 1.0f));
     _occupiedRadius = std::max(earlier.occupiedRadius, later.occupiedRadius);
     state->getOrCreateUniform("u_occupiedRadius", osg::Uniform::FLOAT)->set(float(_occupiedRadius));
 }
@@ -249,7 +252,8 @@ void NebulaDrawable::setResidentTextures(const TimeStepTextures& textures, int /
     if (!textures.volume) throw std::invalid_argument("setResidentTextures: no volume");
     setVolumeTexture(textures.volume);
     _occupiedRadius = textures.occupiedRadius;
-    getOrCreateStateSet()->getOrCreateUniform("u_occupiedRadius", osg::Uniform::FLOAT)
+    getOrCreateStateSet()
+        ->getOrCreateUniform("u_occupiedRadius", osg::Uniform::FLOAT)
         ->set(float(_occupiedRadius));
 }
 
@@ -257,11 +261,15 @@ void NebulaDrawable::setOptics(const EmissionAbsorption& optics)
 {
     osg::StateSet* state = getOrCreateStateSet();
     auto vec3 = [](const glm::dvec3& v) { return osg::Vec3(v.x, v.y, v.z); };
-    state->getOrCreateUniform("u_densityScale", osg::Uniform::FLOAT)->set(float(optics.densityScale));
-    state->getOrCreateUniform("u_extinctionRatio", osg::Uniform::FLOAT_VEC3)->set(vec3(optics.extinctionRatio));
+    state->getOrCreateUniform("u_densityScale", osg::Uniform::FLOAT)
+        ->set(float(optics.densityScale));
+    state->getOrCreateUniform("u_extinctionRatio", osg::Uniform::FLOAT_VEC3)
+        ->set(vec3(optics.extinctionRatio));
     state->getOrCreateUniform("u_dustColor", osg::Uniform::FLOAT_VEC3)->set(vec3(optics.dustColor));
-    state->getOrCreateUniform("u_emissionColor", osg::Uniform::FLOAT_VEC3)->set(vec3(optics.emissionColor));
-    state->getOrCreateUniform("u_emissionStrength", osg::Uniform::FLOAT)->set(float(optics.emissionStrength));
+    state->getOrCreateUniform("u_emissionColor", osg::Uniform::FLOAT_VEC3)
+        ->set(vec3(optics.emissionColor));
+    state->getOrCreateUniform("u_emissionStrength", osg::Uniform::FLOAT)
+        ->set(float(optics.emissionStrength));
 }
 
 void NebulaDrawable::setViewOpacity(double k)
@@ -272,14 +280,17 @@ void NebulaDrawable::setViewOpacity(double k)
 void NebulaDrawable::setQuality(const RayCastQuality& quality)
 {
     osg::StateSet* state = getOrCreateStateSet();
-    state->getOrCreateUniform("u_stepLength", osg::Uniform::FLOAT)->set(1.0f / float(quality.steps));
+    state->getOrCreateUniform("u_stepLength", osg::Uniform::FLOAT)
+        ->set(1.0f / float(quality.steps));
     state->getOrCreateUniform("u_jitterEnabled", osg::Uniform::BOOL)->set(quality.jitter);
     setJitterSeed(quality.jitterSeed);
 }
 
 void NebulaDrawable::setJitterSeed(uint32_t seed)
 {
-    getOrCreateStateSet()->getOrCreateUniform("u_jitterSeed", osg::Uniform::UNSIGNED_INT)->set(unsigned(seed));
+    getOrCreateStateSet()
+        ->getOrCreateUniform("u_jitterSeed", osg::Uniform::UNSIGNED_INT)
+        ->set(unsigned(seed));
 }
 
 osg::Geometry* NebulaDrawable::screenTriangle() const
@@ -335,7 +346,8 @@ void NebulaDrawable::drawImplementation(osg::RenderInfo& renderInfo) const
                 // Row-vector OSG matrix handed over as GL's column-major: the 3x3 linear part.
                 GLfloat m[9];
                 for (int row = 0; row < 3; ++row)
-                    for (int col = 0; col < 3; ++col) m[row * 3 + col] = GLfloat(textureFromEye(row, col));
+                    for (int col = 0; col < 3; ++col)
+                        m[row * 3 + col] = GLfloat(textureFromEye(row, col));
                 state.get<osg::GLExtensions>()->glUniformMatrix3fv(dirLocation, 1, GL_FALSE, m);
             }
             // Only the pixels whose rays can meet the cube's circumsphere are shaded (under a
@@ -344,12 +356,15 @@ void NebulaDrawable::drawImplementation(osg::RenderInfo& renderInfo) const
             const osg::Vec3d centre = osg::Vec3d(0.5, 0.5, 0.5) * eyeFromTexture;
             double radius = 0.0;
             for (int i = 0; i < 8; ++i)
-                radius = std::max(radius, (osg::Vec3d(i & 1, (i >> 1) & 1, (i >> 2) & 1) * eyeFromTexture -
-                                           centre).length());
+                radius = std::max(
+                    radius,
+                    (osg::Vec3d(i & 1, (i >> 1) & 1, (i >> 2) & 1) * eyeFromTexture - centre)
+                        .length());
             const osg::Viewport* vp = state.getCurrentViewport();
             const int w = vp ? int(vp->width()) : 1, h = vp ? int(vp->height()) : 1;
-            const std::optional<WindowRect> bounds = windowBoundsOfSphere(
-                currentProjection(renderInfo), glm::dvec3(centre.x(), centre.y(), centre.z()), radius, w, h);
+            const std::optional<WindowRect> bounds =
+                windowBoundsOfSphere(currentProjection(renderInfo),
+                                     glm::dvec3(centre.x(), centre.y(), centre.z()), radius, w, h);
             if (!bounds) return;
             const int x0 = int(std::floor(bounds->x0)), y0 = int(std::floor(bounds->y0));
             const int x1 = int(std::ceil(bounds->x1)), y1 = int(std::ceil(bounds->y1));

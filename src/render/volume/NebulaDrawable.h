@@ -4,11 +4,10 @@
 // Lives in texture space: a parent transform maps the unit cube to world space.
 
 #include <cstdint>
-#include <string>
-#include <vector>
-
 #include <osg/Geometry>
 #include <osg/Texture3D>
+#include <string>
+#include <vector>
 
 #include "data/NebulaVolume.h"
 #include "physics/emission_absorption.h"
@@ -53,8 +52,8 @@ class NebulaDrawable : public osg::Geometry {
 public:
     // Emission-absorption optics (shaders/nebula_raycast.*). timeBlend: compiled to blend two
     // time steps (setTimeSteps), the program time-evolving data need.
-    NebulaDrawable(const VolumeLevel& level, VolumeTextureFormat format, const ShaderLibrary& shaders,
-                   bool timeBlend = false);
+    NebulaDrawable(const VolumeLevel& level, VolumeTextureFormat format,
+                   const ShaderLibrary& shaders, bool timeBlend = false);
     // The same over textures made elsewhere (a level several drawables share: the impostor's
     // and, until its full resolution is resident, the full drawable's).
     NebulaDrawable(const TimeStepTextures& textures, const ShaderLibrary& shaders);
@@ -115,7 +114,10 @@ std::string timeBlendDefine(bool timeBlend);
 struct TexelUpload {
     std::vector<uint16_t> half;
     std::vector<float> full;
-    const void* data() const { return half.empty() ? static_cast<const void*>(full.data()) : half.data(); }
+    const void* data() const
+    {
+        return half.empty() ? static_cast<const void*>(full.data()) : half.data();
+    }
     size_t bytes() const { return half.size() * 2 + full.size() * 4; }
 };
 
@@ -132,7 +134,8 @@ float roundedToHalf(float value);
 
 // The emission-absorption caster's RG layout: r = density, g = emission.
 TexelChannels densityEmissionChannels(const VolumeLevel& level);
-osg::ref_ptr<osg::Texture3D> makeVolumeTexture(const VolumeLevel& level, VolumeTextureFormat format);
+osg::ref_ptr<osg::Texture3D> makeVolumeTexture(const VolumeLevel& level,
+                                               VolumeTextureFormat format);
 
 // A 3D RG, RGB or RGBA texture of `texels` (made in `format`); linear filtering, clamp to edge.
 osg::ref_ptr<osg::Texture3D> makeTexture3D(int nx, int ny, int nz, int channels,

@@ -1,7 +1,6 @@
 #include "render/volume/ReflectionMedium.h"
 
 #include <algorithm>
-
 #include <glm/common.hpp>
 
 #include "physics/extinction.h"
@@ -29,8 +28,7 @@ const StoredStarColumn* storedColumnFor(const VolumeLevel& level, const glm::dve
 
 std::vector<StarTransmittanceField> sweepStars(const VolumeLevel& level,
                                                const std::vector<IlluminatingStar>& stars,
-                                               const ReflectionEmissionOptics& optics,
-                                               int threads)
+                                               const ReflectionEmissionOptics& optics, int threads)
 {
     IlluminationOptions options;
     options.threads = threads;
@@ -41,11 +39,12 @@ std::vector<StarTransmittanceField> sweepStars(const VolumeLevel& level,
     for (const IlluminatingStar& star : stars) {
         if (const StoredStarColumn* stored = storedColumnFor(level, star.positionTex))
             fields.push_back(starTransmittanceFromColumn(stored->column.values(), d.nx(), d.ny(),
-                                                         d.nz(), optics.densityScale,
-                                                         optics.albedo, relativeExtinction));
+                                                         d.nz(), optics.densityScale, optics.albedo,
+                                                         relativeExtinction));
         else
-            fields.push_back(computeStarTransmittance(density, star.positionTex, optics.densityScale,
-                                                      optics.albedo, relativeExtinction, options));
+            fields.push_back(computeStarTransmittance(density, star.positionTex,
+                                                      optics.densityScale, optics.albedo,
+                                                      relativeExtinction, options));
     }
     return fields;
 }

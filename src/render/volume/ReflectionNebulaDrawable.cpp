@@ -1,10 +1,9 @@
 #include "render/volume/ReflectionNebulaDrawable.h"
 
 #include <cmath>
+#include <osg/Image>
 #include <stdexcept>
 #include <string>
-
-#include <osg/Image>
 
 #include "data/VolumeBounds.h"
 #include "physics/extinction.h"
@@ -19,14 +18,13 @@ osg::ref_ptr<osg::Program> reflectionProgram(const ShaderLibrary& shaders, const
     if (starCount < 0 || starCount > kMaxIlluminatingStars)
         throw std::invalid_argument("a nebula has at most 4 illuminating stars");
     const bool linear = tauSpacing == TauSpacing::Linear;
-    return shaders.program(name + "_" + std::to_string(starCount) + "_stars" +
-                               (linear ? "_linear_tau" : "") + (timeBlend ? "_time_blend" : "") +
-                               (diffuseLight ? "_diffuse_light" : ""),
-                           "nebula_raycast.vert.glsl", name + ".frag.glsl",
-                           "#define NEBULA_STAR_COUNT " + std::to_string(starCount) + "\n" +
-                               (linear ? "#define NEBULA_LINEAR_TAU_ROWS 1\n" : "") +
-                               (diffuseLight ? "#define NEBULA_DIFFUSE_LIGHT 1\n" : "") +
-                               timeBlendDefine(timeBlend));
+    return shaders.program(
+        name + "_" + std::to_string(starCount) + "_stars" + (linear ? "_linear_tau" : "") +
+            (timeBlend ? "_time_blend" : "") + (diffuseLight ? "_diffuse_light" : ""),
+        "nebula_raycast.vert.glsl", name + ".frag.glsl",
+        "#define NEBULA_STAR_COUNT " + std::to_string(starCount) + "\n" +
+            (linear ? "#define NEBULA_LINEAR_TAU_ROWS 1\n" : "") +
+            (diffuseLight ? "#define NEBULA_DIFFUSE_LIGHT 1\n" : "") + timeBlendDefine(timeBlend));
 }
 
 const GridF& oiiiChannel(const VolumeLevel& level)
@@ -49,7 +47,8 @@ TexelChannels starDepthChannels(const std::vector<StarTransmittanceField>& stars
 {
     if (stars.size() < 2) return {};
     TexelChannels channels(3, nullptr);
-    for (size_t s = 1; s < stars.size() && s < 4; ++s) channels[s - 1] = stars[s].opticalDepthV.data();
+    for (size_t s = 1; s < stars.size() && s < 4; ++s)
+        channels[s - 1] = stars[s].opticalDepthV.data();
     return channels;
 }
 
@@ -69,10 +68,10 @@ osg::ref_ptr<osg::Texture3D> makeStarDepthsTexture(const std::vector<StarTransmi
 {
     if (stars.size() < 2) return nullptr;
     const StarTransmittanceField& first = stars[0];
-    return makeTexture3D(first.nx, first.ny, first.nz, 3,
-                         interleavedTexelUpload(starDepthChannels(stars),
-                                                first.opticalDepthV.size(), format),
-                         format);
+    return makeTexture3D(
+        first.nx, first.ny, first.nz, 3,
+        interleavedTexelUpload(starDepthChannels(stars), first.opticalDepthV.size(), format),
+        format);
 }
 
 void bindStarDepths(osg::StateSet& state, const std::vector<StarTransmittanceField>& stars,
@@ -130,11 +129,11 @@ void applyReflectionUniforms(osg::StateSet& state, const ReflectionEmissionOptic
     setVec3("u_haEmission", optics.haStrength * optics.haColor);
     setVec3("u_o3Emission", optics.o3Strength * optics.o3Color);
     setFloat("u_sizePc", sizePc);
-    setVec3("u_bandGain", glm::dvec3(std::exp2(optics.bandExposure.x),
-                                     std::exp2(optics.bandExposure.y),
-                                     std::exp2(optics.bandExposure.z)));
-    osg::Uniform* positions = state.getOrCreateUniform("u_starTex", osg::Uniform::FLOAT_VEC3,
-                                                       kMaxIlluminatingStars);
+    setVec3("u_bandGain",
+            glm::dvec3(std::exp2(optics.bandExposure.x), std::exp2(optics.bandExposure.y),
+                       std::exp2(optics.bandExposure.z)));
+    osg::Uniform* positions =
+        state.getOrCreateUniform("u_starTex", osg::Uniform::FLOAT_VEC3, kMaxIlluminatingStars);
     osg::Uniform* luminosities = state.getOrCreateUniform(
         "u_starLuminosity", osg::Uniform::FLOAT_VEC3, kMaxIlluminatingStars);
     for (int s = 0; s < kMaxIlluminatingStars; ++s) {
@@ -166,9 +165,10 @@ ReflectionNebulaDrawable::ReflectionNebulaDrawable(
 ReflectionNebulaDrawable::ReflectionNebulaDrawable(const TimeStepTextures& textures, int resolution,
                                                    size_t starCount, const ShaderLibrary& shaders,
                                                    TauSpacing tauSpacing)
-    : NebulaDrawable(textures.volume, textures.occupiedRadius,
-                     reflectionProgram(shaders, "nebula_reflection", int(starCount), tauSpacing, false),
-                     false),
+    : NebulaDrawable(
+          textures.volume, textures.occupiedRadius,
+          reflectionProgram(shaders, "nebula_reflection", int(starCount), tauSpacing, false),
+          false),
       _resolution(resolution),
       _starCount(starCount),
       _tauSpacing(tauSpacing),
@@ -176,10 +176,12 @@ ReflectionNebulaDrawable::ReflectionNebulaDrawable(const TimeStepTextures& textu
       _timeBlend(false)
 {
     if ((starCount >= 2) != bool(textures.starDepths))
-        throw std::invalid_argument("ReflectionNebulaDrawable: star depths are for two or more stars");
+        throw std::invalid_argument(
+            "ReflectionNebulaDrawable: star depths are for two or more stars");
     osg::StateSet* state = getOrCreateStateSet();
     state->addUniform(new osg::Uniform("u_starDepths", int(kUnitStarDepths)));
-    if (textures.starDepths) state->setTextureAttributeAndModes(kUnitStarDepths, textures.starDepths.get());
+    if (textures.starDepths)
+        state->setTextureAttributeAndModes(kUnitStarDepths, textures.starDepths.get());
     initState(false);
 }
 
@@ -212,7 +214,8 @@ void ReflectionNebulaDrawable::setResidentTextures(const TimeStepTextures& textu
         throw std::invalid_argument("setResidentTextures: star depths are for two or more stars");
     NebulaDrawable::setResidentTextures(textures, resolution);
     if (textures.starDepths)
-        getOrCreateStateSet()->setTextureAttributeAndModes(kUnitStarDepths, textures.starDepths.get());
+        getOrCreateStateSet()->setTextureAttributeAndModes(kUnitStarDepths,
+                                                           textures.starDepths.get());
     _resolution = resolution;
     setResolutionUniforms();
 }
@@ -237,7 +240,8 @@ void ReflectionNebulaDrawable::setMedium(const ReflectionEmissionOptics& optics,
     if (stars.size() != _starCount)
         throw std::invalid_argument("setMedium: one transmittance volume per star expected");
     if (axes.params.tauSpacing != _tauSpacing)
-        throw std::invalid_argument("setMedium: the table's tau spacing differs from the program's");
+        throw std::invalid_argument(
+            "setMedium: the table's tau spacing differs from the program's");
     osg::StateSet* state = getOrCreateStateSet();
     applyReflectionUniforms(*state, optics, axes, sizePc, stars);
     state->setTextureAttributeAndModes(kUnitBandTable, makeBandTableTexture(bandTable).get());
@@ -260,8 +264,8 @@ void ReflectionNebulaDrawable::setDiffuseLight(osg::Texture3D* fluence, osg::Tex
     const bool on = fluence && flow;
     osg::StateSet* state = getOrCreateStateSet();
     if (on != _diffuseLight)
-        state->setAttributeAndModes(reflectionProgram(*_shaders, "nebula_reflection", int(_starCount),
-                                                      _tauSpacing, _timeBlend, on)
+        state->setAttributeAndModes(reflectionProgram(*_shaders, "nebula_reflection",
+                                                      int(_starCount), _tauSpacing, _timeBlend, on)
                                         .get());
     _diffuseLight = on;
     if (on) {

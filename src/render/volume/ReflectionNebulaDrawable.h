@@ -5,10 +5,9 @@
 // any, and the band scattering table.
 
 #include <memory>
+#include <osg/Texture2D>
 #include <string>
 #include <vector>
-
-#include <osg/Texture2D>
 
 #include "physics/reflection_optics.h"
 #include "physics/star_transmittance.h"
@@ -112,7 +111,7 @@ private:
     int _resolution;
     size_t _starCount;
     TauSpacing _tauSpacing;
-    double _sizePc = 1.0;  // setMedium's
+    double _sizePc = 1.0;           // setMedium's
     const ShaderLibrary* _shaders;  // outlives the drawable (SceneRenderer owns both)
     bool _timeBlend;
     bool _diffuseLight = false;

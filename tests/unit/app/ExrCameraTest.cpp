@@ -5,11 +5,11 @@
 // layout x[i][j] = glm m[i][j]), so a transposition or sign mistake moves a point by O(1).
 // Tolerance 1e-12: double arithmetic on values of order 1-100.
 
-#include <cmath>
+#include <gtest/gtest.h>
 
+#include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
-#include <gtest/gtest.h>
 
 #include "app/ExrCamera.h"
 
@@ -32,7 +32,8 @@ glm::dvec2 toNdc(const glm::dvec3& p, const glm::dmat4& m)
     return {h.x / h.w, h.y / h.w};
 }
 
-const CameraPose kPose{glm::dvec3(10.0, -40.0, 5.0), glm::dvec3(12.0, 0.0, 3.0), glm::dvec3(0.0, 0.0, 1.0)};
+const CameraPose kPose{glm::dvec3(10.0, -40.0, 5.0), glm::dvec3(12.0, 0.0, 3.0),
+                       glm::dvec3(0.0, 0.0, 1.0)};
 constexpr double kTolerance = 1e-12;
 
 TEST(ExrCamera, WorldToCameraIsLeftHandedWithZAlongTheView)
@@ -74,7 +75,8 @@ TEST(ExrCamera, OrthographicNdcIsTheViewRectangle)
     const glm::dmat4 m = exrWorldToNdc(kPose, 45.0, aspect, height);
     const glm::dvec3 f = kPose.forward(), up = kPose.trueUp();
     const glm::dvec3 right = glm::normalize(glm::cross(f, up));
-    const glm::dvec2 corner = toNdc(kPose.eye + 50.0 * f - 0.5 * height * up - 0.5 * height * aspect * right, m);
+    const glm::dvec2 corner =
+        toNdc(kPose.eye + 50.0 * f - 0.5 * height * up - 0.5 * height * aspect * right, m);
     EXPECT_NEAR(corner.x, 0.0, kTolerance);  // bottom-left of the view: x 0, y 1 (y down)
     EXPECT_NEAR(corner.y, 1.0, kTolerance);
 }

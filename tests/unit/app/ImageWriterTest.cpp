@@ -1,12 +1,12 @@
 // PNG and EXR writers: round trips, row order, atomic writes, unwritable targets.
 // No GL context: unit tier, in the executable that links the app library (tests/CMakeLists.txt).
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "app/ExitCodes.h"
 #include "app/ImageWriter.h"
@@ -51,7 +51,8 @@ TEST(ImageWriter, ExrRoundTripIsExactFloat)
     HdrImage image;
     image.width = 19;
     image.height = 11;
-    for (int i = 0; i < 19 * 11 * 4; ++i) image.rgba.push_back(float(i) * 0.37f - 20.0f + 1e-3f * i * i);
+    for (int i = 0; i < 19 * 11 * 4; ++i)
+        image.rgba.push_back(float(i) * 0.37f - 20.0f + 1e-3f * i * i);
     image.rgba[5] = 65504.0f * 4.0f;  // beyond half range: must survive as 32-bit float
     const std::string path = outputPath("roundtrip.exr");
     writeExr(path, image);
@@ -80,14 +81,18 @@ TEST(ImageWriter, UnwritableTargetsAreInputErrors)
     EXPECT_THROW(writePng("/nonexistent-folder/x.png", gradientLdr(16, 16)), InputError);
     EXPECT_THROW(ensureWritableDirectory("/proc/nebula-cannot-create"), InputError);
     const fs::path file = outputPath("plain-file");
-    { std::ofstream(file.string()) << "x"; }
+    {
+        std::ofstream(file.string()) << "x";
+    }
     EXPECT_THROW(ensureWritableDirectory(file.string()), InputError);
 }
 
 TEST(ImageWriter, CorruptInputsAreInputErrors)
 {
     const fs::path bad = outputPath("garbage.exr");
-    { std::ofstream(bad.string(), std::ios::binary) << "not an exr file at all"; }
+    {
+        std::ofstream(bad.string(), std::ios::binary) << "not an exr file at all";
+    }
     EXPECT_THROW(readExr(bad.string()), InputError);
     EXPECT_THROW(readPng(outputPath("does-not-exist.png")), InputError);
 }

@@ -2,16 +2,16 @@
 // EXR files that are not tables. No GL context: unit tier, in the executable that links the app
 // library (tests/CMakeLists.txt).
 
-#include <stdexcept>
-#include <string>
-#include <vector>
-
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
 #include <ImfIntAttribute.h>
 #include <ImfOutputFile.h>
 #include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "app/ExitCodes.h"
 #include "app/ImageWriter.h"
@@ -87,7 +87,9 @@ TEST(ScatteringTableFile, AVersionOneTableIsRefusedNotMisread)
         readScatteringTableExr(path);
         FAIL() << "read a version-1 table";
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("nebula_table_version 1, expected 2"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("nebula_table_version 1, expected 2"),
+                  std::string::npos)
+            << e.what();
         EXPECT_NE(std::string(e.what()).find("nebula table"), std::string::npos) << e.what();
     }
 }
@@ -101,7 +103,8 @@ TEST(ScatteringTableFile, ATableWithoutItsTalliesIsNotWritten)
     table.tau = {0.1, 1.0};
     table.P.assign(8, 0.1f);
     table.standardError.assign(8, 0.0f);
-    EXPECT_THROW(writeScatteringTableExr(outputPath("table-by-hand.exr"), table), std::invalid_argument);
+    EXPECT_THROW(writeScatteringTableExr(outputPath("table-by-hand.exr"), table),
+                 std::invalid_argument);
 }
 
 TEST(ScatteringTableFile, AnImageIsNotATable)
@@ -113,7 +116,8 @@ TEST(ScatteringTableFile, AnImageIsNotATable)
         readScatteringTableExr(path);
         FAIL() << "accepted an ordinary image";
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("nebula_table_version"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("nebula_table_version"), std::string::npos)
+            << e.what();
     }
 }
 

@@ -1,12 +1,12 @@
 // Star light stored by the [nebula.hii_region] cache (app/HiiRegionCache.h): no GL context
 // (moved from tests/gl/StoredStarLightTest.cpp, whose renders need one).
 
+#include <gtest/gtest.h>
+
 #include <cstdlib>
 #include <filesystem>
-#include <string>
-
 #include <glm/vec3.hpp>
-#include <gtest/gtest.h>
+#include <string>
 
 #include "app/HiiRegionCache.h"
 #include "data/NebulaFile.h"
@@ -39,7 +39,8 @@ TEST(StoredStarLight, HiiRegionCacheStoresTheScenesStars)
     std::filesystem::remove_all(outputPath("stored-light-cache"));
     setenv("NEBULA_CACHE_DIR", outputPath("stored-light-cache").c_str(), 1);
     Scene scene = sceneFromText(
-        "[camera]\nposition = [0.0, -30.0, 0.0]\nlook_at = [0.0, 0.0, 0.0]\n[[nebula]]\nname = \"region\"\nsize_pc = 10.0\n[nebula.hii_region]\nresolution = 16\n"
+        "[camera]\nposition = [0.0, -30.0, 0.0]\nlook_at = [0.0, 0.0, 0.0]\n[[nebula]]\nname = "
+        "\"region\"\nsize_pc = 10.0\n[nebula.hii_region]\nresolution = 16\n"
         "time_steps = 2\ntime_span_myr = 0.1\n[[nebula.star]]\noffset_pc = [1.0, 0.0, 0.0]\n");
     const std::string path = hiiRegionFile(scene.nebulae[0], true);
     const NebulaFileReadResult read = readNebulaFile(path);
@@ -54,8 +55,10 @@ TEST(StoredStarLight, HiiRegionCacheStoresTheScenesStars)
     ASSERT_TRUE(movedRead.ok()) << movedRead.error;
     ASSERT_EQ(movedRead.info.storedStars.size(), 1u);
     EXPECT_EQ(movedRead.info.storedStars[0].positionTex, glm::dvec3(0.4, 0.5, 0.5));
-    if (previous) setenv("NEBULA_CACHE_DIR", saved.c_str(), 1);
-    else unsetenv("NEBULA_CACHE_DIR");
+    if (previous)
+        setenv("NEBULA_CACHE_DIR", saved.c_str(), 1);
+    else
+        unsetenv("NEBULA_CACHE_DIR");
 }
 
 }  // namespace

@@ -73,8 +73,7 @@ TEST(SampleTrilinear, VoxelCentresReturnVoxelValues)
     for (int z = 0; z < g.nz(); ++z) {
         for (int y = 0; y < g.ny(); ++y) {
             for (int x = 0; x < g.nx(); ++x) {
-                const double u = (x + 0.5) / g.nx(), v = (y + 0.5) / g.ny(),
-                             w = (z + 0.5) / g.nz();
+                const double u = (x + 0.5) / g.nx(), v = (y + 0.5) / g.ny(), w = (z + 0.5) / g.nz();
                 // (i + 0.5) / n * n - 0.5 may land an ulp off i; the neighbour then gets a
                 // weight of ~1e-16, far below float precision: 1e-6 is float rounding only.
                 EXPECT_NEAR(sampleTrilinear(g, u, v, w), g.at(x, y, z), 1e-6)

@@ -20,8 +20,8 @@ TEST(HalfFloat, KnownBitPatterns)
     EXPECT_EQ(floatToHalfBits(0.1f), 0x2E66);      // 0.0999755859375, nearest to 0.1
     EXPECT_EQ(floatToHalfBits(0.0f), 0x0000);
     EXPECT_EQ(floatToHalfBits(-0.0f), 0x8000);
-    EXPECT_EQ(floatToHalfBits(std::ldexp(1.0f, -14)), 0x0400);  // smallest normal
-    EXPECT_EQ(floatToHalfBits(std::ldexp(1.0f, -24)), 0x0001);  // smallest subnormal
+    EXPECT_EQ(floatToHalfBits(std::ldexp(1.0f, -14)), 0x0400);     // smallest normal
+    EXPECT_EQ(floatToHalfBits(std::ldexp(1.0f, -24)), 0x0001);     // smallest subnormal
     EXPECT_EQ(floatToHalfBits(std::ldexp(1023.0f, -24)), 0x03FF);  // largest subnormal
 }
 

@@ -1,6 +1,5 @@
 // The one check of whether HDF5 may be entered from several threads, and what follows from it.
 #include <gtest/gtest.h>
-
 #include <hdf5.h>
 
 #include <iostream>
@@ -16,9 +15,9 @@ TEST(Hdf5Library, ThreadSafetyIsCheckedOnceAndDecidesTheSerialisation)
     EXPECT_EQ(hdf5LibraryIsThreadSafe(), bool(safe));
     EXPECT_EQ(hdf5CallsSerialised(), !hdf5LibraryIsThreadSafe());
     std::cout << "[Hdf5Library] libhdf5 " << H5_VERS_MAJOR << '.' << H5_VERS_MINOR << '.'
-              << H5_VERS_RELEASE << (hdf5LibraryIsThreadSafe()
-                                         ? " is thread-safe: HDF5 calls run concurrently\n"
-                                         : " is not thread-safe: HDF5 calls are serialised\n");
+              << H5_VERS_RELEASE
+              << (hdf5LibraryIsThreadSafe() ? " is thread-safe: HDF5 calls run concurrently\n"
+                                            : " is not thread-safe: HDF5 calls are serialised\n");
 }
 
 // Debian's libhdf5 (the one tools/install-deps installs) is built with --enable-threadsafe, so

@@ -22,22 +22,26 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string freshDir(const std::string& name) {
+std::string freshDir(const std::string& name)
+{
     const std::string dir = std::string(NEBULA_TEST_OUTPUT_DIR) + "/" + name;
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir;
 }
 
-void writeBytes(const std::string& path, const std::string& bytes) {
+void writeBytes(const std::string& path, const std::string& bytes)
+{
     std::ofstream(path, std::ios::binary) << bytes;
 }
 
-bool contains(const std::string& text, const std::string& part) {
+bool contains(const std::string& text, const std::string& part)
+{
     return text.find(part) != std::string::npos;
 }
 
-TEST(InputFile, RegularFilesPassEverythingElseIsNamed) {
+TEST(InputFile, RegularFilesPassEverythingElseIsNamed)
+{
     const std::string dir = freshDir("input-file");
     writeBytes(dir + "/plain", "x");
     EXPECT_EQ(regularFileProblem(dir + "/plain"), "");
@@ -52,7 +56,8 @@ TEST(InputFile, RegularFilesPassEverythingElseIsNamed) {
     EXPECT_EQ(nonRegularFileProblem(dir + "/none"), "");  // the caller's open says that
 }
 
-TEST(MemoryBudget, SaturatesInsteadOfWrapping) {
+TEST(MemoryBudget, SaturatesInsteadOfWrapping)
+{
     const std::uint64_t max = std::numeric_limits<std::uint64_t>::max();
     EXPECT_EQ(saturatingMultiply(std::uint64_t(1) << 40, std::uint64_t(1) << 30), max);
     EXPECT_EQ(saturatingMultiply(1024, 1024), 1048576u);
@@ -62,7 +67,8 @@ TEST(MemoryBudget, SaturatesInsteadOfWrapping) {
     EXPECT_EQ(formatMiB(max), "more than 16 EiB");
 }
 
-TEST(MemoryBudget, EnvironmentOverridesAndBadValuesFallBack) {
+TEST(MemoryBudget, EnvironmentOverridesAndBadValuesFallBack)
+{
     const char* saved = std::getenv("NEBULA_MEMORY_BUDGET_MIB");
     const std::string keep = saved ? saved : "";
     ::setenv("NEBULA_MEMORY_BUDGET_MIB", "8", 1);
@@ -81,7 +87,8 @@ TEST(MemoryBudget, EnvironmentOverridesAndBadValuesFallBack) {
         ::unsetenv("NEBULA_MEMORY_BUDGET_MIB");
 }
 
-TEST(TemporaryFiles, RegisteredPathsAreUnlinkedOnRequest) {
+TEST(TemporaryFiles, RegisteredPathsAreUnlinkedOnRequest)
+{
     const std::string dir = freshDir("temporaries-registry");
     const std::string path = dir + "/out.h5" + temporaryMarker();
     writeBytes(path, "partial");
@@ -95,7 +102,8 @@ TEST(TemporaryFiles, RegisteredPathsAreUnlinkedOnRequest) {
     EXPECT_TRUE(fs::exists(path));
 }
 
-TEST(TemporaryFiles, StaleSweepRemovesOnlyDeadProcessesTemporaries) {
+TEST(TemporaryFiles, StaleSweepRemovesOnlyDeadProcessesTemporaries)
+{
     const std::string dir = freshDir("temporaries-stale");
     // 2147483646 is above any pid_max: never a live process.
     const std::string dead[] = {"a.h5.partial-2147483646", ".frame_0001.partial-2147483646.png"};
@@ -114,7 +122,8 @@ TEST(TemporaryFiles, StaleSweepRemovesOnlyDeadProcessesTemporaries) {
 }
 
 // A 1x1 RGB PNG, as bytes (made with Python's zlib, so its CRCs are not ours).
-std::string tinyPng() {
+std::string tinyPng()
+{
     return std::string(
         "\x89PNG\r\n\x1a\n"
         "\0\0\0\x0dIHDR\0\0\0\x01\0\0\0\x01\x08\x02\0\0\0\x90\x77\x53\xde"
@@ -123,7 +132,8 @@ std::string tinyPng() {
         8 + 25 + 24 + 12);
 }
 
-TEST(PngCheck, SoundTruncatedCorruptAndOtherFiles) {
+TEST(PngCheck, SoundTruncatedCorruptAndOtherFiles)
+{
     const std::string dir = freshDir("png-check");
     const std::string good = tinyPng();
     writeBytes(dir + "/good.png", good);

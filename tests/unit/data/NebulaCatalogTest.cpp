@@ -18,11 +18,13 @@ namespace {
 
 std::string realCatalogPath() { return std::string(NEBULA_TESTS_DIR) + "/../catalogs/nebulae.csv"; }
 
-std::string fixture(const std::string& name) {
+std::string fixture(const std::string& name)
+{
     return std::string(NEBULA_TESTS_DIR) + "/data/nebulae/" + name;
 }
 
-std::string writeFile(const std::string& name, const std::string& bytes) {
+std::string writeFile(const std::string& name, const std::string& bytes)
+{
     const std::string path = std::string(NEBULA_TEST_OUTPUT_DIR) + "/nebulae-" + name;
     std::error_code ignored;
     std::filesystem::remove(path, ignored);
@@ -30,16 +32,19 @@ std::string writeFile(const std::string& name, const std::string& bytes) {
     return path;
 }
 
-bool contains(const std::string& text, const std::string& fragment) {
+bool contains(const std::string& text, const std::string& fragment)
+{
     return text.find(fragment) != std::string::npos;
 }
 
-const NebulaCatalog& realCatalog() {
+const NebulaCatalog& realCatalog()
+{
     static const NebulaCatalogLoad load = loadNebulaCatalog(realCatalogPath());
     return load.catalog;
 }
 
-TEST(NebulaCatalog, TheCuratedCatalogueLoadsCleanly) {
+TEST(NebulaCatalog, TheCuratedCatalogueLoadsCleanly)
+{
     const NebulaCatalogLoad r = loadNebulaCatalog(realCatalogPath());
     ASSERT_TRUE(r.ok) << r.error;
     EXPECT_EQ(r.catalog.stats().rowsRejected, 0u) << r.catalog.stats().summary();
@@ -58,7 +63,8 @@ TEST(NebulaCatalog, TheCuratedCatalogueLoadsCleanly) {
     EXPECT_EQ(types.size(), 5u);
 }
 
-TEST(NebulaCatalog, FindsByAnyIdentifierIgnoringCaseAndSpaces) {
+TEST(NebulaCatalog, FindsByAnyIdentifierIgnoringCaseAndSpaces)
+{
     const NebulaCatalog& c = realCatalog();
     const CatalogNebula* m42 = c.find("M42");
     ASSERT_NE(m42, nullptr);
@@ -81,7 +87,8 @@ TEST(NebulaCatalog, FindsByAnyIdentifierIgnoringCaseAndSpaces) {
     EXPECT_EQ(c.find(""), nullptr);
 }
 
-TEST(NebulaCatalog, OrionNebulaSitsWhereItsRaDecAndDistancePutIt) {
+TEST(NebulaCatalog, OrionNebulaSitsWhereItsRaDecAndDistancePutIt)
+{
     const CatalogNebula* m42 = realCatalog().find("M42");
     ASSERT_NE(m42, nullptr);
     EXPECT_EQ(m42->distancePc, 414.0);  // Menten et al. 2007
@@ -96,7 +103,8 @@ TEST(NebulaCatalog, OrionNebulaSitsWhereItsRaDecAndDistancePutIt) {
     EXPECT_NEAR(g.bDeg, -19.38, 0.02);
 }
 
-TEST(NebulaCatalog, PhysicalSizeFromAngularSizeAndDistance) {
+TEST(NebulaCatalog, PhysicalSizeFromAngularSizeAndDistance)
+{
     // 2 d tan(theta / 2): M42's 90' at 414 pc is 10.84 pc (evaluated separately).
     const CatalogNebula* m42 = realCatalog().find("M42");
     ASSERT_NE(m42, nullptr);
@@ -108,7 +116,8 @@ TEST(NebulaCatalog, PhysicalSizeFromAngularSizeAndDistance) {
     EXPECT_EQ(physicalSizePc(0.0, 1000.0), 0.0);
 }
 
-TEST(NebulaCatalog, DefaultSceneNeighbourhoodHasLiteratureDistances) {
+TEST(NebulaCatalog, DefaultSceneNeighbourhoodHasLiteratureDistances)
+{
     const NebulaCatalog& c = realCatalog();
     struct Case {
         const char* id;
@@ -142,7 +151,8 @@ TEST(NebulaCatalog, DefaultSceneNeighbourhoodHasLiteratureDistances) {
     }
 }
 
-TEST(NebulaCatalog, BadRowsAreReportedWithLineNumbers) {
+TEST(NebulaCatalog, BadRowsAreReportedWithLineNumbers)
+{
     const std::string path = fixture("bad-rows.csv");
     const NebulaCatalogLoad r = loadNebulaCatalog(path);
     ASSERT_TRUE(r.ok) << r.error;
@@ -180,7 +190,8 @@ TEST(NebulaCatalog, BadRowsAreReportedWithLineNumbers) {
     EXPECT_EQ(r.catalog.find("good one"), r.catalog.find("G1"));
 }
 
-TEST(NebulaCatalog, BadFilesAreClearErrorsNamingTheFile) {
+TEST(NebulaCatalog, BadFilesAreClearErrorsNamingTheFile)
+{
     struct Case {
         std::string path, fragment;
     };
@@ -209,7 +220,8 @@ TEST(NebulaCatalog, BadFilesAreClearErrorsNamingTheFile) {
     }
 }
 
-TEST(NebulaCatalog, TypeNamesRoundTrip) {
+TEST(NebulaCatalog, TypeNamesRoundTrip)
+{
     for (NebulaType t : {NebulaType::Emission, NebulaType::Reflection, NebulaType::Dark,
                          NebulaType::Planetary, NebulaType::SupernovaRemnant}) {
         NebulaType parsed = NebulaType::Emission;

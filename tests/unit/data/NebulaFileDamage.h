@@ -13,7 +13,8 @@ namespace nebula::test {
 
 // Opens `path` for writing, applies `damage(file id)`, closes it; returns `path`.
 template <class Damage>
-std::string damageInPlace(const std::string& path, Damage damage) {
+std::string damageInPlace(const std::string& path, Damage damage)
+{
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
     EXPECT_GE(file, 0) << path;
@@ -23,7 +24,8 @@ std::string damageInPlace(const std::string& path, Damage damage) {
 }
 
 // Rewrites the root attribute format_version.
-inline void setFormatVersion(hid_t file, long long version) {
+inline void setFormatVersion(hid_t file, long long version)
+{
     const hid_t attribute = H5Aopen(file, "format_version", H5P_DEFAULT);
     H5Awrite(attribute, H5T_NATIVE_LLONG, &version);
     H5Aclose(attribute);
@@ -31,7 +33,8 @@ inline void setFormatVersion(hid_t file, long long version) {
 
 // readNebulaFile refuses `path`: the message names the file and contains `fragment`, and no
 // level is loaded.
-inline void expectRejected(const std::string& path, const std::string& fragment) {
+inline void expectRejected(const std::string& path, const std::string& fragment)
+{
     const NebulaFileReadResult read = readNebulaFile(path);
     ASSERT_FALSE(read.ok()) << path;
     EXPECT_NE(read.error.find(path), std::string::npos) << read.error;  // names the file

@@ -30,15 +30,18 @@ namespace {
 namespace fs = std::filesystem;
 using test::expectRejected;
 
-std::string outPath(const std::string& name) {
+std::string outPath(const std::string& name)
+{
     return std::string(NEBULA_TEST_OUTPUT_DIR) + "/starlight-" + name;
 }
 
-std::string partialOf(const std::string& path) {
+std::string partialOf(const std::string& path)
+{
     return path + ".partial-" + std::to_string(::getpid());
 }
 
-const NebulaVolume& plainNebula() {
+const NebulaVolume& plainNebula()
+{
     // Generated once: the generator is the slow part.
     static const NebulaVolume volume = [] {
         GeneratorParams params;
@@ -48,24 +51,28 @@ const NebulaVolume& plainNebula() {
     return volume;
 }
 
-DensityGridView viewOf(const GridF& grid) {
+DensityGridView viewOf(const GridF& grid)
+{
     return {grid.nx(), grid.ny(), grid.nz(), grid.values().data()};
 }
 
 // One inside the cube, one outside it (allowed: its light enters unattenuated).
-const std::vector<glm::dvec3>& starPositions() {
+const std::vector<glm::dvec3>& starPositions()
+{
     static const std::vector<glm::dvec3> positions{{0.3, 0.6, 0.5}, {1.4, -0.2, 0.5}};
     return positions;
 }
 
-GridF sweptColumn(const GridF& density, const glm::dvec3& star) {
+GridF sweptColumn(const GridF& density, const glm::dvec3& star)
+{
     GridF column(density.nx(), density.ny(), density.nz());
     column.values() = opticalColumnSweep(viewOf(density), star);
     return column;
 }
 
 // plainNebula with the two stars' columns on every level, swept through that level's density.
-const NebulaVolume& litNebula() {
+const NebulaVolume& litNebula()
+{
     static const NebulaVolume volume = [] {
         NebulaVolume v = plainNebula();
         for (VolumeLevel& level : v.levels)
@@ -77,7 +84,8 @@ const NebulaVolume& litNebula() {
     return volume;
 }
 
-NebulaFileMetadata litMetadata() {
+NebulaFileMetadata litMetadata()
+{
     NebulaFileMetadata m;
     m.creator = "test";
     m.description = "stored star light";
@@ -86,12 +94,13 @@ NebulaFileMetadata litMetadata() {
     return m;
 }
 
-bool bitwiseEqual(const std::vector<float>& a, const std::vector<float>& b) {
+bool bitwiseEqual(const std::vector<float>& a, const std::vector<float>& b)
+{
     return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
 }
 
-void expectSameColumns(const VolumeLevel& read, const VolumeLevel& written,
-                       const std::string& what) {
+void expectSameColumns(const VolumeLevel& read, const VolumeLevel& written, const std::string& what)
+{
     ASSERT_EQ(read.starColumns.size(), written.starColumns.size()) << what;
     for (size_t s = 0; s < written.starColumns.size(); ++s) {
         const StoredStarColumn& r = read.starColumns[s];
@@ -109,7 +118,8 @@ void expectSameColumns(const VolumeLevel& read, const VolumeLevel& written,
 
 // --- Round trip -------------------------------------------------------------------------------
 
-TEST(NebulaFileStarLight, ColumnsAreWorthStoringAsFloat32) {
+TEST(NebulaFileStarLight, ColumnsAreWorthStoringAsFloat32)
+{
     // The columns are not binary16 values already: a writer rounding them would fail the round
     // trip below. And they are not trivial (some light is absorbed).
     const GridF& column = litNebula().finest().starColumns[0].column;
@@ -121,7 +131,8 @@ TEST(NebulaFileStarLight, ColumnsAreWorthStoringAsFloat32) {
     EXPECT_GT(largest, 0.01f);
 }
 
-TEST(NebulaFileStarLight, RoundTripKeepsStarsAndColumnsToTheBit) {
+TEST(NebulaFileStarLight, RoundTripKeepsStarsAndColumnsToTheBit)
+{
     const NebulaVolume& volume = litNebula();
     const std::string path = outPath("roundtrip.nebula.h5");
     writeNebulaFile(path, volume, litMetadata());
@@ -162,7 +173,8 @@ TEST(NebulaFileStarLight, RoundTripKeepsStarsAndColumnsToTheBit) {
     EXPECT_EQ(info.info.starLightMethod, opticalDepthSweepMethod());
 }
 
-TEST(NebulaFileStarLight, WithoutNamesOrSourceTheyReadEmpty) {
+TEST(NebulaFileStarLight, WithoutNamesOrSourceTheyReadEmpty)
+{
     NebulaFileMetadata m = litMetadata();
     m.starNames.clear();
     m.starLightSource.clear();
@@ -177,7 +189,8 @@ TEST(NebulaFileStarLight, WithoutNamesOrSourceTheyReadEmpty) {
     EXPECT_EQ(read.info.starLightMethod, opticalDepthSweepMethod());
 }
 
-TEST(NebulaFileStarLight, FileWithoutColumnsIsTheFormatAsBefore) {
+TEST(NebulaFileStarLight, FileWithoutColumnsIsTheFormatAsBefore)
+{
     const std::string path = outPath("plain.nebula.h5");
     writeNebulaFile(path, plainNebula(), "test", "no star light");
     const NebulaFileReadResult read = readNebulaFile(path);
@@ -196,7 +209,8 @@ TEST(NebulaFileStarLight, FileWithoutColumnsIsTheFormatAsBefore) {
     H5Fclose(file);
 }
 
-TEST(NebulaFileStarLight, TimeStepsStoreTheirOwnColumns) {
+TEST(NebulaFileStarLight, TimeStepsStoreTheirOwnColumns)
+{
     // Step 1: the same stars, other columns (the density changed).
     NebulaVolume step1 = litNebula();
     for (VolumeLevel& level : step1.levels)
@@ -225,7 +239,8 @@ TEST(NebulaFileStarLight, TimeStepsStoreTheirOwnColumns) {
     expectSameColumns(level.volume.levels.at(0), step1.levels[0], "readNebulaFileLevel step 1");
 }
 
-TEST(NebulaFileStarLight, SixteenStarsAreStored) {
+TEST(NebulaFileStarLight, SixteenStarsAreStored)
+{
     NebulaVolume volume = plainNebula();
     for (VolumeLevel& level : volume.levels)
         for (int s = 0; s < kNebulaFileMaxStoredStars; ++s) {
@@ -245,7 +260,8 @@ TEST(NebulaFileStarLight, SixteenStarsAreStored) {
 
 // --- Physics: a stored column is the swept field ----------------------------------------------
 
-TEST(NebulaFileStarLight, ColumnGivesTheSweptTransmittanceToTheBit) {
+TEST(NebulaFileStarLight, ColumnGivesTheSweptTransmittanceToTheBit)
+{
     const GridF& density = plainNebula().finest().density;
     const glm::dvec3 relativeExtinction(1.3, 1.0, 0.75);
     const std::string path = outPath("physics.nebula.h5");
@@ -283,7 +299,8 @@ TEST(NebulaFileStarLight, ColumnGivesTheSweptTransmittanceToTheBit) {
 // Writing `volume` must throw std::runtime_error naming the path and `fragment`, and leave
 // neither the file nor its temporary.
 void expectWriteRefused(const std::string& name, const NebulaVolume& volume,
-                        const NebulaFileMetadata& metadata, const std::string& fragment) {
+                        const NebulaFileMetadata& metadata, const std::string& fragment)
+{
     const std::string path = outPath(name);
     std::remove(path.c_str());
     try {
@@ -298,14 +315,16 @@ void expectWriteRefused(const std::string& name, const NebulaVolume& volume,
     EXPECT_FALSE(fs::exists(partialOf(path))) << name;
 }
 
-NebulaFileMetadata plainMetadata() {
+NebulaFileMetadata plainMetadata()
+{
     NebulaFileMetadata m;
     m.creator = "test";
     m.description = "no star light";
     return m;
 }
 
-NebulaFileMetadata unnamedMetadata() {
+NebulaFileMetadata unnamedMetadata()
+{
     NebulaFileMetadata m = litMetadata();
     m.starNames.clear();
     return m;
@@ -314,7 +333,8 @@ NebulaFileMetadata unnamedMetadata() {
 const char* const kNotOnEveryLevel =
     "star columns must be of the same stars and method on every level";
 
-TEST(NebulaFileStarLight, WriterRefusesColumnsNotOnEveryLevel) {
+TEST(NebulaFileStarLight, WriterRefusesColumnsNotOnEveryLevel)
+{
     NebulaVolume finestOnly = litNebula();
     finestOnly.levels[1].starColumns.clear();
     expectWriteRefused("finest-only.h5", finestOnly, litMetadata(),
@@ -329,7 +349,8 @@ TEST(NebulaFileStarLight, WriterRefusesColumnsNotOnEveryLevel) {
                        "level 16: " + std::string(kNotOnEveryLevel));
 }
 
-TEST(NebulaFileStarLight, WriterRefusesOtherStarsOrMethodOnALevel) {
+TEST(NebulaFileStarLight, WriterRefusesOtherStarsOrMethodOnALevel)
+{
     NebulaVolume moved = litNebula();
     moved.levels[1].starColumns[1].positionTex.z = 0.6;
     expectWriteRefused("moved.h5", moved, litMetadata(),
@@ -348,7 +369,8 @@ TEST(NebulaFileStarLight, WriterRefusesOtherStarsOrMethodOnALevel) {
                        "level 32: " + std::string(kNotOnEveryLevel));
 }
 
-TEST(NebulaFileStarLight, WriterRefusesColumnOfTheWrongShape) {
+TEST(NebulaFileStarLight, WriterRefusesColumnOfTheWrongShape)
+{
     NebulaVolume coarse = litNebula();
     coarse.levels[1].starColumns[0].column = GridF(16, 16, 8);
     expectWriteRefused("shape-16.h5", coarse, litMetadata(),
@@ -363,7 +385,8 @@ TEST(NebulaFileStarLight, WriterRefusesColumnOfTheWrongShape) {
                        "level 32: " + std::string(kNotOnEveryLevel));
 }
 
-TEST(NebulaFileStarLight, WriterRefusesEmptyMethod) {
+TEST(NebulaFileStarLight, WriterRefusesEmptyMethod)
+{
     // The same (empty) method everywhere: only its emptiness is wrong.
     NebulaVolume volume = litNebula();
     for (VolumeLevel& level : volume.levels)
@@ -372,7 +395,8 @@ TEST(NebulaFileStarLight, WriterRefusesEmptyMethod) {
                        "level 32: " + std::string(kNotOnEveryLevel));
 }
 
-TEST(NebulaFileStarLight, WriterRefusesTooManyStars) {
+TEST(NebulaFileStarLight, WriterRefusesTooManyStars)
+{
     NebulaVolume volume = plainNebula();
     for (VolumeLevel& level : volume.levels)
         for (int s = 0; s <= kNebulaFileMaxStoredStars; ++s) {
@@ -383,7 +407,8 @@ TEST(NebulaFileStarLight, WriterRefusesTooManyStars) {
                        "star columns of 17 stars; at most 16 are stored");
 }
 
-TEST(NebulaFileStarLight, WriterRefusesNamesNotOnePerStar) {
+TEST(NebulaFileStarLight, WriterRefusesNamesNotOnePerStar)
+{
     NebulaFileMetadata one = litMetadata();
     one.starNames = {"A"};
     expectWriteRefused("names-1.h5", litNebula(), one, "star names: 1 for 2 stored star(s)");
@@ -396,7 +421,8 @@ TEST(NebulaFileStarLight, WriterRefusesNamesNotOnePerStar) {
 
 // What the reader refuses is never written: a star too far or not finite, a name with a line
 // break (names are stored one per line), a column voxel that is negative or NaN.
-TEST(NebulaFileStarLight, WriterRefusesWhatTheReaderWouldReject) {
+TEST(NebulaFileStarLight, WriterRefusesWhatTheReaderWouldReject)
+{
     NebulaVolume far = litNebula();
     for (VolumeLevel& level : far.levels) level.starColumns[0].positionTex.x = 1e9;
     expectWriteRefused("far.h5", far, litMetadata(),
@@ -416,7 +442,8 @@ TEST(NebulaFileStarLight, WriterRefusesWhatTheReaderWouldReject) {
     }
 }
 
-TEST(NebulaFileStarLight, WriterRefusesASecondStepWithOtherStars) {
+TEST(NebulaFileStarLight, WriterRefusesASecondStepWithOtherStars)
+{
     NebulaVolume moved = litNebula();
     for (VolumeLevel& level : moved.levels) level.starColumns[1].positionTex = {1.4, -0.2, 0.25};
     NebulaVolume otherMethod = litNebula();
@@ -462,19 +489,22 @@ TEST(NebulaFileStarLight, WriterRefusesASecondStepWithOtherStars) {
 // Writes `volume` to a file, then damages it with `damage(file id)` through the HDF5 API.
 template <class Damage>
 std::string damaged(const std::string& name, const NebulaVolume& volume,
-                    const NebulaFileMetadata& metadata, Damage damage) {
+                    const NebulaFileMetadata& metadata, Damage damage)
+{
     const std::string path = outPath(name);
     writeNebulaFile(path, volume, metadata);
     return test::damageInPlace(path, damage);
 }
 
 template <class Damage>
-std::string damagedLit(const std::string& name, Damage damage) {
+std::string damagedLit(const std::string& name, Damage damage)
+{
     return damaged(name, litNebula(), litMetadata(), damage);
 }
 
 // (Re)creates dataset `name` of `type` and shape `dims`, deleting what was there.
-void replaceDataset(hid_t file, const char* name, hid_t type, const std::vector<hsize_t>& dims) {
+void replaceDataset(hid_t file, const char* name, hid_t type, const std::vector<hsize_t>& dims)
+{
     if (H5Lexists(file, name, H5P_DEFAULT) > 0) H5Ldelete(file, name, H5P_DEFAULT);
     hid_t space = H5Screate_simple(int(dims.size()), dims.data(), nullptr);
     hid_t dataset = H5Dcreate2(file, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
@@ -484,7 +514,8 @@ void replaceDataset(hid_t file, const char* name, hid_t type, const std::vector<
 }
 
 // Writes one voxel [0][z][y][x] of a 4D float dataset (a hyperslab of one element).
-void writeVoxel(hid_t file, const char* name, hsize_t z, hsize_t y, hsize_t x, float value) {
+void writeVoxel(hid_t file, const char* name, hsize_t z, hsize_t y, hsize_t x, float value)
+{
     hid_t dataset = H5Dopen2(file, name, H5P_DEFAULT);
     hid_t space = H5Dget_space(dataset);
     const hsize_t start[4] = {0, z, y, x};
@@ -497,14 +528,16 @@ void writeVoxel(hid_t file, const char* name, hsize_t z, hsize_t y, hsize_t x, f
     H5Dclose(dataset);
 }
 
-void writePositions(hid_t file, const std::vector<double>& xyz) {
+void writePositions(hid_t file, const std::vector<double>& xyz)
+{
     hid_t dataset = H5Dopen2(file, "illumination/star_position", H5P_DEFAULT);
     EXPECT_GE(H5Dwrite(dataset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, xyz.data()), 0);
     H5Dclose(dataset);
 }
 
 void replaceStringAttribute(hid_t file, const char* object, const char* name,
-                            const std::string& value) {
+                            const std::string& value)
+{
     hid_t group = H5Oopen(file, object, H5P_DEFAULT);
     if (H5Aexists(group, name) > 0) H5Adelete(group, name);
     hid_t type = H5Tcopy(H5T_C_S1);
@@ -518,7 +551,8 @@ void replaceStringAttribute(hid_t file, const char* object, const char* name,
     H5Oclose(group);
 }
 
-TEST(NebulaFileStarLight, RejectsMissingOrExtraColumns) {
+TEST(NebulaFileStarLight, RejectsMissingOrExtraColumns)
+{
     const std::string missing = damagedLit(
         "missing.h5", [](hid_t f) { H5Ldelete(f, "level_16/star_column_1", H5P_DEFAULT); });
     expectRejected(missing,
@@ -563,7 +597,8 @@ TEST(NebulaFileStarLight, RejectsMissingOrExtraColumns) {
         "/level_32/star_column_0: present, but the file has no /illumination");
 }
 
-TEST(NebulaFileStarLight, RejectsBadStarPositions) {
+TEST(NebulaFileStarLight, RejectsBadStarPositions)
+{
     expectRejected(
         damagedLit("position-shape.h5",
                    [](hid_t f) {
@@ -609,7 +644,8 @@ TEST(NebulaFileStarLight, RejectsBadStarPositions) {
               glm::dvec3(-1000.0, -0.2, 1000.0));
 }
 
-TEST(NebulaFileStarLight, RejectsBadIlluminationAttributes) {
+TEST(NebulaFileStarLight, RejectsBadIlluminationAttributes)
+{
     expectRejected(
         damagedLit("method-missing.h5",
                    [](hid_t f) { H5Adelete_by_name(f, "illumination", "method", H5P_DEFAULT); }),
@@ -635,7 +671,8 @@ TEST(NebulaFileStarLight, RejectsBadIlluminationAttributes) {
                    "/illumination: not a group");
 }
 
-TEST(NebulaFileStarLight, RejectsBadColumnVoxelsAndShapes) {
+TEST(NebulaFileStarLight, RejectsBadColumnVoxelsAndShapes)
+{
     expectRejected(
         damagedLit(
             "column-nan.h5",

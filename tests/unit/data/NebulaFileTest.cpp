@@ -1,14 +1,13 @@
 // Nebula files (HDF5): round trip, and the ways a file can be wrong.
 
+#include <gtest/gtest.h>
+#include <hdf5.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-
-#include <unistd.h>
-
-#include <gtest/gtest.h>
-#include <hdf5.h>
 
 #include "NebulaFileDamage.h"
 #include "data/NebulaFile.h"
@@ -20,7 +19,10 @@ namespace {
 namespace fs = std::filesystem;
 using test::expectRejected;
 
-std::string out(const std::string& name) { return std::string(NEBULA_TEST_OUTPUT_DIR) + "/" + name; }
+std::string out(const std::string& name)
+{
+    return std::string(NEBULA_TEST_OUTPUT_DIR) + "/" + name;
+}
 
 NebulaVolume smallNebula()
 {
@@ -96,8 +98,9 @@ TEST(NebulaFile, RejectsWrongFormatAndVersion)
 
 TEST(NebulaFile, RejectsMissingChannelAndLevel)
 {
-    expectRejected(damagedFile("channel.h5", [](hid_t f) { H5Ldelete(f, "level_16/emission", H5P_DEFAULT); }),
-                   "/level_16/emission: missing dataset");
+    expectRejected(
+        damagedFile("channel.h5", [](hid_t f) { H5Ldelete(f, "level_16/emission", H5P_DEFAULT); }),
+        "/level_16/emission: missing dataset");
     expectRejected(damagedFile("level.h5", [](hid_t f) { H5Ldelete(f, "level_16", H5P_DEFAULT); }),
                    "/level_16: missing");
 }
@@ -120,7 +123,8 @@ TEST(NebulaFile, RejectsWrongShapeAndBadValues)
                                    hid_t d = H5Dopen2(f, "level_16/density", H5P_DEFAULT);
                                    std::vector<float> v(16 * 16 * 16, 0.5f);
                                    v[5] = std::nanf("");
-                                   H5Dwrite(d, H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+                                   H5Dwrite(d, H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT,
+                                            v.data());
                                    H5Dclose(d);
                                }),
                    "voxel [0][0][0][5] is nan");
@@ -136,7 +140,6 @@ TEST(NebulaFile, RejectsWrongShapeAndBadValues)
                                }),
                    "expected a floating-point dataset");
 }
-
 
 // Format version 2: the oiii channel, provenance, several time steps, and version 1 still read.
 
@@ -214,25 +217,28 @@ TEST(NebulaFile, Version1FilesStillRead)
     quantizeToHalf(density);
     EXPECT_EQ(read.volume.finest().density.values(), density.values());
     // Version 1 never had oiii: a v1 file claiming it is corrupt.
-    expectRejected(damagedFile("v1-oiii.h5", [](hid_t f) {
-                       long long v = 1;
-                       hid_t a = H5Aopen(f, "format_version", H5P_DEFAULT);
-                       H5Awrite(a, H5T_NATIVE_LLONG, &v);
-                       H5Aclose(a);
-                   }),
+    expectRejected(damagedFile("v1-oiii.h5",
+                               [](hid_t f) {
+                                   long long v = 1;
+                                   hid_t a = H5Aopen(f, "format_version", H5P_DEFAULT);
+                                   H5Awrite(a, H5T_NATIVE_LLONG, &v);
+                                   H5Aclose(a);
+                               }),
                    "expected 'density,emission' in format version 1");
 }
 
 TEST(NebulaFile, RejectsCorruptOiii)
 {
-    expectRejected(damagedFile("oiii-missing.h5", [](hid_t f) { H5Ldelete(f, "level_16/oiii", H5P_DEFAULT); }),
-                   "/level_16/oiii: missing dataset");
+    expectRejected(
+        damagedFile("oiii-missing.h5", [](hid_t f) { H5Ldelete(f, "level_16/oiii", H5P_DEFAULT); }),
+        "/level_16/oiii: missing dataset");
     expectRejected(damagedFile("oiii-nan.h5",
                                [](hid_t f) {
                                    hid_t d = H5Dopen2(f, "level_32/oiii", H5P_DEFAULT);
                                    std::vector<float> v(32 * 32 * 32, 0.0f);
                                    v[32 * 32 + 3] = -1.0f;
-                                   H5Dwrite(d, H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+                                   H5Dwrite(d, H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT,
+                                            v.data());
                                    H5Dclose(d);
                                }),
                    "/level_32/oiii: voxel [0][1][0][3] is -1");

@@ -146,9 +146,9 @@ TEST_F(GeneratedNebula, CavityIsEmptierThanTheShell)
     for (int z = 0; z < n; ++z) {
         for (int y = 0; y < n; ++y) {
             for (int x = 0; x < n; ++x) {
-                const double r = std::sqrt(radiusOf(x, n) * radiusOf(x, n) +
-                                           radiusOf(y, n) * radiusOf(y, n) +
-                                           radiusOf(z, n) * radiusOf(z, n));
+                const double r =
+                    std::sqrt(radiusOf(x, n) * radiusOf(x, n) + radiusOf(y, n) * radiusOf(y, n) +
+                              radiusOf(z, n) * radiusOf(z, n));
                 if (r < 0.5 * s_params.cavityRadius) {
                     cavity += rho.at(x, y, z);
                     ++cavityCount;
@@ -174,9 +174,9 @@ TEST_F(GeneratedNebula, EmissionComesFromInsideTheShell)
     for (int z = 0; z < n; ++z) {
         for (int y = 0; y < n; ++y) {
             for (int x = 0; x < n; ++x) {
-                const double r = std::sqrt(radiusOf(x, n) * radiusOf(x, n) +
-                                           radiusOf(y, n) * radiusOf(y, n) +
-                                           radiusOf(z, n) * radiusOf(z, n));
+                const double r =
+                    std::sqrt(radiusOf(x, n) * radiusOf(x, n) + radiusOf(y, n) * radiusOf(y, n) +
+                              radiusOf(z, n) * radiusOf(z, n));
                 const double v = e.at(x, y, z);
                 total += v;
                 weightedR += v * r;

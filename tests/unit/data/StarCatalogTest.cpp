@@ -16,20 +16,24 @@
 namespace nebula {
 namespace {
 
-std::string fixture(const std::string& name) {
+std::string fixture(const std::string& name)
+{
     return std::string(NEBULA_TESTS_DIR) + "/data/stars/" + name;
 }
 
-std::string outputPath(const std::string& name) {
+std::string outputPath(const std::string& name)
+{
     return std::string(NEBULA_TEST_OUTPUT_DIR) + "/stars-" + name;
 }
 
-std::string readBytes(const std::string& path) {
+std::string readBytes(const std::string& path)
+{
     std::ifstream in(path, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-std::string writeFile(const std::string& name, const std::string& bytes) {
+std::string writeFile(const std::string& name, const std::string& bytes)
+{
     const std::string path = outputPath(name);
     std::filesystem::create_directories(std::filesystem::path(path).parent_path());
     // Removing first is 50x faster here than truncating a file that has data (ext4 journal).
@@ -39,7 +43,8 @@ std::string writeFile(const std::string& name, const std::string& bytes) {
     return path;
 }
 
-bool contains(const std::string& text, const std::string& fragment) {
+bool contains(const std::string& text, const std::string& fragment)
+{
     return text.find(fragment) != std::string::npos;
 }
 
@@ -47,7 +52,8 @@ bool contains(const std::string& text, const std::string& fragment) {
 double raDeg(int h, int m, double s) { return (h + m / 60.0 + s / 3600.0) * 15.0; }
 double decDeg(int sign, int d, int m, double s) { return sign * (d + m / 60.0 + s / 3600.0); }
 
-const Star& findOrFail(const StarCatalog& catalog, const std::string& name) {
+const Star& findOrFail(const StarCatalog& catalog, const std::string& name)
+{
     const Star* s = catalog.findByName(name);
     if (!s) {
         ADD_FAILURE() << name << " not found";
@@ -59,7 +65,8 @@ const Star& findOrFail(const StarCatalog& catalog, const std::string& name) {
 
 // ---- derived fields -------------------------------------------------------------------------
 
-TEST(StarCatalog, MakeStarDerivesPositionAndAbsoluteMagnitude) {
+TEST(StarCatalog, MakeStarDerivesPositionAndAbsoluteMagnitude)
+{
     const Star s = makeStar("Sirius", "alp CMa", 101.28717, -16.71611, 379.21, -1.44, 0.009, "A0");
     const double d = 1000.0 / 379.21;
     EXPECT_FALSE(s.atInfinity);
@@ -82,7 +89,8 @@ TEST(StarCatalog, MakeStarDerivesPositionAndAbsoluteMagnitude) {
 
 // ---- CSV ----------------------------------------------------------------------------------
 
-TEST(StarCatalog, ReadsTheCsvFormat) {
+TEST(StarCatalog, ReadsTheCsvFormat)
+{
     const StarCatalogLoad r = readStarCsv(fixture("stars-good.csv"));
     ASSERT_TRUE(r.ok) << r.error;
     const StarCatalog& c = r.catalog;
@@ -122,7 +130,8 @@ TEST(StarCatalog, ReadsTheCsvFormat) {
     EXPECT_EQ(c.findByName(""), nullptr);
 }
 
-TEST(StarCatalog, CsvColumnsMayComeInAnyOrderAndSpectralTypeIsOptional) {
+TEST(StarCatalog, CsvColumnsMayComeInAnyOrderAndSpectralTypeIsOptional)
+{
     const StarCatalogLoad r = readStarCsv(fixture("stars-no-spectral.csv"));
     ASSERT_TRUE(r.ok) << r.error;
     ASSERT_EQ(r.catalog.stars().size(), 1u);
@@ -134,7 +143,8 @@ TEST(StarCatalog, CsvColumnsMayComeInAnyOrderAndSpectralTypeIsOptional) {
     EXPECT_EQ(s.spectralType, "");
 }
 
-TEST(StarCatalog, CsvBadRowsAreCountedAndReportedWithLineNumbers) {
+TEST(StarCatalog, CsvBadRowsAreCountedAndReportedWithLineNumbers)
+{
     const std::string path = fixture("stars-bad-rows.csv");
     const StarCatalogLoad r = readStarCsv(path);
     ASSERT_TRUE(r.ok) << r.error;
@@ -163,7 +173,8 @@ TEST(StarCatalog, CsvBadRowsAreCountedAndReportedWithLineNumbers) {
     EXPECT_TRUE(contains(stats.summary(), "12 rows, 10 rejected"));
 }
 
-TEST(StarCatalog, OnlyTheFirstRejectionsAreSpelledOut) {
+TEST(StarCatalog, OnlyTheFirstRejectionsAreSpelledOut)
+{
     std::string csv = "name,ra,dec,parallax_mas,vmag,bv\n";
     for (int i = 0; i < 500; ++i) csv += "x,400,0,1,1,0\n";  // RA 400 deg: every row is bad
     csv += "ok,10,0,1,1,0\n";
@@ -174,7 +185,8 @@ TEST(StarCatalog, OnlyTheFirstRejectionsAreSpelledOut) {
     EXPECT_TRUE(contains(r.catalog.stats().summary(), "and 490 more"));
 }
 
-TEST(StarCatalog, BadCsvFilesAreClearErrorsNamingTheFile) {
+TEST(StarCatalog, BadCsvFilesAreClearErrorsNamingTheFile)
+{
     struct Case {
         std::string path, fragment;
     };
@@ -202,10 +214,13 @@ TEST(StarCatalog, BadCsvFilesAreClearErrorsNamingTheFile) {
     }
 }
 
-TEST(StarCatalog, RefusesFilesOverTheSizeLimitWithoutReadingThem) {
+TEST(StarCatalog, RefusesFilesOverTheSizeLimitWithoutReadingThem)
+{
     // A sparse file one byte over 2 GiB: no disk space used, and no read is attempted.
     const std::string path = outputPath("huge.csv");
-    { std::ofstream(path, std::ios::binary | std::ios::trunc) << "name,ra"; }
+    {
+        std::ofstream(path, std::ios::binary | std::ios::trunc) << "name,ra";
+    }
     std::error_code ec;
     std::filesystem::resize_file(path, kMaxCatalogFileBytes + 1, ec);
     if (ec) GTEST_SKIP() << "cannot make a sparse file here: " << ec.message();
@@ -221,7 +236,8 @@ TEST(StarCatalog, RefusesFilesOverTheSizeLimitWithoutReadingThem) {
 
 // ---- KStars text --------------------------------------------------------------------------
 
-TEST(StarCatalog, ReadsKStarsTextLines) {
+TEST(StarCatalog, ReadsKStarsTextLines)
+{
     const StarCatalogLoad r = readKStarsTextCatalog(fixture("kstars-text-mini.dat"));
     ASSERT_TRUE(r.ok) << r.error;
     const StarCatalog& c = r.catalog;
@@ -258,7 +274,8 @@ TEST(StarCatalog, ReadsKStarsTextLines) {
     EXPECT_EQ(c.stars()[8].designation, "alp2Cen");
 }
 
-TEST(StarCatalog, KStarsTextBadLinesAreReported) {
+TEST(StarCatalog, KStarsTextBadLinesAreReported)
+{
     const std::string good =
         "064508.92 -164258.0 -000546.0-001223.100379.2 -1.4400.01A0 1            , alp CMa, "
         "Sirius";
@@ -308,7 +325,8 @@ TEST(StarCatalog, KStarsTextBadLinesAreReported) {
     }
 }
 
-TEST(StarCatalog, BadKStarsTextFilesAreErrors) {
+TEST(StarCatalog, BadKStarsTextFilesAreErrors)
+{
     const std::string junk = writeFile("junk.dat", "this is not a star\nnor is this\n");
     const StarCatalogLoad r = readKStarsTextCatalog(junk);
     EXPECT_FALSE(r.ok);
@@ -323,7 +341,8 @@ TEST(StarCatalog, BadKStarsTextFilesAreErrors) {
 
 // ---- KStars binary ------------------------------------------------------------------------
 
-void expectBinaryFixtureStars(const StarCatalogLoad& r) {
+void expectBinaryFixtureStars(const StarCatalogLoad& r)
+{
     ASSERT_TRUE(r.ok) << r.error;
     const StarCatalog& c = r.catalog;
     EXPECT_EQ(c.stats().rowsRead, 6u);
@@ -349,16 +368,19 @@ void expectBinaryFixtureStars(const StarCatalogLoad& r) {
     EXPECT_EQ(polaris.spectralType, "F7");
 }
 
-TEST(StarCatalog, ReadsKStarsBinaryStarDataWithNames) {
+TEST(StarCatalog, ReadsKStarsBinaryStarDataWithNames)
+{
     expectBinaryFixtureStars(readKStarsBinaryCatalog(fixture("kstars-binary/namedstars.dat")));
 }
 
-TEST(StarCatalog, ReadsBigEndianKStarsBinaryStarData) {
+TEST(StarCatalog, ReadsBigEndianKStarsBinaryStarData)
+{
     // Byte-order marker "KS": the same records written by a big-endian machine.
     expectBinaryFixtureStars(readKStarsBinaryCatalog(fixture("kstars-binary-be/namedstars.dat")));
 }
 
-TEST(StarCatalog, BinaryNamesFileIsOptionalButAnExplicitOneMustExist) {
+TEST(StarCatalog, BinaryNamesFileIsOptionalButAnExplicitOneMustExist)
+{
     const std::string alone =
         writeFile("alone/namedstars.dat", readBytes(fixture("kstars-binary/namedstars.dat")));
     std::filesystem::remove(std::filesystem::path(alone).parent_path() / "starnames.dat");
@@ -375,18 +397,21 @@ TEST(StarCatalog, BinaryNamesFileIsOptionalButAnExplicitOneMustExist) {
 }
 
 // Overwrites bytes of a copy of the fixture.
-std::string patched(const std::string& original, std::size_t at, const std::string& bytes) {
+std::string patched(const std::string& original, std::size_t at, const std::string& bytes)
+{
     std::string copy = original;
     copy.replace(at, bytes.size(), bytes);
     return copy;
 }
 
-std::string le32(std::uint32_t v) {
+std::string le32(std::uint32_t v)
+{
     return std::string{char(v & 0xFF), char((v >> 8) & 0xFF), char((v >> 16) & 0xFF),
                        char(v >> 24)};
 }
 
-TEST(StarCatalog, HostileBinaryFilesAreErrorsNotCrashes) {
+TEST(StarCatalog, HostileBinaryFilesAreErrorsNotCrashes)
+{
     const std::string good = readBytes(fixture("kstars-binary/namedstars.dat"));
     ASSERT_GT(good.size(), 500u);
     // Layout of the fixture (real KStars header): 124 text, "SK", version, uint16 nfields = 11,
@@ -439,7 +464,8 @@ TEST(StarCatalog, HostileBinaryFilesAreErrorsNotCrashes) {
         << o.error;
 }
 
-TEST(StarCatalog, EveryTruncationOfABinaryFileIsAnError) {
+TEST(StarCatalog, EveryTruncationOfABinaryFileIsAnError)
+{
     const std::string good = readBytes(fixture("kstars-binary/namedstars.dat"));
     const std::string names = fixture("kstars-binary/starnames.dat");
     for (std::size_t n = 0; n < good.size(); ++n) {
@@ -450,7 +476,8 @@ TEST(StarCatalog, EveryTruncationOfABinaryFileIsAnError) {
     }
 }
 
-TEST(StarCatalog, BadBinaryRecordsAreRejectedOneByOne) {
+TEST(StarCatalog, BadBinaryRecordsAreRejectedOneByOne)
+{
     const std::string good = readBytes(fixture("kstars-binary/namedstars.dat"));
     // The first index entry's offset is the first record (Rigel); put its RA at 30 h and its
     // magnitude (int16 at record byte 24) at 327.67.
@@ -475,7 +502,8 @@ TEST(StarCatalog, BadBinaryRecordsAreRejectedOneByOne) {
     EXPECT_EQ(r.catalog.stars()[1].name, "Vega");
 }
 
-TEST(StarCatalog, RandomlyCorruptedBinaryFilesNeverCrash) {
+TEST(StarCatalog, RandomlyCorruptedBinaryFilesNeverCrash)
+{
     const std::string good = readBytes(fixture("kstars-binary/namedstars.dat"));
     const std::string names = fixture("kstars-binary/starnames.dat");
     std::uint32_t state = 12345;  // a fixed LCG, so a failure reproduces
@@ -500,7 +528,8 @@ TEST(StarCatalog, RandomlyCorruptedBinaryFilesNeverCrash) {
 
 // ---- format detection ---------------------------------------------------------------------
 
-TEST(StarCatalog, LoadRecognisesEachFormatByContent) {
+TEST(StarCatalog, LoadRecognisesEachFormatByContent)
+{
     const StarCatalogLoad csv = loadStarCatalog(fixture("stars-good.csv"));
     ASSERT_TRUE(csv.ok) << csv.error;
     EXPECT_EQ(csv.catalog.stars().size(), 7u);
@@ -529,11 +558,13 @@ TEST(StarCatalog, LoadRecognisesEachFormatByContent) {
 
 // ---- the real catalogue (after tools/fetch-star-catalog) ----------------------------------
 
-std::string realCatalog(const std::string& name) {
+std::string realCatalog(const std::string& name)
+{
     return std::string(NEBULA_TESTS_DIR) + "/../catalogs/stars/" + name;
 }
 
-TEST(StarCatalog, RealKStarsCatalogueLoadsCompletely) {
+TEST(StarCatalog, RealKStarsCatalogueLoadsCompletely)
+{
     const std::string path = realCatalog("stars.dat");
     if (!std::filesystem::exists(path)) GTEST_SKIP() << "run tools/fetch-star-catalog first";
     const StarCatalogLoad r = loadStarCatalog(path);
@@ -571,7 +602,8 @@ TEST(StarCatalog, RealKStarsCatalogueLoadsCompletely) {
     EXPECT_EQ(atInfinity, 1374u);  // lines with parallax 00000.0
 }
 
-TEST(StarCatalog, RealKStarsBinaryCataloguesLoad) {
+TEST(StarCatalog, RealKStarsBinaryCataloguesLoad)
+{
     const std::string named = realCatalog("namedstars.dat");
     const std::string unnamed = realCatalog("unnamedstars.dat");
     if (!std::filesystem::exists(named) || !std::filesystem::exists(unnamed)) {

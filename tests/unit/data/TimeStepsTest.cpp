@@ -13,7 +13,8 @@
 namespace nebula {
 namespace {
 
-void expectBracket(const TimeBracket& b, int lower, int upper, double blend) {
+void expectBracket(const TimeBracket& b, int lower, int upper, double blend)
+{
     EXPECT_EQ(b.lower, lower);
     EXPECT_EQ(b.upper, upper);
     EXPECT_DOUBLE_EQ(b.blend, blend);
@@ -21,7 +22,8 @@ void expectBracket(const TimeBracket& b, int lower, int upper, double blend) {
 
 const std::vector<double> kTimes = {0.0, 0.5, 1.0, 2.0, 4.0};
 
-TEST(BracketTime, AtOrBeyondTheEndsIsTheEndStepAlone) {
+TEST(BracketTime, AtOrBeyondTheEndsIsTheEndStepAlone)
+{
     expectBracket(bracketTime(kTimes, 0.0), 0, 0, 0.0);
     expectBracket(bracketTime(kTimes, -3.0), 0, 0, 0.0);
     expectBracket(bracketTime(kTimes, -std::numeric_limits<double>::infinity()), 0, 0, 0.0);
@@ -30,12 +32,14 @@ TEST(BracketTime, AtOrBeyondTheEndsIsTheEndStepAlone) {
     expectBracket(bracketTime(kTimes, std::numeric_limits<double>::infinity()), 4, 4, 0.0);
 }
 
-TEST(BracketTime, ExactlyOnAStepIsThatStepAlone) {
+TEST(BracketTime, ExactlyOnAStepIsThatStepAlone)
+{
     for (int k = 0; k < int(kTimes.size()); ++k)
         expectBracket(bracketTime(kTimes, kTimes[size_t(k)]), k, k, 0.0);
 }
 
-TEST(BracketTime, BetweenStepsBlendsLinearly) {
+TEST(BracketTime, BetweenStepsBlendsLinearly)
+{
     expectBracket(bracketTime(kTimes, 0.25), 0, 1, 0.5);
     expectBracket(bracketTime(kTimes, 0.75), 1, 2, 0.5);
     expectBracket(bracketTime(kTimes, 1.5), 2, 3, 0.5);
@@ -45,7 +49,8 @@ TEST(BracketTime, BetweenStepsBlendsLinearly) {
     expectBracket(bracketTime(kTimes, 0.1), 0, 1, 0.2);
 }
 
-TEST(BracketTime, BlendIsStrictlyInsideJustNextToAStep) {
+TEST(BracketTime, BlendIsStrictlyInsideJustNextToAStep)
+{
     const double justAfter = std::nextafter(1.0, 2.0), justBefore = std::nextafter(2.0, 1.0);
     const TimeBracket after = bracketTime(kTimes, justAfter);
     EXPECT_EQ(after.lower, 2);
@@ -59,12 +64,14 @@ TEST(BracketTime, BlendIsStrictlyInsideJustNextToAStep) {
     EXPECT_GT(before.blend, 1.0 - 1e-15);
 }
 
-TEST(BracketTime, SingleStepIsAlwaysThatStep) {
+TEST(BracketTime, SingleStepIsAlwaysThatStep)
+{
     const std::vector<double> one = {3.0};
     for (double t : {-1.0, 3.0, 7.0}) expectBracket(bracketTime(one, t), 0, 0, 0.0);
 }
 
-TEST(BracketTime, AgreesWithALinearSearchOnUnevenSteps) {
+TEST(BracketTime, AgreesWithALinearSearchOnUnevenSteps)
+{
     std::vector<double> times;
     double t = -2.0;
     for (int k = 0; k < 97; ++k) {
@@ -90,7 +97,8 @@ TEST(BracketTime, AgreesWithALinearSearchOnUnevenSteps) {
     }
 }
 
-TEST(BracketTime, RefusesBadInput) {
+TEST(BracketTime, RefusesBadInput)
+{
     const double nan = std::nan("");
     EXPECT_THROW(bracketTime({}, 0.0), std::invalid_argument);
     EXPECT_THROW(bracketTime({0.0, 1.0, 1.0}, 0.5), std::invalid_argument);
@@ -101,17 +109,20 @@ TEST(BracketTime, RefusesBadInput) {
     EXPECT_THROW(bracketTime(kTimes, nan), std::invalid_argument);
 }
 
-TEST(StepTimes, FileTimesWhenGiven) {
+TEST(StepTimes, FileTimesWhenGiven)
+{
     const std::vector<double> file = {0.1, 0.2, 0.7};
     EXPECT_EQ(stepTimesMyr(file, 3), file);
 }
 
-TEST(StepTimes, StepKAtKMyrOtherwise) {
+TEST(StepTimes, StepKAtKMyrOtherwise)
+{
     EXPECT_EQ(stepTimesMyr({}, 1), std::vector<double>({0.0}));
     EXPECT_EQ(stepTimesMyr({}, 4), std::vector<double>({0.0, 1.0, 2.0, 3.0}));
 }
 
-TEST(StepTimes, RefusesBadInput) {
+TEST(StepTimes, RefusesBadInput)
+{
     EXPECT_THROW(stepTimesMyr({}, 0), std::invalid_argument);
     EXPECT_THROW(stepTimesMyr({0.0}, 0), std::invalid_argument);
     EXPECT_THROW(stepTimesMyr({0.0, 1.0}, 3), std::invalid_argument);  // not one per step

@@ -1,15 +1,15 @@
 // Reading simulation volumes for `nebula prep`: raw bricks of every type and byte order, HDF5
 // datasets of any numeric type, and the ways such input goes wrong. Real files, written here.
 
+#include <gtest/gtest.h>
+#include <hdf5.h>
+
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
-
-#include <gtest/gtest.h>
-#include <hdf5.h>
 
 #include "data/Hdf5VolumeReader.h"
 #include "data/RawVolumeReader.h"
@@ -19,7 +19,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string out(const std::string& name) { return std::string(NEBULA_TEST_OUTPUT_DIR) + "/" + name; }
+std::string out(const std::string& name)
+{
+    return std::string(NEBULA_TEST_OUTPUT_DIR) + "/" + name;
+}
 
 // Expects `f` to throw VolumeImportError whose message contains every fragment.
 void expectImportError(const std::function<void()>& f, const std::vector<std::string>& fragments)
@@ -57,11 +60,16 @@ void writeBytes(const std::string& path, const std::string& bytes)
 double testValue(RawElementType type, size_t i)
 {
     switch (type) {
-    case RawElementType::UInt8: return double((i * 37) % 256);
-    case RawElementType::UInt16: return i == 0 ? 65535.0 : double((i * 997) % 65536);
-    case RawElementType::Int16: return i == 0 ? -32768.0 : double(int(i * 331 % 65536) - 32768);
-    case RawElementType::Float32: return 0.25 * double(i) - 3.0;
-    case RawElementType::Float64: return 0.1 * double(i) - 1.0;  // rounded to float on reading
+        case RawElementType::UInt8:
+            return double((i * 37) % 256);
+        case RawElementType::UInt16:
+            return i == 0 ? 65535.0 : double((i * 997) % 65536);
+        case RawElementType::Int16:
+            return i == 0 ? -32768.0 : double(int(i * 331 % 65536) - 32768);
+        case RawElementType::Float32:
+            return 0.25 * double(i) - 3.0;
+        case RawElementType::Float64:
+            return 0.1 * double(i) - 1.0;  // rounded to float on reading
     }
     return 0.0;
 }
@@ -69,21 +77,33 @@ double testValue(RawElementType type, size_t i)
 TEST(RawVolumeReader, RoundTripsEveryTypeAndByteOrderWithXFastest)
 {
     const int nx = 5, ny = 3, nz = 2;
-    for (RawElementType type : {RawElementType::UInt8, RawElementType::UInt16, RawElementType::Int16,
-                                RawElementType::Float32, RawElementType::Float64}) {
+    for (RawElementType type :
+         {RawElementType::UInt8, RawElementType::UInt16, RawElementType::Int16,
+          RawElementType::Float32, RawElementType::Float64}) {
         for (bool big : {false, true}) {
             std::string bytes = "HEADER!";  // 7 bytes to skip: an odd offset on purpose
             for (size_t i = 0; i < size_t(nx) * ny * nz; ++i) {
                 const double v = testValue(type, i);
                 switch (type) {
-                case RawElementType::UInt8: appendElement<uint8_t>(bytes, v, big); break;
-                case RawElementType::UInt16: appendElement<uint16_t>(bytes, v, big); break;
-                case RawElementType::Int16: appendElement<int16_t>(bytes, v, big); break;
-                case RawElementType::Float32: appendElement<float>(bytes, v, big); break;
-                case RawElementType::Float64: appendElement<double>(bytes, v, big); break;
+                    case RawElementType::UInt8:
+                        appendElement<uint8_t>(bytes, v, big);
+                        break;
+                    case RawElementType::UInt16:
+                        appendElement<uint16_t>(bytes, v, big);
+                        break;
+                    case RawElementType::Int16:
+                        appendElement<int16_t>(bytes, v, big);
+                        break;
+                    case RawElementType::Float32:
+                        appendElement<float>(bytes, v, big);
+                        break;
+                    case RawElementType::Float64:
+                        appendElement<double>(bytes, v, big);
+                        break;
                 }
             }
-            const std::string path = out(std::string("raw-") + rawElementTypeName(type) + (big ? "-be" : "-le"));
+            const std::string path =
+                out(std::string("raw-") + rawElementTypeName(type) + (big ? "-be" : "-le"));
             writeBytes(path, bytes);
             RawVolumeLayout layout;
             layout.nx = nx, layout.ny = ny, layout.nz = nz;
@@ -96,13 +116,15 @@ TEST(RawVolumeReader, RoundTripsEveryTypeAndByteOrderWithXFastest)
             for (int z = 0; z < nz; ++z)
                 for (int y = 0; y < ny; ++y)
                     for (int x = 0; x < nx; ++x)
-                        ASSERT_EQ(grid.at(x, y, z), float(testValue(type, size_t((z * ny + y) * nx + x))))
-                            << rawElementTypeName(type) << (big ? " big" : " little") << " at " << x << ","
-                            << y << "," << z;
+                        ASSERT_EQ(grid.at(x, y, z),
+                                  float(testValue(type, size_t((z * ny + y) * nx + x))))
+                            << rawElementTypeName(type) << (big ? " big" : " little") << " at " << x
+                            << "," << y << "," << z;
             // Read in the wrong byte order, multi-byte values must come out different.
             if (rawElementSize(type) > 1) {
                 layout.byteOrder = big ? ByteOrder::Little : ByteOrder::Big;
-                EXPECT_NE(readRawVolume(path, layout).values(), grid.values()) << rawElementTypeName(type);
+                EXPECT_NE(readRawVolume(path, layout).values(), grid.values())
+                    << rawElementTypeName(type);
             }
         }
     }
@@ -143,12 +165,14 @@ TEST(RawVolumeReader, RejectsAbsurdDimsAndMissingFile)
     RawVolumeLayout layout;
     layout.type = RawElementType::UInt8;
     layout.nx = 2048, layout.ny = 1, layout.nz = 1;
-    expectImportError([&] { readRawVolume(path, layout); }, {path, "x size 2048 is outside 1..1024"});
+    expectImportError([&] { readRawVolume(path, layout); },
+                      {path, "x size 2048 is outside 1..1024"});
     layout.nx = 2, layout.ny = 0, layout.nz = 4;
     expectImportError([&] { readRawVolume(path, layout); }, {"y size 0"});
     layout.ny = 2, layout.nz = 2;
     EXPECT_EQ(readRawVolume(path, layout).values(), std::vector<float>(8, 1.0f));
-    expectImportError([&] { readRawVolume(out("no-such.raw"), layout); }, {"no-such.raw", "cannot open"});
+    expectImportError([&] { readRawVolume(out("no-such.raw"), layout); },
+                      {"no-such.raw", "cannot open"});
     expectImportError([&] { readRawVolume(NEBULA_TEST_OUTPUT_DIR, layout); }, {"cannot open"});
 }
 
@@ -156,8 +180,9 @@ TEST(VolumeImport, RejectsNonFiniteAndNegativeValuesNamingTheVoxel)
 {
     GridF grid(3, 2, 2, 1.0f);
     grid.at(2, 1, 0) = std::nanf("");
-    expectImportError([&] { checkImportValues(grid, "cloud.raw (density)", NegativeValues::Clamp); },
-                      {"cloud.raw (density)", "voxel (x 2, y 1, z 0) is nan"});
+    expectImportError(
+        [&] { checkImportValues(grid, "cloud.raw (density)", NegativeValues::Clamp); },
+        {"cloud.raw (density)", "voxel (x 2, y 1, z 0) is nan"});
     grid.at(2, 1, 0) = std::numeric_limits<float>::infinity();
     expectImportError([&] { checkImportValues(grid, "w", NegativeValues::Clamp); }, {"is inf"});
     grid.at(2, 1, 0) = -0.5f;
@@ -255,8 +280,9 @@ TEST(Hdf5VolumeReader, MissingDatasetListsTheDatasetsThatExist)
     h5.dataset("/sim/rho", H5T_IEEE_F32LE, {2, 2, 2}, ramp(8));
     h5.dataset("/sim/temperature", H5T_IEEE_F32LE, {2, 2, 2}, ramp(8));
     h5.close();
-    expectImportError([&] { readHdf5Volume(h5.path, "/density"); },
-                      {h5.path, "no dataset '/density'", "/sim/rho [2][2][2] float32", "/sim/temperature"});
+    expectImportError(
+        [&] { readHdf5Volume(h5.path, "/density"); },
+        {h5.path, "no dataset '/density'", "/sim/rho [2][2][2] float32", "/sim/temperature"});
     // A missing group along the path is the same error, not an HDF5 failure.
     expectImportError([&] { inspectHdf5Volume(h5.path, "/a/b/rho"); }, {"no dataset '/a/b/rho'"});
     expectImportError([&] { inspectHdf5Volume(h5.path, "/sim"); }, {"/sim: not a dataset"});
@@ -273,7 +299,8 @@ TEST(Hdf5VolumeReader, RejectsWrongRankWrongTypeAndAbsurdSize)
     {
         const hsize_t dims[3] = {4096, 4, 4};
         hid_t space = H5Screate_simple(3, dims, nullptr);
-        hid_t d = H5Dcreate2(h5.file, "/huge", H5T_IEEE_F32LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+        hid_t d = H5Dcreate2(h5.file, "/huge", H5T_IEEE_F32LE, space, H5P_DEFAULT, H5P_DEFAULT,
+                             H5P_DEFAULT);
         H5Dclose(d);
         H5Sclose(space);
         hid_t type = H5Tcopy(H5T_C_S1);
@@ -286,13 +313,15 @@ TEST(Hdf5VolumeReader, RejectsWrongRankWrongTypeAndAbsurdSize)
         H5Tclose(type);
     }
     h5.close();
-    expectImportError([&] { readHdf5Volume(h5.path, "/plane"); },
-                      {h5.path + ":/plane", "2 dimensions [4][4]", "expected 3 [z][y][x] or 4 [t][z][y][x]"});
+    expectImportError(
+        [&] { readHdf5Volume(h5.path, "/plane"); },
+        {h5.path + ":/plane", "2 dimensions [4][4]", "expected 3 [z][y][x] or 4 [t][z][y][x]"});
     expectImportError([&] { readHdf5Volume(h5.path, "/five"); }, {"5 dimensions"});
     expectImportError([&] { readHdf5Volume(h5.path, "/huge"); }, {":/huge", "z size 4096"});
     expectImportError([&] { readHdf5Volume(h5.path, "/names"); },
                       {":/names", "type string", "expected an integer or floating-point dataset"});
-    expectImportError([&] { findOnlyHdf5Volume(h5.path); }, {"no 3D or 4D numeric dataset", "/plane [4][4]"});
+    expectImportError([&] { findOnlyHdf5Volume(h5.path); },
+                      {"no 3D or 4D numeric dataset", "/plane [4][4]"});
 }
 
 TEST(Hdf5VolumeReader, RejectsNonHdf5AndTruncatedFilesWithoutCrashing)

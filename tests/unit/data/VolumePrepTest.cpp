@@ -1,10 +1,10 @@
 // `nebula prep`'s processing (VolumePrep): each step against what it must do exactly, then the
 // whole chain on a small synthetic cloud.
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "data/NebulaGenerator.h"
 #include "data/VolumePrep.h"
@@ -135,7 +135,8 @@ TEST(VolumePrep, ResampleReproducesALinearFieldExactly)
     GridF in(m, m, m);
     for (int z = 0; z < m; ++z)
         for (int y = 0; y < m; ++y)
-            for (int x = 0; x < m; ++x) in.at(x, y, z) = float((x + 0.5) + 2 * (y + 0.5) + 3 * (z + 0.5));
+            for (int x = 0; x < m; ++x)
+                in.at(x, y, z) = float((x + 0.5) + 2 * (y + 0.5) + 3 * (z + 0.5));
     const GridF out = resampleToCube(in, n);
     ASSERT_EQ(out.nx(), n);
     for (int z = 1; z < n - 1; ++z)
@@ -204,8 +205,8 @@ TEST(VolumePrep, PrepareVolumeMakesFadedNormalisedChannelsAndAPyramid)
     PrepParams params;
     PrepReport report;
     int calls = 0;
-    const NebulaVolume volume =
-        prepareVolume(input, params, [&](const std::string&, int, int) { ++calls; }, &report);
+    const NebulaVolume volume = prepareVolume(
+        input, params, [&](const std::string&, int, int) { ++calls; }, &report);
     EXPECT_EQ(report.resolution, 64);
     EXPECT_GT(calls, 5);
     EXPECT_TRUE(report.emissionDerived);
@@ -226,9 +227,11 @@ TEST(VolumePrep, PrepareVolumeMakesFadedNormalisedChannelsAndAPyramid)
                 }
     // e = rho^2, to float rounding.
     for (size_t i = 0; i < fine.density.voxelCount(); i += 97)
-        ASSERT_NEAR(fine.emission.values()[i], fine.density.values()[i] * fine.density.values()[i], 1e-6);
+        ASSERT_NEAR(fine.emission.values()[i], fine.density.values()[i] * fine.density.values()[i],
+                    1e-6);
     // Every level carries oiii, the box average of the finer one.
-    for (const VolumeLevel& level : volume.levels) EXPECT_TRUE(level.hasOiii()) << level.resolution();
+    for (const VolumeLevel& level : volume.levels)
+        EXPECT_TRUE(level.hasOiii()) << level.resolution();
     EXPECT_EQ(volume.levels[1].oiii.values(), downsample2x(fine.oiii).values());
     EXPECT_NEAR(sum(volume.levels[2].oiii) * 64.0, sum(fine.oiii), 1e-4 * sum(fine.oiii));
 }
@@ -249,7 +252,8 @@ TEST(VolumePrep, AntiAliasingSuppressesDetailTheCubeCannotHold)
         float lo = 1e9f, hi = -1e9f;
         for (int z = 6; z < 10; ++z)
             for (int y = 6; y < 10; ++y)
-                for (int x = 6; x < 10; ++x) lo = std::min(lo, g.at(x, y, z)), hi = std::max(hi, g.at(x, y, z));
+                for (int x = 6; x < 10; ++x)
+                    lo = std::min(lo, g.at(x, y, z)), hi = std::max(hi, g.at(x, y, z));
         return (hi - lo) / hi;
     };
     PrepParams params;
@@ -277,7 +281,8 @@ TEST(VolumePrep, GivenEmissionIsKeptNotDerivedAndZeroDensityIsRejected)
     EXPECT_FALSE(report.emissionDerived);
     EXPECT_EQ(v.finest().emission.at(8, 8, 8), 3.0f);
     EXPECT_THROW(prepareVolume({GridF(8, 8, 8), GridF()}, PrepParams()), std::invalid_argument);
-    EXPECT_THROW(prepareVolume({GridF(8, 8, 8, 1.0f), GridF(4, 4, 4)}, PrepParams()), std::invalid_argument);
+    EXPECT_THROW(prepareVolume({GridF(8, 8, 8, 1.0f), GridF(4, 4, 4)}, PrepParams()),
+                 std::invalid_argument);
 }
 
 TEST(NebulaGenerator, OiiiIsEmissionTimesTheFalloffFromTheCentralStar)
@@ -291,8 +296,10 @@ TEST(NebulaGenerator, OiiiIsEmissionTimesTheFalloffFromTheCentralStar)
     for (int z = 0; z < 16; ++z)
         for (int y = 0; y < 16; ++y)
             for (int x = 0; x < 16; ++x) {
-                const double dx = (x + 0.5) / 16 - 0.5, dy = (y + 0.5) / 16 - 0.5, dz = (z + 0.5) / 16 - 0.5;
-                const double w = oiiiWeight(std::sqrt(dx * dx + dy * dy + dz * dz), kDefaultOiiiRadius);
+                const double dx = (x + 0.5) / 16 - 0.5, dy = (y + 0.5) / 16 - 0.5,
+                             dz = (z + 0.5) / 16 - 0.5;
+                const double w =
+                    oiiiWeight(std::sqrt(dx * dx + dy * dy + dz * dz), kDefaultOiiiRadius);
                 ASSERT_NEAR(fine.oiii.at(x, y, z), fine.emission.at(x, y, z) * w,
                             1e-6 * (1.0 + fine.emission.at(x, y, z)));
                 oiii += fine.oiii.at(x, y, z), emission += fine.emission.at(x, y, z);

@@ -13,11 +13,13 @@ using nebula::pixelJitter;
 using nebula::RadianceAccumulator;
 using nebula::segmentEscapeFraction;
 
-TEST(SegmentEscapeFraction, ExactAtZero) {
+TEST(SegmentEscapeFraction, ExactAtZero)
+{
     EXPECT_EQ(segmentEscapeFraction(0.0), 1.0);  // the series' constant term, exactly
 }
 
-TEST(SegmentEscapeFraction, ContinuousAcrossSeriesSwitch) {
+TEST(SegmentEscapeFraction, ContinuousAcrossSeriesSwitch)
+{
     // The series is used below |x| = 1e-4 where its truncation error is x^3/24 ~ 4e-14; the
     // two sides of the switch must agree to that plus a few ulps.
     for (double edge : {1e-4, -1e-4}) {
@@ -27,7 +29,8 @@ TEST(SegmentEscapeFraction, ContinuousAcrossSeriesSwitch) {
     }
 }
 
-TEST(SegmentEscapeFraction, MatchesDirectFormula) {
+TEST(SegmentEscapeFraction, MatchesDirectFormula)
+{
     // Away from 0 the direct formula (1 - e^-x)/x loses only ~1e-16/x to cancellation, so for
     // x >= 1e-3 relative agreement to 1e-12 is what both should reach.
     for (double x : {1e-3, 0.01, 0.1, 0.5, 1.0, 2.0, 10.0, 100.0, 700.0}) {
@@ -40,7 +43,8 @@ TEST(SegmentEscapeFraction, MatchesDirectFormula) {
     EXPECT_NEAR(segmentEscapeFraction(x), 1.0 - x / 2 + x * x / 6 - x * x * x / 24, 1.6e-15);
 }
 
-TEST(SegmentEscapeFraction, MonotoneDecreasing) {
+TEST(SegmentEscapeFraction, MonotoneDecreasing)
+{
     // f is strictly decreasing on the reals; a kink at the series switch would show here.
     double previous = segmentEscapeFraction(-1.0);
     for (double x = -1.0 + 1e-5; x < 1.0; x += 1e-5) {
@@ -57,7 +61,8 @@ const glm::dvec3 kSigma(3.0, 1.5, 0.25);
 
 }  // namespace
 
-TEST(RadianceAccumulator, SplittingHomogeneousMediumIsExact) {
+TEST(RadianceAccumulator, SplittingHomogeneousMediumIsExact)
+{
     // addSegment is the exact solution over a constant segment, so 1000 pieces must equal one
     // piece. The only error is rounding accumulated over 1000 steps (~1000 * 1e-16).
     const double length = 1.7;
@@ -71,7 +76,8 @@ TEST(RadianceAccumulator, SplittingHomogeneousMediumIsExact) {
     }
 }
 
-TEST(RadianceAccumulator, TransmittanceMultiplies) {
+TEST(RadianceAccumulator, TransmittanceMultiplies)
+{
     // Beer-Lambert: T(a + b) = T(a) T(b); a product of two exps, a few ulps apart.
     const double a = 0.37;
     const double b = 1.21;
@@ -89,7 +95,8 @@ TEST(RadianceAccumulator, TransmittanceMultiplies) {
     }
 }
 
-TEST(RadianceAccumulator, AnalyticConstantMedium) {
+TEST(RadianceAccumulator, AnalyticConstantMedium)
+{
     // Eq. 2.1 with constant j, sigma and no background: C = j/sigma (1 - e^-(sigma L)),
     // T = e^-(sigma L). One addSegment evaluates the same expression: agreement to ~1e-15.
     const double length = 2.3;
@@ -102,7 +109,8 @@ TEST(RadianceAccumulator, AnalyticConstantMedium) {
     }
 }
 
-TEST(RadianceAccumulator, PureEmissionGivesSourceTimesLength) {
+TEST(RadianceAccumulator, PureEmissionGivesSourceTimesLength)
+{
     // sigma = 0 (ionised gas with no dust): the limit j L, exactly, and nothing absorbed.
     RadianceAccumulator acc;
     acc.addSegment(kSource, glm::dvec3(0.0), 0.6);
@@ -113,7 +121,8 @@ TEST(RadianceAccumulator, PureEmissionGivesSourceTimesLength) {
     }
 }
 
-TEST(RadianceAccumulator, FrontSegmentAttenuatesBack) {
+TEST(RadianceAccumulator, FrontSegmentAttenuatesBack)
+{
     // Eq. 2.2 order: the second segment is seen through the first. With an absorber in front
     // (no emission) the radiance is exactly T_front * C_back.
     RadianceAccumulator acc;
@@ -126,7 +135,8 @@ TEST(RadianceAccumulator, FrontSegmentAttenuatesBack) {
     }
 }
 
-TEST(RadianceAccumulator, OpaqueNeedsAllBands) {
+TEST(RadianceAccumulator, OpaqueNeedsAllBands)
+{
     RadianceAccumulator acc;
     acc.transmittance = {1e-4, 1e-4, 2e-3};
     EXPECT_FALSE(acc.opaque(1e-3));  // blue still sees through
@@ -136,7 +146,8 @@ TEST(RadianceAccumulator, OpaqueNeedsAllBands) {
     EXPECT_FALSE(acc.opaque(1e-3));  // strictly below
 }
 
-TEST(PcgHash, KnownValues) {
+TEST(PcgHash, KnownValues)
+{
     // Computed outside C++ (Python, explicit & 0xffffffff after every product and sum) from
     // Jarzynski & Olano 2020's listing; pins the constants the GLSL copy must also use.
     EXPECT_EQ(pcgHash(0u), 129708002u);
@@ -152,7 +163,8 @@ constexpr double kCount = kSide * kSide;
 
 }  // namespace
 
-TEST(PixelJitter, UniformOnUnitInterval) {
+TEST(PixelJitter, UniformOnUnitInterval)
+{
     double sum = 0.0;
     double sumSq = 0.0;
     double lo = 1.0;
@@ -184,7 +196,8 @@ namespace {
 
 // Pearson correlation of pixelJitter under two index mappings over the 256^2 grid.
 template <typename F>
-double correlation(F pair) {
+double correlation(F pair)
+{
     double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
     for (uint32_t y = 0; y < kSide; ++y) {
         for (uint32_t x = 0; x < kSide; ++x) {
@@ -207,7 +220,8 @@ double correlation(F pair) {
 // For independent draws the sample correlation has sd 1/sqrt(N) = 3.9e-3; 5 sd = 0.02.
 constexpr double kMaxCorrelation = 0.02;
 
-TEST(PixelJitter, SeedsDecorrelate) {
+TEST(PixelJitter, SeedsDecorrelate)
+{
     const double r = correlation([](uint32_t x, uint32_t y) {
         return std::pair{pixelJitter(x, y, 0u), pixelJitter(x, y, 1u)};
     });
@@ -216,7 +230,8 @@ TEST(PixelJitter, SeedsDecorrelate) {
     EXPECT_NE(pixelJitter(3, 4, 0u), pixelJitter(3, 4, 1u));
 }
 
-TEST(PixelJitter, NeighboursDecorrelate) {
+TEST(PixelJitter, NeighboursDecorrelate)
+{
     // Correlated neighbours would leave visible structure instead of noise in a jittered image.
     const double rx = correlation([](uint32_t x, uint32_t y) {
         return std::pair{pixelJitter(x, y, 5u), pixelJitter(x + 1, y, 5u)};
@@ -234,9 +249,11 @@ TEST(PixelJitter, NeighboursDecorrelate) {
     EXPECT_LT(std::abs(rs), kMaxCorrelation + 4e-3);
 }
 
-TEST(PixelJitter, Deterministic) {
+TEST(PixelJitter, Deterministic)
+{
     // The GL image is reproduced pixel by pixel from (x, y, seed) alone.
     EXPECT_EQ(pixelJitter(10, 20, 3u), pixelJitter(10, 20, 3u));
     // Top 24 bits of the hash over 2^24, exactly what shaders/common/jitter.glsl computes in float.
-    EXPECT_EQ(pixelJitter(10, 20, 3u), (pcgHash(10u + pcgHash(20u + pcgHash(3u))) >> 8) / 16777216.0);
+    EXPECT_EQ(pixelJitter(10, 20, 3u),
+              (pcgHash(10u + pcgHash(20u + pcgHash(3u))) >> 8) / 16777216.0);
 }

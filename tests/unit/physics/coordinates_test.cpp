@@ -14,12 +14,14 @@ using namespace nebula;
 namespace {
 
 // Angular separation in degrees (robust for the wrap at 0/360 deg and near the poles).
-double separationDeg(double lon1, double lat1, double lon2, double lat2) {
+double separationDeg(double lon1, double lat1, double lon2, double lat2)
+{
     const glm::dvec3 a = unitVectorFromLonLat(lon1, lat1), b = unitVectorFromLonLat(lon2, lat2);
     return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)) * 180.0 / M_PI;
 }
 
-void expectRa(const std::string& text, double degrees) {
+void expectRa(const std::string& text, double degrees)
+{
     const AngleParse r = parseRightAscension(text);
     ASSERT_TRUE(r.ok) << text << ": " << r.error;
     // Every accepted spelling is exact arithmetic on short decimals: only rounding remains.
@@ -27,21 +29,24 @@ void expectRa(const std::string& text, double degrees) {
     EXPECT_TRUE(r.error.empty()) << text;
 }
 
-void expectDec(const std::string& text, double degrees) {
+void expectDec(const std::string& text, double degrees)
+{
     const AngleParse r = parseDeclination(text);
     ASSERT_TRUE(r.ok) << text << ": " << r.error;
     EXPECT_NEAR(r.value, degrees, 1e-9) << text;
 }
 
 // A rejected angle names the text it was given and says what is wrong with it.
-void expectRaError(const std::string& text, const std::string& fragment) {
+void expectRaError(const std::string& text, const std::string& fragment)
+{
     const AngleParse r = parseRightAscension(text);
     EXPECT_FALSE(r.ok) << text << " parsed as " << r.value;
     EXPECT_NE(r.error.find("right ascension \"" + text + "\""), std::string::npos) << r.error;
     EXPECT_NE(r.error.find(fragment), std::string::npos) << "'" << text << "': " << r.error;
 }
 
-void expectDecError(const std::string& text, const std::string& fragment) {
+void expectDecError(const std::string& text, const std::string& fragment)
+{
     const AngleParse r = parseDeclination(text);
     EXPECT_FALSE(r.ok) << text << " parsed as " << r.value;
     EXPECT_NE(r.error.find("declination \"" + text + "\""), std::string::npos) << r.error;
@@ -50,7 +55,8 @@ void expectDecError(const std::string& text, const std::string& fragment) {
 
 }  // namespace
 
-TEST(Coordinates, ParsesRightAscensionSpellings) {
+TEST(Coordinates, ParsesRightAscensionSpellings)
+{
     const double m42 = (5.0 + 35.0 / 60.0 + 17.3 / 3600.0) * 15.0;
     expectRa("05h35m17.3s", m42);
     expectRa("5h35m17.3s", m42);
@@ -74,7 +80,8 @@ TEST(Coordinates, ParsesRightAscensionSpellings) {
     expectRa("359.999", 359.999);
 }
 
-TEST(Coordinates, ParsesDeclinationSpellings) {
+TEST(Coordinates, ParsesDeclinationSpellings)
+{
     const double m42 = -(5.0 + 23.0 / 60.0 + 28.0 / 3600.0);
     expectDec("-05d23m28s", m42);
     expectDec(
@@ -105,7 +112,8 @@ TEST(Coordinates, ParsesDeclinationSpellings) {
     expectDec("0", 0.0);
 }
 
-TEST(Coordinates, RejectsBadRightAscensionWithReasons) {
+TEST(Coordinates, RejectsBadRightAscensionWithReasons)
+{
     expectRaError("25h", "hours must be 0-23, got 25");
     expectRaError("24h", "hours must be 0-23");
     expectRaError("24:00:00", "hours must be 0-23");
@@ -137,7 +145,8 @@ TEST(Coordinates, RejectsBadRightAscensionWithReasons) {
     EXPECT_LT(tooLong.error.size(), 200u);  // the message does not repeat 1000 bytes
 }
 
-TEST(Coordinates, RejectsBadDeclinationWithReasons) {
+TEST(Coordinates, RejectsBadDeclinationWithReasons)
+{
     expectDecError("-95d", "must be within -90..+90 degrees, got -95");
     expectDecError("90d00m01s", "within -90..+90");
     expectDecError("+91", "within -90..+90");
@@ -152,7 +161,8 @@ TEST(Coordinates, RejectsBadDeclinationWithReasons) {
     expectDecError("-5\xC2\xA7", "byte 0xC2");  // section sign: not an angle mark
 }
 
-TEST(Coordinates, RotationMatchesHipparcosMatrixAndIsOrthonormal) {
+TEST(Coordinates, RotationMatchesHipparcosMatrixAndIsOrthonormal)
+{
     // Hipparcos vol. 1 (ESA 1997) eq. 1.5.11, A_G' rows, printed to 10 decimals.
     const double published[3][3] = {{-0.0548755604, -0.8734370902, -0.4838350155},
                                     {+0.4941094279, -0.4448296300, +0.7469822445},
@@ -175,7 +185,8 @@ TEST(Coordinates, RotationMatchesHipparcosMatrixAndIsOrthonormal) {
     EXPECT_NEAR(glm::determinant(m), 1.0, 1e-15);  // a rotation, not a reflection
 }
 
-TEST(Coordinates, GalacticCentreAndPoles) {
+TEST(Coordinates, GalacticCentreAndPoles)
+{
     // (266.405, -28.936) is the galactic centre direction to the 0.001 deg the values are
     // written with (Hipparcos vol. 1 sec. 1.5.3), so 0.01 deg is ten times that rounding.
     const Galactic gc = equatorialToGalactic({266.405, -28.936});
@@ -194,7 +205,8 @@ TEST(Coordinates, GalacticCentreAndPoles) {
     EXPECT_NEAR(back.decDeg, -28.93617, 1e-4);
 }
 
-TEST(Coordinates, KnownObjectsHaveTheirGalacticCoordinates) {
+TEST(Coordinates, KnownObjectsHaveTheirGalacticCoordinates)
+{
     struct Case {
         const char* name;
         double ra, dec, l, b, tolerance;
@@ -215,7 +227,8 @@ TEST(Coordinates, KnownObjectsHaveTheirGalacticCoordinates) {
     }
 }
 
-TEST(Coordinates, RoundTripsIcrsGalacticIcrs) {
+TEST(Coordinates, RoundTripsIcrsGalacticIcrs)
+{
     double worst = 0.0;
     for (double dec = -89.5; dec <= 89.5; dec += 7.3) {
         for (double ra = 0.0; ra < 360.0; ra += 11.7) {
@@ -232,7 +245,8 @@ TEST(Coordinates, RoundTripsIcrsGalacticIcrs) {
     EXPECT_NEAR(glm::length(icrsToGalactic(v)), glm::length(v), 1e-12);  // lengths kept
 }
 
-TEST(Coordinates, UnitVectorsFollowTheIcrsAxes) {
+TEST(Coordinates, UnitVectorsFollowTheIcrsAxes)
+{
     // x toward RA = 0, y toward RA = 90 deg, z toward the NCP; cos/sin of exact degrees.
     EXPECT_LT(glm::length(unitVectorFromRaDec(0.0, 0.0) - glm::dvec3(1, 0, 0)), 1e-15);
     EXPECT_LT(glm::length(unitVectorFromRaDec(90.0, 0.0) - glm::dvec3(0, 1, 0)), 1e-15);
@@ -247,7 +261,8 @@ TEST(Coordinates, UnitVectorsFollowTheIcrsAxes) {
     EXPECT_LT(raDecFromVector(glm::dvec3(1.0, -1e-17, 0.0)).raDeg, 360.0);
 }
 
-TEST(Coordinates, PositionsFromDistanceAndParallax) {
+TEST(Coordinates, PositionsFromDistanceAndParallax)
+{
     EXPECT_DOUBLE_EQ(distancePcFromParallaxMas(379.21), 1000.0 / 379.21);
     EXPECT_DOUBLE_EQ(distancePcFromParallaxMas(1.0), 1000.0);
     EXPECT_TRUE(std::isnan(distancePcFromParallaxMas(0.0)));

@@ -7,10 +7,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <glm/geometric.hpp>
 #include <iostream>
 #include <vector>
-
-#include <glm/geometric.hpp>
 
 #include "physics/diffuse_light.h"
 #include "physics/extinction.h"
@@ -32,7 +31,8 @@ T trilinear(const std::vector<T>& grid, int n, const glm::dvec3& uvw)
     T r{};
     for (int c = 0; c < 8; ++c) {
         const int x = c & 1 ? i1.x : i0.x, y = c & 2 ? i1.y : i0.y, z = c & 4 ? i1.z : i0.z;
-        const double wt = (c & 1 ? w.x : 1 - w.x) * (c & 2 ? w.y : 1 - w.y) * (c & 4 ? w.z : 1 - w.z);
+        const double wt =
+            (c & 1 ? w.x : 1 - w.x) * (c & 2 ? w.y : 1 - w.y) * (c & 4 ? w.z : 1 - w.z);
         r += T(wt) * at(x, y, z);
     }
     return r;
@@ -54,8 +54,8 @@ struct Comparison {
 // with all orders, with the first order only, and the first order plus the solve's
 // in-scattering integrated along the same rays; V band.
 inline Comparison compare(const Cloud& cloud, const ReflectionEmissionOptics& optics,
-                   const IlluminatingStar& star, int solveResolution, double discRadius,
-                   int pixels, int samples)
+                          const IlluminatingStar& star, int solveResolution, double discRadius,
+                          int pixels, int samples)
 {
     const double sizePc = 2.0;
     const glm::dvec3 ext = relativeExtinctionRgb(optics.R_V);
@@ -101,17 +101,20 @@ inline Comparison compare(const Cloud& cloud, const ReflectionEmissionOptics& op
             // Impact parameter about the cube centre.
             const glm::dvec3 toC = glm::dvec3(0.5) - camera.eye;
             const double along = glm::dot(toC, d);
-            const double b = std::sqrt(std::max(0.0, glm::dot(toC, toC) - along * along)) / discRadius;
+            const double b =
+                std::sqrt(std::max(0.0, glm::dot(toC, toC) - along * along)) / discRadius;
             // The solve's orders >= 2 toward the eye along this ray, V band.
             const double t0 = (0.0 - camera.eye.y) / d.y, t1 = (1.0 - camera.eye.y) / d.y;
             double T = 1.0, ms = 0.0;
             for (double s = t0 + 0.5 * ds; s < t1; s += ds) {
                 const glm::dvec3 p = camera.eye + s * d;
-                if (glm::any(glm::lessThan(p, glm::dvec3(0.0))) || glm::any(glm::greaterThan(p, glm::dvec3(1.0))))
+                if (glm::any(glm::lessThan(p, glm::dvec3(0.0))) ||
+                    glm::any(glm::greaterThan(p, glm::dvec3(1.0))))
                     continue;
                 const double rho = trilinear(cloud.rho, n, p);
                 const glm::dvec3 sigmaS = optics.densityScale * rho * ext;
-                const glm::dvec3 j = diffuseInScattering(sigmaS, sampleDiffuseLobes(lobes, field.n, p), optics.g, -d);
+                const glm::dvec3 j = diffuseInScattering(
+                    sigmaS, sampleDiffuseLobes(lobes, field.n, p), optics.g, -d);
                 const double x1 = sigmaS.y / optics.albedo * ds;
                 ms += T * j.y * ds * (x1 > 1e-9 ? (1.0 - std::exp(-x1)) / x1 : 1.0);
                 T *= std::exp(-x1);

@@ -4,17 +4,15 @@
 // ring near the rim, where the multiply scattered light dominates.
 #include "physics/diffuse_light.h"
 
-#include "diffuse_light_comparison.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <iostream>
 
-#include <glm/geometric.hpp>
-
+#include "diffuse_light_comparison.h"
 #include "physics/extinction.h"
 #include "physics/path_tracer.h"
 #include "physics/phase.h"
@@ -45,7 +43,6 @@ Cloud sphereCloud(int n, double radius)
             }
     return c;
 }
-
 
 ReflectionEmissionOptics sphereOptics(double kappaR, double radius)
 {
@@ -94,7 +91,8 @@ TEST(DiffuseLight, UniformSphereAgainstThePathTracer)
     star.positionTex = glm::dvec3(0.5);
     star.luminosityRgb = glm::dvec3(1.0);
     for (double kappaR : {1.0, 3.0}) {
-        const Comparison c = compare(cloud, sphereOptics(kappaR, radius), star, 32, radius, 32, 256);
+        const Comparison c =
+            compare(cloud, sphereOptics(kappaR, radius), star, 32, radius, 32, 256);
         EXPECT_NEAR(c.discSolve / c.discTruth, 1.0, 0.10) << "kappa R " << kappaR;
         EXPECT_NEAR(c.rimSolve / c.rimTruth, 1.0, 0.20) << "kappa R " << kappaR;
         EXPECT_GE(c.minMultiple, 0.0);
@@ -129,16 +127,19 @@ TEST(DiffuseLight, TheFieldIsTheSameForAnyThreadCount)
     IlluminatingStar star;
     star.positionTex = glm::dvec3(0.4, 0.55, 0.5);
     star.luminosityRgb = glm::dvec3(1.0, 2.0, 3.0);
-    const StarTransmittanceField t = computeStarTransmittance(
-        cloud.view(), star.positionTex, optics.densityScale, optics.albedo, relativeExtinctionRgb());
-    const DiffuseLightMedium medium = makeDiffuseLightMedium(cloud.view(), {t}, {star}, optics, 2.0, 16);
+    const StarTransmittanceField t =
+        computeStarTransmittance(cloud.view(), star.positionTex, optics.densityScale, optics.albedo,
+                                 relativeExtinctionRgb());
+    const DiffuseLightMedium medium =
+        makeDiffuseLightMedium(cloud.view(), {t}, {star}, optics, 2.0, 16);
     DiffuseLightOptions one, three;
     one.threads = 1;
     three.threads = 3;
-    const DiffuseLightField a = solveDiffuseLight(medium, one), b = solveDiffuseLight(medium, three);
+    const DiffuseLightField a = solveDiffuseLight(medium, one),
+                            b = solveDiffuseLight(medium, three);
     EXPECT_EQ(a.orders, b.orders);
-    EXPECT_TRUE(a.fluence == b.fluence && a.flux == b.flux && a.momentDiagonal == b.momentDiagonal &&
-                a.momentOffDiagonal == b.momentOffDiagonal);
+    EXPECT_TRUE(a.fluence == b.fluence && a.flux == b.flux &&
+                a.momentDiagonal == b.momentDiagonal && a.momentOffDiagonal == b.momentOffDiagonal);
 }
 
 }  // namespace

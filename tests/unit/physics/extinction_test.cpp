@@ -8,7 +8,8 @@
 
 using namespace nebula;
 
-TEST(Extinction, BandRatiosAtRv31MeetTheDesignTargets) {
+TEST(Extinction, BandRatiosAtRv31MeetTheDesignTargets)
+{
     const double aB = A_lambda_over_A_V(kBandB.wavelengthNm, 3.1);
     const double aV = A_lambda_over_A_V(kBandV.wavelengthNm, 3.1);
     const double aR = A_lambda_over_A_V(kBandR.wavelengthNm, 3.1);
@@ -22,7 +23,8 @@ TEST(Extinction, BandRatiosAtRv31MeetTheDesignTargets) {
     EXPECT_NEAR(aV, 1.0, 1e-12);  // V sits at CCM's normalisation point x = 1.82 um^-1
 }
 
-TEST(Extinction, RgbVectorIsInRenderOrder) {
+TEST(Extinction, RgbVectorIsInRenderOrder)
+{
     const glm::dvec3 e = relativeExtinctionRgb(3.1);
     EXPECT_DOUBLE_EQ(e.r, A_lambda_over_A_V(700.0, 3.1));
     EXPECT_DOUBLE_EQ(e.g, A_lambda_over_A_V(1000.0 / 1.82, 3.1));
@@ -35,14 +37,16 @@ TEST(Extinction, RgbVectorIsInRenderOrder) {
     EXPECT_DOUBLE_EQ(v[2], e.r);
 }
 
-TEST(Extinction, NormalisedToVForEveryRv) {
+TEST(Extinction, NormalisedToVForEveryRv)
+{
     for (double rv : {2.1, 3.1, 4.0, 5.5}) {
         for (ExtinctionLaw law : {ExtinctionLaw::CCM89, ExtinctionLaw::ODonnell94})
             EXPECT_NEAR(A_lambda_over_A_V(kBandV.wavelengthNm, rv, law), 1.0, 1e-12);
     }
 }
 
-TEST(Extinction, LargerRvIsGreyer) {
+TEST(Extinction, LargerRvIsGreyer)
+{
     // Denser clouds (larger grains) have larger R_V and a flatter law (thesis 2.5.4).
     double lastB = 1e9, lastR = 0.0;
     for (double rv : {2.5, 3.1, 4.0, 5.0, 6.0}) {
@@ -55,7 +59,8 @@ TEST(Extinction, LargerRvIsGreyer) {
     }
 }
 
-TEST(Extinction, ShapeOfTheCurve) {
+TEST(Extinction, ShapeOfTheCurve)
+{
     // Decreasing with wavelength from the near UV through the infrared.
     double last = 1e9;
     for (double nm = 300.0; nm <= 3300.0; nm *= 1.02) {
@@ -79,7 +84,8 @@ TEST(Extinction, ShapeOfTheCurve) {
     }
 }
 
-TEST(Extinction, ODonnellIsCloseToCcmInTheOptical) {
+TEST(Extinction, ODonnellIsCloseToCcmInTheOptical)
+{
     for (double nm : {400.0, 440.0, 500.0, 600.0, 700.0, 800.0}) {
         const double ccm = A_lambda_over_A_V(nm, 3.1, ExtinctionLaw::CCM89);
         const double od = A_lambda_over_A_V(nm, 3.1, ExtinctionLaw::ODonnell94);
@@ -92,7 +98,8 @@ TEST(Extinction, ODonnellIsCloseToCcmInTheOptical) {
               A_lambda_over_A_V(440.0, 3.1, ExtinctionLaw::ODonnell94));
 }
 
-TEST(Extinction, OpticalDepthFromScatteringDepth) {
+TEST(Extinction, OpticalDepthFromScatteringDepth)
+{
     EXPECT_DOUBLE_EQ(tau_opt(0.6, 0.6), 1.0);       // tau_opt = tau_sct / a
     EXPECT_DOUBLE_EQ(tau_opt(2.0, 1.0), 2.0);       // a = 1: no absorption, tau_opt = tau_sct
     EXPECT_TRUE(std::isfinite(tau_opt(1.0, 0.0)));  // a = 0 clamped, not a division by zero

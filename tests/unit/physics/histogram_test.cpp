@@ -1,14 +1,14 @@
 // Histogram normalisation (thesis eq. 3.1) on analytic images whose percentiles, bins and
 // normalised values are known in closed form.
 
+#include "physics/histogram.h"
+
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <numeric>
 #include <vector>
-
-#include <gtest/gtest.h>
-
-#include "physics/histogram.h"
 
 namespace nebula {
 namespace {
@@ -136,9 +136,9 @@ TEST(Normalization, DegenerateRanges)
 
 TEST(Normalization, NamesRoundTrip)
 {
-    for (HistogramNormalization mode : {HistogramNormalization::Off,
-                                        HistogramNormalization::Luminance,
-                                        HistogramNormalization::PerBand}) {
+    for (HistogramNormalization mode :
+         {HistogramNormalization::Off, HistogramNormalization::Luminance,
+          HistogramNormalization::PerBand}) {
         HistogramNormalization parsed = HistogramNormalization::Off;
         ASSERT_TRUE(parseHistogramNormalization(histogramNormalizationName(mode), parsed));
         EXPECT_EQ(parsed, mode);

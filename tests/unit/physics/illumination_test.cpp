@@ -21,7 +21,8 @@ using namespace nebula;
 namespace {
 
 // Deterministic noise of our own: an integer hash of the lattice point.
-double lattice(int x, int y, int z, uint32_t seed) {
+double lattice(int x, int y, int z, uint32_t seed)
+{
     uint32_t h = seed ^ (uint32_t(x) * 0x8da6b343u) ^ (uint32_t(y) * 0xd8163841u) ^
                  (uint32_t(z) * 0xcb1ab31fu);
     h ^= h >> 16;
@@ -32,7 +33,8 @@ double lattice(int x, int y, int z, uint32_t seed) {
     return h * (1.0 / 4294967296.0);
 }
 
-double valueNoise(const glm::dvec3& p, uint32_t seed) {
+double valueNoise(const glm::dvec3& p, uint32_t seed)
+{
     const glm::dvec3 f = glm::floor(p);
     const glm::dvec3 t = p - f;
     const glm::dvec3 s = t * t * (3.0 - 2.0 * t);  // smoothstep between lattice values
@@ -50,7 +52,8 @@ double valueNoise(const glm::dvec3& p, uint32_t seed) {
 // 1.7 voxels at 40^3), thresholded so there are empty holes and dense knots, plus 5 %
 // voxel-to-voxel white noise. Mean density ~0.5, maximum ~2. Harsher than real data, which the
 // pipeline low-pass filters (thesis 3.3.1).
-std::vector<float> noisyDensity(int n, uint32_t seed) {
+std::vector<float> noisyDensity(int n, uint32_t seed)
+{
     std::vector<float> d(size_t(n) * n * n);
     for (int k = 0; k < n; ++k)
         for (int j = 0; j < n; ++j)
@@ -71,7 +74,8 @@ struct Errors {
     double rms = 0.0, max = 0.0;
 };
 
-Errors relativeErrors(const IlluminationField& a, const IlluminationField& ref) {
+Errors relativeErrors(const IlluminationField& a, const IlluminationField& ref)
+{
     Errors e;
     double sumSq = 0.0;
     for (size_t i = 0; i < ref.values.size(); ++i) {
@@ -85,7 +89,8 @@ Errors relativeErrors(const IlluminationField& a, const IlluminationField& ref) 
 
 // V-band optical depth ~2.5 across the cube at the mean density, so tau_B ~ 3.3: a reflection
 // nebula that is optically thick in its dense knots, as in Magnor et al. 2005.
-IlluminationMedium testMedium() {
+IlluminationMedium testMedium()
+{
     IlluminationMedium m;
     m.sigmaSctScale = 3.0;  // tau_opt per edge at density 1 = 3 / 0.6 = 5
     m.albedo = 0.6;
@@ -94,7 +99,8 @@ IlluminationMedium testMedium() {
     return m;
 }
 
-void expectSweepMatchesBruteForce(int n, const glm::dvec3& star, const char* label) {
+void expectSweepMatchesBruteForce(int n, const glm::dvec3& star, const char* label)
+{
     const std::vector<float> d = noisyDensity(n, 7);
     const std::vector<PointStar> stars{{star, {1.0, 1.0, 1.0}}};
     const IlluminationField sweep = illuminate(view(d, n), stars, testMedium());
@@ -108,7 +114,8 @@ void expectSweepMatchesBruteForce(int n, const glm::dvec3& star, const char* lab
 
 }  // namespace
 
-TEST(Illumination, LineIntegralIsExactForTrilinearDensity) {
+TEST(Illumination, LineIntegralIsExactForTrilinearDensity)
+{
     const int n = 12;
     const std::vector<float> d = noisyDensity(n, 3);
     const DensityGridView g = view(d, n);
@@ -125,7 +132,8 @@ TEST(Illumination, LineIntegralIsExactForTrilinearDensity) {
     EXPECT_NEAR(densityLineIntegral(g, b, a), densityLineIntegral(g, a, b), 1e-13);
 }
 
-TEST(Illumination, OpticalDepthIsAdditiveAndTransmittanceMultiplies) {
+TEST(Illumination, OpticalDepthIsAdditiveAndTransmittanceMultiplies)
+{
     const int n = 16;
     const std::vector<float> d = noisyDensity(n, 5);
     const DensityGridView g = view(d, n);
@@ -143,25 +151,30 @@ TEST(Illumination, OpticalDepthIsAdditiveAndTransmittanceMultiplies) {
     EXPECT_EQ(sampleDensity(g, {1.01, 0.5, 0.5}), 0.0);
 }
 
-TEST(Illumination, SweepMatchesBruteForceStarAtCentre) {
+TEST(Illumination, SweepMatchesBruteForceStarAtCentre)
+{
     // Not on a voxel centre or plane: a generic position near the middle.
     expectSweepMatchesBruteForce(40, {0.5123, 0.4871, 0.5032}, "star at centre");
 }
 
-TEST(Illumination, SweepMatchesBruteForceStarOffCentre) {
+TEST(Illumination, SweepMatchesBruteForceStarOffCentre)
+{
     expectSweepMatchesBruteForce(40, {0.23, 0.61, 0.4}, "star off centre");
 }
 
-TEST(Illumination, SweepMatchesBruteForceStarOutside) {
+TEST(Illumination, SweepMatchesBruteForceStarOutside)
+{
     expectSweepMatchesBruteForce(40, {-0.4, 0.3, 1.3}, "star outside");
     expectSweepMatchesBruteForce(40, {0.5, 0.5, -0.5}, "star outside on axis");
 }
 
-TEST(Illumination, SweepMatchesBruteForceAt64) {
+TEST(Illumination, SweepMatchesBruteForceAt64)
+{
     expectSweepMatchesBruteForce(64, {0.71, 0.33, 0.52}, "star off centre");
 }
 
-TEST(Illumination, HomogeneousMediumMatchesAnalyticAnswer) {
+TEST(Illumination, HomogeneousMediumMatchesAnalyticAnswer)
+{
     const int n = 32;
     const std::vector<float> d(size_t(n) * n * n, 1.0f);
     const double sigmaOpt = 4.0;
@@ -205,7 +218,8 @@ TEST(Illumination, HomogeneousMediumMatchesAnalyticAnswer) {
     EXPECT_NEAR(f.at(20, 5, 9, 0) / (3.0 / (4 * kPi * r * r) * std::exp(-4.0 * r)), 1.0, 1e-5);
 }
 
-TEST(Illumination, BandsDifferOnlyByTheirExtinction) {
+TEST(Illumination, BandsDifferOnlyByTheirExtinction)
+{
     const int n = 16;
     const std::vector<float> d = noisyDensity(n, 11);
     const IlluminationMedium m = testMedium();
@@ -224,7 +238,8 @@ TEST(Illumination, BandsDifferOnlyByTheirExtinction) {
     }
 }
 
-TEST(Illumination, StarsAddUp) {
+TEST(Illumination, StarsAddUp)
+{
     const int n = 16;
     const std::vector<float> d = noisyDensity(n, 13);
     const IlluminationMedium m = testMedium();
@@ -236,7 +251,8 @@ TEST(Illumination, StarsAddUp) {
         EXPECT_NEAR(both.values[i], fa.values[i] + fb.values[i], 1e-6 * both.values[i]);
 }
 
-TEST(Illumination, ResultIsIndependentOfThreadCount) {
+TEST(Illumination, ResultIsIndependentOfThreadCount)
+{
     const int n = 24;
     const std::vector<float> d = noisyDensity(n, 17);
     const glm::dvec3 star(0.41, 0.77, -0.2);
@@ -249,7 +265,8 @@ TEST(Illumination, ResultIsIndependentOfThreadCount) {
     EXPECT_EQ(t1, opticalDepthSweep(view(d, n), star, 5.0, three));
 }
 
-TEST(Illumination, StarOnAVoxelCentreAndNonCubicGrids) {
+TEST(Illumination, StarOnAVoxelCentreAndNonCubicGrids)
+{
     // A star exactly on a voxel centre and on planes of centres exercises the ties between
     // axes (a voxel at equal distance along two axes belongs to one level only); a non-cubic
     // grid the per-axis voxel sizes and a face ghost layer that is not the same on every axis.

@@ -18,7 +18,8 @@ using namespace nebula;
 namespace {
 
 // Smooth, cheap-to-make density (the timing does not depend on the values): a few sines.
-std::vector<float> density(int n) {
+std::vector<float> density(int n)
+{
     std::vector<float> d(size_t(n) * n * n);
     for (int k = 0; k < n; ++k)
         for (int j = 0; j < n; ++j)
@@ -28,7 +29,8 @@ std::vector<float> density(int n) {
     return d;
 }
 
-void timeSweep(int n) {
+void timeSweep(int n)
+{
     const std::vector<float> d = density(n);
     const DensityGridView g{n, n, n, d.data()};
     IlluminationMedium m;

@@ -20,8 +20,10 @@ TEST(Parallel, EveryIndexRunsOnceForAnyThreadCount)
         std::vector<int> hits(1000, 0);
         ParallelOptions options;
         options.threads = threads;
-        parallelFor(int64_t(hits.size()), [&](int64_t i) { ++hits[size_t(i)]; }, options);
-        for (size_t i = 0; i < hits.size(); ++i) ASSERT_EQ(hits[i], 1) << i << " threads " << threads;
+        parallelFor(
+            int64_t(hits.size()), [&](int64_t i) { ++hits[size_t(i)]; }, options);
+        for (size_t i = 0; i < hits.size(); ++i)
+            ASSERT_EQ(hits[i], 1) << i << " threads " << threads;
     }
     parallelFor(0, [](int64_t) { FAIL(); });
     EXPECT_GE(processThreadCount(), 1);
@@ -54,7 +56,8 @@ TEST(Parallel, BackgroundLowersTheWorkersNotTheCaller)
     options.threads = 2;
     options.background = true;
     std::atomic<int> done{0};
-    parallelFor(64, [&](int64_t) { ++done; }, options);
+    parallelFor(
+        64, [&](int64_t) { ++done; }, options);
     EXPECT_EQ(done.load(), 64);
     EXPECT_EQ(getpriority(PRIO_PROCESS, 0), before);
 #else

@@ -20,7 +20,8 @@ namespace {
 
 // A homogeneous sphere at the cube centre with exact point density and chord integrals, so the
 // comparison with single_scattering_sphere sees the transport only, not a voxelised surface.
-PathTracerMedium sphereMedium(double radius, double rho0, double rMinTex) {
+PathTracerMedium sphereMedium(double radius, double rho0, double rMinTex)
+{
     const glm::dvec3 c(0.5);
     PathTracerMedium m;
     m.density = [=](const glm::dvec3& uvw) { return glm::length(uvw - c) < radius ? rho0 : 0.0; };
@@ -44,7 +45,8 @@ PathTracerMedium sphereMedium(double radius, double rho0, double rMinTex) {
 struct BlobGrid {
     static constexpr int kN = 24;
     std::vector<float> rho;
-    BlobGrid() : rho(size_t(kN) * kN * kN) {
+    BlobGrid() : rho(size_t(kN) * kN * kN)
+    {
         for (int z = 0; z < kN; ++z)
             for (int y = 0; y < kN; ++y)
                 for (int x = 0; x < kN; ++x) {
@@ -59,7 +61,8 @@ struct BlobGrid {
     DensityGridView view() const { return {kN, kN, kN, rho.data()}; }
 };
 
-PathTracerVolume blobVolume(const BlobGrid& grid, double albedo, double extinctionPerEdge) {
+PathTracerVolume blobVolume(const BlobGrid& grid, double albedo, double extinctionPerEdge)
+{
     PathTracerVolume v;
     v.medium = gridMedium(grid.view());
     v.worldFromTexture =
@@ -75,7 +78,8 @@ PathTracerVolume blobVolume(const BlobGrid& grid, double albedo, double extincti
     return v;
 }
 
-PinholeCamera frontCamera(int size) {
+PinholeCamera frontCamera(int size)
+{
     PinholeCamera c;
     c.eye = {0.4, -0.3, 6.0};
     c.forward = glm::normalize(-c.eye);
@@ -86,13 +90,15 @@ PinholeCamera frontCamera(int size) {
     return c;
 }
 
-double seconds(std::chrono::steady_clock::time_point t0) {
+double seconds(std::chrono::steady_clock::time_point t0)
+{
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace
 
-TEST(PathTracerTest, SingleScatteringMatchesTheSemiAnalyticSphere) {
+TEST(PathTracerTest, SingleScatteringMatchesTheSemiAnalyticSphere)
+{
     const auto t0 = std::chrono::steady_clock::now();
     HomogeneousSphereScene scene;
     scene.radius = 0.4;
@@ -145,7 +151,8 @@ TEST(PathTracerTest, SingleScatteringMatchesTheSemiAnalyticSphere) {
     EXPECT_LT(worstRelSe, 0.03);
 }
 
-TEST(PathTracerTest, MultipleScatteringVanishesWithTheAlbedo) {
+TEST(PathTracerTest, MultipleScatteringVanishesWithTheAlbedo)
+{
     const auto t0 = std::chrono::steady_clock::now();
     const BlobGrid grid;
     const PinholeCamera camera = frontCamera(16);
@@ -179,7 +186,8 @@ TEST(PathTracerTest, MultipleScatteringVanishesWithTheAlbedo) {
     EXPECT_LT(low, 0.05);
 }
 
-TEST(PathTracerTest, AllOrdersAreAtLeastSingleScatteringUpToNoise) {
+TEST(PathTracerTest, AllOrdersAreAtLeastSingleScatteringUpToNoise)
+{
     const auto t0 = std::chrono::steady_clock::now();
     const BlobGrid grid;
     const PathTracerVolume v = blobVolume(grid, 0.6, 3.0);
@@ -221,7 +229,8 @@ TEST(PathTracerTest, AllOrdersAreAtLeastSingleScatteringUpToNoise) {
     EXPECT_GT(zTotal, 5.0);
 }
 
-TEST(PathTracerTest, ImageIsBitwiseIdenticalForAnyThreadCount) {
+TEST(PathTracerTest, ImageIsBitwiseIdenticalForAnyThreadCount)
+{
     const BlobGrid grid;
     const PathTracerVolume v = blobVolume(grid, 0.6, 2.0);
     const PinholeCamera camera = frontCamera(12);
@@ -247,7 +256,8 @@ TEST(PathTracerTest, ImageIsBitwiseIdenticalForAnyThreadCount) {
     EXPECT_GT(total, 0.0);
 }
 
-TEST(PathTracerTest, GridMediumTakesTheGridMaximumAndHalfAVoxel) {
+TEST(PathTracerTest, GridMediumTakesTheGridMaximumAndHalfAVoxel)
+{
     const BlobGrid grid;
     const PathTracerMedium m = gridMedium(grid.view());
     EXPECT_EQ(m.maxDensity, double(*std::max_element(grid.rho.begin(), grid.rho.end())));

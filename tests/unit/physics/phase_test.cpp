@@ -1,8 +1,6 @@
 // Henyey-Greenstein phase function (Henyey & Greenstein 1941; thesis eq. 2.7): normalisation over
 // the sphere, mean cosine, closed-form CDF, sampling statistics, and the |g| -> 1 extremes.
-#include "physics/constants.h"
 #include "physics/phase.h"
-#include "physics/quadrature.h"
 
 #include <gtest/gtest.h>
 
@@ -10,12 +8,13 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <glm/geometric.hpp>
 #include <vector>
 
-#include <glm/geometric.hpp>
+#include "physics/constants.h"
+#include "physics/quadrature.h"
 
 using namespace nebula;
-
 
 namespace {
 
@@ -23,7 +22,8 @@ namespace {
 // panels whose width doubles away from the peak, from 1e-10 out. Each panel is smooth on its own
 // scale, so the forward peak of HG at g = 0.999 (width (1 - g)^2 / g ~ 1e-6 in cos theta, height
 // ~1.6e5 sr^-1) is resolved as well as the flat part: the error is ~1e-13 relative.
-double integrateFromPeak(const std::function<double(double)>& f, double peak, double length) {
+double integrateFromPeak(const std::function<double(double)>& f, double peak, double length)
+{
     static std::vector<double> x, w;
     if (x.empty()) gaussLegendre(20, x, w);
     const double dir = peak > 0.0 ? -1.0 : 1.0;  // from the peak into [-1, 1]
@@ -41,7 +41,8 @@ double integrateFromPeak(const std::function<double(double)>& f, double peak, do
 }
 
 // Integral over the sphere of f(cos theta) peaked (if at all) at cos theta = +1 (g >= 0) or -1.
-double sphereIntegral(const std::function<double(double)>& f, double g = 0.0) {
+double sphereIntegral(const std::function<double(double)>& f, double g = 0.0)
+{
     return 2.0 * kPi * integrateFromPeak(f, g >= 0.0 ? 1.0 : -1.0, 2.0);
 }
 
@@ -49,7 +50,8 @@ double sphereIntegral(const std::function<double(double)>& f, double g = 0.0) {
 // sample, and the test's verdict, are the same on every platform).
 struct Uniform {
     uint64_t state;
-    double operator()() {
+    double operator()()
+    {
         uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
         z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
         z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
@@ -61,7 +63,8 @@ const double kGs[] = {-0.999, -0.99, -0.9, -0.6, -0.3, 0.0, 0.3, 0.6, 0.9, 0.99,
 
 }  // namespace
 
-TEST(Phase, HenyeyGreensteinIntegratesToOneOverTheSphere) {
+TEST(Phase, HenyeyGreensteinIntegratesToOneOverTheSphere)
+{
     for (double g : kGs) {
         const double total = sphereIntegral([g](double mu) { return henyeyGreenstein(mu, g); }, g);
         // Quadrature error ~1e-13 (see integrateFromPeak); 1e-10 is far below any real defect
@@ -70,7 +73,8 @@ TEST(Phase, HenyeyGreensteinIntegratesToOneOverTheSphere) {
     }
 }
 
-TEST(Phase, MeanCosineEqualsG) {
+TEST(Phase, MeanCosineEqualsG)
+{
     for (double g : kGs) {
         const double mean =
             sphereIntegral([g](double mu) { return mu * henyeyGreenstein(mu, g); }, g);
@@ -78,7 +82,8 @@ TEST(Phase, MeanCosineEqualsG) {
     }
 }
 
-TEST(Phase, IsotropicAndRayleighLimits) {
+TEST(Phase, IsotropicAndRayleighLimits)
+{
     for (double mu : {-1.0, -0.3, 0.0, 0.7, 1.0})
         EXPECT_NEAR(henyeyGreenstein(mu, 0.0), 1.0 / (4.0 * kPi), 1e-17);  // exact formula
     EXPECT_NEAR(sphereIntegral([](double mu) { return rayleigh(mu); }), 1.0, 1e-10);
@@ -86,7 +91,8 @@ TEST(Phase, IsotropicAndRayleighLimits) {
     EXPECT_DOUBLE_EQ(rayleigh(1.0), 2.0 * rayleigh(0.0));  // (1 + mu^2): forward = 2 x sideways
 }
 
-TEST(Phase, ForwardScatteringForPositiveG) {
+TEST(Phase, ForwardScatteringForPositiveG)
+{
     // g > 0 puts the peak at theta = 0, and g -> -g mirrors the function.
     EXPECT_GT(henyeyGreenstein(1.0, 0.6), henyeyGreenstein(-1.0, 0.6));
     for (double mu : {-0.9, -0.2, 0.4, 1.0})
@@ -95,7 +101,8 @@ TEST(Phase, ForwardScatteringForPositiveG) {
     EXPECT_NEAR(henyeyGreenstein(1.0, 0.6), 1.6 / (4.0 * kPi * 0.16), 1e-13);
 }
 
-TEST(Phase, CdfMatchesQuadratureOfTheDensity) {
+TEST(Phase, CdfMatchesQuadratureOfTheDensity)
+{
     for (double g : kGs) {
         EXPECT_EQ(henyeyGreensteinCdf(-1.0, g), 0.0);
         EXPECT_NEAR(henyeyGreensteinCdf(1.0, g), 1.0, 1e-14);  // a few roundings
@@ -109,7 +116,8 @@ TEST(Phase, CdfMatchesQuadratureOfTheDensity) {
     }
 }
 
-TEST(Phase, SamplingInvertsTheCdf) {
+TEST(Phase, SamplingInvertsTheCdf)
+{
     for (double g : kGs)
         for (double u : {0.0, 1e-9, 0.1, 0.5, 0.9, 1.0 - 1e-9}) {
             const double mu = sampleHenyeyGreenstein(u, g);
@@ -124,7 +132,8 @@ TEST(Phase, SamplingInvertsTheCdf) {
     EXPECT_NEAR(sampleHenyeyGreenstein(0.3, 1e-12), -0.4, 1e-11);
 }
 
-TEST(Phase, SampleHistogramMatchesDensityKolmogorovSmirnov) {
+TEST(Phase, SampleHistogramMatchesDensityKolmogorovSmirnov)
+{
     constexpr int kSamples = 200000;
     for (double g : {-0.6, 0.0, 0.6, 0.95}) {
         Uniform rng{12345};
@@ -151,7 +160,8 @@ TEST(Phase, SampleHistogramMatchesDensityKolmogorovSmirnov) {
     }
 }
 
-TEST(Phase, NoNanOrInfAtTheExtremes) {
+TEST(Phase, NoNanOrInfAtTheExtremes)
+{
     for (double g : {-1.5, -1.0, -0.999999, -0.999, 0.999, 0.999999, 1.0, 1.5}) {
         for (double mu : {-1.0000001, -1.0, -0.5, 0.0, 0.5, 1.0, 1.0000001}) {
             const double p = henyeyGreenstein(mu, g);
@@ -170,10 +180,14 @@ TEST(Phase, NoNanOrInfAtTheExtremes) {
 
 // deflect (shared by the scattering table and the path tracer): the new direction is a unit
 // vector at cos = mu from d, for every d including the poles the basis has no branch for.
-TEST(Phase, DeflectKeepsTheCosineAndTheLength) {
-    const glm::dvec3 directions[] = {{0, 0, 1},           {0, 0, -1},
-                                     {1, 0, 0},           {0, -1, 0},
-                                     {1e-9, 0, -1.0},     glm::normalize(glm::dvec3(1, 2, -3)),
+TEST(Phase, DeflectKeepsTheCosineAndTheLength)
+{
+    const glm::dvec3 directions[] = {{0, 0, 1},
+                                     {0, 0, -1},
+                                     {1, 0, 0},
+                                     {0, -1, 0},
+                                     {1e-9, 0, -1.0},
+                                     glm::normalize(glm::dvec3(1, 2, -3)),
                                      glm::normalize(glm::dvec3(-0.3, 0.1, 0.95))};
     for (const glm::dvec3& d : directions)
         for (double mu : {-1.0, -0.7, 0.0, 0.3, 0.999, 1.0})

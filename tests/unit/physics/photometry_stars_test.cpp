@@ -12,7 +12,8 @@ namespace {
 double luminance(const glm::dvec3& rgb) { return 0.2126 * rgb.r + 0.7152 * rgb.g + 0.0722 * rgb.b; }
 }  // namespace
 
-TEST(PhotometryStars, FluxFollowsPogsonsRatio) {
+TEST(PhotometryStars, FluxFollowsPogsonsRatio)
+{
     EXPECT_DOUBLE_EQ(fluxRatioFromMagnitude(0.0), 1.0);
     // Five magnitudes are a factor of 100 by definition (Pogson 1856).
     EXPECT_NEAR(fluxRatioFromMagnitude(5.0), 0.01, 1e-15);
@@ -24,7 +25,8 @@ TEST(PhotometryStars, FluxFollowsPogsonsRatio) {
     EXPECT_TRUE(std::isinf(magnitudeFromFluxRatio(0.0)));
 }
 
-TEST(PhotometryStars, AbsoluteMagnitudeAndDistanceModulus) {
+TEST(PhotometryStars, AbsoluteMagnitudeAndDistanceModulus)
+{
     // At 10 pc (parallax 100 mas) apparent and absolute magnitude agree, by definition.
     EXPECT_NEAR(absoluteMagnitudeFromParallax(4.83, 100.0), 4.83, 1e-12);
     // Sirius, V = -1.44, parallax 379.21 mas: M = +1.45 (textbook value, to 0.01 mag).
@@ -40,7 +42,8 @@ TEST(PhotometryStars, AbsoluteMagnitudeAndDistanceModulus) {
     EXPECT_NEAR(apparentMagnitudeAt(m, 1.0), -1.44 - 5.0 * std::log10(1000.0 / 379.21), 1e-12);
 }
 
-TEST(PhotometryStars, TemperatureFromBvFollowsBallesteros) {
+TEST(PhotometryStars, TemperatureFromBvFollowsBallesteros)
+{
     // Eq. 14 evaluated by hand: 4600 (1/1.7 + 1/0.62) = 10124.8 K at B-V = 0.
     EXPECT_NEAR(temperatureFromBv(0.0), 4600.0 * (1.0 / 1.7 + 1.0 / 0.62), 1e-9);
     // The Sun (B-V = 0.653, Ramirez et al. 2012) has T_eff = 5772 K (IAU 2015 B3); Ballesteros
@@ -60,7 +63,8 @@ TEST(PhotometryStars, TemperatureFromBvFollowsBallesteros) {
     EXPECT_TRUE(std::isnan(temperatureFromBv(NAN)));
 }
 
-TEST(PhotometryStars, BlackbodyChromaticityLiesOnThePlanckianLocus) {
+TEST(PhotometryStars, BlackbodyChromaticityLiesOnThePlanckianLocus)
+{
     // CIE illuminant A is a 2856 K blackbody: x = 0.44757, y = 0.40745 (CIE 15:2004). The CMF
     // fit is good to about 1 % of each function, which moves x, y by a few 1e-3 at most.
     const glm::dvec3 a = blackbodyXyz(2856.0);
@@ -75,7 +79,8 @@ TEST(PhotometryStars, BlackbodyChromaticityLiesOnThePlanckianLocus) {
     EXPECT_NEAR(w.y / sw, 0.3237, 0.003);
 }
 
-TEST(PhotometryStars, BlackbodyColoursAreUnitLuminanceAndOrdered) {
+TEST(PhotometryStars, BlackbodyColoursAreUnitLuminanceAndOrdered)
+{
     for (double t : {1500.0, 3000.0, 5772.0, 10000.0, 30000.0}) {
         const glm::dvec3 c = blackbodyLinearSrgb(t);
         EXPECT_NEAR(luminance(c), 1.0, 1e-12) << t;  // brightness belongs to the magnitude
@@ -104,7 +109,8 @@ TEST(PhotometryStars, BlackbodyColoursAreUnitLuminanceAndOrdered) {
     }
 }
 
-TEST(PhotometryStars, StarColourFromBv) {
+TEST(PhotometryStars, StarColourFromBv)
+{
     const glm::dvec3 rigel = starColourFromBv(-0.03), betelgeuse = starColourFromBv(1.50);
     EXPECT_GT(rigel.b, rigel.r);
     EXPECT_GT(betelgeuse.r, 2.0 * betelgeuse.b);

@@ -1,19 +1,21 @@
 // Blackbody star spectra in the render bands (Planck's law; DESIGN "Stars"): Wien and
 // Stefan-Boltzmann as checks of the formula and constants, the colour of the Sun, the ordering
 // with temperature, and the V-band normalisation.
-#include "physics/constants.h"
 #include "physics/photometry.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "physics/constants.h"
+
 using namespace nebula;
 
 namespace {
 
 // Wavelength (m) of the maximum of B_lambda, by golden-section search in log lambda.
-double peakWavelength(double t) {
+double peakWavelength(double t)
+{
     double lo = std::log(1e-8), hi = std::log(1e-3);
     const double r = 0.5 * (std::sqrt(5.0) - 1.0);
     for (int i = 0; i < 200; ++i) {
@@ -28,7 +30,8 @@ double peakWavelength(double t) {
 
 }  // namespace
 
-TEST(Photometry, WienDisplacementLaw) {
+TEST(Photometry, WienDisplacementLaw)
+{
     for (double t : {3000.0, 5778.0, 10000.0, 30000.0}) {
         // Golden section converges to ~1e-8 relative in lambda (the peak is flat: B varies
         // quadratically there, so 1e-16 in B is 1e-8 in lambda); 1e-7 allows for that.
@@ -38,7 +41,8 @@ TEST(Photometry, WienDisplacementLaw) {
     EXPECT_NEAR(wienPeakWavelength(5778.0) * 1e9, 501.5, 0.1);  // the Sun peaks at ~501 nm
 }
 
-TEST(Photometry, StefanBoltzmannLaw) {
+TEST(Photometry, StefanBoltzmannLaw)
+{
     // pi * integral of B_lambda over all wavelengths = sigma T^4. Simpson in log lambda from
     // 10 nm to 1 cm with 4000 intervals: the integrand is smooth there and the tails beyond
     // hold < 1e-9 of the total at 5778 K, so 1e-7 is the quadrature's honest bound.
@@ -56,7 +60,8 @@ TEST(Photometry, StefanBoltzmannLaw) {
     EXPECT_NEAR(flux / (kStefanBoltzmann * std::pow(t, 4)), 1.0, 1e-7);
 }
 
-TEST(Photometry, ColourIsARatioOfPlanckFunctions) {
+TEST(Photometry, ColourIsARatioOfPlanckFunctions)
+{
     for (double t : {1000.0, 3500.0, 5778.0, 40000.0}) {
         const glm::dvec3 c = starColourRgb(t);
         const double v = B_lambda(kBandV.wavelengthNm * 1e-9, t);
@@ -66,7 +71,8 @@ TEST(Photometry, ColourIsARatioOfPlanckFunctions) {
     }
 }
 
-TEST(Photometry, SunIsNearlyWhite) {
+TEST(Photometry, SunIsNearlyWhite)
+{
     // 5778 K peaks at 501 nm, between B (440) and V (549): B and V nearly equal, R lower.
     // Per unit wavelength: R/V = 0.806, B/V = 0.978 (in energy, not photon, units).
     const glm::dvec3 c = starColourRgb(5778.0);
@@ -75,7 +81,8 @@ TEST(Photometry, SunIsNearlyWhite) {
     EXPECT_LT(std::max({c.r, c.g, c.b}) / std::min({c.r, c.g, c.b}), 1.3);
 }
 
-TEST(Photometry, HotterIsBluer) {
+TEST(Photometry, HotterIsBluer)
+{
     double lastBR = 0.0;
     for (double t = 1500.0; t < 1e5; t *= 1.1) {
         const glm::dvec3 c = starColourRgb(t);
@@ -89,7 +96,8 @@ TEST(Photometry, HotterIsBluer) {
     EXPECT_NEAR(starColourRgb(1e8).b / std::pow(kBandV.wavelengthNm / 440.0, 4), 1.0, 1e-3);
 }
 
-TEST(Photometry, SpectrumIsNormalisedToTheVBand) {
+TEST(Photometry, SpectrumIsNormalisedToTheVBand)
+{
     const std::vector<double> s = starSpectrum({kBandB, kBandV, kBandR}, 9500.0, 40.0);
     ASSERT_EQ(s.size(), 3u);
     EXPECT_DOUBLE_EQ(s[1], 40.0);  // V band = luminosity
@@ -100,7 +108,8 @@ TEST(Photometry, SpectrumIsNormalisedToTheVBand) {
     EXPECT_DOUBLE_EQ(rgb.r, s[2]);
 }
 
-TEST(Photometry, ExtremeTemperaturesStayFinite) {
+TEST(Photometry, ExtremeTemperaturesStayFinite)
+{
     for (double t : {0.0, -5.0, 10.0, 50.0, 1e9}) {
         const glm::dvec3 c = starColourRgb(t);
         for (int i = 0; i < 3; ++i) EXPECT_TRUE(std::isfinite(c[i]) && c[i] >= 0.0) << t << " K";

@@ -19,14 +19,16 @@ constexpr double kEps = 1e-14;
 
 }  // namespace
 
-TEST(RayBox, HitFromOutsideAlongAxis) {
+TEST(RayBox, HitFromOutsideAlongAxis)
+{
     const RaySpan s = intersectRayBox({0.5, 0.5, -2.0}, {0.0, 0.0, 1.0}, kMin, kMax);
     ASSERT_TRUE(s.hit);
     EXPECT_NEAR(s.tEnter, 2.0, kEps);
     EXPECT_NEAR(s.tExit, 3.0, kEps);
 }
 
-TEST(RayBox, TIsInUnitsOfUnnormalisedDirection) {
+TEST(RayBox, TIsInUnitsOfUnnormalisedDirection)
+{
     // |dir| = 2, so the same geometry as above takes half the t.
     const RaySpan s = intersectRayBox({0.5, 0.5, -2.0}, {0.0, 0.0, 2.0}, kMin, kMax);
     ASSERT_TRUE(s.hit);
@@ -34,7 +36,8 @@ TEST(RayBox, TIsInUnitsOfUnnormalisedDirection) {
     EXPECT_NEAR(s.tExit, 1.5, kEps);
 }
 
-TEST(RayBox, HitFromOutsideDiagonal) {
+TEST(RayBox, HitFromOutsideDiagonal)
+{
     // Through opposite corners: enters at (0,0,0), leaves at (1,1,1), both at known t.
     const glm::dvec3 d = glm::dvec3(1.0) / std::sqrt(3.0);
     const RaySpan s = intersectRayBox(glm::dvec3(-1.0), d, kMin, kMax);
@@ -43,27 +46,31 @@ TEST(RayBox, HitFromOutsideDiagonal) {
     EXPECT_NEAR(s.tExit, 2.0 * std::sqrt(3.0), kEps);
 }
 
-TEST(RayBox, FromInsideEntersAtZero) {
+TEST(RayBox, FromInsideEntersAtZero)
+{
     const RaySpan s = intersectRayBox({0.5, 0.25, 0.3}, {0.0, 0.0, 1.0}, kMin, kMax);
     ASSERT_TRUE(s.hit);
     EXPECT_EQ(s.tEnter, 0.0);  // clamped, not negative: exact by construction
     EXPECT_NEAR(s.tExit, 0.7, kEps);
 }
 
-TEST(RayBox, Miss) {
+TEST(RayBox, Miss)
+{
     const RaySpan s = intersectRayBox({2.0, 0.5, -2.0}, {0.0, 0.0, 1.0}, kMin, kMax);
     EXPECT_FALSE(s.hit);
     // Misses also offset sideways with a slanted direction.
     EXPECT_FALSE(intersectRayBox({-1.0, 3.0, 0.5}, {1.0, 0.2, 0.0}, kMin, kMax).hit);
 }
 
-TEST(RayBox, PointingAway) {
+TEST(RayBox, PointingAway)
+{
     // Box entirely behind the origin: the t > 0 part of the line misses it.
     EXPECT_FALSE(intersectRayBox({0.5, 0.5, -2.0}, {0.0, 0.0, -1.0}, kMin, kMax).hit);
     EXPECT_FALSE(intersectRayBox({0.5, 0.5, 1.5}, {0.0, 0.0, 1.0}, kMin, kMax).hit);
 }
 
-TEST(RayBox, GrazingAlongFace) {
+TEST(RayBox, GrazingAlongFace)
+{
     // The ray lies in the plane z = 1 (a face) with dir.z == 0: the box is closed, so this is
     // a hit spanning the face; it must not be a NaN-driven miss (0 * inf in a naive slab).
     const RaySpan top = intersectRayBox({-1.0, 0.5, 1.0}, {1.0, 0.0, 0.0}, kMin, kMax);
@@ -84,7 +91,8 @@ TEST(RayBox, GrazingAlongFace) {
     EXPECT_FALSE(intersectRayBox({-1.0, 0.5, 1.0 + 1e-12}, {1.0, 0.0, 0.0}, kMin, kMax).hit);
 }
 
-TEST(RayBox, AxisParallelWithZeroComponents) {
+TEST(RayBox, AxisParallelWithZeroComponents)
+{
     // Each axis in both senses, two zero components each time.
     for (int axis = 0; axis < 3; ++axis) {
         for (double sense : {1.0, -1.0}) {
@@ -102,17 +110,20 @@ TEST(RayBox, AxisParallelWithZeroComponents) {
     EXPECT_TRUE(intersectRayBox({0.5, 0.5, -1.0}, {-0.0, -0.0, 1.0}, kMin, kMax).hit);
 }
 
-TEST(RayBox, TouchingOnlyAnEdgeIsAMiss) {
+TEST(RayBox, TouchingOnlyAnEdgeIsAMiss)
+{
     // Zero-length span: nothing to integrate, and tExit > tEnter is promised for hits.
     const glm::dvec3 d = glm::normalize(glm::dvec3(1.0, -1.0, 0.0));
     EXPECT_FALSE(intersectRayBox({0.0, 2.0, 0.5}, d, {0.0, 0.0, 0.0}, {1.0, 1.0, 1.0}).hit);
 }
 
-TEST(RayBox, ZeroDirectionIsAMiss) {
+TEST(RayBox, ZeroDirectionIsAMiss)
+{
     EXPECT_FALSE(intersectRayBox({0.5, 0.5, 0.5}, glm::dvec3(0.0), kMin, kMax).hit);
 }
 
-TEST(RayBox, GeneralBox) {
+TEST(RayBox, GeneralBox)
+{
     const RaySpan s =
         intersectRayBox({0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, {2.0, -1.0, -1.0}, {5.0, 1.0, 1.0});
     ASSERT_TRUE(s.hit);

@@ -16,7 +16,8 @@ using namespace nebula;
 
 namespace {
 
-PinholeCamera obliqueCamera(int width, int height) {
+PinholeCamera obliqueCamera(int width, int height)
+{
     PinholeCamera c;
     c.eye = {1.0, -2.0, 3.0};
     c.forward = glm::normalize(glm::dvec3(1.0, 2.0, -3.0));
@@ -29,12 +30,14 @@ PinholeCamera obliqueCamera(int width, int height) {
     return c;
 }
 
-double angleBetween(const glm::dvec3& a, const glm::dvec3& b) {
+double angleBetween(const glm::dvec3& a, const glm::dvec3& b)
+{
     // atan2 of |a x b| and a.b stays accurate for small and large angles, unlike acos.
     return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
 }
 
-ReferenceVolume constantVolume(double density, double emission, const glm::dmat4& m) {
+ReferenceVolume constantVolume(double density, double emission, const glm::dmat4& m)
+{
     ReferenceVolume v;
     v.sample = [=](const glm::dvec3&) { return VoxelSample{density, emission}; };
     v.worldFromTexture = m;
@@ -44,7 +47,8 @@ ReferenceVolume constantVolume(double density, double emission, const glm::dmat4
 }
 
 // Eq. 2.1 for constant j and sigma over a texture-space path of the given length.
-RayResult analytic(const ReferenceVolume& v, const VoxelSample& s, double length) {
+RayResult analytic(const ReferenceVolume& v, const VoxelSample& s, double length)
+{
     const glm::dvec3 sigma = extinction(v.optics, s);
     const glm::dvec3 j = source(v.optics, s);
     RayResult r;
@@ -55,7 +59,8 @@ RayResult analytic(const ReferenceVolume& v, const VoxelSample& s, double length
     return r;
 }
 
-void expectNear(const RayResult& got, const RayResult& want, double tol, const char* what) {
+void expectNear(const RayResult& got, const RayResult& want, double tol, const char* what)
+{
     for (int b = 0; b < 3; ++b) {
         EXPECT_NEAR(got.radiance[b], want.radiance[b], tol) << what << " band " << b;
         EXPECT_NEAR(got.transmittance[b], want.transmittance[b], tol) << what << " band " << b;
@@ -64,7 +69,8 @@ void expectNear(const RayResult& got, const RayResult& want, double tol, const c
 
 }  // namespace
 
-TEST(PixelRayDirection, CentreIsForwardForOddSizes) {
+TEST(PixelRayDirection, CentreIsForwardForOddSizes)
+{
     // Odd sizes have a pixel whose centre is the image centre: ndc (0,0) exactly, so the ray
     // is forward up to the final normalisation (1 ulp).
     for (auto [w, h] : {std::pair{255, 127}, std::pair{9, 7}, std::pair{1, 1}}) {
@@ -74,7 +80,8 @@ TEST(PixelRayDirection, CentreIsForwardForOddSizes) {
     }
 }
 
-TEST(PixelRayDirection, CornerIsHalfDiagonalFov) {
+TEST(PixelRayDirection, CornerIsHalfDiagonalFov)
+{
     // The image corner (not a pixel centre) lies at tan(half fov) * (aspect, 1) in the image
     // plane at distance 1: angle atan(tanHalf * sqrt(aspect^2 + 1)). atan2 is good to ~1e-16.
     const PinholeCamera c = obliqueCamera(320, 200);
@@ -87,7 +94,8 @@ TEST(PixelRayDirection, CornerIsHalfDiagonalFov) {
     }
 }
 
-TEST(PixelRayDirection, AspectAndOrientation) {
+TEST(PixelRayDirection, AspectAndOrientation)
+{
     const PinholeCamera c = obliqueCamera(320, 200);
     const double tanHalf = std::tan(glm::radians(c.fovYDegrees) / 2);
     const glm::dvec3 right = glm::normalize(glm::cross(c.forward, c.up));
@@ -103,7 +111,8 @@ TEST(PixelRayDirection, AspectAndOrientation) {
     EXPECT_NEAR(glm::dot(t, right), 0.0, 1e-15);
 }
 
-TEST(IntegrateRay, HomogeneousCubeMatchesAnalyticForAnyStepsAndJitter) {
+TEST(IntegrateRay, HomogeneousCubeMatchesAnalyticForAnyStepsAndJitter)
+{
     // Each segment is integrated exactly (compositing.h), so a constant medium gives the
     // analytic answer whatever the step count or jitter; only rounding over <= 1000 segments
     // remains, far below 1e-9.
@@ -126,7 +135,8 @@ TEST(IntegrateRay, HomogeneousCubeMatchesAnalyticForAnyStepsAndJitter) {
     }
 }
 
-TEST(IntegrateRay, CameraInsideIntegratesToExit) {
+TEST(IntegrateRay, CameraInsideIntegratesToExit)
+{
     // From inside, the path is eye -> exit: 0.7 along +z from z = 0.3, sqrt(3)/2 along the
     // diagonal from the centre. Exact per segment, so again rounding only.
     const ReferenceVolume v = constantVolume(1.0, 0.5, glm::dmat4(1.0));
@@ -137,7 +147,8 @@ TEST(IntegrateRay, CameraInsideIntegratesToExit) {
                analytic(v, {1.0, 0.5}, std::sqrt(3.0) / 2), 1e-9, "inside, diagonal");
 }
 
-TEST(IntegrateRay, MissLeavesRayUntouched) {
+TEST(IntegrateRay, MissLeavesRayUntouched)
+{
     const ReferenceVolume v = constantVolume(1.0, 0.5, glm::dmat4(1.0));
     const RayResult r = integrateRay(v, {2.0, 0.5, -1.0}, {0.0, 0.0, 1.0}, 0.5, {});
     EXPECT_EQ(r.radiance, glm::dvec3(0.0));
@@ -148,13 +159,15 @@ TEST(IntegrateRay, MissLeavesRayUntouched) {
 
 namespace {
 
-VoxelSample smoothField(const glm::dvec3& p) {
+VoxelSample smoothField(const glm::dvec3& p)
+{
     return {0.5 + p.x * p.y + 0.3 * std::sin(5.0 * p.z), p.z * p.z};
 }
 
 }  // namespace
 
-TEST(IntegrateRay, TransformedVolumeMatchesAxisAligned) {
+TEST(IntegrateRay, TransformedVolumeMatchesAxisAligned)
+{
     // Rotation, anisotropic scale and a large translation (pc-sized offsets) change only the
     // world-space path, never texture-space lengths or sample points. The inverse matrix
     // moves sample points by ~1e-14, so a smooth field agrees to ~1e-12; 1e-10 leaves margin.
@@ -181,7 +194,8 @@ TEST(IntegrateRay, TransformedVolumeMatchesAxisAligned) {
     }
 }
 
-TEST(IntegrateRay, LengthsAreInTextureUnits) {
+TEST(IntegrateRay, LengthsAreInTextureUnits)
+{
     // A cube stretched to 10 pc along x still has optical depth densityScale across an edge.
     const glm::dmat4 m = glm::scale(glm::dmat4(1.0), glm::dvec3(10.0, 1.0, 1.0));
     const ReferenceVolume v = constantVolume(1.0, 0.5, m);
@@ -189,7 +203,8 @@ TEST(IntegrateRay, LengthsAreInTextureUnits) {
                analytic(v, {1.0, 0.5}, 1.0), 1e-9, "stretched");
 }
 
-TEST(IntegrateRay, LinearRampTransmittanceExactAtMidpoint) {
+TEST(IntegrateRay, LinearRampTransmittanceExactAtMidpoint)
+{
     // sigma linear in z: the optical depth is the midpoint sum, which is exact for linear
     // integrands (u = 0.5), so T = exp(-densityScale * ratio / 2) to rounding for any steps.
     ReferenceVolume v;
@@ -213,7 +228,8 @@ TEST(IntegrateRay, LinearRampTransmittanceExactAtMidpoint) {
     EXPECT_NEAR(left.transmittance.g, std::exp(-4.0 / 2 + 4.0 / 16), 1e-13);
 }
 
-TEST(IntegrateRay, SmoothFieldConvergesAtSecondOrder) {
+TEST(IntegrateRay, SmoothFieldConvergesAtSecondOrder)
+{
     // Midpoint sampling of a smooth field: the error falls as D^2, so halving D quarters it.
     // The ratio of successive errors against a 4096-step answer should be near 4; [3, 5]
     // allows the higher-order terms at these coarse steps.
@@ -234,7 +250,8 @@ TEST(IntegrateRay, SmoothFieldConvergesAtSecondOrder) {
     EXPECT_LT(e16 / e32, 5.0);
 }
 
-TEST(IntegrateRay, EarlyTerminationErrorBounded) {
+TEST(IntegrateRay, EarlyTerminationErrorBounded)
+{
     // Stopping at T < 1e-3 drops at most T_stop * j/sigma * (1 - e^-rest) of a total close to
     // j/sigma: under 1e-3 relative per band by construction (kEarlyTerminationTransmittance).
     ReferenceVolume v = constantVolume(1.0, 0.5, glm::dmat4(1.0));
@@ -267,7 +284,8 @@ struct TwoVolumeScene {
     IntegratorOptions options;
 };
 
-TwoVolumeScene twoVolumeScene() {
+TwoVolumeScene twoVolumeScene()
+{
     TwoVolumeScene s;
     s.camera.fovYDegrees = 40.0;
     s.camera.width = 9;
@@ -288,7 +306,8 @@ TwoVolumeScene twoVolumeScene() {
 
 }  // namespace
 
-TEST(RenderReference, TwoVolumesEqualManualCompositing) {
+TEST(RenderReference, TwoVolumesEqualManualCompositing)
+{
     const TwoVolumeScene s = twoVolumeScene();
     const HdrImage image = renderReference({s.farVolume, s.nearVolume}, s.camera, s.options);
     ASSERT_EQ(image.width, 9);
@@ -322,7 +341,8 @@ TEST(RenderReference, TwoVolumesEqualManualCompositing) {
     EXPECT_GT(none, 0);
 }
 
-TEST(RenderReference, OrderOfVolumesDoesNotMatter) {
+TEST(RenderReference, OrderOfVolumesDoesNotMatter)
+{
     // Sorting by distance, not list order, decides who is in front: identical floats.
     const TwoVolumeScene s = twoVolumeScene();
     const HdrImage a = renderReference({s.farVolume, s.nearVolume}, s.camera, s.options);
@@ -330,7 +350,8 @@ TEST(RenderReference, OrderOfVolumesDoesNotMatter) {
     EXPECT_EQ(a.rgba, b.rgba);
 }
 
-TEST(RenderReference, TopRowFirst) {
+TEST(RenderReference, TopRowFirst)
+{
     // A box above the view axis covers the top of the image: row 0 sees it, the last row not.
     PinholeCamera camera;
     camera.fovYDegrees = 40.0;
@@ -345,7 +366,8 @@ TEST(RenderReference, TopRowFirst) {
     EXPECT_EQ(image.rgba[4 * (6 * 9 + 4) + 3], 0.0f);  // black background, alpha 0
 }
 
-TEST(RenderReference, EmptySceneIsBlackAndTransparent) {
+TEST(RenderReference, EmptySceneIsBlackAndTransparent)
+{
     PinholeCamera camera;
     camera.width = 4;
     camera.height = 3;

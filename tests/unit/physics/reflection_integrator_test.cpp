@@ -28,7 +28,8 @@ namespace {
 // column centres: linear tau axis from 0, so the GL_LINEAR lookup of P is exactly linear in tau
 // and Q = P / tau is p_HG in every row. Rendering with it isolates the integrator's own
 // discretisation from the table's noise and from the in-cell physics of a real table.
-ScatteringTable singleScatteringTable(double g, double albedo, int thetaBins) {
+ScatteringTable singleScatteringTable(double g, double albedo, int thetaBins)
+{
     ScatteringTable t;
     t.params.g = g;
     t.params.albedo = albedo;
@@ -49,11 +50,13 @@ ScatteringTable singleScatteringTable(double g, double albedo, int thetaBins) {
 }
 
 // The cube spans [-1, 1]^3 pc: world = 2 (tex - 0.5).
-glm::dmat4 cubeTransform(double sizePc) {
+glm::dmat4 cubeTransform(double sizePc)
+{
     return glm::translate(glm::scale(glm::dmat4(1.0), glm::dvec3(sizePc)), glm::dvec3(-0.5));
 }
 
-PinholeCamera obliqueCamera(int size, double fovDegrees) {
+PinholeCamera obliqueCamera(int size, double fovDegrees)
+{
     PinholeCamera c;
     c.eye = {1.5, -2.0, 5.5};
     c.forward = glm::normalize(-c.eye);
@@ -75,7 +78,8 @@ struct ThinSphere {
     BandScatteringTable band;
     ReflectionVolume volume;
 
-    ThinSphere() : table(singleScatteringTable(0.6, 0.6, 360)) {
+    ThinSphere() : table(singleScatteringTable(0.6, 0.6, 360))
+    {
         scene.radius = 0.4;
         scene.density = 1.0;
         scene.sizePc = 2.0;
@@ -114,7 +118,8 @@ struct ThinSphere {
     }
 
     ReflectionTables tables() const { return {&table, &band}; }
-    glm::dvec3 textureOf(const glm::dvec3& world) const {
+    glm::dvec3 textureOf(const glm::dvec3& world) const
+    {
         return world / scene.sizePc + glm::dvec3(0.5);
     }
 };
@@ -141,7 +146,8 @@ struct ProfileError {
 // Rays nearer the star see T's cone tip exp(-sigma r) at r -> 0, which trilinear filtering
 // cannot represent (its nearest centres lie sqrt(3)/64 from the star: 3 % of T for B); they are
 // reported and held to 5 %.
-ProfileError compareProfile(const ThinSphere& s, int stepsPerUnit, int size) {
+ProfileError compareProfile(const ThinSphere& s, int stepsPerUnit, int size)
+{
     IntegratorOptions options;
     options.stepsPerUnit = stepsPerUnit;
     const PinholeCamera camera = obliqueCamera(size, 22.0);
@@ -199,7 +205,8 @@ ProfileError compareProfile(const ThinSphere& s, int stepsPerUnit, int size) {
 
 }  // namespace
 
-TEST(SingleScatteringSphereTest, MatchesTheClosedFormOfTheOpticallyThinIsotropicLimit) {
+TEST(SingleScatteringSphereTest, MatchesTheClosedFormOfTheOpticallyThinIsotropicLimit)
+{
     // g = 0 and sigma -> 0: I = sigma_sct / (4 pi) Phi / (4 pi) integral ds / r^2 over the
     // chord, = sigma_sct Phi / (16 pi^2 b) (atan((s1 - s_c) / b) - atan((s0 - s_c) / b)).
     HomogeneousSphereScene scene;
@@ -223,7 +230,8 @@ TEST(SingleScatteringSphereTest, MatchesTheClosedFormOfTheOpticallyThinIsotropic
     }
 }
 
-TEST(SingleScatteringSphereTest, AgreesWithAFineMidpointSumAndHandlesTheClamp) {
+TEST(SingleScatteringSphereTest, AgreesWithAFineMidpointSumAndHandlesTheClamp)
+{
     // Independent check of the quadrature (and of the clamp branch for a ray through the
     // star): 2^22 midpoint samples of the same integrand; their O(h^2) error is ~1e-9 here.
     HomogeneousSphereScene scene;
@@ -259,7 +267,8 @@ TEST(SingleScatteringSphereTest, AgreesWithAFineMidpointSumAndHandlesTheClamp) {
     }
 }
 
-TEST(ReflectionIntegratorTest, ThinSphereProfileMatchesExactSingleScattering) {
+TEST(ReflectionIntegratorTest, ThinSphereProfileMatchesExactSingleScattering)
+{
     const ThinSphere s;
     const auto t0 = std::chrono::steady_clock::now();
     const ProfileError e = compareProfile(s, 256, 32);
@@ -277,7 +286,8 @@ TEST(ReflectionIntegratorTest, ThinSphereProfileMatchesExactSingleScattering) {
     EXPECT_LT(e.worstNearStar, 0.05);
 }
 
-TEST(ReflectionIntegratorTest, MoreStepsConverge) {
+TEST(ReflectionIntegratorTest, MoreStepsConverge)
+{
     const ThinSphere s;
     // The surface term of the error falls as h; the trilinear-T floor (~1e-3) stays.
     const ProfileError e32 = compareProfile(s, 32, 24);
@@ -291,7 +301,8 @@ TEST(ReflectionIntegratorTest, MoreStepsConverge) {
     EXPECT_LT(e128.worstOverBound, 1.0);
 }
 
-TEST(ReflectionIntegratorTest, StarTransmittanceIsExactInAHomogeneousMedium) {
+TEST(ReflectionIntegratorTest, StarTransmittanceIsExactInAHomogeneousMedium)
+{
     const int n = 24;
     std::vector<float> rho(size_t(n) * n * n, 0.8f);
     const DensityGridView grid{n, n, n, rho.data()};
@@ -337,7 +348,8 @@ TEST(ReflectionIntegratorTest, StarTransmittanceIsExactInAHomogeneousMedium) {
     for (int b = 0; b < 3; ++b) EXPECT_NEAR(atCentre[b], f.at(3, 17, 9)[b], 1e-12);
 }
 
-TEST(ReflectionIntegratorTest, EmissionAndAbsorptionWithoutStarsAreExact) {
+TEST(ReflectionIntegratorTest, EmissionAndAbsorptionWithoutStarsAreExact)
+{
     // Constant medium, no stars: each segment is exact (compositing.h), so the ray is
     // j / sigma (1 - e^(-sigma L)) to rounding, times 2^exposure per band.
     const ScatteringTable table = singleScatteringTable(0.6, 0.6, 8);
@@ -371,7 +383,8 @@ TEST(ReflectionIntegratorTest, EmissionAndAbsorptionWithoutStarsAreExact) {
     }
 }
 
-TEST(ReflectionIntegratorTest, VolumesCompositeBackToFrontWhateverTheirOrder) {
+TEST(ReflectionIntegratorTest, VolumesCompositeBackToFrontWhateverTheirOrder)
+{
     const ScatteringTable table = singleScatteringTable(0.6, 0.6, 8);
     const BandScatteringTable band = makeBandScatteringTable(table, relativeExtinctionRgb());
     auto slab = [&](double z, double density, double eHa) {
@@ -400,7 +413,8 @@ TEST(ReflectionIntegratorTest, VolumesCompositeBackToFrontWhateverTheirOrder) {
         EXPECT_NEAR(a.pixel(1, 2)[c], want[c], 1e-6 * want[c]);  // float image
 }
 
-TEST(ReflectionIntegratorTest, RejectsInputsTheCasterWouldMisrender) {
+TEST(ReflectionIntegratorTest, RejectsInputsTheCasterWouldMisrender)
+{
     const ScatteringTable table = singleScatteringTable(0.6, 0.6, 8);
     const BandScatteringTable band = makeBandScatteringTable(table, relativeExtinctionRgb(3.1));
     const BandScatteringTable otherRv = makeBandScatteringTable(table, relativeExtinctionRgb(5.0));
@@ -427,7 +441,8 @@ TEST(ReflectionIntegratorTest, RejectsInputsTheCasterWouldMisrender) {
                  std::invalid_argument);
 }
 
-TEST(ReflectionIntegratorTest, RealTableThinSphereKeepsTheCellsExtinctionOutOfQ) {
+TEST(ReflectionIntegratorTest, RealTableThinSphereKeepsTheCellsExtinctionOutOfQ)
+{
     // With a Monte-Carlo table, P(tau_cell) is what a cell of depth tau_cell scatters after the
     // beam and the scattered light have crossed part of that cell. The caster attenuates the
     // view ray and the star's light through the same dust itself, so Q divides P by the

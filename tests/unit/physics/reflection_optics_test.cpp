@@ -19,7 +19,8 @@ using namespace nebula;
 namespace {
 
 // Small enough to build in ~0.1 s; row 0 at tau = 1e-3 is the thin limit.
-ScatteringTable smallTable() {
+ScatteringTable smallTable()
+{
     ScatteringTableParams p;
     p.g = 0.6;
     p.albedo = 0.6;
@@ -33,12 +34,14 @@ ScatteringTable smallTable() {
     return buildScatteringTable(p);
 }
 
-const ScatteringTable& table() {
+const ScatteringTable& table()
+{
     static const ScatteringTable t = smallTable();
     return t;
 }
 
-double q(const BandScatteringTable& band, int i, int j, int b) {
+double q(const BandScatteringTable& band, int i, int j, int b)
+{
     return band.values[(size_t(i) * band.thetaBins + j) * 3 + b];
 }
 
@@ -46,14 +49,16 @@ double q(const BandScatteringTable& band, int i, int j, int b) {
 
 // theta -> linear interpolation of per-column values between the Monte-Carlo column centres,
 // clamped at the ends: how the band table resamples the table's columns.
-double betweenColumns(const ScatteringTable& t, const std::vector<double>& perColumn, double theta) {
+double betweenColumns(const ScatteringTable& t, const std::vector<double>& perColumn, double theta)
+{
     const int m = t.thetaBins();
     const double fc = std::clamp(theta * m / kPi - 0.5, 0.0, double(m - 1));
     const int c0 = std::min(int(fc), m - 1), c1 = std::min(c0 + 1, m - 1);
     return (1.0 - (fc - c0)) * perColumn[c0] + (fc - c0) * perColumn[c1];
 }
 
-TEST(ReflectionOpticsTest, ThinLimitIsTheBinAveragedPhaseFunction) {
+TEST(ReflectionOpticsTest, ThinLimitIsTheBinAveragedPhaseFunction)
+{
     const ScatteringTable& t = table();
     const BandScatteringTable band = makeBandScatteringTable(t, relativeExtinctionRgb());
     ASSERT_EQ(band.thetaBins, t.thetaBins() * kBandColumnsPerTableColumn);
@@ -98,7 +103,8 @@ TEST(ReflectionOpticsTest, ThinLimitIsTheBinAveragedPhaseFunction) {
 // reflection_optics.h "The in-cell attenuation": Q_1 = P_1 / S_1 (what the renderer draws), or
 // Q = P / S_1 (the thesis's in-cell gain), at the Monte-Carlo rows, then interpolated
 // (linearly in the table's tau coordinate) to tau_i * A_b / A_V.
-void expectBandRowsNormalisedByTheFirstOrder(bool firstOrder) {
+void expectBandRowsNormalisedByTheFirstOrder(bool firstOrder)
+{
     const ScatteringTable& t = table();
     const glm::dvec3 relExt = relativeExtinctionRgb(3.1);
     const BandScatteringTable band = makeBandScatteringTable(t, relExt, firstOrder);
@@ -120,8 +126,8 @@ void expectBandRowsNormalisedByTheFirstOrder(bool firstOrder) {
         for (int j = 0; j < band.thetaBins; ++j) {
             const double theta = bandColumnTheta(j, band.thetaBins);
             for (int b = 0; b < 3; ++b) {
-                const double fr = std::clamp(t.tauTexCoord(t.tau[i] * relExt[b]) * n - 0.5, 0.0,
-                                             double(n - 1));
+                const double fr =
+                    std::clamp(t.tauTexCoord(t.tau[i] * relExt[b]) * n - 0.5, 0.0, double(n - 1));
                 const int r0 = std::min(int(fr), n - 1), r1 = std::min(r0 + 1, n - 1);
                 const double want = (1.0 - (fr - r0)) * betweenColumns(t, qRow(r0), theta) +
                                     (fr - r0) * betweenColumns(t, qRow(r1), theta);
@@ -131,20 +137,24 @@ void expectBandRowsNormalisedByTheFirstOrder(bool firstOrder) {
             }
             // The V band (A_V/A_V = 1) is the row's own P / S_1, no interpolation over tau.
             const double own = betweenColumns(t, qRow(i), theta);
-            EXPECT_NEAR(q(band, i, j, 1), own, 1e-6 * std::fabs(own)) << "row " << i << " column " << j;
+            EXPECT_NEAR(q(band, i, j, 1), own, 1e-6 * std::fabs(own))
+                << "row " << i << " column " << j;
         }
     }
 }
 
-TEST(ReflectionOpticsTest, BandRowsAreTheFirstOrderNormalisedRowsInterpolatedOverTau) {
+TEST(ReflectionOpticsTest, BandRowsAreTheFirstOrderNormalisedRowsInterpolatedOverTau)
+{
     expectBandRowsNormalisedByTheFirstOrder(true);
 }
 
-TEST(ReflectionOpticsTest, BandRowsWithTheInCellGainAreAllOrdersNormalisedByTheFirst) {
+TEST(ReflectionOpticsTest, BandRowsWithTheInCellGainAreAllOrdersNormalisedByTheFirst)
+{
     expectBandRowsNormalisedByTheFirstOrder(false);
 }
 
-TEST(ReflectionOpticsTest, LookupIsExactAtTexelCentresAndClampsLikeGl) {
+TEST(ReflectionOpticsTest, LookupIsExactAtTexelCentresAndClampsLikeGl)
+{
     const ScatteringTable& t = table();
     const BandScatteringTable band = makeBandScatteringTable(t, relativeExtinctionRgb());
     // The tau and theta texture coordinates pass through log/acos, so a texel centre comes
@@ -154,8 +164,8 @@ TEST(ReflectionOpticsTest, LookupIsExactAtTexelCentresAndClampsLikeGl) {
     };
     for (int i = 0; i < t.tauBins(); ++i) {
         for (int j = 0; j < band.thetaBins; ++j) {
-            const glm::dvec3 got =
-                lookupBandScattering(band, t, t.tau[i], std::cos(bandColumnTheta(j, band.thetaBins)));
+            const glm::dvec3 got = lookupBandScattering(
+                band, t, t.tau[i], std::cos(bandColumnTheta(j, band.thetaBins)));
             for (int b = 0; b < 3; ++b)
                 EXPECT_PRED2(near, got[b], q(band, i, j, b)) << i << ", " << j << ", " << b;
         }
@@ -173,8 +183,10 @@ TEST(ReflectionOpticsTest, LookupIsExactAtTexelCentresAndClampsLikeGl) {
     }
     // Clamp-to-edge: below tau_0 row 0 (Q is constant there), above tau_max the last row,
     // theta = 0 and pi the edge columns.
-    const glm::dvec3 below = lookupBandScattering(band, t, 1e-7, std::cos(bandColumnTheta(3, band.thetaBins)));
-    const glm::dvec3 above = lookupBandScattering(band, t, 50.0, std::cos(bandColumnTheta(3, band.thetaBins)));
+    const glm::dvec3 below =
+        lookupBandScattering(band, t, 1e-7, std::cos(bandColumnTheta(3, band.thetaBins)));
+    const glm::dvec3 above =
+        lookupBandScattering(band, t, 50.0, std::cos(bandColumnTheta(3, band.thetaBins)));
     const glm::dvec3 forward = lookupBandScattering(band, t, t.tau[0], 1.0);
     const glm::dvec3 backward = lookupBandScattering(band, t, t.tau[0], -1.0);
     for (int b = 0; b < 3; ++b) {
@@ -185,7 +197,8 @@ TEST(ReflectionOpticsTest, LookupIsExactAtTexelCentresAndClampsLikeGl) {
     }
 }
 
-TEST(ReflectionOpticsTest, IlluminationIsInverseSquareWithTheClamp) {
+TEST(ReflectionOpticsTest, IlluminationIsInverseSquareWithTheClamp)
+{
     const glm::dvec3 phi(2.0, 3.0, 5.0), transmittance(0.5, 0.25, 0.125);
     const glm::dvec3 far = illuminationFromTransmittance(phi, 2.0, 0.1, transmittance);
     const glm::dvec3 atStar = illuminationFromTransmittance(phi, 0.0, 0.1, transmittance);

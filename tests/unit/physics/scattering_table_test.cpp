@@ -18,10 +18,10 @@
 
 using namespace nebula;
 
-
 namespace {
 
-ScatteringTableParams smallParams() {
+ScatteringTableParams smallParams()
+{
     ScatteringTableParams p;
     p.g = 0.6;
     p.albedo = 0.6;
@@ -31,7 +31,8 @@ ScatteringTableParams smallParams() {
 }
 
 // Bin average of the phase function over column j: exact, from the HG CDF.
-double binAveragedHg(const ScatteringTable& t, int j, double g) {
+double binAveragedHg(const ScatteringTable& t, int j, double g)
+{
     const double mass = henyeyGreensteinCdf(std::cos(t.thetaEdge(j)), g) -
                         henyeyGreensteinCdf(std::cos(t.thetaEdge(j + 1)), g);
     return mass / t.solidAngle(j);
@@ -41,7 +42,8 @@ double binAveragedHg(const ScatteringTable& t, int j, double g) {
 // the unit sphere at z = -1, interacts at depth s with density sigma exp(-sigma s), scatters
 // with probability a into cos theta with density 2 pi p_HG, and escapes without a further
 // interaction over the chord from (0, 0, -1 + s) along theta. Averaged over column j.
-double singleScatteringBin(const ScatteringTable& t, int j, double tauSct, double g, double a) {
+double singleScatteringBin(const ScatteringTable& t, int j, double tauSct, double g, double a)
+{
     const double sigma = 0.5 * tauSct / a;
     std::vector<double> xs, ws;
     gaussLegendre(64, xs, ws);
@@ -63,7 +65,8 @@ double singleScatteringBin(const ScatteringTable& t, int j, double tauSct, doubl
 
 }  // namespace
 
-TEST(ScatteringTable, SingleScatteringLimitIsTauTimesPhaseFunction) {
+TEST(ScatteringTable, SingleScatteringLimitIsTauTimesPhaseFunction)
+{
     ScatteringTableParams p = smallParams();
     p.tauBins = 1;
     p.tauMin = p.tauMax = 0.005;
@@ -85,7 +88,8 @@ TEST(ScatteringTable, SingleScatteringLimitIsTauTimesPhaseFunction) {
     }
 }
 
-TEST(ScatteringTable, SingleScatteringTermMatchesQuadratureOfTheCell) {
+TEST(ScatteringTable, SingleScatteringTermMatchesQuadratureOfTheCell)
+{
     // At tau = 1 the table is far from tau * p_HG; its first-order part must still be exactly
     // the single-scattering integral of the documented cell (sphere, beam along a diameter).
     ScatteringTableParams p = smallParams();
@@ -108,7 +112,8 @@ TEST(ScatteringTable, SingleScatteringTermMatchesQuadratureOfTheCell) {
     EXPECT_NEAR(t.escapedByOrder[0], t.scattered[0], 1e-12);  // only first order recorded
 }
 
-TEST(ScatteringTable, ConservesEnergyForAlbedoOne) {
+TEST(ScatteringTable, ConservesEnergyForAlbedoOne)
+{
     ScatteringTableParams p = smallParams();
     p.albedo = 1.0;
     p.tauBins = 4;
@@ -132,7 +137,8 @@ TEST(ScatteringTable, ConservesEnergyForAlbedoOne) {
     }
 }
 
-TEST(ScatteringTable, AlbedoBelowOneMatchesAnIndependentAnalogTracer) {
+TEST(ScatteringTable, AlbedoBelowOneMatchesAnIndependentAnalogTracer)
+{
     // The table uses forced collisions, survival weights and roulette; an analog tracer (unit
     // weights, absorption by chance, no tricks) written here must agree on how much light leaves
     // scattered, and the table's own bookkeeping must add up to 1.
@@ -186,7 +192,8 @@ TEST(ScatteringTable, AlbedoBelowOneMatchesAnIndependentAnalogTracer) {
     }
 }
 
-TEST(ScatteringTable, DeterministicBySeedWhateverTheThreadCount) {
+TEST(ScatteringTable, DeterministicBySeedWhateverTheThreadCount)
+{
     ScatteringTableParams p = smallParams();
     p.tauBins = 3;
     p.photonsPerTau = 3 * kPhotonsPerChunk;
@@ -203,7 +210,8 @@ TEST(ScatteringTable, DeterministicBySeedWhateverTheThreadCount) {
     EXPECT_NE(buildScatteringTable(p).P, a.P);  // and the seed does something
 }
 
-TEST(ScatteringTable, IsotropicForGZeroInTheThinLimit) {
+TEST(ScatteringTable, IsotropicForGZeroInTheThinLimit)
+{
     ScatteringTableParams p = smallParams();
     p.g = 0.0;
     p.tauBins = 1;
@@ -225,7 +233,8 @@ TEST(ScatteringTable, IsotropicForGZeroInTheThinLimit) {
     EXPECT_GT(f.at(0, 0), 5.0 * f.scattered[0] / (4.0 * kPi));
 }
 
-TEST(ScatteringTable, ThickCellReflectsMoreThanItTransmitsEvenForGZero) {
+TEST(ScatteringTable, ThickCellReflectsMoreThanItTransmitsEvenForGZero)
+{
     // The documented anisotropy of the cell itself: at tau = 5 light entering from one side is
     // mostly reflected back (theta ~ 180 deg), even with an isotropic phase function.
     ScatteringTableParams p = smallParams();
@@ -237,7 +246,8 @@ TEST(ScatteringTable, ThickCellReflectsMoreThanItTransmitsEvenForGZero) {
     EXPECT_GT(t.at(0, t.thetaBins() - 1), 2.0 * t.at(0, 0));
 }
 
-TEST(ScatteringTable, AxesAndLookup) {
+TEST(ScatteringTable, AxesAndLookup)
+{
     ScatteringTableParams p = smallParams();
     p.tauBins = 5;
     p.tauMin = 0.01;
@@ -264,7 +274,8 @@ TEST(ScatteringTable, AxesAndLookup) {
     EXPECT_NEAR(t.lookup(1e6, c3), t.at(4, 3), 1e-7);  // clamped at the last row
 }
 
-TEST(ScatteringTable, RejectsNonsense) {
+TEST(ScatteringTable, RejectsNonsense)
+{
     ScatteringTableParams p = smallParams();
     p.tauMin = 0.0;  // log spacing cannot start at 0
     EXPECT_THROW(buildScatteringTable(p), std::invalid_argument);

@@ -1,12 +1,13 @@
 // Star flux and sprite size: Pogson's law, the distance law through apparentMagnitudeAt, and the
 // clamped, monotone sprite radius.
 
+#include "physics/star_sprite.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "physics/photometry_stars.h"
-#include "physics/star_sprite.h"
 
 namespace nebula {
 namespace {

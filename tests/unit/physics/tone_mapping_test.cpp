@@ -7,7 +7,8 @@
 
 using namespace nebula;
 
-TEST(ToneMapping, ParseAndName) {
+TEST(ToneMapping, ParseAndName)
+{
     for (ToneMap op : {ToneMap::Linear, ToneMap::Reinhard, ToneMap::Aces}) {
         ToneMap parsed = ToneMap::Linear;
         ASSERT_TRUE(parseToneMap(toneMapName(op), parsed)) << toneMapName(op);
@@ -20,7 +21,8 @@ TEST(ToneMapping, ParseAndName) {
     EXPECT_EQ(untouched, ToneMap::Reinhard);
 }
 
-TEST(ToneMapping, ExposureIsPowerOfTwo) {
+TEST(ToneMapping, ExposureIsPowerOfTwo)
+{
     // exp2 of small integers is exact in IEEE double.
     EXPECT_EQ(exposureScale(0.0), 1.0);
     EXPECT_EQ(exposureScale(3.0), 8.0);
@@ -28,7 +30,8 @@ TEST(ToneMapping, ExposureIsPowerOfTwo) {
     EXPECT_NEAR(exposureScale(0.5), std::sqrt(2.0), 1e-15);
 }
 
-TEST(ToneMapping, CurvesMonotoneAndInRange) {
+TEST(ToneMapping, CurvesMonotoneAndInRange)
+{
     for (ToneMap op : {ToneMap::Linear, ToneMap::Reinhard, ToneMap::Aces}) {
         double previous = applyToneCurve(op, 0.0);
         EXPECT_EQ(previous, 0.0) << toneMapName(op);  // black stays black, exactly
@@ -42,7 +45,8 @@ TEST(ToneMapping, CurvesMonotoneAndInRange) {
     }
 }
 
-TEST(ToneMapping, CurveValues) {
+TEST(ToneMapping, CurveValues)
+{
     // Closed forms evaluated by hand; a few ulps of rounding.
     EXPECT_EQ(applyToneCurve(ToneMap::Linear, 0.25), 0.25);
     EXPECT_EQ(applyToneCurve(ToneMap::Linear, 4.0), 1.0);
@@ -55,7 +59,8 @@ TEST(ToneMapping, CurveValues) {
     EXPECT_EQ(applyToneCurve(ToneMap::Aces, -0.5), 0.0);
 }
 
-TEST(ToneMapping, AcesSaturates) {
+TEST(ToneMapping, AcesSaturates)
+{
     // The fit tends to 2.51/2.43 > 1; it crosses 1 near x = 7.24 and must be clamped there.
     EXPECT_EQ(applyToneCurve(ToneMap::Aces, 20.0), 1.0);
     EXPECT_EQ(applyToneCurve(ToneMap::Aces, 1e6), 1.0);
@@ -65,7 +70,8 @@ TEST(ToneMapping, AcesSaturates) {
     EXPECT_LT(applyToneCurve(ToneMap::Reinhard, 1e6), 1.0);
 }
 
-TEST(Srgb, KnownValues) {
+TEST(Srgb, KnownValues)
+{
     // 1.055 * 0.5^(1/2.4) - 0.055 to 16 digits; pow and the affine map cost ~2 ulps.
     EXPECT_NEAR(linearToSrgb(0.5), 0.7353569830524495, 4e-16);
     EXPECT_EQ(linearToSrgb(0.0), 0.0);
@@ -77,7 +83,8 @@ TEST(Srgb, KnownValues) {
     EXPECT_NEAR(linearToSrgb(7.0), 1.0, 1e-15);
 }
 
-TEST(Srgb, ContinuousAtBreakpoint) {
+TEST(Srgb, ContinuousAtBreakpoint)
+{
     // The standard's rounded constants (0.0031308, 12.92, 0.055) leave a jump of 2.9e-8 at the
     // breakpoint, far below one 16-bit display step (1.5e-5); 1e-7 says it is no worse.
     const double toe = linearToSrgb(0.0031308);
@@ -88,7 +95,8 @@ TEST(Srgb, ContinuousAtBreakpoint) {
     EXPECT_NEAR(lin, pow, 1e-8);  // same jump divided by the slope ~12.9
 }
 
-TEST(Srgb, RoundTrip) {
+TEST(Srgb, RoundTrip)
+{
     // Both directions are closed forms, so the round trip is exact to rounding (< 1e-12)...
     for (int i = 0; i <= 100000; ++i) {
         const double x = i / 100000.0;
@@ -112,7 +120,8 @@ TEST(Srgb, RoundTrip) {
     }
 }
 
-TEST(ToneMapping, PixelPipeline) {
+TEST(ToneMapping, PixelPipeline)
+{
     // exposure -> curve -> sRGB per channel, each checked through the public pieces.
     const glm::dvec3 hdr(0.125, 2.0, -1.0);
     const glm::dvec3 out = toneMapPixel(hdr, 2.0, ToneMap::Reinhard);

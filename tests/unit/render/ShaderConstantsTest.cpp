@@ -56,13 +56,15 @@ TEST(ShaderConstants, PreambleEqualsTheCppConstants)
     EXPECT_EQ(intDefine(d, "NEBULA_TONE_MAP_LINEAR"), toneMapCode(ToneMap::Linear));
     EXPECT_EQ(intDefine(d, "NEBULA_TONE_MAP_REINHARD"), toneMapCode(ToneMap::Reinhard));
     EXPECT_EQ(intDefine(d, "NEBULA_TONE_MAP_ACES"), toneMapCode(ToneMap::Aces));
-    EXPECT_EQ(intDefine(d, "NEBULA_NORMALIZATION_OFF"), normalizationCode(HistogramNormalization::Off));
+    EXPECT_EQ(intDefine(d, "NEBULA_NORMALIZATION_OFF"),
+              normalizationCode(HistogramNormalization::Off));
     EXPECT_EQ(intDefine(d, "NEBULA_NORMALIZATION_LUMINANCE"),
               normalizationCode(HistogramNormalization::Luminance));
     EXPECT_EQ(intDefine(d, "NEBULA_NORMALIZATION_PER_BAND"),
               normalizationCode(HistogramNormalization::PerBand));
     ASSERT_TRUE(d.count("NEBULA_EARLY_TERMINATION_TRANSMITTANCE"));
-    EXPECT_EQ(std::stod(d.at("NEBULA_EARLY_TERMINATION_TRANSMITTANCE")), kEarlyTerminationTransmittance);
+    EXPECT_EQ(std::stod(d.at("NEBULA_EARLY_TERMINATION_TRANSMITTANCE")),
+              kEarlyTerminationTransmittance);
     // The codes are distinct, or the shader could not tell the modes apart.
     EXPECT_NE(toneMapCode(ToneMap::Linear), toneMapCode(ToneMap::Reinhard));
     EXPECT_NE(toneMapCode(ToneMap::Reinhard), toneMapCode(ToneMap::Aces));
@@ -106,14 +108,18 @@ TEST(ShaderConstants, NoShaderWritesASharedConstantAsALiteral)
 TEST(ShaderConstants, EveryProgramGetsThePreambleAfterItsVersionLine)
 {
     ShaderLibrary shaders("");
-    osg::ref_ptr<osg::Program> program = shaders.program(
-        "post_tonemap", "fullscreen.vert.glsl", "post_tonemap.frag.glsl", "#define NEBULA_TEST 1\n");
+    osg::ref_ptr<osg::Program> program =
+        shaders.program("post_tonemap", "fullscreen.vert.glsl", "post_tonemap.frag.glsl",
+                        "#define NEBULA_TEST 1\n");
     ASSERT_EQ(program->getNumShaders(), 2u);
     for (unsigned i = 0; i < program->getNumShaders(); ++i) {
         const std::string text = program->getShader(i)->getShaderSource();
         const size_t lineEnd = text.find('\n');
         ASSERT_EQ(text.rfind("#version", 0), 0u);
-        EXPECT_EQ(text.compare(lineEnd + 1, shaderConstantsPreamble().size(), shaderConstantsPreamble()), 0);
-        EXPECT_NE(text.find(shaderConstantsPreamble() + "#define NEBULA_TEST 1\n"), std::string::npos);
+        EXPECT_EQ(
+            text.compare(lineEnd + 1, shaderConstantsPreamble().size(), shaderConstantsPreamble()),
+            0);
+        EXPECT_NE(text.find(shaderConstantsPreamble() + "#define NEBULA_TEST 1\n"),
+                  std::string::npos);
     }
 }

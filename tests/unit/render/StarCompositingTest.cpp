@@ -1,11 +1,11 @@
 // Which nebulae attenuate the stars (render/sky/StarField.h): no GL context (moved from
 // tests/gl/StarCompositingTest.cpp, whose renders need one).
 
-#include <vector>
+#include <gtest/gtest.h>
 
 #include <glm/vec3.hpp>
-#include <gtest/gtest.h>
 #include <osg/Texture3D>
+#include <vector>
 
 #include "render/sky/StarField.h"
 #include "scene/NebulaPlacement.h"

@@ -85,11 +85,13 @@ TEST(AutoExposure, AStepIsFollowedLikeAFirstOrderEyeAdaptation)
             const int j = (f - 200) / 10;
             const double w = std::exp(-10.0 / (fps * tau));
             const int window = int(std::ceil(3.0 * tau * fps / 10.0)) + 1;
-            const double sampled = j >= window ? 6.0 : 6.0 * (1.0 - std::pow(w, j)) / (1.0 - std::pow(w, window));
+            const double sampled =
+                j >= window ? 6.0 : 6.0 * (1.0 - std::pow(w, j)) / (1.0 - std::pow(w, window));
             const double adapted = std::log2(0.18) - e;
             EXPECT_NEAR(adapted, sampled, 1e-9) << "frame " << f;
             const double continuous = 6.0 * (1.0 - std::exp(-(f - 200) / fps / tau));
-            EXPECT_NEAR(adapted, continuous, 6.0 * std::pow(w, window) / (1.0 - std::pow(w, window)) + 1e-9)
+            EXPECT_NEAR(adapted, continuous,
+                        6.0 * std::pow(w, window) / (1.0 - std::pow(w, window)) + 1e-9)
                 << "frame " << f;
         }
     }
@@ -105,8 +107,9 @@ TEST(AutoExposure, BeforeTheFirstFrameTheFirstProbeStandsIn)
     const auto frames = auto_.probeFrames(3);
     ASSERT_FALSE(frames.empty());
     EXPECT_EQ(frames.front(), 0);
-    EXPECT_NEAR(auto_.exposureStops(0, [](int p) { return std::optional<double>(p == 0 ? -1.0 : 9.0); }),
-                std::log2(0.18) + 1.0, 1e-12);
+    EXPECT_NEAR(
+        auto_.exposureStops(0, [](int p) { return std::optional<double>(p == 0 ? -1.0 : 9.0); }),
+        std::log2(0.18) + 1.0, 1e-12);
 }
 
 }  // namespace

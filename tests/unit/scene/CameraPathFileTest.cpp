@@ -1,12 +1,12 @@
 // Per-frame camera files (scene/CameraPathFile.h): written and read back bitwise (17 digits, unit
 // vectors kept as written), and every kind of bad row refused with file:line and the field.
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "scene/CameraPathFile.h"
 
@@ -20,7 +20,8 @@ std::string writeText(const std::string& name, const std::string& text)
     return path;
 }
 
-const char* kHeader = "time_s,eye_x_pc,eye_y_pc,eye_z_pc,forward_x,forward_y,forward_z,up_x,up_y,up_z,fov_deg\n";
+const char* kHeader =
+    "time_s,eye_x_pc,eye_y_pc,eye_z_pc,forward_x,forward_y,forward_z,up_x,up_y,up_z,fov_deg\n";
 
 TEST(CameraPathFile, RoundTripIsBitwise)
 {
@@ -50,7 +51,8 @@ TEST(CameraPathFile, RoundTripIsBitwise)
 
 TEST(CameraPathFile, NonUnitVectorsAreNormalisedAndUpMadeOrthogonal)
 {
-    const std::string path = writeText("camera_normalise.csv", std::string(kHeader) + "0,1,2,3,0,2,0,0,1,1,30\n");
+    const std::string path =
+        writeText("camera_normalise.csv", std::string(kHeader) + "0,1,2,3,0,2,0,0,1,1,30\n");
     const CameraPathReadResult read = readCameraPathFile(path);
     ASSERT_TRUE(read.ok()) << read.error;
     EXPECT_EQ(read.samples[0].forward, glm::dvec3(0.0, 1.0, 0.0));
@@ -68,11 +70,16 @@ TEST(CameraPathFile, BadFilesAreRefusedWithLineAndField)
 {
     const std::string good = "0,0,0,0,0,1,0,0,0,1,45\n";
     const BadRow cases[] = {
-        {"nan", std::string(kHeader) + good + "0.1,nan,0,0,0,1,0,0,0,1,45\n", ":3: eye_x_pc: expected a finite number, got 'nan'"},
-        {"order", std::string(kHeader) + good + "0,0,0,0,0,1,0,0,0,1,45\n", ":3: time_s: must increase from row to row"},
-        {"zero_forward", std::string(kHeader) + "0,0,0,0,0,0,0,0,0,1,45\n", ":2: forward: must not be zero"},
-        {"parallel_up", std::string(kHeader) + "0,0,0,0,0,1,0,0,2,0,45\n", ":2: up: must not be zero or parallel to forward"},
-        {"fov", std::string(kHeader) + "0,0,0,0,0,1,0,0,0,1,180\n", ":2: fov_deg: expected 0.01 to 179 degrees, got 180"},
+        {"nan", std::string(kHeader) + good + "0.1,nan,0,0,0,1,0,0,0,1,45\n",
+         ":3: eye_x_pc: expected a finite number, got 'nan'"},
+        {"order", std::string(kHeader) + good + "0,0,0,0,0,1,0,0,0,1,45\n",
+         ":3: time_s: must increase from row to row"},
+        {"zero_forward", std::string(kHeader) + "0,0,0,0,0,0,0,0,0,1,45\n",
+         ":2: forward: must not be zero"},
+        {"parallel_up", std::string(kHeader) + "0,0,0,0,0,1,0,0,2,0,45\n",
+         ":2: up: must not be zero or parallel to forward"},
+        {"fov", std::string(kHeader) + "0,0,0,0,0,1,0,0,0,1,180\n",
+         ":2: fov_deg: expected 0.01 to 179 degrees, got 180"},
         {"short_row", std::string(kHeader) + "0,0,0,0,0,1,0,0,0,1\n", ":2:"},
         {"no_rows", std::string(kHeader), "no camera rows after the header"},
         {"bad_header", "time,x,y,z\n" + good, "camera_bad_header.csv"},
@@ -82,7 +89,8 @@ TEST(CameraPathFile, BadFilesAreRefusedWithLineAndField)
         const CameraPathReadResult read = readCameraPathFile(path);
         EXPECT_FALSE(read.ok()) << c.name;
         EXPECT_NE(read.error.find(c.expected), std::string::npos) << c.name << ": " << read.error;
-        EXPECT_NE(read.error.find(path), std::string::npos) << c.name << ": names no file: " << read.error;
+        EXPECT_NE(read.error.find(path), std::string::npos)
+            << c.name << ": names no file: " << read.error;
         EXPECT_TRUE(read.samples.empty()) << c.name;
     }
 }

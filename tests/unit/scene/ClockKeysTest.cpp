@@ -16,16 +16,19 @@ using test::allErrors;
 
 const std::string kCamera = "[camera]\nposition = [0.0, -10.0, 0.0]\n";
 
-SceneLoadResult load(const std::string& tables) {
+SceneLoadResult load(const std::string& tables)
+{
     return loadSceneString(kCamera + tables, "clock.toml");
 }
 
 // The first error's "file:line:col: key: message", for checking all of it at once.
-std::string firstError(const SceneLoadResult& r) {
+std::string firstError(const SceneLoadResult& r)
+{
     return r.errors.empty() ? std::string("(no errors)") : r.errors[0].format();
 }
 
-TEST(ClockTable, AbsentTableLeavesTheClockOff) {
+TEST(ClockTable, AbsentTableLeavesTheClockOff)
+{
     const SceneLoadResult r = load("");
     ASSERT_TRUE(r.ok()) << allErrors(r);
     EXPECT_FALSE(r.scene.clock.present);
@@ -33,7 +36,8 @@ TEST(ClockTable, AbsentTableLeavesTheClockOff) {
     EXPECT_DOUBLE_EQ(r.scene.animation.framesPerSecond, 30.0);
 }
 
-TEST(ClockTable, DefaultsAreAStoppedLoopOverTheData) {
+TEST(ClockTable, DefaultsAreAStoppedLoopOverTheData)
+{
     const SceneLoadResult r = load("[clock]\n");
     ASSERT_TRUE(r.ok()) << allErrors(r);
     const ClockSettings& c = r.scene.clock;
@@ -45,7 +49,8 @@ TEST(ClockTable, DefaultsAreAStoppedLoopOverTheData) {
     EXPECT_FALSE(c.endMyr.has_value());
 }
 
-TEST(ClockTable, EveryKeyIsStored) {
+TEST(ClockTable, EveryKeyIsStored)
+{
     const SceneLoadResult r = load(
         "[animation]\nframes = 120\nframes_per_second = 24\n"
         "[clock]\nstart_myr = 1.5\nrate_myr_per_s = -0.25\nmode = \"bounce\"\nbegin_myr = 0.5\n"
@@ -64,7 +69,8 @@ TEST(ClockTable, EveryKeyIsStored) {
     EXPECT_DOUBLE_EQ(r.scene.animation.framesPerSecond, 24.0);
 }
 
-TEST(ClockTable, EachModeIsRead) {
+TEST(ClockTable, EachModeIsRead)
+{
     const std::pair<const char*, ClockMode> modes[] = {
         {"loop", ClockMode::Loop}, {"once", ClockMode::Once}, {"bounce", ClockMode::Bounce}};
     for (const auto& [name, mode] : modes) {
@@ -74,7 +80,8 @@ TEST(ClockTable, EachModeIsRead) {
     }
 }
 
-TEST(ClockTable, OnlyOneEndOfTheRangeMayBeGiven) {
+TEST(ClockTable, OnlyOneEndOfTheRangeMayBeGiven)
+{
     const SceneLoadResult begin = load("[clock]\nbegin_myr = 2.0\n");
     ASSERT_TRUE(begin.ok()) << allErrors(begin);
     EXPECT_TRUE(begin.scene.clock.beginMyr.has_value());
@@ -85,7 +92,8 @@ TEST(ClockTable, OnlyOneEndOfTheRangeMayBeGiven) {
     EXPECT_TRUE(end.scene.clock.endMyr.has_value());
 }
 
-TEST(ClockTable, TimeOffsetIsPerNebula) {
+TEST(ClockTable, TimeOffsetIsPerNebula)
+{
     const SceneLoadResult r = load(
         "[[nebula]]\nname = \"young\"\n[[nebula]]\nname = \"old\"\ntime_offset_myr = 2.5\n"
         "[[nebula]]\nname = \"earlier\"\ntime_offset_myr = -1\n");
@@ -96,7 +104,8 @@ TEST(ClockTable, TimeOffsetIsPerNebula) {
     EXPECT_DOUBLE_EQ(r.scene.nebulae[2].timeOffsetMyr, -1.0);
 }
 
-TEST(ClockTable, BadValuesNameTheKeyAndLine) {
+TEST(ClockTable, BadValuesNameTheKeyAndLine)
+{
     struct Case {
         std::string tables, error;
     };
@@ -138,13 +147,15 @@ TEST(ClockTable, BadValuesNameTheKeyAndLine) {
     }
 }
 
-TEST(ClockTable, FramesPerSecondUpToTheLimitIsAccepted) {
+TEST(ClockTable, FramesPerSecondUpToTheLimitIsAccepted)
+{
     const SceneLoadResult r = load("[animation]\nframes_per_second = 1000\n");
     ASSERT_TRUE(r.ok()) << allErrors(r);
     EXPECT_DOUBLE_EQ(r.scene.animation.framesPerSecond, 1000.0);
 }
 
-TEST(ClockTable, EndMustComeAfterBegin) {
+TEST(ClockTable, EndMustComeAfterBegin)
+{
     const SceneLoadResult later = load("[clock]\nbegin_myr = 5.0\nend_myr = 3.0\n");
     ASSERT_EQ(later.errors.size(), 1u) << allErrors(later);
     EXPECT_EQ(firstError(later),
@@ -160,13 +171,15 @@ TEST(ClockTable, EndMustComeAfterBegin) {
         << allErrors(equal);
 }
 
-TEST(ClockTable, ARefusedEndIsNotReportedTwice) {
+TEST(ClockTable, ARefusedEndIsNotReportedTwice)
+{
     const SceneLoadResult r = load("[clock]\nbegin_myr = 5.0\nend_myr = \"3\"\n");
     ASSERT_EQ(r.errors.size(), 1u) << allErrors(r);
     EXPECT_EQ(r.errors[0].keyPath, "clock.end_myr");
 }
 
-TEST(ClockTable, UnknownKeysGetASuggestion) {
+TEST(ClockTable, UnknownKeysGetASuggestion)
+{
     const SceneLoadResult r = load("[clock]\nrate_myr_per_sec = 1.0\n");
     ASSERT_EQ(r.errors.size(), 1u) << allErrors(r);
     EXPECT_EQ(firstError(r),
@@ -188,7 +201,8 @@ TEST(ClockTable, UnknownKeysGetASuggestion) {
         << allErrors(elsewhere);
 }
 
-TEST(ClockTable, MisspelledTableGetsASuggestion) {
+TEST(ClockTable, MisspelledTableGetsASuggestion)
+{
     const SceneLoadResult r = load("[clok]\nrate_myr_per_s = 1.0\n");
     ASSERT_FALSE(r.ok());
     EXPECT_NE(r.errors[0].message.find("unknown table [clok] at top level; did you mean [clock]?"),
@@ -196,14 +210,16 @@ TEST(ClockTable, MisspelledTableGetsASuggestion) {
         << allErrors(r);
 }
 
-TEST(ClockTable, NotATableIsAnError) {
+TEST(ClockTable, NotATableIsAnError)
+{
     const SceneLoadResult r = loadSceneString("clock = 1.0\n" + kCamera, "clock.toml");
     ASSERT_FALSE(r.ok());
     EXPECT_NE(r.errors[0].message.find("expected a table [clock]"), std::string::npos)
         << allErrors(r);
 }
 
-TEST(ClockSummary, ShowsTheClockAndTheOffsets) {
+TEST(ClockSummary, ShowsTheClockAndTheOffsets)
+{
     const SceneLoadResult r = load(
         "[animation]\nframes_per_second = 25\n"
         "[clock]\nrate_myr_per_s = -0.5\nmode = \"bounce\"\nbegin_myr = 1.0\n"
@@ -219,7 +235,8 @@ TEST(ClockSummary, ShowsTheClockAndTheOffsets) {
     EXPECT_EQ(summary.find("time offset"), summary.rfind("time offset")) << summary;
 }
 
-TEST(ClockSummary, NoClockLineWithoutTheTable) {
+TEST(ClockSummary, NoClockLineWithoutTheTable)
+{
     const SceneLoadResult r = load("[[nebula]]\nname = \"n\"\n");
     ASSERT_TRUE(r.ok()) << allErrors(r);
     const std::string summary = describeScene(r.scene);

@@ -7,9 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <string>
-
 #include <glm/geometric.hpp>
+#include <string>
 
 #include "SceneTestUtil.h"
 #include "physics/coordinates.h"
@@ -44,8 +43,10 @@ TEST(FlightKeys, KeysResolveAndInheritFromTheKeyBefore)
     const SceneLoadResult r = load(
         "[animation]\nframes_per_second = 10\n[flight]\n"
         "[[flight.key]]\ntime_s = 0\nlook_at_name = \"cloud\"\nfov_deg = 30\n"
-        "[[flight.key]]\ntime_s = 1.5\nnear = \"cloud\"\nnear_distance_radii = 3\nsegment = \"fly_to\"\n"
-        "[[flight.key]]\ntime_s = 2\nnear = \"beacon\"\nnear_distance_pc = 0.05\nnear_side = \"away\"\n");
+        "[[flight.key]]\ntime_s = 1.5\nnear = \"cloud\"\nnear_distance_radii = 3\nsegment = "
+        "\"fly_to\"\n"
+        "[[flight.key]]\ntime_s = 2\nnear = \"beacon\"\nnear_distance_pc = 0.05\nnear_side = "
+        "\"away\"\n");
     ASSERT_TRUE(r.ok()) << allErrors(r);
     const std::vector<FlightKey>& keys = r.scene.flight.keys;
     ASSERT_EQ(keys.size(), 3u);
@@ -71,8 +72,10 @@ TEST(FlightKeys, SkyPlacementAndOrbitEnd)
 {
     const SceneLoadResult r = load(
         "[flight]\n"
-        "[[flight.key]]\ntime_s = 0\nra = \"05h35m17.3s\"\ndec = \"-05d23m28s\"\ndistance_pc = 300\n"
-        "look_at = [0.0, 0.0, 0.0]\nsegment = \"orbit\"\norbit_deg = 90\norbit_axis = [0.0, 0.0, 2.0]\n"
+        "[[flight.key]]\ntime_s = 0\nra = \"05h35m17.3s\"\ndec = \"-05d23m28s\"\ndistance_pc = "
+        "300\n"
+        "look_at = [0.0, 0.0, 0.0]\nsegment = \"orbit\"\norbit_deg = 90\norbit_axis = [0.0, 0.0, "
+        "2.0]\n"
         "[[flight.key]]\ntime_s = 3\n");
     ASSERT_TRUE(r.ok()) << allErrors(r);
     const std::vector<FlightKey>& keys = r.scene.flight.keys;
@@ -92,7 +95,8 @@ TEST(FlightKeys, CameraFilePlaysBackItsRows)
     const std::string path = std::string(NEBULA_TEST_OUTPUT_DIR) + "/flight_keys_camera.csv";
     {
         std::ofstream out(path);
-        out << "time_s,eye_x_pc,eye_y_pc,eye_z_pc,forward_x,forward_y,forward_z,up_x,up_y,up_z,fov_deg\n"
+        out << "time_s,eye_x_pc,eye_y_pc,eye_z_pc,forward_x,forward_y,forward_z,up_x,up_y,up_z,fov_"
+               "deg\n"
                "0,0,-10,0,0,1,0,0,0,1,40\n0.5,0,-9,0,0,1,0,0,0,1,40\n";
     }
     const SceneLoadResult r = load("[flight]\ncamera_file = \"" + path + "\"\n");
@@ -110,53 +114,70 @@ struct BadFlight {
 TEST(FlightKeys, BadFlightsAreErrorsAtTheirPlace)
 {
     // kBase is 11 lines: the [flight] table starts on line 12.
-    const std::string two = "[[flight.key]]\ntime_s = 0\n[[flight.key]]\ntime_s = 1\nposition = [0.0, -40.0, 0.0]\n";
+    const std::string two =
+        "[[flight.key]]\ntime_s = 0\n[[flight.key]]\ntime_s = 1\nposition = [0.0, -40.0, 0.0]\n";
     const BadFlight cases[] = {
         {"time order",
-         "[flight]\n[[flight.key]]\ntime_s = 2\n[[flight.key]]\ntime_s = 1\nposition = [0.0, -40.0, 0.0]\n",
-         "flight.toml:16:10: flight.key[1].time_s: expected a time after the previous key's 2.0 s, got 1.0 s "
+         "[flight]\n[[flight.key]]\ntime_s = 2\n[[flight.key]]\ntime_s = 1\nposition = [0.0, "
+         "-40.0, 0.0]\n",
+         "flight.toml:16:10: flight.key[1].time_s: expected a time after the previous key's 2.0 s, "
+         "got 1.0 s "
          "(keys in increasing time)"},
         {"unknown name",
-         "[flight]\n[[flight.key]]\ntime_s = 0\n[[flight.key]]\ntime_s = 1\nnear = \"clowd\"\nnear_distance_pc = 3\n",
-         "flight.toml:17:8: flight.key[1].near: expected a nebula or star of the scene or a catalogue id, got "
+         "[flight]\n[[flight.key]]\ntime_s = 0\n[[flight.key]]\ntime_s = 1\nnear = "
+         "\"clowd\"\nnear_distance_pc = 3\n",
+         "flight.toml:17:8: flight.key[1].near: expected a nebula or star of the scene or a "
+         "catalogue id, got "
          "\"clowd\"; did you mean \"cloud\"?"},
-        {"zero length",
-         "[flight]\n[[flight.key]]\ntime_s = 0\n[[flight.key]]\ntime_s = 1\n",
-         "flight.toml:15:1: flight.key[1]: expected the camera to move, turn or zoom between key[0] and this key, "
+        {"zero length", "[flight]\n[[flight.key]]\ntime_s = 0\n[[flight.key]]\ntime_s = 1\n",
+         "flight.toml:15:1: flight.key[1]: expected the camera to move, turn or zoom between "
+         "key[0] and this key, "
          "got the same eye, look_at, up, roll and fov (a zero-length segment)"},
         {"fov", "[flight]\n" + two + "fov_deg = 200\n",
          "flight.toml:18:11: flight.key[1].fov_deg: expected a number from 0.01 to 179, got 200"},
         {"near without distance",
          "[flight]\n[[flight.key]]\ntime_s = 0\n[[flight.key]]\ntime_s = 1\nnear = \"cloud\"\n",
-         "flight.toml:17:8: flight.key[1].near: expected near_distance_pc or near_distance_radii with near, got neither"},
+         "flight.toml:17:8: flight.key[1].near: expected near_distance_pc or near_distance_radii "
+         "with near, got neither"},
         {"two placements", "[flight]\n" + two + "near = \"cloud\"\nnear_distance_pc = 2\n",
-         "flight.toml:18:8: flight.key[1].near: expected one way of placing the eye, got 'position' and 'near'; give "
+         "flight.toml:18:8: flight.key[1].near: expected one way of placing the eye, got "
+         "'position' and 'near'; give "
          "one of 'position', 'ra'/'dec', 'galactic_l_deg'/'galactic_b_deg' or 'near'"},
         {"one key", "[flight]\n[[flight.key]]\ntime_s = 0\n",
          "flight.toml:12:1: flight: expected at least 2 [[flight.key]]s (or a camera_file), got 1"},
         {"frames beyond the end", "[animation]\nframes = 40\n[flight]\n" + two,
-         "flight.toml:13:10: animation.frames: expected at most 31 frames (the flight ends at 1.0 s, frame 30 at 30.0 "
+         "flight.toml:13:10: animation.frames: expected at most 31 frames (the flight ends at 1.0 "
+         "s, frame 30 at 30.0 "
          "frames/s), got 40"},
         {"through a star",
-         "[flight]\n[[flight.key]]\ntime_s = 0\n[[flight.key]]\ntime_s = 1\nposition = [10.0, 0.0, 0.0]\n"
+         "[flight]\n[[flight.key]]\ntime_s = 0\n[[flight.key]]\ntime_s = 1\nposition = [10.0, 0.0, "
+         "0.0]\n"
          "look_at = [20.0, 0.0, 0.0]\n",
-         "flight.toml:12:1: flight: expected the flight to pass beside star 'beacon', got the eye on it at t = 1.0 s "
+         "flight.toml:12:1: flight: expected the flight to pass beside star 'beacon', got the eye "
+         "on it at t = 1.0 s "
          "(between key[0] and key[1]); move the keys or give near_distance_pc"},
         {"star radius",
-         "[flight]\n[[flight.key]]\ntime_s = 0\n[[flight.key]]\ntime_s = 1\nnear = \"beacon\"\nnear_distance_radii = 2\n",
-         "flight.toml:18:23: flight.key[1].near_distance_radii: expected near_distance_pc for star 'beacon' (a star has no "
+         "[flight]\n[[flight.key]]\ntime_s = 0\n[[flight.key]]\ntime_s = 1\nnear = "
+         "\"beacon\"\nnear_distance_radii = 2\n",
+         "flight.toml:18:23: flight.key[1].near_distance_radii: expected near_distance_pc for star "
+         "'beacon' (a star has no "
          "radius)"},
         {"orbit keys without orbit", "[flight]\n" + two + "orbit_deg = 30\n",
-         "flight.toml:18:13: flight.key[1].orbit_deg: expected orbit_deg only with segment = \"orbit\", got segment = "
+         "flight.toml:18:13: flight.key[1].orbit_deg: expected orbit_deg only with segment = "
+         "\"orbit\", got segment = "
          "\"spline\""},
         {"position after orbit",
-         "[flight]\n[[flight.key]]\ntime_s = 0\nsegment = \"orbit\"\norbit_deg = 30\n" + std::string("[[flight.key]]\ntime_s = 1\nposition = [1.0, 2.0, 3.0]\n"),
-         "flight.toml:19:12: flight.key[1].position: expected no eye placement on the key after an orbit segment (it "
+         "[flight]\n[[flight.key]]\ntime_s = 0\nsegment = \"orbit\"\norbit_deg = 30\n" +
+             std::string("[[flight.key]]\ntime_s = 1\nposition = [1.0, 2.0, 3.0]\n"),
+         "flight.toml:19:12: flight.key[1].position: expected no eye placement on the key after an "
+         "orbit segment (it "
          "starts where the orbit ends), got 'position'"},
         {"orbit and animation orbit", "[animation]\norbit_deg = 90\n[flight]\n" + two,
-         "flight.toml:13:13: animation.orbit_deg: expected no orbit_deg with a [flight] (both would move the camera); "
+         "flight.toml:13:13: animation.orbit_deg: expected no orbit_deg with a [flight] (both "
+         "would move the camera); "
          "use a flight key with segment = \"orbit\""},
-        {"missing time", "[flight]\n[[flight.key]]\nposition = [1.0, 2.0, 3.0]\n[[flight.key]]\ntime_s = 1\n",
+        {"missing time",
+         "[flight]\n[[flight.key]]\nposition = [1.0, 2.0, 3.0]\n[[flight.key]]\ntime_s = 1\n",
          "flight.toml:13:1: flight.key[0]: missing required key 'time_s' in [[flight.key]]"},
     };
     for (const BadFlight& c : cases) {

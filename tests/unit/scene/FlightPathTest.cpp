@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <cstdio>
-
 #include <glm/geometric.hpp>
 
 #include "scene/FlightPath.h"

@@ -5,9 +5,8 @@
 
 #include <cmath>
 #include <cstdio>
-#include <vector>
-
 #include <glm/geometric.hpp>
+#include <vector>
 
 #include "scene/CentripetalSpline.h"
 

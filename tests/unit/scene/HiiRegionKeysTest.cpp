@@ -15,9 +15,9 @@ using test::allErrors;
 
 SceneLoadResult load(const std::string& nebulaTables)
 {
-    return loadSceneString("[camera]\nposition = [0.0, -30.0, 0.0]\n[[nebula]]\nname = \"h\"\n" +
-                               nebulaTables,
-                           "hii.toml");
+    return loadSceneString(
+        "[camera]\nposition = [0.0, -30.0, 0.0]\n[[nebula]]\nname = \"h\"\n" + nebulaTables,
+        "hii.toml");
 }
 
 TEST(HiiRegionTable, AbsentTableMeansTheStaticGenerator)
@@ -59,8 +59,9 @@ TEST(HiiRegionTable, BadValuesNameTheKeyAndLine)
         load("[nebula.hii_region]\nresolution = 48\nphoton_rate_per_s = 1e60\ntime_steps = 0\n");
     ASSERT_FALSE(r.ok());
     const std::string errors = allErrors(r);
-    EXPECT_NE(errors.find("hii.toml:6:14: nebula[0].hii_region.resolution: expected a power of two"),
-              std::string::npos)
+    EXPECT_NE(
+        errors.find("hii.toml:6:14: nebula[0].hii_region.resolution: expected a power of two"),
+        std::string::npos)
         << errors;
     EXPECT_NE(errors.find("nebula[0].hii_region.photon_rate_per_s"), std::string::npos) << errors;
     EXPECT_NE(errors.find("nebula[0].hii_region.time_steps"), std::string::npos) << errors;

@@ -69,8 +69,10 @@ TEST(ImpostorPolicy, FullResolutionIsWantedWhenDrawnInFullOrWithinThePreloadSize
     lod.preloadPx = 0.0;
     ImpostorPolicy noPreload(lod);
     std::vector<NebulaLodState> states;
-    EXPECT_FALSE(noPreload.decideFrame({farView(glm::dvec3(distanceForSize(40.0), 0.0, 0.0))},
-                                       states, 0).front().wantsFullResolution);
+    EXPECT_FALSE(
+        noPreload.decideFrame({farView(glm::dvec3(distanceForSize(40.0), 0.0, 0.0))}, states, 0)
+            .front()
+            .wantsFullResolution);
 }
 
 TEST(ImpostorPolicy, OrbitRefreshesExactlyWhenTheAngleCrossesTheThreshold)
@@ -82,7 +84,8 @@ TEST(ImpostorPolicy, OrbitRefreshesExactlyWhenTheAngleCrossesTheThreshold)
     // 0 (the first), 4, 8, ..., 40.
     std::vector<int64_t> captured;
     for (int frame = 0; frame <= 40; ++frame) {
-        const auto decisions = policy.decideFrame({farView(orbitEye(0.3 * frame, 100.0))}, states, frame);
+        const auto decisions =
+            policy.decideFrame({farView(orbitEye(0.3 * frame, 100.0))}, states, frame);
         ASSERT_EQ(decisions[0].mode, LodMode::Impostor);
         if (decisions[0].capture) captured.push_back(frame);
     }
@@ -99,7 +102,8 @@ TEST(ImpostorPolicy, ThresholdAngleIsAParameter)
     std::vector<NebulaLodState> states;
     int count = 0;
     for (int frame = 0; frame <= 42; ++frame)
-        count += policy.decideFrame({farView(orbitEye(0.3 * frame, 100.0))}, states, frame)[0].capture;
+        count +=
+            policy.decideFrame({farView(orbitEye(0.3 * frame, 100.0))}, states, frame)[0].capture;
     EXPECT_EQ(count, 1 + 42 / 7);
 }
 
@@ -112,8 +116,8 @@ TEST(ImpostorPolicy, DollyRefreshesWhenTheDistanceFractionIsCrossed)
     // 1.01^5 - 1, so every fifth frame.
     std::vector<int64_t> captured;
     for (int frame = 0; frame <= 30; ++frame) {
-        const auto d = policy.decideFrame({farView({100.0 * std::pow(1.01, frame), 0.0, 0.0})},
-                                          states, frame);
+        const auto d =
+            policy.decideFrame({farView({100.0 * std::pow(1.01, frame), 0.0, 0.0})}, states, frame);
         if (d[0].capture) captured.push_back(frame);
     }
     EXPECT_EQ(captured, (std::vector<int64_t>{0, 5, 10, 15, 20, 25, 30}));
@@ -195,8 +199,10 @@ std::vector<double> weightsAlong(const std::vector<double>& sizes, const LodSett
     std::vector<NebulaLodState> states;
     std::vector<double> weights;
     for (size_t f = 0; f < sizes.size(); ++f)
-        weights.push_back(policy.decideFrame({farView({distanceForSize(sizes[f]), 0.0, 0.0})},
-                                             states, int64_t(f))[0].impostorWeight);
+        weights.push_back(policy
+                              .decideFrame({farView({distanceForSize(sizes[f]), 0.0, 0.0})}, states,
+                                           int64_t(f))[0]
+                              .impostorWeight);
     return weights;
 }
 

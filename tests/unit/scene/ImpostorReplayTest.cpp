@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-
 #include <glm/geometric.hpp>
 
 #include "scene/ImpostorPolicy.h"
@@ -31,7 +30,7 @@ LodCamera orbitCamera(int64_t frame)
 // cross the fade, some leave the view.
 std::vector<LodSphere> nebulae()
 {
-    return {{{0.0, 0.0, 0.0}, 3.0},   {{40.0, 0.0, 5.0}, 4.0},  {{-30.0, 20.0, -5.0}, 2.0},
+    return {{{0.0, 0.0, 0.0}, 3.0},    {{40.0, 0.0, 5.0}, 4.0},  {{-30.0, 20.0, -5.0}, 2.0},
             {{10.0, -60.0, 0.0}, 3.0}, {{0.0, 70.0, 10.0}, 5.0}, {{-50.0, -40.0, 0.0}, 1.5}};
 }
 
@@ -73,7 +72,8 @@ TEST(ImpostorReplay, IsThePolicyCarriedThroughTheWholeFlight)
         int stale = 0;
         for (size_t i = 0; i < d.size(); ++i) {
             crossFades += d[i].mode == LodMode::CrossFade;
-            stale += views[i].visible && d[i].mode != LodMode::Full && carried[i].impostor.frame != f &&
+            stale += views[i].visible && d[i].mode != LodMode::Full &&
+                     carried[i].impostor.frame != f &&
                      impostorIsStale(carried[i].impostor, views[i], lod());
         }
         budgetBound += stale > 0;
@@ -168,7 +168,8 @@ TEST(ImpostorReplay, SphereInViewAgainstTheFrustumPlanes)
     // The top plane is z = y (45 deg): a sphere of radius 1 centred 1.4 away from it (outside)
     // is out, 0.6 away is in.
     const double s = std::sqrt(0.5);
-    EXPECT_FALSE(sphereInView(c, {glm::dvec3(0.0, 10.0, 10.0) + 1.4 * glm::dvec3(0.0, -s, s), 1.0}));
+    EXPECT_FALSE(
+        sphereInView(c, {glm::dvec3(0.0, 10.0, 10.0) + 1.4 * glm::dvec3(0.0, -s, s), 1.0}));
     EXPECT_TRUE(sphereInView(c, {glm::dvec3(0.0, 10.0, 10.0) + 0.6 * glm::dvec3(0.0, -s, s), 1.0}));
     // Sideways the half-angle is atan(2 tan 45 deg) = 63.4 deg: x = 19 at y = 10 is inside.
     EXPECT_TRUE(sphereInView(c, {{19.0, 10.0, 0.0}, 0.1}));

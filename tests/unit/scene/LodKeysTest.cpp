@@ -67,9 +67,11 @@ TEST(LodTable, BadValuesNameTheKeyAndLine)
         load("[lod]\nimpostor_size = 48\nrefresh_angle_deg = 0.0\nfade_px = -1.0\nspeed = 2\n");
     ASSERT_FALSE(r.ok());
     const std::string errors = allErrors(r);
-    EXPECT_NE(errors.find("lod.toml:4:17: lod.impostor_size: expected a power of two"), std::string::npos)
+    EXPECT_NE(errors.find("lod.toml:4:17: lod.impostor_size: expected a power of two"),
+              std::string::npos)
         << errors;
-    EXPECT_NE(errors.find("lod.refresh_angle_deg: expected a number > 0"), std::string::npos) << errors;
+    EXPECT_NE(errors.find("lod.refresh_angle_deg: expected a number > 0"), std::string::npos)
+        << errors;
     EXPECT_NE(errors.find("lod.fade_px"), std::string::npos) << errors;
     EXPECT_NE(errors.find("speed"), std::string::npos) << errors;
 }
@@ -79,8 +81,9 @@ TEST(LodTable, ANegativeBudgetIsAnError)
     const SceneLoadResult r = load("[lod]\nfull_resolution_budget_mib = -1.0\npreload_px = -2.0\n");
     ASSERT_FALSE(r.ok());
     const std::string errors = allErrors(r);
-    EXPECT_NE(errors.find("lod.toml:4:30: lod.full_resolution_budget_mib: expected a number from 0"),
-              std::string::npos)
+    EXPECT_NE(
+        errors.find("lod.toml:4:30: lod.full_resolution_budget_mib: expected a number from 0"),
+        std::string::npos)
         << errors;
     EXPECT_NE(errors.find("lod.preload_px: expected a number from 0"), std::string::npos) << errors;
 }

@@ -24,7 +24,8 @@ const std::string kCamera = "[camera]\nposition = [0.0, -10.0, 0.0]\n";
 // existence matters to the loader) and root/scenes/deeper/ to search upward from.
 class MilkyWayTable : public ::testing::Test {
 protected:
-    void SetUp() override {
+    void SetUp() override
+    {
         const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
         root = fs::temp_directory_path() / ("nebula-milky-way-" + name);
         fs::remove_all(root);
@@ -35,22 +36,25 @@ protected:
     }
     void TearDown() override { fs::remove_all(root); }
 
-    SceneLoadResult load(const std::string& milkyWayTable, const fs::path& base) const {
+    SceneLoadResult load(const std::string& milkyWayTable, const fs::path& base) const
+    {
         return loadSceneString(kCamera + milkyWayTable, "sky.toml", base.string());
     }
 
     fs::path root;
 };
 
-TEST_F(MilkyWayTable, AbsentTableMeansNoBackground) {
+TEST_F(MilkyWayTable, AbsentTableMeansNoBackground)
+{
     const SceneLoadResult r = load("", root / "scenes");
     ASSERT_TRUE(r.ok()) << allErrors(r);
     EXPECT_FALSE(r.scene.milkyWay.present);
 }
 
-TEST_F(MilkyWayTable, EveryKeyIsStored) {
-    const SceneLoadResult r =
-        load("[milky_way]\nimage = \"own.png\"\nbrightness = -2.5\nenabled = true\n", root / "scenes");
+TEST_F(MilkyWayTable, EveryKeyIsStored)
+{
+    const SceneLoadResult r = load(
+        "[milky_way]\nimage = \"own.png\"\nbrightness = -2.5\nenabled = true\n", root / "scenes");
     ASSERT_TRUE(r.ok()) << allErrors(r);
     EXPECT_TRUE(r.scene.milkyWay.present);
     EXPECT_EQ(r.scene.milkyWay.image, "own.png");
@@ -59,7 +63,8 @@ TEST_F(MilkyWayTable, EveryKeyIsStored) {
     EXPECT_EQ(findMilkyWayImage(r.scene).path, (root / "scenes" / "own.png").string());
 }
 
-TEST_F(MilkyWayTable, DefaultsAreDimAndOn) {
+TEST_F(MilkyWayTable, DefaultsAreDimAndOn)
+{
     const SceneLoadResult r = load("[milky_way]\n", root / "scenes");
     ASSERT_TRUE(r.ok()) << allErrors(r);
     const MilkyWaySettings defaults;
@@ -70,14 +75,16 @@ TEST_F(MilkyWayTable, DefaultsAreDimAndOn) {
     EXPECT_LT(defaults.brightness, 0.0);  // dim: below the image's own values
 }
 
-TEST_F(MilkyWayTable, EmptyImageFindsTheFetchedPanoramaInAFolderAbove) {
+TEST_F(MilkyWayTable, EmptyImageFindsTheFetchedPanoramaInAFolderAbove)
+{
     const SceneLoadResult r = load("[milky_way]\n", root / "scenes" / "deeper");
     ASSERT_TRUE(r.ok()) << allErrors(r);
     EXPECT_EQ(fs::path(findMilkyWayImage(r.scene).path),
               (root / "catalogs" / "sky" / "milkyway.png").lexically_normal());
 }
 
-TEST_F(MilkyWayTable, NoPanoramaAnywhereAboveIsAnErrorSayingHowToGetOne) {
+TEST_F(MilkyWayTable, NoPanoramaAnywhereAboveIsAnErrorSayingHowToGetOne)
+{
     fs::remove(root / "catalogs" / "sky" / "milkyway.png");
     const SceneLoadResult r = load("[milky_way]\nbrightness = -3.0\n", root / "scenes");
     ASSERT_EQ(r.errors.size(), 1u) << allErrors(r);
@@ -86,7 +93,8 @@ TEST_F(MilkyWayTable, NoPanoramaAnywhereAboveIsAnErrorSayingHowToGetOne) {
     EXPECT_NE(r.errors[0].message.find("tools/fetch-milky-way"), std::string::npos);
 }
 
-TEST_F(MilkyWayTable, MissingImageFileIsAnErrorAtItsLine) {
+TEST_F(MilkyWayTable, MissingImageFileIsAnErrorAtItsLine)
+{
     const SceneLoadResult r = load("[milky_way]\nimage = \"no-such-sky.png\"\n", root / "scenes");
     ASSERT_EQ(r.errors.size(), 1u) << allErrors(r);
     EXPECT_EQ(r.errors[0].line, 4);
@@ -97,14 +105,16 @@ TEST_F(MilkyWayTable, MissingImageFileIsAnErrorAtItsLine) {
         << r.errors[0].message;
 }
 
-TEST_F(MilkyWayTable, DisabledBackgroundNeedsNoImage) {
+TEST_F(MilkyWayTable, DisabledBackgroundNeedsNoImage)
+{
     const SceneLoadResult r =
         load("[milky_way]\nimage = \"no-such-sky.png\"\nenabled = false\n", root / "scenes");
     EXPECT_TRUE(r.ok()) << allErrors(r);
     EXPECT_FALSE(r.scene.milkyWay.enabled);
 }
 
-TEST_F(MilkyWayTable, WrongValuesAreReportedWithTheirKey) {
+TEST_F(MilkyWayTable, WrongValuesAreReportedWithTheirKey)
+{
     struct Case {
         std::string table, keyPath, fragment;
     };
@@ -119,12 +129,13 @@ TEST_F(MilkyWayTable, WrongValuesAreReportedWithTheirKey) {
         const SceneLoadResult r = load("[milky_way]\n" + c.table + "\n", root / "scenes");
         ASSERT_FALSE(r.ok()) << c.table;
         EXPECT_EQ(r.errors[0].keyPath.rfind(c.keyPath, 0), 0u) << c.table << "\n" << allErrors(r);
-        EXPECT_NE(r.errors[0].message.find(c.fragment), std::string::npos)
-            << c.table << "\n" << allErrors(r);
+        EXPECT_NE(r.errors[0].message.find(c.fragment), std::string::npos) << c.table << "\n"
+                                                                           << allErrors(r);
     }
 }
 
-TEST(MilkyWayScene, NotATableIsAnError) {
+TEST(MilkyWayScene, NotATableIsAnError)
+{
     const SceneLoadResult r = loadSceneString("milky_way = true\n" + kCamera, "sky.toml");
     ASSERT_FALSE(r.ok());
     EXPECT_NE(r.errors[0].message.find("expected a table [milky_way]"), std::string::npos)

@@ -7,7 +7,6 @@
 
 #include <cmath>
 #include <fstream>
-
 #include <glm/geometric.hpp>
 
 #include "scene/Navigation.h"
@@ -25,7 +24,8 @@ NavigationTarget star(const glm::dvec3& at, const std::string& name = "star")
     return t;
 }
 
-NavigationTarget nebula(const std::string& name, const std::string& id, const glm::dvec3& at, double radius)
+NavigationTarget nebula(const std::string& name, const std::string& id, const glm::dvec3& at,
+                        double radius)
 {
     NavigationTarget t;
     t.name = name;
@@ -98,7 +98,8 @@ TEST(Navigation, NearestSurfaceOfNebulaeAndStars)
     // Inside the nebula: a tenth of its radius.
     EXPECT_DOUBLE_EQ(nearestSurfaceDistance(glm::dvec3(0.0, 3.0, 0.0), targets), 1.0);
     EXPECT_DOUBLE_EQ(nearestSurfaceDistance(glm::dvec3(99.5, 0.0, 0.0), targets), 0.5);
-    EXPECT_DOUBLE_EQ(nearestSurfaceDistance(glm::dvec3(100.0, 0.0, 0.0), targets), Navigator::kMinDistancePc);
+    EXPECT_DOUBLE_EQ(nearestSurfaceDistance(glm::dvec3(100.0, 0.0, 0.0), targets),
+                     Navigator::kMinDistancePc);
     EXPECT_DOUBLE_EQ(nearestSurfaceDistance(glm::dvec3(0.0), {}), Navigator::kMaxDistancePc);
 }
 
@@ -167,7 +168,8 @@ TEST(Navigation, GoToFollowsTheZoomPanPathOutAndBackIn)
     // zoom out to pan, so the camera goes far beyond both ends' distance, and the trip's length
     // is ZoomPanPath's.
     const glm::dvec3 a(0.0), b(100.0, 0.0, 0.0);
-    const std::vector<NavigationTarget> targets = {nebula("a", "", a, 1.0), nebula("b", "", b, 1.0)};
+    const std::vector<NavigationTarget> targets = {nebula("a", "", a, 1.0),
+                                                   nebula("b", "", b, 1.0)};
     const double w = goToDistance(1.0, 50.0);
     Navigator nav(looking(a - glm::dvec3(0, w, 0), a), 50.0, targets);
     nav.goTo(1);
@@ -224,7 +226,8 @@ TEST(Navigation, ClickingPicksTheFirstObjectUnderThePointer)
                                              star(glm::dvec3(30, 100, 0), "star"),
                                              nebula("around", "", glm::dvec3(0, 0, 0.5), 5.0)};
     EXPECT_EQ(pickTarget(t, pose, 50.0, 1.5, 0.0, 0.0), 1);  // near is in front of far
-    // A point where only far is: 5 degrees up (inside far's 11.5 degree radius, outside near's 3.8).
+    // A point where only far is: 5 degrees up (inside far's 11.5 degree radius, outside
+    // near's 3.8).
     const double up5 = std::tan(glm::radians(5.0)) / std::tan(glm::radians(25.0));
     EXPECT_EQ(pickTarget(t, pose, 50.0, 1.5, 0.0, up5), 0);
     // The star, where projectToView puts it, and not half a degree beside it.
@@ -232,7 +235,8 @@ TEST(Navigation, ClickingPicksTheFirstObjectUnderThePointer)
     EXPECT_NEAR(at.x, (30.0 / 100.0) / (std::tan(glm::radians(25.0)) * 1.5), 1e-12);
     EXPECT_EQ(pickTarget(t, pose, 50.0, 1.5, at.x, at.y), 2);
     EXPECT_EQ(pickTarget(t, pose, 50.0, 1.5, at.x, at.y + 0.01, 0.5), 2);  // 0.27 deg off
-    EXPECT_EQ(pickTarget(t, pose, 50.0, 1.5, at.x, at.y + 0.1, 0.5), -1);  // 2.7 deg off, beside far
+    EXPECT_EQ(pickTarget(t, pose, 50.0, 1.5, at.x, at.y + 0.1, 0.5),
+              -1);                                                       // 2.7 deg off, beside far
     EXPECT_EQ(pickTarget(t, pose, 50.0, 1.5, -0.99, -0.99), -1);         // nothing down there
     EXPECT_FALSE(projectToView(glm::dvec3(0, -1, 0), pose, 50.0, 1.5));  // behind
 }
@@ -243,7 +247,7 @@ TEST(Navigation, TargetsOfASceneIncludeItsCatalogueStarsAndTheSun)
     std::ofstream(csv) << "name,ra,dec,parallax_mas,vmag,bv\n"
                           "Near,0,0,100,5.0,0.6\n"    // 10 pc along +x
                           "Faint,90,0,100,9.0,0.6\n"  // below mag_limit
-                          "Far,0,0,,3.0,0.6\n";        // no parallax: at infinity
+                          "Far,0,0,,3.0,0.6\n";       // no parallax: at infinity
     Scene scene;
     scene.stars.present = true;
     scene.stars.catalog = csv;

@@ -62,7 +62,8 @@ TEST(PostProcessingKeys, RefusesBadValuesWithTheirLocation)
     for (const Case& c : cases) {
         const SceneLoadResult r = load(c.body);
         ASSERT_FALSE(r.errors.empty()) << c.body;
-        EXPECT_NE(firstError(r).find(c.message), std::string::npos) << c.body << " -> " << firstError(r);
+        EXPECT_NE(firstError(r).find(c.message), std::string::npos)
+            << c.body << " -> " << firstError(r);
     }
 }
 

@@ -3,12 +3,12 @@
 // (a = 1, f = 0: its x, y are then radians on the sphere, so the dome's radius law is its
 // distance law) and against the facts a dome master must satisfy (issue 17).
 
-#include <cmath>
+#include <gtest/gtest.h>
 
 #include <GeographicLib/AzimuthalEquidistant.hpp>
 #include <GeographicLib/Geodesic.hpp>
+#include <cmath>
 #include <glm/geometric.hpp>
-#include <gtest/gtest.h>
 
 #include "scene/Projection.h"
 
@@ -145,12 +145,13 @@ TEST(Projection, EquirectangularLongitudeLatitudeAndRoundTrip)
     auto at = [&](double lonDeg, double latDeg) {
         const double lon = lonDeg * kDeg, lat = latDeg * kDeg;
         return *pixelOfEyeDirection(
-            p, {std::cos(lat) * std::sin(lon), std::sin(lat), -std::cos(lat) * std::cos(lon)}, w, h);
+            p, {std::cos(lat) * std::sin(lon), std::sin(lat), -std::cos(lat) * std::cos(lon)}, w,
+            h);
     };
-    EXPECT_LT(glm::length(at(0, 0) - glm::dvec2(128, 64)), 1e-9);     // forward: the centre
-    EXPECT_LT(glm::length(at(90, 0) - glm::dvec2(192, 64)), 1e-9);    // right: 3/4 across
+    EXPECT_LT(glm::length(at(0, 0) - glm::dvec2(128, 64)), 1e-9);   // forward: the centre
+    EXPECT_LT(glm::length(at(90, 0) - glm::dvec2(192, 64)), 1e-9);  // right: 3/4 across
     EXPECT_LT(glm::length(at(-45, 30) - glm::dvec2(96, 64 - 64.0 / 3)), 1e-9);
-    EXPECT_NEAR(pixelOfEyeDirection(p, {0.0, 1.0, 0.0}, w, h)->y, 0.0, 1e-9);   // up: top row
+    EXPECT_NEAR(pixelOfEyeDirection(p, {0.0, 1.0, 0.0}, w, h)->y, 0.0, 1e-9);  // up: top row
     EXPECT_NEAR(pixelOfEyeDirection(p, {0.0, -1.0, 0.0}, w, h)->y, 128.0, 1e-9);
     double worst = 0.0;
     for (int j = 0; j < h; ++j)
@@ -216,7 +217,8 @@ TEST(Projection, WindowBoundsHoldEveryPixelOfTheSphere)
                 int hits = 0;  // pixels that see the sphere
                 for (int j = 0; j < h; ++j)
                     for (int i = 0; i < w; ++i) {
-                        const std::optional<glm::dvec3> d = eyeDirectionOfPixel(p, {i + 0.5, j + 0.5}, w, h);
+                        const std::optional<glm::dvec3> d =
+                            eyeDirectionOfPixel(p, {i + 0.5, j + 0.5}, w, h);
                         if (!d) continue;
                         // The ray meets the sphere: its closest approach is within the radius.
                         const double along = glm::dot(c, *d);
@@ -225,8 +227,8 @@ TEST(Projection, WindowBoundsHoldEveryPixelOfTheSphere)
                         ASSERT_TRUE(r) << "a pixel sees the sphere but no bounds were given";
                         const double wx = i + 0.5, wy = h - (j + 0.5);  // window: y up
                         EXPECT_TRUE(wx >= r->x0 && wx <= r->x1 && wy >= r->y0 && wy <= r->y1)
-                            << int(p.kind) << " centre " << c.x << "," << c.y << "," << c.z
-                            << " r " << radius << " pixel " << i << "," << j;
+                            << int(p.kind) << " centre " << c.x << "," << c.y << "," << c.z << " r "
+                            << radius << " pixel " << i << "," << j;
                     }
                 total += hits;
             }

@@ -2,6 +2,7 @@
 // optics_model, band_exposure and data, read into the structs and refused when wrong.
 
 #include <gtest/gtest.h>
+
 #include <glm/geometric.hpp>
 
 #include "scene/NebulaOptics.h"
@@ -68,8 +69,9 @@ TEST(ReflectionKeys, StarExtinctionFollowsTheModel)
     const VolumeExtinction e = volumeExtinction(r.scene.nebulae[0]);
     EXPECT_DOUBLE_EQ(e.densityScale, 5.0);  // tau_opt = tau_sct / a
     EXPECT_NEAR(e.ratio.b, 1.3245, 1e-3);   // A_B / A_V at R_V = 3.1
-    const SceneLoadResult ea = load("optics_model = \"emission_absorption\"\n[nebula.optics]\n"
-                                    "density_scale = 7.0\n");
+    const SceneLoadResult ea = load(
+        "optics_model = \"emission_absorption\"\n[nebula.optics]\n"
+        "density_scale = 7.0\n");
     ASSERT_TRUE(ea.errors.empty()) << firstError(ea);
     EXPECT_EQ(volumeExtinction(ea.scene.nebulae[0]).densityScale, 7.0);
 }
@@ -80,10 +82,12 @@ TEST(ReflectionKeys, RefusesWrongValuesWithTheirPlace)
         std::string body, fragment;
     };
     const Case cases[] = {
-        {"[nebula.dust]\nalbedo = 1.5\n", "reflection.toml:6:10: nebula[0].dust.albedo: expected a number from 0.01 to 1"},
+        {"[nebula.dust]\nalbedo = 1.5\n",
+         "reflection.toml:6:10: nebula[0].dust.albedo: expected a number from 0.01 to 1"},
         {"[nebula.dust]\ng = 1.0\n", "nebula[0].dust.g: expected a number from -0.95 to 0.95"},
         {"[nebula.dust]\nr_v = 9.0\n", "nebula[0].dust.r_v"},
-        {"optics_model = \"mie\"\n", "nebula[0].optics_model: expected one of \"reflection_emission\""},
+        {"optics_model = \"mie\"\n",
+         "nebula[0].optics_model: expected one of \"reflection_emission\""},
         {"[[nebula.star]]\ntemperature_k = 100.0\n", "nebula[0].star[0].temperature_k"},
         {"[[nebula.star]]\nluminosity_lsun = 0.0\n", "nebula[0].star[0].luminosity_lsun"},
         {"[nebula.dust]\ndensity = 1.0\n", "nebula[0].dust.density"},
@@ -107,8 +111,9 @@ namespace {
 TEST(CatalogPlacement, DistanceOverridesTheCataloguesDistance)
 {
     // M42 at 414 pc in catalogs/nebulae.csv; at 389 pc (an older estimate) along the same line.
-    const std::string base = std::string("[catalogs]\nnebulae = \"") + NEBULA_TESTS_DIR +
-                             "/../catalogs/nebulae.csv\"\n[camera]\n[[nebula]]\ncatalog = \"M42\"\n";
+    const std::string base =
+        std::string("[catalogs]\nnebulae = \"") + NEBULA_TESTS_DIR +
+        "/../catalogs/nebulae.csv\"\n[camera]\n[[nebula]]\ncatalog = \"M42\"\n";
     const SceneLoadResult atCatalogue = loadSceneString(base, "m42.toml");
     const SceneLoadResult nearer = loadSceneString(base + "distance_pc = 389.0\n", "m42.toml");
     ASSERT_TRUE(atCatalogue.errors.empty()) << atCatalogue.errors[0].format();
@@ -118,7 +123,7 @@ TEST(CatalogPlacement, DistanceOverridesTheCataloguesDistance)
     EXPECT_NEAR(glm::length(a.position), 414.0, 1e-6);
     EXPECT_NEAR(glm::length(b.position), 389.0, 1e-6);
     EXPECT_NEAR(glm::dot(a.position / 414.0, b.position / 389.0), 1.0, 1e-12);  // same direction
-    EXPECT_NEAR(b.sizePc / a.sizePc, 389.0 / 414.0, 1e-9);  // same angular size
+    EXPECT_NEAR(b.sizePc / a.sizePc, 389.0 / 414.0, 1e-9);                      // same angular size
 }
 
 }  // namespace
@@ -138,7 +143,8 @@ TEST(ReflectionKeys, TablesOfTheOtherModelAreRefused)
         << a.errors[0].format();
     const SceneLoadResult b = loadSceneString(
         "[camera]\n[[nebula]]\nname = \"n\"\noptics_model = \"emission_absorption\"\n"
-        "[[nebula.star]]\n", "m.toml");
+        "[[nebula.star]]\n",
+        "m.toml");
     ASSERT_EQ(b.errors.size(), 1u);
     EXPECT_NE(b.errors[0].format().find("expected no [[nebula.star]] with optics_model = "
                                         "\"emission_absorption\""),

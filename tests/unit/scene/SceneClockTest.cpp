@@ -13,7 +13,8 @@ namespace {
 
 // Range [2, 6] Myr (length 4) unless a test says otherwise: not starting at 0, so that a
 // forgotten "- begin" shows.
-ClockSettings settings(ClockMode mode, double rate, std::optional<double> start = std::nullopt) {
+ClockSettings settings(ClockMode mode, double rate, std::optional<double> start = std::nullopt)
+{
     ClockSettings s;
     s.present = true;
     s.mode = mode;
@@ -26,7 +27,8 @@ ClockSettings settings(ClockMode mode, double rate, std::optional<double> start 
 
 const ClockRange kData{0.0, 10.0};
 
-TEST(SceneClock, DefaultStartIsTheBeginOfTheRange) {
+TEST(SceneClock, DefaultStartIsTheBeginOfTheRange)
+{
     for (ClockMode mode : {ClockMode::Loop, ClockMode::Once, ClockMode::Bounce}) {
         const SceneClock clock(settings(mode, 1.0), kData);
         EXPECT_EQ(clock.timeAtSeconds(0.0), 2.0);
@@ -34,12 +36,14 @@ TEST(SceneClock, DefaultStartIsTheBeginOfTheRange) {
     }
 }
 
-TEST(SceneClock, ZeroRateHoldsTheStart) {
+TEST(SceneClock, ZeroRateHoldsTheStart)
+{
     const SceneClock clock(settings(ClockMode::Loop, 0.0, 3.25), kData);
     for (double s : {0.0, 1.0, 1e6}) EXPECT_EQ(clock.timeAtSeconds(s), 3.25) << s;
 }
 
-TEST(SceneClock, OnceClampsAtBothEnds) {
+TEST(SceneClock, OnceClampsAtBothEnds)
+{
     const SceneClock forward(settings(ClockMode::Once, 2.0), kData);
     EXPECT_EQ(forward.timeAtSeconds(1.0), 4.0);
     EXPECT_EQ(forward.timeAtSeconds(2.0), 6.0);
@@ -58,7 +62,8 @@ TEST(SceneClock, OnceClampsAtBothEnds) {
     EXPECT_EQ(outside.timeAtSeconds(8.0), 3.0);
 }
 
-TEST(SceneClock, LoopWrapsIntoTheHalfOpenRange) {
+TEST(SceneClock, LoopWrapsIntoTheHalfOpenRange)
+{
     const SceneClock clock(settings(ClockMode::Loop, 1.0), kData);
     EXPECT_EQ(clock.timeAtSeconds(3.0), 5.0);
     EXPECT_EQ(clock.timeAtSeconds(4.0), 2.0);  // end is begin again
@@ -69,7 +74,8 @@ TEST(SceneClock, LoopWrapsIntoTheHalfOpenRange) {
     EXPECT_EQ(clock.timeAtSeconds(-4.0), 2.0);
 }
 
-TEST(SceneClock, LoopBackward) {
+TEST(SceneClock, LoopBackward)
+{
     const SceneClock clock(settings(ClockMode::Loop, -1.0), kData);
     EXPECT_EQ(clock.timeAtSeconds(0.0), 2.0);
     EXPECT_EQ(clock.timeAtSeconds(1.0), 5.0);
@@ -79,7 +85,8 @@ TEST(SceneClock, LoopBackward) {
     EXPECT_EQ(clock.timeAtSeconds(0.5), 5.5);
 }
 
-TEST(SceneClock, LoopFromAStartMidRangeAndOutsideIt) {
+TEST(SceneClock, LoopFromAStartMidRangeAndOutsideIt)
+{
     const SceneClock mid(settings(ClockMode::Loop, 1.0, 5.0), kData);
     EXPECT_EQ(mid.timeAtSeconds(0.0), 5.0);
     EXPECT_EQ(mid.timeAtSeconds(1.0), 2.0);
@@ -93,7 +100,8 @@ TEST(SceneClock, LoopFromAStartMidRangeAndOutsideIt) {
     EXPECT_EQ(below.timeAtSeconds(0.0), 5.0);
 }
 
-TEST(SceneClock, LoopStaysInsideWithAwkwardNumbers) {
+TEST(SceneClock, LoopStaysInsideWithAwkwardNumbers)
+{
     // 0.1 Myr per frame at 30 fps over [0.3, 1.7]: no value may leave [begin, end).
     ClockSettings s = settings(ClockMode::Loop, 3.0);
     s.beginMyr = 0.3;
@@ -106,14 +114,16 @@ TEST(SceneClock, LoopStaysInsideWithAwkwardNumbers) {
     }
 }
 
-TEST(SceneClock, BouncePingPongs) {
+TEST(SceneClock, BouncePingPongs)
+{
     const SceneClock clock(settings(ClockMode::Bounce, 1.0), kData);
     const double expected[][2] = {{0, 2},  {1, 3},  {4, 6},  {5, 5},  {7, 3},   {8, 2},  {9, 3},
                                   {12, 6}, {16, 2}, {-1, 3}, {-4, 6}, {800, 2}, {804, 6}};
     for (const auto& [s, t] : expected) EXPECT_EQ(clock.timeAtSeconds(s), t) << s;
 }
 
-TEST(SceneClock, BounceBackwardAndMidRange) {
+TEST(SceneClock, BounceBackwardAndMidRange)
+{
     // Backward from begin it turns at once: the mirror image of forward.
     const SceneClock backward(settings(ClockMode::Bounce, -1.0), kData);
     EXPECT_EQ(backward.timeAtSeconds(1.0), 3.0);
@@ -129,7 +139,8 @@ TEST(SceneClock, BounceBackwardAndMidRange) {
     EXPECT_EQ(mid.timeAtSeconds(4.0), 5.0);
 }
 
-TEST(SceneClock, BounceIsContinuous) {
+TEST(SceneClock, BounceIsContinuous)
+{
     // No jump anywhere: neighbouring samples differ by at most rate * step.
     const SceneClock clock(settings(ClockMode::Bounce, 0.7, 4.4), kData);
     double previous = clock.timeAtSeconds(-20.0);
@@ -142,7 +153,8 @@ TEST(SceneClock, BounceIsContinuous) {
     }
 }
 
-TEST(SceneClock, ZeroLengthRangeAlwaysGivesBegin) {
+TEST(SceneClock, ZeroLengthRangeAlwaysGivesBegin)
+{
     for (ClockMode mode : {ClockMode::Loop, ClockMode::Once, ClockMode::Bounce}) {
         ClockSettings s = settings(mode, 3.0, 7.0);
         s.beginMyr.reset();
@@ -154,7 +166,8 @@ TEST(SceneClock, ZeroLengthRangeAlwaysGivesBegin) {
     }
 }
 
-TEST(SceneClock, RangeComesFromTheDataWhereNotGiven) {
+TEST(SceneClock, RangeComesFromTheDataWhereNotGiven)
+{
     ClockSettings s;
     s.rateMyrPerSecond = 1.0;
     const SceneClock data(s, ClockRange{1.0, 3.0});
@@ -175,7 +188,8 @@ TEST(SceneClock, RangeComesFromTheDataWhereNotGiven) {
     EXPECT_EQ(end.range().endMyr, 2.5);
 }
 
-TEST(SceneClock, AGivenEndOnTheWrongSideOfTheDataShrinksTheRangeToIt) {
+TEST(SceneClock, AGivenEndOnTheWrongSideOfTheDataShrinksTheRangeToIt)
+{
     ClockSettings s;
     s.rateMyrPerSecond = 1.0;
     s.beginMyr = 5.0;  // after the data's last step
@@ -197,7 +211,8 @@ TEST(SceneClock, AGivenEndOnTheWrongSideOfTheDataShrinksTheRangeToIt) {
     EXPECT_EQ(backwards.range().endMyr, 3.0);
 }
 
-TEST(SceneClock, FramesAreFrameOverFramesPerSecondSeconds) {
+TEST(SceneClock, FramesAreFrameOverFramesPerSecondSeconds)
+{
     const SceneClock clock(settings(ClockMode::Once, 0.5), kData);
     EXPECT_EQ(clock.timeAtFrame(0, 24.0), 2.0);
     EXPECT_EQ(clock.timeAtFrame(48, 24.0), 3.0);  // 2 s at 0.5 Myr/s
@@ -210,7 +225,8 @@ TEST(SceneClock, FramesAreFrameOverFramesPerSecondSeconds) {
     EXPECT_EQ(clock.timeAtFrame(48, std::nan("")), 2.0);
 }
 
-TEST(SceneClock, HugeTimesGiveAnInRangeValue) {
+TEST(SceneClock, HugeTimesGiveAnInRangeValue)
+{
     const double huge = std::numeric_limits<double>::max();
     for (ClockMode mode : {ClockMode::Loop, ClockMode::Once, ClockMode::Bounce}) {
         const SceneClock clock(settings(mode, huge), kData);

@@ -55,9 +55,11 @@ const BadCase kBadCases[] = {
     {"fisheye_fov_out_of_range.toml", 10, "camera.fisheye_fov_deg",
      "expected a number from 180 to 230, got 250.0"},
     {"stereo_fisheye.toml", 11, "camera.stereo",
-     "expected projection = \"perspective\" or \"equirectangular\" with stereo = \"top_bottom\", got \"fisheye\""},
+     "expected projection = \"perspective\" or \"equirectangular\" with stereo = \"top_bottom\", "
+     "got \"fisheye\""},
     {"ortho_without_height.toml", 3, "camera.projection",
-     "expected ortho_height_pc (the view's height in pc) with projection = \"orthographic\", got none"},
+     "expected ortho_height_pc (the view's height in pc) with projection = \"orthographic\", got "
+     "none"},
     {"ortho_height_with_perspective.toml", 3, "camera.ortho_height_pc",
      "expected projection = \"orthographic\" with ortho_height_pc, got a perspective camera"},
     {"fov_too_narrow.toml", 3, "camera.fov_deg", "expected a number from 0.01 to 179, got 0.005"},
@@ -105,7 +107,8 @@ void PrintTo(const BadCase& c, std::ostream* os) { *os << c.file; }
 
 class SceneLoaderBad : public ::testing::TestWithParam<BadCase> {};
 
-TEST_P(SceneLoaderBad, ReportsFirstErrorWithPlaceAndMessage) {
+TEST_P(SceneLoaderBad, ReportsFirstErrorWithPlaceAndMessage)
+{
     const BadCase& c = GetParam();
     const std::string path = sceneFixture(std::string("bad/") + c.file);
     const SceneLoadResult result = loadSceneFile(path);
@@ -122,7 +125,8 @@ TEST_P(SceneLoaderBad, ReportsFirstErrorWithPlaceAndMessage) {
     }
 }
 
-std::string caseName(const ::testing::TestParamInfo<BadCase>& info) {
+std::string caseName(const ::testing::TestParamInfo<BadCase>& info)
+{
     std::string name = info.param.file;
     name = name.substr(0, name.find('.'));
     std::replace_if(
@@ -132,7 +136,8 @@ std::string caseName(const ::testing::TestParamInfo<BadCase>& info) {
 
 INSTANTIATE_TEST_SUITE_P(Fixtures, SceneLoaderBad, ::testing::ValuesIn(kBadCases), caseName);
 
-TEST(SceneLoaderBadFixtures, EveryFixtureHasAnExpectation) {
+TEST(SceneLoaderBadFixtures, EveryFixtureHasAnExpectation)
+{
     std::set<std::string> covered;
     for (const BadCase& c : kBadCases) covered.insert(c.file);
     for (const auto& entry : std::filesystem::directory_iterator(sceneFixture("bad")))
@@ -140,7 +145,8 @@ TEST(SceneLoaderBadFixtures, EveryFixtureHasAnExpectation) {
             << entry.path() << " has no row in kBadCases";
 }
 
-TEST(SceneLoaderBadDetails, ErrorFormatNamesFileLineColumnAndKey) {
+TEST(SceneLoaderBadDetails, ErrorFormatNamesFileLineColumnAndKey)
+{
     const std::string path = sceneFixture("bad/negative_size.toml");
     const SceneLoadResult result = loadSceneFile(path);
     ASSERT_EQ(result.errors.size(), 1u) << allErrors(result);
@@ -148,14 +154,16 @@ TEST(SceneLoaderBadDetails, ErrorFormatNamesFileLineColumnAndKey) {
               path + ":11:11: nebula[2].size_pc: expected a number > 0 and <= 100000, got -3");
 }
 
-TEST(SceneLoaderBadDetails, FileLevelErrorFormatHasNoLine) {
+TEST(SceneLoaderBadDetails, FileLevelErrorFormatHasNoLine)
+{
     const SceneLoadResult result = loadSceneFile(sceneFixture("bad/missing_camera.toml"));
     ASSERT_EQ(result.errors.size(), 1u) << allErrors(result);
     EXPECT_EQ(result.errors[0].format(),
               sceneFixture("bad/missing_camera.toml") + ": missing required table [camera]");
 }
 
-TEST(SceneLoaderBadDetails, AllErrorsComeBackInFileOrder) {
+TEST(SceneLoaderBadDetails, AllErrorsComeBackInFileOrder)
+{
     const SceneLoadResult result = loadSceneFile(sceneFixture("bad/multiple_errors.toml"));
     // toml++ keeps keys sorted by name (colour < fov_deg < size_pc < steps < width); the loader
     // must undo that.
@@ -171,7 +179,8 @@ TEST(SceneLoaderBadDetails, AllErrorsComeBackInFileOrder) {
         << allErrors(result);
 }
 
-TEST(SceneLoaderBadDetails, IntegralFloatForIntegerSaysHowToWriteIt) {
+TEST(SceneLoaderBadDetails, IntegralFloatForIntegerSaysHowToWriteIt)
+{
     const SceneLoadResult result = loadSceneFile(sceneFixture("bad/float_for_int.toml"));
     ASSERT_EQ(result.errors.size(), 2u) << allErrors(result);
     EXPECT_EQ(result.errors[1].line, 3);
@@ -181,7 +190,8 @@ TEST(SceneLoaderBadDetails, IntegralFloatForIntegerSaysHowToWriteIt) {
         << allErrors(result);
 }
 
-TEST(SceneLoaderBadDetails, MissingFile) {
+TEST(SceneLoaderBadDetails, MissingFile)
+{
     const std::string path = sceneFixture("bad/does-not-exist.toml");
     const SceneLoadResult result = loadSceneFile(path);
     ASSERT_EQ(result.errors.size(), 1u) << allErrors(result);
@@ -190,7 +200,8 @@ TEST(SceneLoaderBadDetails, MissingFile) {
               path + ": cannot open scene file: No such file or directory");
 }
 
-TEST(SceneLoaderBadDetails, DirectoryIsNotAScene) {
+TEST(SceneLoaderBadDetails, DirectoryIsNotAScene)
+{
     const SceneLoadResult result = loadSceneFile(sceneFixture("bad"));
     ASSERT_EQ(result.errors.size(), 1u) << allErrors(result);
     EXPECT_EQ(result.errors[0].line, 0);
@@ -199,7 +210,8 @@ TEST(SceneLoaderBadDetails, DirectoryIsNotAScene) {
         << allErrors(result);
 }
 
-TEST(SceneLoaderBadDetails, HugeFileIsRefusedBeforeParsing) {
+TEST(SceneLoaderBadDetails, HugeFileIsRefusedBeforeParsing)
+{
     const std::string path = std::string(NEBULA_TEST_OUTPUT_DIR) + "/huge-scene.toml";
     {
         // Valid TOML all the way: only its size is wrong.
@@ -221,18 +233,21 @@ TEST(SceneLoaderBadDetails, HugeFileIsRefusedBeforeParsing) {
         << allErrors(result);
 }
 
-TEST(SceneLoaderBadDetails, EndlessInputIsCutOff) {
+TEST(SceneLoaderBadDetails, EndlessInputIsCutOff)
+{
     // /dev/zero has no size to check up front: a device is refused before it is opened
     // (data/InputFile.h; a FIFO would block the open), and the capped read stays behind that.
     if (!std::filesystem::exists("/dev/zero")) GTEST_SKIP() << "no /dev/zero";
     const SceneLoadResult result = loadSceneFile("/dev/zero");
     ASSERT_EQ(result.errors.size(), 1u) << allErrors(result);
-    EXPECT_NE(result.errors[0].message.find("cannot open scene file: is a character device, not a regular file"),
+    EXPECT_NE(result.errors[0].message.find(
+                  "cannot open scene file: is a character device, not a regular file"),
               std::string::npos)
         << allErrors(result);
 }
 
-TEST(SceneLoaderBadDetails, DeeplyDottedHeaderIsRefusedNotCrashed) {
+TEST(SceneLoaderBadDetails, DeeplyDottedHeaderIsRefusedNotCrashed)
+{
     // 50,000 parts overflow toml++'s recursion; the guard must refuse it before parsing.
     std::string header = "[camera]\n[a";
     for (int i = 0; i < 50000; ++i) header += ".a";
@@ -244,7 +259,8 @@ TEST(SceneLoaderBadDetails, DeeplyDottedHeaderIsRefusedNotCrashed) {
         << allErrors(result);
 }
 
-TEST(SceneLoaderBadDetails, DeeplyDottedKeyIsRefusedNotCrashed) {
+TEST(SceneLoaderBadDetails, DeeplyDottedKeyIsRefusedNotCrashed)
+{
     std::string text = "[camera]\n\"q\"";
     for (int i = 0; i < 50000; ++i) text += ".\"q\"";
     text += " = 1\n";
@@ -254,7 +270,8 @@ TEST(SceneLoaderBadDetails, DeeplyDottedKeyIsRefusedNotCrashed) {
         << allErrors(result);
 }
 
-TEST(SceneLoaderBadDetails, DeeplyNestedInlineTablesAreRefusedNotCrashed) {
+TEST(SceneLoaderBadDetails, DeeplyNestedInlineTablesAreRefusedNotCrashed)
+{
     std::string text = "[camera]\nx = ";
     for (int i = 0; i < 100000; ++i) text += "{a=";
     const SceneLoadResult result = loadSceneString(text, "deep-inline.toml");
@@ -265,7 +282,8 @@ TEST(SceneLoaderBadDetails, DeeplyNestedInlineTablesAreRefusedNotCrashed) {
         << allErrors(result);
 }
 
-TEST(SceneLoaderBadDetails, ThousandsOfErrorsAreCappedKeepingTheFirst) {
+TEST(SceneLoaderBadDetails, ThousandsOfErrorsAreCappedKeepingTheFirst)
+{
     std::string text = "[camera]\n";
     for (int i = 0; i < 5000; ++i) text += "bogus" + std::to_string(i) + " = 1\n";
     const SceneLoadResult result = loadSceneString(text, "many.toml");
@@ -274,7 +292,8 @@ TEST(SceneLoaderBadDetails, ThousandsOfErrorsAreCappedKeepingTheFirst) {
     EXPECT_EQ(result.errors.back().message, "4900 more errors not shown");
 }
 
-TEST(SceneLoaderBadDetails, HostileKeysAndStringsArePrintedSafely) {
+TEST(SceneLoaderBadDetails, HostileKeysAndStringsArePrintedSafely)
+{
     const std::string text = std::string("[camera]\n\"bad\\u001b[31mkey\" = 1\n[render]\n") +
                              "tone_map = \"\\u0007" + std::string(500, 'x') + "\"\n";
     const SceneLoadResult result = loadSceneString(text, "hostile.toml");
@@ -289,7 +308,8 @@ TEST(SceneLoaderBadDetails, HostileKeysAndStringsArePrintedSafely) {
         << allErrors(result);
 }
 
-TEST(SceneLoaderBadDetails, RandomBytesNeverCrash) {
+TEST(SceneLoaderBadDetails, RandomBytesNeverCrash)
+{
     // A cheap fuzz: deterministic pseudo-random bytes, with and without a valid prefix.
     uint32_t state = 12345;
     auto next = [&] {
@@ -308,7 +328,8 @@ TEST(SceneLoaderBadDetails, RandomBytesNeverCrash) {
     }
 }
 
-TEST(SceneLoaderBadDetails, WrongTypeForEveryTableIsReported) {
+TEST(SceneLoaderBadDetails, WrongTypeForEveryTableIsReported)
+{
     const SceneLoadResult result =
         loadSceneString("render = 5\ncamera = \"x\"\nanimation = []\n", "tables.toml");
     ASSERT_EQ(result.errors.size(), 3u) << allErrors(result);
@@ -323,7 +344,8 @@ TEST(SceneLoaderBadDetails, WrongTypeForEveryTableIsReported) {
         << allErrors(result);
 }
 
-TEST(SceneLoaderBadDetails, JitterSeedMustFitIn32Bits) {
+TEST(SceneLoaderBadDetails, JitterSeedMustFitIn32Bits)
+{
     const SceneLoadResult result =
         loadSceneString("[render]\njitter_seed = 4294967296\n[camera]\n", "seed.toml");
     ASSERT_EQ(result.errors.size(), 1u) << allErrors(result);
@@ -332,7 +354,8 @@ TEST(SceneLoaderBadDetails, JitterSeedMustFitIn32Bits) {
         << allErrors(result);
 }
 
-TEST(SceneLoaderBadDetails, EmptyNameIsRefused) {
+TEST(SceneLoaderBadDetails, EmptyNameIsRefused)
+{
     const SceneLoadResult result =
         loadSceneString("[camera]\n[[nebula]]\nname = \"\"\n", "noname.toml");
     ASSERT_EQ(result.errors.size(), 1u) << allErrors(result);
@@ -341,7 +364,8 @@ TEST(SceneLoaderBadDetails, EmptyNameIsRefused) {
         << allErrors(result);
 }
 
-TEST(SceneLoaderBadDetails, UnknownSubTableOfNebulaSuggestsTheRightOne) {
+TEST(SceneLoaderBadDetails, UnknownSubTableOfNebulaSuggestsTheRightOne)
+{
     const SceneLoadResult result = loadSceneString(
         "[camera]\n[[nebula]]\nname = \"n\"\n[nebula.generatr]\nseed = 1\n", "sub.toml");
     ASSERT_EQ(result.errors.size(), 1u) << allErrors(result);
@@ -353,7 +377,8 @@ TEST(SceneLoaderBadDetails, UnknownSubTableOfNebulaSuggestsTheRightOne) {
         << allErrors(result);
 }
 
-TEST(SceneLoaderBadDetails, ARuleIsNotCheckedWhenOneOfItsKeysIsAlreadyWrong) {
+TEST(SceneLoaderBadDetails, ARuleIsNotCheckedWhenOneOfItsKeysIsAlreadyWrong)
+{
     // shell_radius is out of range; "cavity >= shell" on top of that would only confuse.
     const SceneLoadResult result = loadSceneString(
         "[camera]\n[[nebula]]\nname = \"n\"\n[nebula.generator]\ncavity_radius = 0.3\n"

@@ -18,7 +18,8 @@ namespace {
 using test::allErrors;
 using test::sceneFixture;
 
-TEST(SceneLoaderGood, FullFileRoundTripsEveryKey) {
+TEST(SceneLoaderGood, FullFileRoundTripsEveryKey)
+{
     const SceneLoadResult result = loadSceneFile(sceneFixture("good/full.toml"));
     ASSERT_TRUE(result.ok()) << allErrors(result);
     const Scene& s = result.scene;
@@ -77,7 +78,8 @@ TEST(SceneLoaderGood, FullFileRoundTripsEveryKey) {
     EXPECT_DOUBLE_EQ(r.optics.densityScale, defaults.optics.densityScale);
 }
 
-TEST(SceneLoaderGood, MinimalFileTakesAllDefaults) {
+TEST(SceneLoaderGood, MinimalFileTakesAllDefaults)
+{
     const SceneLoadResult result = loadSceneFile(sceneFixture("good/minimal.toml"));
     ASSERT_TRUE(result.ok()) << allErrors(result);
     const Scene& s = result.scene;
@@ -100,7 +102,8 @@ TEST(SceneLoaderGood, MinimalFileTakesAllDefaults) {
     EXPECT_TRUE(s.nebulae.empty());
 }
 
-TEST(SceneLoaderGood, InlineTablesAndDottedKeysAreAccepted) {
+TEST(SceneLoaderGood, InlineTablesAndDottedKeysAreAccepted)
+{
     const SceneLoadResult result = loadSceneFile(sceneFixture("good/inline_tables.toml"));
     ASSERT_TRUE(result.ok()) << allErrors(result);
     const Scene& s = result.scene;
@@ -117,7 +120,8 @@ TEST(SceneLoaderGood, InlineTablesAndDottedKeysAreAccepted) {
     EXPECT_DOUBLE_EQ(s.nebulae[1].optics.densityScale, 0.5);
 }
 
-TEST(SceneLoaderGood, FileKeepsItsPathAndFolder) {
+TEST(SceneLoaderGood, FileKeepsItsPathAndFolder)
+{
     // A relative path stays relative: later data-file keys resolve against the folder the user
     // named, from wherever they run.
     const std::string path = sceneFixture("good/minimal.toml");
@@ -127,7 +131,8 @@ TEST(SceneLoaderGood, FileKeepsItsPathAndFolder) {
     EXPECT_EQ(result.scene.baseDirectory, sceneFixture("good"));
 }
 
-TEST(SceneLoaderGood, StringKeepsTheGivenBaseDirectory) {
+TEST(SceneLoaderGood, StringKeepsTheGivenBaseDirectory)
+{
     const SceneLoadResult fromText = loadSceneString("[camera]\n", "inline", "scenes/sub");
     ASSERT_TRUE(fromText.ok()) << allErrors(fromText);
     EXPECT_EQ(fromText.scene.sourcePath, "inline");
@@ -136,7 +141,8 @@ TEST(SceneLoaderGood, StringKeepsTheGivenBaseDirectory) {
     EXPECT_EQ(loadSceneString("[camera]\n", "inline").scene.baseDirectory, ".");
 }
 
-TEST(SceneLoaderGood, IntegersAreAcceptedForNumbers) {
+TEST(SceneLoaderGood, IntegersAreAcceptedForNumbers)
+{
     const SceneLoadResult result = loadSceneString(
         "[render]\nexposure = 2\n[camera]\nfov_deg = 90\nposition = [0, -5, 0]\n", "ints.toml");
     ASSERT_TRUE(result.ok()) << allErrors(result);
@@ -145,7 +151,8 @@ TEST(SceneLoaderGood, IntegersAreAcceptedForNumbers) {
     EXPECT_EQ(result.scene.camera.position, glm::dvec3(0.0, -5.0, 0.0));
 }
 
-TEST(SceneLoaderGood, BoundsAreInclusiveWhereTheSchemaSaysSo) {
+TEST(SceneLoaderGood, BoundsAreInclusiveWhereTheSchemaSaysSo)
+{
     const SceneLoadResult result = loadSceneString(
         "[render]\nwidth = 16\nheight = 16384\nsteps = 4096\njitter_seed = 0\n"
         "[camera]\nfov_deg = 179\n"
@@ -155,7 +162,8 @@ TEST(SceneLoaderGood, BoundsAreInclusiveWhereTheSchemaSaysSo) {
     EXPECT_TRUE(result.ok()) << allErrors(result);
 }
 
-TEST(SceneLoaderGood, DescribeSceneSummarisesTheScene) {
+TEST(SceneLoaderGood, DescribeSceneSummarisesTheScene)
+{
     const SceneLoadResult result = loadSceneFile(sceneFixture("good/full.toml"));
     ASSERT_TRUE(result.ok()) << allErrors(result);
     const std::string text = describeScene(result.scene);
@@ -174,7 +182,8 @@ TEST(SceneLoaderGood, DescribeSceneSummarisesTheScene) {
     EXPECT_NE(text.find("rosette:"), std::string::npos) << text;
 }
 
-TEST(SceneLoaderGood, DescribeSceneSaysWhenThereAreNoNebulae) {
+TEST(SceneLoaderGood, DescribeSceneSaysWhenThereAreNoNebulae)
+{
     const SceneLoadResult result = loadSceneFile(sceneFixture("good/minimal.toml"));
     ASSERT_TRUE(result.ok()) << allErrors(result);
     const std::string text = describeScene(result.scene);
@@ -184,7 +193,8 @@ TEST(SceneLoaderGood, DescribeSceneSaysWhenThereAreNoNebulae) {
     EXPECT_NE(text.find("1 frame\n"), std::string::npos) << text;
 }
 
-TEST(SceneLoaderGood, StarsTableAndStarEntries) {
+TEST(SceneLoaderGood, StarsTableAndStarEntries)
+{
     const std::string path = sceneFixture("good/stars.toml");
     const SceneLoadResult result = loadSceneFile(path);
     ASSERT_TRUE(result.ok()) << allErrors(result);
@@ -203,7 +213,8 @@ TEST(SceneLoaderGood, StarsTableAndStarEntries) {
     EXPECT_DOUBLE_EQ(s.starList[1].bv, kDefaultStarBv);  // default: the Sun's colour
 }
 
-TEST(SceneLoaderGood, NoStarsTableMeansNoCatalogue) {
+TEST(SceneLoaderGood, NoStarsTableMeansNoCatalogue)
+{
     const SceneLoadResult result = loadSceneFile(sceneFixture("good/minimal.toml"));
     ASSERT_TRUE(result.ok()) << allErrors(result);
     EXPECT_FALSE(result.scene.stars.present);
@@ -211,7 +222,8 @@ TEST(SceneLoaderGood, NoStarsTableMeansNoCatalogue) {
 }
 
 // The repository's nebula catalogue, read directly: what the loader must agree with.
-const CatalogNebula& catalogEntry(const std::string& id) {
+const CatalogNebula& catalogEntry(const std::string& id)
+{
     static const NebulaCatalogLoad load =
         loadNebulaCatalog(std::string(NEBULA_TESTS_DIR) + "/../catalogs/nebulae.csv");
     const CatalogNebula* found = load.ok ? load.catalog.find(id) : nullptr;
@@ -219,7 +231,8 @@ const CatalogNebula& catalogEntry(const std::string& id) {
     return *found;
 }
 
-TEST(SceneLoaderSky, CatalogueNebulaLandsAtTheCataloguePosition) {
+TEST(SceneLoaderSky, CatalogueNebulaLandsAtTheCataloguePosition)
+{
     const SceneLoadResult result = loadSceneFile(sceneFixture("good/sky_placement.toml"));
     ASSERT_TRUE(result.ok()) << allErrors(result);
     const Scene& s = result.scene;
@@ -243,7 +256,8 @@ TEST(SceneLoaderSky, CatalogueNebulaLandsAtTheCataloguePosition) {
     EXPECT_LT(glm::length(s.camera.lookAt - m42.positionPc()), 1e-9);
 }
 
-TEST(SceneLoaderSky, RaDecStringsAndDegreesAgree) {
+TEST(SceneLoaderSky, RaDecStringsAndDegreesAgree)
+{
     const SceneLoadResult result = loadSceneFile(sceneFixture("good/sky_placement.toml"));
     ASSERT_TRUE(result.ok()) << allErrors(result);
     const NebulaSettings& strings = result.scene.nebulae[2];
@@ -260,7 +274,8 @@ TEST(SceneLoaderSky, RaDecStringsAndDegreesAgree) {
     EXPECT_LT(glm::length(glm::normalize(camera) - glm::normalize(degrees.position)), 1e-12);
 }
 
-TEST(SceneLoaderSky, GalacticAndEquatorialGiveTheSamePoint) {
+TEST(SceneLoaderSky, GalacticAndEquatorialGiveTheSamePoint)
+{
     const Galactic g = equatorialToGalactic({83.825, -5.39});
     const std::string text = "[camera]\ngalactic_l_deg = " + formatNumber(g.lDeg) +
                              "\ngalactic_b_deg = " + formatNumber(g.bDeg) +
@@ -280,15 +295,16 @@ TEST(SceneLoaderSky, GalacticAndEquatorialGiveTheSamePoint) {
     EXPECT_LT(glm::length(result.scene.camera.position - eq), 1e-6);
 }
 
-TEST(SceneLoaderSky, NameIsRequiredWithoutCatalogue) {
-    const SceneLoadResult result =
-        loadSceneString("[camera]\n[[nebula]]\nra = 10.0\ndec = 0.0\ndistance_pc = 5.0\n",
-                        "x.toml");
+TEST(SceneLoaderSky, NameIsRequiredWithoutCatalogue)
+{
+    const SceneLoadResult result = loadSceneString(
+        "[camera]\n[[nebula]]\nra = 10.0\ndec = 0.0\ndistance_pc = 5.0\n", "x.toml");
     ASSERT_EQ(result.errors.size(), 1u) << allErrors(result);
     EXPECT_NE(result.errors[0].message.find("missing required key 'name'"), std::string::npos);
 }
 
-TEST(SceneLoaderSky, CatalogueNamesMustStayUnique) {
+TEST(SceneLoaderSky, CatalogueNamesMustStayUnique)
+{
     const SceneLoadResult result = loadSceneString(
         "[camera]\n[[nebula]]\ncatalog = \"M42\"\n[[nebula]]\nname = \"Orion Nebula\"\n",
         "dup.toml");
@@ -299,7 +315,8 @@ TEST(SceneLoaderSky, CatalogueNamesMustStayUnique) {
         << allErrors(result);
 }
 
-TEST(SceneLoaderSky, CameraSkyPositionIsCheckedAgainstLookAt) {
+TEST(SceneLoaderSky, CameraSkyPositionIsCheckedAgainstLookAt)
+{
     // The look_at == position rule must see the resolved position, not the default one.
     const SceneLoadResult result = loadSceneString(
         "[camera]\nra = 0.0\ndec = 0.0\ndistance_pc = 2.0\nlook_at = [2.0, 0.0, 0.0]\n",

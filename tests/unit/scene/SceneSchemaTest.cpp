@@ -16,12 +16,14 @@ namespace {
 
 using test::allErrors;
 
-std::string headerLine(SchemaSection section) {
+std::string headerLine(SchemaSection section)
+{
     return section == SchemaSection::Top ? "" : schemaSectionInfo(section).header + "\n";
 }
 
 // The keys a [[star]] must have, as lines, leaving out `except` (the key under test).
-std::string requiredStarKeysExcept(const std::string& except) {
+std::string requiredStarKeysExcept(const std::string& except)
+{
     std::string text;
     if (except != "position") text += "position = [0.0, 0.0, 0.0]\n";
     if (except != "abs_mag") text += "abs_mag = 1.0\n";
@@ -32,7 +34,8 @@ std::string requiredStarKeysExcept(const std::string& except) {
 // [nebula.optics] table belongs to the other optics model than the default and is left out. A
 // flight needs two keys that differ: [[flight.key]] is written twice, the second a second later
 // and elsewhere, each with every default.
-std::string sceneOfDefaults() {
+std::string sceneOfDefaults()
+{
     std::string text;
     for (const SchemaSectionInfo& info : sceneSchemaSections()) {
         if (info.section == SchemaSection::Optics) continue;
@@ -42,7 +45,8 @@ std::string sceneOfDefaults() {
             if (info.section == SchemaSection::Nebula) text += "name = \"defaults\"\n";
             if (info.section == SchemaSection::Star) text += requiredStarKeysExcept("");
             if (info.section == SchemaSection::FlightKey)
-                text += copy == 0 ? "time_s = 0.0\n" : "time_s = 1.0\nposition = [0.0, -20.0, 0.0]\n";
+                text +=
+                    copy == 0 ? "time_s = 0.0\n" : "time_s = 1.0\nposition = [0.0, -20.0, 0.0]\n";
             for (const SchemaKey& key : sceneSchemaKeys())
                 if (key.section == info.section && key.defaultValue)
                     text += key.name + " = " + formatSchemaValue(*key.defaultValue) + "\n";
@@ -51,7 +55,8 @@ std::string sceneOfDefaults() {
     return text;
 }
 
-TEST(SceneSchema, DefaultsWrittenOutLoadWithoutErrors) {
+TEST(SceneSchema, DefaultsWrittenOutLoadWithoutErrors)
+{
     const std::string text = sceneOfDefaults();
     const SceneLoadResult result = loadSceneString(text, "defaults.toml");
     EXPECT_TRUE(result.ok()) << text << allErrors(result);
@@ -75,7 +80,8 @@ TEST(SceneSchema, DefaultsWrittenOutLoadWithoutErrors) {
     EXPECT_EQ(s.starList[0].bv, StarSettings{}.bv);
 }
 
-TEST(SceneSchema, DefaultsComeFromTheStructs) {
+TEST(SceneSchema, DefaultsComeFromTheStructs)
+{
     auto defaultOf = [](SchemaSection section, const std::string& name) -> SchemaValue {
         for (const SchemaKey& key : sceneSchemaKeys())
             if (key.section == section && key.name == name && key.defaultValue)
@@ -96,17 +102,20 @@ TEST(SceneSchema, DefaultsComeFromTheStructs) {
               nebula.optics.densityScale);
 }
 
-TEST(SceneSchema, EveryKeyRefusesAWrongType) {
+TEST(SceneSchema, EveryKeyRefusesAWrongType)
+{
     for (const SchemaKey& key : sceneSchemaKeys()) {
         const SchemaSection section = key.section;
         std::string text = section == SchemaSection::Camera ? "" : "[camera]\n";
         std::string keyPath = key.name;
         // The nebula's own keys and those of every table inside [[nebula]].
-        if (section == SchemaSection::Nebula || schemaSectionInfo(section).parent == SchemaSection::Nebula) {
+        if (section == SchemaSection::Nebula ||
+            schemaSectionInfo(section).parent == SchemaSection::Nebula) {
             text += "[[nebula]]\n";
             if (key.name != "name" || section != SchemaSection::Nebula) text += "name = \"n\"\n";
             // [nebula.optics] is read only with the emission-absorption model.
-            if (section == SchemaSection::Optics) text += "optics_model = \"emission_absorption\"\n";
+            if (section == SchemaSection::Optics)
+                text += "optics_model = \"emission_absorption\"\n";
             keyPath = "nebula[0]." +
                       std::string(section == SchemaSection::Nebula ? ""
                                   : section == SchemaSection::NebulaStar
@@ -138,7 +147,8 @@ TEST(SceneSchema, EveryKeyRefusesAWrongType) {
     }
 }
 
-TEST(SceneSchema, EveryKeyHasDescriptionAndExpectation) {
+TEST(SceneSchema, EveryKeyHasDescriptionAndExpectation)
+{
     for (const SchemaKey& key : sceneSchemaKeys()) {
         EXPECT_FALSE(key.description.empty()) << key.name;
         EXPECT_FALSE(describeExpectation(key).empty()) << key.name;
@@ -148,7 +158,8 @@ TEST(SceneSchema, EveryKeyHasDescriptionAndExpectation) {
     }
 }
 
-TEST(SceneSchema, ToneMapChoicesAreThePhysicsNames) {
+TEST(SceneSchema, ToneMapChoicesAreThePhysicsNames)
+{
     const std::vector<std::string> expected = {"linear", "reinhard", "aces"};
     EXPECT_EQ(toneMapChoices(), expected);
     for (size_t i = 0; i < expected.size(); ++i) {
@@ -159,7 +170,8 @@ TEST(SceneSchema, ToneMapChoicesAreThePhysicsNames) {
     }
 }
 
-TEST(SceneSchema, ExpectationsReadNaturally) {
+TEST(SceneSchema, ExpectationsReadNaturally)
+{
     auto find = [](SchemaSection section, const std::string& name) -> const SchemaKey& {
         for (const SchemaKey& key : sceneSchemaKeys())
             if (key.section == section && key.name == name) return key;
@@ -177,13 +189,15 @@ TEST(SceneSchema, ExpectationsReadNaturally) {
     EXPECT_EQ(describeExpectation(find(SchemaSection::Animation, "orbit_deg")), "a finite number");
 }
 
-TEST(SceneSchema, MinimalExampleLoads) {
+TEST(SceneSchema, MinimalExampleLoads)
+{
     const SceneLoadResult result = loadSceneString(minimalSceneExample(), "example.toml");
     EXPECT_TRUE(result.ok()) << allErrors(result);
     ASSERT_EQ(result.scene.nebulae.size(), 1u);
 }
 
-TEST(SceneReference, MarkdownMentionsEveryKeyAndTable) {
+TEST(SceneReference, MarkdownMentionsEveryKeyAndTable)
+{
     const std::string markdown = sceneSchemaMarkdown();
     for (const SchemaKey& key : sceneSchemaKeys())
         EXPECT_NE(markdown.find("| `" + key.name + "` |"), std::string::npos) << key.name;
@@ -196,7 +210,8 @@ TEST(SceneReference, MarkdownMentionsEveryKeyAndTable) {
 }
 
 // docs/scene-reference.md is generated; this fails when the schema changed and the file did not.
-TEST(SceneReference, CommittedDocsMatchTheSchema) {
+TEST(SceneReference, CommittedDocsMatchTheSchema)
+{
     const std::string path = std::string(NEBULA_TESTS_DIR) + "/../docs/scene-reference.md";
     const std::string generated = sceneSchemaMarkdown();
 

@@ -11,7 +11,8 @@
 namespace nebula {
 namespace {
 
-TEST(SceneText, NumbersKeepFloatnessAndRoundTrip) {
+TEST(SceneText, NumbersKeepFloatnessAndRoundTrip)
+{
     EXPECT_EQ(formatNumber(128.0), "128.0");
     EXPECT_EQ(formatNumber(0.16), "0.16");
     EXPECT_EQ(formatNumber(-3.0), "-3.0");
@@ -24,7 +25,8 @@ TEST(SceneText, NumbersKeepFloatnessAndRoundTrip) {
     EXPECT_EQ(formatVec3({0.0, -30.0, 0.5}), "[0.0, -30.0, 0.5]");
 }
 
-TEST(SceneText, QuotingEscapesAndCuts) {
+TEST(SceneText, QuotingEscapesAndCuts)
+{
     EXPECT_EQ(quoteForMessage("aces"), "\"aces\"");
     EXPECT_EQ(quoteForMessage("a\"b\\c"), "\"a\\\"b\\\\c\"");
     EXPECT_EQ(quoteForMessage(std::string("a\0b\x1b", 4)), "\"a\\x00b\\x1b\"");
@@ -32,7 +34,8 @@ TEST(SceneText, QuotingEscapesAndCuts) {
     EXPECT_EQ(quoteForMessage(std::string(50, 'x'), 10), "\"xxxxxxxxxx\"...");
 }
 
-TEST(SceneText, EditDistanceCountsTranspositionsAsOne) {
+TEST(SceneText, EditDistanceCountsTranspositionsAsOne)
+{
     EXPECT_EQ(editDistance("", ""), 0u);
     EXPECT_EQ(editDistance("abc", ""), 3u);
     EXPECT_EQ(editDistance("sizepc", "size_pc"), 1u);
@@ -40,7 +43,8 @@ TEST(SceneText, EditDistanceCountsTranspositionsAsOne) {
     EXPECT_EQ(editDistance("kitten", "sitting"), 3u);
 }
 
-TEST(SceneText, SuggestionsOnlyForLikelyTypos) {
+TEST(SceneText, SuggestionsOnlyForLikelyTypos)
+{
     const std::vector<std::string> keys = {"width", "height", "steps", "fov_deg", "size_pc"};
     EXPECT_EQ(closestName("widht", keys), "width");
     EXPECT_EQ(closestName("Height", keys), "height");
@@ -51,7 +55,8 @@ TEST(SceneText, SuggestionsOnlyForLikelyTypos) {
     EXPECT_EQ(closestName(std::string(1000, 'w'), keys), "");
 }
 
-TEST(TomlNestingGuard, OrdinaryScenesPass) {
+TEST(TomlNestingGuard, OrdinaryScenesPass)
+{
     EXPECT_EQ(findOverNestedLine("[nebula.generator]\nseed = 1\nv = [1.5, 2.5, 3.5]\n"), 0u);
     EXPECT_EQ(findOverNestedLine("a.b.c = 1979-05-27T07:32:00.999\n"), 0u);
     // Dots inside strings and comments are not keys.
@@ -65,7 +70,8 @@ TEST(TomlNestingGuard, OrdinaryScenesPass) {
     EXPECT_EQ(findOverNestedLine(floats + "]\n"), 0u);
 }
 
-TEST(TomlNestingGuard, DeepKeysAreFoundOnTheirLine) {
+TEST(TomlNestingGuard, DeepKeysAreFoundOnTheirLine)
+{
     std::string deep = "[a";
     for (int i = 0; i < 200; ++i) deep += ".a";
     EXPECT_EQ(findOverNestedLine("x = 1\n\n" + deep + "]\n"), 3u);

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-
 #include <glm/geometric.hpp>
 
 #include "scene/Projection.h"
@@ -19,7 +18,8 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 // NDC x of world point p seen from `pose` with a perspective of vertical fovY and aspect,
 // shifted by ndcShiftX: the camera model OffscreenRenderer::setCamera builds, in double.
-double ndcX(const CameraPose& pose, const glm::dvec3& p, double fovY, double aspect, double ndcShiftX)
+double ndcX(const CameraPose& pose, const glm::dvec3& p, double fovY, double aspect,
+            double ndcShiftX)
 {
     const glm::dvec3 f = pose.forward();
     const glm::dvec3 r = glm::normalize(glm::cross(f, pose.trueUp()));
@@ -68,14 +68,16 @@ TEST(Stereo, EyesSitOnTheCameraRightAxisAndAgreeAtTheConvergencePlane)
     // Points on the zero-parallax plane land where the scene's camera sees them, in both eyes;
     // no eye sees any vertical parallax anywhere.
     const glm::dvec3 u = centre.trueUp(), f = centre.forward();
-    for (const glm::dvec2 offset : {glm::dvec2(0.0, 0.0), glm::dvec2(5.0, -3.0), glm::dvec2(-7.0, 4.0)}) {
+    for (const glm::dvec2 offset :
+         {glm::dvec2(0.0, 0.0), glm::dvec2(5.0, -3.0), glm::dvec2(-7.0, 4.0)}) {
         const glm::dvec3 p = centre.eye + rig.convergencePc * f + offset.x * r + offset.y * u;
         const double x = ndcX(centre, p, fov, aspect, 0.0);
         EXPECT_NEAR(ndcX(eyePose(centre, left), p, fov, aspect, left.ndcShiftX), x, 1e-12);
         EXPECT_NEAR(ndcX(eyePose(centre, right), p, fov, aspect, right.ndcShiftX), x, 1e-12);
         for (const double depth : {0.3, 1.0, 7.0}) {
             const glm::dvec3 q = centre.eye + depth * (p - centre.eye);
-            EXPECT_NEAR(ndcY(eyePose(centre, left), q, fov), ndcY(eyePose(centre, right), q, fov), 1e-12);
+            EXPECT_NEAR(ndcY(eyePose(centre, left), q, fov), ndcY(eyePose(centre, right), q, fov),
+                        1e-12);
         }
     }
 }
@@ -96,8 +98,8 @@ TEST(Stereo, DisparityFollowsTheLawAndIsUncrossedBehindTheScreen)
         const double disparityPx = 0.5 * width * (xr - xl);
         EXPECT_NEAR(disparityPx, stereoDisparityPx(rig, z, fov, height), 1e-9) << "z " << z;
     }
-    EXPECT_GT(stereoDisparityPx(rig, 1e6, fov, height), 0.0);   // behind the screen
-    EXPECT_LT(stereoDisparityPx(rig, 5.0, fov, height), 0.0);   // in front of it
+    EXPECT_GT(stereoDisparityPx(rig, 1e6, fov, height), 0.0);  // behind the screen
+    EXPECT_LT(stereoDisparityPx(rig, 5.0, fov, height), 0.0);  // in front of it
     EXPECT_NEAR(stereoDisparityPx(rig, 20.0, fov, height), 0.0, 1e-12);
 }
 
@@ -150,18 +152,20 @@ TEST(Stereo, CameraKeysAreReadAndRefusedWithTheirLocation)
     };
     const Case cases[] = {
         {"stereo = \"anaglyph\"\n", "stereo.toml:2:10: camera.stereo"},
-        {"stereo = \"side_by_side\"\nprojection = \"fisheye\"\n", "expected projection = \"perspective\" or"},
+        {"stereo = \"side_by_side\"\nprojection = \"fisheye\"\n",
+         "expected projection = \"perspective\" or"},
         {"eye_separation_pc = 0\n", "camera.eye_separation_pc"},
         {"eye_separation_fraction = 2\n", "camera.eye_separation_fraction"},
         {"convergence_pc = -1\n", "camera.convergence_pc"},
     };
     for (const Case& c : cases) {
-        const SceneLoadResult r = loadSceneString(std::string("[camera]\n") + c.body, "stereo.toml");
+        const SceneLoadResult r =
+            loadSceneString(std::string("[camera]\n") + c.body, "stereo.toml");
         ASSERT_FALSE(r.errors.empty()) << c.body;
-        EXPECT_NE(r.errors[0].format().find(c.message), std::string::npos) << c.body << " -> " << r.errors[0].format();
+        EXPECT_NE(r.errors[0].format().find(c.message), std::string::npos)
+            << c.body << " -> " << r.errors[0].format();
     }
 }
-
 
 TEST(Stereo, OdsColumnsSendTheirTangentRayThroughThePoint)
 {
@@ -172,9 +176,9 @@ TEST(Stereo, OdsColumnsSendTheirTangentRayThroughThePoint)
         ImmersiveProjection p;
         p.kind = ProjectionKind::Equirectangular;
         p.odsEyeOffsetPc = offset;
-        for (const glm::dvec3 point : {glm::dvec3(0.3, 0.1, -2.0), glm::dvec3(-3.0, -1.0, 0.5),
-                                       glm::dvec3(1.5, 2.0, 1.5), glm::dvec3(0.01, 0.4, 0.9),
-                                       glm::dvec3(-0.2, 0.0, 5.0)}) {
+        for (const glm::dvec3 point :
+             {glm::dvec3(0.3, 0.1, -2.0), glm::dvec3(-3.0, -1.0, 0.5), glm::dvec3(1.5, 2.0, 1.5),
+              glm::dvec3(0.01, 0.4, 0.9), glm::dvec3(-0.2, 0.0, 5.0)}) {
             const std::optional<glm::dvec2> pixel = pixelOfEyePoint(p, point, w, h);
             ASSERT_TRUE(pixel);
             const glm::dvec3 origin = eyeRayOriginOfPixel(p, *pixel, w);
