@@ -291,6 +291,12 @@ foreach(script resume video flight)
                          RESOURCE_LOCK ${O}/sequence_${script})
 endforeach()
 
+# A disk that fills up during a render (a tmpfs mounted by the script; skipped without root).
+add_test(NAME cli.sequence_full_disk
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_full_disk.sh $<TARGET_FILE:nebula> ${O}/sequence_full_disk)
+set_tests_properties(cli.sequence_full_disk PROPERTIES LABELS cli TIMEOUT 180 SKIP_RETURN_CODE 77
+                     RESOURCE_LOCK ${O}/sequence_full_disk)
+
 # NEBULA_EGL_DEVICE (app/EglContext.cpp): a device that is not there, or not a number, fails with
 # what there is instead of falling back to another device or the CPU; device 0 renders.
 add_test(NAME cli.render_egl_device_missing
