@@ -48,5 +48,39 @@ INSTANTIATE_TEST_SUITE_P(Immersive, SceneImage,
                          ::testing::Values("dome_stars_and_sky", "equirect_stars_and_sky"),
                          [](const auto& info) { return std::string(info.param); });
 
+// Issue 17's references of the product itself: the default scene (scenes/default.toml, with the
+// star catalogue and Milky Way tools/setup fetches) as a 128^2 dome master and a 256x128
+// panorama, and frame 4 of the flight scene (its fly_to, tests/scenes/flight.toml) as a dome
+// master. Same tolerances, for the reason given above.
+struct ImmersiveCase {
+    const char* name;
+    const char* scene;  // relative to tests/
+    const char* projection;
+    int width, height, frame;
+};
+class ImmersiveSceneImage : public ::testing::TestWithParam<ImmersiveCase> {};
+
+TEST_P(ImmersiveSceneImage, MatchesReference)
+{
+    ASSERT_TRUE(haveGlContext());
+    const ImmersiveCase c = GetParam();
+    Scene scene = loadTestScene(c.scene);
+    scene.camera.projection = c.projection;
+    scene.render.width = c.width;
+    scene.render.height = c.height;
+    SceneRenderer renderer(scene);
+    const FrameImages images = renderer.render(c.frame);
+    if (expectMatchesSceneReference(c.name, images.ldr))
+        GTEST_SKIP() << "references rewritten (NEBULA_UPDATE_REFERENCES): " << c.name;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Product, ImmersiveSceneImage,
+    ::testing::Values(
+        ImmersiveCase{"default_dome", "../scenes/default.toml", "fisheye", 128, 128, 0},
+        ImmersiveCase{"default_equirect", "../scenes/default.toml", "equirectangular", 256, 128, 0},
+        ImmersiveCase{"flight_4_dome", "scenes/flight.toml", "fisheye", 128, 128, 4}),
+    [](const auto& info) { return std::string(info.param.name); });
+
 }  // namespace
 }  // namespace nebula::test
