@@ -38,15 +38,11 @@ void main()
     RaySegments ray;
     vec3 texPos = v_texPos;
     vec3 origin = u_cameraTex;
-    if (u_projection != 0) {
-        // A point on this pixel's ray (the projection's, not the cube's), so beginRay is the same;
-        // the ray starts off the camera for an ODS eye (u_texFromEyeDir is the linear part of
-        // texture-from-eye, so it carries offsets in pc as well as directions).
-        vec3 eyeDir;
-        if (!projectionEyeRay(gl_FragCoord.xy, eyeDir)) discard;
-        origin = u_cameraTex + u_texFromEyeDir * projectionEyeRayOrigin(gl_FragCoord.xy);
-        texPos = origin + u_texFromEyeDir * eyeDir;
-    }
+    // Under a non-planar projection the pixel's ray is the projection's, not the cube's (it
+    // starts off the camera for an ODS eye); beginRay is the same.
+    if (u_projection != 0 &&
+        !projectionTextureRay(gl_FragCoord.xy, u_cameraTex, u_texFromEyeDir, origin, texPos))
+        discard;
     if (!beginRay(origin, u_orthoDirTex, texPos, u_stepLength, u_occupiedRadius, u_jitterEnabled,
                   u_jitterSeed, ray))
         discard;

@@ -45,6 +45,20 @@ vec3 projectionEyeRayOrigin(vec2 window)
     return u_projOdsOffset * vec3(cos(lon), 0.0, sin(lon));
 }
 
+// The ray of window point `window` in a caster's texture space (texFromEyeDir: the linear part
+// of its texture-from-eye matrix, so it carries offsets in pc as well as directions): where it
+// starts (the camera, or an ODS eye's point on its circle) and a point further along it; false
+// outside the fisheye's circle.
+bool projectionTextureRay(vec2 window, vec3 cameraTex, mat3 texFromEyeDir, out vec3 originTex,
+                          out vec3 pointTex)
+{
+    vec3 eyeDir;
+    if (!projectionEyeRay(window, eyeDir)) return false;
+    originTex = cameraTex + texFromEyeDir * projectionEyeRayOrigin(window);
+    pointTex = originTex + texFromEyeDir * eyeDir;
+    return true;
+}
+
 // The window point where eye-frame position `eye` (pc; a direction where no ODS eye is drawn)
 // lands; false outside the fisheye's field of view or inside an ODS eye's blind cylinder.
 bool projectionWindowOf(vec3 eye, out vec2 window)

@@ -23,14 +23,24 @@ std::vector<FrameOutput> frameOutputsOf(const std::string& stem, const Scene& sc
 
 namespace {
 
-// Copies a (w x h, `channels` per pixel, top row first) into out at column x0, row y0.
-template <class T>
-void blit(const std::vector<T>& a, int w, int h, int channels, std::vector<T>& out, int outWidth,
-          int x0, int y0)
+// a and b (width x height, RGBA, top row first) side by side or a over b.
+template <class Image>
+Image joinImages(const Image& a, const Image& b, bool sideBySide)
 {
-    for (int row = 0; row < h; ++row)
-        std::copy_n(a.begin() + size_t(row) * w * channels, size_t(w) * channels,
-                    out.begin() + (size_t(y0 + row) * outWidth + x0) * channels);
+    Image joined;
+    joined.width = sideBySide ? 2 * a.width : a.width;
+    joined.height = sideBySide ? a.height : 2 * a.height;
+    joined.rgba.resize(size_t(joined.width) * joined.height * 4);
+    const size_t row = size_t(a.width) * 4;
+    for (int y = 0; y < a.height; ++y) {
+        auto out = joined.rgba.begin() + long(y) * long(joined.width) * 4;
+        std::copy_n(a.rgba.begin() + long(y * row), row, out);
+        if (sideBySide)
+            std::copy_n(b.rgba.begin() + long(y * row), row, out + long(row));
+        else
+            std::copy_n(b.rgba.begin() + long(y * row), row, out + long(size_t(a.height) * row));
+    }
+    return joined;
 }
 
 }  // namespace
@@ -40,25 +50,11 @@ FrameImages joinStereoPair(const FrameImages& left, const FrameImages& right, St
     if (left.hdr.width != right.hdr.width || left.hdr.height != right.hdr.height ||
         left.ldr.width != right.ldr.width || left.ldr.height != right.ldr.height)
         throw std::logic_error("joinStereoPair: the eyes differ in size");
-    const bool sideBySide = layout == StereoLayout::SideBySide;
-    if (!sideBySide && layout != StereoLayout::TopBottom)
+    if (layout != StereoLayout::SideBySide && layout != StereoLayout::TopBottom)
         throw std::logic_error("joinStereoPair: not a joined layout");
-    FrameImages joined;
-    const int w = left.hdr.width, h = left.hdr.height;
-    const int dx = sideBySide ? w : 0, dy = sideBySide ? 0 : h;
-    joined.hdr.width = w + dx;
-    joined.hdr.height = h + dy;
-    joined.hdr.rgba.resize(size_t(joined.hdr.width) * joined.hdr.height * 4);
-    blit(left.hdr.rgba, w, h, 4, joined.hdr.rgba, joined.hdr.width, 0, 0);
-    blit(right.hdr.rgba, w, h, 4, joined.hdr.rgba, joined.hdr.width, dx, dy);
-    const int lw = left.ldr.width, lh = left.ldr.height;
-    const int ldx = sideBySide ? lw : 0, ldy = sideBySide ? 0 : lh;
-    joined.ldr.width = lw + ldx;
-    joined.ldr.height = lh + ldy;
-    joined.ldr.rgba.resize(size_t(joined.ldr.width) * joined.ldr.height * 4);
-    blit(left.ldr.rgba, lw, lh, 4, joined.ldr.rgba, joined.ldr.width, 0, 0);
-    blit(right.ldr.rgba, lw, lh, 4, joined.ldr.rgba, joined.ldr.width, ldx, ldy);
-    return joined;
+    const bool sideBySide = layout == StereoLayout::SideBySide;
+    return FrameImages{joinImages(left.hdr, right.hdr, sideBySide),
+                       joinImages(left.ldr, right.ldr, sideBySide)};
 }
 
 }  // namespace nebula

@@ -41,14 +41,7 @@ fs::path workFolder()
 
 int runNebula(const std::string& arguments)
 {
-    const std::string log = (workFolder() / "nebula.log").string();
-    const std::string command = "'" NEBULA_EXECUTABLE "' " + arguments + " >>'" + log + "' 2>&1";
-    const int status = std::system(command.c_str());
-    if (status != 0) {
-        std::ifstream in(log);
-        std::cout << in.rdbuf();
-    }
-    return status;
+    return runNebulaLogged((workFolder() / "nebula.log").string(), arguments);
 }
 
 // Surface brightness does not change with distance, so the flight trucks sideways from a dim

@@ -7,7 +7,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
+#include <iostream>
 #include <memory>
 #include <thread>
 
@@ -57,6 +59,19 @@ Scene loadTestScene(const std::string& relativePath)
 std::string outputPath(const std::string& fileName)
 {
     return std::string(NEBULA_TEST_OUTPUT_DIR) + "/" + fileName;
+}
+
+int runNebulaLogged(const std::string& logPath, const std::string& arguments)
+{
+    // The cache of generated volumes is shared with the other tests (NEBULA_CACHE_DIR as set).
+    const std::string command =
+        "'" NEBULA_EXECUTABLE "' " + arguments + " >>'" + logPath + "' 2>&1";
+    const int status = std::system(command.c_str());
+    if (status != 0) {
+        std::ifstream in(logPath);
+        std::cout << in.rdbuf();
+    }
+    return status;
 }
 
 bool waitUntil(const std::string& what, const std::function<bool()>& done,

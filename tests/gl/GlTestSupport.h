@@ -42,6 +42,10 @@ ImageDifference compareWithReference(const std::string& name, const LdrImage& ca
 
 std::string outputPath(const std::string& fileName);
 
+// Runs the `nebula` executable with `arguments` (already quoted for the shell) as a user would,
+// appending its output to `logPath`, which is printed when it fails; returns its exit status.
+int runNebulaLogged(const std::string& logPath, const std::string& arguments);
+
 // The tolerances of the scene reference images (SceneImageTest, FlightImageTest), in 8-bit sRGB
 // levels. The references were made with Mesa llvmpipe on this project's CI machine kind;
 // llvmpipe is deterministic there, but its JIT may fuse multiply-adds differently on another x86

@@ -43,15 +43,7 @@ fs::path workFolder(const std::string& name)
 
 int runNebula(const fs::path& folder, const std::string& arguments)
 {
-    const std::string log = (folder / "nebula.log").string();
-    // The cache of generated volumes is shared with the other tests (NEBULA_CACHE_DIR as set).
-    const std::string command = "'" NEBULA_EXECUTABLE "' " + arguments + " >>'" + log + "' 2>&1";
-    const int status = std::system(command.c_str());
-    if (status != 0) {
-        std::ifstream in(log);
-        std::cout << in.rdbuf();
-    }
-    return status;
+    return runNebulaLogged((folder / "nebula.log").string(), arguments);
 }
 
 // An orbit of 60 deg in 6 frames about five nebulae at different distances from the axis, so

@@ -44,16 +44,10 @@ fs::path renderScene(const std::string& name, const std::string& toml, const std
     const fs::path scene = workFolder() / (name + ".toml");
     std::ofstream(scene) << toml;
     const fs::path out = workFolder() / (name + "-out");
-    const std::string log = (workFolder() / (name + ".log")).string();
-    const std::string command = "'" NEBULA_EXECUTABLE "' render '" + scene.string() + "' --out '" +
-                                out.string() + "' --format exr,png --quiet " + arguments + " >'" +
-                                log + "' 2>&1";
-    const int status = std::system(command.c_str());
-    if (status != 0) {
-        std::ifstream in(log);
-        std::cout << in.rdbuf();
-    }
-    EXPECT_EQ(status, 0) << command;
+    EXPECT_EQ(runNebulaLogged((workFolder() / (name + ".log")).string(),
+                              "render '" + scene.string() + "' --out '" + out.string() +
+                                  "' --format exr,png --quiet " + arguments),
+              0);
     return out;
 }
 
@@ -173,10 +167,11 @@ TEST(StereoImage, AStarAtInfinityHasNoDisparityWhenTheScreenIsAtInfinity)
     }
 }
 
+// A 3 pc emission-absorption cloud 10 pc ahead of the camera.
 const char* kNebula = R"(
 [[nebula]]
 optics_model = "emission_absorption"
-name = "screen"
+name = "ahead"
 position = [0.0, 10.0, 0.0]
 size_pc = 3.0
 [nebula.generator]
@@ -325,17 +320,7 @@ TEST(StereoImage, OdsNebulaShiftsByTheTangentAngleInEachEye)
 {
     // A bright cloud 10 pc ahead, eyes 1 pc apart: each eye sees it asin(0.5 / 10) = 2.9 deg
     // (2.04 px) to the side of the mono panorama, the right eye to the left.
-    const std::string nebula = R"(
-[[nebula]]
-optics_model = "emission_absorption"
-name = "ahead"
-position = [0.0, 10.0, 0.0]
-size_pc = 3.0
-[nebula.generator]
-seed = 5
-resolution = 32
-)";
-    const fs::path out = renderScene("ods-nebula", panoramaHeader(1.0) + nebula, "");
+    const fs::path out = renderScene("ods-nebula", panoramaHeader(1.0) + kNebula, "");
     const HdrImage pair = readExr((out / "ods-nebula_0000.exr").string());
     const glm::dvec2 middle(0.5 * kPanoWidth, 0.5 * kPanoHeight);
     const glm::dvec2 left = panoramaCentroid(pair, 0, middle, 20);
