@@ -77,13 +77,14 @@ glm::dvec3 eyeOf(const glm::dvec3& world)
 }
 
 std::string starScene(const std::string& projection, int w, int h,
-                      const std::vector<glm::dvec3>& stars, const glm::dvec3& lookAt = kForward)
+                      const std::vector<glm::dvec3>& stars, const glm::dvec3& lookAt = kForward,
+                      double tiltDeg = 0.0)
 {
     std::ostringstream s;
     s << "[render]\nwidth = " << w << "\nheight = " << h << "\njitter = false\n\n"
       << "[camera]\nposition = [0.0, 0.0, 0.0]\nlook_at = " << vec(10.0 * lookAt)
       << "\nup = [0.0, 0.0, 1.0]\nfov_deg = 45.0\nprojection = \"" << projection << "\"\n";
-    if (projection == "fisheye") s << "fisheye_fov_deg = 180.0\n";
+    if (projection == "fisheye") s << "fisheye_fov_deg = 180.0\ntilt_deg = " << tiltDeg << "\n";
     for (size_t i = 0; i < stars.size(); ++i)
         s << "\n[[star]]\nname = \"s" << i << "\"\nposition = " << vec(stars[i])
           << "\nabs_mag = 1.0\nbv = 0.3\n";
@@ -191,6 +192,43 @@ TEST(ImmersiveProjection, FisheyeStarFluxAndPsfSameAtZenithAndRim)
     for (const int corner : {0, n - 1})
         for (int c = 0; c < 4; ++c)
             EXPECT_EQ(dome.rgba[(size_t(corner) * n + corner) * 4 + c], 0.0f);
+}
+
+TEST(ImmersiveProjection, TiltedDomeStarsLandWhereTheLawPutsThem)
+{
+    // A dome tilted by 30 deg: the camera's forward lies 30 deg below the centre, toward the
+    // front (the image's bottom); a star 30 deg above the forward is at the centre pixel; one on
+    // the horizon to the right, 90 deg from the zenith, on the circle.
+    const int n = 128;
+    ImmersiveProjection p;
+    p.kind = ProjectionKind::Fisheye;
+    p.tiltDeg = 30.0;
+    const double t = 30.0 * kDeg;
+    const glm::dvec3 zenith = 10.0 * (std::cos(t) * kForward + std::sin(t) * kUp);
+    const glm::dvec3 forward = 10.0 * kForward, right = 10.0 * (kRight + 0.02 * kForward);
+    const HdrImage dome = renderScene(
+        "tilted", starScene("fisheye", n, n, {zenith, forward, right}, kForward, 30.0), "");
+    ASSERT_EQ(dome.width, n);
+    const double unit = pixelSolidAngle(p, {0.5 * n, 0.5 * n}, n, n);
+    const glm::dvec2 radius30(0.5 * n, 0.5 * n + 30.0 / 90.0 * 0.5 * n);  // 30 deg below the centre
+    const glm::dvec2 zenithPx = *pixelOfEyeDirection(p, eyeOf(zenith), n, n);
+    const glm::dvec2 forwardPx = *pixelOfEyeDirection(p, eyeOf(forward), n, n);
+    const glm::dvec2 rightPx = *pixelOfEyeDirection(p, eyeOf(right), n, n);
+    EXPECT_NEAR(glm::length(zenithPx - glm::dvec2(0.5 * n)), 0.0, 1e-9);  // the law itself
+    EXPECT_NEAR(glm::length(forwardPx - radius30), 0.0, 1e-9);
+    for (const auto& [name, predicted] :
+         {std::pair{"zenith", zenithPx}, std::pair{"forward", forwardPx},
+          std::pair{"right", rightPx}}) {
+        const Blob b = measure(dome, p, predicted, 6, unit);
+        std::cout << "[ImmersiveProjection] tilted dome, " << name << " star at (" << predicted.x
+                  << ", " << predicted.y << "): centroid error "
+                  << glm::length(b.centroid - predicted) << " px\n";
+        ASSERT_GT(b.flux, 0.0) << name;
+        // Issue 17's bound. The star on the horizon sits on the circle, 0.7 px from the image's
+        // edge: the part of its PSF beyond the circle is not drawn (alpha 0 outside), which pulls
+        // its centroid inward by 0.3 px; the others are within 0.012 px.
+        EXPECT_LT(glm::length(b.centroid - predicted), 0.5) << name;
+    }
 }
 
 const char* kSeamNebula = R"(
