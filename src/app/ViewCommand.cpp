@@ -42,6 +42,7 @@
 #include "scene/DynamicQuality.h"
 #include "scene/Navigation.h"
 #include "scene/SceneLoader.h"
+#include "scene/ViewClock.h"
 
 // Last: Xlib's macros (Success, None, Status, ...) would break the headers above.
 #include <GL/glx.h>
@@ -375,6 +376,16 @@ int runView(const ViewOptions& options)
             applied = q;
         };
         CameraPose lastPose = nav.pose();
+        // Time-evolving nebulae play on the scene clock of the frame shown (Space, [ ], B, , .).
+        ViewClock clock(renderer.scene().animation.framesPerSecond);
+        const bool evolving = !renderer.playback().empty();
+        auto clockLine = [&]() {
+            std::ostringstream line;
+            line << "clock " << std::setprecision(4)
+                 << renderer.clockTimeOfFrame(clock.frame()).value_or(0.0) << " Myr (frame "
+                 << clock.frame() << "), x" << clock.rate() << (clock.playing() ? "" : ", paused");
+            return line.str();
+        };
         Labels labels = makeLabels(window);
         labels.shown = !options.noLabels;
 
@@ -399,6 +410,7 @@ int runView(const ViewOptions& options)
                   << std::setprecision(3) << fps << " fps";
             if (!applied.full)
                 title << " | " << applied.resolutionScale << "x, " << applied.steps << " steps";
+            if (evolving) title << " | " << clockLine();
             if (typing) title << " | go to: " << typed << "_";
             window.window->setWindowName(title.str());
         };
@@ -465,6 +477,17 @@ int runView(const ViewOptions& options)
                             typing = true;
                             typed.clear();
                             keys.clear();
+                        } else if (evolving &&
+                                   (key == ' ' || key == '[' || key == ']' || key == 'b' ||
+                                    key == 'B' || key == ',' || key == '.')) {
+                            if (key == ' ') clock.togglePlay();
+                            if (key == ']') clock.faster();
+                            if (key == '[') clock.slower();
+                            if (key == 'b' || key == 'B') clock.reverse();
+                            if (key == ',') clock.step(-1);
+                            if (key == '.') clock.step(+1);
+                            if (!options.quiet) std::cerr << "[view] " << clockLine() << "\n";
+                            status(lastFps);
                         } else if (key == 'p' || key == 'P')
                             screenshot = true;
                         else if (key == 'l' || key == 'L')
@@ -564,6 +587,7 @@ int runView(const ViewOptions& options)
             const double dt = std::chrono::duration<double>(now - last).count();
             last = now;
             nav.update(dt, input);
+            clock.advance(dt);
             const double t = std::chrono::duration<double>(now - t0).count();
 
             const CameraPose pose = nav.pose();
@@ -579,7 +603,7 @@ int runView(const ViewOptions& options)
             }
 
             const Clock::time_point drawStart = Clock::now();
-            renderer.renderFrame(0, nav.pose());
+            renderer.renderFrame(clock.frame(), nav.pose());
             const LdrImage frame = renderer.renderer().readLdr();
             LdrImage shown, shownWithLabels;
             present(frame, window, sceneState, screenshot ? &shown : nullptr,
@@ -655,7 +679,8 @@ void addViewCommand(CLI::App& app, int& exitCode)
         "view",
         "Explore a scene in an X11 window: fly (WASD, arrows, R/F, Q/E, mouse drag), orbit (O), "
         "go to the next nebula (N), a clicked one or a named one (G, Tab completes), "
-        "labels (L), full screen (F11), screenshot (P), quit (Esc)");
+        "labels (L), full screen (F11), screenshot (P), quit (Esc); time-evolving nebulae: "
+        "play/pause (Space), slower/faster ([ ]), reverse (B), a frame back/forward (, .)");
     cmd->add_option("scene", options->scenePath, "Scene file (TOML); see docs/scene-reference.md")
         ->required();
     cmd->add_option("--size", options->size,

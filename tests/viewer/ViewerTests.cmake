@@ -6,6 +6,11 @@ add_test(NAME viewer.drive_under_xvfb
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/drive_view.sh $<TARGET_FILE:nebula>
                  ${CMAKE_CURRENT_SOURCE_DIR}/scenes/two_nebulae.toml ${CMAKE_CURRENT_BINARY_DIR}/viewer/drive)
 set_tests_properties(viewer.drive_under_xvfb PROPERTIES LABELS viewer TIMEOUT 240)
+# The time controls on a time-evolving nebula, under Xvfb with real key events.
+add_test(NAME viewer.time_controls_under_xvfb
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/drive_clock.sh $<TARGET_FILE:nebula>
+                 ${CMAKE_CURRENT_BINARY_DIR}/viewer/clock)
+set_tests_properties(viewer.time_controls_under_xvfb PROPERTIES LABELS viewer TIMEOUT 240)
 # No X display: a clear message and exit 2, whatever DISPLAY the test itself runs under.
 add_test(NAME viewer.no_display
          COMMAND env -u DISPLAY bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh 2

@@ -24,10 +24,15 @@ import subprocess
 import sys
 import zlib
 
+compare_args = None
 if sys.argv[1] == "--project":
     # --project SCENE CAMERA.csv NEBULA: the window pixel (x, y from the top) of NEBULA's centre.
     _, _, scene_path, camera_csv, which = sys.argv[:5]
     nebula, scene, work = None, scene_path, None
+elif sys.argv[1] == "--compare":
+    # --compare WINDOW.png RENDER.png WHAT: check 5 alone, for drive_clock.sh.
+    compare_args = sys.argv[2:5]
+    nebula, scene, work = None, None, None
 else:
     nebula, scene, work = sys.argv[1:4]
 failures = []
@@ -174,6 +179,10 @@ def pixel_of(cam, centre, width, height):
     y = dot(d, u) / (dot(d, f) * t)
     return (x + 1) / 2 * width, (1 - y) / 2 * height
 
+
+if compare_args:
+    compare(*compare_args)
+    sys.exit(1 if failures else 0)
 
 if work is None:
     cam = read_cameras(camera_csv)[0]
