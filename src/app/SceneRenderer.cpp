@@ -207,7 +207,11 @@ StereoRig SceneRenderer::stereoRigOfFrame(int frame) const
 
 SceneRenderer::EyeView SceneRenderer::eyeViewOfFrame(int frame, EyeSide side) const
 {
-    const FrameCamera camera = cameraOfFrame(frame);
+    return eyeViewOf(cameraOfFrame(frame), side);
+}
+
+SceneRenderer::EyeView SceneRenderer::eyeViewOf(const FrameCamera& camera, EyeSide side) const
+{
     if (_scene.camera.projection == "equirectangular")
         return EyeView{camera.pose, 0.0};  // ODS: one centre
     const double aspect = double(_scene.render.width) / _scene.render.height;
@@ -226,12 +230,12 @@ void SceneRenderer::drawFrame(int frame, const FrameCamera& camera)
     if (_stereoEye && _scene.camera.projection == "equirectangular") {
         // Omni-directional stereo: the eye's rays start on its circle (Projection.h).
         ImmersiveProjection ods = immersiveProjectionOf(_scene.camera);
-        ods.odsEyeOffsetPc =
-            0.5 * double(static_cast<int>(*_stereoEye)) * stereoRigOfFrame(frame).separationPc;
+        ods.odsEyeOffsetPc = 0.5 * double(static_cast<int>(*_stereoEye)) *
+                             stereoRigOf(_scene.camera, camera.pose, _stereoTargets).separationPc;
         _renderer->setProjection(ods);
         _renderer->setCamera(camera.pose, camera.fovYDeg, camera.orthoHeightPc);
     } else if (_stereoEye) {
-        const EyeView eye = eyeViewOfFrame(frame, *_stereoEye);
+        const EyeView eye = eyeViewOf(camera, *_stereoEye);
         _renderer->setCamera(eye.pose, camera.fovYDeg, camera.orthoHeightPc, eye.ndcShiftX);
     } else {
         if (_stereo) _renderer->setProjection(immersiveProjectionOf(_scene.camera));  // no eye's

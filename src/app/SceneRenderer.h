@@ -104,6 +104,8 @@ private:
     // A frame of the sequence: the [lod] replay of `frame`, then drawFrame.
     void drawSequenceFrame(int frame, const FrameCamera& camera);
     void drawFrame(int frame, const FrameCamera& camera);
+    // The view of stereo eye `side` of `camera` (the frame's, or a benchmark's own).
+    EyeView eyeViewOf(const FrameCamera& camera, EyeSide side) const;
     // [render] auto_exposure: the brightness of probe frame `probe`, drawn once per process.
     std::optional<double> probeLuminance(int probe);
 
