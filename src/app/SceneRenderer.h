@@ -68,6 +68,10 @@ public:
     // The opacity control ([render] opacity; NebulaDrawable::setViewOpacity) of every nebula,
     // its impostors (re-made) and the stars behind it; no star light is swept again.
     void setOpacity(double k);
+    // [render] exposure and tone_map from now on (the viewer's panel); a flight's keyed
+    // exposure still replaces the exposure on its frames.
+    void setExposure(double stops) { _scene.render.exposure = stops; }
+    void setToneMap(ToneMap op) { _scene.render.toneMap = op; }
     // Every frame at this clock time instead of the scene clock's (`nebula render --time`).
     void setFixedClockTime(std::optional<double> clockMyr) { _fixedClockTime = clockMyr; }
     // The scene-clock time frame `frame` is drawn at: the fixed time, else the flight's keyed

@@ -20,6 +20,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -38,10 +39,13 @@
 #include "app/ExitCodes.h"
 #include "app/ImageWriter.h"
 #include "app/SceneRenderer.h"
+#include "app/ViewerPanel.h"
+#include "physics/tone_mapping.h"
 #include "scene/CameraPathFile.h"
 #include "scene/DynamicQuality.h"
 #include "scene/Navigation.h"
 #include "scene/SceneLoader.h"
+#include "scene/SceneSchema.h"
 #include "scene/ViewClock.h"
 
 // Last: Xlib's macros (Success, None, Status, ...) would break the headers above.
@@ -65,6 +69,7 @@ struct ViewOptions {
     bool noLabels = false;
     bool vsync = true;
     bool quiet = false;
+    bool panel = false;  // --panel: open with the panel shown
 };
 
 void applySize(const std::string& text, RenderSettings& render)
@@ -219,7 +224,8 @@ void drawLabels(const Labels& labels, const Navigator& nav, double aspect, doubl
 // With `capture`, also reads the window back into it (a screenshot of what the swap shows), and
 // with `captureWithLabels` once more after the labels are drawn.
 void present(const LdrImage& frame, const Window& window, osg::State& sceneState, LdrImage* capture,
-             LdrImage* captureWithLabels, const Labels& labels, const Navigator& nav)
+             LdrImage* captureWithLabels, const Labels& labels, const Navigator& nav,
+             const std::function<void()>& drawPanel)
 {
     osg::GLExtensions* gl = osg::GLExtensions::Get(sceneState.getContextID(), true);
     std::vector<uint8_t> bottomUp(frame.rgba.size());
@@ -267,7 +273,21 @@ void present(const LdrImage& frame, const Window& window, osg::State& sceneState
     glPixelZoom(1.0f, 1.0f);
     if (capture) *capture = readWindow(window);
     drawLabels(labels, nav, double(frame.width) / frame.height, x0, y0, w, h, window);
-    if (captureWithLabels) *captureWithLabels = readWindow(window);
+    // The panel's client-side vertex arrays need no buffer object or vertex array bound.
+    GLint arrayBuffer = 0, elementBuffer = 0, vertexArray = 0;
+    glGetIntegerv(GL_ARRAY_BUFFER_BINDING, &arrayBuffer);
+    glGetIntegerv(GL_ELEMENT_ARRAY_BUFFER_BINDING, &elementBuffer);
+    glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vertexArray);
+    gl->glBindVertexArray(0);
+    gl->glBindBuffer(GL_ARRAY_BUFFER_ARB, 0);
+    gl->glBindBuffer(GL_ELEMENT_ARRAY_BUFFER_ARB, 0);
+    glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT);
+    drawPanel();
+    glPopClientAttrib();
+    if (captureWithLabels) *captureWithLabels = readWindow(window);  // what the window shows
+    gl->glBindBuffer(GL_ELEMENT_ARRAY_BUFFER_ARB, GLuint(elementBuffer));
+    gl->glBindBuffer(GL_ARRAY_BUFFER_ARB, GLuint(arrayBuffer));
+    gl->glBindVertexArray(GLuint(vertexArray));
     glMatrixMode(GL_PROJECTION);
     glPopMatrix();
     glMatrixMode(GL_MODELVIEW);
@@ -279,6 +299,17 @@ void present(const LdrImage& frame, const Window& window, osg::State& sceneState
     gl->glBindBuffer(GL_PIXEL_UNPACK_BUFFER_ARB, GLuint(unpackBuffer));
     gl->glUseProgram(GLuint(program));
     gl->glActiveTexture(GLenum(activeTexture));
+}
+
+// The pointer's y in window pixels from the bottom, as the frame's NDC count it: X11's event
+// queue counts y down from the top (Y_INCREASING_DOWNWARDS), which the code below must not
+// take for up.
+float pointerYUp(const osgGA::GUIEventAdapter& ea, int windowHeight)
+{
+    const float y = ea.getY() - ea.getYmin();
+    return ea.getMouseYOrientation() == osgGA::GUIEventAdapter::Y_INCREASING_UPWARDS
+               ? y
+               : float(windowHeight) - y;
 }
 
 const char* modeName(NavigationMode mode)
@@ -388,6 +419,17 @@ int runView(const ViewOptions& options)
         };
         Labels labels = makeLabels(window);
         labels.shown = !options.noLabels;
+        ViewerPanel panel;
+        PanelValues panelValues;
+        panelValues.exposureStops = float(renderer.scene().render.exposure);
+        for (size_t i = 0; i < toneMapChoices().size(); ++i) {
+            ToneMap op = ToneMap::Aces;
+            if (parseToneMap(toneMapChoices()[i], op) && op == renderer.scene().render.toneMap)
+                panelValues.toneMap = int(i);
+        }
+        panelValues.opacity = float(renderer.scene().render.opacity);
+        panelValues.evolving = evolving;
+        if (options.panel) panel.toggle();
 
         using Clock = std::chrono::steady_clock;
         const Clock::time_point t0 = Clock::now();
@@ -423,6 +465,14 @@ int runView(const ViewOptions& options)
             for (const osg::ref_ptr<osgGA::Event>& event : events) {
                 const osgGA::GUIEventAdapter* ea = event->asGUIEventAdapter();
                 if (!ea) continue;
+                // The panel first: what it takes (a click on it, typing into a field) is not
+                // navigation. H shows and hides it (unless a field is being typed in).
+                if (panel.handle(*ea, window.height)) continue;
+                if (!typing && ea->getEventType() == osgGA::GUIEventAdapter::KEYDOWN &&
+                    (ea->getKey() == 'h' || ea->getKey() == 'H')) {
+                    panel.toggle();
+                    continue;
+                }
                 using E = osgGA::GUIEventAdapter;
                 switch (ea->getEventType()) {
                     case E::KEYDOWN: {
@@ -520,7 +570,7 @@ int runView(const ViewOptions& options)
                         if (ea->getButton() == E::LEFT_MOUSE_BUTTON) {
                             dragging = true;
                             lastX = pressX = ea->getX();
-                            lastY = pressY = ea->getY();
+                            lastY = pressY = pointerYUp(*ea, window.height);
                         }
                         break;
                     case E::RELEASE:
@@ -528,14 +578,16 @@ int runView(const ViewOptions& options)
                             dragging = false;
                             // A click (not a drag): go to what is under the pointer. OSG's y is up;
                             // the frame is fitted into the window as present() draws it.
-                            if (std::hypot(ea->getX() - pressX, ea->getY() - pressY) < 3.0f) {
+                            if (std::hypot(ea->getX() - pressX,
+                                           pointerYUp(*ea, window.height) - pressY) < 3.0f) {
                                 const double w = renderer.scene().render.width,
                                              h = renderer.scene().render.height;
                                 const double scale = std::min(window.width / w, window.height / h);
                                 const double x0 = 0.5 * (window.width - w * scale),
                                              y0 = 0.5 * (window.height - h * scale);
                                 const double ndcX = 2.0 * (ea->getX() - x0) / (w * scale) - 1.0;
-                                const double ndcY = 2.0 * (ea->getY() - y0) / (h * scale) - 1.0;
+                                const double ndcY =
+                                    2.0 * (pointerYUp(*ea, window.height) - y0) / (h * scale) - 1.0;
                                 const int target = pickTarget(nav.targets(), nav.pose(),
                                                               nav.fovDegrees(), w / h, ndcX, ndcY);
                                 if (target >= 0) nav.goTo(size_t(target));
@@ -555,9 +607,10 @@ int runView(const ViewOptions& options)
                             // up.
                             const double degreesPerPixel = nav.fovDegrees() / window.height;
                             input.yawDegrees += (ea->getX() - lastX) * degreesPerPixel;
-                            input.pitchDegrees += (ea->getY() - lastY) * degreesPerPixel;
+                            input.pitchDegrees +=
+                                (pointerYUp(*ea, window.height) - lastY) * degreesPerPixel;
                             lastX = ea->getX();
-                            lastY = ea->getY();
+                            lastY = pointerYUp(*ea, window.height);
                         }
                         break;
                     case E::RESIZE:
@@ -606,8 +659,40 @@ int runView(const ViewOptions& options)
             renderer.renderFrame(clock.frame(), nav.pose());
             const LdrImage frame = renderer.renderer().readLdr();
             LdrImage shown, shownWithLabels;
+            panelValues.labels = labels.shown;
+            panelValues.playing = clock.playing();
+            const PanelValues before = panelValues;
+            std::ostringstream panelStatus;
+            panelStatus << modeName(nav.mode());
+            if (nav.selected() >= 0)
+                panelStatus << " " << nav.targets()[size_t(nav.selected())].name;
+            panelStatus << "\nnearest surface " << formatDistance(nav.surfaceDistance()) << "\n"
+                        << std::setprecision(3) << lastFps << " fps";
+            if (evolving) panelStatus << "\n" << clockLine();
+            bool panelChanged = false;
             present(frame, window, sceneState, screenshot ? &shown : nullptr,
-                    screenshot ? &shownWithLabels : nullptr, labels, nav);
+                    screenshot ? &shownWithLabels : nullptr, labels, nav, [&] {
+                        panelChanged = panel.draw(panelValues, panelStatus.str(), window.width,
+                                                  window.height, dt);
+                    });
+            if (panelChanged) {
+                // Applied to the next frame, as the scene file's values would be.
+                if (panelValues.exposureStops != before.exposureStops)
+                    renderer.setExposure(panelValues.exposureStops);
+                if (panelValues.toneMap != before.toneMap) {
+                    ToneMap op = renderer.scene().render.toneMap;
+                    parseToneMap(toneMapChoices()[size_t(panelValues.toneMap)], op);
+                    renderer.setToneMap(op);
+                }
+                if (panelValues.opacity != before.opacity) renderer.setOpacity(panelValues.opacity);
+                labels.shown = panelValues.labels;
+                if (panelValues.playing != before.playing) clock.togglePlay();
+                if (!options.quiet)
+                    std::cerr << "[view] panel: exposure " << panelValues.exposureStops
+                              << " stops, tone curve "
+                              << toneMapChoices()[size_t(panelValues.toneMap)] << ", opacity "
+                              << panelValues.opacity << "\n";
+            }
             if (screenshot) {
                 screenshot = false;
                 char name[32];
@@ -680,7 +765,8 @@ void addViewCommand(CLI::App& app, int& exitCode)
         "Explore a scene in an X11 window: fly (WASD, arrows, R/F, Q/E, mouse drag), orbit (O), "
         "go to the next nebula (N), a clicked one or a named one (G, Tab completes), "
         "labels (L), full screen (F11), screenshot (P), quit (Esc); time-evolving nebulae: "
-        "play/pause (Space), slower/faster ([ ]), reverse (B), a frame back/forward (, .)");
+        "play/pause (Space), slower/faster ([ ]), reverse (B), a frame back/forward (, .); "
+        "the panel (H)");
     cmd->add_option("scene", options->scenePath, "Scene file (TOML); see docs/scene-reference.md")
         ->required();
     cmd->add_option("--size", options->size,
@@ -692,7 +778,7 @@ void addViewCommand(CLI::App& app, int& exitCode)
     cmd->add_option(
            "--screenshot", options->screenshotStem,
            "P writes STEM-0001.png (the window's pixels before the labels), STEM-0001-labels.png "
-           "(with them) and STEM-0001.csv (its camera)")
+           "(what the window shows: with the labels and the panel) and STEM-0001.csv (its camera)")
         ->capture_default_str();
     cmd->add_option("--goto", options->goTo,
                     "Fly to this nebula or star (name or catalogue id) at start");
@@ -703,6 +789,9 @@ void addViewCommand(CLI::App& app, int& exitCode)
                     "drop; full quality once still)")
         ->capture_default_str()
         ->check(CLI::Range(1.0, 10000.0));
+    cmd->add_flag("--panel", options->panel,
+                  "Open with the panel shown (H shows and hides it): exposure, tone curve, "
+                  "opacity, labels, the scene clock");
     cmd->add_flag("--no-labels", options->noLabels,
                   "Start with the nebula labels hidden (L toggles them)");
     cmd->add_flag("--fixed-quality", options->fixedQuality,

@@ -11,6 +11,11 @@ add_test(NAME viewer.time_controls_under_xvfb
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/drive_clock.sh $<TARGET_FILE:nebula>
                  ${CMAKE_CURRENT_BINARY_DIR}/viewer/clock)
 set_tests_properties(viewer.time_controls_under_xvfb PROPERTIES LABELS viewer TIMEOUT 240)
+# The panel: clicks on it change the exposure as the scene file's key does.
+add_test(NAME viewer.panel_under_xvfb
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/drive_panel.sh $<TARGET_FILE:nebula>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/scenes/two_nebulae.toml ${CMAKE_CURRENT_BINARY_DIR}/viewer/panel)
+set_tests_properties(viewer.panel_under_xvfb PROPERTIES LABELS viewer TIMEOUT 240)
 # No X display: a clear message and exit 2, whatever DISPLAY the test itself runs under.
 add_test(NAME viewer.no_display
          COMMAND env -u DISPLAY bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh 2

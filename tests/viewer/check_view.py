@@ -33,6 +33,12 @@ elif sys.argv[1] == "--compare":
     # --compare WINDOW.png RENDER.png WHAT: check 5 alone, for drive_clock.sh.
     compare_args = sys.argv[2:5]
     nebula, scene, work = None, None, None
+elif sys.argv[1] == "--changed-within":
+    # --changed-within A.png B.png X0 Y0 X1 Y1: pixels that differ inside and outside the box
+    # (drive_panel.sh: the panel is drawn in its rectangle and nowhere else).
+    compare_args = None
+    changed_args = sys.argv[2:8]
+    nebula, scene, work = None, None, None
 else:
     nebula, scene, work = sys.argv[1:4]
 failures = []
@@ -183,6 +189,24 @@ def pixel_of(cam, centre, width, height):
 if compare_args:
     compare(*compare_args)
     sys.exit(1 if failures else 0)
+
+if len(sys.argv) > 1 and sys.argv[1] == "--changed-within":
+    a_png, b_png = changed_args[:2]
+    x0, y0, x1, y1 = (int(v) for v in changed_args[2:])
+    wa, ha, ca, a = read_png(a_png)
+    wb, hb, cb, b = read_png(b_png)
+    assert (wa, ha) == (wb, hb), "sizes differ"
+    inside = outside = 0
+    for y in range(ha):
+        for x in range(wa):
+            i = y * wa + x
+            if any(a[i * ca + k] != b[i * cb + k] for k in range(3)):
+                if x0 <= x < x1 and y0 <= y < y1:
+                    inside += 1
+                else:
+                    outside += 1
+    print(inside, outside)
+    sys.exit(0)
 
 if work is None:
     cam = read_cameras(camera_csv)[0]

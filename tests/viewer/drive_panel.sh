@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# drive_panel.sh NEBULA SCENE WORKDIR: the viewer's panel (issue 18) in a real X server with
+# real pointer events: `nebula view --panel`, two clicks on the exposure field's "+" (0.5 stops
+# a step), a screenshot; then checks that the window's frame equals `nebula render` of the same
+# camera with the scene's exposure raised by 1 stop (check_view.py's window-vs-render tolerance)
+# and differs from the render at the scene's own exposure (the comparison can fail), and that
+# the panel is drawn in its rectangle and nowhere else (STEM-labels.png is what the window
+# shows). The clicks land on the "+" button by Dear ImGui 1.86's default layout: the panel at
+# (8, 8), 300 px wide, items 150 px wide whose last 19 px are the "+" button, the first row's
+# centre 36.5 px below the panel's top (title 19 px, padding 8 px, half a 19 px row).
+set -euo pipefail
+nebula=$1; scene=$2; work=$3
+here=$(cd "$(dirname "$0")" && pwd)
+for tool in Xvfb xdotool python3; do
+    command -v "$tool" >/dev/null || { echo "drive_panel: $tool is missing (run tools/install-deps)"; exit 1; }
+done
+rm -rf "$work"; mkdir -p "$work"; cd "$work"
+xvfb_pid=""; view_pid=""
+cleanup() {
+    [ -n "$view_pid" ] && kill "$view_pid" 2>/dev/null || true
+    [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null || true
+}
+trap cleanup EXIT
+Xvfb -displayfd 3 -screen 0 800x600x24 -nolisten tcp 3>display.txt 2>xvfb.log &
+xvfb_pid=$!
+for _ in $(seq 100); do [ -s display.txt ] && break; sleep 0.1; done
+[ -s display.txt ] || { echo "Xvfb did not start"; cat xvfb.log; exit 1; }
+export DISPLAY=":$(head -1 display.txt)"
+
+"$nebula" view "$scene" --size 480x384 --panel --screenshot shot --no-vsync --fixed-quality --no-labels >view.log 2>&1 &
+view_pid=$!
+wid=""
+for _ in $(seq 1200); do
+    kill -0 "$view_pid" 2>/dev/null || { echo "nebula view exited early"; cat view.log; exit 1; }
+    wid=$(xdotool search --name "nebula view" 2>/dev/null | head -1 || true)
+    if [ -n "$wid" ] && xdotool getwindowname "$wid" | grep -q fps; then break; fi
+    sleep 0.1
+done
+xdotool getwindowname "$wid" | grep -q fps || { echo "no frame drawn"; cat view.log; exit 1; }
+xdotool windowfocus --sync "$wid"
+sleep 0.3
+changes() { grep -c '^\[view\] panel: ' view.log || true; }
+click_plus() {
+    local before; before=$(changes)
+    xdotool mousemove --window "$wid" 156 44 click 1
+    for _ in $(seq 100); do [ "$(changes)" -gt "$before" ] && return 0; sleep 0.05; done
+    echo "the click on the exposure's + changed nothing"; cat view.log; exit 1
+}
+click_plus; sleep 0.2; click_plus
+grep '^\[view\] panel: ' view.log | tail -1 | grep -q "exposure 1.5 stops" ||
+    { echo "expected exposure 1.5 (0.5 + 2 x 0.5): $(grep '^\[view\] panel: ' view.log | tail -1)"; exit 1; }
+# Clicks on the panel are not navigation: nothing was flown to.
+grep -q '^\[view\] clicked' view.log && { echo "a click on the panel went to the navigation"; cat view.log; exit 1; }
+xdotool key p
+for _ in $(seq 100); do [ -s shot-0001.png ] && [ -s shot-0001-labels.png ] && break; sleep 0.1; done
+[ -s shot-0001.png ] || { echo "no screenshot"; cat view.log; exit 1; }
+xdotool key Escape
+for _ in $(seq 100); do kill -0 "$view_pid" 2>/dev/null || break; sleep 0.1; done
+status=0; wait "$view_pid" || status=$?
+view_pid=""
+[ "$status" = 0 ] || { echo "nebula view exited with $status"; cat view.log; exit 1; }
+
+# The same scene, at the window's size, with the exposure the panel set, and with the scene's own.
+sed -e 's/^exposure = 0.5$/exposure = 1.5/' -e 's/^width = 160$/width = 480/' -e 's/^height = 128$/height = 384/' "$scene" >brighter.toml
+sed -e 's/^width = 160$/width = 480/' -e 's/^height = 128$/height = 384/' "$scene" >same.toml
+grep -q "^exposure = 1.5$" brighter.toml || { echo "the scene has no 'exposure = 0.5' line to change"; exit 1; }
+"$nebula" render brighter.toml --format png --out render --quiet
+"$nebula" render same.toml --format png --out render --quiet
+if python3 "$here/check_view.py" --compare shot-0001.png render/same_0000.png "scene exposure" >/dev/null; then
+    echo "the window at +1 stop looks like the scene's own exposure: the panel changed nothing"; exit 1
+fi
+python3 "$here/check_view.py" --compare shot-0001.png render/brighter_0000.png "exposure +1 stop from the panel"
+# The panel: drawn inside its rectangle (8..308 x 8..~180), nowhere else.
+read -r inside outside < <(python3 "$here/check_view.py" --changed-within shot-0001.png shot-0001-labels.png 8 8 308 200)
+echo "drive_panel: the panel changed $inside pixels inside its rectangle, $outside outside"
+[ "$inside" -gt 2000 ] && [ "$outside" = 0 ] || { echo "the panel is not where it should be"; exit 1; }
+echo "drive_panel: ok"
