@@ -11,32 +11,14 @@
 set -euo pipefail
 nebula=$1; scene=$2; work=$3
 here=$(cd "$(dirname "$0")" && pwd)
-for tool in Xvfb xdotool python3; do
-    command -v "$tool" >/dev/null || { echo "drive_panel: $tool is missing (run tools/install-deps)"; exit 1; }
-done
+source "$here/xvfb_session.sh"
+require_tools drive_panel
 rm -rf "$work"; mkdir -p "$work"; cd "$work"
-xvfb_pid=""; view_pid=""
-cleanup() {
-    [ -n "$view_pid" ] && kill "$view_pid" 2>/dev/null || true
-    [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null || true
-}
-trap cleanup EXIT
-Xvfb -displayfd 3 -screen 0 800x600x24 -nolisten tcp 3>display.txt 2>xvfb.log &
-xvfb_pid=$!
-for _ in $(seq 100); do [ -s display.txt ] && break; sleep 0.1; done
-[ -s display.txt ] || { echo "Xvfb did not start"; cat xvfb.log; exit 1; }
-export DISPLAY=":$(head -1 display.txt)"
+start_xvfb 800x600
 
 "$nebula" view "$scene" --size 480x384 --panel --screenshot shot --no-vsync --fixed-quality --no-labels >view.log 2>&1 &
 view_pid=$!
-wid=""
-for _ in $(seq 1200); do
-    kill -0 "$view_pid" 2>/dev/null || { echo "nebula view exited early"; cat view.log; exit 1; }
-    wid=$(xdotool search --name "nebula view" 2>/dev/null | head -1 || true)
-    if [ -n "$wid" ] && xdotool getwindowname "$wid" | grep -q fps; then break; fi
-    sleep 0.1
-done
-xdotool getwindowname "$wid" | grep -q fps || { echo "no frame drawn"; cat view.log; exit 1; }
+wait_for_window
 xdotool windowfocus --sync "$wid"
 sleep 0.3
 changes() { grep -c '^\[view\] panel: ' view.log || true; }

@@ -7,38 +7,15 @@
 set -euo pipefail
 nebula=$1; scene=$2; work=$3
 here=$(cd "$(dirname "$0")" && pwd)
-for tool in Xvfb xdotool python3; do
-    command -v "$tool" >/dev/null || { echo "drive_view: $tool is missing (run tools/install-deps)"; exit 1; }
-done
+source "$here/xvfb_session.sh"
+require_tools drive_view
 rm -rf "$work"; mkdir -p "$work"; cd "$work"
-
-xvfb_pid=""; view_pid=""
-cleanup() {
-    [ -n "$view_pid" ] && kill "$view_pid" 2>/dev/null || true
-    [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null || true
-}
-trap cleanup EXIT
-# -displayfd: Xvfb picks a free display itself and writes its number (no guessing, no races
-# with other tests' servers).
-Xvfb -displayfd 3 -screen 0 1024x768x24 -nolisten tcp 3>display.txt 2>xvfb.log &
-xvfb_pid=$!
-for _ in $(seq 100); do [ -s display.txt ] && break; sleep 0.1; done
-[ -s display.txt ] || { echo "Xvfb did not start"; cat xvfb.log; exit 1; }
-export DISPLAY=":$(head -1 display.txt)"
-echo "Xvfb on $DISPLAY"
+start_xvfb 1024x768
 
 "$nebula" view "$scene" --record camera.csv --screenshot shot --no-vsync --target-ms 8 >view.log 2>&1 &
 view_pid=$!
 
-# The window's title gains "fps" once frames are being drawn (the scene is set up).
-wid=""
-for _ in $(seq 1200); do
-    kill -0 "$view_pid" 2>/dev/null || { echo "nebula view exited early"; cat view.log; exit 1; }
-    wid=$(xdotool search --name "nebula view" 2>/dev/null | head -1 || true)
-    if [ -n "$wid" ] && xdotool getwindowname "$wid" | grep -q fps; then break; fi
-    sleep 0.1
-done
-xdotool getwindowname "$wid" | grep -q fps || { echo "no frame drawn in 120 s"; cat view.log; exit 1; }
+wait_for_window  # its title gains "fps" once frames are being drawn (the scene is set up)
 title() { xdotool getwindowname "$wid"; }
 echo "window $wid: $(title)"
 # No window manager: give the window the keyboard and put the pointer on it.
