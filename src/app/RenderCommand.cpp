@@ -11,6 +11,7 @@
 #include <optional>
 #include <regex>
 #include <sstream>
+#include <stdexcept>
 #include <vector>
 
 #include "app/CommandLine.h"
@@ -92,9 +93,12 @@ void applyProjection(const std::string& name, CameraSettings& camera)
 void applyStereo(const std::string& name, CameraSettings& camera)
 {
     if (!name.empty()) {
-        if (name != "off" && name != "side_by_side" && name != "top_bottom" && name != "separate")
+        try {
+            stereoLayoutOf(name);  // the one list of layouts (scene/Stereo.h)
+        } catch (const std::invalid_argument&) {
             throw InputError("--stereo: expected off, side_by_side, top_bottom or separate, got '" +
                              name + "'");
+        }
         camera.stereo = name;
     }
     if (camera.stereo != "off" && camera.projection != "perspective" &&
@@ -548,7 +552,8 @@ void addRenderCommand(CLI::App& app, int& exitCode)
         "overriding [camera] projection");
     cmd->add_option("--stereo", options->stereo,
                     "off, side_by_side, top_bottom or separate (NAME-left/NAME-right files): a "
-                    "stereo pair of the perspective view, overriding [camera] stereo");
+                    "stereo pair of the perspective view, or omni-directional stereo of the "
+                    "equirectangular one; overriding [camera] stereo");
     cmd->add_option("--time", options->timeMyr,
                     "Every frame at this scene-clock time in Myr (time-evolving nebulae), "
                     "instead of the [clock]'s");

@@ -61,17 +61,24 @@ CentripetalSpline::Local CentripetalSpline::local(size_t segment) const
 // Barry & Goldman's pyramid (1988): three levels of linear interpolation between the knots,
 // which for these knots is the Catmull-Rom curve; its derivative by the product rule level by
 // level, so that position and derivative are the same polynomial.
+CentripetalSpline::Pyramid CentripetalSpline::pyramid(const Local& c, double t)
+{
+    const glm::dvec3 p1(0.0);
+    Pyramid l;
+    l.a1 = ((0.0 - t) * c.p0 + (t - c.t0) * p1) / (0.0 - c.t0);
+    l.a2 = ((c.t2 - t) * p1 + (t - 0.0) * c.p2) / (c.t2 - 0.0);
+    l.a3 = ((c.t3 - t) * c.p2 + (t - c.t2) * c.p3) / (c.t3 - c.t2);
+    l.b1 = ((c.t2 - t) * l.a1 + (t - c.t0) * l.a2) / (c.t2 - c.t0);
+    l.b2 = ((c.t3 - t) * l.a2 + (t - 0.0) * l.a3) / (c.t3 - 0.0);
+    return l;
+}
+
 glm::dvec3 CentripetalSpline::position(size_t segment, double u) const
 {
     const Local c = local(segment);
     const double t = std::clamp(u, 0.0, 1.0) * c.t2;
-    const glm::dvec3 p1(0.0);
-    const glm::dvec3 a1 = ((0.0 - t) * c.p0 + (t - c.t0) * p1) / (0.0 - c.t0);
-    const glm::dvec3 a2 = ((c.t2 - t) * p1 + (t - 0.0) * c.p2) / (c.t2 - 0.0);
-    const glm::dvec3 a3 = ((c.t3 - t) * c.p2 + (t - c.t2) * c.p3) / (c.t3 - c.t2);
-    const glm::dvec3 b1 = ((c.t2 - t) * a1 + (t - c.t0) * a2) / (c.t2 - c.t0);
-    const glm::dvec3 b2 = ((c.t3 - t) * a2 + (t - 0.0) * a3) / (c.t3 - 0.0);
-    const glm::dvec3 offset = ((c.t2 - t) * b1 + (t - 0.0) * b2) / (c.t2 - 0.0);
+    const Pyramid l = pyramid(c, t);
+    const glm::dvec3 offset = ((c.t2 - t) * l.b1 + (t - 0.0) * l.b2) / (c.t2 - 0.0);
     return _extended[segment + 1] + offset;
 }
 
@@ -79,18 +86,14 @@ glm::dvec3 CentripetalSpline::derivative(size_t segment, double u) const
 {
     const Local c = local(segment);
     const double t = std::clamp(u, 0.0, 1.0) * c.t2;
+    const Pyramid l = pyramid(c, t);
     const glm::dvec3 p1(0.0);
-    const glm::dvec3 a1 = ((0.0 - t) * c.p0 + (t - c.t0) * p1) / (0.0 - c.t0);
-    const glm::dvec3 a2 = ((c.t2 - t) * p1 + (t - 0.0) * c.p2) / (c.t2 - 0.0);
-    const glm::dvec3 a3 = ((c.t3 - t) * c.p2 + (t - c.t2) * c.p3) / (c.t3 - c.t2);
     const glm::dvec3 da1 = (p1 - c.p0) / (0.0 - c.t0);
     const glm::dvec3 da2 = (c.p2 - p1) / (c.t2 - 0.0);
     const glm::dvec3 da3 = (c.p3 - c.p2) / (c.t3 - c.t2);
-    const glm::dvec3 b1 = ((c.t2 - t) * a1 + (t - c.t0) * a2) / (c.t2 - c.t0);
-    const glm::dvec3 b2 = ((c.t3 - t) * a2 + (t - 0.0) * a3) / (c.t3 - 0.0);
-    const glm::dvec3 db1 = (a2 - a1 + (c.t2 - t) * da1 + (t - c.t0) * da2) / (c.t2 - c.t0);
-    const glm::dvec3 db2 = (a3 - a2 + (c.t3 - t) * da2 + (t - 0.0) * da3) / (c.t3 - 0.0);
-    const glm::dvec3 dt = (b2 - b1 + (c.t2 - t) * db1 + (t - 0.0) * db2) / (c.t2 - 0.0);
+    const glm::dvec3 db1 = (l.a2 - l.a1 + (c.t2 - t) * da1 + (t - c.t0) * da2) / (c.t2 - c.t0);
+    const glm::dvec3 db2 = (l.a3 - l.a2 + (c.t3 - t) * da2 + (t - 0.0) * da3) / (c.t3 - 0.0);
+    const glm::dvec3 dt = (l.b2 - l.b1 + (c.t2 - t) * db1 + (t - 0.0) * db2) / (c.t2 - 0.0);
     return dt * c.t2;  // dt/du = knot interval
 }
 

@@ -58,6 +58,12 @@ private:
         double t0, t2, t3;      // t1 = 0
     };
     Local local(size_t segment) const;
+    // The first two levels of Barry & Goldman's pyramid at local knot time t (position and
+    // derivative both start from them).
+    struct Pyramid {
+        glm::dvec3 a1, a2, a3, b1, b2;
+    };
+    static Pyramid pyramid(const Local& c, double t);
 
     std::vector<glm::dvec3> _points;
     std::vector<glm::dvec3> _extended;  // phantom, points..., phantom
