@@ -1,4 +1,5 @@
 #version 330 compatibility
+#extension GL_ARB_gpu_shader5 : enable
 // One star per vertex (GL_POINTS). Mirrors src/physics/star_sprite.h: apparent magnitude from
 // the camera's own distance, flux, sprite size; then the star's per-band transmittance through
 // up to four nebulae along the segment star -> camera, so the sprite (drawn after every nebula,
@@ -7,9 +8,12 @@
 #include "common/ray_box.glsl"
 #include "common/projection.glsl"
 
-// gl_Vertex: position relative to the field's origin (pc); gl_Color.rgb: colour of unit
-// luminance; gl_MultiTexCoord0.x: absolute V magnitude.
-uniform vec3 u_cameraLocal;     // camera in the field's frame (from double precision, per draw)
+// gl_Vertex + gl_MultiTexCoord0.yzw: position relative to the field's origin (pc) as high + low
+// floats (StarField.h on precision); gl_Color.rgb: colour of unit luminance;
+// gl_MultiTexCoord0.x: absolute V magnitude.
+uniform vec3 u_cameraHigh;      // camera in the field's frame, high + low (double on the CPU)
+uniform vec3 u_cameraLow;
+uniform mat3 u_eyeFromLocalRotation;  // the model-view's rotation; no translation reaches float
 uniform vec4 u_viewport;        // x, y, width, height in pixels
 uniform float u_fluxFactor;     // 2^brightness * kStarFluxScale
 // Non-planar projections (u_projection != 0, common/projection.glsl): the star's window position
@@ -18,6 +22,14 @@ uniform float u_fluxFactor;     // 2^brightness * kStarFluxScale
 // u_seamPass 1 (equirectangular only): the second draw, of the sprites crossing the left or
 // right edge, one image width over.
 uniform int u_seamPass;
+
+// GPU compilers may reassociate float sums (fast math is their default) and so lose the low
+// parts of the high/low positions: `precise` (ARB_gpu_shader5, core in GLSL 4.00) forbids it.
+#ifdef GL_ARB_gpu_shader5
+#define STAR_PRECISE precise
+#else
+#define STAR_PRECISE
+#endif
 
 const int kMaxNebulae = NEBULA_MAX_STAR_NEBULAE;  // kMaxStarNebulae, src/render/ShaderConstants.h
 #if NEBULA_MAX_STAR_NEBULAE != 4
@@ -50,10 +62,11 @@ flat out vec4 v_box;          // first and last pixel column and row covered: x0
 flat out vec2 v_norm;         // 1 / (sum of each gaussian over the box): core, halo
 flat out vec3 v_flux;         // per band, transmittance included
 
-vec3 transmittanceThrough(sampler3D volume, int i, vec3 starLocal)
+// toStar: star - camera in the field's frame (pc).
+vec3 transmittanceThrough(sampler3D volume, int i, vec3 toStar)
 {
     vec3 camera = u_cameraTex[i];
-    vec3 d = (u_texFromLocal[i] * vec4(starLocal, 1.0)).xyz - camera;
+    vec3 d = mat3(u_texFromLocal[i]) * toStar;
     vec2 span = intersectUnitBox(camera, d);  // t in units of the whole segment
     float t0 = span.x;
     float t1 = min(span.y, 1.0);               // the star itself ends the segment
@@ -95,17 +108,23 @@ void cullStar()
 
 void main()
 {
-    vec3 local = gl_Vertex.xyz;
+    // Each difference pairs nearby values, so both are exact or nearly (Sterbenz); their sum
+    // is star - camera to float rounding of the result.
+    STAR_PRECISE vec3 toStar = (gl_Vertex.xyz - u_cameraHigh) + (gl_MultiTexCoord0.yzw - u_cameraLow);
+    vec3 eye = u_eyeFromLocalRotation * toStar;
     vec4 clip;
     vec2 window = vec2(0.0);
     bool inView = true;
     if (u_projection != 0) {
-        inView = projectionWindowOf((gl_ModelViewMatrix * vec4(local, 1.0)).xyz, window);
+        inView = projectionWindowOf(eye, window);
         clip = vec4((window - u_viewport.xy) / u_viewport.zw * 2.0 - 1.0, 0.0, 1.0);
     } else {
-        clip = gl_ModelViewProjectionMatrix * vec4(local, 1.0);
+        clip = gl_ProjectionMatrix * vec4(eye, 1.0);
+        // Stars have no depth (the depth test is off): one nearer than the near plane (1e-4 pc)
+        // or beyond the far one is still drawn, at mid-depth inside the clip volume.
+        clip.z = 0.0;
     }
-    float distancePc = length(local - u_cameraLocal);
+    float distancePc = length(toStar);
     if (!inView) {
         cullStar();
         return;
@@ -135,10 +154,10 @@ void main()
     }
 
     vec3 transmittance = vec3(1.0);
-    if (u_nebulaCount > 0) transmittance *= transmittanceThrough(u_nebulaVolume0, 0, local);
-    if (u_nebulaCount > 1) transmittance *= transmittanceThrough(u_nebulaVolume1, 1, local);
-    if (u_nebulaCount > 2) transmittance *= transmittanceThrough(u_nebulaVolume2, 2, local);
-    if (u_nebulaCount > 3) transmittance *= transmittanceThrough(u_nebulaVolume3, 3, local);
+    if (u_nebulaCount > 0) transmittance *= transmittanceThrough(u_nebulaVolume0, 0, toStar);
+    if (u_nebulaCount > 1) transmittance *= transmittanceThrough(u_nebulaVolume1, 1, toStar);
+    if (u_nebulaCount > 2) transmittance *= transmittanceThrough(u_nebulaVolume2, 2, toStar);
+    if (u_nebulaCount > 3) transmittance *= transmittanceThrough(u_nebulaVolume3, 3, toStar);
     v_flux = flux * gl_Color.rgb * transmittance;
 
     if (u_projection != 0) {

@@ -20,6 +20,21 @@
 
 namespace nebula {
 
+SplitPosition splitPosition(const glm::dvec3& p)
+{
+    // Through volatile: Debian's GCC 12 at -O2 vectorises x and y and folds
+    // double(float(v)) - v to 0 (the low parts came out 0 for x and y, kept for z; seen in
+    // the object code), which put the 1e-5 pc camera back on a 3.8e-6 pc grid.
+    volatile float high[3] = {float(p.x), float(p.y), float(p.z)};
+    osg::Vec3 split[2];
+    for (int i = 0; i < 3; ++i) {
+        const float h = high[i];
+        split[0][i] = h;
+        split[1][i] = float(p[i] - double(h));
+    }
+    return {split[0], split[1]};
+}
+
 namespace {
 
 // Stars come after OSG's depth-sorted transparent bin (number 10), where the nebulae are: they
@@ -40,20 +55,24 @@ StarField::StarField(const std::vector<StarSprite>& stars, const glm::dvec3& ori
 
     osg::ref_ptr<osg::Vec3Array> positions = new osg::Vec3Array;
     osg::ref_ptr<osg::Vec3Array> colours = new osg::Vec3Array;
-    osg::ref_ptr<osg::FloatArray> absMags = new osg::FloatArray;
+    // x: absolute V magnitude; yzw: the low part of the position. One texture-coordinate array
+    // (as before this held the magnitude alone): a second array would stay enabled in GL's
+    // client state for drawables after the field that know nothing of it.
+    osg::ref_ptr<osg::Vec4Array> magnitudeAndLow = new osg::Vec4Array;
     positions->reserve(stars.size());
     colours->reserve(stars.size());
-    absMags->reserve(stars.size());
+    magnitudeAndLow->reserve(stars.size());
     for (const StarSprite& star : stars) {
-        const glm::dvec3 local = star.positionPc - _origin;  // double, then float
-        positions->push_back(osg::Vec3(float(local.x), float(local.y), float(local.z)));
+        const SplitPosition split = splitPosition(star.positionPc - _origin);
+        positions->push_back(split.high);
         colours->push_back(
             osg::Vec3(float(star.colour.x), float(star.colour.y), float(star.colour.z)));
-        absMags->push_back(float(star.absMag));
+        magnitudeAndLow->push_back(
+            osg::Vec4(float(star.absMag), split.low.x(), split.low.y(), split.low.z()));
     }
     setVertexArray(positions.get());
     setColorArray(colours.get(), osg::Array::BIND_PER_VERTEX);
-    setTexCoordArray(0, absMags.get(), osg::Array::BIND_PER_VERTEX);
+    setTexCoordArray(0, magnitudeAndLow.get(), osg::Array::BIND_PER_VERTEX);
     addPrimitiveSet(new osg::DrawArrays(GL_POINTS, 0, GLsizei(stars.size())));
 
     osg::StateSet* state = getOrCreateStateSet();
@@ -99,8 +118,18 @@ void StarField::drawImplementation(osg::RenderInfo& renderInfo) const
     const osg::Vec3d eye = osg::Vec3d(0.0, 0.0, 0.0) * localFromEye;
     const glm::dvec3 eyeLocal(eye.x(), eye.y(), eye.z());
     const glm::dvec3 eyeWorld = eyeLocal + _origin;
-    gl->glUniform3f(location("u_cameraLocal"), float(eyeLocal.x), float(eyeLocal.y),
-                    float(eyeLocal.z));
+    const SplitPosition eyeSplit = splitPosition(eyeLocal);
+    gl->glUniform3f(location("u_cameraHigh"), eyeSplit.high.x(), eyeSplit.high.y(),
+                    eyeSplit.high.z());
+    gl->glUniform3f(location("u_cameraLow"), eyeSplit.low.x(), eyeSplit.low.y(), eyeSplit.low.z());
+    // The model-view's rotation alone (eye = R (local - eyeLocal)): the translation, up to
+    // hundreds of pc, never reaches float.
+    const osg::Matrixd& modelView = state.getModelViewMatrix();
+    GLfloat rotation[9];
+    for (int column = 0; column < 3; ++column)
+        for (int row = 0; row < 3; ++row)
+            rotation[column * 3 + row] = GLfloat(modelView(column, row));
+    gl->glUniformMatrix3fv(location("u_eyeFromLocalRotation"), 1, GL_FALSE, rotation);
     const osg::Viewport* viewport = state.getCurrentViewport();
     if (viewport)
         gl->glUniform4f(location("u_viewport"), float(viewport->x()), float(viewport->y()),

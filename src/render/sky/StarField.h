@@ -4,11 +4,14 @@
 // the vertex shader by marching the nebulae's own volume textures, same optics as the ray
 // caster). Owns its vertex data and GPU state; per draw it sets the camera-dependent uniforms.
 //
-// Precision: positions are stored in float relative to the field's origin (the Sun for the
-// catalogue: Hipparcos stars within ~1 kpc keep ~1e-4 pc in float, stars at infinity sit at
-// 1e6 pc, exact to 0.06 pc, far beyond any visible shift); the camera's position in the field's
-// frame and in each nebula's texture space is computed per draw in double precision from the
-// model-view matrix, so only differences of nearby values are ever formed in float.
+// Precision (docs/precision.md): each position relative to the field's origin (the Sun for the
+// catalogue) is stored as two floats, high + low (splitPosition), ~1e-14 relative together; the
+// camera's position in the field's frame is split the same way per draw, from double. The vertex
+// shader forms star - camera as (high - camera high) + (low - camera low), exact to float
+// rounding of the *difference*, and applies only the view's rotation: a star 1e-5 pc from the
+// camera 400 pc from the Sun is placed to ~1e-12 pc, where one float of 400 pc would be off by
+// 3e-5 pc (tests/gl/StarNearCameraTest.cpp). The camera in each nebula's texture space is formed
+// in double too, so only differences of nearby values are ever formed in float.
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
@@ -22,6 +25,13 @@
 namespace nebula {
 
 class ShaderLibrary;
+
+// A double as the sum of two floats: high = float(p), low = float(p - high).
+struct SplitPosition {
+    osg::Vec3 high;
+    osg::Vec3 low;
+};
+SplitPosition splitPosition(const glm::dvec3& p);
 
 struct StarSprite {
     glm::dvec3 positionPc{0.0};  // world (ICRS, pc)
