@@ -9,6 +9,7 @@
 
 #include "data/StarCatalog.h"
 #include "scene/ScenePaths.h"
+#include "scene/SceneStarCatalog.h"
 #include "scene/ZoomPanPath.h"
 
 namespace nebula {
@@ -75,17 +76,24 @@ std::vector<NavigationTarget> navigationTargets(const Scene& scene)
     }
     // The [stars] catalogue's stars as drawn (to mag_limit) that have a distance; one that cannot
     // be read is the renderer's error to report, not ours.
-    if (scene.stars.present && scene.stars.enabled && !scene.stars.catalog.empty()) {
-        const StarCatalogLoad load = loadStarCatalog(resolveScenePath(scene, scene.stars.catalog));
-        if (load.ok)
-            for (const Star& star : load.catalog.stars()) {
-                if (star.atInfinity || !(star.vMag <= scene.stars.magLimit)) continue;
-                NavigationTarget t;
-                t.name = !star.name.empty() ? star.name : star.designation;
-                t.centre = star.positionPc;
-                t.nebula = false;
-                targets.push_back(t);
-            }
+    // Moved ones (Scene::catalogStars: nebula members, stars that light nebulae) where drawn.
+    if (const std::string path = sceneStarCatalogPath(scene); !path.empty()) {
+        const std::shared_ptr<const StarCatalogLoad> load = sharedStarCatalog(path);
+        auto placement = scene.catalogStars.begin();
+        const std::vector<Star>& stars = load->catalog.stars();
+        for (size_t i = 0; load->ok && i < stars.size(); ++i) {
+            const Star& star = stars[i];
+            while (placement != scene.catalogStars.end() && placement->index < i) ++placement;
+            const bool placed = placement != scene.catalogStars.end() && placement->index == i;
+            if (placed ? !placement->visible
+                       : star.atInfinity || !(star.vMag <= scene.stars.magLimit))
+                continue;
+            NavigationTarget t;
+            t.name = !star.name.empty() ? star.name : star.designation;
+            t.centre = placed ? placement->positionPc : star.positionPc;
+            t.nebula = false;
+            targets.push_back(t);
+        }
     }
     NavigationTarget sun;
     sun.name = "Sun";

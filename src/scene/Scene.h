@@ -2,8 +2,10 @@
 // A scene as plain, validated values: what SceneLoader makes of a scene file. No parsing here,
 // no OSG: render/ turns this into a scene graph.
 
+#include <cstddef>
 #include <cstdint>
 #include <glm/vec3.hpp>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -157,6 +159,14 @@ struct NebulaStarSettings {
     double temperatureK = 20000.0;  // blackbody colour (photometry.h)
     double luminosityLsun = 1.0e4;  // V-band luminosity, solar units
     bool visible = true;            // also drawn as a star sprite
+    // `catalog`: the [stars] catalogue star this is ("Rigel", "theta1 Ori C": a name or
+    // designation, or a star of catalogs/nebula_members.csv). The loader then sets offsetPc
+    // from the record's position (SceneCatalogStars.cpp) and temperatureK / luminosityLsun
+    // from its spectral type and V unless the scene gives them; its sprite is the catalogue's.
+    std::string catalogStar;
+    std::optional<double> distancePc;  // with catalogStar: from the Sun, instead of the record's
+    int catalogIndex = -1;             // resolved: index into the catalogue's stars(), or -1
+    std::string placedBy;              // resolved: how its position was found, for `nebula info`
 };
 
 // [nebula.hii_region]: the nebula is the time-evolving HII region of data/HiiRegionGenerator.h
@@ -225,6 +235,21 @@ struct StarSettings {
     double bv = kDefaultStarBv;  // B-V colour index
 };
 
+// A [stars] catalogue star that the scene moves, brightens or hides (SceneCatalogStars.cpp): a
+// member of a catalogue nebula, drawn at the nebula's distance, or the star a [[nebula.star]]
+// names, drawn where and as bright as the light it sheds. The graph builder applies these to
+// the catalogue's sprites, so one star has one place.
+struct CatalogStarPlacement {
+    std::size_t index = 0;  // into the catalogue's stars(), in file order
+    glm::dvec3 positionPc{0.0};
+    double absMag = 0.0;  // absolute V at positionPc
+    double temperatureK =
+        std::numeric_limits<double>::quiet_NaN();  // NaN: the colour of its B-V; else a blackbody's
+    bool visible = true;  // false: not drawn (every [[nebula.star]] said so)
+    bool forced = false;  // drawn even when fainter than [stars] mag_limit (it lights a nebula)
+    std::string why;      // "member of M42 (catalogs/nebula_members.csv:9)", "lights IC 2118"
+};
+
 // The [catalogs] table: catalogue files that [[nebula]] catalog and [camera] look_at_catalog
 // look names up in.
 struct CatalogSettings {
@@ -245,9 +270,10 @@ struct Scene {
     std::vector<NebulaSettings> nebulae;
     StarFieldSettings stars;
     CatalogSettings catalogs;
-    std::vector<StarSettings> starList;  // the [[star]] entries, in file order
-    MilkyWaySettings milkyWay;           // [milky_way]
-    LodSettings lod;                     // [lod]: impostors for small nebulae
+    std::vector<StarSettings> starList;              // the [[star]] entries, in file order
+    std::vector<CatalogStarPlacement> catalogStars;  // resolved by the loader, by index
+    MilkyWaySettings milkyWay;                       // [milky_way]
+    LodSettings lod;                                 // [lod]: impostors for small nebulae
 };
 
 }  // namespace nebula

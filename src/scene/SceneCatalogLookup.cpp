@@ -10,16 +10,22 @@
 
 namespace nebula {
 
+const NebulaCatalog* SceneValidator::nebulaCatalogIfAny(const toml::table& root)
+{
+    const toml::node* named = root.at_path("catalogs.nebulae").node();
+    return nebulaCatalog(root, named ? placeOf(*named) : placeOf(root), "catalogs.nebulae", true);
+}
+
 const NebulaCatalog* SceneValidator::nebulaCatalog(const toml::table& root, Place usedAt,
-                                                   const std::string& usedPath)
+                                                   const std::string& usedPath, bool quietIfNone)
 {
     if (_catalogTried) return _catalog ? &_catalog->catalog : nullptr;
-    _catalogTried = true;
     namespace fs = std::filesystem;
     const Scene& scene = _result.scene;
     std::string path;
     std::error_code ec;
     if (!scene.catalogs.nebulae.empty()) {
+        _catalogTried = true;
         path = resolveScenePath(scene, scene.catalogs.nebulae);
         if (!fs::is_regular_file(path, ec)) {
             const toml::node* node = root.at_path("catalogs.nebulae").node();
@@ -43,6 +49,8 @@ const NebulaCatalog* SceneValidator::nebulaCatalog(const toml::table& root, Plac
             if (dir == dir.parent_path()) break;
         }
         if (path.empty()) {
+            if (quietIfNone) return nullptr;  // a later use that needs it reports it
+            _catalogTried = true;
             report(usedAt, usedPath,
                    "no nebula catalogue found: expected catalogs/nebulae.csv in " +
                        quoteForMessage(start.string(), 120) +
@@ -50,6 +58,7 @@ const NebulaCatalog* SceneValidator::nebulaCatalog(const toml::table& root, Plac
             return nullptr;
         }
     }
+    _catalogTried = true;
     _catalog = std::make_unique<NebulaCatalogLoad>(loadNebulaCatalog(path));
     if (!_catalog->ok) {
         report(usedAt, usedPath, "cannot read the nebula catalogue: " + _catalog->error);

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "physics/reflection_optics.h"
+#include "scene/SceneCatalogStars.h"
 #include "scene/SceneText.h"
 #include "scene/SceneValidator.h"
 
@@ -131,6 +132,9 @@ std::vector<SectionLoader> nebulaSectionLoaders()
                              "expected at most " + std::to_string(kMaxIlluminatingStars) +
                                  " [[nebula.star]] per nebula, got " + std::to_string(count));
     };
+
+    // After every nebula is placed: catalogue stars need the cube they light.
+    star.resolve = resolveCatalogStars;
 
     SectionLoader hiiRegion(SchemaSection::HiiRegion);
     hiiRegion.beginTable = [](Scene&, NebulaSettings& nebula) { nebula.hiiRegion.present = true; };

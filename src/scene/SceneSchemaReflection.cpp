@@ -70,16 +70,30 @@ void addReflectionKeys(KeyTable& t)
             0, 1e6);
 
     t.add(&NebulaStarSettings::name, "name", T::String, "", "names the star in messages");
+    t.add(&NebulaStarSettings::catalogStar, "catalog", T::String, "",
+          "the [stars] catalogue star this is: a name or designation (\"Rigel\", \"bet Ori\") "
+          "or a star of catalogs/nebula_members.csv (\"theta1 Ori C\"). Its position comes from "
+          "the record (a member's: at its nebula's distance) and its temperature and luminosity "
+          "from the record's spectral type (or B-V) and V unless given here; the catalogue's "
+          "sprite is this star, drawn as bright as the light it sheds. Excludes `offset_pc`");
+    withoutDefault(positive(
+        t.add(&NebulaStarSettings::distancePc, "distance_pc", T::Number, "pc",
+              "with `catalog`: the star's distance from the Sun along its catalogue direction, "
+              "instead of its parallax (or its nebula's distance); the sprite moves with it"),
+        1e6));
     t.add(&NebulaStarSettings::offsetPc, "offset_pc", T::Vec3, "pc",
           "position from the nebula's centre along its own axes (rotated with it)");
     between(t.add(&NebulaStarSettings::temperatureK, "temperature_k", T::Number, "K",
-                  "surface temperature: the colour of its light (blackbody)"),
+                  "surface temperature: the colour of its light (blackbody); with `catalog`, "
+                  "replaces the record's"),
             1000, 100000);
     positive(t.add(&NebulaStarSettings::luminosityLsun, "luminosity_lsun", T::Number, "L_sun",
-                   "V-band luminosity in solar luminosities"),
+                   "V-band luminosity in solar luminosities; with `catalog`, replaces the one "
+                   "of the record's V at the star's distance"),
              1e8);
     t.add(&NebulaStarSettings::visible, "visible", T::Bool, "",
-          "also draw the star as a sprite at its position");
+          "also draw the star as a sprite at its position (with `catalog`: false hides the "
+          "catalogue's sprite, unless another [[nebula.star]] shows it)");
 }
 
 }  // namespace nebula

@@ -120,6 +120,10 @@ std::string describeScene(const Scene& scene)
                 << " L_sun, offset " << plain(star.offsetPc) << " pc"
                 << (n.stars.empty() ? " (the default star: the scene gives no [[nebula.star]])"
                                     : "")
+                << (star.catalogIndex >= 0
+                        ? "; the catalogue star " + escapeForMessage(star.catalogStar, 80) +
+                              ", at " + escapeForMessage(star.placedBy, 120)
+                        : std::string())
                 << "\n";
     }
     return out.str();

@@ -135,6 +135,10 @@ public:
     const CatalogNebula* findInCatalog(const toml::table& root, const toml::table& table,
                                        const std::string& key, const std::string& id,
                                        const std::string& keyPath);
+    // The nebula catalogue if the scene names one ([catalogs] nebulae: its problems reported)
+    // or the repository's is found by the default search; null, and nothing reported, when the
+    // default search finds none (for uses that are optional: nebula members of the stars).
+    const NebulaCatalog* nebulaCatalogIfAny(const toml::table& root);
 
 private:
     struct NameSeen {
@@ -155,7 +159,7 @@ private:
     bool readVec3(const toml::node& node, const SchemaKey& key, const std::string& path,
                   SchemaValue& out);
     const NebulaCatalog* nebulaCatalog(const toml::table& root, Place usedAt,
-                                       const std::string& usedPath);
+                                       const std::string& usedPath, bool quietIfNone = false);
 
     SceneLoadResult& _result;
     std::unique_ptr<NebulaCatalogLoad> _catalog;

@@ -23,6 +23,7 @@
 #include "scene/NebulaOptics.h"
 #include "scene/NebulaPlacement.h"
 #include "scene/ScenePaths.h"
+#include "scene/SceneStarCatalog.h"
 
 namespace nebula {
 
@@ -188,14 +189,28 @@ osg::ref_ptr<NebulaDrawable> makeCoarseDrawable(const NebulaNode& node,
 std::vector<StarSprite> catalogStarSprites(const Scene& scene)
 {
     std::vector<StarSprite> sprites;
-    if (!scene.stars.present || !scene.stars.enabled || scene.stars.catalog.empty()) return sprites;
-    const std::string path = resolveScenePath(scene, scene.stars.catalog);
-    const StarCatalogLoad load = loadStarCatalog(path);
-    if (!load.ok) throw SceneDataError(scene.sourcePath + ": stars.catalog: " + load.error);
+    const std::string path = sceneStarCatalogPath(scene);
+    if (path.empty()) return sprites;
+    const std::shared_ptr<const StarCatalogLoad> load = sharedStarCatalog(path);
+    if (!load->ok) throw SceneDataError(scene.sourcePath + ": stars.catalog: " + load->error);
     // catalogs/stars/README.md promises that bad rows are reported with their lines, not lost.
-    if (const std::string skipped = load.catalog.stats().rejectionWarning(path); !skipped.empty())
+    if (const std::string skipped = load->catalog.stats().rejectionWarning(path); !skipped.empty())
         OSG_WARN << "[StarField] warning: " << skipped << std::endl;
-    for (const Star& star : load.catalog.stars()) {
+    // The stars the scene moved or lights nebulae with (Scene::catalogStars, by index).
+    auto placement = scene.catalogStars.begin();
+    const std::vector<Star>& stars = load->catalog.stars();
+    for (size_t i = 0; i < stars.size(); ++i) {
+        const Star& star = stars[i];
+        while (placement != scene.catalogStars.end() && placement->index < i) ++placement;
+        if (placement != scene.catalogStars.end() && placement->index == i) {
+            if (!placement->visible) continue;
+            if (placement->forced || star.vMag <= scene.stars.magLimit)
+                sprites.push_back({placement->positionPc, placement->absMag,
+                                   std::isfinite(placement->temperatureK)
+                                       ? blackbodyLinearSrgb(placement->temperatureK)
+                                       : starColourFromBv(star.bMinusV)});
+            continue;
+        }
         if (!(star.vMag <= scene.stars.magLimit)) continue;  // also drops stars without V
         const double distance = glm::length(star.positionPc);
         if (!(distance > 0.0)) continue;
@@ -218,7 +233,8 @@ std::vector<StarSprite> sceneStarSprites(const Scene& scene)
         if (nebula.opticsModel != OpticsModel::ReflectionEmission) continue;
         const glm::dmat4 toWorld = worldFromTexture(nebula);
         for (const NebulaStarSettings& star : effectiveIlluminatingStars(nebula)) {
-            if (!star.visible) continue;
+            // A catalogue star's sprite is the catalogue field's (catalogStarSprites).
+            if (!star.visible || star.catalogIndex >= 0) continue;
             const glm::dvec3 world =
                 glm::dvec3(toWorld * glm::dvec4(starPositionTex(nebula, star), 1.0));
             sprites.push_back({world, absoluteMagnitudeFromLuminosity(star.luminosityLsun),

@@ -1,0 +1,24 @@
+#pragma once
+// The [stars] catalogue of a scene, read once per process and shared: the loader resolves
+// catalogue stars with it ([[nebula.star]] catalog, nebula members), the graph builder draws it,
+// navigation offers its names. Keyed by path, size and modification time, so a file rewritten
+// between two loads (the viewer's reload) is read again.
+
+#include <memory>
+#include <string>
+
+#include "data/StarCatalog.h"
+
+namespace nebula {
+
+struct Scene;
+
+// The catalogue at `path` (already resolved against the scene's folder). Never null; a failed
+// load is returned (and cached) like a good one, with ok false and the reader's error.
+std::shared_ptr<const StarCatalogLoad> sharedStarCatalog(const std::string& path);
+
+// The scene's [stars] catalog path resolved against its folder; "" when it has none or
+// [stars] enabled = false.
+std::string sceneStarCatalogPath(const Scene& scene);
+
+}  // namespace nebula
