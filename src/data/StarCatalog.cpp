@@ -1,6 +1,8 @@
 #include "data/StarCatalog.h"
 
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
 
 #include "physics/coordinates.h"
 #include "physics/photometry_stars.h"
@@ -42,6 +44,9 @@ namespace {
 
 constexpr std::string_view kBinaryMagic = "KStars Star Data";
 constexpr std::string_view kNamesMagic = "KStars Star Name Data";
+// Stellarium's catalogue magic 0x835F040A as its little-endian writer stored it; also the
+// big-endian and native-layout variants, which its reader refuses with a message of its own.
+constexpr std::uint32_t kStellariumMagics[] = {0x835F040Au, 0x0A045F83u, 0x835F040Bu};
 
 // Enough to get past the comment block at the top of stars.dat (about 600 bytes) to data.
 constexpr std::uint64_t kSniffBytes = 64 * 1024;
@@ -62,6 +67,18 @@ bool looksLikeKStarsTextLine(std::string_view line)
            line[17] == '.';
 }
 
+bool hasStellariumMagic(std::string_view s)
+{
+    if (s.size() < 4) return false;
+    const auto* p = reinterpret_cast<const unsigned char*>(s.data());
+    const std::uint32_t magic = std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 |
+                                std::uint32_t(p[2]) << 16 | std::uint32_t(p[3]) << 24;
+    for (std::uint32_t m : kStellariumMagics) {
+        if (magic == m) return true;
+    }
+    return false;
+}
+
 StarCatalogLoad failed(std::string error)
 {
     StarCatalogLoad r;
@@ -73,11 +90,19 @@ StarCatalogLoad failed(std::string error)
 
 StarCatalogLoad loadStarCatalog(const std::string& path, StarCatalogFormat format)
 {
+    std::error_code ec;
+    const bool directory = std::filesystem::is_directory(path, ec);
+    if (directory &&
+        (format == StarCatalogFormat::Auto || format == StarCatalogFormat::Stellarium)) {
+        return readStellariumCatalogs(path);
+    }
     switch (format) {
         case StarCatalogFormat::KStarsText:
             return readKStarsTextCatalog(path);
         case StarCatalogFormat::KStarsBinary:
             return readKStarsBinaryCatalog(path);
+        case StarCatalogFormat::Stellarium:
+            return readStellariumCatalog(path);
         case StarCatalogFormat::Csv:
             return readStarCsv(path);
         case StarCatalogFormat::Auto:
@@ -87,6 +112,7 @@ StarCatalogLoad loadStarCatalog(const std::string& path, StarCatalogFormat forma
     if (!head.ok) return failed(head.error);
     if (head.bytes.empty()) return failed(path + ": file is empty");
     if (startsWith(head.bytes, kBinaryMagic)) return readKStarsBinaryCatalog(path);
+    if (hasStellariumMagic(head.bytes)) return readStellariumCatalog(path);
     if (startsWith(head.bytes, kNamesMagic)) {
         return failed(path +
                       ": is a KStars star-names file; load namedstars.dat instead (its "
@@ -102,7 +128,7 @@ StarCatalogLoad loadStarCatalog(const std::string& path, StarCatalogFormat forma
     }
     return failed(path +
                   ": not a star catalogue format known here (expected KStars stars.dat, "
-                  "KStars binary star data, or CSV with the header "
+                  "KStars binary star data, a Stellarium stars_*.cat, or CSV with the header "
                   "name,ra,dec,parallax_mas,vmag,bv[,spectral_type])");
 }
 

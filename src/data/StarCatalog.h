@@ -1,6 +1,6 @@
 #pragma once
-// Real stars: positions in parsecs, magnitudes and colours, read from KStars' catalogues or from
-// a CSV file of the user's own.
+// Real stars: positions in parsecs, magnitudes and colours, read from KStars' or Stellarium's
+// catalogues or from a CSV file of the user's own.
 //
 // Formats (catalogs/stars/README.md has the details and where to get the data):
 //  - KStars text (`stars.dat` in Debian's kstars-data; 125,982 Hipparcos/Tycho stars to V = 9):
@@ -8,6 +8,9 @@
 //  - KStars binary (`namedstars.dat`, `unnamedstars.dat`, names in `starnames.dat`; the same
 //    package, 42,864 stars to V = 8): a "KStars Star Data" header, field descriptors, an HTM
 //    trixel index and 32-byte records. See readKStarsBinaryCatalog.
+//  - Stellarium (`stars_L_TvM_m.cat` in Debian's stellarium-data, 603,418 Hipparcos/Tycho-2/NOMAD
+//    stars to V = 10.5; names in `name.fab` and a sky culture's `star_names.fab`): geodesic zone
+//    arrays of 28-, 10- or 6-byte records. See readStellariumCatalog(s).
 //  - CSV: header `name,ra,dec,parallax_mas,vmag,bv[,spectral_type]` (any column order), '#'
 //    comment lines; ra/dec in degrees or sexagesimal text (physics/coordinates.h); empty
 //    parallax_mas or bv means unknown. See readStarCsv.
@@ -44,6 +47,9 @@ struct Star {
     glm::dvec3 positionPc{0.0};  // ICRS Cartesian from the Sun, parsecs (coordinates.h)
     bool atInfinity = true;      // no positive parallax: positionPc = direction * 1e6 pc
     double absoluteMag = kNaN;   // M_V = V + 5 + 5 log10(parallax in arcsec); NaN if unknown
+    int hip = 0;                 // Hipparcos number; 0 if none (or the catalogue does not say)
+    double pmRaCosDecMasPerYr = kNaN;  // proper motion at J2000, mu_alpha* = mu_alpha cos(Dec)
+    double pmDecMasPerYr = kNaN;       // NaN if the catalogue gives none
 
     static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 };
@@ -80,15 +86,17 @@ struct StarCatalogLoad {
     StarCatalog catalog;
 };
 
-enum class StarCatalogFormat { Auto, KStarsText, KStarsBinary, Csv };
+enum class StarCatalogFormat { Auto, KStarsText, KStarsBinary, Stellarium, Csv };
 
-// Reads a catalogue; Auto looks at the content (binary magic, CSV header, KStars text line),
-// not at the file name.
+// Reads a catalogue; Auto looks at the content (binary magics, CSV header, KStars text line),
+// not at the file name. A directory is read as a folder of Stellarium catalogues
+// (readStellariumCatalogs), with Auto and Stellarium alike.
 StarCatalogLoad loadStarCatalog(const std::string& path,
                                 StarCatalogFormat format = StarCatalogFormat::Auto);
 
 // KStars' fixed-width text catalogue (columns 0-based, as KStars' StarComponent::processStar):
-//   0-8 RA hhmmss.ss | 10 sign, 11-18 Dec ddmmss.s | 20-28, 29-37 proper motion (mas/yr, unused)
+//   0-8 RA hhmmss.ss | 10 sign, 11-18 Dec ddmmss.s | 20-28, 29-37 proper motion RA cos(Dec), Dec
+//   (mas/yr; kept in the Star, not applied: positions stay J2000)
 //   38-44 parallax (mas; 0 = none) | 46-50 V | 51-55 B-V | 56-57 spectral type | 59 multiplicity
 //   61-71 variability (unused) | 72- ", genitive name, proper name" (optional)
 StarCatalogLoad readKStarsTextCatalog(const std::string& path);
@@ -101,6 +109,34 @@ StarCatalogLoad readKStarsTextCatalog(const std::string& path);
 // from namesPath ("starnames.dat"); if namesPath is empty, a starnames.dat beside the file is
 // used when present.
 StarCatalogLoad readKStarsBinaryCatalog(const std::string& path, const std::string& namesPath = "");
+
+// One of Stellarium's star catalogue files (Stellarium 0.22's ZoneArray, Star1/2/3; the files of
+// stellarium-data 0.22: stars_0_0v0_8.cat ... stars_3_1v0_4.cat). A 32-byte header of eight
+// little-endian 32-bit words: magic 0x835F040A, data type (0: 28-byte Hipparcos records with
+// parallax and proper motion; 1: 10-byte records with proper motion; 2: 6-byte records), major
+// and minor version (major 0), geodesic grid level L, mag_min and mag_range (millimag) and
+// mag_steps; then 20 * 4^L star counts, one per zone of Stellarium's icosahedral grid, then the
+// records zone after zone. A star's direction is its zone's centre plus x0, x1 times the zone's
+// two tangent axes (a gnomonic projection); V = (mag_min + mag * mag_range / mag_steps) / 1000,
+// the writer having rounded V down to that step (0.05 mag); B-V = index * 4/127 - 0.5 (to
+// +-0.016); parallax in 0.01 mas. Stars of types 1 and 2 have no parallax (atInfinity).
+// catalogs/stellarium/README.md has the bit layouts and precisions.
+//
+// Names, for records with a Hipparcos number: designations from Stellarium's name.fab
+// ("32349|α_CMa" gives "alp CMa"), proper names from a sky culture's star_names.fab
+// ("32349|_("Sirius") ..."; the first name of a star is its name). An empty path means the usual
+// place: name.fab beside the catalogue; star_names.fab beside it, else in
+// ../skycultures/western/ (catalogs/stellarium's layout) or ../../skycultures/western/
+// (Stellarium's own stars/default/). Spectral types come from a stars_hip_sp_*.cat beside it.
+// A names file named explicitly must exist; bad lines in any of them are warnings with their
+// line number.
+StarCatalogLoad readStellariumCatalog(const std::string& path, const std::string& namesPath = "",
+                                      const std::string& properNamesPath = "");
+
+// Every catalogue file (stars_<level>_<type>v<major>_<minor>.cat) of a directory, in level order,
+// as one catalogue, with the names and spectral types beside them read once. Any bad file fails
+// the whole load, naming that file.
+StarCatalogLoad readStellariumCatalogs(const std::string& directory);
 
 // The documented CSV format (see the top of this file and catalogs/stars/README.md).
 StarCatalogLoad readStarCsv(const std::string& path);

@@ -147,6 +147,13 @@ bool parseKStarsLine(std::string_view line, Star& star, std::string& reason)
     // The format cannot store negative parallaxes; 0 means Hipparcos gave none worth keeping.
     star = makeStar(std::move(name), std::move(designation), raDeg, decDeg,
                     parallax > 0.0 ? parallax : kNaN, mag, bv, spectral);
+    // Proper motion (mas/yr, RA's already times cos Dec): kept when it reads, never a reason to
+    // reject a line that earlier versions of this reader accepted.
+    double pmRa = 0.0, pmDec = 0.0;
+    if (column(line, 20, 9, pmRa) && column(line, 29, 9, pmDec)) {
+        star.pmRaCosDecMasPerYr = pmRa;
+        star.pmDecMasPerYr = pmDec;
+    }
     return true;
 }
 
@@ -440,6 +447,12 @@ StarCatalogLoad readKStarsBinaryCatalog(const std::string& path, const std::stri
     const FieldDescriptor* bv = layout.field("bv_index");
     const FieldDescriptor* spectral = layout.field("spec_type");
     const FieldDescriptor* flags = layout.field("flags");
+    // Optional: proper motion RA cos(Dec) and Dec, mas/yr times their scale (KStars' StarObject).
+    const FieldDescriptor* pmRa = layout.field("dRA");
+    const FieldDescriptor* pmDec = layout.field("dDec");
+    for (const FieldDescriptor** f : {&pmRa, &pmDec}) {
+        if (*f && (!isIntegerType((*f)->type, (*f)->size) || (*f)->scale <= 0)) *f = nullptr;
+    }
     for (const FieldDescriptor* f : {ra, dec, parallax, mag, bv}) {
         if (!f) return failed(path + ": lacks one of the fields RA, Dec, parallax, mag, bv_index");
         if (!isIntegerType(f->type, f->size) || f->scale <= 0) {
@@ -522,8 +535,13 @@ StarCatalogLoad readKStarsBinaryCatalog(const std::string& path, const std::stri
                 continue;
             }
             std::string sp = spectral ? textField(*spectral, record) : std::string();
-            r.catalog.add(makeStar(name.longName, name.designation, raHours * 15.0, decDeg,
-                                   plx == 0.0 ? kNaN : plx, v, bvIndex, std::move(sp)));
+            Star star = makeStar(name.longName, name.designation, raHours * 15.0, decDeg,
+                                 plx == 0.0 ? kNaN : plx, v, bvIndex, std::move(sp));
+            if (pmRa && pmDec) {
+                star.pmRaCosDecMasPerYr = double(integerField(layout, *pmRa, record)) / pmRa->scale;
+                star.pmDecMasPerYr = double(integerField(layout, *pmDec, record)) / pmDec->scale;
+            }
+            r.catalog.add(std::move(star));
         }
     }
     if (names.empty() && namedRecords > 0) {

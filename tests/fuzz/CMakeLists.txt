@@ -2,13 +2,14 @@
 # The readers' libraries are compiled with -fsanitize=fuzzer-no-link,address,undefined by the
 # top-level CMakeLists, so coverage guides the fuzzer through our code.
 set(NEBULA_FUZZ_TARGETS scene_toml nebula_file raw_import stars_kstars_text stars_kstars_binary
-    stars_csv nebula_catalog scattering_exr png)
+    stars_stellarium stars_csv nebula_catalog scattering_exr png)
 set(fuzz_scene_toml_SOURCES FuzzSceneToml.cpp)
 set(fuzz_scene_toml_LIBS nebula_scene)
 set(fuzz_nebula_file_SOURCES FuzzNebulaFile.cpp)
 set(fuzz_raw_import_SOURCES FuzzRawImport.cpp)
 set(fuzz_stars_kstars_text_SOURCES FuzzStarsKStarsText.cpp)
 set(fuzz_stars_kstars_binary_SOURCES FuzzStarsKStarsBinary.cpp)
+set(fuzz_stars_stellarium_SOURCES FuzzStarsStellarium.cpp)
 set(fuzz_stars_csv_SOURCES FuzzStarsCsv.cpp)
 set(fuzz_nebula_catalog_SOURCES FuzzNebulaCatalog.cpp)
 # The two app-level readers, compiled here from their sources: linking nebula_app would build the

@@ -1,5 +1,6 @@
 // StarCatalog: the CSV format, KStars' text and binary catalogues, hostile input, and (when it
-// has been fetched) the real 125,982-star stars.dat.
+// has been fetched) the real 125,982-star stars.dat. Stellarium's catalogues:
+// StarCatalogStellariumTest.cpp.
 
 #include <gtest/gtest.h>
 
@@ -107,6 +108,7 @@ TEST(StarCatalog, ReadsTheCsvFormat)
     EXPECT_EQ(sirius.bMinusV, 0.009);
     EXPECT_EQ(sirius.spectralType, "A0");
     EXPECT_NEAR(glm::length(sirius.positionPc), 1000.0 / 379.21, 1e-12);
+    EXPECT_TRUE(std::isnan(sirius.pmRaCosDecMasPerYr));  // the CSV format has no proper motion
 
     const Star& vega = findOrFail(c, "VEGA");  // colon-separated sexagesimal
     EXPECT_NEAR(vega.raDeg, raDeg(18, 36, 56.34), 1e-9);
@@ -256,6 +258,9 @@ TEST(StarCatalog, ReadsKStarsTextLines)
     EXPECT_EQ(sirius.bMinusV, 0.01);
     EXPECT_EQ(sirius.spectralType, "A0");
     EXPECT_FALSE(sirius.atInfinity);
+    EXPECT_EQ(sirius.pmRaCosDecMasPerYr, -546.0);  // columns 20-28 and 29-37
+    EXPECT_EQ(sirius.pmDecMasPerYr, -1223.1);
+    EXPECT_EQ(sirius.hip, 0);  // the format has no HIP numbers
 
     const Star& polaris = findOrFail(c, "alp UMi");  // lookup by designation
     EXPECT_EQ(polaris.name, "Polaris");
@@ -361,6 +366,8 @@ void expectBinaryFixtureStars(const StarCatalogLoad& r)
     EXPECT_NEAR(sirius.vMag, -1.44, 1e-12);         // raw -144, scale 100
     EXPECT_NEAR(sirius.bMinusV, 0.0, 1e-12);
     EXPECT_EQ(sirius.spectralType, "A0");
+    EXPECT_NEAR(sirius.pmRaCosDecMasPerYr, -546.0, 1e-12);  // raw -5460 and -12231, scale 10
+    EXPECT_NEAR(sirius.pmDecMasPerYr, -1223.1, 1e-12);
     const Star& polaris = c.stars()[5];
     EXPECT_EQ(polaris.designation, "alp UMi");
     EXPECT_NEAR(polaris.decDeg, 89.26414, 1e-9);

@@ -1,0 +1,40 @@
+#pragma once
+// A star's astrometry carried from one epoch to another along a straight line through space at
+// constant velocity: the rigorous model of the Hipparcos catalogue (ESA 1997, SP-1200, vol. 1,
+// sec. 1.5.5; discussed by Butkevich & Lindegren 2014, A&A 570, A62). It includes the perspective
+// acceleration that linear RA/Dec steps miss: for Barnard's star 1.3 mas/yr^2 in proper motion,
+// 0.4" of position over 25 years. Light-time is neglected, as in the catalogues: an epoch is the
+// time the light arrived.
+//
+// Frame and units: ICRS (coordinates.h), Julian years, mas, mas/yr, km/s. Without a positive
+// parallax the star has no distance and no radial proper motion: its direction moves on the great
+// circle of its proper motion with mu_r = 0, and a radial velocity is ignored. Without a radial
+// velocity it is taken as 0 (the catalogues' convention), so the distance still changes, to
+// second order, as the star's transverse motion carries it past the Sun.
+
+namespace nebula {
+
+// The au in km divided by the Julian year in s (IAU 2012 au): 1 au/yr in km/s (the catalogue's A).
+constexpr double kAuPerYearKmPerS = 149597870.7 / (365.25 * 86400.0);
+
+struct StellarAstrometry {
+    double raDeg = 0.0;
+    double decDeg = 0.0;
+    double parallaxMas = 0.0;         // <= 0 or NaN: unknown
+    double pmRaCosDecMasPerYr = 0.0;  // mu_alpha* = mu_alpha cos(delta)
+    double pmDecMasPerYr = 0.0;
+    double radialVelocityKmPerS = 0.0;  // NaN: unknown (taken as 0); positive receding
+};
+
+// The astrometry `years` Julian years later (earlier if negative): position, proper motion, and,
+// where the parallax is known, parallax and radial velocity. An unknown parallax or radial
+// velocity stays as given. All NaN for a star exactly at the Sun, which has no direction.
+StellarAstrometry propagateAstrometry(const StellarAstrometry& at, double years);
+
+// From epoch J2000.0 to `epochJulianYear` (2100.0 for J2100.0).
+inline StellarAstrometry propagateFromJ2000(const StellarAstrometry& j2000, double epochJulianYear)
+{
+    return propagateAstrometry(j2000, epochJulianYear - 2000.0);
+}
+
+}  // namespace nebula
