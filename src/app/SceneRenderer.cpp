@@ -8,6 +8,7 @@
 #include "render/lod/ImpostorManager.h"
 #include "render/volume/MultipleScattering.h"
 #include "scene/CameraPath.h"
+#include "scene/SkyOverlayContent.h"
 
 namespace nebula {
 
@@ -62,6 +63,10 @@ SceneRenderer::SceneRenderer(const Scene& scene, ScatteringTableSource tables,
     _renderer->setBackground(scene.render.background);
     _renderer->setToneMapping(scene.render.exposure, scene.render.toneMap);
     _renderer->setPostGrading(postGradingFrom(scene.render));
+    if (SkyOverlayLoad overlay = skyOverlayContent(_scene); overlay.ok)
+        _renderer->setSkyOverlay(std::move(overlay.content));
+    else
+        throw SceneDataError(_scene.sourcePath + ": " + overlay.error);
     // The separation and the convergence follow the distance to the nearest object unless fixed.
     _stereo = stereoLayoutOf(_scene.camera.stereo) != StereoLayout::Off;
     if (_stereo && (!_scene.camera.eyeSeparationPc || !_scene.camera.convergencePc))

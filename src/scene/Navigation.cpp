@@ -90,7 +90,8 @@ std::vector<NavigationTarget> navigationTargets(const Scene& scene)
                 continue;
             NavigationTarget t;
             t.name = !star.name.empty() ? star.name : star.designation;
-            t.centre = placed ? placement->positionPc : star.positionPc;
+            t.centre =
+                placed ? placement->positionPc : starPositionAtEpoch(star, scene.stars.epoch);
             t.nebula = false;
             targets.push_back(t);
         }

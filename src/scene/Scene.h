@@ -214,6 +214,7 @@ struct StarFieldSettings {
     double magLimit = 7.0;    // apparent V from the Sun; fainter catalogue stars are left out
     double brightness = 0.0;  // stops: every star's flux is scaled by 2^brightness
     bool enabled = true;      // false hides the catalogue and every [[star]]
+    double epoch = 2000.0;    // Julian year the sky is drawn at: stars moved by proper motion
 };
 
 // The [milky_way] table: an all-sky panorama drawn behind everything, as HDR radiance that the
@@ -250,6 +251,16 @@ struct CatalogStarPlacement {
     std::string why;      // "member of M42 (catalogs/nebula_members.csv:9)", "lights IC 2118"
 };
 
+// The [overlay] table: figures and names drawn over the display image (render/sky/SkyOverlay.h).
+struct OverlaySettings {
+    bool constellations = false;      // the sky culture's figures, between catalogue stars
+    bool constellationNames = false;  // at each figure's centre
+    bool starNames = false;           // named catalogue stars brighter than starNamesMagLimit
+    double starNamesMagLimit = 2.0;   // apparent V from the camera
+    bool nebulaNames = false;         // the scene's nebulae
+    std::string skyCulture;  // folder (relative to the scene); "" = catalogs/stellarium/...
+};
+
 // The [catalogs] table: catalogue files that [[nebula]] catalog and [camera] look_at_catalog
 // look names up in.
 struct CatalogSettings {
@@ -274,6 +285,7 @@ struct Scene {
     std::vector<CatalogStarPlacement> catalogStars;  // resolved by the loader, by index
     MilkyWaySettings milkyWay;                       // [milky_way]
     LodSettings lod;                                 // [lod]: impostors for small nebulae
+    OverlaySettings overlay;                         // [overlay]
 };
 
 }  // namespace nebula

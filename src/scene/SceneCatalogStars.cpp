@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
@@ -195,7 +196,9 @@ void resolveCatalogStars(SceneValidator& validator, const toml::table& root)
                             member->nebula->distanceSource + ")";
         } else if (!record.atInfinity) {
             distance = glm::length(record.positionPc);
-            star.placedBy = "its parallax, " + formatNumber(record.parallaxMas) + " mas";
+            char parallax[64];
+            std::snprintf(parallax, sizeof parallax, "%.2f", record.parallaxMas);
+            star.placedBy = std::string("its parallax, ") + parallax + " mas";
         } else {
             validator.report(at, keyPath,
                              quoteForMessage(star.catalogStar) +

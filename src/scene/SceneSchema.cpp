@@ -44,6 +44,7 @@ std::vector<SchemaKey> makeKeys()
     addLodKeys(t);
     addHiiRegionKeys(t);
     addCatalogKeys(t);
+    addOverlayKeys(t);
     // Last: a misplaced key's "it belongs in [...]" keeps naming the sections it always did.
     addFlightKeys(t);
 
@@ -115,6 +116,10 @@ const std::vector<SchemaSectionInfo>& sceneSchemaSections()
          "the nebula is a time-evolving HII region (an ionisation front expanding in a turbulent "
          "cloud, `nebula gen --time-steps`), generated from these once, cached as a nebula file, "
          "and played on the [clock] like `data`; its size is the nebula's `size_pc`"},
+        {S::Overlay, S::Top, "overlay", "[overlay]", false, false,
+         "constellation figures and names of stars, nebulae and constellations drawn over the "
+         "display image after tone mapping, so they never touch the HDR (EXR) radiance; seen "
+         "from afar the figures join the same stars in 3D and stop being constellations"},
         {S::Star, S::Top, "star", "[[star]]", true, false,
          "one table per star given directly in the scene, zero or more (drawn whether or not "
          "[stars] names a catalogue)"},

@@ -56,6 +56,7 @@ enum class SchemaSection {
     HiiRegion,  // [nebula.hii_region]
     Flight,     // [flight]
     FlightKey,  // [[flight.key]]
+    Overlay,    // [overlay]
 };
 
 struct SchemaSectionInfo {

@@ -30,6 +30,12 @@ struct SchemaPart<MilkyWaySettings> {
 };
 
 template <>
+struct SchemaPart<OverlaySettings> {
+    static constexpr SchemaSection section = SchemaSection::Overlay;
+    static OverlaySettings& of(Scene& scene, NebulaSettings&) { return scene.overlay; }
+};
+
+template <>
 struct SchemaPart<CatalogSettings> {
     static constexpr SchemaSection section = SchemaSection::Catalogs;
     static CatalogSettings& of(Scene& scene, NebulaSettings&) { return scene.catalogs; }
@@ -39,8 +45,9 @@ void addStarKeys(KeyTable& t)
 {
     using T = SchemaType;
     t.add(&StarFieldSettings::catalog, "catalog", T::String, "path",
-          "star catalogue (KStars stars.dat or the CSV format of catalogs/stars/README.md), "
-          "relative to the scene file's folder; \"\" draws only the [[star]] entries");
+          "star catalogue (a folder of Stellarium's catalogues such as catalogs/stellarium/stars, "
+          "KStars stars.dat or the CSV format of catalogs/stars/README.md), relative to the "
+          "scene file's folder; \"\" draws only the [[star]] entries");
     between(t.add(&StarFieldSettings::magLimit, "mag_limit", T::Number, "mag",
                   "catalogue stars fainter than this apparent V magnitude (seen from the Sun) "
                   "are left out"),
@@ -50,6 +57,12 @@ void addStarKeys(KeyTable& t)
             -20, 20);
     t.add(&StarFieldSettings::enabled, "enabled", T::Bool, "",
           "false hides the catalogue and every [[star]]");
+    between(t.add(&StarFieldSettings::epoch, "epoch", T::Number, "Julian year",
+                  "the date the sky is drawn at: each catalogue star with a proper motion is "
+                  "moved from J2000.0 along its straight line through space (radial velocity 0, "
+                  "as the catalogues give none; physics/proper_motion.h); members of nebulae and "
+                  "the stars [[nebula.star]] names stay at their J2000 directions"),
+            -100000, 100000);
 
     t.add(&StarSettings::name, "name", T::String, "", "names the star in messages");
     SchemaKey& starPosition =
@@ -82,6 +95,28 @@ void addMilkyWayKeys(KeyTable& t)
     t.add(&MilkyWaySettings::enabled, "enabled", T::Bool, "", "false draws no background");
 }
 
+void addOverlayKeys(KeyTable& t)
+{
+    using T = SchemaType;
+    t.add(&OverlaySettings::constellations, "constellations", T::Bool, "",
+          "draw the sky culture's constellation figures, lines between the [stars] catalogue's "
+          "stars where they are drawn (needs Hipparcos numbers: the Stellarium catalogue)");
+    t.add(&OverlaySettings::constellationNames, "constellation_names", T::Bool, "",
+          "name each figure at the mean direction of its stars");
+    t.add(&OverlaySettings::starNames, "star_names", T::Bool, "",
+          "name the catalogue's named stars brighter than `star_names_mag_limit`");
+    between(t.add(&OverlaySettings::starNamesMagLimit, "star_names_mag_limit", T::Number, "mag",
+                  "apparent V, seen from the camera, of the faintest star named"),
+            -30, 30);
+    t.add(&OverlaySettings::nebulaNames, "nebula_names", T::Bool, "",
+          "name the scene's nebulae at their centres");
+    t.add(&OverlaySettings::skyCulture, "sky_culture", T::String, "path",
+          "folder of Stellarium's sky-culture files (constellationship.fab, "
+          "constellation_names.eng.fab, star_names.fab), relative to the scene file's folder; "
+          "\"\" uses catalogs/stellarium/skycultures/western (tools/fetch-stellarium-data) from "
+          "the scene file's folder or a folder above it");
+}
+
 void addCatalogKeys(KeyTable& t)
 {
     using T = SchemaType;
@@ -102,8 +137,11 @@ void addStarRules(std::vector<SchemaRule>& rules)
                          if (catalog.empty()) return {};
                          const std::string path = resolveScenePath(scene, catalog);
                          std::error_code ec;
-                         if (std::filesystem::is_regular_file(path, ec)) return {};
-                         return "expected an existing star catalogue file, got " +
+                         if (std::filesystem::is_regular_file(path, ec) ||
+                             std::filesystem::is_directory(path, ec))
+                             return {};
+                         return "expected an existing star catalogue file (or a folder of "
+                                "Stellarium catalogues), got " +
                                 quoteForMessage(catalog) + " (looked for " + quoteForMessage(path) +
                                 ")";
                      }});

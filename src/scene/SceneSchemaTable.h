@@ -155,6 +155,7 @@ void addNebulaKeys(KeyTable& t);      // SceneSchemaNebula.cpp: [[nebula]], its 
 void addReflectionKeys(KeyTable& t);  // SceneSchemaReflection.cpp: dust, emission, [[nebula.star]]
 void addStarKeys(KeyTable& t);        // SceneSchemaStars.cpp: [stars], [[star]]
 void addMilkyWayKeys(KeyTable& t);    // SceneSchemaStars.cpp: [milky_way]
+void addOverlayKeys(KeyTable& t);     // SceneSchemaStars.cpp: [overlay]
 void addCatalogKeys(KeyTable& t);     // SceneSchemaStars.cpp: [catalogs]
 void addLodKeys(KeyTable& t);         // SceneSchemaLod.cpp: [lod]
 void addHiiRegionKeys(KeyTable& t);   // SceneSchemaHiiRegion.cpp: [nebula.hii_region]

@@ -1,10 +1,14 @@
 #include "scene/SceneStarCatalog.h"
 
+#include <cmath>
 #include <filesystem>
+#include <glm/geometric.hpp>
 #include <map>
 #include <mutex>
 #include <tuple>
 
+#include "physics/coordinates.h"
+#include "physics/proper_motion.h"
 #include "scene/Scene.h"
 #include "scene/ScenePaths.h"
 
@@ -26,6 +30,24 @@ std::shared_ptr<const StarCatalogLoad> sharedStarCatalog(const std::string& path
     // rather than both reading it (this runs at scene set-up, never per frame).
     if (!entry) entry = std::make_shared<const StarCatalogLoad>(loadStarCatalog(path));
     return entry;
+}
+
+glm::dvec3 starPositionAtEpoch(const Star& star, double epochJulianYear)
+{
+    if (epochJulianYear == 2000.0 || !std::isfinite(star.pmRaCosDecMasPerYr) ||
+        !std::isfinite(star.pmDecMasPerYr))
+        return star.positionPc;
+    StellarAstrometry j2000;
+    j2000.raDeg = star.raDeg;
+    j2000.decDeg = star.decDeg;
+    j2000.parallaxMas = star.atInfinity ? 0.0 : star.parallaxMas;
+    j2000.pmRaCosDecMasPerYr = star.pmRaCosDecMasPerYr;
+    j2000.pmDecMasPerYr = star.pmDecMasPerYr;
+    const StellarAstrometry moved = propagateFromJ2000(j2000, epochJulianYear);
+    const double distance = star.atInfinity || !(moved.parallaxMas > 0.0)
+                                ? glm::length(star.positionPc)
+                                : distancePcFromParallaxMas(moved.parallaxMas);
+    return positionPcFromRaDec(moved.raDeg, moved.decDeg, distance);
 }
 
 std::string sceneStarCatalogPath(const Scene& scene)

@@ -4,6 +4,7 @@
 // navigation offers its names. Keyed by path, size and modification time, so a file rewritten
 // between two loads (the viewer's reload) is read again.
 
+#include <glm/vec3.hpp>
 #include <memory>
 #include <string>
 
@@ -16,6 +17,11 @@ struct Scene;
 // The catalogue at `path` (already resolved against the scene's folder). Never null; a failed
 // load is returned (and cached) like a good one, with ok false and the reader's error.
 std::shared_ptr<const StarCatalogLoad> sharedStarCatalog(const std::string& path);
+
+// Where `star` is at the scene's [stars] epoch (J2000 when it has no proper motion): moved along
+// its straight line through space (physics/proper_motion.h); a star without a parallax keeps
+// kStarAtInfinityPc along its new direction.
+glm::dvec3 starPositionAtEpoch(const Star& star, double epochJulianYear);
 
 // The scene's [stars] catalog path resolved against its folder; "" when it has none or
 // [stars] enabled = false.

@@ -103,6 +103,10 @@ void OffscreenRenderer::setSceneContent(osg::Node* content)
 void OffscreenRenderer::setCamera(const CameraPose& pose, double fovYDegrees, double orthoHeightPc,
                                   double ndcShiftX)
 {
+    _overlayView.pose = pose;
+    _overlayView.fovYDegrees = fovYDegrees;
+    _overlayView.orthoHeightPc = orthoHeightPc;
+    _overlayView.ndcShiftX = ndcShiftX;
     osg::Camera* camera = _viewer->getCamera();
     auto vec = [](const glm::dvec3& v) { return osg::Vec3d(v.x, v.y, v.z); };
     camera->setViewMatrixAsLookAt(vec(pose.eye), vec(pose.lookAt), vec(pose.up));
@@ -123,6 +127,7 @@ void OffscreenRenderer::setCamera(const CameraPose& pose, double fovYDegrees, do
 void OffscreenRenderer::setProjection(const ImmersiveProjection& projection)
 {
     _projection = projection;
+    _overlayView.projection = projection;
     osg::Camera* camera = _viewer->getCamera();
     setCameraProjection(*camera, projection);
     // Every direction can be in view: no frustum (the matrix's) may cull what is behind it.
@@ -152,8 +157,19 @@ void OffscreenRenderer::setPostGrading(const PostGrading& grading)
     _histogram->setActive(grading.normalization != HistogramNormalization::Off || grading.overlay);
 }
 
+void OffscreenRenderer::setSkyOverlay(SkyOverlayContent content)
+{
+    if (_overlay) _root->removeChild(_overlay->camera());
+    _overlay.reset();
+    if (content.empty()) return;
+    _overlay =
+        std::make_unique<SkyOverlay>(std::move(content), _post->ldrOutput(), _width, _height);
+    _root->addChild(_overlay->camera());
+}
+
 void OffscreenRenderer::renderFrame()
 {
+    if (_overlay) _overlay->update(_overlayView);
     _histogram->beforeFrame();
     _viewer->frame();
     glFinish();

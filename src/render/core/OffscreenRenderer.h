@@ -11,6 +11,7 @@
 #include "physics/tone_mapping.h"
 #include "render/core/FrameImages.h"
 #include "render/core/PostGrading.h"
+#include "render/sky/SkyOverlay.h"
 #include "scene/CameraPath.h"
 #include "scene/Projection.h"
 
@@ -19,6 +20,7 @@ namespace nebula {
 class HistogramCache;
 class PostProcess;
 class ShaderLibrary;
+class SkyOverlay;
 
 class OffscreenRenderer {
 public:
@@ -45,6 +47,11 @@ public:
     void setPostGrading(const PostGrading& grading);
     // The on-demand histogram measurement: requestHistogramUpdate(), the data, readback counts.
     HistogramCache& histogramCache() { return *_histogram; }
+
+    // Constellations and names drawn over the display image (render/sky/SkyOverlay.h); an
+    // empty content removes them. Projected with each frame's camera and projection.
+    void setSkyOverlay(SkyOverlayContent content);
+    const SkyOverlay* skyOverlay() const { return _overlay.get(); }
 
     // Renders one frame and waits for the GPU (glFinish) so timings are honest.
     void renderFrame();
@@ -76,6 +83,8 @@ private:
     osg::ref_ptr<osg::Texture2D> _hdr;  // at the scaled render size
     std::unique_ptr<PostProcess> _post;
     std::unique_ptr<HistogramCache> _histogram;  // after _post: its listener uses _post
+    std::unique_ptr<SkyOverlay> _overlay;
+    OverlayView _overlayView;  // the camera of the coming frame
     osg::ref_ptr<osg::Group> _root;
     osg::ref_ptr<osg::Group> _content;
     ImmersiveProjection _projection;

@@ -217,7 +217,8 @@ std::vector<StarSprite> catalogStarSprites(const Scene& scene)
         // From V and the distance the star is drawn at, so that a star at infinity (no parallax,
         // placed at 1e6 pc) shows its catalogue V from anywhere near the Sun.
         const double absMag = star.vMag - distanceModulus(distance);
-        sprites.push_back({star.positionPc, absMag, starColourFromBv(star.bMinusV)});
+        sprites.push_back(
+            {starPositionAtEpoch(star, scene.stars.epoch), absMag, starColourFromBv(star.bMinusV)});
     }
     return sprites;
 }

@@ -83,7 +83,8 @@ const BadCase kBadCases[] = {
     {"multiple_errors.toml", 3, "render.width", "expected an integer from 16 to 16384, got 8"},
     {"stars_mag_limit.toml", 4, "stars.mag_limit", "expected a number from -30 to 30, got 40"},
     {"stars_catalog_missing.toml", 4, "stars.catalog",
-     "expected an existing star catalogue file, got \"no-such-catalogue.dat\" (looked for "},
+     "expected an existing star catalogue file (or a folder of Stellarium catalogues), got "
+     "\"no-such-catalogue.dat\" (looked for "},
     {"star_missing_position.toml", 3, "star[0]", "missing required key 'position' in [[star]]"},
     {"star_bv_out_of_range.toml", 6, "star[0].bv", "expected a number from -0.4 to 2, got 3.5"},
     {"catalog_unknown_id.toml", 4, "nebula[0].catalog",
