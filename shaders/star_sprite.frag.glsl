@@ -7,9 +7,10 @@
 
 #include "common/projection.glsl"
 
-const float kCoreSigma = 0.7;
-const float kHaloSigma = 3.0;
-const float kHaloFraction = 0.1;
+// physics/star_sprite.h, through the preamble (render/core/ShaderConstants.cpp).
+const float kCoreSigma = NEBULA_STAR_CORE_SIGMA;
+const float kHaloSigma = NEBULA_STAR_HALO_SIGMA;
+const float kHaloFraction = NEBULA_STAR_HALO_FRACTION;
 
 flat in vec2 v_centre;
 flat in vec4 v_box;

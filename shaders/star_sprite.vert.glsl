@@ -45,13 +45,13 @@ uniform sampler3D u_nebulaVolume1;         // arrays with constants only
 uniform sampler3D u_nebulaVolume2;
 uniform sampler3D u_nebulaVolume3;
 
-// Same as star_sprite.h.
-const float kCoreSigma = 0.7;
-const float kHaloSigma = 3.0;
-const float kHaloFraction = 0.1;
-const float kVisibleRadiance = 2e-4;
-const float kMinRadius = 0.75;
-const float kMaxRadius = 12.0;
+// physics/star_sprite.h, through the preamble (render/core/ShaderConstants.cpp).
+const float kCoreSigma = NEBULA_STAR_CORE_SIGMA;
+const float kHaloSigma = NEBULA_STAR_HALO_SIGMA;
+const float kHaloFraction = NEBULA_STAR_HALO_FRACTION;
+const float kVisibleRadiance = NEBULA_STAR_VISIBLE_RADIANCE;
+const float kMinRadius = NEBULA_STAR_MIN_RADIUS;
+const float kMaxRadius = NEBULA_STAR_MAX_RADIUS;
 // Segments per cube edge for the transmittance march (the nebula ray caster's default is 128;
 // the transmittance of a smooth density needs fewer, and this runs per star per nebula).
 const float kStepsPerEdge = 64.0;

@@ -1,7 +1,8 @@
 #pragma once
 // How a star becomes pixels: its flux in the HDR image and the point-spread it is spread over.
-// shaders/star_sprite.vert.glsl mirrors these functions and constants (keep them in step; the
-// GL test tests/gl/StarCompositingTest.cpp compares the rendered sums with these values).
+// shaders/star_sprite.vert.glsl mirrors these functions and gets these constants through the
+// shader preamble (render/core/ShaderConstants.cpp, checked by ShaderConstantsTest); the GL test
+// tests/gl/StarCompositingTest.cpp compares the rendered sums with these values.
 //
 // The point-spread is two separable gaussians, a narrow core and a wide faint halo, each
 // normalised over exactly the pixels the sprite covers, so the HDR radiance summed over a

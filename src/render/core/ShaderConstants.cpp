@@ -37,7 +37,13 @@ std::string shaderConstantsPreamble()
                   normalizationCode(HistogramNormalization::Luminance)) +
            define("NEBULA_NORMALIZATION_PER_BAND",
                   normalizationCode(HistogramNormalization::PerBand)) +
-           define("NEBULA_EARLY_TERMINATION_TRANSMITTANCE", kEarlyTerminationTransmittance);
+           define("NEBULA_EARLY_TERMINATION_TRANSMITTANCE", kEarlyTerminationTransmittance) +
+           define("NEBULA_STAR_CORE_SIGMA", kStarCoreSigmaPx) +
+           define("NEBULA_STAR_HALO_SIGMA", kStarHaloSigmaPx) +
+           define("NEBULA_STAR_HALO_FRACTION", kStarHaloFraction) +
+           define("NEBULA_STAR_VISIBLE_RADIANCE", kStarVisibleRadiance) +
+           define("NEBULA_STAR_MIN_RADIUS", kStarMinRadiusPx) +
+           define("NEBULA_STAR_MAX_RADIUS", kStarMaxRadiusPx);
 }
 
 }  // namespace nebula

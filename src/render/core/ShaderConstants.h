@@ -9,6 +9,7 @@
 #include "physics/compositing.h"
 #include "physics/histogram.h"
 #include "physics/reflection_optics.h"
+#include "physics/star_sprite.h"
 #include "physics/tone_mapping.h"
 
 namespace nebula {

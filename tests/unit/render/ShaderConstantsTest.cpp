@@ -62,6 +62,18 @@ TEST(ShaderConstants, PreambleEqualsTheCppConstants)
               normalizationCode(HistogramNormalization::Luminance));
     EXPECT_EQ(intDefine(d, "NEBULA_NORMALIZATION_PER_BAND"),
               normalizationCode(HistogramNormalization::PerBand));
+    // The star point-spread (physics/star_sprite.h): the float nearest each.
+    const std::pair<const char*, double> star[] = {
+        {"NEBULA_STAR_CORE_SIGMA", kStarCoreSigmaPx},
+        {"NEBULA_STAR_HALO_SIGMA", kStarHaloSigmaPx},
+        {"NEBULA_STAR_HALO_FRACTION", kStarHaloFraction},
+        {"NEBULA_STAR_VISIBLE_RADIANCE", kStarVisibleRadiance},
+        {"NEBULA_STAR_MIN_RADIUS", kStarMinRadiusPx},
+        {"NEBULA_STAR_MAX_RADIUS", kStarMaxRadiusPx}};
+    for (const auto& [name, value] : star) {
+        ASSERT_TRUE(d.count(name)) << name;
+        EXPECT_EQ(std::stod(d.at(name)), value) << name;
+    }
     ASSERT_TRUE(d.count("NEBULA_EARLY_TERMINATION_TRANSMITTANCE"));
     EXPECT_EQ(std::stod(d.at("NEBULA_EARLY_TERMINATION_TRANSMITTANCE")),
               kEarlyTerminationTransmittance);
@@ -82,7 +94,8 @@ TEST(ShaderConstants, NoShaderWritesASharedConstantAsALiteral)
     // The GLSL names of the shared constants: each must be defined from a NEBULA_ macro.
     const std::regex named(
         R"(const\s+(int|float)\s+(kMaxSegments|kMaxNebulae|kOverlayBins|kToneMap\w*|)"
-        R"(kNormalization\w*|kEarlyTerminationTransmittance)\s*=\s*([^;]*);)");
+        R"(kNormalization\w*|kEarlyTerminationTransmittance|kCoreSigma|kHaloSigma|)"
+        R"(kHaloFraction|kVisibleRadiance|kMinRadius|kMaxRadius)\s*=\s*([^;]*);)");
     // A uniform array sized by a number instead of a name.
     const std::regex literalArray(R"(uniform\s+\w+\s+\w+\s*\[\s*[0-9])");
     const std::regex maxSegments(R"(\b7100\b)");
