@@ -9,13 +9,13 @@
 
 // physics/star_sprite.h, through the preamble (render/core/ShaderConstants.cpp).
 const float kCoreSigma = NEBULA_STAR_CORE_SIGMA;
-const float kHaloSigma = NEBULA_STAR_HALO_SIGMA;
-const float kHaloFraction = NEBULA_STAR_HALO_FRACTION;
 
 flat in vec2 v_centre;
 flat in vec4 v_box;
 flat in vec2 v_norm;
 flat in vec3 v_flux;
+flat in float v_haloSigma;     // kHaloSigma, or wider with [stars] bloom
+flat in float v_haloFraction;  // kHaloFraction, or more with [stars] bloom
 
 out vec4 o_radiance;
 
@@ -25,8 +25,8 @@ void main()
     if (any(lessThan(pixel, v_box.xy)) || any(greaterThan(pixel, v_box.zw))) discard;
     vec2 d = gl_FragCoord.xy - v_centre;
     float r2 = dot(d, d);
-    float psf = (1.0 - kHaloFraction) * v_norm.x * exp(-r2 / (2.0 * kCoreSigma * kCoreSigma)) +
-                kHaloFraction * v_norm.y * exp(-r2 / (2.0 * kHaloSigma * kHaloSigma));
+    float psf = (1.0 - v_haloFraction) * v_norm.x * exp(-r2 / (2.0 * kCoreSigma * kCoreSigma)) +
+                v_haloFraction * v_norm.y * exp(-r2 / (2.0 * v_haloSigma * v_haloSigma));
     // Alpha 0: stars add light, they cover nothing.
     // Non-planar projections: radiance is flux over the pixel's solid angle, relative to the
     // centre's, so the sum of radiance times solid angle is the flux wherever the star lands.

@@ -52,6 +52,12 @@ const float kHaloFraction = NEBULA_STAR_HALO_FRACTION;
 const float kVisibleRadiance = NEBULA_STAR_VISIBLE_RADIANCE;
 const float kMinRadius = NEBULA_STAR_MIN_RADIUS;
 const float kMaxRadius = NEBULA_STAR_MAX_RADIUS;
+const float kBloomReferenceFlux = NEBULA_STAR_BLOOM_REFERENCE_FLUX;
+const float kBloomMaxSigma = NEBULA_STAR_BLOOM_MAX_SIGMA;
+const float kBloomMaxRadius = NEBULA_STAR_BLOOM_MAX_RADIUS;
+const float kBloomFractionPerDecade = NEBULA_STAR_BLOOM_FRACTION_PER_DECADE;
+const float kBloomMaxFraction = NEBULA_STAR_BLOOM_MAX_FRACTION;
+uniform int u_bloom;  // [stars] bloom: bright stars' halo widens (starHaloSigmaPx)
 // Segments per cube edge for the transmittance march (the nebula ray caster's default is 128;
 // the transmittance of a smooth density needs fewer, and this runs per star per nebula).
 const float kStepsPerEdge = 64.0;
@@ -61,6 +67,8 @@ flat out vec2 v_centre;       // window position of the star (pixels)
 flat out vec4 v_box;          // first and last pixel column and row covered: x0, y0, x1, y1
 flat out vec2 v_norm;         // 1 / (sum of each gaussian over the box): core, halo
 flat out vec3 v_flux;         // per band, transmittance included
+flat out float v_haloSigma;   // kHaloSigma, or wider with bloom
+flat out float v_haloFraction;  // kHaloFraction, or more with bloom
 
 // toStar: star - camera in the field's frame (pc).
 vec3 transmittanceThrough(sampler3D volume, int i, vec3 toStar)
@@ -139,9 +147,19 @@ void main()
     float m = gl_MultiTexCoord0.x + 5.0 * log(distancePc / 10.0) / log(10.0);
     float flux = pow(10.0, -0.4 * m) * u_fluxFactor;
     // The size follows the unattenuated flux: dust dims a star, it does not shrink its image.
-    float r = max(visibleRadius(flux * (1.0 - kHaloFraction), kCoreSigma),
-                  visibleRadius(flux * kHaloFraction, kHaloSigma));
-    r = clamp(r, kMinRadius, kMaxRadius);
+    float haloSigma = kHaloSigma;
+    float haloFraction = kHaloFraction;
+    if (u_bloom != 0 && flux > kBloomReferenceFlux) {
+        haloSigma = min(kHaloSigma * pow(flux / kBloomReferenceFlux, 0.25), kBloomMaxSigma);
+        haloFraction = min(kHaloFraction + kBloomFractionPerDecade *
+                                               log(flux / kBloomReferenceFlux) / log(10.0),
+                           kBloomMaxFraction);
+    }
+    v_haloSigma = haloSigma;
+    v_haloFraction = haloFraction;
+    float r = max(visibleRadius(flux * (1.0 - haloFraction), kCoreSigma),
+                  visibleRadius(flux * haloFraction, haloSigma));
+    r = clamp(r, kMinRadius, u_bloom != 0 ? kBloomMaxRadius : kMaxRadius);
     if (u_seamPass != 0) {
         float shift = window.x - u_viewport.x < r + 1.0 ? u_viewport.z
                       : u_viewport.x + u_viewport.z - window.x < r + 1.0 ? -u_viewport.z : 0.0;
@@ -172,8 +190,8 @@ void main()
     v_box = vec4(first, last);
     v_norm = vec2(1.0 / (gaussianSum(first.x, last.x, v_centre.x, kCoreSigma) *
                          gaussianSum(first.y, last.y, v_centre.y, kCoreSigma)),
-                  1.0 / (gaussianSum(first.x, last.x, v_centre.x, kHaloSigma) *
-                         gaussianSum(first.y, last.y, v_centre.y, kHaloSigma)));
+                  1.0 / (gaussianSum(first.x, last.x, v_centre.x, haloSigma) *
+                         gaussianSum(first.y, last.y, v_centre.y, haloSigma)));
     gl_Position = clip;
     // Covers the box with a pixel to spare on each side, whatever the rasteriser's rounding;
     // the fragment shader keeps exactly the box.

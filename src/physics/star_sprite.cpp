@@ -25,11 +25,27 @@ double starSpriteFlux(double apparentMagnitude, double brightnessStops)
     return fluxRatioFromMagnitude(apparentMagnitude) * std::exp2(brightnessStops) * kStarFluxScale;
 }
 
-double starSpriteRadiusPx(double flux)
+double starHaloSigmaPx(double flux, bool bloom)
 {
-    const double r = std::max(visibleRadius(flux * (1.0 - kStarHaloFraction), kStarCoreSigmaPx),
-                              visibleRadius(flux * kStarHaloFraction, kStarHaloSigmaPx));
-    return std::clamp(r, kStarMinRadiusPx, kStarMaxRadiusPx);
+    if (!bloom || !(flux > kStarBloomReferenceFlux)) return kStarHaloSigmaPx;
+    return std::min(kStarHaloSigmaPx * std::pow(flux / kStarBloomReferenceFlux, 0.25),
+                    kStarBloomMaxSigmaPx);
+}
+
+double starHaloFraction(double flux, bool bloom)
+{
+    if (!bloom || !(flux > kStarBloomReferenceFlux)) return kStarHaloFraction;
+    return std::min(kStarHaloFraction +
+                        kStarBloomFractionPerDecade * std::log10(flux / kStarBloomReferenceFlux),
+                    kStarBloomMaxFraction);
+}
+
+double starSpriteRadiusPx(double flux, bool bloom)
+{
+    const double halo = starHaloFraction(flux, bloom);
+    const double r = std::max(visibleRadius(flux * (1.0 - halo), kStarCoreSigmaPx),
+                              visibleRadius(flux * halo, starHaloSigmaPx(flux, bloom)));
+    return std::clamp(r, kStarMinRadiusPx, bloom ? kStarBloomMaxRadiusPx : kStarMaxRadiusPx);
 }
 
 }  // namespace nebula

@@ -28,11 +28,30 @@ constexpr double kStarVisibleRadiance = 2e-4;
 constexpr double kStarMinRadiusPx = 0.75;
 constexpr double kStarMaxRadiusPx = 12.0;
 
+// The bloom look ([stars] bloom, a planetarium's): bright stars drawn bigger by a wider, stronger
+// halo, the flux unchanged (the point-spread stays normalised over its box, so the EXR keeps each
+// star's flux; light only moves from the core to the halo). Above the flux of a V = 3 star seen
+// at brightness 0, the halo's sigma grows as the fourth root of the flux, to at most
+// kStarBloomMaxSigmaPx, and its share of the flux from kStarHaloFraction by
+// kStarBloomFractionPerDecade per decade of flux, to at most kStarBloomMaxFraction; the sprite
+// may reach kStarBloomMaxRadiusPx. Sirius (V -1.46): a halo 8.4 px wide holding 31 % of the
+// light instead of 3 px and 10 %; a V = 3 star is unchanged.
+constexpr double kStarBloomReferenceFlux = 0.2523829377920773;  // starSpriteFlux(3.0, 0.0)
+constexpr double kStarBloomMaxSigmaPx = 12.0;
+constexpr double kStarBloomMaxRadiusPx = 48.0;
+constexpr double kStarBloomFractionPerDecade = 0.12;
+constexpr double kStarBloomMaxFraction = 0.5;
+
 // HDR flux of a star of apparent magnitude m: 10^(-0.4 m) 2^brightness kStarFluxScale
 // (DESIGN.md: flux ~ 10^(-0.4 m)).
 double starSpriteFlux(double apparentMagnitude, double brightnessStops);
 
+// The halo's sigma (px) and share of the flux for a star of the given flux: kStarHaloSigmaPx and
+// kStarHaloFraction, or with bloom the law above.
+double starHaloSigmaPx(double flux, bool bloom);
+double starHaloFraction(double flux, bool bloom);
+
 // Half-width of the sprite box in pixels for a star of the given flux (see the constants).
-double starSpriteRadiusPx(double flux);
+double starSpriteRadiusPx(double flux, bool bloom = false);
 
 }  // namespace nebula

@@ -215,6 +215,7 @@ struct StarFieldSettings {
     double brightness = 0.0;  // stops: every star's flux is scaled by 2^brightness
     bool enabled = true;      // false hides the catalogue and every [[star]]
     double epoch = 2000.0;    // Julian year the sky is drawn at: stars moved by proper motion
+    bool bloom = false;       // bright stars drawn bigger, flux unchanged (star_sprite.h)
 };
 
 // The [milky_way] table: an all-sky panorama drawn behind everything, as HDR radiance that the

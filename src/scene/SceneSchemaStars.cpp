@@ -57,6 +57,11 @@ void addStarKeys(KeyTable& t)
             -20, 20);
     t.add(&StarFieldSettings::enabled, "enabled", T::Bool, "",
           "false hides the catalogue and every [[star]]");
+    t.add(&StarFieldSettings::bloom, "bloom", T::Bool, "",
+          "a planetarium's look: stars brighter than V = 3 (on screen, after `brightness`) get a "
+          "wider halo, growing as the fourth root of their flux, so Sirius looks bigger than "
+          "Rigel and Rigel than a V = 3 star; every star's flux in the HDR (EXR) image is "
+          "unchanged");
     between(t.add(&StarFieldSettings::epoch, "epoch", T::Number, "Julian year",
                   "the date the sky is drawn at: each catalogue star with a proper motion is "
                   "moved from J2000.0 along its straight line through space (radial velocity 0, "

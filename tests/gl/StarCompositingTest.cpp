@@ -78,8 +78,8 @@ glm::dvec3 expectedFlux(const StarSprite& star, const glm::dvec3& transmittance)
 
 class StarScene {
 public:
-    explicit StarScene(bool withSlab)
-        : _renderer(kWidth, kHeight, 1.0, _shaders), _root(new osg::Group)
+    explicit StarScene(bool withSlab, bool bloom = false)
+        : _renderer(kWidth, kHeight, 1.0, _shaders), _root(new osg::Group), _bloom(bloom)
     {
         if (withSlab) {
             const NebulaSettings slab = slabSettings();
@@ -119,6 +119,7 @@ private:
         osg::ref_ptr<osg::Node> node;
         if (star) {
             osg::ref_ptr<StarField> field = new StarField({*star}, star->positionPc, _shaders);
+            field->setBloom(_bloom);
             if (_nebula) {
                 const NebulaSettings slab = slabSettings();
                 field->setNebulae({{_nebula->volumeTexture(), worldFromTexture(slab),
@@ -144,6 +145,7 @@ private:
     OffscreenRenderer _renderer;
     osg::ref_ptr<osg::Group> _root;
     osg::ref_ptr<NebulaDrawable> _nebula;
+    bool _bloom = false;
 };
 
 StarSprite starAt(const glm::dvec3& position, double absMag = 0.0, double bv = 0.3)
@@ -211,6 +213,19 @@ TEST(StarCompositing, SpriteFluxIsTheStarsFlux)
             const glm::dvec3 expected = expectedFlux(star, glm::dvec3(1.0));
             expectBandsNear(scene.renderedFlux(star), expected, 0.02, "energy");
         }
+    }
+}
+
+// [stars] bloom widens bright stars' halos and boxes (up to 48 px): the sprite still sums to the
+// star's flux, 2 % as above (the box stays inside the 192 x 128 image for these stars).
+TEST(StarCompositing, BloomKeepsEveryStarsFlux)
+{
+    ASSERT_TRUE(haveGlContext());
+    StarScene scene(false, true);
+    for (double absMag : {-6.0, -3.0, 0.0, 6.0}) {
+        const StarSprite star = starAt(glm::dvec3(0.0, 0.013, 0.02), absMag, 1.2);
+        expectBandsNear(scene.renderedFlux(star), expectedFlux(star, glm::dvec3(1.0)), 0.02,
+                        "bloom energy");
     }
 }
 

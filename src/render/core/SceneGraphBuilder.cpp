@@ -49,6 +49,7 @@ void addStarField(BuiltScene& built, const Scene& scene, const std::vector<StarS
     if (stars.empty()) return;
     osg::ref_ptr<StarField> field = new StarField(stars, origin, shaders);
     field->setBrightness(scene.stars.brightness);
+    field->setBloom(scene.stars.bloom);
     std::vector<StarFieldNebula> nebulae;
     for (size_t i = 0; i < built.nebulae.size(); ++i) {
         const NebulaSettings& settings = scene.nebulae[i];

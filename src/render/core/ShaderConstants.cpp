@@ -43,7 +43,12 @@ std::string shaderConstantsPreamble()
            define("NEBULA_STAR_HALO_FRACTION", kStarHaloFraction) +
            define("NEBULA_STAR_VISIBLE_RADIANCE", kStarVisibleRadiance) +
            define("NEBULA_STAR_MIN_RADIUS", kStarMinRadiusPx) +
-           define("NEBULA_STAR_MAX_RADIUS", kStarMaxRadiusPx);
+           define("NEBULA_STAR_MAX_RADIUS", kStarMaxRadiusPx) +
+           define("NEBULA_STAR_BLOOM_REFERENCE_FLUX", kStarBloomReferenceFlux) +
+           define("NEBULA_STAR_BLOOM_MAX_SIGMA", kStarBloomMaxSigmaPx) +
+           define("NEBULA_STAR_BLOOM_MAX_RADIUS", kStarBloomMaxRadiusPx) +
+           define("NEBULA_STAR_BLOOM_FRACTION_PER_DECADE", kStarBloomFractionPerDecade) +
+           define("NEBULA_STAR_BLOOM_MAX_FRACTION", kStarBloomMaxFraction);
 }
 
 }  // namespace nebula

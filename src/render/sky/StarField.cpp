@@ -135,6 +135,7 @@ void StarField::drawImplementation(osg::RenderInfo& renderInfo) const
         gl->glUniform4f(location("u_viewport"), float(viewport->x()), float(viewport->y()),
                         float(viewport->width()), float(viewport->height()));
     gl->glUniform1f(location("u_fluxFactor"), float(std::exp2(_brightness) * kStarFluxScale));
+    gl->glUniform1i(location("u_bloom"), _bloom ? 1 : 0);
 
     const std::vector<size_t> chosen = nearestNebulae(_nebulae, eyeWorld, kMaxNebulae);
     const int count = int(chosen.size());

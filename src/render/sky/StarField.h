@@ -56,6 +56,8 @@ public:
               const ShaderLibrary& shaders);
 
     void setBrightness(double stops);
+    // [stars] bloom: bright stars drawn bigger, their flux unchanged (physics/star_sprite.h).
+    void setBloom(bool on) { _bloom = on; }
     // With more than kMaxNebulae, each draw uses the kMaxNebulae whose bounding spheres are
     // nearest the camera: the nebulae that can hide the most sky and whose dust lies in front
     // of the most stars; a far nebula left out leaves its stars undimmed.
@@ -75,6 +77,7 @@ private:
     glm::dvec3 _origin;
     unsigned _count = 0;
     double _brightness = 0.0;
+    bool _bloom = false;
     std::vector<StarFieldNebula> _nebulae;
     double _viewOpacity = 1.0;
 };

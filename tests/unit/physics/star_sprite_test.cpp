@@ -61,3 +61,32 @@ TEST(StarSprite, NanFluxGivesTheMinimumSize)
 
 }  // namespace
 }  // namespace nebula
+
+namespace nebula {
+namespace {
+
+// The bloom look (star_sprite.h): the reference flux is a V = 3 star's, stars up to it are
+// unchanged, brighter ones widen as the fourth root of the flux up to the cap, and the sprite
+// grows with them (Sirius ~2x), never past kStarBloomMaxRadiusPx.
+TEST(StarSpriteBloom, WidensBrightStarsOnly)
+{
+    EXPECT_NEAR(kStarBloomReferenceFlux, starSpriteFlux(3.0, 0.0), 1e-15);
+    EXPECT_EQ(starHaloSigmaPx(starSpriteFlux(3.0, 0.0), true), kStarHaloSigmaPx);
+    EXPECT_EQ(starHaloSigmaPx(starSpriteFlux(6.0, 0.0), true), kStarHaloSigmaPx);
+    EXPECT_EQ(starHaloSigmaPx(starSpriteFlux(-1.46, 0.0), false), kStarHaloSigmaPx);
+    const double sirius = starSpriteFlux(-1.46, 0.0);
+    EXPECT_NEAR(starHaloSigmaPx(sirius, true), kStarHaloSigmaPx * std::pow(10.0, 0.4 * 4.46 / 4.0),
+                1e-12);
+    EXPECT_EQ(starHaloSigmaPx(starSpriteFlux(-30.0, 0.0), true), kStarBloomMaxSigmaPx);
+    EXPECT_EQ(starHaloFraction(starSpriteFlux(3.0, 0.0), true), kStarHaloFraction);
+    EXPECT_NEAR(starHaloFraction(sirius, true), kStarHaloFraction + 0.12 * 0.4 * 4.46, 1e-12);
+    EXPECT_EQ(starHaloFraction(sirius, false), kStarHaloFraction);
+    EXPECT_EQ(starHaloFraction(starSpriteFlux(-30.0, 0.0), true), kStarBloomMaxFraction);
+    EXPECT_GT(starSpriteRadiusPx(sirius, true), 1.8 * starSpriteRadiusPx(sirius, false));
+    EXPECT_EQ(starSpriteRadiusPx(starSpriteFlux(6.0, 0.0), true),
+              starSpriteRadiusPx(starSpriteFlux(6.0, 0.0), false));
+    EXPECT_EQ(starSpriteRadiusPx(starSpriteFlux(-30.0, 0.0), true), kStarBloomMaxRadiusPx);
+}
+
+}  // namespace
+}  // namespace nebula

@@ -69,7 +69,12 @@ TEST(ShaderConstants, PreambleEqualsTheCppConstants)
         {"NEBULA_STAR_HALO_FRACTION", kStarHaloFraction},
         {"NEBULA_STAR_VISIBLE_RADIANCE", kStarVisibleRadiance},
         {"NEBULA_STAR_MIN_RADIUS", kStarMinRadiusPx},
-        {"NEBULA_STAR_MAX_RADIUS", kStarMaxRadiusPx}};
+        {"NEBULA_STAR_MAX_RADIUS", kStarMaxRadiusPx},
+        {"NEBULA_STAR_BLOOM_REFERENCE_FLUX", kStarBloomReferenceFlux},
+        {"NEBULA_STAR_BLOOM_MAX_SIGMA", kStarBloomMaxSigmaPx},
+        {"NEBULA_STAR_BLOOM_MAX_RADIUS", kStarBloomMaxRadiusPx},
+        {"NEBULA_STAR_BLOOM_FRACTION_PER_DECADE", kStarBloomFractionPerDecade},
+        {"NEBULA_STAR_BLOOM_MAX_FRACTION", kStarBloomMaxFraction}};
     for (const auto& [name, value] : star) {
         ASSERT_TRUE(d.count(name)) << name;
         EXPECT_EQ(std::stod(d.at(name)), value) << name;
