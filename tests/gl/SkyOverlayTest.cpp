@@ -12,6 +12,7 @@
 #include <glm/geometric.hpp>
 
 #include "GlTestSupport.h"
+#include "SkyProjection.h"
 #include "app/SceneRenderer.h"
 #include "data/SkyCulture.h"
 #include "scene/SceneStarCatalog.h"
@@ -23,22 +24,6 @@ bool haveStellarium()
 {
     return std::filesystem::is_directory(std::string(NEBULA_TESTS_DIR) +
                                          "/../catalogs/stellarium/stars");
-}
-
-// Brightness-weighted centre of the pixels within `radius` of `around`.
-glm::dvec2 centroidNear(const HdrImage& image, const glm::dvec2& around, int radius)
-{
-    glm::dvec2 sum(0.0);
-    double weight = 0.0;
-    const int cx = int(std::floor(around.x)), cy = int(std::floor(around.y));
-    for (int y = std::max(0, cy - radius); y <= std::min(image.height - 1, cy + radius); ++y)
-        for (int x = std::max(0, cx - radius); x <= std::min(image.width - 1, cx + radius); ++x) {
-            const float* p = &image.rgba[(size_t(y) * image.width + x) * 4];
-            const double v = double(p[0]) + p[1] + p[2];
-            sum += v * glm::dvec2(x + 0.5, y + 0.5);
-            weight += v;
-        }
-    return weight > 0.0 ? sum / weight : glm::dvec2(-1.0);
 }
 
 // 0.5 px: the bound. The ends are projected on the CPU in double, the sprites on the GPU

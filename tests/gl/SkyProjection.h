@@ -2,6 +2,7 @@
 // For GL tests that check where something lands on screen: the pinhole camera the renderer
 // builds (OSG's look-at and symmetric perspective, as gluLookAt/gluPerspective), in double.
 
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
@@ -46,6 +47,23 @@ inline glm::dvec2 brightCentroid(const HdrImage& image, int channel, double floo
         for (int x = 0; x < image.width; ++x) {
             const double v = image.rgba[(size_t(y) * image.width + x) * 4 + channel] - floor;
             if (v <= 0.0) continue;
+            sum += v * glm::dvec2(x + 0.5, y + 0.5);
+            weight += v;
+        }
+    return weight > 0.0 ? sum / weight : glm::dvec2(-1.0);
+}
+
+// Brightness-weighted centre (same pixel convention) of R+G+B over the pixels within `radius`
+// of `around`: one star's sprite among much fainter ones.
+inline glm::dvec2 centroidNear(const HdrImage& image, const glm::dvec2& around, int radius)
+{
+    glm::dvec2 sum(0.0);
+    double weight = 0.0;
+    const int cx = int(std::floor(around.x)), cy = int(std::floor(around.y));
+    for (int y = std::max(0, cy - radius); y <= std::min(image.height - 1, cy + radius); ++y)
+        for (int x = std::max(0, cx - radius); x <= std::min(image.width - 1, cx + radius); ++x) {
+            const float* p = &image.rgba[(size_t(y) * image.width + x) * 4];
+            const double v = double(p[0]) + p[1] + p[2];
             sum += v * glm::dvec2(x + 0.5, y + 0.5);
             weight += v;
         }

@@ -33,23 +33,6 @@ constexpr double kFovDeg = 40.0;
 
 std::string catalogPath() { return std::string(NEBULA_TESTS_DIR) + "/../catalogs/stars/stars.dat"; }
 
-// Brightness-weighted centre of the pixels within `radius` of `around` (the star's sprite, at
-// most 12 px in radius, is millions of times brighter than any other star in the window).
-glm::dvec2 centroidNear(const HdrImage& image, const glm::dvec2& around, int radius)
-{
-    glm::dvec2 sum(0.0);
-    double weight = 0.0;
-    const int cx = int(std::floor(around.x)), cy = int(std::floor(around.y));
-    for (int y = std::max(0, cy - radius); y <= std::min(image.height - 1, cy + radius); ++y)
-        for (int x = std::max(0, cx - radius); x <= std::min(image.width - 1, cx + radius); ++x) {
-            const float* p = &image.rgba[(size_t(y) * image.width + x) * 4];
-            const double v = double(p[0]) + p[1] + p[2];
-            sum += v * glm::dvec2(x + 0.5, y + 0.5);
-            weight += v;
-        }
-    return weight > 0.0 ? sum / weight : glm::dvec2(-1.0);
-}
-
 // 0.05 px: the bound. What is left once positions are camera-relative: the float
 // rounding of the star-minus-camera difference (~1e-7 relative), the float view rotation
 // (~1e-7 rad, 1e-5 px here) and the truncation of the sprite's halo at its box (< 1e-3 px).
