@@ -120,6 +120,7 @@ SceneRenderer::FrameCamera SceneRenderer::cameraOfFrame(int frame) const
     camera.fovYDeg = view.fovDegrees;
     camera.orthoHeightPc = _scene.camera.orthographic() ? _scene.camera.orthoHeightPc : 0.0;
     camera.exposureStops = view.exposureStops.value_or(_scene.render.exposure);
+    camera.overlayOpacity = view.overlayOpacity.value_or(1.0);
     return camera;
 }
 
@@ -248,6 +249,7 @@ void SceneRenderer::drawFrame(int frame, const FrameCamera& camera)
     }
     // Set every frame, so that a keyed exposure carries nothing over to the next frame.
     _renderer->setToneMapping(camera.exposureStops, _scene.render.toneMap);
+    _renderer->setSkyOverlayOpacity(camera.overlayOpacity);
     if (const std::optional<double> clock = clockTimeOfFrame(frame)) {
         try {
             _playback->setClockTime(*clock, _exactTime);

@@ -100,8 +100,9 @@ private:
     struct FrameCamera {
         CameraPose pose;
         double fovYDeg = 50.0;
-        double orthoHeightPc = 0.0;  // > 0: orthographic
-        double exposureStops = 0.0;  // the flight's keyed exposure, else [render] exposure
+        double orthoHeightPc = 0.0;   // > 0: orthographic
+        double exposureStops = 0.0;   // the flight's keyed exposure, else [render] exposure
+        double overlayOpacity = 1.0;  // the flight's keyed [overlay] strength, else 1
     };
     FrameCamera cameraOfFrame(int frame) const;
     LodCamera lodCameraOfFrame(int frame) const;

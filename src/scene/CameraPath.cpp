@@ -64,6 +64,7 @@ FrameView SceneCamera::at(int frame) const
     view.fovDegrees = pose.fovDegrees;
     view.exposureStops = pose.exposureStops;
     view.clockMyr = pose.clockMyr;
+    view.overlayOpacity = pose.overlayOpacity;
     return view;
 }
 

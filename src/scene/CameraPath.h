@@ -31,8 +31,9 @@ struct FrameView {
     double fovDegrees = 45.0;  // vertical
     std::optional<double>
         exposureStops;  // a flight's keyed (or played-back) exposure, replacing [render] exposure
-    std::optional<double> clockMyr;  // a flight's keyed scene-clock time
-    double timeSeconds = 0.0;        // of animation: frame / frames_per_second
+    std::optional<double> clockMyr;        // a flight's keyed scene-clock time
+    std::optional<double> overlayOpacity;  // a flight's keyed [overlay] strength, 0..1
+    double timeSeconds = 0.0;              // of animation: frame / frames_per_second
 };
 
 // Set up once per scene (a flight's splines and arc lengths), then asked per frame.

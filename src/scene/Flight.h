@@ -47,6 +47,7 @@ struct FlightKey {
     double fovDegrees = 45.0;             // vertical; geometric in tan(fov / 2) between keys
     std::optional<double> exposureStops;  // keyed exposure; linear in stops between keyed keys
     std::optional<double> clockMyr;       // scene-clock time at this key; linear between keyed keys
+    std::optional<double> overlayOpacity;  // [overlay] strength at this key, 0..1; linear between
     // The segment that leaves this key (unused on the last key).
     FlightSegmentKind segment = FlightSegmentKind::Spline;
     FlightEase ease = FlightEase::None;

@@ -94,6 +94,10 @@ FlightPath::FlightPath(const FlightSettings& settings)
             _clock.times.push_back(key.timeSeconds);
             _clock.values.push_back(*key.clockMyr);
         }
+        if (key.overlayOpacity) {
+            _overlay.times.push_back(key.timeSeconds);
+            _overlay.values.push_back(*key.overlayOpacity);
+        }
     }
 
     _runOfSegment.assign(n - 1, -1);
@@ -168,6 +172,7 @@ FlightPose FlightPath::at(double timeSeconds) const
     }
     pose.exposureStops = _exposure.at(time);
     pose.clockMyr = _clock.at(time);
+    pose.overlayOpacity = _overlay.at(time);
     return pose;
 }
 

@@ -54,6 +54,7 @@ struct FlightPose {
     double fovDegrees = 45.0;
     std::optional<double> exposureStops;
     std::optional<double> clockMyr;
+    std::optional<double> overlayOpacity;
 };
 
 // Where an Orbit segment that starts at key ends: the eye turned about the axis through
@@ -101,7 +102,7 @@ private:
     std::vector<SplineRun> _runs;
     std::vector<int> _runOfSegment;                     // -1 for FlyTo and Orbit segments
     std::vector<std::optional<ZoomPanPath>> _zoomPans;  // per segment, FlyTo only
-    ScalarTrack _exposure, _clock;
+    ScalarTrack _exposure, _clock, _overlay;
 };
 
 }  // namespace nebula

@@ -106,6 +106,13 @@ void addFlightKeys(KeyTable& t)
     withoutDefault(t.add(&FlightKey::clockMyr, "clock_myr", T::Number, "Myr",
                          "scene-clock time of time-evolving nebulae at this key, replacing the "
                          "[clock]'s; linear between keys that give it"));
+    withoutDefault(between(
+        t.add(&FlightKey::overlayOpacity, "overlay", T::Number, "",
+              "strength of the [overlay] (figures and names) at this key, 0 hidden to 1 as "
+              "drawn; linear between keys that give it, held before the first and after the "
+              "last (fade the constellations out as the camera leaves the Sun); not written to "
+              "the camera file, whose playback draws the overlay at 1"),
+        0, 1));
     t.add(&FlightKeyInput::segment, "segment", T::String, "",
           "how the camera travels to the next key: \"spline\" (centripetal Catmull-Rom through "
           "consecutive spline keys, speed continuous across them), \"fly_to\" (van Wijk & Nuij's "

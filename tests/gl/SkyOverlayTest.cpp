@@ -95,5 +95,31 @@ TEST(SkyOverlay, TouchesTheDisplayImageOnly)
     EXPECT_GT(changed, 1000);  // lines and letters
 }
 
+// A flight's keyed `overlay` fades it: at 0 the display image is bitwise the one without an
+// overlay (alpha 0 blends to the destination exactly), halfway it is drawn, and more strongly
+// at 1.
+TEST(SkyOverlay, AFlightFadesItIn)
+{
+    ASSERT_TRUE(haveGlContext());
+    if (!haveStellarium())
+        GTEST_SKIP() << "catalogs/stellarium/stars missing: run tools/fetch-stellarium-data";
+    Scene with = loadTestScene("scenes/overlay_fade.toml");
+    Scene without = with;
+    without.overlay = OverlaySettings{};
+    SceneRenderer a(with), b(without);
+    auto changedAt = [&](int frame) {
+        a.renderFrame(frame);
+        b.renderFrame(frame);
+        const LdrImage la = a.renderer().readLdr(), lb = b.renderer().readLdr();
+        long sum = 0;
+        for (size_t i = 0; i < la.rgba.size(); ++i) sum += std::abs(int(la.rgba[i]) - lb.rgba[i]);
+        return sum;
+    };
+    EXPECT_EQ(changedAt(0), 0);  // overlay = 0
+    const long half = changedAt(1), full = changedAt(3);
+    EXPECT_GT(half, 0);
+    EXPECT_GT(full, half);
+}
+
 }  // namespace
 }  // namespace nebula::test

@@ -52,6 +52,8 @@ public:
     // empty content removes them. Projected with each frame's camera and projection.
     void setSkyOverlay(SkyOverlayContent content);
     const SkyOverlay* skyOverlay() const { return _overlay.get(); }
+    // 0 hides it, 1 draws it as made (a flight's keyed fade).
+    void setSkyOverlayOpacity(double opacity) { _overlayView.opacity = opacity; }
 
     // Renders one frame and waits for the GPU (glFinish) so timings are honest.
     void renderFrame();

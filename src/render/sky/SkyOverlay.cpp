@@ -104,6 +104,11 @@ SkyOverlay::SkyOverlay(SkyOverlayContent content, osg::Texture2D* ldrTarget, int
 
 void SkyOverlay::update(const OverlayView& view)
 {
+    const float fade = float(std::clamp(view.opacity, 0.0, 1.0));
+    auto faded = [fade](osg::Vec4 c) {
+        c.a() *= fade;
+        return c;
+    };
     osg::ref_ptr<osg::Vec3Array> lines = new osg::Vec3Array;
     osg::ref_ptr<osg::Vec4Array> lineColours = new osg::Vec4Array;
     _lineVertices.clear();
@@ -116,7 +121,7 @@ void SkyOverlay::update(const OverlayView& view)
             if (previous && next && glm::length(*next - *previous) < seam) {
                 for (const glm::dvec2& q : {*previous, *next}) {
                     lines->push_back(osg::Vec3(float(q.x), float(q.y), 0.0f));
-                    lineColours->push_back(kLineColour);
+                    lineColours->push_back(faded(kLineColour));
                     _lineVertices.push_back(q);
                 }
             }
@@ -161,7 +166,7 @@ void SkyOverlay::update(const OverlayView& view)
             const float* vertex = v + 4 * q;
             quads->push_back(osg::Vec3(float(origin.x + scale * vertex[0]),
                                        float(origin.y + scale * vertex[1]), 0.0f));
-            quadColours->push_back(colour);
+            quadColours->push_back(faded(colour));
         }
     }
     setVertices(*_text, quads.get(), quadColours.get());

@@ -25,6 +25,7 @@ struct OverlayView {
     double orthoHeightPc = 0.0;
     double ndcShiftX = 0.0;
     ImmersiveProjection projection;
+    double opacity = 1.0;  // scales every colour's alpha (a flight's keyed fade)
 };
 
 // Image position (x right, y down, pixels) of world point p under `view`, or nothing when it
