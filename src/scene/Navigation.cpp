@@ -79,19 +79,14 @@ std::vector<NavigationTarget> navigationTargets(const Scene& scene)
     // Moved ones (Scene::catalogStars: nebula members, stars that light nebulae) where drawn.
     if (const std::string path = sceneStarCatalogPath(scene); !path.empty()) {
         const std::shared_ptr<const StarCatalogLoad> load = sharedStarCatalog(path);
-        auto placement = scene.catalogStars.begin();
         const std::vector<Star>& stars = load->catalog.stars();
         for (size_t i = 0; load->ok && i < stars.size(); ++i) {
             const Star& star = stars[i];
-            while (placement != scene.catalogStars.end() && placement->index < i) ++placement;
-            const bool placed = placement != scene.catalogStars.end() && placement->index == i;
-            if (placed ? !placement->visible
-                       : star.atInfinity || !(star.vMag <= scene.stars.magLimit))
-                continue;
+            const DrawnCatalogStar d = drawnCatalogStar(scene, star, i);
+            if (!d.drawn || (!d.placed && star.atInfinity)) continue;
             NavigationTarget t;
             t.name = !star.name.empty() ? star.name : star.designation;
-            t.centre =
-                placed ? placement->positionPc : starPositionAtEpoch(star, scene.stars.epoch);
+            t.centre = d.positionPc;
             t.nebula = false;
             targets.push_back(t);
         }

@@ -38,7 +38,11 @@ int nearestStar(const StarCatalog& catalog, double raDeg, double decDeg)
     double bestCos = minCos;
     const std::vector<Star>& stars = catalog.stars();
     for (size_t i = 0; i < stars.size(); ++i) {
-        const double c = glm::dot(want, unitVectorFromRaDec(stars[i].raDeg, stars[i].decDeg));
+        // positionPc is the record's direction times its distance (1e6 pc without one): no
+        // trigonometry per star for the 600k of Stellarium's catalogue.
+        const double length = glm::length(stars[i].positionPc);
+        if (!(length > 0.0)) continue;
+        const double c = glm::dot(want, stars[i].positionPc) / length;
         if (c >= bestCos) bestCos = c, best = int(i);
     }
     return best;

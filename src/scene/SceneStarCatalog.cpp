@@ -1,5 +1,6 @@
 #include "scene/SceneStarCatalog.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <glm/geometric.hpp>
@@ -8,6 +9,7 @@
 #include <tuple>
 
 #include "physics/coordinates.h"
+#include "physics/photometry_stars.h"
 #include "physics/proper_motion.h"
 #include "scene/Scene.h"
 #include "scene/ScenePaths.h"
@@ -48,6 +50,30 @@ glm::dvec3 starPositionAtEpoch(const Star& star, double epochJulianYear)
                                 ? glm::length(star.positionPc)
                                 : distancePcFromParallaxMas(moved.parallaxMas);
     return positionPcFromRaDec(moved.raDeg, moved.decDeg, distance);
+}
+
+DrawnCatalogStar drawnCatalogStar(const Scene& scene, const Star& star, size_t index)
+{
+    DrawnCatalogStar d;
+    // Scene::catalogStars is sorted by index (SceneCatalogStars.cpp).
+    const auto placement =
+        std::lower_bound(scene.catalogStars.begin(), scene.catalogStars.end(), index,
+                         [](const CatalogStarPlacement& p, size_t i) { return p.index < i; });
+    if (placement != scene.catalogStars.end() && placement->index == index) {
+        d.positionPc = placement->positionPc;
+        d.absMag = placement->absMag;
+        d.temperatureK = placement->temperatureK;
+        d.placed = true;
+        d.drawn = placement->visible && (placement->forced || star.vMag <= scene.stars.magLimit);
+        return d;
+    }
+    // From V and the J2000 distance, so that a star at infinity (no parallax, placed at 1e6 pc)
+    // shows its catalogue V from anywhere near the Sun.
+    const double distance = glm::length(star.positionPc);
+    d.positionPc = starPositionAtEpoch(star, scene.stars.epoch);
+    d.absMag = star.vMag - distanceModulus(distance);
+    d.drawn = star.vMag <= scene.stars.magLimit && distance > 0.0;  // also drops stars without V
+    return d;
 }
 
 std::string sceneStarCatalogPath(const Scene& scene)

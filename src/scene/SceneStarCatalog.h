@@ -5,6 +5,7 @@
 // between two loads (the viewer's reload) is read again.
 
 #include <glm/vec3.hpp>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -22,6 +23,19 @@ std::shared_ptr<const StarCatalogLoad> sharedStarCatalog(const std::string& path
 // its straight line through space (physics/proper_motion.h); a star without a parallax keeps
 // kStarAtInfinityPc along its new direction.
 glm::dvec3 starPositionAtEpoch(const Star& star, double epochJulianYear);
+
+// A catalogue star as the scene draws it: moved to the epoch, or where Scene::catalogStars
+// puts it (a nebula member, a star that lights a nebula), as bright as its V (or the light it
+// sheds), drawn when bright enough for [stars] mag_limit or when a placement forces it.
+struct DrawnCatalogStar {
+    glm::dvec3 positionPc{0.0};
+    double absMag = 0.0;                                             // absolute V at positionPc
+    double temperatureK = std::numeric_limits<double>::quiet_NaN();  // NaN: the colour of B-V
+    bool drawn = false;
+    bool placed = false;  // Scene::catalogStars has it
+};
+// `index` is the star's position in the catalogue's stars() (what placements are keyed by).
+DrawnCatalogStar drawnCatalogStar(const Scene& scene, const Star& star, size_t index);
 
 // The scene's [stars] catalog path resolved against its folder; "" when it has none or
 // [stars] enabled = false.

@@ -15,22 +15,6 @@ namespace {
 
 constexpr const char* kDefaultSkyCulture = "catalogs/stellarium/skycultures/western";
 
-struct DrawnStar {
-    glm::dvec3 positionPc{0.0};
-    double absMag = 0.0;
-    bool visible = true;
-};
-
-// Each catalogue star where (and as bright as) catalogStarSprites draws it.
-DrawnStar drawnStar(const Scene& scene, const Star& star, size_t index)
-{
-    for (const CatalogStarPlacement& p : scene.catalogStars)
-        if (p.index == index) return {p.positionPc, p.absMag, p.visible};
-    const double distance = glm::length(star.positionPc);
-    return {starPositionAtEpoch(star, scene.stars.epoch), star.vMag - distanceModulus(distance),
-            true};
-}
-
 }  // namespace
 
 std::string findSkyCulture(const Scene& scene, std::string& error)
@@ -88,8 +72,10 @@ SkyOverlayLoad skyOverlayContent(const Scene& scene)
     if (o.starNames)
         for (size_t i = 0; i < stars.size(); ++i) {
             if (stars[i].name.empty()) continue;
-            const DrawnStar d = drawnStar(scene, stars[i], i);
-            if (d.visible && std::isfinite(d.absMag))
+            // Named while bright enough from the camera (SkyOverlay), so not cut at mag_limit;
+            // a hidden placed star is not named.
+            const DrawnCatalogStar d = drawnCatalogStar(scene, stars[i], i);
+            if ((!d.placed || d.drawn) && std::isfinite(d.absMag))
                 r.content.labels.push_back(
                     {OverlayLabelKind::Star, stars[i].name, d.positionPc, d.absMag});
         }
@@ -124,8 +110,9 @@ SkyOverlayLoad skyOverlayContent(const Scene& scene)
         for (const auto& [ha, hb] : c.segments) {
             const auto a = byHip.find(ha), b = byHip.find(hb);
             if (a == byHip.end() || b == byHip.end()) continue;  // fainter than the catalogue
-            const DrawnStar da = drawnStar(scene, stars[a->second], a->second);
-            const DrawnStar db = drawnStar(scene, stars[b->second], b->second);
+            // Where the stars are drawn (or would be: a figure's faint end may be past mag_limit).
+            const DrawnCatalogStar da = drawnCatalogStar(scene, stars[a->second], a->second);
+            const DrawnCatalogStar db = drawnCatalogStar(scene, stars[b->second], b->second);
             if (o.constellations) r.content.segments.push_back({da.positionPc, db.positionPc});
             sum += da.positionPc + db.positionPc;
             count += 2;

@@ -197,29 +197,13 @@ std::vector<StarSprite> catalogStarSprites(const Scene& scene)
     // catalogs/stars/README.md promises that bad rows are reported with their lines, not lost.
     if (const std::string skipped = load->catalog.stats().rejectionWarning(path); !skipped.empty())
         OSG_WARN << "[StarField] warning: " << skipped << std::endl;
-    // The stars the scene moved or lights nebulae with (Scene::catalogStars, by index).
-    auto placement = scene.catalogStars.begin();
     const std::vector<Star>& stars = load->catalog.stars();
     for (size_t i = 0; i < stars.size(); ++i) {
-        const Star& star = stars[i];
-        while (placement != scene.catalogStars.end() && placement->index < i) ++placement;
-        if (placement != scene.catalogStars.end() && placement->index == i) {
-            if (!placement->visible) continue;
-            if (placement->forced || star.vMag <= scene.stars.magLimit)
-                sprites.push_back({placement->positionPc, placement->absMag,
-                                   std::isfinite(placement->temperatureK)
-                                       ? blackbodyLinearSrgb(placement->temperatureK)
-                                       : starColourFromBv(star.bMinusV)});
-            continue;
-        }
-        if (!(star.vMag <= scene.stars.magLimit)) continue;  // also drops stars without V
-        const double distance = glm::length(star.positionPc);
-        if (!(distance > 0.0)) continue;
-        // From V and the distance the star is drawn at, so that a star at infinity (no parallax,
-        // placed at 1e6 pc) shows its catalogue V from anywhere near the Sun.
-        const double absMag = star.vMag - distanceModulus(distance);
-        sprites.push_back(
-            {starPositionAtEpoch(star, scene.stars.epoch), absMag, starColourFromBv(star.bMinusV)});
+        const DrawnCatalogStar d = drawnCatalogStar(scene, stars[i], i);
+        if (!d.drawn) continue;
+        sprites.push_back({d.positionPc, d.absMag,
+                           std::isfinite(d.temperatureK) ? blackbodyLinearSrgb(d.temperatureK)
+                                                         : starColourFromBv(stars[i].bMinusV)});
     }
     return sprites;
 }

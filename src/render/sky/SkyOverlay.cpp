@@ -50,26 +50,33 @@ void setVertices(osg::Geometry& g, osg::Vec3Array* v, osg::Vec4Array* c)
 
 }  // namespace
 
-std::optional<glm::dvec2> overlayPixelOf(const OverlayView& view, int width, int height,
-                                         const glm::dvec3& p)
+OverlayProjector::OverlayProjector(const OverlayView& view, int width, int height)
+    : _view(view),
+      _width(width),
+      _height(height),
+      _eyeFromWorld(glm::lookAt(view.pose.eye, view.pose.lookAt, view.pose.up))
 {
-    const glm::dmat4 eyeFromWorld = glm::lookAt(view.pose.eye, view.pose.lookAt, view.pose.up);
-    const glm::dvec3 e(eyeFromWorld * glm::dvec4(p, 1.0));
-    if (view.projection.kind != ProjectionKind::Planar)
-        return pixelOfEyePoint(view.projection, e, width, height);
     const double aspect = double(width) / height;
-    glm::dvec2 ndc;
     if (view.orthoHeightPc > 0.0) {
-        if (e.z >= 0.0) return std::nullopt;
-        ndc =
-            glm::dvec2(e.x / (0.5 * view.orthoHeightPc * aspect), e.y / (0.5 * view.orthoHeightPc));
+        _ndcPerUnit =
+            glm::dvec2(1.0 / (0.5 * view.orthoHeightPc * aspect), 1.0 / (0.5 * view.orthoHeightPc));
     } else {
-        if (e.z >= 0.0) return std::nullopt;
         const double f = 1.0 / std::tan(0.5 * view.fovYDegrees * M_PI / 180.0);
-        ndc = glm::dvec2(f / aspect * e.x / -e.z, f * e.y / -e.z);
+        _ndcPerUnit = glm::dvec2(f / aspect, f);
     }
-    ndc.x += view.ndcShiftX;
-    return glm::dvec2((ndc.x * 0.5 + 0.5) * width, (0.5 - ndc.y * 0.5) * height);
+}
+
+std::optional<glm::dvec2> OverlayProjector::operator()(const glm::dvec3& p) const
+{
+    const glm::dvec3 e(_eyeFromWorld * glm::dvec4(p, 1.0));
+    if (_view.projection.kind != ProjectionKind::Planar)
+        return pixelOfEyePoint(_view.projection, e, _width, _height);
+    if (e.z >= 0.0) return std::nullopt;  // behind the camera (what it looks away from)
+    const glm::dvec2 along =
+        _view.orthoHeightPc > 0.0 ? glm::dvec2(e.x, e.y) : glm::dvec2(e.x, e.y) / -e.z;
+    glm::dvec2 ndc = along * _ndcPerUnit;
+    ndc.x += _view.ndcShiftX;
+    return glm::dvec2((ndc.x * 0.5 + 0.5) * _width, (0.5 - ndc.y * 0.5) * _height);
 }
 
 SkyOverlay::SkyOverlay(SkyOverlayContent content, osg::Texture2D* ldrTarget, int width, int height)
@@ -112,12 +119,13 @@ void SkyOverlay::update(const OverlayView& view)
     osg::ref_ptr<osg::Vec3Array> lines = new osg::Vec3Array;
     osg::ref_ptr<osg::Vec4Array> lineColours = new osg::Vec4Array;
     _lineVertices.clear();
+    const OverlayProjector pixelOf(view, _width, _height);
     const double seam = 0.5 * _width;  // an equirectangular piece this long wraps around
     for (const OverlaySegment& s : _content.segments) {
-        std::optional<glm::dvec2> previous = overlayPixelOf(view, _width, _height, s.a);
+        std::optional<glm::dvec2> previous = pixelOf(s.a);
         for (int k = 1; k <= kPiecesPerSegment; ++k) {
             const glm::dvec3 p = s.a + (s.b - s.a) * (double(k) / kPiecesPerSegment);
-            const std::optional<glm::dvec2> next = overlayPixelOf(view, _width, _height, p);
+            const std::optional<glm::dvec2> next = pixelOf(p);
             if (previous && next && glm::length(*next - *previous) < seam) {
                 for (const glm::dvec2& q : {*previous, *next}) {
                     lines->push_back(osg::Vec3(float(q.x), float(q.y), 0.0f));
@@ -140,8 +148,7 @@ void SkyOverlay::update(const OverlayView& view)
                 apparentMagnitudeAt(label.absMag, glm::length(label.positionPc - view.pose.eye));
             if (!(m <= _content.starNamesMagLimit)) continue;
         }
-        const std::optional<glm::dvec2> at =
-            overlayPixelOf(view, _width, _height, label.positionPc);
+        const std::optional<glm::dvec2> at = pixelOf(label.positionPc);
         if (!at) continue;
         std::string text = label.text.substr(0, 200);
         const int count = stb_easy_font_print(0.0f, 0.0f, text.data(), nullptr, buffer.data(),
@@ -154,7 +161,7 @@ void SkyOverlay::update(const OverlayView& view)
         if (label.kind == OverlayLabelKind::Nebula) {
             // Below the nebula's bright part (a quarter of its cube), not over it.
             const glm::dvec3 below = label.positionPc - label.radiusPc * view.pose.trueUp();
-            if (const std::optional<glm::dvec2> edge = overlayPixelOf(view, _width, _height, below))
+            if (const std::optional<glm::dvec2> edge = pixelOf(below))
                 origin.y += std::max(0.0, edge->y - at->y) + 6.0 * scale;
         }
         const osg::Vec4 colour = label.kind == OverlayLabelKind::Star     ? kStarColour

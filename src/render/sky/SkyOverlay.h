@@ -7,6 +7,8 @@
 // short enough to follow curved projections, and pieces behind the camera or across an
 // equirectangular seam are dropped. Text is stb_easy_font's built-in bitmap font (no font file).
 
+#include <glm/mat4x4.hpp>
+#include <optional>
 #include <osg/Camera>
 #include <osg/Geometry>
 #include <osg/Texture2D>
@@ -28,10 +30,26 @@ struct OverlayView {
     double opacity = 1.0;  // scales every colour's alpha (a flight's keyed fade)
 };
 
-// Image position (x right, y down, pixels) of world point p under `view`, or nothing when it
-// is behind the camera or outside the projection.
-std::optional<glm::dvec2> overlayPixelOf(const OverlayView& view, int width, int height,
-                                         const glm::dvec3& p);
+// Image positions (x right, y down, pixels) of world points under one view: the view matrix and
+// the perspective's scale made once per frame, not once per point.
+class OverlayProjector {
+public:
+    OverlayProjector(const OverlayView& view, int width, int height);
+    // Nothing when p is behind the camera or outside the projection.
+    std::optional<glm::dvec2> operator()(const glm::dvec3& p) const;
+
+private:
+    const OverlayView& _view;
+    int _width, _height;
+    glm::dmat4 _eyeFromWorld;
+    glm::dvec2 _ndcPerUnit;  // planar: NDC per eye-space unit (perspective: per unit of x/-z)
+};
+
+inline std::optional<glm::dvec2> overlayPixelOf(const OverlayView& view, int width, int height,
+                                                const glm::dvec3& p)
+{
+    return OverlayProjector(view, width, height)(p);
+}
 
 class SkyOverlay {
 public:
