@@ -12,8 +12,8 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
 
 # One unit-test executable per library, linking only that library, so a test of physics/
 # cannot lean on anything above it. unit/render and unit/app: code of those libraries that needs
-# no GL context (half rounding, the nebulae that dim stars; the PNG/EXR writers, the
-# scattering-table file, the HII-region cache); they link everything below them too.
+# no GL context (half rounding, the nebulae that dim stars; the PNG/EXR writers, and the
+# scattering-table file, whose test writes an image with them); they link everything below too.
 foreach(lib physics data scene render app)
     file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${lib}/*.cpp)
     if(sources)

@@ -24,9 +24,9 @@
 #include "app/Commands.h"
 #include "app/EglContext.h"
 #include "app/ExitCodes.h"
-#include "app/SceneRenderer.h"
 #include "physics/extinction.h"
 #include "physics/star_transmittance.h"
+#include "render/core/SceneRenderer.h"
 #include "scene/CameraPath.h"
 #include "scene/SceneLoader.h"
 

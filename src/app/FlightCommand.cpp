@@ -8,7 +8,7 @@
 
 #include "app/Commands.h"
 #include "app/ExitCodes.h"
-#include "app/ImageWriter.h"
+#include "data/TemporaryFiles.h"
 #include "scene/CameraPath.h"
 #include "scene/CameraPathFile.h"
 #include "scene/SceneLoader.h"

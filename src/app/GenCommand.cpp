@@ -18,12 +18,12 @@
 #include "app/ExitCodes.h"
 #include "app/ImageWriter.h"
 #include "app/ProgressLine.h"
-#include "app/StoredStarLight.h"
 #include "data/HiiRegionFile.h"
 #include "data/HiiRegionGenerator.h"
 #include "data/HiiRegionModel.h"
 #include "data/NebulaFile.h"
 #include "data/NebulaGenerator.h"
+#include "scene/StoredStarLight.h"
 
 namespace nebula {
 

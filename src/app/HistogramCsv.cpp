@@ -4,7 +4,7 @@
 #include <fstream>
 
 #include "app/ExitCodes.h"
-#include "app/ImageWriter.h"
+#include "data/TemporaryFiles.h"
 
 namespace nebula {
 

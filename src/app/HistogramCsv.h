@@ -25,7 +25,8 @@ public:
     HistogramCsv();
     void addFrame(int frame, const ImageHistogram& measured, const NormalizationRange& inUse);
     const std::string& text() const { return _text; }
-    // Atomically (ImageWriter's writeAtomically); throws InputError when it cannot be written.
+    // Atomically (writeAtomically, data/TemporaryFiles.h); throws InputError when it cannot be
+    // written.
     void write(const std::string& path) const;
 
 private:

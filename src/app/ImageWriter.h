@@ -48,10 +48,6 @@ void writeExr(const std::string& path, const HdrImage& image, const ExrFrameInfo
 LdrImage readPng(const std::string& path);
 HdrImage readExr(const std::string& path);
 
-// Runs write(temporary) for a temporary beside `path`, then renames it over `path`; on any
-// failure the temporary is removed and nothing appears under `path`.
-void writeAtomically(const std::string& path, const std::function<void(const std::string&)>& write);
-
 // Fails with InputError when files cannot be created in `directory` (creating it if needed).
 void ensureWritableDirectory(const std::string& directory);
 

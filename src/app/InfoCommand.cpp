@@ -8,11 +8,11 @@
 #include <sstream>
 
 #include "app/Commands.h"
-#include "app/EmissionDefaults.h"
 #include "app/ExitCodes.h"
 #include "data/NebulaFile.h"
 #include "physics/illumination.h"
 #include "render/volume/ReflectionMedium.h"
+#include "scene/EmissionDefaults.h"
 #include "scene/NebulaOptics.h"
 #include "scene/SceneLoader.h"
 #include "scene/ScenePaths.h"

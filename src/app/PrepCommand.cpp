@@ -15,12 +15,12 @@
 #include "app/ExitCodes.h"
 #include "app/ImageWriter.h"
 #include "app/ProgressLine.h"
-#include "app/StoredStarLight.h"
 #include "data/Hdf5VolumeReader.h"
 #include "data/InputFile.h"
 #include "data/NebulaFile.h"
 #include "data/RawVolumeReader.h"
 #include "data/VolumePrep.h"
+#include "scene/StoredStarLight.h"
 
 namespace nebula {
 

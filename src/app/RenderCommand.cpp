@@ -25,12 +25,13 @@
 #include "app/ImageWriter.h"
 #include "app/ProgressLine.h"
 #include "app/RenderManifest.h"
-#include "app/SceneRenderer.h"
 #include "app/StereoFrames.h"
 #include "app/VideoEncoder.h"
 #include "data/MemoryBudget.h"
+#include "data/TemporaryFiles.h"
 #include "data/TextHash.h"
 #include "render/core/HistogramCache.h"
+#include "render/core/SceneRenderer.h"
 #include "scene/SceneLoader.h"
 
 namespace nebula {

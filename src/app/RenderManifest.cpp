@@ -5,8 +5,8 @@
 #include <sstream>
 
 #include "app/ExitCodes.h"
-#include "app/ImageWriter.h"
 #include "data/InputFile.h"
+#include "data/TemporaryFiles.h"
 
 namespace nebula {
 

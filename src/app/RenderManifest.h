@@ -22,7 +22,8 @@ public:
     static std::string pathFor(const std::string& dir, const std::string& stem);
     // false when there is none; throws InputError when it is not a manifest of ours.
     bool read(const std::string& path);
-    void write(const std::string& path) const;  // atomically (ImageWriter.h)
+    void write(
+        const std::string& path) const;  // atomically (writeAtomically, data/TemporaryFiles.h)
 
 private:
     std::map<std::string, std::string> _fields;

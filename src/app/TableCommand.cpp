@@ -10,7 +10,7 @@
 #include "app/Commands.h"
 #include "app/ExitCodes.h"
 #include "app/ImageWriter.h"
-#include "app/ScatteringTableFile.h"
+#include "data/ScatteringTableFile.h"
 
 namespace nebula {
 

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "app/ExitCodes.h"
-#include "app/ImageWriter.h"
+#include "data/TemporaryFiles.h"
 
 namespace nebula {
 

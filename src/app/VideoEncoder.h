@@ -1,8 +1,8 @@
 #pragma once
 // An image sequence into a video file with Debian's ffmpeg (installed by tools/install-deps),
 // run as a child process with its own argument list (no shell). The video is written to a
-// temporary and renamed (ImageWriter.h): an interrupted or failed encode leaves no file under the
-// final name.
+// temporary and renamed (data/TemporaryFiles.h): an interrupted or failed encode leaves no file
+// under the final name.
 //
 // Colour: the frames are sRGB PNGs; they are converted to Y'CbCr with the BT.709 matrix in TV
 // range and tagged BT.709 (ffmpeg's default matrix for RGB input is BT.601, which players would

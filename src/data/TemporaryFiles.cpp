@@ -5,8 +5,11 @@
 
 #include <atomic>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
+
+#include "data/InputError.h"
 
 namespace nebula {
 
@@ -108,6 +111,37 @@ std::vector<std::string> removeStaleTemporaries(const std::string& directory)
         if (fs::remove(it->path(), typeError)) removed.push_back(it->path().string());
     }
     return removed;
+}
+
+namespace {
+
+std::string temporaryPathFor(const std::string& path)
+{
+    const std::filesystem::path target(path);
+    // Same folder (so rename is atomic), hidden, unique per process, same extension (some
+    // encoders choose by extension).
+    return (target.parent_path() /
+            ("." + target.stem().string() + temporaryMarker() + target.extension().string()))
+        .string();
+}
+
+}  // namespace
+
+void writeAtomically(const std::string& path, const std::function<void(const std::string&)>& write)
+{
+    const std::string tmp = temporaryPathFor(path);
+    const TemporaryFileRegistration registration(tmp);  // removed by a SIGINT/SIGTERM handler
+    try {
+        write(tmp);
+    } catch (...) {
+        std::remove(tmp.c_str());
+        throw;
+    }
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+        const std::string reason = std::strerror(errno);
+        std::remove(tmp.c_str());
+        throw InputError("cannot write " + path + ": " + reason);
+    }
 }
 
 }  // namespace nebula

@@ -10,6 +10,7 @@
 // array of fixed-size paths, written and read with atomics only, which is what an
 // async-signal-safe handler may touch.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -44,5 +45,10 @@ std::string temporaryMarker();
 // run left behind. Files of live processes (ours, another run writing now) are kept. Returns
 // the paths removed.
 std::vector<std::string> removeStaleTemporaries(const std::string& directory);
+
+// Runs write(temporary) for a registered temporary beside `path` (same folder, so the rename is
+// atomic), then renames it over `path`; on any failure the temporary is removed and nothing
+// appears under `path`. Throws InputError when the rename fails.
+void writeAtomically(const std::string& path, const std::function<void(const std::string&)>& write);
 
 }  // namespace nebula

@@ -12,10 +12,9 @@ set(fuzz_stars_kstars_binary_SOURCES FuzzStarsKStarsBinary.cpp)
 set(fuzz_stars_stellarium_SOURCES FuzzStarsStellarium.cpp)
 set(fuzz_stars_csv_SOURCES FuzzStarsCsv.cpp)
 set(fuzz_nebula_catalog_SOURCES FuzzNebulaCatalog.cpp)
-# The two app-level readers, compiled here from their sources: linking nebula_app would build the
-# whole renderer with the fuzzer's instrumentation.
-set(NEBULA_FUZZ_APP_SOURCES ${PROJECT_SOURCE_DIR}/src/app/ScatteringTableFile.cpp
-    ${PROJECT_SOURCE_DIR}/src/app/ImageWriter.cpp)
+# The app-level image reader, compiled here from its source: linking nebula_app would build the
+# whole renderer with the fuzzer's instrumentation. (The scattering-table file is in nebula_data.)
+set(NEBULA_FUZZ_APP_SOURCES ${PROJECT_SOURCE_DIR}/src/app/ImageWriter.cpp)
 set(fuzz_scattering_exr_SOURCES FuzzScatteringTableExr.cpp ${NEBULA_FUZZ_APP_SOURCES})
 set(fuzz_scattering_exr_LIBS OpenEXR::OpenEXR ${OPENSCENEGRAPH_LIBRARIES})
 set(fuzz_png_SOURCES FuzzPng.cpp ${NEBULA_FUZZ_APP_SOURCES})

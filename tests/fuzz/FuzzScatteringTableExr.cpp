@@ -2,7 +2,7 @@
 // version, sizes, channels and values; everything wrong is an InputError.
 #include "FuzzTarget.h"
 #include "app/ExitCodes.h"
-#include "app/ScatteringTableFile.h"
+#include "data/ScatteringTableFile.h"
 
 NEBULA_FUZZ_TARGET(scattering_exr)
 {

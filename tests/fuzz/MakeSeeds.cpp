@@ -4,9 +4,9 @@
 #include <cstdio>
 #include <string>
 
-#include "app/ScatteringTableFile.h"
 #include "data/NebulaFile.h"
 #include "data/NebulaGenerator.h"
+#include "data/ScatteringTableFile.h"
 
 int main(int argc, char** argv)
 {

@@ -7,8 +7,8 @@
 
 #include "GlTestSupport.h"
 #include "ReflectionTestSupport.h"
-#include "app/SceneRenderer.h"
 #include "physics/reference_integrator.h"
+#include "render/core/SceneRenderer.h"
 #include "scene/CameraPath.h"
 #include "scene/NebulaPlacement.h"
 

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "GlTestSupport.h"
-#include "app/SceneRenderer.h"
+#include "render/core/SceneRenderer.h"
 
 namespace nebula::test {
 namespace {

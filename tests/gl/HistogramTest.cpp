@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "GlTestSupport.h"
-#include "app/SceneRenderer.h"
 #include "render/core/HistogramCache.h"
 #include "render/core/HistogramOverlay.h"
+#include "render/core/SceneRenderer.h"
 
 namespace nebula::test {
 namespace {

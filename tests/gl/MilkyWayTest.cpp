@@ -15,9 +15,9 @@
 #include "GlTestSupport.h"
 #include "SkyProjection.h"
 #include "app/ImageWriter.h"
-#include "app/SceneRenderer.h"
 #include "physics/coordinates.h"
 #include "physics/tone_mapping.h"
+#include "render/core/SceneRenderer.h"
 
 namespace nebula::test {
 namespace {

@@ -13,8 +13,8 @@
 
 #include "GlTestSupport.h"
 #include "SkyProjection.h"
-#include "app/SceneRenderer.h"
 #include "physics/coordinates.h"
+#include "render/core/SceneRenderer.h"
 #include "scene/NebulaPlacement.h"
 
 namespace nebula::test {

@@ -6,8 +6,8 @@
 #include <map>
 #include <mutex>
 
-#include "app/ScatteringTableFile.h"
 #include "data/NebulaFile.h"
+#include "data/ScatteringTableFile.h"
 #include "scene/CameraPath.h"
 #include "scene/SceneLoader.h"
 

@@ -7,8 +7,8 @@
 #include <string>
 
 #include "GlTestSupport.h"
-#include "app/SceneRenderer.h"
 #include "physics/reference_integrator.h"
+#include "render/core/SceneRenderer.h"
 #include "scene/Scene.h"
 
 namespace nebula::test {

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "GlTestSupport.h"
-#include "app/SceneRenderer.h"
+#include "render/core/SceneRenderer.h"
 
 namespace nebula::test {
 namespace {

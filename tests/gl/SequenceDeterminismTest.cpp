@@ -25,7 +25,7 @@
 #include "GlTestSupport.h"
 #include "ReflectionTestSupport.h"
 #include "app/ImageWriter.h"
-#include "app/SceneRenderer.h"
+#include "render/core/SceneRenderer.h"
 #include "scene/ImpostorPolicy.h"
 
 namespace nebula::test {

@@ -13,8 +13,8 @@
 
 #include "GlTestSupport.h"
 #include "SkyProjection.h"
-#include "app/SceneRenderer.h"
 #include "data/SkyCulture.h"
+#include "render/core/SceneRenderer.h"
 #include "scene/SceneStarCatalog.h"
 
 namespace nebula::test {

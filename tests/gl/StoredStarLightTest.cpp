@@ -1,4 +1,4 @@
-// Star light stored in the nebula file (nebula prep / gen --scene, app/StoredStarLight.h): a
+// Star light stored in the nebula file (nebula prep / gen --scene, scene/StoredStarLight.h): a
 // nebula whose file stores its stars' optical columns draws exactly, to the bit, what the same
 // file without them draws after sweeping at load; for every path that sweeps (the full drawable,
 // multiple-scattering passes, the [lod] impostor level and the finest level loaded in the
@@ -15,11 +15,11 @@
 #include <string>
 
 #include "ReflectionTestSupport.h"
-#include "app/StoredStarLight.h"
 #include "data/NebulaFile.h"
 #include "data/NebulaGenerator.h"
 #include "physics/illumination.h"
 #include "scene/NebulaOptics.h"
+#include "scene/StoredStarLight.h"
 
 namespace nebula::test {
 namespace {

@@ -15,7 +15,7 @@
 
 #include "app/ExitCodes.h"
 #include "app/ImageWriter.h"
-#include "app/ScatteringTableFile.h"
+#include "data/ScatteringTableFile.h"
 
 namespace nebula::test {
 namespace {

@@ -1,4 +1,4 @@
-#include "app/HiiRegionCache.h"
+#include "scene/HiiRegionCache.h"
 
 #include <chrono>
 #include <cstdio>
@@ -8,13 +8,13 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "app/ExitCodes.h"
-#include "app/ScatteringTableCache.h"
-#include "app/StoredStarLight.h"
 #include "data/HiiRegionFile.h"
+#include "data/InputError.h"
+#include "data/ScatteringTableCache.h"
 #include "data/TemporaryFiles.h"
 #include "data/TextHash.h"
 #include "physics/illumination.h"
+#include "scene/StoredStarLight.h"
 
 namespace nebula {
 

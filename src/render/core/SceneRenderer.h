@@ -7,7 +7,7 @@
 #include <memory>
 #include <optional>
 
-#include "app/ScatteringTableCache.h"
+#include "data/ScatteringTableCache.h"
 #include "render/core/FrameImages.h"
 #include "render/core/OffscreenRenderer.h"
 #include "render/core/SceneGraphBuilder.h"

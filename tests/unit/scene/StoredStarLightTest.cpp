@@ -1,4 +1,4 @@
-// Star light stored by the [nebula.hii_region] cache (app/HiiRegionCache.h): no GL context
+// Star light stored by the [nebula.hii_region] cache (scene/HiiRegionCache.h): no GL context
 // (moved from tests/gl/StoredStarLightTest.cpp, whose renders need one).
 
 #include <gtest/gtest.h>
@@ -8,8 +8,8 @@
 #include <glm/vec3.hpp>
 #include <string>
 
-#include "app/HiiRegionCache.h"
 #include "data/NebulaFile.h"
+#include "scene/HiiRegionCache.h"
 #include "scene/SceneLoader.h"
 
 namespace nebula::test {
@@ -28,7 +28,7 @@ Scene sceneFromText(const std::string& text)
     return result.scene;
 }
 
-// A scene's [nebula.hii_region] is cached with its stars' light (app/HiiRegionCache.h), so its
+// A scene's [nebula.hii_region] is cached with its stars' light (scene/HiiRegionCache.h), so its
 // steps stream without a sweep; the stars are part of the cache key (a star moved is another
 // file, lit where it now is).
 TEST(StoredStarLight, HiiRegionCacheStoresTheScenesStars)

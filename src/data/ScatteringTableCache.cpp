@@ -1,4 +1,4 @@
-#include "app/ScatteringTableCache.h"
+#include "data/ScatteringTableCache.h"
 
 #include <unistd.h>
 
@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <iostream>
 
-#include "app/ExitCodes.h"
-#include "app/ScatteringTableFile.h"
+#include "data/InputError.h"
+#include "data/ScatteringTableFile.h"
 
 namespace nebula {
 

@@ -1,4 +1,4 @@
-#include "app/EmissionDefaults.h"
+#include "scene/EmissionDefaults.h"
 
 #include "scene/ScenePaths.h"
 

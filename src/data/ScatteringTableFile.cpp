@@ -1,4 +1,4 @@
-#include "app/ScatteringTableFile.h"
+#include "data/ScatteringTableFile.h"
 
 #include <ImfChannelList.h>
 #include <ImfDoubleAttribute.h>
@@ -16,8 +16,8 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "app/ExitCodes.h"
-#include "app/ImageWriter.h"
+#include "data/InputError.h"
+#include "data/TemporaryFiles.h"
 
 namespace nebula {
 

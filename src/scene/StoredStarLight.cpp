@@ -1,9 +1,9 @@
-#include "app/StoredStarLight.h"
+#include "scene/StoredStarLight.h"
 
 #include <filesystem>
 #include <sstream>
 
-#include "app/ExitCodes.h"
+#include "data/InputError.h"
 #include "physics/illumination.h"
 #include "physics/star_transmittance.h"
 #include "scene/NebulaOptics.h"

@@ -1,13 +1,13 @@
-#include "app/SceneRenderer.h"
+#include "render/core/SceneRenderer.h"
 
-#include "app/EmissionDefaults.h"
-#include "app/ExitCodes.h"
-#include "app/HiiRegionCache.h"
+#include "data/InputError.h"
 #include "render/core/HistogramCache.h"
 #include "render/core/PostGrading.h"
 #include "render/lod/ImpostorManager.h"
 #include "render/volume/MultipleScattering.h"
 #include "scene/CameraPath.h"
+#include "scene/EmissionDefaults.h"
+#include "scene/HiiRegionCache.h"
 #include "scene/SkyOverlayContent.h"
 
 namespace nebula {
