@@ -6,3 +6,6 @@ target_include_directories(nebula_data PRIVATE ${HDF5_C_INCLUDE_DIRS})
 # No fused multiply-add contraction, as nebula_physics (src/physics/CMakeLists.txt says why):
 # the generator's hashes must be the same bits on every machine and compiler.
 target_compile_options(nebula_data PRIVATE -ffp-contract=off)
+# The photographs' pixels (data/PngImage.h) are decoded with libpng directly: src/data has no OSG.
+find_package(PNG REQUIRED)
+target_link_libraries(nebula_data PRIVATE PNG::PNG)
