@@ -551,5 +551,39 @@ TEST(NebulaPhotographs, RealTrapeziumIsTheBrightestSpotOfM42)
     }
 }
 
+// Every kind of PNG the package has (RGB, palette, grey, RGBA) decodes to 8-bit RGB; a cut or
+// fake copy is refused naming the file, before libpng sees it.
+TEST(PngImage, RealPhotographsOfEveryKindDecode)
+{
+    if (!haveRealPhotographs()) GTEST_SKIP() << kFetchHint;
+    for (const char* name : {"m42.png", "abell39.png", "m39-dss.png", "ic410.png"}) {
+        SCOPED_TRACE(name);
+        const std::string path = kRealFolder + "/" + name;
+        const PngCheck check = checkPngStructure(path);
+        const RgbImageLoad load = readPngRgb8(path);
+        ASSERT_TRUE(load.ok) << load.error;
+        EXPECT_EQ(load.image.width, int(check.width));
+        EXPECT_EQ(load.image.height, int(check.height));
+        EXPECT_EQ(load.image.rgb.size(), std::size_t(check.width) * check.height * 3);
+        std::uint64_t total = 0;
+        for (std::uint8_t v : load.image.rgb) total += v;
+        EXPECT_GT(total, 0u);  // not all black
+    }
+    // The first half of m42.png, and a text file called .png.
+    std::ifstream in(kRealFolder + "/m42.png", std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string dir = std::string(NEBULA_TEST_OUTPUT_DIR) + "/png_image";
+    fs::create_directories(dir);
+    std::ofstream(dir + "/cut.png", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+    std::ofstream(dir + "/text.png", std::ios::binary) << "not a png\n";
+    const RgbImageLoad cut = readPngRgb8(dir + "/cut.png");
+    EXPECT_FALSE(cut.ok);
+    EXPECT_NE(cut.error.find(dir + "/cut.png: "), std::string::npos) << cut.error;
+    const RgbImageLoad text = readPngRgb8(dir + "/text.png");
+    EXPECT_FALSE(text.ok);
+    EXPECT_NE(text.error.find("not a PNG"), std::string::npos) << text.error;
+    EXPECT_FALSE(readPngRgb8(dir).ok);  // a folder
+}
+
 }  // namespace
 }  // namespace nebula
