@@ -31,8 +31,11 @@ ReflectionEmissionOptics reflectionOptics(const NebulaSettings& nebula)
 std::vector<NebulaStarSettings> effectiveIlluminatingStars(const NebulaSettings& nebula)
 {
     if (!nebula.stars.empty()) return nebula.stars;
+    if (!nebula.defaultStar) return {};
     NebulaStarSettings central;
     central.name = nebula.name + " central star";
+    central.offsetPc = nebula.defaultStarOffsetEdges * nebula.sizePc;
+    central.luminosityLsun = nebula.defaultStarLuminosityLsun;
     return {central};
 }
 

@@ -13,8 +13,9 @@ namespace nebula {
 
 ReflectionEmissionOptics reflectionOptics(const NebulaSettings& nebula);
 
-// The [[nebula.star]] entries, or for a nebula with none the default star at the cube centre
-// (where the generator blows its cavity): texture-space position, luminosity per band.
+// The [[nebula.star]] entries, or for a nebula with none the default star: at the cube centre
+// (where the generator blows its cavity), or where the catalogue type puts it, or none (a dark
+// nebula, a supernova remnant: scene/CatalogMorphology.h). Texture-space position, luminosity.
 std::vector<NebulaStarSettings> effectiveIlluminatingStars(const NebulaSettings& nebula);
 std::vector<IlluminatingStar> illuminatingStars(const NebulaSettings& nebula);
 

@@ -144,7 +144,7 @@ struct EmissionLineSettings {
     glm::dvec3 haColor{1.0, 0.12, 0.16};
     // 1 unless the scene says otherwise, except where no ionised gas is known to glow: a
     // catalogue nebula of type reflection or dark (SceneLoader), a data file whose emission
-    // channel nebula prep derived from the density (app/EmissionDefaults.h). Why, when it was
+    // channel nebula prep derived from the density (scene/EmissionDefaults.h). Why, when it was
     // not given: haStrengthDefault ("" when it was given).
     double haStrength = 1.0;
     std::string haStrengthDefault;
@@ -171,7 +171,7 @@ struct NebulaStarSettings {
 
 // [nebula.hii_region]: the nebula is the time-evolving HII region of data/HiiRegionGenerator.h
 // (what `nebula gen --time-steps` writes), generated from these once and cached as a nebula
-// file (app/HiiRegionCache.h), then played like a `data` file.
+// file (scene/HiiRegionCache.h), then played like a `data` file.
 struct HiiRegionSettings {
     bool present = false;
     HiiRegionParams params;  // sizePc is the nebula's size_pc
@@ -200,8 +200,15 @@ struct NebulaSettings {
     EmissionLineSettings emission;  // [nebula.emission]
     glm::dvec3 bandExposure{0.0};   // stops per band (R, V, B) on this nebula's light
     // [[nebula.star]]; a generated nebula without any is lit by one default star at its
-    // centre, where the generator blew its cavity.
+    // centre, where the generator blew its cavity, unless its catalogue type moves that star
+    // or has none (scene/CatalogMorphology.h).
     std::vector<NebulaStarSettings> stars;
+    bool defaultStar = true;
+    glm::dvec3 defaultStarOffsetEdges{0.0};    // from the cube centre, in cube edges
+    double defaultStarLuminosityLsun = 1.0e4;  // V band (the catalogue scales it with the size)
+    // How the catalogue shaped a generated nebula the scene left to it, for `nebula info`
+    // ("seed from ...; shape of a ... nebula"); "" = the scene's own generator.
+    std::string catalogShape;
     // This nebula's time is the scene clock's plus this, so that two nebulae drawn from one
     // file can be at different ages.
     double timeOffsetMyr = 0.0;

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "physics/reflection_optics.h"
+#include "scene/CatalogMorphology.h"
 #include "scene/SceneCatalogStars.h"
 #include "scene/SceneText.h"
 #include "scene/SceneValidator.h"
@@ -40,6 +41,45 @@ void checkOpticsTables(SceneValidator& validator, const toml::table& table, cons
                         : std::string(key) == "dust" ? "[nebula.dust]"
                                                      : "[nebula.emission]");
     }
+}
+
+bool givenIn(const toml::table& nebula, const char* subtable, const char* key)
+{
+    const toml::table* t = nebula[subtable].as_table();
+    return t && t->contains(key);
+}
+
+// A generated catalogue nebula takes its seed from its id and its shape from its type wherever
+// the scene gives no value of its own (scene/CatalogMorphology.h); a nebula drawn from a file
+// or an HII region keeps what it is.
+void shapeFromCatalogue(NebulaSettings& nebula, const toml::table& table,
+                        const CatalogNebula& found)
+{
+    if (table.contains("data") || table.contains("hii_region")) return;
+    const CatalogMorphology shape = catalogMorphology(found.type);
+    GeneratorParams& g = nebula.generator;
+    const auto fill = [&](const char* key, auto GeneratorParams::*field) {
+        if (!givenIn(table, "generator", key)) g.*field = shape.generator.*field;
+    };
+    fill("octaves", &GeneratorParams::octaves);
+    fill("base_frequency", &GeneratorParams::baseFrequency);
+    fill("turbulence", &GeneratorParams::turbulence);
+    fill("cavity_radius", &GeneratorParams::cavityRadius);
+    fill("shell_radius", &GeneratorParams::shellRadius);
+    fill("shell_thickness", &GeneratorParams::shellThickness);
+    fill("shell_density", &GeneratorParams::shellDensity);
+    fill("emission_strength", &GeneratorParams::emissionStrength);
+    const bool ownSeed = givenIn(table, "generator", "seed");
+    if (!ownSeed) g.seed = catalogSeed(found.name);
+    if (!givenIn(table, "dust", "density_scale")) nebula.dust.densityScale = shape.dustDensityScale;
+    if (!givenIn(table, "emission", "oiii_strength")) nebula.emission.o3Strength = shape.o3Strength;
+    nebula.defaultStar = shape.litByStar;
+    nebula.defaultStarOffsetEdges = shape.starOffsetEdges;
+    nebula.defaultStarLuminosityLsun = defaultStarLuminosity(nebula.sizePc);
+    nebula.catalogShape =
+        std::string(ownSeed ? "the scene's seed" : "seed from the catalogue's name") +
+        ", the shape of " + (found.type == NebulaType::Emission ? "an " : "a ") +
+        nebulaTypeName(found.type) + " nebula where the scene gives none";
 }
 
 // The nebula's place (position, sky or catalogue), its catalogue type and size, and the
@@ -101,6 +141,7 @@ void resolveNebula(SceneValidator& validator, const toml::table& root, const tom
         nebula.name = found->name;
         validator.noteNebulaName(nebula.name, placeOf(*table.get("catalog")), index);
     }
+    shapeFromCatalogue(nebula, table, *found);
 }
 
 void resolveNebulae(SceneValidator& validator, const toml::table& root)

@@ -96,7 +96,7 @@ std::string describeScene(const Scene& scene)
             out << "data " << escapeForMessage(n.dataFile, 120);
         else
             out << "generator seed " << n.generator.seed << " resolution " << n.generator.resolution
-                << "^3";
+                << "^3" << (n.catalogShape.empty() ? "" : " (" + n.catalogShape + ")");
         if (n.timeOffsetMyr != 0.0)
             out << ", time offset " << signedPlain(n.timeOffsetMyr) << " Myr";
         if (n.opticsModel == OpticsModel::EmissionAbsorption) {
@@ -113,6 +113,9 @@ std::string describeScene(const Scene& scene)
                     ? ""
                     : " (default " + n.emission.haStrengthDefault + ")")
             << ", [OIII] strength " << plain(n.emission.o3Strength) << "\n";
+        if (effectiveIlluminatingStars(n).empty())
+            out << "    lit by no star (the scene gives no [[nebula.star]] and its catalogue type "
+                   "has none): seen by its own glow and against what lies behind it\n";
         for (const NebulaStarSettings& star : effectiveIlluminatingStars(n))
             out << "    lit by "
                 << (star.name.empty() ? std::string("a star") : escapeForMessage(star.name, 80))
