@@ -1,0 +1,122 @@
+#pragma once
+// A nebula volume from one photograph (issue 19): density rho, H-alpha emission e and [OIII]
+// emission e_O3 whose render from the Sun with the project's own optics
+// (physics/reflection_optics.h, by its CPU mirror: PhotoForwardModel.h) reproduces the
+// photograph, and which looks plausible from elsewhere. Pure: no GL, no files, no star removal
+// (the caller gives a star-free radiance image).
+//
+// The view. The photograph is taken as an orthographic view of the cube along -z, the Sun on
+// the +z side (PhotoForwardModel.h says why orthographic is exact enough at these distances).
+// It is first resampled (by area, flux-preserving) to N x N, one pixel per column of voxels:
+// pixel (i, j) is the column x = i, y = N - 1 - j, its ray through the voxel centres.
+//
+// The method, in order; each assumption with why:
+//
+// 1. Colour model. Each pixel's radiance is split into what the optics can make:
+//      L = A haColor' + B o3Color' + D s,
+//    haColor' = haStrength haColor 2^bandExposure (o3 alike) and s the radiance one unit of
+//    dust column scatters toward the Sun, optically thin (thesis eqs. 2.6-2.8 with T = 1 and
+//    Q = p_HG): s_b = int w_D(z) sum_stars Phi_s,b / (4 pi max(r, r_min)^2) p_HG(cos theta; g_b)
+//    densityScale A_b/A_V 2^E_b dz along the pixel's column, w_D the column's depth profile of
+//    the dust (step 2), the stars' positions giving r and theta at every voxel. A, B, D >= 0 by
+//    exact non-negative least squares on the three bands (PhotoColumns.h). A column the optics
+//    cannot make (strength 0, no star) is left out. A and B become emission columns (divided by
+//    the strengths), D a dust column. Assumption: the photograph's colours are those three
+//    sources only (continuum of stars removed by the caller); the optics' colours are the
+//    truth, so a photograph whose colour balance differs is fitted in the least-squares sense.
+//    Dark lanes (darkLanes, not for planetary): where the pixel's luminance is below
+//    laneThreshold x the large-scale glow G (a Gaussian of sigma N/10 pixels; for dark nebulae
+//    the upper envelope: a max filter of radius N/8, then a Gaussian of N/16), the deficit is
+//    taken as extinction in front of the glow: a V-band optical depth tau = -ln(L / G) (capped
+//    at 4) of extra dust in the near half of the column (z > 1/2, toward the Sun), and the
+//    glow behind it is fitted to L exp(tau A_b/A_V), i.e. L unextinguished. Assumption: a dark
+//    lane is dust in front of the glow (as M42's dark bay, M8's lagoon), not missing gas.
+// 2. Depth (a photograph is a projection; the third dimension is invented, kept plausible):
+//    - emission, reflection, dark, supernova remnant: a slab centred on the mid-plane z = 1/2
+//      whose thickness grows with brightness, t = clamp(0.8 sqrt(Lhat), 0.15, 0.8) cube edges,
+//      Lhat the pixel's luminance over the 99th percentile of the image: a brighter column is
+//      taken as deeper (for an optically thin emitter the column is emissivity times depth;
+//      sqrt splits a brightness contrast evenly between the two), at least 0.15 of an edge (no
+//      sheet is thinner than ~a tenth of its width) and at most 0.8 (the cube, with margins, so
+//      the faces stay empty as the renderer needs). Profile cos^2(pi (z - 1/2) / t), modulated
+//      in 3D by log-normal turbulence, exp(0.8 fbm / 0.17) (data/Noise.h fBm, 4 octaves from 3
+//      cycles per edge, band-limited at N/2; a log-normal density as supersonic turbulence
+//      gives, Vazquez-Semadeni 1994, as TurbulentCloud.h), then renormalised column by column,
+//      so every column's integral, hence the front view in the thin limit, is exactly that of
+//      step 1: the invention changes only what other directions see.
+//    - planetary: spherical symmetry about the image centre. Each of A, B and D is Abel-inverted
+//      (non-negative least squares on the discrete Abel transform, PhotoColumns.h) to a radial
+//      emissivity, whose values along a pixel's column give that column's depth profile; the pixel
+//      keeps its own amount, so a nebula that is not quite round still matches its photograph (the
+//      asymmetric part is spread along the sphere's chord). This is the spherical special case of
+//      Magnor, Kindlmann, Hansen & Duric, "Reconstruction and visualization of planetary nebulae",
+//      IEEE TVCG 11(5) 2005, whose general axisymmetric fit (an axis in the sky and its
+//      inclination) is left for later, as is the blister geometry of M42 (Wen & O'Dell 1995, ApJ
+//      438, 784: a concave ionised skin on the near face of its molecular cloud). The dust's s
+//      needs its profile and its profile needs D: D is found with the emission's profile first,
+//      inverted, and fitted again.
+// 3. The volume: level N (rho = D w_D + lane dust, e = A w_A / haStrength, e_O3 = B w_B /
+//    o3Strength), and the mip chain below it by buildMipPyramid (NebulaVolume.h, as the
+//    generator and prep make theirs).
+// 4. Iteration against the forward model, since extinction (of emission and of star light), the
+//    cell's in-scattering table and the star-light sweep make the render non-linear in the
+//    columns: render the front view with the project's optics (PhotoForwardModel.h: the star
+//    light swept through the current density, the given tables), take per pixel and band the
+//    ratio f = rendered / (linear model of step 1), and fit step 1 again to L / f
+//    (multiplicative, per pixel: MART-like, Gordon, Bender & Herman 1970). A fixed point
+//    renders exactly L where the three-band fit is exact. f is clamped to [1/50, 50]. Each
+//    iteration's front-view error per band is reported; the volume returned is the last one
+//    rendered.
+//
+// Errors (std::invalid_argument, naming the field): empty or mismatched image, a non-finite
+// pixel, a resolution that is not a power of two in [16, 256], sizePc not > 0, more than
+// kMaxIlluminatingStars stars, missing tables, optics that can make no light at all. Negative
+// pixels (sky subtraction noise) are taken as 0 and counted in the report.
+
+#include <cstdint>
+#include <glm/vec3.hpp>
+#include <string>
+#include <vector>
+
+#include "data/NebulaCatalog.h"
+#include "data/NebulaVolume.h"
+#include "physics/reflection_integrator.h"
+
+namespace nebula {
+
+struct ReconstructionInput {
+    // Target radiance per band (linear R, G, B, in the renderer's unit: L_sun pc^-2 sr^-1 times
+    // 2^bandExposure), row 0 the image's top, covering the cube's face as seen from the Sun:
+    // pixel (i, j) centred at cube texture coordinates x = (i + 0.5)/width, y = 1 - (j +
+    // 0.5)/height.
+    int width = 0, height = 0;
+    std::vector<glm::dvec3> radiance;
+    NebulaType type = NebulaType::Emission;
+    ReflectionEmissionOptics optics;      // what the scene will render it with
+    std::vector<IlluminatingStar> stars;  // texture space, as the scene gives them (may be empty)
+    ReflectionTables tables;  // made for optics.albedo, g and R_V (the integrator checks)
+    double sizePc = 1.0;
+    int resolution = 64;         // N, a power of two in [16, 256]
+    uint32_t seed = 1;           // of the invented depth structure
+    int iterations = 6;          // of step 4, [0, 50]
+    bool darkLanes = false;      // lanes for emission/reflection (always on for dark nebulae)
+    double laneThreshold = 0.5;  // L / G below which a lane is dust (0.95 for dark nebulae)
+    int stepsPerUnit = 0;        // of the forward renders; 0: max(64, 2 N)
+};
+
+struct ReconstructionReport {
+    // Front-view error per band, sum |render - target| / sum target over the N x N pixels, of
+    // the first fit (index 0) and after each iteration.
+    std::vector<glm::dvec3> frontError;
+    int iterations = 0;
+    int bestIteration = 0;  // the one whose volume is returned: the lowest worst-band error
+    double seconds = 0.0;
+    int lanePixels = 0;      // pixels given dust in front (step 1)
+    int negativePixels = 0;  // input pixels below 0, taken as 0
+    std::string method;      // one paragraph: what was done with which parameters
+};
+
+NebulaVolume reconstructNebula(const ReconstructionInput& input,
+                               ReconstructionReport* report = nullptr);
+
+}  // namespace nebula

@@ -1,0 +1,371 @@
+// Photo reconstruction (data/PhotoReconstruction.h) by round trips: a known volume rendered
+// from the front with the project's own optics (the CPU mirror, data/PhotoForwardModel.h) is the
+// "photograph"; the reconstruction of it is rendered again and, where the method can know it,
+// compared with the original volume. Small sizes (32^3, 32 px) so each test takes seconds.
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <iostream>
+
+#include "data/NebulaGenerator.h"
+#include "data/PhotoColumns.h"
+#include "data/PhotoForwardModel.h"
+#include "data/PhotoReconstruction.h"
+#include "physics/constants.h"
+#include "physics/extinction.h"
+#include "physics/reflection_optics.h"
+#include "physics/scattering_table.h"
+
+namespace nebula {
+namespace {
+
+// A small Monte-Carlo table (16 log rows over 1e-3 .. 10, 45 columns, 2^15 photons a row, ~2 %
+// noise an entry): original and reconstruction are rendered with the same one, so its noise is
+// common to both and cancels in every comparison here.
+struct Tables {
+    ScatteringTable table;
+    BandScatteringTable band;
+    Tables()
+    {
+        ScatteringTableParams p;
+        p.tauBins = 16;
+        p.thetaBins = 45;
+        p.photonsPerTau = uint64_t(1) << 15;
+        table = buildScatteringTable(p);
+        band = makeBandScatteringTable(table, relativeExtinctionRgb(3.1));
+    }
+    ReflectionTables tables() const { return {&table, &band}; }
+};
+
+const Tables& tables()
+{
+    static const Tables t;
+    return t;
+}
+
+double relativeL1(const GridF& a, const GridF& b)
+{
+    double diff = 0.0, total = 0.0;
+    for (size_t k = 0; k < a.voxelCount(); ++k) {
+        diff += std::fabs(double(a.values()[k]) - b.values()[k]);
+        total += std::fabs(double(b.values()[k]));
+    }
+    return total > 0.0 ? diff / total : 0.0;
+}
+
+glm::dvec3 totalFlux(const std::vector<glm::dvec3>& image)
+{
+    glm::dvec3 s(0.0);
+    for (const glm::dvec3& p : image) s += p;
+    return s;
+}
+
+// Pearson correlation of the luminance of two images.
+double correlation(const std::vector<glm::dvec3>& a, const std::vector<glm::dvec3>& b)
+{
+    double ma = 0.0, mb = 0.0;
+    const double n = double(a.size());
+    for (size_t k = 0; k < a.size(); ++k) {
+        ma += (a[k].r + a[k].g + a[k].b) / n;
+        mb += (b[k].r + b[k].g + b[k].b) / n;
+    }
+    double sab = 0.0, saa = 0.0, sbb = 0.0;
+    for (size_t k = 0; k < a.size(); ++k) {
+        const double da = a[k].r + a[k].g + a[k].b - ma, db = b[k].r + b[k].g + b[k].b - mb;
+        sab += da * db;
+        saa += da * da;
+        sbb += db * db;
+    }
+    return sab / std::sqrt(saa * sbb);
+}
+
+ReconstructionInput inputFrom(const std::vector<glm::dvec3>& image, int size,
+                              const ForwardModel& model, NebulaType type, int resolution)
+{
+    ReconstructionInput in;
+    in.width = in.height = size;
+    in.radiance = image;
+    in.type = type;
+    in.optics = model.optics;
+    in.stars = model.stars;
+    in.tables = model.tables;
+    in.sizePc = model.sizePc;
+    in.resolution = resolution;
+    in.stepsPerUnit = model.stepsPerUnit;
+    return in;
+}
+
+void printErrors(const char* name, const ReconstructionReport& r)
+{
+    std::cout << "[" << name << "] " << r.method << "\n";
+    for (size_t k = 0; k < r.frontError.size(); ++k)
+        std::cout << "  iteration " << k << ": front error R " << r.frontError[k].r << " G "
+                  << r.frontError[k].g << " B " << r.frontError[k].b << "\n";
+    std::cout << "  " << r.seconds << " s\n";
+}
+
+// ---- the pieces ----
+
+TEST(PhotoColumns, NonNegativeLeastSquaresIsExactAndNonNegative)
+{
+    const std::array<glm::dvec3, 3> cols{glm::dvec3(1.0, 0.12, 0.16), glm::dvec3(0.1, 0.85, 0.75),
+                                         glm::dvec3(0.6, 1.0, 1.7)};
+    const glm::dvec3 x = nonNegativeLeastSquares3(cols, {true, true, true},
+                                                  0.3 * cols[0] + 0.0 * cols[1] + 2.0 * cols[2]);
+    EXPECT_NEAR(x[0], 0.3, 1e-12);
+    EXPECT_NEAR(x[1], 0.0, 1e-12);
+    EXPECT_NEAR(x[2], 2.0, 1e-12);
+    // A target that needs a negative [OIII] amount: the optimum puts it at 0, not below.
+    const glm::dvec3 y = nonNegativeLeastSquares3(cols, {true, true, true},
+                                                  1.0 * cols[0] - 0.5 * cols[1] + 0.2 * cols[2]);
+    EXPECT_GE(y[0], 0.0);
+    EXPECT_EQ(y[1], 0.0);
+    EXPECT_GE(y[2], 0.0);
+    // A disabled column is never used.
+    const glm::dvec3 z = nonNegativeLeastSquares3(cols, {true, false, true}, cols[1]);
+    EXPECT_EQ(z[1], 0.0);
+}
+
+TEST(PhotoColumns, AbelInversionRecoversAProjectedShell)
+{
+    // Projections of a shell emissivity, line integrals computed finely (not the voxel sums the
+    // inversion assumes): it returns the shell at its nodes to within the discretisation, the
+    // piecewise-linear profile's error and the voxel sum's against the integral.
+    const int n = 64;
+    auto emissivity = [](double r) { return std::exp(-std::pow((r - 0.25) / 0.06, 2)); };
+    std::vector<double> column(size_t(n) * n);
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            const double x = (i + 0.5) / n - 0.5, y = 0.5 - (j + 0.5) / n;
+            double s = 0.0;
+            const int steps = 2000;
+            for (int k = 0; k < steps; ++k) {
+                const double z = (k + 0.5) / steps - 0.5;
+                s += emissivity(std::sqrt(x * x + y * y + z * z)) / steps;
+            }
+            column[size_t(j) * n + i] = s;
+        }
+    const std::vector<double> shells = abelInvertSpherical(column, n);
+    double worst = 0.0;
+    for (size_t k = 0; k < shells.size(); ++k) {
+        const double r = double(k) / n;
+        worst = std::max(worst, std::fabs(shells[k] - emissivity(r)));
+    }
+    std::cout << "[AbelInversion] worst shell error " << worst << " (peak 1)\n";
+    EXPECT_LT(worst, 0.08);
+}
+
+// ---- round trips ----
+
+// A planetary nebula as the method assumes it: spherically symmetric about the cube's centre,
+// an H-alpha shell, an [OIII] core, a thin dust shell lit by the central star.
+TEST(PhotoReconstruction, SphericalRoundTripRecoversTheVolume)
+{
+    const int n = 32;
+    VolumeLevel orig;
+    orig.density = GridF(n, n, n);
+    orig.emission = GridF(n, n, n);
+    orig.oiii = GridF(n, n, n);
+    for (int z = 0; z < n; ++z)
+        for (int y = 0; y < n; ++y)
+            for (int x = 0; x < n; ++x) {
+                const double r = glm::length((glm::dvec3(x, y, z) + 0.5) / double(n) - 0.5);
+                orig.emission.at(x, y, z) = float(std::exp(-std::pow((r - 0.25) / 0.07, 2)));
+                orig.oiii.at(x, y, z) = float(std::exp(-std::pow(r / 0.15, 2)));
+                orig.density.at(x, y, z) = float(0.5 * std::exp(-std::pow((r - 0.3) / 0.08, 2)));
+            }
+    ForwardModel model;
+    model.optics.densityScale = 1.0;  // tau_opt,V ~0.25 through the dust shell: thin, not nil
+    model.optics.haStrength = 1.0;
+    model.optics.o3Strength = 0.5;
+    model.stars = {IlluminatingStar{glm::dvec3(0.5), glm::dvec3(0.08, 0.1, 0.13)}};
+    model.sizePc = 0.5;
+    model.tables = tables().tables();
+    model.stepsPerUnit = 64;
+    OrthographicView front;
+    front.width = front.height = n;
+    const std::vector<glm::dvec3> photo = renderOrthographic(orig, model, front);
+
+    ReconstructionInput in = inputFrom(photo, n, model, NebulaType::Planetary, n);
+    ReconstructionReport report;
+    const NebulaVolume rec = reconstructNebula(in, &report);
+    printErrors("SphericalRoundTrip", report);
+    const VolumeLevel& r = rec.finest();
+    const double eErr = relativeL1(r.emission, orig.emission);
+    const double oErr = relativeL1(r.oiii, orig.oiii);
+    const double dErr = relativeL1(r.density, orig.density);
+    for (int x = n / 2; x < n; ++x)
+        std::cout << "  r " << (x + 0.5) / n - 0.5 << ": rho " << r.density.at(x, n / 2, n / 2)
+                  << " / " << orig.density.at(x, n / 2, n / 2) << ", e "
+                  << r.emission.at(x, n / 2, n / 2) << " / " << orig.emission.at(x, n / 2, n / 2)
+                  << "\n";
+    double massRec = 0.0, massOrig = 0.0;
+    for (size_t k = 0; k < r.density.voxelCount(); ++k) {
+        massRec += r.density.values()[k];
+        massOrig += orig.density.values()[k];
+    }
+    std::cout << "  dust mass ratio " << massRec / massOrig << "\n";
+    std::cout << "  volume relative L1: emission " << eErr << ", oiii " << oErr << ", density "
+              << dErr << "\n";
+    // Bounds: the onion peeling's discretisation (shells of one voxel, constant within; ~3 % at
+    // 64 px in OnionPeelingInvertsAProjectedShell, twice at 32) plus the trilinear sampling of
+    // the renderer, which a radial profile read at voxel centres does not mirror exactly. The
+    // dust is known only through the light it scatters (~a third of the image's blue), so
+    // through the colour fit and the iteration's extinction correction: a looser bound.
+    EXPECT_LT(eErr, 0.10);
+    EXPECT_LT(oErr, 0.10);
+    EXPECT_LT(dErr, 0.25);
+    const glm::dvec3 e = report.frontError.back();
+    EXPECT_LT(std::max({e.r, e.g, e.b}), 0.03);
+    EXPECT_EQ(int(rec.levels.size()), 2);  // 32, 16
+}
+
+// The generator's nebula (turbulent dust, cavity, shell, ionised skin) lit by its star.
+TEST(PhotoReconstruction, GeneratedNebulaRoundTripMatchesTheFrontView)
+{
+    GeneratorParams params;
+    params.seed = 5;
+    params.resolution = 32;
+    const NebulaVolume original = generateNebula(params);
+    ForwardModel model;
+    model.optics.densityScale = 2.0;
+    model.optics.haStrength = 1.0;
+    model.optics.o3Strength = 0.5;
+    model.stars = {IlluminatingStar{glm::dvec3(0.5), glm::dvec3(0.4, 0.5, 0.65)}};
+    model.sizePc = 2.0;
+    model.tables = tables().tables();
+    model.stepsPerUnit = 64;
+    const int n = 32;
+    OrthographicView front;
+    front.width = front.height = n;
+    const std::vector<glm::dvec3> photo = renderOrthographic(original.finest(), model, front);
+
+    ReconstructionInput in = inputFrom(photo, n, model, NebulaType::Emission, n);
+    in.seed = 9;
+    if (getenv("NOLANES")) in.darkLanes = false;
+    if (getenv("ITERS")) in.iterations = atoi(getenv("ITERS"));
+    ReconstructionReport report;
+    const NebulaVolume rec = reconstructNebula(in, &report);
+    printErrors("GeneratedRoundTrip", report);
+    const glm::dvec3 e = report.frontError.back();
+    // The iteration reaches the photograph where the three-band fit is exact; what is left is
+    // where it is not (a pixel needing more scattered light than its dust column can give once
+    // its own extinction is counted) and the iteration not being converged: 5 % per band.
+    EXPECT_LT(e.r, 0.05);
+    EXPECT_LT(e.g, 0.05);
+    EXPECT_LT(e.b, 0.05);
+    EXPECT_LE(e.g, report.frontError.front().g + 1e-12);  // iterating helps
+
+    // From the side the depth is invented: no voxel-level agreement is expected, only the
+    // light's budget (emission is isotropic, so in the thin limit the flux is the same from
+    // every side; extinction and the phase function move it) and the large-scale shape.
+    for (double degrees : {45.0, 90.0}) {
+        OrthographicView side;
+        side.azimuthRad = degrees * kPi / 180.0;
+        side.width = side.height = n;
+        side.extent = std::sqrt(2.0);
+        const auto a = renderOrthographic(original.finest(), model, side);
+        const auto b = renderOrthographic(rec.finest(), model, side);
+        const glm::dvec3 fa = totalFlux(a), fb = totalFlux(b);
+        const double corr = correlation(b, a);
+        std::cout << "  " << degrees << " deg: flux ratio R " << fb.r / fa.r << " G " << fb.g / fa.g
+                  << " B " << fb.b / fa.b << ", correlation " << corr << "\n";
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(fb[c] / fa[c], 1.0, 0.35) << degrees << " deg";
+        EXPECT_GT(corr, 0.5) << degrees << " deg";
+    }
+}
+
+// The invented depth changes only what the sides see: two seeds, same front view.
+TEST(PhotoReconstruction, InventedDepthKeepsTheFrontView)
+{
+    const int n = 32;
+    VolumeLevel orig;
+    orig.density = GridF(n, n, n, 0.0f);
+    orig.emission = GridF(n, n, n);
+    for (int z = 0; z < n; ++z)
+        for (int y = 0; y < n; ++y)
+            for (int x = 0; x < n; ++x) {
+                const glm::dvec3 p = (glm::dvec3(x, y, z) + 0.5) / double(n);
+                orig.emission.at(x, y, z) = float(
+                    std::exp(-std::pow(glm::length(p - glm::dvec3(0.4, 0.55, 0.5)) / 0.2, 2)));
+            }
+    ForwardModel model;
+    model.tables = tables().tables();
+    model.stepsPerUnit = 64;
+    OrthographicView front;
+    front.width = front.height = n;
+    const std::vector<glm::dvec3> photo = renderOrthographic(orig, model, front);
+    ReconstructionInput in = inputFrom(photo, n, model, NebulaType::Emission, n);
+    in.iterations = 0;  // the invention alone, no correction
+    in.darkLanes = false;
+    in.seed = 1;
+    ReconstructionReport r1, r2;
+    const NebulaVolume a = reconstructNebula(in, &r1);
+    in.seed = 2;
+    const NebulaVolume b = reconstructNebula(in, &r2);
+    const double volumeDiff = relativeL1(a.finest().emission, b.finest().emission);
+    std::cout << "[InventedDepth] front error seed 1 " << r1.frontError[0].r << ", seed 2 "
+              << r2.frontError[0].r << "; volumes differ by " << volumeDiff << "\n";
+    // Pure emission, no dust: the column sums are kept to float rounding; what remains is the
+    // renderer's midpoint rule on the trilinear profile against the voxel sum (profiles of
+    // 5-25 voxels, smooth): well under 1 %.
+    EXPECT_LT(r1.frontError[0].r, 0.01);
+    EXPECT_LT(r2.frontError[0].r, 0.01);
+    EXPECT_GT(volumeDiff, 0.2);  // the seeds do invent different depth
+}
+
+TEST(PhotoReconstruction, RefusesBadInput)
+{
+    ReconstructionInput good;
+    good.width = good.height = 16;
+    good.radiance.assign(256, glm::dvec3(0.1));
+    good.resolution = 16;
+    good.tables = tables().tables();
+    good.iterations = 0;
+    EXPECT_NO_THROW(reconstructNebula(good));
+
+    auto expectRefused = [](ReconstructionInput in, const char* fragment) {
+        try {
+            reconstructNebula(in);
+            ADD_FAILURE() << "accepted; expected: " << fragment;
+        } catch (const std::invalid_argument& e) {
+            EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+        }
+    };
+    ReconstructionInput in = good;
+    in.width = in.height = 0;
+    in.radiance.clear();
+    expectRefused(in, "empty");
+    in = good;
+    in.radiance.resize(255);
+    expectRefused(in, "radiance has 255 pixels");
+    in = good;
+    in.radiance[17].g = std::nan("");
+    expectRefused(in, "pixel 1, row 1 is not finite");
+    in = good;
+    in.radiance[3].b = INFINITY;
+    expectRefused(in, "not finite");
+    in = good;
+    in.resolution = 48;
+    expectRefused(in, "power of two");
+    in.resolution = 512;
+    expectRefused(in, "power of two");
+    in = good;
+    in.sizePc = 0.0;
+    expectRefused(in, "sizePc");
+    in = good;
+    in.tables = {};
+    expectRefused(in, "tables");
+    in = good;
+    in.optics.haStrength = 0.0;
+    expectRefused(in, "no light");
+    in = good;
+    in.stars.assign(5, IlluminatingStar{});
+    expectRefused(in, "at most 4 stars");
+}
+
+}  // namespace
+}  // namespace nebula
