@@ -109,7 +109,8 @@ glm::dvec3 nonNegativeLeastSquares3(const std::array<glm::dvec3, 3>& columns,
     return best;
 }
 
-std::vector<double> abelInvertSpherical(const std::vector<double>& column, int n)
+std::vector<double> abelInvertSpherical(const std::vector<double>& column, int n,
+                                        const std::vector<float>& weight)
 {
     if (n < 2 || column.size() != size_t(n) * n)
         throw std::invalid_argument("abelInvertSpherical: the column image must be n x n, n >= 2");
@@ -129,8 +130,10 @@ std::vector<double> abelInvertSpherical(const std::vector<double>& column, int n
                 if (q >= m - 1) continue;
                 const int k = int(q);
                 const double f = q - k;
-                row[size_t(k)] += (1.0 - f) / n;
-                row[size_t(k + 1)] += f / n;
+                const double w =
+                    weight.empty() ? 1.0 : weight[(size_t(z) * n + (n - 1 - j)) * n + i];
+                row[size_t(k)] += (1.0 - f) * w / n;
+                row[size_t(k + 1)] += f * w / n;
             }
             const double c = column[size_t(j) * n + i];
             for (int a = 0; a < m; ++a) {

@@ -32,7 +32,11 @@ glm::dvec3 nonNegativeLeastSquares3(const std::array<glm::dvec3, 3>& columns,
 // (and the renderer, to its midpoint rule) gives it: the discrete Abel transform, inverted in the
 // least-squares sense instead of by onion peeling, whose ring-by-ring subtraction carries every
 // error inward and goes negative inside thin shells. Returns the n/2 + 1 node values.
-std::vector<double> abelInvertSpherical(const std::vector<double>& column, int n);
+// `weight` (n^3 voxels, x fastest; empty: 1) multiplies the emissivity along the columns: the
+// dust seen by its scattered light, whose image is the column of rho times the light each voxel
+// scatters toward the viewer (1/r^2 from the star and the phase function), is inverted for rho.
+std::vector<double> abelInvertSpherical(const std::vector<double>& column, int n,
+                                        const std::vector<float>& weight = {});
 // The emissivity at r of such nodes (linear between them, 0 from r = 1/2 on).
 double abelProfileAt(const std::vector<double>& nodes, double r);
 

@@ -122,9 +122,10 @@ std::vector<float> turbulenceField(uint32_t seed, int n)
 
 // The planetary profile of one channel: the Abel inversion of its column image, read along
 // each pixel's column; the slab where the inversion leaves a column empty.
-Profile abelProfile(const std::vector<double>& columnImage, const Profile& fallback, int n)
+Profile abelProfile(const std::vector<double>& columnImage, const Profile& fallback, int n,
+                    const std::vector<float>& weight = {})
 {
-    const std::vector<double> shells = abelInvertSpherical(columnImage, n);
+    const std::vector<double> shells = abelInvertSpherical(columnImage, n, weight);
     Profile w(size_t(n) * n * n, 0.0f);
     for (int z = 0; z < n; ++z)
         for (int y = 0; y < n; ++y)
@@ -294,6 +295,8 @@ NebulaVolume reconstructNebula(const ReconstructionInput& in, ReconstructionRepo
     }
 
     const std::vector<glm::vec3> kernel = scatteringKernel(in, n);
+    std::vector<float> kernelV(kernel.size());
+    for (size_t v = 0; v < kernel.size(); ++v) kernelV[v] = kernel[v].g;
     // A column of more than kMaxDustTau (V, extinction) is not fitted further: past it the
     // scattered light no longer grows with the dust (the star light is used up), and the
     // iteration would pile dust up where the photograph asks for more light than it can give.
@@ -323,10 +326,21 @@ NebulaVolume reconstructNebula(const ReconstructionInput& in, ReconstructionRepo
         for (int round = 0; round < rounds; ++round) {
             wA = abelProfile(channel(0), slab, n);
             wB = abelProfile(channel(1), slab, n);
-            if (round == 0 && enabled[0])
-                wD = wA;
-            else
+            // The dust from its scattered light (V band): D s_V is what the pixel scatters,
+            // the integral of rho K_V, inverted directly for rho. (The Abel inversion of D
+            // itself is not well posed here: D depends on the profile through s, and the fixed
+            // point drifts to a little dust next to the star, whose 1/r^2 light explains all.)
+            if (enabled[2]) {
+                std::vector<double> scattered(pixels);
+                for (int y = 0; y < n; ++y)
+                    for (int x = 0; x < n; ++x) {
+                        const size_t c = size_t(y) * n + x;
+                        scattered[size_t(n - 1 - y) * n + x] = cols.amounts[c][2] * s[c].g;
+                    }
+                wD = abelProfile(scattered, slab, n, kernelV);
+            } else {
                 wD = abelProfile(channel(2), slab, n);
+            }
             s = columnScattering(kernel, wD, n);
             fit(s);
         }

@@ -24,13 +24,16 @@
 //    the strengths), D a dust column. Assumption: the photograph's colours are those three
 //    sources only (continuum of stars removed by the caller); the optics' colours are the
 //    truth, so a photograph whose colour balance differs is fitted in the least-squares sense.
-//    Dark lanes (darkLanes, not for planetary): where the pixel's luminance is below
-//    laneThreshold x the large-scale glow G (a Gaussian of sigma N/10 pixels; for dark nebulae
-//    the upper envelope: a max filter of radius N/8, then a Gaussian of N/16), the deficit is
-//    taken as extinction in front of the glow: a V-band optical depth tau = -ln(L / G) (capped
-//    at 4) of extra dust in the near half of the column (z > 1/2, toward the Sun), and the
-//    glow behind it is fitted to L exp(tau A_b/A_V), i.e. L unextinguished. Assumption: a dark
-//    lane is dust in front of the glow (as M42's dark bay, M8's lagoon), not missing gas.
+//    Dark lanes (darkLanes, off by default; always for dark nebulae; never for planetary):
+//    where the pixel's luminance is below laneThreshold x the glow G around it (the grey closing
+//    of the luminance, PhotoColumns.h: valleys up to N/8 wide filled with the level around them,
+//    N/2 for dark nebulae, while a nebula's falling edge is left alone), the deficit is taken as
+//    extinction in front of the glow: a V-band optical depth tau = -ln(L / G) (capped at 4) of
+//    extra dust in the near half of the column (z > 1/2, toward the Sun), and the glow behind
+//    it is fitted to L exp(tau A_b/A_V), i.e. L unextinguished. Assumption: a dark lane is dust
+//    in front of the glow (as M42's dark bay, M8's lagoon), not missing gas. Not validated by a
+//    round trip: on the generator's image it finds its cavity and shell structure (100 of 1024
+//    pixels) and their dust, lit by the star, breaks the iteration (front error 40 %), hence off.
 // 2. Depth (a photograph is a projection; the third dimension is invented, kept plausible):
 //    - emission, reflection, dark, supernova remnant: a slab centred on the mid-plane z = 1/2
 //      whose thickness grows with brightness, t = clamp(0.8 sqrt(Lhat), 0.15, 0.8) cube edges,
