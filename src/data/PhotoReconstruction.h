@@ -64,12 +64,18 @@
 // 4. Iteration against the forward model, since extinction (of emission and of star light), the
 //    cell's in-scattering table and the star-light sweep make the render non-linear in the
 //    columns: render the front view with the project's optics (PhotoForwardModel.h: the star
-//    light swept through the current density, the given tables), take per pixel and band the
-//    ratio f = rendered / (linear model of step 1), and fit step 1 again to L / f
-//    (multiplicative, per pixel: MART-like, Gordon, Bender & Herman 1970). A fixed point
-//    renders exactly L where the three-band fit is exact. f is clamped to [1/50, 50]. Each
-//    iteration's front-view error per band is reported; the volume returned is the last one
-//    rendered.
+//    light swept through the current density, the given tables) and once more without its
+//    stars (the emission alone), take per pixel and band the ratios f_em = emitted / (A haColor'
+//    + B o3Color') and f_sct = (rendered - emitted) / (D s), and fit step 1 again with its
+//    columns multiplied by them (multiplicative, per pixel: MART-like, Gordon, Bender & Herman
+//    1970). A fixed point renders exactly L where the three-band fit is exact. Each f is damped
+//    (geometric mean of old and measured: a full step oscillates) and clamped to [1/50, 50];
+//    a dust column is capped at tau_opt,V = 8 (past it the scattered light no longer grows).
+//    Planetary profiles are inverted again after each fit. Each iteration's front-view error
+//    per band is reported; the volume returned is the iterate with the lowest worst band
+//    (bestIteration). Known limit: with emission, [OIII] and scattered light all present the
+//    split among them is not unique once f is free per band (the front view matches, the dust
+//    can move into the emission's colours): see the spherical round-trip test.
 //
 // Errors (std::invalid_argument, naming the field): empty or mismatched image, a non-finite
 // pixel, a resolution that is not a power of two in [16, 256], sizePc not > 0, more than
