@@ -223,6 +223,10 @@ void NebulaDrawable::buildState(osg::ref_ptr<osg::Program> program)
     state->setAttributeAndModes(new osg::Depth(osg::Depth::ALWAYS, 0.0, 1.0, false));
     state->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
     state->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
+    // OSG's default state tests alpha > 0, and a ray through gas without dust (emission only,
+    // transmittance 1) writes alpha 0: its light would be discarded. Found on a volume
+    // reconstructed from M42's photograph, whose line emission has no dust in its columns.
+    state->setMode(GL_ALPHA_TEST, osg::StateAttribute::OFF);
 }
 
 void NebulaDrawable::setVolumeTexture(osg::ref_ptr<osg::Texture3D> volume)
