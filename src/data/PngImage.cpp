@@ -67,4 +67,25 @@ RgbImageLoad readPngRgb8(const std::string& path)
     return out;
 }
 
+std::string writePngRgb8(const std::string& path, const RgbImage& image)
+{
+    if (image.width <= 0 || image.height <= 0 ||
+        image.rgb.size() != std::size_t(image.width) * std::size_t(image.height) * 3)
+        return path + ": not a valid RGB image to write (" + std::to_string(image.width) + "x" +
+               std::to_string(image.height) + ", " + std::to_string(image.rgb.size()) + " bytes)";
+    png_image png;
+    std::memset(&png, 0, sizeof png);
+    png.version = PNG_IMAGE_VERSION;
+    png.width = png_uint_32(image.width);
+    png.height = png_uint_32(image.height);
+    png.format = PNG_FORMAT_RGB;
+    if (!png_image_write_to_file(&png, path.c_str(), 0, image.rgb.data(), 0, nullptr)) {
+        const std::string why = path + ": cannot write the PNG: " + png.message;
+        png_image_free(&png);
+        return why;
+    }
+    png_image_free(&png);
+    return "";
+}
+
 }  // namespace nebula

@@ -32,4 +32,8 @@ struct RgbImageLoad {
 
 RgbImageLoad readPngRgb8(const std::string& path);
 
+// Writes 8-bit RGB as a PNG (for derived images a person looks at: the star-removed
+// photographs of data/PhotoStarRemoval.h). Empty on success, else why, naming the file.
+std::string writePngRgb8(const std::string& path, const RgbImage& image);
+
 }  // namespace nebula
