@@ -13,5 +13,6 @@ void addTableCommand(CLI::App& app, int& exitCode);
 void addPrepCommand(CLI::App& app, int& exitCode);
 void addFlightCommand(CLI::App& app, int& exitCode);
 void addViewCommand(CLI::App& app, int& exitCode);
+void addReconstructCommand(CLI::App& app, int& exitCode);
 
 }  // namespace nebula

@@ -24,6 +24,7 @@ int main(int argc, char** argv)
     nebula::addBenchCommand(app, exitCode);
     nebula::addFlightCommand(app, exitCode);
     nebula::addViewCommand(app, exitCode);
+    nebula::addReconstructCommand(app, exitCode);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

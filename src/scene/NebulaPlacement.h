@@ -12,4 +12,12 @@ namespace nebula {
 // position, rotated about world x, then world y, then world z (degrees), edge size_pc.
 glm::dmat4 worldFromTexture(const NebulaSettings& nebula);
 
+// The rotation_deg that turns a cube at (raDeg, decDeg) to face the Sun as a photograph of it
+// does: its +z axis toward the Sun, +y toward the celestial north pole (as projected on the
+// sky there), +x toward the west, i.e. to the right in a north-up picture seen from the Sun.
+// A volume reconstructed from a photograph (data/PhotoReconstruction.h: pixel (i, j) is the
+// column x = i, y = N - 1 - j, seen from +z) is placed with it. Undefined at the poles (|dec|
+// > 89.9999 deg): there +y is taken toward RA 180 deg.
+glm::dvec3 rotationFacingTheSun(double raDeg, double decDeg);
+
 }  // namespace nebula

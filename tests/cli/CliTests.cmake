@@ -280,6 +280,7 @@ add_test(NAME cli.render_time_evolving
                  ${O}/playback)
 set_tests_properties(cli.render_time_evolving PROPERTIES LABELS cli TIMEOUT 120)
 include(${CMAKE_CURRENT_LIST_DIR}/HostileInputTests.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/ReconstructTests.cmake)
 
 # Image sequences: range independence, --resume after SIGKILL and damage, --video through ffmpeg,
 # EXR attributes, a scripted flight and its exported camera played back (scripts in tests/cli;

@@ -1,0 +1,466 @@
+// `nebula reconstruct NEBULA --out FILE.h5`: a catalogue nebula's volume reconstructed from its
+// photograph (issue 19). The photograph comes from Stellarium's set (tools/fetch-stellarium-data,
+// data/NebulaPhotographs.h), the part of it the nebula's cube covers is taken as the Sun sees it
+// (data/PhotoField.h), and the volume is fitted to it with the project's optics
+// (data/PhotoReconstruction.h). Beside the nebula file it writes a scene that places the volume
+// where the catalogue says, facing the Sun, lit as it was fitted, and looks at it from the Sun:
+// `nebula render` of that scene gives the photograph back (where the fit is exact).
+//
+// The scene is written first, in memory, and loaded with the scene loader: the optics and
+// stars the volume is fitted with are the ones that scene renders it with, by construction.
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <glm/geometric.hpp>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "app/CommandLine.h"
+#include "app/Commands.h"
+#include "app/ExitCodes.h"
+#include "app/ImageWriter.h"
+#include "data/NebulaCatalog.h"
+#include "data/NebulaFile.h"
+#include "data/NebulaPhotographs.h"
+#include "data/PhotoField.h"
+#include "data/PhotoReconstruction.h"
+#include "data/PhotoStarRemoval.h"
+#include "data/PngImage.h"
+#include "data/ScatteringTableCache.h"
+#include "data/StarCatalog.h"
+#include "data/TemporaryFiles.h"
+#include "physics/constants.h"
+#include "physics/coordinates.h"
+#include "physics/extinction.h"
+#include "physics/reflection_optics.h"
+#include "physics/tone_mapping.h"
+#include "scene/CatalogMorphology.h"
+#include "scene/NebulaOptics.h"
+#include "scene/NebulaPlacement.h"
+#include "scene/SceneLoader.h"
+
+namespace nebula {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ReconstructOptions {
+    std::string nebula;
+    std::string out;
+    std::string sceneOut;
+    std::string photo;  // an image of textures.json by file name; "" = the nebula's first
+    std::string catalog;
+    std::string photographs;
+    std::string targetPng;   // the fitted target, as the render shows it
+    std::string stars;       // star catalogue for the star removal; "" = Stellarium's, fetched
+    double magLimit = 11.0;  // stars brighter than this are removed; <= -30: none
+    double maxStarRadiusPx = 24.0;
+    int resolution = 64;
+    int iterations = 6;
+    int renderSize = 512;
+    double sizeFactor = 1.5;
+    double sizePc = 0.0;
+    double brightness = 0.0;
+    bool quiet = false;
+};
+
+// A file of the repository found from the working folder upward, then from the source tree.
+std::string findRepositoryFile(const std::string& relative)
+{
+    std::error_code ec;
+    for (fs::path dir = fs::current_path(ec); !dir.empty(); dir = dir.parent_path()) {
+        if (fs::exists(dir / relative, ec)) return (dir / relative).string();
+        if (dir == dir.parent_path()) break;
+    }
+    const fs::path source = fs::path(NEBULA_SOURCE_DIR) / relative;
+    if (fs::exists(source, ec)) return source.string();
+    return "";
+}
+
+std::string number(double v)
+{
+    std::ostringstream s;
+    s << std::setprecision(10) << v;
+    std::string text = s.str();
+    if (text.find_first_of(".eEn") == std::string::npos) text += ".0";
+    return text;
+}
+
+std::string vec3(const glm::dvec3& v)
+{
+    return "[" + number(v.x) + ", " + number(v.y) + ", " + number(v.z) + "]";
+}
+
+std::string tomlString(const std::string& text)
+{
+    std::string out = "\"";
+    for (char c : text) {
+        if (c == '"' || c == '\\') out += '\\';
+        if (static_cast<unsigned char>(c) < 0x20) continue;
+        out += c;
+    }
+    return out + "\"";
+}
+
+std::string pathFrom(const std::string& folder, const std::string& target)
+{
+    std::error_code ec;
+    const fs::path rel = fs::relative(fs::absolute(target), fs::absolute(folder), ec);
+    // Relative while it stays near (a scene in out/ naming ../catalogs/...), else absolute.
+    if (ec || rel.empty() || rel.generic_string().rfind("../../", 0) == 0)
+        return fs::absolute(target).lexically_normal().string();
+    return rel.generic_string();
+}
+
+struct Fitted {
+    const CatalogNebula* nebula = nullptr;
+    const Photograph* photograph = nullptr;
+    double sizePc = 0.0;
+    glm::dvec3 rotationDeg{0.0};
+    glm::dvec3 north{0.0};
+    double fieldDeg = 0.0;
+    double starLuminosityLsun = 0.0;
+};
+
+// The scene that renders the reconstruction: every value the fit depends on is written out,
+// so the file says how the nebula is lit and the user can change it.
+std::string sceneText(const ReconstructOptions& o, const Fitted& f, const std::string& sceneFolder,
+                      const std::string& dataFile, const std::string& catalogPath)
+{
+    const CatalogNebula& n = *f.nebula;
+    const CatalogMorphology shape = catalogMorphology(n.type);
+    // Both lines for every type: a photograph's red and teal are fitted as lines wherever
+    // they are (a reflection nebula's photograph is rarely free of H-alpha); the type decides
+    // the depth (data/PhotoReconstruction.h) and the star.
+    std::ostringstream s;
+    s << "# " << n.name << " reconstructed from the photograph " << f.photograph->imageFile
+      << " (credit: "
+      << (f.photograph->credit.text.empty() ? "see textures.json" : f.photograph->credit.text)
+      << (f.photograph->credit.infoUrl.empty() ? "" : ", " + f.photograph->credit.infoUrl)
+      << "; licence: catalogs/stellarium/nebulae/copyright) by `nebula reconstruct`.\n"
+      << "# Seen from the Sun with the linear tone curve at exposure 0, the render gives the\n"
+      << "# photograph back where the fit is exact (data/PhotoField.h: values are matched in the\n"
+      << "# photograph's own decoded space).\n"
+      << "[render]\nwidth = " << o.renderSize << "\nheight = " << o.renderSize
+      << "\ntone_map = \"linear\"\nexposure = 0.0\n\n"
+      << "[camera]\nposition = [0.0, 0.0, 0.0]\nlook_at_catalog = " << tomlString(o.nebula)
+      << "\nup = " << vec3(f.north)
+      << "  # celestial north at the nebula\nfov_deg = " << number(f.fieldDeg) << "\n\n"
+      << "[catalogs]\nnebulae = " << tomlString(pathFrom(sceneFolder, catalogPath)) << "\n\n"
+      << "[[nebula]]\ncatalog = " << tomlString(o.nebula) << "\nsize_pc = " << number(f.sizePc)
+      << "\nrotation_deg = " << vec3(f.rotationDeg) << "  # facing the Sun, north up\n"
+      << "data = " << tomlString(pathFrom(sceneFolder, dataFile)) << "\n\n"
+      << "[nebula.dust]\ndensity_scale = " << number(shape.dustDensityScale) << "\n\n"
+      << "[nebula.emission]\nhalpha_strength = 1.0\noiii_strength = "
+      << number(std::max(shape.o3Strength, 1.0)) << "\n";
+    if (shape.litByStar) {
+        // The default star of the catalogue's type (scene/CatalogMorphology.h), written out.
+        s << "\n[[nebula.star]]\nname = " << tomlString(n.name + " illuminating star")
+          << "\noffset_pc = " << vec3(shape.starOffsetEdges * f.sizePc)
+          << "\ntemperature_k = 20000.0\nluminosity_lsun = " << number(f.starLuminosityLsun)
+          << "\nvisible = false\n";
+    }
+    return s.str();
+}
+
+void writeTextAtomically(const std::string& path, const std::string& text)
+{
+    writeAtomically(path, [&](const std::string& tmp) {
+        std::ofstream out(tmp, std::ios::binary);
+        out << text;
+        out.close();
+        if (!out) throw InputError("cannot write " + path);
+    });
+}
+
+int runReconstruct(const ReconstructOptions& o)
+{
+    const auto start = std::chrono::steady_clock::now();
+    const auto log = [&](const std::string& line) {
+        if (!o.quiet) std::cerr << "[reconstruct] " << line << "\n";
+    };
+    try {
+        if (o.resolution < 16 || o.resolution > 256 || (o.resolution & (o.resolution - 1)))
+            throw InputError("--resolution " + std::to_string(o.resolution) +
+                             ": expected a power of two in 16..256");
+        if (!(o.sizeFactor > 0.0) || !std::isfinite(o.sizeFactor))
+            throw InputError("--size-factor: expected a positive number");
+        if (o.iterations < 0 || o.iterations > 50)
+            throw InputError("--iterations " + std::to_string(o.iterations) + ": expected 0..50");
+        if (o.renderSize < 16 || o.renderSize > 8192)
+            throw InputError("--render-size " + std::to_string(o.renderSize) +
+                             ": expected 16..8192");
+        const std::string sceneOut =
+            o.sceneOut.empty() ? fs::path(o.out).replace_extension(".toml").string() : o.sceneOut;
+        ensureWritableDirectory(fs::absolute(o.out).parent_path().string());
+        ensureWritableDirectory(fs::absolute(sceneOut).parent_path().string());
+
+        const std::string catalogPath =
+            o.catalog.empty() ? findRepositoryFile("catalogs/nebulae.csv") : o.catalog;
+        if (catalogPath.empty())
+            throw InputError("no nebula catalogue found (catalogs/nebulae.csv); give --catalog");
+        const NebulaCatalogLoad catalog = loadNebulaCatalog(catalogPath);
+        if (!catalog.ok) throw InputError(catalog.error);
+        const CatalogNebula* nebula = catalog.catalog.find(o.nebula);
+        if (!nebula)
+            throw InputError(
+                catalogPath + ": no nebula " + o.nebula +
+                (catalog.catalog.rejection(o.nebula).empty()
+                     ? std::string()
+                     : " (its row was rejected: " + catalog.catalog.rejection(o.nebula) + ")"));
+
+        const std::string photographsPath =
+            o.photographs.empty() ? findRepositoryFile("catalogs/stellarium/nebulae/textures.json")
+                                  : o.photographs;
+        if (photographsPath.empty())
+            throw InputError(
+                "no photographs found (catalogs/stellarium/nebulae/textures.json): run "
+                "tools/fetch-stellarium-data, or give --photographs");
+        const NebulaPhotographsLoad photos = loadNebulaPhotographs(photographsPath);
+        if (!photos.ok) throw InputError(photos.error);
+        const Photograph* photograph = nullptr;
+        if (!o.photo.empty()) {
+            photograph = photos.set.find(o.photo);
+            if (!photograph) throw InputError(photographsPath + ": no photograph " + o.photo);
+        } else {
+            const NebulaPhotographMatch match =
+                photographsOf(*nebula, photos.set, textureMappings(photos.set));
+            if (match.photographs.empty())
+                throw InputError("no photograph of " + nebula->name + " in " + photographsPath);
+            photograph = &photos.set.photographs[match.photographs.front()];
+            log("photograph " + photograph->imageFile + " (" + photographMatchKindName(match.kind) +
+                "), credit: " + (photograph->credit.text.empty() ? "-" : photograph->credit.text));
+        }
+        const RgbImageLoad image = readPngRgb8(photos.set.imagePath(*photograph));
+        if (!image.ok) throw InputError(image.error);
+        PhotographMapping mapping;
+        std::string problem;
+        if (!mapping.build(*photograph, image.image.width, image.image.height, problem))
+            throw InputError(photographsPath + ": " + photograph->imageFile + ": " + problem);
+
+        // Stars out first (data/PhotoStarRemoval.h): the catalogue says where each one is.
+        RgbImage photo = image.image;
+        if (o.magLimit > -30.0) {
+            const std::string starsPath =
+                o.stars.empty() ? findRepositoryFile("catalogs/stellarium/stars") : o.stars;
+            if (starsPath.empty())
+                throw InputError(
+                    "no star catalogue found (catalogs/stellarium/stars, from "
+                    "tools/fetch-stellarium-data): give --stars, or --keep-stars");
+            const StarCatalogLoad stars = loadStarCatalog(starsPath);
+            if (!stars.ok) throw InputError(stars.error);
+            StarRemovalOptions removal;
+            removal.magLimit = o.magLimit;
+            removal.maxRadiusPx = o.maxStarRadiusPx;
+            StarRemovalReport removed;
+            photo = removeCatalogueStars(image.image, mapping, stars.catalog.stars(), removal,
+                                         &removed);
+            log("stars removed: " + std::to_string(removed.starsMasked) + " of V < " +
+                number(o.magLimit) + " in the photograph (" + std::to_string(removed.starsRefined) +
+                " found as peaks, median offset " +
+                number(std::round(removed.medianOffsetPx * 100.0) / 100.0) + " px), " +
+                std::to_string(removed.pixelsInpainted) + " pixels inpainted");
+        }
+
+        // The cube: the catalogue's major axis (the bright core) times --size-factor, no wider
+        // than the photograph, so its face is covered.
+        Fitted fitted;
+        fitted.nebula = nebula;
+        fitted.photograph = photograph;
+        const double photoPc =
+            2.0 * nebula->distancePc * std::tan(0.5 * mapping.extentDeg() * kPi / 180.0);
+        fitted.sizePc = o.sizePc > 0.0 ? o.sizePc : nebula->majorSizePc() * o.sizeFactor;
+        if (o.sizePc <= 0.0 && fitted.sizePc > 0.95 * photoPc) fitted.sizePc = 0.95 * photoPc;
+        if (!(fitted.sizePc > 0.0) || !std::isfinite(fitted.sizePc))
+            throw InputError(nebula->name + ": no usable size (" + number(fitted.sizePc) + " pc)");
+        fitted.rotationDeg = rotationFacingTheSun(nebula->raDeg, nebula->decDeg);
+        {
+            const glm::dvec3 d0 = unitVectorFromRaDec(nebula->raDeg, nebula->decDeg);
+            glm::dvec3 east = glm::cross(glm::dvec3(0, 0, 1), d0);
+            east = glm::length(east) < 1e-6 ? glm::dvec3(0, 1, 0) : glm::normalize(east);
+            fitted.north = glm::cross(d0, east);
+        }
+        fitted.fieldDeg = 2.0 * std::atan(0.5 * fitted.sizePc / nebula->distancePc) * 180.0 / kPi;
+
+        PhotoFieldOptions fieldOptions;
+        fieldOptions.size = o.resolution;
+        fieldOptions.brightness = o.brightness;
+        const PhotoField field = photoField(photo, mapping, nebula->raDeg, nebula->decDeg,
+                                            fitted.sizePc, nebula->distancePc, fieldOptions);
+        log("field " + number(fitted.fieldDeg) + " deg (" + number(fitted.sizePc) + " pc at " +
+            number(nebula->distancePc) + " pc), " + std::to_string(field.size) + "^2 px, " +
+            number(std::round(field.coverage * 1000.0) / 10.0) + " % inside the photograph");
+        if (field.coverage < 0.5)
+            throw InputError(photograph->imageFile + " covers only " +
+                             number(field.coverage * 100.0) + " % of " + nebula->name +
+                             "'s field: give --size-pc or --photo");
+
+        if (!o.targetPng.empty()) {
+            LdrImage target{field.size, field.size, {}};
+            target.rgba.reserve(field.radiance.size() * 4);
+            for (const glm::dvec3& v : field.radiance) {
+                for (int b = 0; b < 3; ++b)
+                    target.rgba.push_back(uint8_t(std::lround(255.0 * linearToSrgb(v[b]))));
+                target.rgba.push_back(255);
+            }
+            writePng(o.targetPng, target, false);
+        }
+
+        // The scene, written in memory and loaded: the optics and stars of the fit. The star's
+        // luminosity is a free parameter of the look (its light on the dust is what the
+        // photograph shows, times the dust): the type's default first, ten and a hundred times
+        // brighter when the dust it needs would be too thick to scatter enough (the fit caps
+        // it at tau_V = 8), keeping the one that fits best.
+        const std::string sceneFolder = fs::absolute(sceneOut).parent_path().string();
+        ScatteringTableCache cache(o.quiet);
+        std::string text;
+        NebulaVolume volume;
+        ReconstructionReport report;
+        double bestError = 1e300;
+        for (const double factor : {1.0, 10.0, 100.0}) {
+            Fitted trial = fitted;
+            trial.starLuminosityLsun = defaultStarLuminosity(fitted.sizePc) * factor;
+            const std::string trialText = sceneText(o, trial, sceneFolder, o.out, catalogPath);
+            const SceneLoadResult loaded = loadSceneString(trialText, sceneOut, sceneFolder);
+            if (!loaded.ok())
+                throw std::runtime_error(
+                    "the scene written for the reconstruction does not load: " +
+                    loaded.errors.front().format());
+            const NebulaSettings& settings = loaded.scene.nebulae.front();
+            const auto table = cache.table(settings.dust.albedo, settings.dust.g, "");
+            const BandScatteringTable band =
+                makeBandScatteringTable(*table, relativeExtinctionRgb(settings.dust.R_V));
+
+            ReconstructionInput input;
+            input.width = input.height = field.size;
+            input.radiance = field.radiance;
+            input.type = nebula->type;
+            input.optics = reflectionOptics(settings);
+            input.stars = illuminatingStars(settings);
+            input.tables = {table.get(), &band};
+            input.sizePc = fitted.sizePc;
+            input.resolution = o.resolution;
+            input.seed = catalogSeed(nebula->name);
+            input.iterations = o.iterations;
+            log("fitting " + std::to_string(o.resolution) + "^3 (" + nebulaTypeName(nebula->type) +
+                ", " + std::to_string(input.stars.size()) + " star(s) of " +
+                number(trial.starLuminosityLsun) + " L_sun, " + std::to_string(o.iterations) +
+                " iterations)");
+            ReconstructionReport trialReport;
+            NebulaVolume trialVolume = reconstructNebula(input, &trialReport);
+            const glm::dvec3 e = trialReport.frontError.at(size_t(trialReport.bestIteration));
+            const double worst = std::max({e.x, e.y, e.z});
+            if (worst < bestError) {
+                bestError = worst;
+                text = trialText;
+                volume = std::move(trialVolume);
+                report = std::move(trialReport);
+            }
+            if (input.stars.empty() || worst < 0.1) break;
+        }
+        for (size_t i = 0; i < report.frontError.size(); ++i) {
+            const glm::dvec3& e = report.frontError[i];
+            log((i == 0 ? std::string("first fit") : "iteration " + std::to_string(i)) +
+                ": front-view error R " + number(std::round(e.x * 1000.0) / 10.0) + " %, G " +
+                number(std::round(e.y * 1000.0) / 10.0) + " %, B " +
+                number(std::round(e.z * 1000.0) / 10.0) + " %" +
+                (int(i) == report.bestIteration ? "  (kept)" : ""));
+        }
+
+        NebulaFileMetadata metadata;
+        metadata.creator = std::string("nebula ") + NEBULA_VERSION;
+        metadata.commandLine = currentCommandLine();
+        metadata.source =
+            fs::absolute(photos.set.imagePath(*photograph)).string() +
+            " (Stellarium's deep-sky photographs; credit: " +
+            (photograph->credit.text.empty() ? "-" : photograph->credit.text) +
+            (photograph->credit.infoUrl.empty() ? "" : ", " + photograph->credit.infoUrl) +
+            "; licence: the stellarium-data copyright file)";
+        metadata.description = "nebula reconstruct " + nebula->name + " from " +
+                               photograph->imageFile + ": " + report.method;
+        writeNebulaFile(o.out, volume, metadata);
+        writeTextAtomically(sceneOut, text);
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        log("wrote " + o.out + " and " + sceneOut + " in " + number(std::round(seconds * 10) / 10) +
+            " s (fit " + number(std::round(report.seconds * 10) / 10) +
+            " s); render it with: nebula render " + sceneOut);
+        return kExitOk;
+    } catch (const InputError& e) {
+        std::cerr << "nebula reconstruct: " << e.what() << "\n";
+        return kExitBadInput;
+    } catch (const std::invalid_argument& e) {
+        std::cerr << "nebula reconstruct: " << e.what() << "\n";
+        return kExitBadInput;
+    } catch (const std::bad_alloc&) {
+        std::cerr << "nebula reconstruct: out of memory (try a smaller --resolution)\n";
+        return kExitInternal;
+    } catch (const std::exception& e) {
+        std::cerr << "nebula reconstruct: " << e.what() << "\n";
+        return kExitInternal;
+    }
+}
+
+}  // namespace
+
+void addReconstructCommand(CLI::App& app, int& exitCode)
+{
+    auto o = std::make_shared<ReconstructOptions>();
+    CLI::App* cmd = app.add_subcommand(
+        "reconstruct",
+        "Reconstruct a catalogue nebula's volume from its photograph (Stellarium's deep-sky "
+        "images, tools/fetch-stellarium-data) into a nebula file, and write a scene that renders "
+        "it from the Sun");
+    cmd->add_option("nebula", o->nebula,
+                    "Catalogue id or name (catalogs/nebulae.csv): M42, IC 434, ...")
+        ->required();
+    cmd->add_option("--out,-o", o->out, "Output nebula file (.h5)")->required();
+    cmd->add_option("--scene-out", o->sceneOut,
+                    "Scene file that places and renders it (default: --out with .toml)");
+    cmd->add_option("--resolution", o->resolution, "Voxels per cube edge, power of two 16..256")
+        ->capture_default_str();
+    cmd->add_option("--iterations", o->iterations,
+                    "Fit iterations against the project's own CPU render (0..50)")
+        ->capture_default_str();
+    cmd->add_option("--size-factor", o->sizeFactor,
+                    "Cube edge in units of the catalogue's major axis (its bright core), at most "
+                    "the photograph's field")
+        ->capture_default_str();
+    cmd->add_option("--size-pc", o->sizePc, "Cube edge in pc, instead of --size-factor");
+    cmd->add_option("--brightness", o->brightness,
+                    "Stops applied to the photograph's decoded values before fitting")
+        ->capture_default_str();
+    cmd->add_option("--photo", o->photo,
+                    "Photograph of textures.json by file name (default: the nebula's own)");
+    cmd->add_option("--catalog", o->catalog, "Nebula catalogue (default: catalogs/nebulae.csv)");
+    cmd->add_option("--photographs", o->photographs,
+                    "Stellarium's textures.json (default: catalogs/stellarium/nebulae/)");
+    cmd->add_option("--render-size", o->renderSize,
+                    "Width and height of the written scene's render")
+        ->capture_default_str();
+    cmd->add_option("--target-png", o->targetPng,
+                    "Also write the image the volume is fitted to (the photograph's field as the "
+                    "Sun sees the cube, sky subtracted), as the written scene's render shows it");
+    cmd->add_option("--stars", o->stars,
+                    "Star catalogue whose stars are removed from the photograph first (default: "
+                    "Stellarium's, catalogs/stellarium/stars)");
+    cmd->add_option("--mag-limit", o->magLimit, "Catalogue stars brighter than this V are removed")
+        ->capture_default_str();
+    cmd->add_option("--max-star-radius", o->maxStarRadiusPx,
+                    "Largest disc masked around one star, photograph pixels (a bright star on a "
+                    "bright nebula would otherwise take the nebula's core with it)")
+        ->capture_default_str();
+    auto keep = cmd->add_flag_callback(
+        "--keep-stars", [o] { o->magLimit = -100.0; },
+        "Fit the photograph as it is, stars and all");
+    (void)keep;
+    cmd->add_flag("--quiet,-q", o->quiet, "No progress output");
+    cmd->callback([o, &exitCode] { exitCode = runReconstruct(*o); });
+}
+
+}  // namespace nebula
