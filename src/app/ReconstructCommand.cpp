@@ -60,6 +60,7 @@ struct ReconstructOptions {
     std::string stars;       // star catalogue for the star removal; "" = Stellarium's, fetched
     double magLimit = 11.0;  // stars brighter than this are removed; <= -30: none
     double maxStarRadiusPx = 24.0;
+    bool sideViews = false;  // also scenes seen 45 and 90 deg aside
     int resolution = 64;
     int iterations = 6;
     int renderSize = 512;
@@ -127,10 +128,33 @@ struct Fitted {
     double starLuminosityLsun = 0.0;
 };
 
+// From the Sun (sideDeg < 0), or for a side view from 2.5 cube edges away, turned sideDeg about
+// celestial north from the Sun's side toward the west, the whole cube in a 40 deg field.
+std::string cameraText(const ReconstructOptions& o, const Fitted& f, double sideDeg)
+{
+    std::ostringstream s;
+    if (sideDeg < 0.0) {
+        s << "[camera]\nposition = [0.0, 0.0, 0.0]\nlook_at_catalog = " << tomlString(o.nebula)
+          << "\nup = " << vec3(f.north)
+          << "  # celestial north at the nebula\nfov_deg = " << number(f.fieldDeg) << "\n\n";
+        return s.str();
+    }
+    const glm::dvec3 centre = f.nebula->positionPc();
+    const glm::dvec3 toSun = -glm::normalize(centre);
+    const glm::dvec3 west = glm::normalize(glm::cross(f.north, toSun));
+    const double a = sideDeg * kPi / 180.0;
+    const glm::dvec3 eye = centre + 2.5 * f.sizePc * (std::cos(a) * toSun + std::sin(a) * west);
+    s << "[camera]  # a side view, " << number(sideDeg)
+      << " deg from the Sun's side\nposition = " << vec3(eye) << "\nlook_at = " << vec3(centre)
+      << "\nup = " << vec3(f.north) << "\nfov_deg = 40.0\n\n";
+    return s.str();
+}
+
 // The scene that renders the reconstruction: every value the fit depends on is written out,
 // so the file says how the nebula is lit and the user can change it.
 std::string sceneText(const ReconstructOptions& o, const Fitted& f, const std::string& sceneFolder,
-                      const std::string& dataFile, const std::string& catalogPath)
+                      const std::string& dataFile, const std::string& catalogPath,
+                      double sideDeg = -1.0)
 {
     const CatalogNebula& n = *f.nebula;
     const CatalogMorphology shape = catalogMorphology(n.type);
@@ -148,9 +172,7 @@ std::string sceneText(const ReconstructOptions& o, const Fitted& f, const std::s
       << "# photograph's own decoded space).\n"
       << "[render]\nwidth = " << o.renderSize << "\nheight = " << o.renderSize
       << "\ntone_map = \"linear\"\nexposure = 0.0\n\n"
-      << "[camera]\nposition = [0.0, 0.0, 0.0]\nlook_at_catalog = " << tomlString(o.nebula)
-      << "\nup = " << vec3(f.north)
-      << "  # celestial north at the nebula\nfov_deg = " << number(f.fieldDeg) << "\n\n"
+      << cameraText(o, f, sideDeg)
       << "[catalogs]\nnebulae = " << tomlString(pathFrom(sceneFolder, catalogPath)) << "\n\n"
       << "[[nebula]]\ncatalog = " << tomlString(o.nebula) << "\nsize_pc = " << number(f.sizePc)
       << "\nrotation_deg = " << vec3(f.rotationDeg) << "  # facing the Sun, north up\n"
@@ -321,7 +343,7 @@ int runReconstruct(const ReconstructOptions& o)
         std::string text;
         NebulaVolume volume;
         ReconstructionReport report;
-        double bestError = 1e300;
+        double bestError = 1e300, bestLuminosity = 0.0;
         for (const double factor : {1.0, 10.0, 100.0}) {
             Fitted trial = fitted;
             trial.starLuminosityLsun = defaultStarLuminosity(fitted.sizePc) * factor;
@@ -357,6 +379,7 @@ int runReconstruct(const ReconstructOptions& o)
             const double worst = std::max({e.x, e.y, e.z});
             if (worst < bestError) {
                 bestError = worst;
+                bestLuminosity = trial.starLuminosityLsun;
                 text = trialText;
                 volume = std::move(trialVolume);
                 report = std::move(trialReport);
@@ -385,6 +408,20 @@ int runReconstruct(const ReconstructOptions& o)
                                photograph->imageFile + ": " + report.method;
         writeNebulaFile(o.out, volume, metadata);
         writeTextAtomically(sceneOut, text);
+        if (o.sideViews) {
+            Fitted best = fitted;
+            best.starLuminosityLsun = bestLuminosity;
+            for (const double side : {45.0, 90.0}) {
+                const std::string path = (fs::path(sceneOut).parent_path() /
+                                          (fs::path(sceneOut).stem().string() + "_side" +
+                                           std::to_string(int(side)) + ".toml"))
+                                             .string();
+                writeTextAtomically(path,
+                                    sceneText(o, best, sceneFolder, o.out, catalogPath, side));
+                log("wrote " + path + " (seen " + std::to_string(int(side)) +
+                    " deg from the Sun's side)");
+            }
+        }
         const double seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         log("wrote " + o.out + " and " + sceneOut + " in " + number(std::round(seconds * 10) / 10) +
@@ -459,6 +496,10 @@ void addReconstructCommand(CLI::App& app, int& exitCode)
         "--keep-stars", [o] { o->magLimit = -100.0; },
         "Fit the photograph as it is, stars and all");
     (void)keep;
+    cmd->add_flag(
+        "--side-views", o->sideViews,
+        "Also write scenes that see it 45 and 90 deg from the Sun's side (SCENE_side45.toml, "
+        "SCENE_side90.toml): the invented depth, for people to judge");
     cmd->add_flag("--quiet,-q", o->quiet, "No progress output");
     cmd->callback([o, &exitCode] { exitCode = runReconstruct(*o); });
 }

@@ -86,16 +86,16 @@ void normaliseColumns(Profile& w, int n)
         }
 }
 
-// cos^2 slab of thickness t(x, y) about the mid-plane, times the turbulence m.
-Profile slabProfile(const std::vector<double>& thickness, const std::vector<float>& turbulence,
-                    int n)
+// cos^2 slab of thickness t(x, y) about the mid-surface z0(x, y), times the turbulence m.
+Profile slabProfile(const std::vector<double>& thickness, const std::vector<double>& middle,
+                    const std::vector<float>& turbulence, int n)
 {
     Profile w(size_t(n) * n * n, 0.0f);
     for (int z = 0; z < n; ++z)
         for (int y = 0; y < n; ++y)
             for (int x = 0; x < n; ++x) {
                 const double t = thickness[size_t(y) * n + x];
-                const double d = ((z + 0.5) / n - 0.5) / t;
+                const double d = ((z + 0.5) / n - middle[size_t(y) * n + x]) / t;
                 if (std::fabs(d) >= 0.5) continue;
                 const double c = std::cos(kPi * d);
                 const size_t v = (size_t(z) * n + y) * n + x;
@@ -258,12 +258,31 @@ NebulaVolume reconstructNebula(const ReconstructionInput& in, ReconstructionRepo
         if (l > 0.0) sorted.push_back(l);
     std::sort(sorted.begin(), sorted.end());
     const double lumScale = sorted.empty() ? 1.0 : sorted[size_t(0.99 * (sorted.size() - 1))];
-    std::vector<double> thickness(pixels);
-    for (size_t c = 0; c < pixels; ++c)
-        thickness[c] = std::clamp(kMaxThickness * std::sqrt(std::max(lum[c], 0.0) / lumScale),
-                                  kMinThickness, kMaxThickness);
+    // The thickness follows the brightness smoothed over n/16 (sigma): taken pixel by pixel, a
+    // bright filament became a deep wall and its dark neighbour a sheet, so that from the side
+    // the cloud was a cross of thin blades (seen on M42 at 90 deg). The mid-surface is bent by
+    // low-frequency noise, up to 0.12 edges, so no side view shows a flat plane; both stay
+    // inside the cube with a margin of 0.05.
+    const std::vector<double> smooth = gaussianBlur2(lum, n, std::max(1.0, n / 16.0));
+    std::vector<double> smoothSorted(smooth.begin(), smooth.end());
+    std::sort(smoothSorted.begin(), smoothSorted.end());
+    const double smoothScale =
+        std::max(smoothSorted[size_t(0.99 * (smoothSorted.size() - 1))], 1e-30);
+    const Fbm bend(deriveSeed(in.seed, 0xbe9du), {3, 1.5f, 2.0f, 0.5f, 0.25f * n});
+    std::vector<double> thickness(pixels), middle(pixels);
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+            const size_t c = size_t(y) * n + x;
+            thickness[c] =
+                std::clamp(kMaxThickness * std::sqrt(std::max(smooth[c], 0.0) / smoothScale),
+                           kMinThickness, kMaxThickness);
+            const double offset =
+                0.12 / 0.17 * bend(glm::vec3((x + 0.5f) / n, (y + 0.5f) / n, 0.5f));
+            const double room = std::max(0.0, 0.45 - 0.5 * thickness[c]);
+            middle[c] = 0.5 + std::clamp(offset, -room, room);
+        }
     const std::vector<float> turbulence = turbulenceField(in.seed, n);
-    const Profile slab = slabProfile(thickness, turbulence, n);
+    const Profile slab = slabProfile(thickness, middle, turbulence, n);
     Profile wNear = slab;  // the near half (z > 1/2) of the slab, for lane dust
     for (int z = 0; z < n / 2; ++z)
         std::fill(wNear.begin() + size_t(z) * pixels, wNear.begin() + size_t(z + 1) * pixels, 0.0f);
@@ -425,7 +444,9 @@ NebulaVolume reconstructNebula(const ReconstructionInput& in, ReconstructionRepo
       << (enabled[1] ? "" : " (off)") << ", scattered star light" << (enabled[2] ? "" : " (off)")
       << "; depth: "
       << (planetary ? "spherical Abel inversion (least squares, piecewise linear in r) per channel"
-                    : "slab of thickness clamp(0.8 sqrt(L/L99), 0.15, 0.8) with log-normal fBm "
+                    : "slab of thickness clamp(0.8 sqrt(Ls/Ls99), 0.15, 0.8) (Ls: L blurred by "
+                      "n/16) about a "
+                      "mid-surface bent by up to 0.12 edges, with log-normal fBm "
                       "turbulence, columns kept")
       << ", seed " << in.seed << "; dark lanes: " << rep.lanePixels << " px"
       << "; " << rep.iterations << " multiplicative iterations against the CPU forward model ("

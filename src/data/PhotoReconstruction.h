@@ -35,9 +35,12 @@
 //    round trip: on the generator's image it finds its cavity and shell structure (100 of 1024
 //    pixels) and their dust, lit by the star, breaks the iteration (front error 40 %), hence off.
 // 2. Depth (a photograph is a projection; the third dimension is invented, kept plausible):
-//    - emission, reflection, dark, supernova remnant: a slab centred on the mid-plane z = 1/2
-//      whose thickness grows with brightness, t = clamp(0.8 sqrt(Lhat), 0.15, 0.8) cube edges,
-//      Lhat the pixel's luminance over the 99th percentile of the image: a brighter column is
+//    - emission, reflection, dark, supernova remnant: a slab about a mid-surface near z = 1/2
+//      (bent by low-frequency noise up to 0.12 edges, within the cube's margins, so that no side
+//      view shows a flat plane) whose thickness grows with brightness, t = clamp(0.8 sqrt(Lhat),
+//      0.15, 0.8) cube edges, Lhat the luminance blurred over n/16 (sigma) over its 99th
+//      percentile (per pixel, a bright filament became a deep wall beside a thin sheet, and from
+//      the side the cloud was a cross of blades): a brighter region is
 //      taken as deeper (for an optically thin emitter the column is emissivity times depth;
 //      sqrt splits a brightness contrast evenly between the two), at least 0.15 of an edge (no
 //      sheet is thinner than ~a tenth of its width) and at most 0.8 (the cube, with margins, so
