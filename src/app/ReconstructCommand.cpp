@@ -369,6 +369,14 @@ int runReconstruct(const ReconstructOptions& o)
             input.resolution = o.resolution;
             input.seed = catalogSeed(nebula->name);
             input.iterations = o.iterations;
+            input.progress = [&](int it, int total, const glm::dvec3& e) {
+                log("  " +
+                    (it == 0 ? std::string("first fit")
+                             : "iteration " + std::to_string(it) + "/" + std::to_string(total)) +
+                    ": front-view error R " + number(std::round(e.x * 1000.0) / 10.0) + " %, G " +
+                    number(std::round(e.y * 1000.0) / 10.0) + " %, B " +
+                    number(std::round(e.z * 1000.0) / 10.0) + " %");
+            };
             log("fitting " + std::to_string(o.resolution) + "^3 (" + nebulaTypeName(nebula->type) +
                 ", " + std::to_string(input.stars.size()) + " star(s) of " +
                 number(trial.starLuminosityLsun) + " L_sun, " + std::to_string(o.iterations) +
@@ -386,13 +394,12 @@ int runReconstruct(const ReconstructOptions& o)
             }
             if (input.stars.empty() || worst < 0.1) break;
         }
-        for (size_t i = 0; i < report.frontError.size(); ++i) {
-            const glm::dvec3& e = report.frontError[i];
-            log((i == 0 ? std::string("first fit") : "iteration " + std::to_string(i)) +
-                ": front-view error R " + number(std::round(e.x * 1000.0) / 10.0) + " %, G " +
+        {
+            const glm::dvec3& e = report.frontError.at(size_t(report.bestIteration));
+            log("kept iteration " + std::to_string(report.bestIteration) + ": front-view error R " +
+                number(std::round(e.x * 1000.0) / 10.0) + " %, G " +
                 number(std::round(e.y * 1000.0) / 10.0) + " %, B " +
-                number(std::round(e.z * 1000.0) / 10.0) + " %" +
-                (int(i) == report.bestIteration ? "  (kept)" : ""));
+                number(std::round(e.z * 1000.0) / 10.0) + " %");
         }
 
         NebulaFileMetadata metadata;

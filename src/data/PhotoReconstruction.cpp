@@ -394,6 +394,7 @@ NebulaVolume reconstructNebula(const ReconstructionInput& in, ReconstructionRepo
         const std::vector<glm::dvec3> rendered = toColumns(renderOrthographic(level, model, front));
         const glm::dvec3 error = relativeL1PerBand(rendered, target);
         rep.frontError.push_back(error);
+        if (in.progress) in.progress(it, in.iterations, error);
         const bool last = it == in.iterations;
         if (it == 0 || worst(error) < bestError) {
             bestError = worst(error);

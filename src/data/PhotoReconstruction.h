@@ -86,6 +86,7 @@
 // pixels (sky subtraction noise) are taken as 0 and counted in the report.
 
 #include <cstdint>
+#include <functional>
 #include <glm/vec3.hpp>
 #include <string>
 #include <vector>
@@ -114,6 +115,9 @@ struct ReconstructionInput {
     bool darkLanes = false;      // lanes for emission/reflection (always on for dark nebulae)
     double laneThreshold = 0.5;  // L / G below which a lane is dust (0.95 for dark nebulae)
     int stepsPerUnit = 0;        // of the forward renders; 0: max(64, 2 N)
+    // Called after each front-view render (iteration 0 = the first fit, up to `iterations`)
+    // with that render's error per band: progress for a caller (a 256^3 fit takes a minute).
+    std::function<void(int iteration, int iterations, const glm::dvec3& frontError)> progress;
 };
 
 struct ReconstructionReport {
