@@ -301,12 +301,7 @@ int runReconstruct(const ReconstructOptions& o)
         if (!(fitted.sizePc > 0.0) || !std::isfinite(fitted.sizePc))
             throw InputError(nebula->name + ": no usable size (" + number(fitted.sizePc) + " pc)");
         fitted.rotationDeg = rotationFacingTheSun(nebula->raDeg, nebula->decDeg);
-        {
-            const glm::dvec3 d0 = unitVectorFromRaDec(nebula->raDeg, nebula->decDeg);
-            glm::dvec3 east = glm::cross(glm::dvec3(0, 0, 1), d0);
-            east = glm::length(east) < 1e-6 ? glm::dvec3(0, 1, 0) : glm::normalize(east);
-            fitted.north = glm::cross(d0, east);
-        }
+        fitted.north = skyBasis(nebula->raDeg, nebula->decDeg).north;
         fitted.fieldDeg = 2.0 * std::atan(0.5 * fitted.sizePc / nebula->distancePc) * 180.0 / kPi;
 
         PhotoFieldOptions fieldOptions;

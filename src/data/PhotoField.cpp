@@ -70,11 +70,7 @@ PhotoField photoField(const RgbImage& photo, const PhotographMapping& mapping, d
         linear[i] = {table[photo.rgb[3 * i]], table[photo.rgb[3 * i + 1]],
                      table[photo.rgb[3 * i + 2]]};
 
-    const glm::dvec3 d0 = unitVectorFromRaDec(raDeg, decDeg);
-    glm::dvec3 east = glm::cross(glm::dvec3(0, 0, 1), d0);
-    if (glm::length(east) < 1e-6) east = glm::dvec3(0, 1, 0);
-    east = glm::normalize(east);
-    const glm::dvec3 north = glm::cross(d0, east);
+    const SkyBasis sky = skyBasis(raDeg, decDeg);
     const double w = sizePc / distancePc;
 
     const int n = options.size, s = options.supersample;
@@ -89,10 +85,11 @@ PhotoField photoField(const RgbImage& photo, const PhotographMapping& mapping, d
                 for (int si = 0; si < s; ++si) {
                     const double xi = ((i + (si + 0.5) / s) / n - 0.5) * w;
                     const double eta = (0.5 - (j + (sj + 0.5) / s) / n) * w;
-                    const Equatorial sky = raDecFromVector(d0 - xi * east + eta * north);
+                    const Equatorial at =
+                        raDecFromVector(sky.toward - xi * sky.east + eta * sky.north);
                     glm::dvec3 value;
                     if (samplePhoto(linear, photo.width, photo.height,
-                                    mapping.skyToPixel(sky.raDeg, sky.decDeg), value)) {
+                                    mapping.skyToPixel(at.raDeg, at.decDeg), value)) {
                         sum += value;
                         ++inside;
                     }

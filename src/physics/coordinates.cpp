@@ -399,6 +399,16 @@ Equatorial galacticToEquatorial(const Galactic& gal)
     return raDecFromVector(galacticToIcrs(unitVectorFromLonLat(gal.lDeg, gal.bDeg)));
 }
 
+SkyBasis skyBasis(double raDeg, double decDeg)
+{
+    SkyBasis b;
+    b.toward = unitVectorFromRaDec(raDeg, decDeg);
+    b.east = glm::cross(glm::dvec3(0.0, 0.0, 1.0), b.toward);
+    b.east = glm::length(b.east) < 1e-6 ? glm::dvec3(0.0, 1.0, 0.0) : glm::normalize(b.east);
+    b.north = glm::cross(b.toward, b.east);
+    return b;
+}
+
 glm::dvec3 positionPcFromRaDec(double raDeg, double decDeg, double distancePc)
 {
     return unitVectorFromRaDec(raDeg, decDeg) * distancePc;

@@ -69,6 +69,13 @@ glm::dvec3 unitVectorFromLonLat(double lonDeg, double latDeg);
 // ICRS unit vector toward RA/Dec.
 glm::dvec3 unitVectorFromRaDec(double raDeg, double decDeg);
 
+// The sky's directions at RA/Dec, ICRS, orthonormal: toward it, east (increasing RA) and north
+// (toward the celestial pole). At a pole (within 1e-6 rad) east is taken as +y (RA 90 deg).
+struct SkyBasis {
+    glm::dvec3 toward, east, north;
+};
+SkyBasis skyBasis(double raDeg, double decDeg);
+
 // RA/Dec of an ICRS direction (need not be unit length; the zero vector gives RA = Dec = 0).
 Equatorial raDecFromVector(const glm::dvec3& icrs);
 

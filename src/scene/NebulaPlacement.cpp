@@ -22,14 +22,9 @@ glm::dmat4 worldFromTexture(const NebulaSettings& nebula)
 
 glm::dvec3 rotationFacingTheSun(double raDeg, double decDeg)
 {
-    const glm::dvec3 toNebula = unitVectorFromRaDec(raDeg, decDeg);
-    const glm::dvec3 pole(0.0, 0.0, 1.0);
-    glm::dvec3 east = glm::cross(pole, toNebula);
-    if (glm::length(east) < 1e-6) east = glm::dvec3(0.0, 1.0, 0.0);  // at a pole: any east
-    east = glm::normalize(east);
-    const glm::dvec3 north = glm::cross(toNebula, east);
+    const SkyBasis sky = skyBasis(raDeg, decDeg);
     // The columns of R = Rz(c) Ry(b) Rx(a) are where the cube's x, y and z axes go.
-    const glm::dvec3 x = -east, y = north, z = -toNebula;
+    const glm::dvec3 x = -sky.east, y = sky.north, z = -sky.toward;
     // R's rows: R[row][col]; with R = Rz Ry Rx, R[2][0] = -sin b, R[2][1] = cos b sin a,
     // R[2][2] = cos b cos a, R[1][0] = sin c cos b, R[0][0] = cos c cos b.
     const double b = std::asin(std::clamp(-x.z, -1.0, 1.0));

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "SyntheticPhotograph.h"
 #include "data/PhotoField.h"
 #include "physics/tone_mapping.h"
 
@@ -14,18 +15,7 @@ namespace {
 constexpr double kRa = 84.0, kDec = -5.0;  // a field like M42's
 constexpr int kPx = 256;                   // 0.5 deg over 256 px: 7" a pixel
 
-// Oriented as m42.png: texture (0, 0), the last row's left end, is the south-east corner, so
-// north is up and east left.
-Photograph photograph()
-{
-    const double h = 0.25, hRa = 0.25 / std::cos(kDec * M_PI / 180);
-    Photograph p;
-    p.imageFile = "field.png";
-    p.corners = {Equatorial{kRa + hRa, kDec - h}, Equatorial{kRa - hRa, kDec - h},
-                 Equatorial{kRa - hRa, kDec + h}, Equatorial{kRa + hRa, kDec + h}};
-    p.textureCoords = {glm::dvec2(0, 0), glm::dvec2(1, 0), glm::dvec2(1, 1), glm::dvec2(0, 1)};
-    return p;
-}
+Photograph photograph() { return test::orionFieldPhotograph("field.png"); }
 
 // A dark sky of level 10 with one bright 5x5 spot at (ra, dec).
 RgbImage spotAt(const PhotographMapping& mapping, double ra, double dec)

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "SyntheticPhotograph.h"
 #include "data/NebulaPhotographs.h"
 #include "data/PhotoStarRemoval.h"
 #include "data/PngImage.h"
@@ -86,18 +87,8 @@ Residual residualAt(const RgbImage& image, const RemovedStar& s)
 
 // ---- a synthetic field ----------------------------------------------------------------------
 
-// 256x256 px over 0.5 deg about (84, -5) (7 ″/px, as Stellarium's photographs), oriented as
-// m42.png: texture (0, 0), the last row's left end, is the south-east corner.
-Photograph syntheticPhotograph()
-{
-    const double ra = 84.0, dec = -5.0, h = 0.25, hRa = 0.25 / std::cos(dec * M_PI / 180);
-    Photograph p;
-    p.imageFile = "synthetic.png";
-    p.corners = {Equatorial{ra + hRa, dec - h}, Equatorial{ra - hRa, dec - h},
-                 Equatorial{ra - hRa, dec + h}, Equatorial{ra + hRa, dec + h}};
-    p.textureCoords = {glm::dvec2(0, 0), glm::dvec2(1, 0), glm::dvec2(1, 1), glm::dvec2(0, 1)};
-    return p;
-}
+// 256x256 px over 0.5 deg about (84, -5): 7 ″/px, as Stellarium's photographs.
+Photograph syntheticPhotograph() { return test::orionFieldPhotograph("synthetic.png"); }
 
 constexpr int kSize = 256;
 constexpr double kNoise = 2.0;      // DN, the background's Gaussian noise
