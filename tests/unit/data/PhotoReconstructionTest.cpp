@@ -160,9 +160,16 @@ TEST(PhotoColumns, AbelInversionRecoversAProjectedShell)
 
 // ---- round trips ----
 
-// A planetary nebula as the method assumes it: spherically symmetric about the cube's centre,
-// an H-alpha shell, an [OIII] core, a thin dust shell lit by the central star.
-TEST(PhotoReconstruction, SphericalRoundTripRecoversTheEmission)
+// A spherically symmetric nebula as the planetary method assumes it, about the cube's centre:
+// an H-alpha shell, an [OIII] core and a thin dust shell lit by the central star, rendered from
+// the front with the given line strengths and reconstructed as a planetary nebula.
+struct SphericalRoundTrip {
+    double eErr = 0.0, oErr = 0.0, dErr = 0.0, massRatio = 0.0;
+    glm::dvec3 frontError{0.0};
+    int levels = 0;
+};
+
+SphericalRoundTrip sphericalRoundTrip(const char* name, double haStrength, double o3Strength)
 {
     const int n = 32;
     VolumeLevel orig;
@@ -179,8 +186,8 @@ TEST(PhotoReconstruction, SphericalRoundTripRecoversTheEmission)
             }
     ForwardModel model;
     model.optics.densityScale = 1.0;  // tau_opt,V ~0.25 through the dust shell: thin, not nil
-    model.optics.haStrength = 1.0;
-    model.optics.o3Strength = 0.5;
+    model.optics.haStrength = haStrength;
+    model.optics.o3Strength = o3Strength;
     model.stars = {IlluminatingStar{glm::dvec3(0.5), glm::dvec3(0.08, 0.1, 0.13)}};
     model.sizePc = 0.5;
     model.tables = tables().tables();
@@ -192,11 +199,12 @@ TEST(PhotoReconstruction, SphericalRoundTripRecoversTheEmission)
     ReconstructionInput in = inputFrom(photo, n, model, NebulaType::Planetary, n);
     ReconstructionReport report;
     const NebulaVolume rec = reconstructNebula(in, &report);
-    printErrors("SphericalRoundTrip", report);
+    printErrors(name, report);
     const VolumeLevel& r = rec.finest();
-    const double eErr = relativeL1(r.emission, orig.emission);
-    const double oErr = relativeL1(r.oiii, orig.oiii);
-    const double dErr = relativeL1(r.density, orig.density);
+    SphericalRoundTrip result;
+    result.eErr = relativeL1(r.emission, orig.emission);
+    result.oErr = relativeL1(r.oiii, orig.oiii);
+    result.dErr = relativeL1(r.density, orig.density);
     for (int x = n / 2; x < n; ++x)
         std::cout << "  r " << (x + 0.5) / n - 0.5 << ": rho " << r.density.at(x, n / 2, n / 2)
                   << " / " << orig.density.at(x, n / 2, n / 2) << ", e "
@@ -207,9 +215,19 @@ TEST(PhotoReconstruction, SphericalRoundTripRecoversTheEmission)
         massRec += r.density.values()[k];
         massOrig += orig.density.values()[k];
     }
-    std::cout << "  dust mass ratio " << massRec / massOrig << "\n";
-    std::cout << "  volume relative L1: emission " << eErr << ", oiii " << oErr << ", density "
-              << dErr << "\n";
+    result.massRatio = massRec / massOrig;
+    std::cout << "  dust mass ratio " << result.massRatio << "\n";
+    std::cout << "  volume relative L1: emission " << result.eErr << ", oiii " << result.oErr
+              << ", density " << result.dErr << "\n";
+    result.frontError = report.frontError.back();
+    result.levels = int(rec.levels.size());
+    return result;
+}
+
+// Both lines and the dust: the colour split has three sources to tell apart.
+TEST(PhotoReconstruction, SphericalRoundTripRecoversTheEmission)
+{
+    const SphericalRoundTrip t = sphericalRoundTrip("SphericalRoundTrip", 1.0, 0.5);
     // Measured: emission 0.123, oiii 0.050, density 1.01 (dust mass 0.21 of the original); front
     // view 0.4 / 1.1 / 1.3 % (R, G, B). The emission bounds: the Abel inversion alone is good to
     // ~1 % (AbelInversionRecoversAProjectedShell, and the dust alone below, 1.4 %); the rest is
@@ -218,73 +236,26 @@ TEST(PhotoReconstruction, SphericalRoundTripRecoversTheEmission)
     // correction factors is degenerate (the front view matches to 1 % with the dust moved into
     // the emission's colours and next to the star), so the dust is not recovered here; the
     // dust-only round trip below shows the inversion itself is right.
-    EXPECT_LT(eErr, 0.15);
-    EXPECT_LT(oErr, 0.10);
-    const glm::dvec3 e = report.frontError.back();
+    EXPECT_LT(t.eErr, 0.15);
+    EXPECT_LT(t.oErr, 0.10);
+    const glm::dvec3 e = t.frontError;
     EXPECT_LT(std::max({e.r, e.g, e.b}), 0.03);
-    EXPECT_EQ(int(rec.levels.size()), 2);  // 32, 16
+    EXPECT_EQ(t.levels, 2);  // 32, 16
 }
 
 // The same shell of dust alone (strengths 0, as a reflection nebula): no colour split to get
 // wrong, so what is measured is the inversion of the scattered light for the dust.
 TEST(PhotoReconstruction, SphericalDustRoundTripRecoversTheDust)
 {
-    const int n = 32;
-    VolumeLevel orig;
-    orig.density = GridF(n, n, n);
-    orig.emission = GridF(n, n, n);
-    orig.oiii = GridF(n, n, n);
-    for (int z = 0; z < n; ++z)
-        for (int y = 0; y < n; ++y)
-            for (int x = 0; x < n; ++x) {
-                const double r = glm::length((glm::dvec3(x, y, z) + 0.5) / double(n) - 0.5);
-                orig.emission.at(x, y, z) = float(std::exp(-std::pow((r - 0.25) / 0.07, 2)));
-                orig.oiii.at(x, y, z) = float(std::exp(-std::pow(r / 0.15, 2)));
-                orig.density.at(x, y, z) = float(0.5 * std::exp(-std::pow((r - 0.3) / 0.08, 2)));
-            }
-    ForwardModel model;
-    model.optics.densityScale = 1.0;  // tau_opt,V ~0.25 through the dust shell: thin, not nil
-    model.optics.haStrength = 0.0;
-    model.optics.o3Strength = 0.0;
-    model.stars = {IlluminatingStar{glm::dvec3(0.5), glm::dvec3(0.08, 0.1, 0.13)}};
-    model.sizePc = 0.5;
-    model.tables = tables().tables();
-    model.stepsPerUnit = 64;
-    OrthographicView front;
-    front.width = front.height = n;
-    const std::vector<glm::dvec3> photo = renderOrthographic(orig, model, front);
-
-    ReconstructionInput in = inputFrom(photo, n, model, NebulaType::Planetary, n);
-    ReconstructionReport report;
-    const NebulaVolume rec = reconstructNebula(in, &report);
-    printErrors("SphericalDustRoundTrip", report);
-    const VolumeLevel& r = rec.finest();
-    const double eErr = relativeL1(r.emission, orig.emission);
-    const double oErr = relativeL1(r.oiii, orig.oiii);
-    const double dErr = relativeL1(r.density, orig.density);
-    for (int x = n / 2; x < n; ++x)
-        std::cout << "  r " << (x + 0.5) / n - 0.5 << ": rho " << r.density.at(x, n / 2, n / 2)
-                  << " / " << orig.density.at(x, n / 2, n / 2) << ", e "
-                  << r.emission.at(x, n / 2, n / 2) << " / " << orig.emission.at(x, n / 2, n / 2)
-                  << "\n";
-    double massRec = 0.0, massOrig = 0.0;
-    for (size_t k = 0; k < r.density.voxelCount(); ++k) {
-        massRec += r.density.values()[k];
-        massOrig += orig.density.values()[k];
-    }
-    std::cout << "  dust mass ratio " << massRec / massOrig << "\n";
-    std::cout << "  volume relative L1: emission " << eErr << ", oiii " << oErr << ", density "
-              << dErr << "\n";
+    const SphericalRoundTrip t = sphericalRoundTrip("SphericalDustRoundTrip", 0.0, 0.0);
     // Measured 0.014 (mass 0.99): the piecewise-linear radial fit at 32^3 and the thin
     // kernel (p_HG, no extinction) against the table's Q and the swept star light, which the
     // iteration corrects column by column. 5 %: a few times the discretisation.
-    (void)eErr;
-    (void)oErr;
-    EXPECT_LT(dErr, 0.05);
-    EXPECT_NEAR(massRec / massOrig, 1.0, 0.05);
-    const glm::dvec3 e = report.frontError.back();
+    EXPECT_LT(t.dErr, 0.05);
+    EXPECT_NEAR(t.massRatio, 1.0, 0.05);
+    const glm::dvec3 e = t.frontError;
     EXPECT_LT(std::max({e.r, e.g, e.b}), 0.03);
-    EXPECT_EQ(int(rec.levels.size()), 2);  // 32, 16
+    EXPECT_EQ(t.levels, 2);  // 32, 16
 }
 
 // The generator's nebula (turbulent dust, cavity, shell, ionised skin) lit by its star.
