@@ -15,7 +15,9 @@
 //   supernova_remnant  a thin shell far out with the strongest ridged turbulence the generator
 //                      makes (its filaments), glowing in H-alpha, with no star inside
 //
-// Every value applies only where the scene gives no value of its own (SceneNebulaLoader.cpp).
+// The dust, [OIII] and star values apply where the scene gives none of its own; the generator
+// shape only when the scene's [nebula.generator] gives no shape key at all (a scene that tunes
+// some keys was tuned against the generator's defaults for the others: SceneNebulaLoader.cpp).
 
 #include <cstdint>
 #include <glm/vec3.hpp>

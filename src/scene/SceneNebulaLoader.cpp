@@ -58,17 +58,22 @@ void shapeFromCatalogue(NebulaSettings& nebula, const toml::table& table,
     if (table.contains("data") || table.contains("hii_region")) return;
     const CatalogMorphology shape = catalogMorphology(found.type);
     GeneratorParams& g = nebula.generator;
-    const auto fill = [&](const char* key, auto GeneratorParams::*field) {
-        if (!givenIn(table, "generator", key)) g.*field = shape.generator.*field;
-    };
-    fill("octaves", &GeneratorParams::octaves);
-    fill("base_frequency", &GeneratorParams::baseFrequency);
-    fill("turbulence", &GeneratorParams::turbulence);
-    fill("cavity_radius", &GeneratorParams::cavityRadius);
-    fill("shell_radius", &GeneratorParams::shellRadius);
-    fill("shell_thickness", &GeneratorParams::shellThickness);
-    fill("shell_density", &GeneratorParams::shellDensity);
-    fill("emission_strength", &GeneratorParams::emissionStrength);
+    // A scene that shapes the generator itself (any key but seed and resolution) keeps the
+    // generator's defaults for the rest: it was tuned against them (the default scene's IC
+    // 2118 gives its cavity and shell radii, and a reflection shape would fill its shell).
+    static const char* const kShapeKeys[] = {"octaves",       "base_frequency",   "turbulence",
+                                             "cavity_radius", "shell_radius",     "shell_thickness",
+                                             "shell_density", "emission_strength"};
+    bool shapedByScene = false;
+    for (const char* key : kShapeKeys)
+        shapedByScene = shapedByScene || givenIn(table, "generator", key);
+    if (!shapedByScene) {
+        const uint32_t seed = g.seed;
+        const int resolution = g.resolution;
+        g = shape.generator;
+        g.seed = seed;
+        g.resolution = resolution;
+    }
     const bool ownSeed = givenIn(table, "generator", "seed");
     if (!ownSeed) g.seed = catalogSeed(found.name);
     if (!givenIn(table, "dust", "density_scale")) nebula.dust.densityScale = shape.dustDensityScale;
@@ -76,10 +81,13 @@ void shapeFromCatalogue(NebulaSettings& nebula, const toml::table& table,
     nebula.defaultStar = shape.litByStar;
     nebula.defaultStarOffsetEdges = shape.starOffsetEdges;
     nebula.defaultStarLuminosityLsun = defaultStarLuminosity(nebula.sizePc);
+    const std::string article = found.type == NebulaType::Emission ? "an " : "a ";
     nebula.catalogShape =
-        std::string(ownSeed ? "the scene's seed" : "seed from the catalogue's name") +
-        ", the shape of " + (found.type == NebulaType::Emission ? "an " : "a ") +
-        nebulaTypeName(found.type) + " nebula where the scene gives none";
+        std::string(ownSeed ? "the scene's seed" : "seed from the catalogue's name") + ", " +
+        (shapedByScene ? "the scene's generator shape"
+                       : "the shape of " + article + nebulaTypeName(found.type) + " nebula") +
+        ", the light of " + article + nebulaTypeName(found.type) +
+        " nebula where the scene gives none";
 }
 
 // The nebula's place (position, sky or catalogue), its catalogue type and size, and the

@@ -63,18 +63,31 @@ TEST(CatalogMorphology, NebulaeOfOneTypeGetSeedsOfTheirOwn)
 
 TEST(CatalogMorphology, TheScenesOwnValuesWin)
 {
-    const Scene s = loadText(nebulaEntry("Helix Nebula",
-                                         "[nebula.generator]\nseed = 5\ncavity_radius = 0.1\n"
-                                         "[nebula.emission]\noiii_strength = 0.25\n"));
-    const NebulaSettings& n = s.nebulae[0];
-    EXPECT_EQ(n.generator.seed, 5u);
-    EXPECT_DOUBLE_EQ(n.generator.cavityRadius, 0.1);
-    EXPECT_DOUBLE_EQ(n.emission.o3Strength, 0.25);
-    // What it did not give comes from the planetary shape.
+    // Only a seed given: the type's shape, the scene's seed.
+    const NebulaSettings seeded =
+        loadText(nebulaEntry("Helix Nebula", "[nebula.generator]\nseed = 5\nresolution = 32\n"))
+            .nebulae[0];
     const CatalogMorphology planetary = catalogMorphology(NebulaType::Planetary);
-    EXPECT_DOUBLE_EQ(n.generator.shellRadius, planetary.generator.shellRadius);
-    EXPECT_DOUBLE_EQ(n.generator.shellDensity, planetary.generator.shellDensity);
-    EXPECT_NE(n.catalogShape.find("the scene's seed"), std::string::npos) << n.catalogShape;
+    EXPECT_EQ(seeded.generator.seed, 5u);
+    EXPECT_EQ(seeded.generator.resolution, 32);
+    EXPECT_DOUBLE_EQ(seeded.generator.shellRadius, planetary.generator.shellRadius);
+    EXPECT_DOUBLE_EQ(seeded.generator.shellDensity, planetary.generator.shellDensity);
+    EXPECT_NE(seeded.catalogShape.find("the scene's seed"), std::string::npos);
+
+    // A scene that shapes the generator itself keeps the generator's defaults for the rest
+    // (it was tuned against them); the light still follows the type where not given.
+    const NebulaSettings n = loadText(nebulaEntry("Helix Nebula",
+                                                  "[nebula.generator]\ncavity_radius = 0.1\n"
+                                                  "[nebula.emission]\noiii_strength = 0.25\n"))
+                                 .nebulae[0];
+    EXPECT_EQ(n.generator.seed, catalogSeed("Helix Nebula"));
+    EXPECT_DOUBLE_EQ(n.generator.cavityRadius, 0.1);
+    EXPECT_DOUBLE_EQ(n.generator.shellRadius, GeneratorParams{}.shellRadius);
+    EXPECT_DOUBLE_EQ(n.generator.shellDensity, GeneratorParams{}.shellDensity);
+    EXPECT_DOUBLE_EQ(n.emission.o3Strength, 0.25);
+    EXPECT_DOUBLE_EQ(n.dust.densityScale, planetary.dustDensityScale);
+    EXPECT_NE(n.catalogShape.find("the scene's generator shape"), std::string::npos)
+        << n.catalogShape;
 }
 
 TEST(CatalogMorphology, EachTypeIsLitAsItsKindIs)
