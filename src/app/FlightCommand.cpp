@@ -43,6 +43,8 @@ int runFlightExport(const FlightExportOptions& options)
             sample.up = view.up;
             sample.fovDegrees = view.fovDegrees;
             sample.exposureStops = view.exposureStops.value_or(scene.render.exposure);
+            // Only where the flight keys it: without, playback keeps the [overlay] as written.
+            sample.overlayOpacity = view.overlayOpacity;
             samples.push_back(sample);
         }
         const std::string text = cameraPathText(

@@ -231,8 +231,8 @@ std::string location(const std::string& path, std::size_t line)
 }
 
 bool mapCsvHeader(const std::vector<std::string>& fields, const char* const* columnNames,
-                  int columnCount, int optionalColumn, const char* expectedHeader, int* columnAt,
-                  std::string& error)
+                  int columnCount, int firstOptionalColumn, const char* expectedHeader,
+                  int* columnAt, std::string& error)
 {
     std::fill(columnAt, columnAt + columnCount, -1);
     for (std::size_t i = 0; i < fields.size(); ++i) {
@@ -251,7 +251,8 @@ bool mapCsvHeader(const std::vector<std::string>& fields, const char* const* col
         columnAt[column] = int(i);
     }
     for (int c = 0; c < columnCount; ++c) {
-        if (c != optionalColumn && columnAt[c] < 0) {
+        const bool optional = firstOptionalColumn >= 0 && c >= firstOptionalColumn;
+        if (!optional && columnAt[c] < 0) {
             error = std::string("header lacks column '") + columnNames[c] + "' (expected " +
                     expectedHeader + ")";
             return false;
@@ -277,8 +278,8 @@ std::string readCsvCatalog(const std::string& path, const CsvSchema& schema, int
     while (lines.next(line)) {
         if (isBlankOrComment(line)) continue;
         if (line.size() > kMaxCsvLineLength || !splitCsvLine(line, fields, error) ||
-            !mapCsvHeader(fields, schema.columnNames, schema.columnCount, schema.optionalColumn,
-                          schema.expectedHeader, columnAt, error)) {
+            !mapCsvHeader(fields, schema.columnNames, schema.columnCount,
+                          schema.firstOptionalColumn, schema.expectedHeader, columnAt, error)) {
             if (error.empty()) error = "header line too long";
             return location(path, lines.lineNumber()) + ": " + error;
         }

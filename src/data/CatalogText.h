@@ -79,10 +79,11 @@ bool parseFiniteNumber(std::string_view text, double& value);
 
 // Maps a CSV header's names to column positions: columnAt[c] is the field index of
 // columnNames[c], or -1 if absent. Unknown and repeated names are errors, and so is a missing
-// column other than optionalColumn (-1: none optional); expectedHeader is quoted in messages.
+// column before firstOptionalColumn (the columns from it on may be left out; -1: none may);
+// expectedHeader is quoted in messages.
 bool mapCsvHeader(const std::vector<std::string>& fields, const char* const* columnNames,
-                  int columnCount, int optionalColumn, const char* expectedHeader, int* columnAt,
-                  std::string& error);
+                  int columnCount, int firstOptionalColumn, const char* expectedHeader,
+                  int* columnAt, std::string& error);
 
 // Longest CSV line a catalogue reader accepts; longer rows are rejected (the header: fatal).
 constexpr std::size_t kMaxCsvLineLength = 64 * 1024;
@@ -90,7 +91,7 @@ constexpr std::size_t kMaxCsvLineLength = 64 * 1024;
 struct CsvSchema {
     const char* const* columnNames;
     int columnCount;
-    int optionalColumn;  // -1: every column required
+    int firstOptionalColumn;  // this column and those after it may be absent; -1: none may
     const char* expectedHeader;
 };
 

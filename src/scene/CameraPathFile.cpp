@@ -10,15 +10,16 @@ namespace nebula {
 
 namespace {
 
-constexpr const char* kColumns[] = {"time_s",    "eye_x_pc",  "eye_y_pc",  "eye_z_pc",
-                                    "forward_x", "forward_y", "forward_z", "up_x",
-                                    "up_y",      "up_z",      "fov_deg",   "exposure_stops"};
+constexpr const char* kColumns[] = {
+    "time_s", "eye_x_pc", "eye_y_pc", "eye_z_pc", "forward_x",      "forward_y",      "forward_z",
+    "up_x",   "up_y",     "up_z",     "fov_deg",  "exposure_stops", "overlay_opacity"};
 constexpr int kColumnCount = int(sizeof kColumns / sizeof kColumns[0]);
-// exposure_stops is optional: files of other tools need not have it.
+// exposure_stops and overlay_opacity are optional: files of other tools need not have them.
 constexpr int kExposureColumn = 11;
+constexpr int kOverlayColumn = 12;
 constexpr const char* kHeader =
     "time_s,eye_x_pc,eye_y_pc,eye_z_pc,forward_x,forward_y,forward_z,up_x,up_y,up_z,fov_deg,"
-    "exposure_stops";
+    "exposure_stops,overlay_opacity";
 // Vectors already unit and orthogonal to this are kept as written: re-normalising a unit vector
 // can move its last bit, and an exported path must play back bitwise the same.
 constexpr double kUnitTolerance = 1e-12;
@@ -36,12 +37,14 @@ CameraPathReadResult readCameraPathFile(const std::string& path)
         path, schema, columnAt, stats,
         [&](const std::vector<std::string>& fields, std::size_t line, std::string& reason) {
             double v[kColumnCount];
-            // An empty exposure_stops is "not given" (the scene's exposure); every other field must
-            // be a number.
-            const bool exposureGiven = columnAt[kExposureColumn] >= 0 &&
-                                       !trim(fields[size_t(columnAt[kExposureColumn])]).empty();
+            // An empty (or absent) exposure_stops or overlay_opacity is "not given" (the scene's
+            // value); every other field must be a number.
+            const auto given = [&](int c) {
+                return columnAt[c] >= 0 && !trim(fields[size_t(columnAt[c])]).empty();
+            };
+            const bool exposureGiven = given(kExposureColumn), overlayGiven = given(kOverlayColumn);
             for (int c = 0; c < kColumnCount; ++c)
-                if ((c == kExposureColumn ? exposureGiven : true) &&
+                if ((c < kExposureColumn || given(c)) &&
                     !parseFiniteNumber(fields[size_t(columnAt[c])], v[c])) {
                     reason = std::string(kColumns[c]) + ": expected a finite number, got '" +
                              fields[size_t(columnAt[c])] + "'";
@@ -54,7 +57,11 @@ CameraPathReadResult readCameraPathFile(const std::string& path)
                 const glm::dvec3 forward{v[4], v[5], v[6]}, up{v[7], v[8], v[9]};
                 sample.fovDegrees = v[10];
                 if (exposureGiven) sample.exposureStops = v[kExposureColumn];
-                if (!(glm::length(forward) > 0.0))
+                if (overlayGiven) sample.overlayOpacity = v[kOverlayColumn];
+                if (overlayGiven && !(v[kOverlayColumn] >= 0.0 && v[kOverlayColumn] <= 1.0))
+                    reason = "overlay_opacity: expected 0 to 1, got " +
+                             fields[size_t(columnAt[kOverlayColumn])];
+                else if (!(glm::length(forward) > 0.0))
                     reason = "forward: must not be zero";
                 else if (!(glm::length(glm::cross(glm::normalize(forward), up)) >
                            1e-9 * glm::length(up)))
@@ -110,6 +117,11 @@ std::string cameraPathText(const std::vector<CameraSample>& samples, const std::
         text += row;
         if (s.exposureStops) {
             std::snprintf(row, sizeof row, "%.17g", *s.exposureStops);
+            text += row;
+        }
+        text += ",";
+        if (s.overlayOpacity) {
+            std::snprintf(row, sizeof row, "%.17g", *s.overlayOpacity);
             text += row;
         }
         text += "\n";

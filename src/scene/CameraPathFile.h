@@ -2,9 +2,11 @@
 // A per-frame camera file: one CSV row per frame, what `nebula flight export` writes and a scene's
 // [flight] camera_file plays back (so a path recorded elsewhere, by the viewer or another tool,
 // renders as a flight). Columns, in pc and degrees, the scene's frame (coordinates.h):
-//   time_s,eye_x_pc,eye_y_pc,eye_z_pc,forward_x,forward_y,forward_z,up_x,up_y,up_z,fov_deg[,exposure_stops]
-// (exposure_stops optional: the frame's exposure, replacing [render] exposure on playback; the
-// scene clock of time-evolving nebulae is the playing scene's [clock]).
+//   time_s,eye_x_pc,eye_y_pc,eye_z_pc,forward_x,forward_y,forward_z,up_x,up_y,up_z,fov_deg
+//   [,exposure_stops[,overlay_opacity]]
+// (both optional, and a field of them may be empty: exposure_stops is the frame's exposure,
+// replacing [render] exposure on playback; overlay_opacity the [overlay]'s strength, 0..1, as a
+// flight's keys give it; the scene clock of time-evolving nebulae is the playing scene's [clock]).
 // Lines starting with '#' are comments. Numbers are written with 17 significant digits, so a
 // path exported and played back gives bitwise the same cameras.
 

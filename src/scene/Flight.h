@@ -61,11 +61,12 @@ struct FlightKey {
 // One row of a per-frame camera file (`nebula flight export`, the viewer's recordings).
 struct CameraSample {
     double timeSeconds = 0.0;
-    glm::dvec3 eye{0.0};                  // pc
-    glm::dvec3 forward{0.0, 1.0, 0.0};    // unit
-    glm::dvec3 up{0.0, 0.0, 1.0};         // unit, orthogonal to forward
-    double fovDegrees = 45.0;             // vertical
-    std::optional<double> exposureStops;  // the frame's exposure, when the file has the column
+    glm::dvec3 eye{0.0};                   // pc
+    glm::dvec3 forward{0.0, 1.0, 0.0};     // unit
+    glm::dvec3 up{0.0, 0.0, 1.0};          // unit, orthogonal to forward
+    double fovDegrees = 45.0;              // vertical
+    std::optional<double> exposureStops;   // the frame's exposure, when the file has the column
+    std::optional<double> overlayOpacity;  // the [overlay]'s strength, 0..1, when it has that
 };
 
 struct FlightSettings {

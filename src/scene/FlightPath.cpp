@@ -65,6 +65,10 @@ FlightPath::FlightPath(const FlightSettings& settings)
                 _exposure.times.push_back(sample.timeSeconds);
                 _exposure.values.push_back(*sample.exposureStops);
             }
+            if (sample.overlayOpacity) {
+                _overlay.times.push_back(sample.timeSeconds);
+                _overlay.values.push_back(*sample.overlayOpacity);
+            }
         }
         alignHemispheres(_sampleOrientations);
         return;
@@ -265,6 +269,7 @@ FlightPose FlightPath::sampledAt(double time) const
 {
     FlightPose pose;
     pose.exposureStops = _exposure.at(time);
+    pose.overlayOpacity = _overlay.at(time);
     auto fromSample = [&](const CameraSample& sample) {
         pose.eye = sample.eye;
         pose.forward = sample.forward;

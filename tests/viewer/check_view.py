@@ -94,7 +94,8 @@ def read_cameras(path):
         line = line.strip()
         if not line or line.startswith("#") or line.startswith("time_s"):
             continue
-        # The 11 camera columns; a 12th, exposure_stops, may be there and empty (CameraPathFile.h).
+        # The 11 camera columns; exposure_stops and overlay_opacity may follow, empty or not
+        # (CameraPathFile.h).
         v = [float(x) for x in line.split(",")[:11]]
         rows.append({"t": v[0], "eye": v[1:4], "forward": v[4:7], "up": v[7:10], "fov": v[10]})
     return rows

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 
 #include "scene/CameraPathFile.h"
@@ -49,6 +50,35 @@ TEST(CameraPathFile, RoundTripIsBitwise)
     }
 }
 
+TEST(CameraPathFile, ExposureAndOverlayRoundTripAndMayBeLeftOut)
+{
+    std::vector<CameraSample> samples(3);
+    for (int i = 0; i < 3; ++i) samples[i].timeSeconds = i;
+    samples[0].exposureStops = -1.25;
+    samples[0].overlayOpacity = 0.75;
+    samples[1].overlayOpacity = 0.0;  // a flight that fades the overlay out, with no exposure
+    const std::string path = writeText("camera_overlay.csv", cameraPathText(samples, "test"));
+    const CameraPathReadResult read = readCameraPathFile(path);
+    ASSERT_TRUE(read.ok()) << read.error;
+    ASSERT_EQ(read.samples.size(), 3u);
+    EXPECT_EQ(read.samples[0].exposureStops, std::optional<double>(-1.25));
+    EXPECT_EQ(read.samples[0].overlayOpacity, std::optional<double>(0.75));
+    EXPECT_FALSE(read.samples[1].exposureStops);
+    EXPECT_EQ(read.samples[1].overlayOpacity, std::optional<double>(0.0));
+    EXPECT_FALSE(read.samples[2].exposureStops);
+    EXPECT_FALSE(read.samples[2].overlayOpacity);
+
+    // Files written before the overlay column (12 columns) still read.
+    const std::string older = writeText(
+        "camera_exposure_only.csv",
+        "time_s,eye_x_pc,eye_y_pc,eye_z_pc,forward_x,forward_y,forward_z,up_x,up_y,up_z,fov_deg,"
+        "exposure_stops\n0,0,0,0,0,1,0,0,0,1,45,2\n");
+    const CameraPathReadResult old = readCameraPathFile(older);
+    ASSERT_TRUE(old.ok()) << old.error;
+    EXPECT_EQ(old.samples[0].exposureStops, std::optional<double>(2.0));
+    EXPECT_FALSE(old.samples[0].overlayOpacity);
+}
+
 TEST(CameraPathFile, NonUnitVectorsAreNormalisedAndUpMadeOrthogonal)
 {
     const std::string path =
@@ -82,6 +112,14 @@ TEST(CameraPathFile, BadFilesAreRefusedWithLineAndField)
          ":2: fov_deg: expected 0.01 to 179 degrees, got 180"},
         {"short_row", std::string(kHeader) + "0,0,0,0,0,1,0,0,0,1\n", ":2:"},
         {"no_rows", std::string(kHeader), "no camera rows after the header"},
+        {"overlay",
+         "time_s,eye_x_pc,eye_y_pc,eye_z_pc,forward_x,forward_y,forward_z,up_x,up_y,up_z,fov_deg,"
+         "overlay_opacity\n0,0,0,0,0,1,0,0,0,1,45,1.5\n",
+         ":2: overlay_opacity: expected 0 to 1, got 1.5"},
+        {"overlay_word",
+         "time_s,eye_x_pc,eye_y_pc,eye_z_pc,forward_x,forward_y,forward_z,up_x,up_y,up_z,fov_deg,"
+         "overlay_opacity\n0,0,0,0,0,1,0,0,0,1,45,half\n",
+         ":2: overlay_opacity: expected a finite number, got 'half'"},
         {"bad_header", "time,x,y,z\n" + good, "camera_bad_header.csv"},
     };
     for (const BadRow& c : cases) {

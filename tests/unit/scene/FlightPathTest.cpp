@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <glm/geometric.hpp>
+#include <optional>
 
 #include "scene/FlightPath.h"
 
@@ -225,6 +226,27 @@ TEST(FlightPath, SamplesPlayBackExactlyAtTheirTimes)
     EXPECT_NEAR(mid.fovDegrees, 41.5, 1e-12);
     EXPECT_EQ(path.at(-1.0).eye, flight.samples.front().eye);
     EXPECT_EQ(path.at(9.0).eye, flight.samples.back().eye);
+}
+
+TEST(FlightPath, SamplesCarryTheOverlayAsKeysDo)
+{
+    // A camera file's overlay_opacity plays back as a flight's keyed overlay: exact at the rows
+    // that give it, linear between them, none where no row gives it.
+    FlightSettings flight;
+    for (int i = 0; i < 3; ++i) {
+        CameraSample s;
+        s.timeSeconds = i;
+        flight.samples.push_back(s);
+    }
+    flight.samples[0].overlayOpacity = 1.0;
+    flight.samples[2].overlayOpacity = 0.0;
+    const FlightPath path(flight);
+    EXPECT_EQ(path.at(0.0).overlayOpacity, std::optional<double>(1.0));
+    EXPECT_NEAR(*path.at(1.0).overlayOpacity, 0.5, 1e-15);
+    EXPECT_EQ(path.at(2.0).overlayOpacity, std::optional<double>(0.0));
+    FlightSettings without = flight;
+    for (CameraSample& s : without.samples) s.overlayOpacity.reset();
+    EXPECT_FALSE(FlightPath(without).at(1.0).overlayOpacity);
 }
 
 TEST(FlightPath, EveryPoseIsAnOrthonormalFrameAndTurnsWithoutJumps)
