@@ -2,7 +2,6 @@
 // (its [flight], a played-back camera file, or the [animation] orbit) as a per-frame camera file
 // (scene/CameraPathFile.h), which a scene's [flight] camera_file plays back bitwise the same.
 
-#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -51,12 +50,7 @@ int runFlightExport(const FlightExportOptions& options)
             samples, "camera of " + options.scenePath + ", " + std::to_string(samples.size()) +
                          " frame(s) at " + std::to_string(scene.animation.framesPerSecond) +
                          " frames/s");
-        writeAtomically(options.output, [&](const std::string& tmp) {
-            std::ofstream out(tmp, std::ios::binary);
-            out << text;
-            out.close();
-            if (!out) throw InputError("cannot write " + options.output);
-        });
+        writeTextAtomically(options.output, text);
         std::cerr << "[flight] wrote " << samples.size() << " camera(s) to " << options.output
                   << "\n";
         return kExitOk;

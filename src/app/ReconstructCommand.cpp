@@ -12,7 +12,6 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <glm/geometric.hpp>
 #include <iomanip>
 #include <iostream>
@@ -42,6 +41,7 @@
 #include "scene/NebulaOptics.h"
 #include "scene/NebulaPlacement.h"
 #include "scene/SceneLoader.h"
+#include "scene/ScenePaths.h"
 
 namespace nebula {
 
@@ -70,17 +70,14 @@ struct ReconstructOptions {
     bool quiet = false;
 };
 
-// A file of the repository found from the working folder upward, then from the source tree.
+// A file of the repository found from the working folder upward, then in the source tree.
 std::string findRepositoryFile(const std::string& relative)
 {
+    const std::string found = findInFolderOrAbove("", relative, PathKind::Any);
+    if (!found.empty()) return found;
     std::error_code ec;
-    for (fs::path dir = fs::current_path(ec); !dir.empty(); dir = dir.parent_path()) {
-        if (fs::exists(dir / relative, ec)) return (dir / relative).string();
-        if (dir == dir.parent_path()) break;
-    }
     const fs::path source = fs::path(NEBULA_SOURCE_DIR) / relative;
-    if (fs::exists(source, ec)) return source.string();
-    return "";
+    return fs::exists(source, ec) ? source.string() : "";
 }
 
 std::string number(double v)
@@ -188,16 +185,6 @@ std::string sceneText(const ReconstructOptions& o, const Fitted& f, const std::s
           << "\nvisible = false\n";
     }
     return s.str();
-}
-
-void writeTextAtomically(const std::string& path, const std::string& text)
-{
-    writeAtomically(path, [&](const std::string& tmp) {
-        std::ofstream out(tmp, std::ios::binary);
-        out << text;
-        out.close();
-        if (!out) throw InputError("cannot write " + path);
-    });
 }
 
 int runReconstruct(const ReconstructOptions& o)

@@ -19,7 +19,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <iomanip>
 #include <iostream>
@@ -39,6 +38,7 @@
 #include "app/ExitCodes.h"
 #include "app/ImageWriter.h"
 #include "app/ViewerPanel.h"
+#include "data/TemporaryFiles.h"
 #include "physics/tone_mapping.h"
 #include "render/core/SceneRenderer.h"
 #include "scene/CameraPathFile.h"
@@ -82,17 +82,6 @@ void applySize(const std::string& text, RenderSettings& render)
         throw InputError("--size: width and height must be in 16..8192, got " + text);
     render.width = w;
     render.height = h;
-}
-
-void writeTextAtomically(const std::string& path, const std::string& text)
-{
-    const std::string tmp = path + ".tmp";
-    {
-        std::ofstream out(tmp, std::ios::binary);
-        out << text;
-        if (!out.flush()) throw InputError("cannot write " + path);
-    }
-    std::filesystem::rename(tmp, path);
 }
 
 // Keys held down, by OSG key symbol.

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 
 #include "data/InputError.h"
 
@@ -142,6 +143,16 @@ void writeAtomically(const std::string& path, const std::function<void(const std
         std::remove(tmp.c_str());
         throw InputError("cannot write " + path + ": " + reason);
     }
+}
+
+void writeTextAtomically(const std::string& path, const std::string& text)
+{
+    writeAtomically(path, [&](const std::string& tmp) {
+        std::ofstream out(tmp, std::ios::binary);
+        out << text;
+        out.close();
+        if (!out) throw InputError("cannot write " + path);
+    });
 }
 
 }  // namespace nebula

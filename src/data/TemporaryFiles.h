@@ -51,4 +51,7 @@ std::vector<std::string> removeStaleTemporaries(const std::string& directory);
 // appears under `path`. Throws InputError when the rename fails.
 void writeAtomically(const std::string& path, const std::function<void(const std::string&)>& write);
 
+// `text` into `path` through writeAtomically; InputError naming `path` when it cannot be written.
+void writeTextAtomically(const std::string& path, const std::string& text);
+
 }  // namespace nebula

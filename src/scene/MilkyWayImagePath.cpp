@@ -18,15 +18,11 @@ MilkyWayImageLookup findMilkyWayImage(const Scene& scene)
         return {"", "expected an existing image file, got " + quoteForMessage(written) +
                         " (looked for " + quoteForMessage(path, 200) + ")"};
     }
-    const fs::path start =
-        fs::absolute(scene.baseDirectory.empty() ? "." : scene.baseDirectory, ec);
-    for (fs::path dir = start.lexically_normal(); !dir.empty(); dir = dir.parent_path()) {
-        const fs::path candidate = dir / kDefaultMilkyWayImage;
-        if (fs::is_regular_file(candidate, ec)) return {candidate.string(), ""};
-        if (dir == dir.parent_path()) break;
-    }
+    const std::string found =
+        findInFolderOrAbove(scene.baseDirectory, kDefaultMilkyWayImage, PathKind::File);
+    if (!found.empty()) return {found, ""};
     return {"", std::string("no Milky Way image found: expected ") + kDefaultMilkyWayImage +
-                    " in " + quoteForMessage(start.string(), 120) +
+                    " in " + quoteForMessage(searchStart(scene.baseDirectory), 120) +
                     " or a folder above it (run tools/fetch-milky-way, or name one in "
                     "[milky_way] image)"};
 }

@@ -38,22 +38,13 @@ const NebulaCatalog* SceneValidator::nebulaCatalog(const toml::table& root, Plac
     } else {
         // The repository's catalogue from scenes/, tests/scenes/ or any folder below the
         // root, without the user having to write a path.
-        const fs::path start =
-            fs::absolute(scene.baseDirectory.empty() ? "." : scene.baseDirectory, ec);
-        for (fs::path dir = start.lexically_normal(); !dir.empty(); dir = dir.parent_path()) {
-            const fs::path candidate = dir / "catalogs" / "nebulae.csv";
-            if (fs::is_regular_file(candidate, ec)) {
-                path = candidate.string();
-                break;
-            }
-            if (dir == dir.parent_path()) break;
-        }
+        path = findInFolderOrAbove(scene.baseDirectory, "catalogs/nebulae.csv", PathKind::File);
         if (path.empty()) {
             if (quietIfNone) return nullptr;  // a later use that needs it reports it
             _catalogTried = true;
             report(usedAt, usedPath,
                    "no nebula catalogue found: expected catalogs/nebulae.csv in " +
-                       quoteForMessage(start.string(), 120) +
+                       quoteForMessage(searchStart(scene.baseDirectory), 120) +
                        " or a folder above it (or name one in [catalogs] nebulae)");
             return nullptr;
         }

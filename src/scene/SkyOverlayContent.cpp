@@ -29,15 +29,12 @@ std::string findSkyCulture(const Scene& scene, std::string& error)
                 quoteForMessage(path, 200) + ")";
         return "";
     }
-    const fs::path start =
-        fs::absolute(scene.baseDirectory.empty() ? "." : scene.baseDirectory, ec);
-    for (fs::path dir = start.lexically_normal(); !dir.empty(); dir = dir.parent_path()) {
-        const fs::path candidate = dir / kDefaultSkyCulture;
-        if (fs::is_directory(candidate, ec)) return candidate.string();
-        if (dir == dir.parent_path()) break;
-    }
+    const std::string found =
+        findInFolderOrAbove(scene.baseDirectory, kDefaultSkyCulture, PathKind::Folder);
+    if (!found.empty()) return found;
     error = std::string("overlay: no sky culture found: expected ") + kDefaultSkyCulture +
-            " (tools/fetch-stellarium-data) in " + quoteForMessage(start.string(), 120) +
+            " (tools/fetch-stellarium-data) in " +
+            quoteForMessage(searchStart(scene.baseDirectory), 120) +
             " or a folder above it, or [overlay] sky_culture";
     return "";
 }
