@@ -14,5 +14,6 @@ void addPrepCommand(CLI::App& app, int& exitCode);
 void addFlightCommand(CLI::App& app, int& exitCode);
 void addViewCommand(CLI::App& app, int& exitCode);
 void addReconstructCommand(CLI::App& app, int& exitCode);
+void addStarsCommand(CLI::App& app, int& exitCode);
 
 }  // namespace nebula

@@ -25,6 +25,7 @@ int main(int argc, char** argv)
     nebula::addFlightCommand(app, exitCode);
     nebula::addViewCommand(app, exitCode);
     nebula::addReconstructCommand(app, exitCode);
+    nebula::addStarsCommand(app, exitCode);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -1,0 +1,202 @@
+#pragma once
+// The star octree (issue 20, "scale past one catalogue file"): a file of up to ~10^9 stars that a
+// renderer streams a node at a time, as Gaia Sky streams Gaia's. docs/stars-octree.md has the
+// model and the measured figures.
+//
+// Layout (little-endian; every offset in bytes from the start of the file):
+//   header, 64 bytes:
+//     0  char[8] magic "NSOCTREE"        24 u32 nodeCount
+//     8  u32 version (1)                 28 u32 nodeCapacity (most stars one node may hold)
+//     12 u32 headerBytes (64)            32 u64 starCount (all nodes together)
+//     16 u32 nodeBytes (64)              40 u64 starDataOffset (>= 64)
+//     20 u32 starBytes (20)              48 u64 nodeTableOffset
+//                                        56 u64 fileBytes (the file's size: truncation shows)
+//   star records, 20 bytes each, at starDataOffset: f32 x, y, z (pc, relative to the centre of
+//     the node that holds the star), f32 absolute V magnitude, f32 B-V (NaN: unknown);
+//   node table, nodeCount records of 64 bytes at nodeTableOffset:
+//     0 f64 centre x, y, z (pc, ICRS from the Sun)   44 f32 brightest absolute V of the node
+//     24 f64 halfSize (pc; the node is a cube)        48 f32 faintest absolute V of the node
+//     32 u64 firstStar (index of its first record)    52 u32 firstChild (node index)
+//     40 u32 starCount (<= nodeCapacity)              56 u32 childMask (bit o: octant o;
+//                                                        o = (x > c) | (y > c) << 1 | (z > c) << 2)
+//                                                     60 u32 reserved (0)
+// Node 0 is the root. A node's children are the nodes firstChild, firstChild + 1, ... one per set
+// bit of childMask in octant order, each the octant's cube (half the size, centre offset by a
+// quarter of the parent's size).
+//
+// Magnitude order, what makes streaming work: each node holds the brightest stars (by absolute
+// magnitude) of its cube that no ancestor holds, at most nodeCapacity, sorted brightest first;
+// its children hold the fainter rest. So every star of a subtree is at least as faint as the
+// subtree root's brightest and no nearer the camera than the root's cube: when the brightest star
+// placed at the cube's nearest point would be fainter than the limit, nothing below is visible
+// (nodeMayBeVisible), and a reader never opens those stars.
+//
+// Precision: positions are floats relative to their node's centre, so a star is stored to
+// ~6e-8 of its node's size: 1e-3 pc for the root of a 20 kpc galaxy (whose stars are the
+// brightest, seen from afar), 1e-7 pc in a 1 pc node near the camera. The renderer draws each
+// node about its own centre (StarField's high/low split), so no world coordinate reaches float.
+//
+// Hostile files: open() reads the header and the node table only, and refuses (with the file,
+// the node and the field) counts that do not fit the file, regions outside it or overlapping,
+// star blocks that overlap or leave stars uncounted, non-finite or non-positive geometry, a child
+// that is not its parent's octant, a node with two parents, children before their parent (so
+// there are no cycles), depth > kMaxStarOctreeDepth, a child brighter than its parent.
+// readStars() checks each record of the block it reads (finite, inside the node's cube, sorted,
+// the node's brightest and faintest). Nothing here allocates more than the file's size warrants.
+
+#include <array>
+#include <cstdint>
+#include <cstdio>
+#include <glm/vec3.hpp>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace nebula {
+
+constexpr char kStarOctreeMagic[8] = {'N', 'S', 'O', 'C', 'T', 'R', 'E', 'E'};
+constexpr uint32_t kStarOctreeVersion = 1;
+constexpr uint32_t kStarOctreeHeaderBytes = 64;
+constexpr uint32_t kStarOctreeNodeBytes = 64;
+constexpr uint32_t kStarOctreeStarBytes = 20;
+constexpr uint32_t kMaxStarOctreeNodeCapacity = 1u << 20;
+constexpr int kMaxStarOctreeDepth = 48;  // 2^-48 of a 1e6 pc root is 4e-9 pc
+
+struct StarOctreeNode {
+    glm::dvec3 centre{0.0};
+    double halfSize = 0.0;
+    uint64_t firstStar = 0;
+    uint32_t starCount = 0;
+    float brightestAbsMag = 0.0f;
+    float faintestAbsMag = 0.0f;
+    uint32_t firstChild = 0;
+    uint32_t childMask = 0;
+    // Filled by the reader, not stored:
+    uint32_t parent = 0;  // the root's is itself
+    int depth = 0;
+};
+
+struct StarOctreeStar {
+    glm::vec3 offsetPc{0.0f};  // from the node's centre
+    float absMag = 0.0f;
+    float bv = 0.0f;  // NaN: unknown
+};
+
+// Child `octant` of a cube: half the size, centre moved a quarter of the parent's size.
+glm::dvec3 childCentre(const glm::dvec3& centre, double halfSize, int octant);
+// Which octant of the cube about `centre` holds p (ties go to the lower half).
+int octantOf(const glm::dvec3& centre, const glm::dvec3& p);
+
+class StarOctreeFile;
+
+struct StarOctreeOpen {
+    std::shared_ptr<const StarOctreeFile> file;  // null on error
+    std::string error;                           // names the file (and the node and field)
+    bool ok() const { return file != nullptr; }
+};
+
+class StarOctreeFile {
+public:
+    // Header and node table (validated as described above); star blocks are read on demand.
+    static StarOctreeOpen open(const std::string& path);
+    ~StarOctreeFile();
+    StarOctreeFile(const StarOctreeFile&) = delete;
+    StarOctreeFile& operator=(const StarOctreeFile&) = delete;
+
+    const std::string& path() const { return _path; }
+    const std::vector<StarOctreeNode>& nodes() const { return _nodes; }
+    uint64_t starCount() const { return _starCount; }
+    uint32_t nodeCapacity() const { return _nodeCapacity; }
+    uint64_t fileBytes() const { return _fileBytes; }
+
+    // The node's star records, checked; false with `error` (file, node, star, field) when the
+    // block is damaged or cannot be read. Thread-safe (pread).
+    bool readStars(uint32_t node, std::vector<StarOctreeStar>& stars, std::string& error) const;
+
+private:
+    StarOctreeFile() = default;
+    std::string _path;
+    int _fd = -1;
+    std::vector<StarOctreeNode> _nodes;
+    uint64_t _starCount = 0;
+    uint32_t _nodeCapacity = 0;
+    uint64_t _starDataOffset = 0;
+    uint64_t _fileBytes = 0;
+};
+
+// Whether any star of `node` (or below it) can be as bright as `magLimit` (apparent V) seen from
+// `camera`: its brightest star placed at the nearest point of its cube (anywhere, when the camera
+// is inside it). Conservative: never false for a node with a visible star.
+double brightestApparentMag(const StarOctreeNode& node, const glm::dvec3& camera);
+bool nodeMayBeVisible(const StarOctreeNode& node, const glm::dvec3& camera, double magLimit);
+
+struct SelectedStarNode {
+    uint32_t node = 0;
+    double brightestApparentMag = 0.0;  // brightestApparentMag(node, camera)
+};
+// Every node that may hold a star of apparent V <= magLimit seen from `camera`, brightest first
+// (what a budget should keep when it cannot keep them all). Walks down from the root and stops
+// where nodeMayBeVisible is false (no star below can be visible either: the magnitude order).
+std::vector<SelectedStarNode> selectStarOctreeNodes(const std::vector<StarOctreeNode>& nodes,
+                                                    const glm::dvec3& camera, double magLimit);
+
+// --- Writing --------------------------------------------------------------------------------
+
+struct StarOctreeInputStar {
+    glm::dvec3 positionPc{0.0};  // ICRS from the Sun
+    float absMag = 0.0f;
+    float bv = 0.0f;
+    uint64_t id = 0;  // breaks ties of absMag, so the order (and the file) is deterministic
+};
+// The writer's total order: brightest first, then by id.
+inline bool brighterFirst(const StarOctreeInputStar& a, const StarOctreeInputStar& b)
+{
+    return a.absMag < b.absMag || (a.absMag == b.absMag && a.id < b.id);
+}
+
+// Writes a star octree to one (temporary) path, a node at a time: the star blocks in the order
+// nodes are filled, then the node table and the header (finish). Nodes are allocated before they
+// are filled, so a caller can lay out the top of the tree first and fill subtrees later
+// (SyntheticGalaxy does, one spatial cell at a time). Throws InputError (naming the path) when it
+// cannot write, and when more than `capacity` stars share a cube at kMaxStarOctreeDepth.
+class StarOctreeWriter {
+public:
+    StarOctreeWriter(const std::string& path, const glm::dvec3& rootCentre, double rootHalfSize,
+                     uint32_t capacity);
+    ~StarOctreeWriter();
+    StarOctreeWriter(const StarOctreeWriter&) = delete;
+    StarOctreeWriter& operator=(const StarOctreeWriter&) = delete;
+
+    uint32_t capacity() const { return _capacity; }
+    const StarOctreeNode& node(uint32_t index) const { return _nodes[index]; }
+    size_t nodeCount() const { return _nodes.size(); }
+    uint64_t starsWritten() const { return _starsWritten; }
+
+    // Allocates the children of `parent` for the octants set in `mask`, contiguous, returns the
+    // first's index. Once per node.
+    uint32_t addChildren(uint32_t parent, uint32_t mask);
+    // Writes `count` stars (sorted brighterFirst, inside the node's cube) as the node's block.
+    void fillNode(uint32_t node, const StarOctreeInputStar* stars, size_t count);
+    // The subtree of `node` from `stars` (any order; all inside its cube; consumed): the node
+    // keeps the brightest `capacity`, the rest go to its octants, recursively.
+    void buildSubtree(uint32_t node, std::vector<StarOctreeInputStar> stars);
+    // Node table and header; the file is complete after this.
+    void finish();
+
+private:
+    std::string _path;
+    std::FILE* _out = nullptr;
+    uint32_t _capacity;
+    std::vector<StarOctreeNode> _nodes;
+    std::vector<bool> _filled;
+    uint64_t _starsWritten = 0;
+    std::vector<char> _buffer;
+};
+
+// `stars` (any order) as a star octree at `path`, written atomically (temporary + rename): the
+// root a cube about the Sun holding every star. What `nebula stars octree` writes for a flat
+// catalogue. Throws InputError.
+void writeStarOctree(const std::string& path, std::vector<StarOctreeInputStar> stars,
+                     uint32_t capacity);
+
+}  // namespace nebula
