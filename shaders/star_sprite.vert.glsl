@@ -22,6 +22,9 @@ uniform float u_fluxFactor;     // 2^brightness * kStarFluxScale
 // u_seamPass 1 (equirectangular only): the second draw, of the sprites crossing the left or
 // right edge, one image width over.
 uniform int u_seamPass;
+// Apparent V (from the camera) of the faintest star drawn: the star octree's limit
+// (StarField::setMagLimit); FLT_MAX for a flat catalogue, cut on the CPU.
+uniform float u_magLimit;
 
 // GPU compilers may reassociate float sums (fast math is their default) and so lose the low
 // parts of the high/low positions: `precise` (ARB_gpu_shader5, core in GLSL 4.00) forbids it.
@@ -145,6 +148,10 @@ void main()
         return;
     }
     float m = gl_MultiTexCoord0.x + 5.0 * log(distancePc / 10.0) / log(10.0);
+    if (m > u_magLimit) {
+        cullStar();
+        return;
+    }
     float flux = pow(10.0, -0.4 * m) * u_fluxFactor;
     // The size follows the unattenuated flux: dust dims a star, it does not shrink its image.
     float haloSigma = kHaloSigma;

@@ -59,6 +59,17 @@ constexpr double kGeometryTolerance = 1e-9;
 
 }  // namespace
 
+bool isStarOctreeFile(const std::string& path)
+{
+    if (!regularFileProblem(path).empty()) return false;
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) return false;
+    char magic[8] = {};
+    const bool ok = std::fread(magic, 1, 8, f) == 8 && std::memcmp(magic, kStarOctreeMagic, 8) == 0;
+    std::fclose(f);
+    return ok;
+}
+
 glm::dvec3 childCentre(const glm::dvec3& centre, double halfSize, int octant)
 {
     const double q = 0.5 * halfSize;
@@ -268,21 +279,22 @@ bool StarOctreeFile::readStars(uint32_t index, std::vector<StarOctreeStar>& star
         return false;
     }
     stars.resize(n.starCount);
-    // A star may sit on its cube's face; the writer's float rounding can put it a hair outside.
+    // A star may sit on its cube's face; a spilled position's float rounding (SyntheticGalaxy)
+    // can put it a hair outside.
     const double extent = n.halfSize * (1.0 + 1e-5) + 1e-6;
     for (uint32_t k = 0; k < n.starCount; ++k) {
         const unsigned char* r = bytes.data() + size_t(k) * kStarOctreeStarBytes;
         StarOctreeStar& s = stars[k];
-        s.offsetPc = {load<float>(r), load<float>(r + 4), load<float>(r + 8)};
-        s.absMag = load<float>(r + 12);
-        s.bv = load<float>(r + 16);
+        s.offsetPc = {load<double>(r), load<double>(r + 8), load<double>(r + 16)};
+        s.absMag = load<float>(r + 24);
+        s.bv = load<float>(r + 28);
         auto bad = [&](const std::string& what) {
             error = _path + ": " + nodeField(index, "star ") + std::to_string(k) + " " + what;
             stars.clear();
             return false;
         };
         for (int a = 0; a < 3; ++a)
-            if (!std::isfinite(s.offsetPc[a]) || std::abs(double(s.offsetPc[a])) > extent)
+            if (!std::isfinite(s.offsetPc[a]) || std::abs(s.offsetPc[a]) > extent)
                 return bad("position: not finite or outside the node's cube");
         if (!std::isfinite(s.absMag)) return bad("absMag: not finite");
         if (k == 0 && s.absMag != n.brightestAbsMag)
@@ -404,11 +416,11 @@ void StarOctreeWriter::fillNode(uint32_t index, const StarOctreeInputStar* stars
     for (size_t k = 0; k < count; ++k) {
         const glm::dvec3 d = stars[k].positionPc - n.centre;
         unsigned char* r = out + k * kStarOctreeStarBytes;
-        store<float>(r, float(d.x));
-        store<float>(r + 4, float(d.y));
-        store<float>(r + 8, float(d.z));
-        store<float>(r + 12, stars[k].absMag);
-        store<float>(r + 16, stars[k].bv);
+        store<double>(r, d.x);
+        store<double>(r + 8, d.y);
+        store<double>(r + 16, d.z);
+        store<float>(r + 24, stars[k].absMag);
+        store<float>(r + 28, stars[k].bv);
     }
     if (std::fwrite(out, 1, _buffer.size(), _out) != _buffer.size())
         throw InputError(_path + ": cannot write (" + std::strerror(errno) + ")");

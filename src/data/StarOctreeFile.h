@@ -9,9 +9,9 @@
 //     8  u32 version (1)                 28 u32 nodeCapacity (most stars one node may hold)
 //     12 u32 headerBytes (64)            32 u64 starCount (all nodes together)
 //     16 u32 nodeBytes (64)              40 u64 starDataOffset (>= 64)
-//     20 u32 starBytes (20)              48 u64 nodeTableOffset
+//     20 u32 starBytes (32)              48 u64 nodeTableOffset
 //                                        56 u64 fileBytes (the file's size: truncation shows)
-//   star records, 20 bytes each, at starDataOffset: f32 x, y, z (pc, relative to the centre of
+//   star records, 32 bytes each, at starDataOffset: f64 x, y, z (pc, relative to the centre of
 //     the node that holds the star), f32 absolute V magnitude, f32 B-V (NaN: unknown);
 //   node table, nodeCount records of 64 bytes at nodeTableOffset:
 //     0 f64 centre x, y, z (pc, ICRS from the Sun)   44 f32 brightest absolute V of the node
@@ -31,10 +31,11 @@
 // placed at the cube's nearest point would be fainter than the limit, nothing below is visible
 // (nodeMayBeVisible), and a reader never opens those stars.
 //
-// Precision: positions are floats relative to their node's centre, so a star is stored to
-// ~6e-8 of its node's size: 1e-3 pc for the root of a 20 kpc galaxy (whose stars are the
-// brightest, seen from afar), 1e-7 pc in a 1 pc node near the camera. The renderer draws each
-// node about its own centre (StarField's high/low split), so no world coordinate reaches float.
+// Precision: positions are doubles relative to their node's centre. Floats (12 bytes a star
+// less) were tried and measured: a node's float offsets are good to ~6e-8 of the node's size,
+// and a catalogue's stars without parallax (at 1e6 pc) make nodes ~1e6 pc across whose corner
+// is the Sun, which put Sirius 0.06 pc (1.3 deg) off. The renderer draws each node about its own
+// centre (StarField's high/low split), so no world coordinate reaches float.
 //
 // Hostile files: open() reads the header and the node table only, and refuses (with the file,
 // the node and the field) counts that do not fit the file, regions outside it or overlapping,
@@ -58,7 +59,7 @@ constexpr char kStarOctreeMagic[8] = {'N', 'S', 'O', 'C', 'T', 'R', 'E', 'E'};
 constexpr uint32_t kStarOctreeVersion = 1;
 constexpr uint32_t kStarOctreeHeaderBytes = 64;
 constexpr uint32_t kStarOctreeNodeBytes = 64;
-constexpr uint32_t kStarOctreeStarBytes = 20;
+constexpr uint32_t kStarOctreeStarBytes = 32;
 constexpr uint32_t kMaxStarOctreeNodeCapacity = 1u << 20;
 constexpr int kMaxStarOctreeDepth = 48;  // 2^-48 of a 1e6 pc root is 4e-9 pc
 
@@ -77,10 +78,14 @@ struct StarOctreeNode {
 };
 
 struct StarOctreeStar {
-    glm::vec3 offsetPc{0.0f};  // from the node's centre
+    glm::dvec3 offsetPc{0.0};  // from the node's centre
     float absMag = 0.0f;
     float bv = 0.0f;  // NaN: unknown
 };
+
+// Whether `path` is a regular file that begins with the star octree's magic (what a scene's
+// [stars] catalog is told apart by; open() checks the rest).
+bool isStarOctreeFile(const std::string& path);
 
 // Child `octant` of a cube: half the size, centre moved a quarter of the parent's size.
 glm::dvec3 childCentre(const glm::dvec3& centre, double halfSize, int octant);

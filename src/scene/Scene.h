@@ -218,11 +218,12 @@ struct NebulaSettings {
 struct StarFieldSettings {
     bool present = false;     // the file has a [stars] table
     std::string catalog;      // path as written (relative to Scene::baseDirectory); "" = none
-    double magLimit = 7.0;    // apparent V from the Sun; fainter catalogue stars are left out
+    double magLimit = 7.0;    // apparent V from the Sun (a star octree: from the camera)
     double brightness = 0.0;  // stops: every star's flux is scaled by 2^brightness
     bool enabled = true;      // false hides the catalogue and every [[star]]
     double epoch = 2000.0;    // Julian year the sky is drawn at: stars moved by proper motion
     bool bloom = false;       // bright stars drawn bigger, flux unchanged (star_sprite.h)
+    double memoryBudgetMib = 512.0;  // a star octree's nodes in memory (StarOctreeStreamer.h)
 };
 
 // The [milky_way] table: an all-sky panorama drawn behind everything, as HDR radiance that the

@@ -46,15 +46,22 @@ void addStarKeys(KeyTable& t)
     using T = SchemaType;
     t.add(&StarFieldSettings::catalog, "catalog", T::String, "path",
           "star catalogue (a folder of Stellarium's catalogues such as catalogs/stellarium/stars, "
-          "KStars stars.dat or the CSV format of catalogs/stars/README.md), relative to the "
-          "scene file's folder; \"\" draws only the [[star]] entries");
+          "KStars stars.dat, the CSV format of catalogs/stars/README.md, or a star octree "
+          "written by `nebula stars octree` or `nebula stars galaxy`, streamed from disk: "
+          "docs/stars-octree.md), relative to the scene file's folder; \"\" draws only the "
+          "[[star]] entries");
     between(t.add(&StarFieldSettings::magLimit, "mag_limit", T::Number, "mag",
                   "catalogue stars fainter than this apparent V magnitude (seen from the Sun) "
-                  "are left out"),
+                  "are left out; for a star octree, seen from the camera"),
             -30, 30);
     between(t.add(&StarFieldSettings::brightness, "brightness", T::Number, "stops",
                   "every star's flux (catalogue and [[star]]) is scaled by 2^brightness"),
             -20, 20);
+    between(t.add(&StarFieldSettings::memoryBudgetMib, "memory_budget_mib", T::Number, "MiB",
+                  "a star octree's nodes held at once (80 bytes a star: its vertex arrays in "
+                  "memory and on the GPU); the brightest nodes the camera needs are kept, the "
+                  "least recently needed dropped; flat catalogues ignore it"),
+            1, 1048576);
     t.add(&StarFieldSettings::enabled, "enabled", T::Bool, "",
           "false hides the catalogue and every [[star]]");
     t.add(&StarFieldSettings::bloom, "bloom", T::Bool, "",

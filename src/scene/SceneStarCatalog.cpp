@@ -8,6 +8,7 @@
 #include <mutex>
 #include <tuple>
 
+#include "data/StarOctreeFile.h"
 #include "physics/coordinates.h"
 #include "physics/photometry_stars.h"
 #include "physics/proper_motion.h"
@@ -76,10 +77,26 @@ DrawnCatalogStar drawnCatalogStar(const Scene& scene, const Star& star, size_t i
     return d;
 }
 
-std::string sceneStarCatalogPath(const Scene& scene)
+namespace {
+
+std::string anyStarCatalogPath(const Scene& scene)
 {
     if (!scene.stars.present || !scene.stars.enabled || scene.stars.catalog.empty()) return "";
     return resolveScenePath(scene, scene.stars.catalog);
+}
+
+}  // namespace
+
+std::string sceneStarCatalogPath(const Scene& scene)
+{
+    const std::string path = anyStarCatalogPath(scene);
+    return path.empty() || isStarOctreeFile(path) ? "" : path;
+}
+
+std::string sceneStarOctreePath(const Scene& scene)
+{
+    const std::string path = anyStarCatalogPath(scene);
+    return !path.empty() && isStarOctreeFile(path) ? path : "";
 }
 
 }  // namespace nebula

@@ -37,8 +37,11 @@ struct DrawnCatalogStar {
 // `index` is the star's position in the catalogue's stars() (what placements are keyed by).
 DrawnCatalogStar drawnCatalogStar(const Scene& scene, const Star& star, size_t index);
 
-// The scene's [stars] catalog path resolved against its folder; "" when it has none or
-// [stars] enabled = false.
+// The scene's [stars] catalog path resolved against its folder; "" when it has none, when
+// [stars] enabled = false, or when it is a star octree (which has no names or Hipparcos numbers
+// to look stars up by: it is drawn, sceneStarOctreePath, and nothing else reads it).
 std::string sceneStarCatalogPath(const Scene& scene);
+// The [stars] catalog when it is a star octree (data/StarOctreeFile.h), else "".
+std::string sceneStarOctreePath(const Scene& scene);
 
 }  // namespace nebula

@@ -43,13 +43,8 @@ osg::Matrixd toOsg(const glm::dmat4& m)
     return osg::Matrixd(&m[0][0]);
 }
 
-void addStarField(BuiltScene& built, const Scene& scene, const std::vector<StarSprite>& stars,
-                  const glm::dvec3& origin, const ShaderLibrary& shaders)
+std::vector<StarFieldNebula> starFieldNebulae(const BuiltScene& built, const Scene& scene)
 {
-    if (stars.empty()) return;
-    osg::ref_ptr<StarField> field = new StarField(stars, origin, shaders);
-    field->setBrightness(scene.stars.brightness);
-    field->setBloom(scene.stars.bloom);
     std::vector<StarFieldNebula> nebulae;
     for (size_t i = 0; i < built.nebulae.size(); ++i) {
         const NebulaSettings& settings = scene.nebulae[i];
@@ -57,7 +52,17 @@ void addStarField(BuiltScene& built, const Scene& scene, const std::vector<StarS
         nebulae.push_back({built.nebulae[i].drawable->volumeTexture(), worldFromTexture(settings),
                            extinction.densityScale, extinction.ratio});
     }
-    field->setNebulae(std::move(nebulae));
+    return nebulae;
+}
+
+void addStarField(BuiltScene& built, const Scene& scene, const std::vector<StarSprite>& stars,
+                  const glm::dvec3& origin, const ShaderLibrary& shaders)
+{
+    if (stars.empty()) return;
+    osg::ref_ptr<StarField> field = new StarField(stars, origin, shaders);
+    field->setBrightness(scene.stars.brightness);
+    field->setBloom(scene.stars.bloom);
+    field->setNebulae(starFieldNebulae(built, scene));
     built.root->addChild(makeStarFieldNode(field.get()));
     built.starFields.push_back(field);
 }
@@ -317,6 +322,18 @@ BuiltScene buildSceneGraph(const Scene& scene, VolumeTextureFormat textureFormat
     // The catalogue is Sun-centred (StarField.h on precision); scene stars sit near their
     // nebulae, so their own mean is the better origin.
     addStarField(built, scene, catalogStarSprites(scene), glm::dvec3(0.0), shaders);
+    if (const std::string octree = sceneStarOctreePath(scene); !octree.empty()) {
+        const StarOctreeOpen open = StarOctreeFile::open(octree);
+        if (!open.ok()) throw SceneDataError(scene.sourcePath + ": stars.catalog: " + open.error);
+        StarOctreeFieldSettings settings;
+        settings.magLimit = scene.stars.magLimit;
+        settings.brightness = scene.stars.brightness;
+        settings.bloom = scene.stars.bloom;
+        settings.budgetBytes = uint64_t(scene.stars.memoryBudgetMib * 1024.0 * 1024.0);
+        built.starOctree = new StarOctreeField(open.file, settings, shaders);
+        built.starOctree->setNebulae(starFieldNebulae(built, scene));
+        built.root->addChild(built.starOctree.get());
+    }
     const std::vector<StarSprite> sceneStars = sceneStarSprites(scene);
     glm::dvec3 mean(0.0);
     for (const StarSprite& s : sceneStars) mean += s.positionPc / double(sceneStars.size());

@@ -18,6 +18,7 @@
 #include "physics/star_transmittance.h"
 #include "render/sky/MilkyWayBackground.h"
 #include "render/sky/StarField.h"
+#include "render/sky/StarOctreeField.h"
 #include "render/volume/NebulaDrawable.h"
 #include "scene/Scene.h"
 
@@ -69,6 +70,8 @@ struct BuiltScene {
     // The [stars] catalogue (origin the Sun) and the [[star]] entries (origin their mean), each
     // attenuated by the nebulae; empty without stars or with [stars] enabled = false.
     std::vector<osg::ref_ptr<StarField>> starFields;
+    // The [stars] catalogue when it is a star octree (streamed; then no catalogue StarField).
+    osg::ref_ptr<StarOctreeField> starOctree;
     // The [milky_way] background; null without [milky_way] or with enabled = false.
     osg::ref_ptr<MilkyWayBackground> milkyWay;
 };

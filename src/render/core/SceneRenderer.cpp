@@ -92,6 +92,7 @@ void SceneRenderer::setOpacity(double k)
             _impostors->invalidate(i);
         }
     for (const osg::ref_ptr<StarField>& field : _built.starFields) field->setViewOpacity(k);
+    if (_built.starOctree) _built.starOctree->setViewOpacity(k);
 }
 
 DeferredLight SceneRenderer::deferredLight(size_t nebula) const
@@ -110,6 +111,7 @@ void SceneRenderer::setExactTime(bool exact)
 {
     _exactTime = exact;
     if (_residency) _residency->setWaitForData(exact);
+    if (_built.starOctree) _built.starOctree->setWaitForData(exact);
 }
 
 SceneRenderer::FrameCamera SceneRenderer::cameraOfFrame(int frame) const

@@ -43,8 +43,19 @@ constexpr int kStarRenderBin = 20;
 
 }  // namespace
 
+osg::ref_ptr<osg::Program> starSpriteProgram(const ShaderLibrary& shaders)
+{
+    return shaders.program("star_sprite", "star_sprite.vert.glsl", "star_sprite.frag.glsl");
+}
+
 StarField::StarField(const std::vector<StarSprite>& stars, const glm::dvec3& originPc,
                      const ShaderLibrary& shaders)
+    : StarField(stars, originPc, starSpriteProgram(shaders))
+{
+}
+
+StarField::StarField(const std::vector<StarSprite>& stars, const glm::dvec3& originPc,
+                     osg::ref_ptr<osg::Program> program)
     : _origin(originPc), _count(unsigned(stars.size()))
 {
     setName("StarField");
@@ -76,8 +87,7 @@ StarField::StarField(const std::vector<StarSprite>& stars, const glm::dvec3& ori
     addPrimitiveSet(new osg::DrawArrays(GL_POINTS, 0, GLsizei(stars.size())));
 
     osg::StateSet* state = getOrCreateStateSet();
-    state->setAttributeAndModes(
-        shaders.program("star_sprite", "star_sprite.vert.glsl", "star_sprite.frag.glsl"));
+    state->setAttributeAndModes(program.get());
     state->setMode(GL_VERTEX_PROGRAM_POINT_SIZE, osg::StateAttribute::ON);
     state->setTextureAttributeAndModes(0, new osg::PointSprite, osg::StateAttribute::ON);
     state->setAttribute(new osg::Point(1.0f));
@@ -136,6 +146,11 @@ void StarField::drawImplementation(osg::RenderInfo& renderInfo) const
                         float(viewport->width()), float(viewport->height()));
     gl->glUniform1f(location("u_fluxFactor"), float(std::exp2(_brightness) * kStarFluxScale));
     gl->glUniform1i(location("u_bloom"), _bloom ? 1 : 0);
+    // No limit as a finite float the comparison never meets (an infinite uniform is not
+    // portable GLSL).
+    gl->glUniform1f(location("u_magLimit"), std::isfinite(_magLimit)
+                                                ? float(_magLimit)
+                                                : std::numeric_limits<float>::max());
 
     const std::vector<size_t> chosen = nearestNebulae(_nebulae, eyeWorld, kMaxNebulae);
     const int count = int(chosen.size());

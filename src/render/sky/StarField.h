@@ -15,8 +15,10 @@
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
+#include <limits>
 #include <osg/Geometry>
 #include <osg/MatrixTransform>
+#include <osg/Program>
 #include <osg/Texture3D>
 #include <vector>
 
@@ -54,10 +56,17 @@ public:
 
     StarField(const std::vector<StarSprite>& stars, const glm::dvec3& originPc,
               const ShaderLibrary& shaders);
+    // With the star_sprite program already made (starSpriteProgram): what the star octree's
+    // nodes use, made long after the shader library was at hand.
+    StarField(const std::vector<StarSprite>& stars, const glm::dvec3& originPc,
+              osg::ref_ptr<osg::Program> program);
 
     void setBrightness(double stops);
     // [stars] bloom: bright stars drawn bigger, their flux unchanged (physics/star_sprite.h).
     void setBloom(bool on) { _bloom = on; }
+    // Stars fainter than this apparent V seen from the camera are not drawn (the star octree's
+    // limit, which moves with the camera); +inf (the default) draws every star given.
+    void setMagLimit(double apparentV) { _magLimit = apparentV; }
     // With more than kMaxNebulae, each draw uses the kMaxNebulae whose bounding spheres are
     // nearest the camera: the nebulae that can hide the most sky and whose dust lies in front
     // of the most stars; a far nebula left out leaves its stars undimmed.
@@ -78,9 +87,12 @@ private:
     unsigned _count = 0;
     double _brightness = 0.0;
     bool _bloom = false;
+    double _magLimit = std::numeric_limits<double>::infinity();
     std::vector<StarFieldNebula> _nebulae;
     double _viewOpacity = 1.0;
 };
+
+osg::ref_ptr<osg::Program> starSpriteProgram(const ShaderLibrary& shaders);
 
 // Indices of the at most `count` nebulae whose bounding spheres are nearest eyeWorld (distance
 // to the sphere, 0 inside it), nearest first; ties keep the given order.

@@ -1,0 +1,106 @@
+#include "render/sky/StarOctreeField.h"
+
+#include <osg/Notify>
+#include <osgUtil/CullVisitor>
+#include <stdexcept>
+
+#include "render/core/ShaderLibrary.h"
+
+namespace nebula {
+
+struct StarOctreeCull : public osg::NodeCallback {
+    void operator()(osg::Node* node, osg::NodeVisitor* nv) override
+    {
+        auto* field = static_cast<StarOctreeField*>(node);
+        auto* cv = dynamic_cast<osgUtil::CullVisitor*>(nv);
+        if (cv && cv->getModelViewMatrix()) {
+            // The field sits in world coordinates: the inverse model-view takes the eye there,
+            // in double.
+            const osg::Vec3d eye =
+                osg::Vec3d(0.0, 0.0, 0.0) * osg::Matrixd::inverse(*cv->getModelViewMatrix());
+            // Once per frame: a dome's cube faces and a stereo pair share the eye (to the
+            // eye separation, far below a node's size), so the first camera's selection serves.
+            const unsigned frame = nv->getFrameStamp() ? nv->getFrameStamp()->getFrameNumber() : 0;
+            if (frame != field->_lastFrame || !nv->getFrameStamp()) {
+                field->_lastFrame = frame;
+                // Nothing may throw across an OSG traversal (DESIGN.md).
+                try {
+                    field->update(glm::dvec3(eye.x(), eye.y(), eye.z()));
+                } catch (const std::exception& e) {
+                    OSG_WARN << "[StarOctreeField] " << e.what() << std::endl;
+                }
+            }
+        }
+        traverse(node, nv);
+    }
+};
+
+StarOctreeField::StarOctreeField(std::shared_ptr<const StarOctreeFile> file,
+                                 const StarOctreeFieldSettings& settings,
+                                 const ShaderLibrary& shaders)
+    : _file(std::move(file)),
+      _settings(settings),
+      _program(starSpriteProgram(shaders)),
+      _streamer(
+          std::make_unique<StarOctreeStreamer>(_file, settings.budgetBytes, settings.background))
+{
+    setName("StarOctreeField");
+    // Children come and go with the camera; their sprites' extent is in pixels, not bounds.
+    setCullingActive(false);
+    setCullCallback(new StarOctreeCull);
+}
+
+void StarOctreeField::setNebulae(std::vector<StarFieldNebula> nebulae)
+{
+    _nebulae = std::move(nebulae);
+    for (auto& [node, transform] : _children)
+        static_cast<StarField*>(transform->getChild(0))->setNebulae(_nebulae);
+}
+
+void StarOctreeField::setNebulaVolume(size_t index, osg::ref_ptr<osg::Texture3D> volume)
+{
+    if (index >= _nebulae.size())
+        throw std::out_of_range("StarOctreeField::setNebulaVolume: no such nebula");
+    _nebulae[index].volume = volume;
+    for (auto& [node, transform] : _children)
+        static_cast<StarField*>(transform->getChild(0))->setNebulaVolume(index, volume);
+}
+
+void StarOctreeField::setViewOpacity(double k)
+{
+    _viewOpacity = k;
+    for (auto& [node, transform] : _children)
+        static_cast<StarField*>(transform->getChild(0))->setViewOpacity(k);
+}
+
+void StarOctreeField::update(const glm::dvec3& eyeWorld)
+{
+    const std::vector<SelectedStarNode> wanted =
+        selectStarOctreeNodes(_file->nodes(), eyeWorld, _settings.magLimit);
+    _streamer->update(wanted, _wait);
+    for (const std::string& error : _streamer->takeErrors())
+        OSG_WARN << "[StarOctreeField] warning: " << error << " (node not drawn)" << std::endl;
+    for (uint32_t node : _streamer->takeEvicted()) {
+        const auto it = _children.find(node);
+        if (it == _children.end()) continue;
+        removeChild(it->second.get());
+        _children.erase(it);
+    }
+    const uint64_t most = _wait ? UINT64_MAX : kMaxStarsBuiltPerFrame;
+    for (StarOctreeStreamer::Loaded& loaded : _streamer->takeLoaded(most)) {
+        if (loaded.sprites.empty()) continue;
+        const glm::dvec3 centre = _file->nodes()[loaded.node].centre;
+        osg::ref_ptr<StarField> field = new StarField(loaded.sprites, centre, _program);
+        field->setBrightness(_settings.brightness);
+        field->setBloom(_settings.bloom);
+        // The shader's magnitude is float: 1e-4 mag in the star's favour, as the selection.
+        field->setMagLimit(_settings.magLimit + 1e-4);
+        field->setNebulae(_nebulae);
+        field->setViewOpacity(_viewOpacity);
+        osg::ref_ptr<osg::MatrixTransform> transform = makeStarFieldNode(field.get());
+        addChild(transform.get());
+        _children[loaded.node] = transform;
+    }
+}
+
+}  // namespace nebula
