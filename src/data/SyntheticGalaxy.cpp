@@ -194,12 +194,13 @@ StarOctreeInputStar syntheticGalaxyStar(const GalaxyModel& model, uint64_t seed,
 
 namespace {
 
-// A star as spilled: float position relative to its cell's centre, the rest as in the file.
+// A star as spilled: exactly as generated (floats here would make the file depend on the cells).
 struct SpillRecord {
-    float x, y, z, absMag, bv;
-    uint32_t idLow, idHigh;
+    double x, y, z;
+    float absMag, bv;
+    uint64_t id;
 };
-static_assert(sizeof(SpillRecord) == 28);
+static_assert(sizeof(SpillRecord) == 40);
 
 uint64_t peakResidentBytes()
 {
@@ -238,27 +239,21 @@ GalaxyWriteStats writeSyntheticGalaxy(const std::string& path, const GalaxyModel
     glm::dvec3 rootCentre;
     double rootHalf;
     galaxyRootCube(model, rootCentre, rootHalf);
-    // Each cell's cube exactly as the writer will compute its node (childCentre down D levels).
-    std::vector<glm::dvec3> cellCentre(cells);
-    for (size_t c = 0; c < cells; ++c) {
-        const int ix = int(c % size_t(side)), iy = int(c / size_t(side) % size_t(side)),
-                  iz = int(c / (size_t(side) * side));
+    // A star's cell by the same comparisons the writer's octants make (octantOf down D levels
+    // from the root, childCentre): a star on a boundary lands where buildSubtree would put it.
+    auto cellOf = [&](const glm::dvec3& p) {
         glm::dvec3 centre = rootCentre;
         double half = rootHalf;
-        for (int d = D - 1; d >= 0; --d) {
-            const int octant = ((ix >> d) & 1) | (((iy >> d) & 1) << 1) | (((iz >> d) & 1) << 2);
+        int ix = 0, iy = 0, iz = 0;
+        for (int d = 0; d < D; ++d) {
+            const int octant = octantOf(centre, p);
+            ix = ix << 1 | (octant & 1);
+            iy = iy << 1 | (octant >> 1 & 1);
+            iz = iz << 1 | (octant >> 2 & 1);
             centre = childCentre(centre, half, octant);
             half *= 0.5;
         }
-        cellCentre[c] = centre;
-    }
-    auto cellOf = [&](const glm::dvec3& p) {
-        auto axis = [&](int a) {
-            const double f = (p[a] - (rootCentre[a] - rootHalf)) / (2.0 * rootHalf) * side;
-            return std::clamp(int(std::floor(f)), 0, side - 1);
-        };
-        return size_t(axis(0)) + size_t(axis(1)) * size_t(side) +
-               size_t(axis(2)) * size_t(side) * size_t(side);
+        return size_t(ix) + size_t(iy) * size_t(side) + size_t(iz) * size_t(side) * size_t(side);
     };
 
     const fs::path out(path);
@@ -285,13 +280,10 @@ GalaxyWriteStats writeSyntheticGalaxy(const std::string& path, const GalaxyModel
     for (uint64_t first = 0; first < options.count; first += chunk) {
         const uint64_t last = std::min(options.count, first + chunk);
         for (uint64_t i = first; i < last; ++i) {
-            StarOctreeInputStar s = syntheticGalaxyStar(model, options.seed, i);
+            const StarOctreeInputStar s = syntheticGalaxyStar(model, options.seed, i);
             const size_t c = cellOf(s.positionPc);
-            const glm::vec3 offset(s.positionPc - cellCentre[c]);
-            // What is stored is what the star is: the top levels see the spilled position too.
-            s.positionPc = cellCentre[c] + glm::dvec3(offset);
-            const SpillRecord r{
-                offset.x, offset.y, offset.z, s.absMag, s.bv, uint32_t(s.id), uint32_t(s.id >> 32)};
+            const SpillRecord r{s.positionPc.x, s.positionPc.y, s.positionPc.z,
+                                s.absMag,       s.bv,           s.id};
             if (!spill.files[c]) openSpill(c);
             if (std::fwrite(&r, sizeof r, 1, spill.files[c]) != 1)
                 throw InputError(spill.paths[c] + ": cannot write (" + std::strerror(errno) + ")");
@@ -394,10 +386,10 @@ GalaxyWriteStats writeSyntheticGalaxy(const std::string& path, const GalaxyModel
                     for (size_t k = 0; k < n; ++k) {
                         const SpillRecord& r = records[k];
                         StarOctreeInputStar& s = stars[at + k];
-                        s.positionPc = cellCentre[c] + glm::dvec3(glm::vec3(r.x, r.y, r.z));
+                        s.positionPc = {r.x, r.y, r.z};
                         s.absMag = r.absMag;
                         s.bv = r.bv;
-                        s.id = uint64_t(r.idLow) | (uint64_t(r.idHigh) << 32);
+                        s.id = r.id;
                     }
                     at += n;
                 }
