@@ -61,7 +61,7 @@ void addStarKeys(KeyTable& t)
                   "a star octree's nodes held at once (80 bytes a star: its vertex arrays in "
                   "memory and on the GPU); the brightest nodes the camera needs are kept, the "
                   "least recently needed dropped; flat catalogues ignore it"),
-            1, 1048576);
+            0.01, 1048576);
     t.add(&StarFieldSettings::enabled, "enabled", T::Bool, "",
           "false hides the catalogue and every [[star]]");
     t.add(&StarFieldSettings::bloom, "bloom", T::Bool, "",
