@@ -314,3 +314,22 @@ add_test(NAME cli.render_egl_device_0
                  --frames 0 --out ${O}/egl_device_0)
 set_tests_properties(cli.render_egl_device_missing cli.render_egl_device_bad cli.render_egl_device_0
                      PROPERTIES LABELS cli TIMEOUT 120)
+
+# Star octrees (issue 20; data/StarOctreeFile.h, docs/stars-octree.md): the writers and hostile
+# files through `nebula render`.
+add_cli_test(stars_help 0 "octree" stars --help)
+add_cli_test(stars_galaxy_help 0 "--count" stars galaxy --help)
+add_cli_test(stars_no_subcommand 2 "subcommand" stars)
+add_cli_producer(stars_galaxy_small star_octree_galaxy ${O}/galaxy_small.octree
+                 "wrote .*galaxy_small.octree: 20000 stars in [0-9]+ nodes.*peak resident memory"
+                 stars galaxy -o ${O}/galaxy_small.octree --count 20000 --seed 3 --capacity 500)
+add_cli_producer(stars_octree_csv star_octree_csv ${O}/stars_good.octree
+                 "wrote .*stars_good.octree: 7 stars"
+                 stars octree ${CMAKE_CURRENT_SOURCE_DIR}/data/stars/stars-good.csv -o ${O}/stars_good.octree)
+add_cli_test(stars_octree_not_a_catalogue 2 "garbage-stars.dat"
+             stars octree ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/cli/garbage-stars.dat -o ${O}/garbage.octree)
+add_cli_test(stars_galaxy_bad_count 2 "--count" stars galaxy -o ${O}/zero.octree --count 0)
+add_cli_test(render_star_octree_truncated 2 "truncated.octree: fileBytes: .*truncated"
+             render ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/cli/bad_star_octree_truncated.toml --out ${O}/octree_truncated)
+add_cli_test(render_star_octree_bad_block 2 "bad-star-block.octree: node 0 star 0 position"
+             render ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/cli/bad_star_octree_block.toml --out ${O}/octree_bad_block)

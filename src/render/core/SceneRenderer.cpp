@@ -260,6 +260,10 @@ void SceneRenderer::drawFrame(int frame, const FrameCamera& camera)
         }
     }
     _renderer->renderFrame();
+    // An offline frame must not silently lack a damaged node's stars (interactive use warns).
+    if (_exactTime && _built.starOctree)
+        if (const std::string error = _built.starOctree->firstError(); !error.empty())
+            throw SceneDataError(_scene.sourcePath + ": stars.catalog: " + error);
     if (!_checkedPrograms) {
         // Programs are compiled during the first frame; a broken (live-edited) shader must be
         // an error, not a black image.

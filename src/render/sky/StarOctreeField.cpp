@@ -78,8 +78,10 @@ void StarOctreeField::update(const glm::dvec3& eyeWorld)
     const std::vector<SelectedStarNode> wanted =
         selectStarOctreeNodes(_file->nodes(), eyeWorld, _settings.magLimit);
     _streamer->update(wanted, _wait);
-    for (const std::string& error : _streamer->takeErrors())
+    for (const std::string& error : _streamer->takeErrors()) {
         OSG_WARN << "[StarOctreeField] warning: " << error << " (node not drawn)" << std::endl;
+        if (_firstError.empty()) _firstError = error;
+    }
     for (uint32_t node : _streamer->takeEvicted()) {
         const auto it = _children.find(node);
         if (it == _children.end()) continue;

@@ -56,6 +56,8 @@ public:
 
     StarOctreeStreamStats stats() const { return _streamer->stats(); }
     uint64_t drawnNodes() const { return _children.size(); }
+    // The first node that failed to load (file, node, star, field); "" when none has.
+    const std::string& firstError() const { return _firstError; }
     const StarOctreeFile& file() const { return *_file; }
 
 private:
@@ -66,6 +68,7 @@ private:
     std::vector<StarFieldNebula> _nebulae;
     std::map<uint32_t, osg::ref_ptr<osg::MatrixTransform>> _children;  // by octree node
     bool _wait = false;
+    std::string _firstError;
     double _viewOpacity = 1.0;
     unsigned _lastFrame = ~0u;
     friend struct StarOctreeCull;

@@ -1,0 +1,21 @@
+// The star octree (data/StarOctreeFile.h): open (header, node table, tree), every node's star
+// block, and the node selection over what was accepted, from several cameras and limits.
+#include <vector>
+
+#include "FuzzTarget.h"
+#include "data/StarOctreeFile.h"
+
+NEBULA_FUZZ_TARGET(star_octree)
+{
+    const nebula::fuzz::InputFile file("star_octree", data, size, ".octree");
+    const nebula::StarOctreeOpen open = nebula::StarOctreeFile::open(file.path);
+    if (!open.ok()) return 0;
+    std::vector<nebula::StarOctreeStar> stars;
+    std::string error;
+    for (uint32_t i = 0; i < open.file->nodes().size(); ++i)
+        (void)open.file->readStars(i, stars, error);
+    for (const glm::dvec3 camera : {glm::dvec3(0.0), glm::dvec3(1e4, -3e3, 2.0)})
+        for (double limit : {-30.0, 6.5, 30.0})
+            (void)nebula::selectStarOctreeNodes(open.file->nodes(), camera, limit);
+    return 0;
+}
