@@ -11,9 +11,13 @@
 // drawn as an interactive viewer draws it (nothing waits for data); with [lod] what the
 // full-resolution residency loaded and dropped is reported; --dolly moves the camera in.
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <glm/common.hpp>
 #include <iostream>
@@ -83,6 +87,28 @@ Scene benchScene(const BenchOptions& options)
         scene.stars.magLimit = 30.0;  // all of it
     }
     return scene;
+}
+
+double processCpuMs()
+{
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
+}
+
+uint64_t residentBytes()
+{
+    std::ifstream statm("/proc/self/statm");
+    uint64_t pages = 0, resident = 0;
+    statm >> pages >> resident;
+    return resident * uint64_t(sysconf(_SC_PAGESIZE));
+}
+
+uint64_t peakResidentBytes()
+{
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return uint64_t(usage.ru_maxrss) * 1024;
 }
 
 double median(std::vector<double> v)
@@ -158,6 +184,7 @@ int runBench(const BenchOptions& options)
         // steps, full resolution) but --play-exact's time steps.
         if (!options.scene.empty()) renderer.setExactTime(options.playExact);
         std::vector<double> times;
+        std::vector<double> cpuTimes;  // the process's CPU time per frame, all threads
         double firstFrame = 0.0;
         for (int i = 0; i < options.warmup + options.frames; ++i) {
             // --play-exact: the frame's steps read, lit and uploaded before the clock starts, so
@@ -172,11 +199,16 @@ int runBench(const BenchOptions& options)
             camera.eye = glm::mix(camera.eye, camera.lookAt,
                                   options.dolly * i / std::max(1, totalFrames - 1));
             const auto start = Clock::now();
+            const double cpuStart = processCpuMs();
             renderer.renderFrame(frame, camera);
             const double ms =
                 std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+            const double cpuMs = processCpuMs() - cpuStart;
             if (i == 0) firstFrame = ms;
-            if (i >= options.warmup) times.push_back(ms);
+            if (i >= options.warmup) {
+                times.push_back(ms);
+                cpuTimes.push_back(cpuMs);
+            }
             // A presentation rate (a dome recorder, a display's refresh): the rest of the period is
             // idle, time the background work (streaming) can use. Not counted in the frame time.
             if (options.paceMs > ms)
@@ -220,6 +252,29 @@ int runBench(const BenchOptions& options)
         std::printf("p95_ms %.2f\n", percentile(times, 0.95));
         std::printf("min_ms %.2f\n", *std::min_element(times.begin(), times.end()));
         std::printf("max_ms %.2f\n", *std::max_element(times.begin(), times.end()));
+        std::printf("median_cpu_ms %.2f (all threads of the process; llvmpipe's included)\n",
+                    median(cpuTimes));
+        std::printf("resident_mib %.1f, peak_resident_mib %.1f (the whole process)\n",
+                    double(residentBytes()) / 1048576.0, double(peakResidentBytes()) / 1048576.0);
+        if (const StarOctreeField* octree = renderer.built().starOctree.get()) {
+            const StarOctreeStreamStats s = octree->stats();
+            std::printf(
+                "star_octree: %zu stars in %zu nodes, budget_mib %.1f, admitted_mib %.1f, "
+                "peak_admitted_mib %.1f, resident_stars %llu, resident_nodes %llu, drawn_nodes "
+                "%llu, "
+                "wanted_nodes %u, "
+                "over_budget_nodes %u, loads %llu, evictions %llu, failures %llu\n",
+                size_t(octree->file().starCount()), octree->file().nodes().size(),
+                double(s.budgetBytes) / 1048576.0, double(s.admittedBytes) / 1048576.0,
+                double(s.peakAdmittedBytes) / 1048576.0, (unsigned long long)s.residentStars,
+                (unsigned long long)octree->residentNodes(),
+                (unsigned long long)octree->drawnNodes(), s.wantedNodes, s.overBudgetNodes,
+                (unsigned long long)s.loads, (unsigned long long)s.evictions,
+                (unsigned long long)s.failures);
+        } else if (!renderer.built().starFields.empty()) {
+            std::printf("star_fields: %u stars drawn\n",
+                        renderer.built().starFields.front()->starCount());
+        }
         if (const FullResolutionResidency* residency = renderer.residency()) {
             const ResidencyStats& r = residency->stats();
             std::printf(

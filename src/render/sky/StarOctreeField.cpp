@@ -103,6 +103,15 @@ void StarOctreeField::update(const glm::dvec3& eyeWorld)
         addChild(transform.get());
         _children[loaded.node] = transform;
     }
+    // Resident nodes this camera does not need stay in memory (the camera may come back) but
+    // are not drawn: their every star would be cut in the shader, after its vertex work.
+    std::vector<bool> isWanted(_file->nodes().size(), false);
+    for (const SelectedStarNode& w : wanted) isWanted[w.node] = true;
+    _drawn = 0;
+    for (auto& [node, transform] : _children) {
+        transform->setNodeMask(isWanted[node] ? ~0u : 0u);
+        if (isWanted[node]) ++_drawn;
+    }
 }
 
 }  // namespace nebula

@@ -55,7 +55,8 @@ public:
     void update(const glm::dvec3& eyeWorld);
 
     StarOctreeStreamStats stats() const { return _streamer->stats(); }
-    uint64_t drawnNodes() const { return _children.size(); }
+    uint64_t residentNodes() const { return _children.size(); }
+    uint64_t drawnNodes() const { return _drawn; }  // resident and wanted this frame
     // The first node that failed to load (file, node, star, field); "" when none has.
     const std::string& firstError() const { return _firstError; }
     const StarOctreeFile& file() const { return *_file; }
@@ -68,6 +69,7 @@ private:
     std::vector<StarFieldNebula> _nebulae;
     std::map<uint32_t, osg::ref_ptr<osg::MatrixTransform>> _children;  // by octree node
     bool _wait = false;
+    uint64_t _drawn = 0;
     std::string _firstError;
     double _viewOpacity = 1.0;
     unsigned _lastFrame = ~0u;
