@@ -69,7 +69,7 @@ void writeCatalogues()
 }
 
 Scene sceneFor(const std::string& catalog, const std::string& camera, double magLimit,
-               const std::string& extra = "")
+               const std::string& extra = "", const std::string& sections = "")
 {
     const fs::path path = workFolder() / ("scene_" + catalog + ".toml");
     std::ofstream toml(path);
@@ -77,7 +77,8 @@ Scene sceneFor(const std::string& catalog, const std::string& camera, double mag
          << "[stars]\ncatalog = \"" << catalog << "\"\nmag_limit = " << magLimit
          << "\nbrightness = 3.0\n"
          << extra << "\n[camera]\n"
-         << camera << "\nfov_deg = 100.0\n";
+         << camera << "\nfov_deg = 100.0\n"
+         << sections;
     toml.close();
     const SceneLoadResult loaded = loadSceneFile(path.string());
     EXPECT_TRUE(loaded.ok()) << (loaded.errors.empty() ? std::string()
@@ -106,11 +107,12 @@ Comparison compare(const HdrImage& flat, const HdrImage& octree)
     return c;
 }
 
-void expectSameImage(const std::string& camera, double magLimit, const char* what)
+void expectSameImage(const std::string& camera, double magLimit, const char* what,
+                     const std::string& sections = "")
 {
     writeCatalogues();
-    const Scene flatScene = sceneFor("stars.csv", camera, magLimit);
-    const Scene octreeScene = sceneFor("stars.octree", camera, magLimit);
+    const Scene flatScene = sceneFor("stars.csv", camera, magLimit, "", sections);
+    const Scene octreeScene = sceneFor("stars.octree", camera, magLimit, "", sections);
     SceneRenderer flat(flatScene);
     SceneRenderer octree(octreeScene);
     ASSERT_TRUE(octree.built().starOctree);
@@ -140,6 +142,20 @@ TEST(StarOctreeImage, SameImageFromAmongTheStarsWithEveryStarDrawn)
     // limit's meaning (from the Sun, from the camera) does not matter.
     expectSameImage("position = [20.0, -12.0, 5.0]\nlook_at = [-30.0, 10.0, 0.0]", 30.0,
                     "from 24 pc");
+}
+
+// A dusty nebula in front of the stars, its full resolution deferred by [lod] and made resident
+// before the frame (the residency swaps its texture into the star fields): the octree's nodes
+// are dimmed through the same texture as the flat catalogue's field.
+TEST(StarOctreeImage, SameImageBehindANebulaWhoseFullResolutionStreamsIn)
+{
+    ASSERT_TRUE(haveGlContext());
+    const std::string nebula =
+        "[lod]\nimpostor_below_px = 4.0\n"
+        "[[nebula]]\nname = \"dust\"\nposition = [20.0, 6.0, 2.0]\nsize_pc = 18.0\n"
+        "[nebula.generator]\nseed = 5\nresolution = 64\n";
+    expectSameImage("position = [0.0, 0.0, 0.0]\nlook_at = [1.0, 0.3, 0.1]", 30.0,
+                    "behind a nebula", nebula);
 }
 
 TEST(StarOctreeImage, BudgetKeepsTheBrightestNodesAndNeverMore)

@@ -331,7 +331,14 @@ BuiltScene buildSceneGraph(const Scene& scene, VolumeTextureFormat textureFormat
         settings.bloom = scene.stars.bloom;
         settings.budgetBytes = uint64_t(scene.stars.memoryBudgetMib * 1024.0 * 1024.0);
         built.starOctree = new StarOctreeField(open.file, settings, shaders);
-        built.starOctree->setNebulae(starFieldNebulae(built, scene));
+        // A field of no stars that the residency, the playback and the light updater update as
+        // any star field; the octree's nodes draw with its nebulae. Drawn (nothing), so its
+        // program is compiled and checked like the others.
+        osg::ref_ptr<StarField> shared = new StarField({}, glm::dvec3(0.0), shaders);
+        shared->setNebulae(starFieldNebulae(built, scene));
+        built.root->addChild(makeStarFieldNode(shared.get()));
+        built.starFields.push_back(shared);
+        built.starOctree->shareNebulaeOf(shared);
         built.root->addChild(built.starOctree.get());
     }
     const std::vector<StarSprite> sceneStars = sceneStarSprites(scene);

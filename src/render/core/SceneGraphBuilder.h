@@ -70,7 +70,8 @@ struct BuiltScene {
     // The [stars] catalogue (origin the Sun) and the [[star]] entries (origin their mean), each
     // attenuated by the nebulae; empty without stars or with [stars] enabled = false.
     std::vector<osg::ref_ptr<StarField>> starFields;
-    // The [stars] catalogue when it is a star octree (streamed; then no catalogue StarField).
+    // The [stars] catalogue when it is a star octree (streamed; then no catalogue StarField, and
+    // starFields holds the empty field whose nebulae the octree's nodes draw with).
     osg::ref_ptr<StarOctreeField> starOctree;
     // The [milky_way] background; null without [milky_way] or with enabled = false.
     osg::ref_ptr<MilkyWayBackground> milkyWay;

@@ -92,7 +92,6 @@ void SceneRenderer::setOpacity(double k)
             _impostors->invalidate(i);
         }
     for (const osg::ref_ptr<StarField>& field : _built.starFields) field->setViewOpacity(k);
-    if (_built.starOctree) _built.starOctree->setViewOpacity(k);
 }
 
 DeferredLight SceneRenderer::deferredLight(size_t nebula) const

@@ -152,12 +152,16 @@ void StarField::drawImplementation(osg::RenderInfo& renderInfo) const
                                                 ? float(_magLimit)
                                                 : std::numeric_limits<float>::max());
 
-    const std::vector<size_t> chosen = nearestNebulae(_nebulae, eyeWorld, kMaxNebulae);
+    // A star octree's node draws with its octree's shared field's nebulae (useNebulaeOf).
+    const StarField& source = _nebulaSource ? *_nebulaSource : *this;
+    const std::vector<StarFieldNebula>& nebulae = source._nebulae;
+    const double viewOpacity = source._viewOpacity;
+    const std::vector<size_t> chosen = nearestNebulae(nebulae, eyeWorld, kMaxNebulae);
     const int count = int(chosen.size());
     gl->glUniform1i(location("u_nebulaCount"), count);
     const glm::dmat4 worldFromLocal = glm::translate(glm::dmat4(1.0), _origin);
     for (int i = 0; i < count; ++i) {
-        const StarFieldNebula& n = _nebulae[chosen[size_t(i)]];
+        const StarFieldNebula& n = nebulae[chosen[size_t(i)]];
         const glm::dmat4 textureFromWorld = glm::inverse(n.worldFromTexture);
         const glm::mat4 texFromLocal(textureFromWorld * worldFromLocal);
         const glm::dvec3 cameraTex(textureFromWorld * glm::dvec4(eyeWorld, 1.0));
@@ -166,7 +170,7 @@ void StarField::drawImplementation(osg::RenderInfo& renderInfo) const
                                &texFromLocal[0][0]);
         gl->glUniform3f(location("u_cameraTex" + index), float(cameraTex.x), float(cameraTex.y),
                         float(cameraTex.z));
-        gl->glUniform1f(location("u_densityScale" + index), float(_viewOpacity * n.densityScale));
+        gl->glUniform1f(location("u_densityScale" + index), float(viewOpacity * n.densityScale));
         gl->glUniform3f(location("u_extinctionRatio" + index), float(n.extinctionRatio.x),
                         float(n.extinctionRatio.y), float(n.extinctionRatio.z));
         state.applyTextureAttribute(unsigned(i), n.volume.get());

@@ -76,6 +76,10 @@ public:
     // The nebulae's opacity control (NebulaDrawable::setViewOpacity): a star behind is dimmed by
     // the column of dust the eye sees.
     void setViewOpacity(double k) { _viewOpacity = k; }
+    // Draw with `source`'s nebulae and view opacity (as they are at each draw) instead of this
+    // field's own: a star octree's nodes share one field that everything updating star fields
+    // (residency, playback, new light) updates (StarOctreeField::shareNebulaeOf).
+    void useNebulaeOf(osg::ref_ptr<const StarField> source) { _nebulaSource = std::move(source); }
 
     const glm::dvec3& origin() const { return _origin; }
     unsigned starCount() const { return _count; }
@@ -90,6 +94,7 @@ private:
     double _magLimit = std::numeric_limits<double>::infinity();
     std::vector<StarFieldNebula> _nebulae;
     double _viewOpacity = 1.0;
+    osg::ref_ptr<const StarField> _nebulaSource;
 };
 
 osg::ref_ptr<osg::Program> starSpriteProgram(const ShaderLibrary& shaders);

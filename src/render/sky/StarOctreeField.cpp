@@ -50,29 +50,6 @@ StarOctreeField::StarOctreeField(std::shared_ptr<const StarOctreeFile> file,
     setCullCallback(new StarOctreeCull);
 }
 
-void StarOctreeField::setNebulae(std::vector<StarFieldNebula> nebulae)
-{
-    _nebulae = std::move(nebulae);
-    for (auto& [node, transform] : _children)
-        static_cast<StarField*>(transform->getChild(0))->setNebulae(_nebulae);
-}
-
-void StarOctreeField::setNebulaVolume(size_t index, osg::ref_ptr<osg::Texture3D> volume)
-{
-    if (index >= _nebulae.size())
-        throw std::out_of_range("StarOctreeField::setNebulaVolume: no such nebula");
-    _nebulae[index].volume = volume;
-    for (auto& [node, transform] : _children)
-        static_cast<StarField*>(transform->getChild(0))->setNebulaVolume(index, volume);
-}
-
-void StarOctreeField::setViewOpacity(double k)
-{
-    _viewOpacity = k;
-    for (auto& [node, transform] : _children)
-        static_cast<StarField*>(transform->getChild(0))->setViewOpacity(k);
-}
-
 void StarOctreeField::update(const glm::dvec3& eyeWorld)
 {
     const std::vector<SelectedStarNode> wanted =
@@ -97,8 +74,7 @@ void StarOctreeField::update(const glm::dvec3& eyeWorld)
         field->setBloom(_settings.bloom);
         // The shader's magnitude is float: 1e-4 mag in the star's favour, as the selection.
         field->setMagLimit(_settings.magLimit + 1e-4);
-        field->setNebulae(_nebulae);
-        field->setViewOpacity(_viewOpacity);
+        if (_shared) field->useNebulaeOf(_shared);
         osg::ref_ptr<osg::MatrixTransform> transform = makeStarFieldNode(field.get());
         addChild(transform.get());
         _children[loaded.node] = transform;

@@ -45,10 +45,11 @@ public:
     StarOctreeField(std::shared_ptr<const StarOctreeFile> file,
                     const StarOctreeFieldSettings& settings, const ShaderLibrary& shaders);
 
-    void setNebulae(std::vector<StarFieldNebula> nebulae);
-    void setNebulaVolume(size_t index, osg::ref_ptr<osg::Texture3D> volume);
+    // Every node draws with `shared`'s nebulae and view opacity (StarField::useNebulaeOf): a
+    // field of no stars in BuiltScene::starFields, which everything that updates star fields
+    // updates (a time step streamed in, a full resolution made resident, new light).
+    void shareNebulaeOf(osg::ref_ptr<const StarField> shared) { _shared = std::move(shared); }
     void setWaitForData(bool wait) { _wait = wait; }
-    void setViewOpacity(double k);
 
     // What the cull callback does, with the camera in world coordinates (pc): select, stream,
     // swap children. Public for tests and benchmarks.
@@ -66,12 +67,11 @@ private:
     StarOctreeFieldSettings _settings;
     osg::ref_ptr<osg::Program> _program;
     std::unique_ptr<StarOctreeStreamer> _streamer;
-    std::vector<StarFieldNebula> _nebulae;
     std::map<uint32_t, osg::ref_ptr<osg::MatrixTransform>> _children;  // by octree node
     bool _wait = false;
+    osg::ref_ptr<const StarField> _shared;
     uint64_t _drawn = 0;
     std::string _firstError;
-    double _viewOpacity = 1.0;
     unsigned _lastFrame = ~0u;
     friend struct StarOctreeCull;
 };
