@@ -167,11 +167,18 @@ void StarOctreeStreamer::load(uint32_t node, std::unique_lock<std::mutex>& lock)
     _entries[node].state = State::Loading;
     ++_loading;
     lock.unlock();
-    std::vector<StarOctreeStar> stars;
     std::string error;
-    const bool ok = _file->readStars(node, stars, error);
     std::vector<StarSprite> sprites;
-    if (ok) sprites = starOctreeSprites(_file->nodes()[node], stars);
+    bool ok = false;
+    // Nothing may escape the worker thread (std::terminate): out of memory is a failed node.
+    try {
+        std::vector<StarOctreeStar> stars;
+        ok = _file->readStars(node, stars, error);
+        if (ok) sprites = starOctreeSprites(_file->nodes()[node], stars);
+    } catch (const std::exception& e) {
+        ok = false;
+        error = _file->path() + ": node " + std::to_string(node) + ": " + e.what();
+    }
     lock.lock();
     --_loading;
     Entry& e = _entries[node];
