@@ -24,22 +24,13 @@
 #include "app/ImageWriter.h"
 #include "data/NebulaCatalog.h"
 #include "data/NebulaFile.h"
-#include "data/NebulaPhotographs.h"
-#include "data/PhotoField.h"
-#include "data/PhotoReconstruction.h"
-#include "data/PhotoStarRemoval.h"
-#include "data/PngImage.h"
-#include "data/ScatteringTableCache.h"
-#include "data/StarCatalog.h"
 #include "data/TemporaryFiles.h"
 #include "physics/constants.h"
 #include "physics/coordinates.h"
-#include "physics/extinction.h"
-#include "physics/reflection_optics.h"
 #include "physics/tone_mapping.h"
 #include "scene/CatalogMorphology.h"
-#include "scene/NebulaOptics.h"
 #include "scene/NebulaPlacement.h"
+#include "scene/PhotoNebula.h"
 #include "scene/SceneLoader.h"
 #include "scene/ScenePaths.h"
 
@@ -67,6 +58,8 @@ struct ReconstructOptions {
     double sizeFactor = 1.5;
     double sizePc = 0.0;
     double brightness = 0.0;
+    double edgeFade = 0.1;
+    bool roundFade = false;
     bool quiet = false;
 };
 
@@ -177,7 +170,7 @@ std::string sceneText(const ReconstructOptions& o, const Fitted& f, const std::s
       << "[nebula.dust]\ndensity_scale = " << number(shape.dustDensityScale) << "\n\n"
       << "[nebula.emission]\nhalpha_strength = 1.0\noiii_strength = "
       << number(std::max(shape.o3Strength, 1.0)) << "\n";
-    if (shape.litByStar) {
+    if (shape.litByStar && f.starLuminosityLsun > 0.0) {
         // The default star of the catalogue's type (scene/CatalogMorphology.h), written out.
         s << "\n[[nebula.star]]\nname = " << tomlString(n.name + " illuminating star")
           << "\noffset_pc = " << vec3(shape.starOffsetEdges * f.sizePc)
@@ -199,6 +192,8 @@ int runReconstruct(const ReconstructOptions& o)
                              ": expected a power of two in 16..256");
         if (!(o.sizeFactor > 0.0) || !std::isfinite(o.sizeFactor))
             throw InputError("--size-factor: expected a positive number");
+        if (!(o.edgeFade >= 0.0 && o.edgeFade <= 0.5))
+            throw InputError("--edge-fade: expected a number in 0..0.5");
         if (o.iterations < 0 || o.iterations > 50)
             throw InputError("--iterations " + std::to_string(o.iterations) + ": expected 0..50");
         if (o.renderSize < 16 || o.renderSize > 8192)
@@ -230,176 +225,79 @@ int runReconstruct(const ReconstructOptions& o)
             throw InputError(
                 "no photographs found (catalogs/stellarium/nebulae/textures.json): run "
                 "tools/fetch-stellarium-data, or give --photographs");
-        const NebulaPhotographsLoad photos = loadNebulaPhotographs(photographsPath);
-        if (!photos.ok) throw InputError(photos.error);
-        const Photograph* photograph = nullptr;
-        if (!o.photo.empty()) {
-            photograph = photos.set.find(o.photo);
-            if (!photograph) throw InputError(photographsPath + ": no photograph " + o.photo);
-        } else {
-            const NebulaPhotographMatch match =
-                photographsOf(*nebula, photos.set, textureMappings(photos.set));
-            if (match.photographs.empty())
-                throw InputError("no photograph of " + nebula->name + " in " + photographsPath);
-            photograph = &photos.set.photographs[match.photographs.front()];
-            log("photograph " + photograph->imageFile + " (" + photographMatchKindName(match.kind) +
-                "), credit: " + (photograph->credit.text.empty() ? "-" : photograph->credit.text));
-        }
-        const RgbImageLoad image = readPngRgb8(photos.set.imagePath(*photograph));
-        if (!image.ok) throw InputError(image.error);
-        PhotographMapping mapping;
-        std::string problem;
-        if (!mapping.build(*photograph, image.image.width, image.image.height, problem))
-            throw InputError(photographsPath + ": " + photograph->imageFile + ": " + problem);
-
-        // Stars out first (data/PhotoStarRemoval.h): the catalogue says where each one is.
-        RgbImage photo = image.image;
+        std::string starsPath;
         if (o.magLimit > -30.0) {
-            const std::string starsPath =
-                o.stars.empty() ? findRepositoryFile("catalogs/stellarium/stars") : o.stars;
+            starsPath = o.stars.empty() ? findRepositoryFile("catalogs/stellarium/stars") : o.stars;
             if (starsPath.empty())
                 throw InputError(
                     "no star catalogue found (catalogs/stellarium/stars, from "
                     "tools/fetch-stellarium-data): give --stars, or --keep-stars");
-            const StarCatalogLoad stars = loadStarCatalog(starsPath);
-            if (!stars.ok) throw InputError(stars.error);
-            StarRemovalOptions removal;
-            removal.magLimit = o.magLimit;
-            removal.maxRadiusPx = o.maxStarRadiusPx;
-            StarRemovalReport removed;
-            photo = removeCatalogueStars(image.image, mapping, stars.catalog.stars(), removal,
-                                         &removed);
-            log("stars removed: " + std::to_string(removed.starsMasked) + " of V < " +
-                number(o.magLimit) + " in the photograph (" + std::to_string(removed.starsRefined) +
-                " found as peaks, median offset " +
-                number(std::round(removed.medianOffsetPx * 100.0) / 100.0) + " px), " +
-                std::to_string(removed.pixelsInpainted) + " pixels inpainted");
         }
 
-        // The cube: the catalogue's major axis (the bright core) times --size-factor, no wider
-        // than the photograph, so its face is covered.
+        // The optics the volume is fitted with are those of the scene written for it: that
+        // scene, without its star (chosen by the fit) and before the fit sizes the cube, is
+        // loaded first.
+        const std::string sceneFolder = fs::absolute(sceneOut).parent_path().string();
+        static const Photograph kNotYetChosen{};
         Fitted fitted;
         fitted.nebula = nebula;
-        fitted.photograph = photograph;
-        const double photoPc =
-            2.0 * nebula->distancePc * std::tan(0.5 * mapping.extentDeg() * kPi / 180.0);
+        fitted.photograph = &kNotYetChosen;
         fitted.sizePc = o.sizePc > 0.0 ? o.sizePc : nebula->majorSizePc() * o.sizeFactor;
-        if (o.sizePc <= 0.0 && fitted.sizePc > 0.95 * photoPc) fitted.sizePc = 0.95 * photoPc;
-        if (!(fitted.sizePc > 0.0) || !std::isfinite(fitted.sizePc))
-            throw InputError(nebula->name + ": no usable size (" + number(fitted.sizePc) + " pc)");
         fitted.rotationDeg = rotationFacingTheSun(nebula->raDeg, nebula->decDeg);
         fitted.north = skyBasis(nebula->raDeg, nebula->decDeg).north;
         fitted.fieldDeg = 2.0 * std::atan(0.5 * fitted.sizePc / nebula->distancePc) * 180.0 / kPi;
+        const SceneLoadResult loaded = loadSceneString(
+            sceneText(o, fitted, sceneFolder, o.out, catalogPath), sceneOut, sceneFolder);
+        if (!loaded.ok())
+            throw std::runtime_error("the scene written for the reconstruction does not load: " +
+                                     loaded.errors.front().format());
 
-        PhotoFieldOptions fieldOptions;
-        fieldOptions.size = o.resolution;
-        fieldOptions.brightness = o.brightness;
-        const PhotoField field = photoField(photo, mapping, nebula->raDeg, nebula->decDeg,
-                                            fitted.sizePc, nebula->distancePc, fieldOptions);
-        log("field " + number(fitted.fieldDeg) + " deg (" + number(fitted.sizePc) + " pc at " +
-            number(nebula->distancePc) + " pc), " + std::to_string(field.size) + "^2 px, " +
-            number(std::round(field.coverage * 1000.0) / 10.0) + " % inside the photograph");
-        if (field.coverage < 0.5)
-            throw InputError(photograph->imageFile + " covers only " +
-                             number(field.coverage * 100.0) + " % of " + nebula->name +
-                             "'s field: give --size-pc or --photo");
+        PhotoNebulaInputs inputs;
+        inputs.nebula = *nebula;
+        inputs.photographsPath = photographsPath;
+        inputs.image = o.photo;
+        inputs.starsPath = starsPath;
+        inputs.magLimit = o.magLimit;
+        inputs.maxStarRadiusPx = o.maxStarRadiusPx;
+        inputs.resolution = o.resolution;
+        inputs.iterations = o.iterations;
+        inputs.sizePc = o.sizePc;
+        inputs.sizeFactor = o.sizeFactor;
+        inputs.brightness = o.brightness;
+        inputs.edgeFade = o.edgeFade;
+        inputs.roundFade = o.roundFade;
+        inputs.settings = loaded.scene.nebulae.front();
+        inputs.settings.stars.clear();
+        if (!o.quiet) inputs.log = log;
+        const PhotoNebulaFit fit = reconstructFromPhotograph(inputs);
+        const ReconstructionReport& report = fit.report;
+        fitted.photograph = &fit.photograph;
+        fitted.sizePc = fit.sizePc;
+        fitted.fieldDeg = fit.fieldDeg;
+        fitted.starLuminosityLsun = fit.stars.empty() ? 0.0 : fit.stars.front().luminosityLsun;
 
         if (!o.targetPng.empty()) {
-            LdrImage target{field.size, field.size, {}};
-            target.rgba.reserve(field.radiance.size() * 4);
-            for (const glm::dvec3& v : field.radiance) {
+            LdrImage target{fit.field.size, fit.field.size, {}};
+            target.rgba.reserve(fit.field.radiance.size() * 4);
+            for (const glm::dvec3& v : fit.field.radiance) {
                 for (int b = 0; b < 3; ++b)
                     target.rgba.push_back(uint8_t(std::lround(255.0 * linearToSrgb(v[b]))));
                 target.rgba.push_back(255);
             }
             writePng(o.targetPng, target, false);
         }
-
-        // The scene, written in memory and loaded: the optics and stars of the fit. The star's
-        // luminosity is a free parameter of the look (its light on the dust is what the
-        // photograph shows, times the dust): the type's default first, ten and a hundred times
-        // brighter when the dust it needs would be too thick to scatter enough (the fit caps
-        // it at tau_V = 8), keeping the one that fits best.
-        const std::string sceneFolder = fs::absolute(sceneOut).parent_path().string();
-        ScatteringTableCache cache(o.quiet);
-        std::string text;
-        NebulaVolume volume;
-        ReconstructionReport report;
-        double bestError = 1e300, bestLuminosity = 0.0;
-        for (const double factor : {1.0, 10.0, 100.0}) {
-            Fitted trial = fitted;
-            trial.starLuminosityLsun = defaultStarLuminosity(fitted.sizePc) * factor;
-            const std::string trialText = sceneText(o, trial, sceneFolder, o.out, catalogPath);
-            const SceneLoadResult loaded = loadSceneString(trialText, sceneOut, sceneFolder);
-            if (!loaded.ok())
-                throw std::runtime_error(
-                    "the scene written for the reconstruction does not load: " +
-                    loaded.errors.front().format());
-            const NebulaSettings& settings = loaded.scene.nebulae.front();
-            const auto table = cache.table(settings.dust.albedo, settings.dust.g, "");
-            const BandScatteringTable band =
-                makeBandScatteringTable(*table, relativeExtinctionRgb(settings.dust.R_V));
-
-            ReconstructionInput input;
-            input.width = input.height = field.size;
-            input.radiance = field.radiance;
-            input.type = nebula->type;
-            input.optics = reflectionOptics(settings);
-            input.stars = illuminatingStars(settings);
-            input.tables = {table.get(), &band};
-            input.sizePc = fitted.sizePc;
-            input.resolution = o.resolution;
-            input.seed = catalogSeed(nebula->name);
-            input.iterations = o.iterations;
-            input.progress = [&](int it, int total, const glm::dvec3& e) {
-                log("  " +
-                    (it == 0 ? std::string("first fit")
-                             : "iteration " + std::to_string(it) + "/" + std::to_string(total)) +
-                    ": front-view error R " + number(std::round(e.x * 1000.0) / 10.0) + " %, G " +
-                    number(std::round(e.y * 1000.0) / 10.0) + " %, B " +
-                    number(std::round(e.z * 1000.0) / 10.0) + " %");
-            };
-            log("fitting " + std::to_string(o.resolution) + "^3 (" + nebulaTypeName(nebula->type) +
-                ", " + std::to_string(input.stars.size()) + " star(s) of " +
-                number(trial.starLuminosityLsun) + " L_sun, " + std::to_string(o.iterations) +
-                " iterations)");
-            ReconstructionReport trialReport;
-            NebulaVolume trialVolume = reconstructNebula(input, &trialReport);
-            const glm::dvec3 e = trialReport.frontError.at(size_t(trialReport.bestIteration));
-            const double worst = std::max({e.x, e.y, e.z});
-            if (worst < bestError) {
-                bestError = worst;
-                bestLuminosity = trial.starLuminosityLsun;
-                text = trialText;
-                volume = std::move(trialVolume);
-                report = std::move(trialReport);
-            }
-            if (input.stars.empty() || worst < 0.1) break;
-        }
-        {
-            const glm::dvec3& e = report.frontError.at(size_t(report.bestIteration));
-            log("kept iteration " + std::to_string(report.bestIteration) + ": front-view error R " +
-                number(std::round(e.x * 1000.0) / 10.0) + " %, G " +
-                number(std::round(e.y * 1000.0) / 10.0) + " %, B " +
-                number(std::round(e.z * 1000.0) / 10.0) + " %");
-        }
+        const std::string text = sceneText(o, fitted, sceneFolder, o.out, catalogPath);
 
         NebulaFileMetadata metadata;
         metadata.creator = std::string("nebula ") + NEBULA_VERSION;
         metadata.commandLine = currentCommandLine();
-        metadata.source =
-            fs::absolute(photos.set.imagePath(*photograph)).string() +
-            " (Stellarium's deep-sky photographs; credit: " +
-            (photograph->credit.text.empty() ? "-" : photograph->credit.text) +
-            (photograph->credit.infoUrl.empty() ? "" : ", " + photograph->credit.infoUrl) +
-            "; licence: the stellarium-data copyright file)";
+        metadata.source = fit.provenance();
         metadata.description = "nebula reconstruct " + nebula->name + " from " +
-                               photograph->imageFile + ": " + report.method;
-        writeNebulaFile(o.out, volume, metadata);
+                               fit.photograph.imageFile + ": " + report.method;
+        writeNebulaFile(o.out, fit.volume, metadata);
         writeTextAtomically(sceneOut, text);
         if (o.sideViews) {
-            Fitted best = fitted;
-            best.starLuminosityLsun = bestLuminosity;
+            const Fitted& best = fitted;
             for (const double side : {45.0, 90.0}) {
                 const std::string path = (fs::path(sceneOut).parent_path() /
                                           (fs::path(sceneOut).stem().string() + "_side" +
@@ -461,6 +359,12 @@ void addReconstructCommand(CLI::App& app, int& exitCode)
     cmd->add_option("--brightness", o->brightness,
                     "Stops applied to the photograph's decoded values before fitting")
         ->capture_default_str();
+    cmd->add_option("--edge-fade", o->edgeFade,
+                    "Fraction of the cube's face over which the photograph fades to 0 (0..0.5)")
+        ->capture_default_str();
+    cmd->add_flag("--round-fade", o->roundFade,
+                  "Fade toward the circle inscribed in the face, not its square edges (what "
+                  "scenes' [nebula.photograph] do by default)");
     cmd->add_option("--photo", o->photo,
                     "Photograph of textures.json by file name (default: the nebula's own)");
     cmd->add_option("--catalog", o->catalog, "Nebula catalogue (default: catalogs/nebulae.csv)");

@@ -112,8 +112,10 @@ PhotoField photoField(const RgbImage& photo, const PhotographMapping& mapping, d
         for (int j = 0; j < n; ++j)
             for (int i = 0; i < n; ++i) {
                 const double x = (i + 0.5) / n, y = (j + 0.5) / n;
-                const double fade = smoothstep(0.0, f, std::min(x, 1.0 - x)) *
-                                    smoothstep(0.0, f, std::min(y, 1.0 - y));
+                const double fade = options.roundFade
+                                        ? smoothstep(0.0, f, 0.5 - std::hypot(x - 0.5, y - 0.5))
+                                        : smoothstep(0.0, f, std::min(x, 1.0 - x)) *
+                                              smoothstep(0.0, f, std::min(y, 1.0 - y));
                 field.radiance[size_t(j) * size_t(n) + size_t(i)] *= fade;
             }
     }

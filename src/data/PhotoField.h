@@ -20,7 +20,7 @@
 // The sky background (a photograph's dark level is never 0) is taken as the 5th percentile of
 // the field per band and subtracted, so that the cube's faces are empty, and the outer
 // edgeFade of the face fades to 0 (a smoothstep), so a nebula cut off by the frame does not
-// end in a square.
+// end in a hard edge (with roundFade, toward the inscribed circle: nor in a square).
 
 #include <glm/vec3.hpp>
 #include <vector>
@@ -35,6 +35,9 @@ struct PhotoFieldOptions {
     int supersample = 4;      // points per pixel edge
     double brightness = 0.0;  // stops on the decoded values
     double edgeFade = 0.1;    // fraction of the face edge faded to 0 on each side
+    // Fade to 0 at the circle inscribed in the face (its corners dropped) instead of at the
+    // face's edges: among other nebulae in 3D, a square face shows as a square.
+    bool roundFade = false;
     bool subtractBackground = true;
 };
 

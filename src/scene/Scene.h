@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "data/HiiRegionGenerator.h"
+#include "data/NebulaCatalog.h"
 #include "data/NebulaGenerator.h"
 #include "physics/emission_absorption.h"
 #include "physics/histogram.h"
@@ -180,6 +181,29 @@ struct HiiRegionSettings {
     double timeSpanMyr = 0.5;
 };
 
+// [nebula.photograph]: the nebula is reconstructed from its photograph (scene/PhotoNebula.h:
+// Stellarium's deep-sky images, data/PhotoReconstruction.h) once at set-up and cached as a
+// nebula file (scene/PhotographCache.h), then drawn like `data`.
+struct PhotographSettings {
+    bool present = false;
+    std::string image;        // textures.json image file name; "" = the catalogue nebula's own
+    std::string photographs;  // textures.json as written (relative to Scene::baseDirectory); ""
+                              // = catalogs/stellarium/nebulae/textures.json, searched upward
+    std::string stars;        // star catalogue removed from the photograph first; "" = [stars]'s
+                              // catalogue, else catalogs/stellarium/stars searched upward
+    bool removeStars = true;
+    double magLimit = 11.0;         // catalogue stars brighter than this V are removed
+    double maxStarRadiusPx = 24.0;  // largest disc masked around one star, photograph pixels
+    int resolution = 128;           // voxels per cube edge, a power of two in 16..256
+    int iterations = 6;             // fit iterations against the CPU render
+    double sizeFactor = 1.5;        // cube edge / catalogue major axis, when size_pc is not given
+    double brightness = 0.0;        // stops on the photograph's decoded values
+    double edgeFade = 0.1;          // fraction of the face faded out (data/PhotoField.h)
+    bool roundFade = true;          // toward the inscribed circle, not the face's square
+    bool sizeGiven = false;         // resolved: the scene gave size_pc
+    CatalogNebula entry;            // resolved: the catalogue row (with a distance_pc override)
+};
+
 struct NebulaSettings {
     std::string name;
     glm::dvec3 position{0.0};         // pc, centre of the volume
@@ -193,7 +217,8 @@ struct NebulaSettings {
     // Where dataFile was written, "scene.toml:12:5: nebula[2].data", so that a problem found in
     // the file later (at render) also names the scene line that led there; "" = not from a file.
     std::string dataLocation;
-    HiiRegionSettings hiiRegion;  // present: generated into a cached file, read as dataFile
+    HiiRegionSettings hiiRegion;    // present: generated into a cached file, read as dataFile
+    PhotographSettings photograph;  // present: reconstructed into a cached file, read as dataFile
     OpticsModel opticsModel = OpticsModel::ReflectionEmission;
     EmissionAbsorption optics;      // [nebula.optics], the emission-absorption model
     DustSettings dust;              // [nebula.dust]

@@ -1,11 +1,12 @@
 // [[nebula]] beyond its schema keys: placement on the sky or by catalogue, the catalogue's type
 // and size, refusing the tables of the other optics model, and its [[nebula.star]] and
-// [nebula.hii_region] tables.
+// [nebula.hii_region] and [nebula.photograph] tables.
 
 #include <cmath>
 
 #include "physics/reflection_optics.h"
 #include "scene/CatalogMorphology.h"
+#include "scene/NebulaPlacement.h"
 #include "scene/SceneCatalogStars.h"
 #include "scene/SceneText.h"
 #include "scene/SceneValidator.h"
@@ -55,7 +56,8 @@ bool givenIn(const toml::table& nebula, const char* subtable, const char* key)
 void shapeFromCatalogue(NebulaSettings& nebula, const toml::table& table,
                         const CatalogNebula& found)
 {
-    if (table.contains("data") || table.contains("hii_region")) return;
+    if (table.contains("data") || table.contains("hii_region") || table.contains("photograph"))
+        return;
     const CatalogMorphology shape = catalogMorphology(found.type);
     GeneratorParams& g = nebula.generator;
     // A scene that shapes the generator itself (any key but seed and resolution) keeps the
@@ -90,6 +92,58 @@ void shapeFromCatalogue(NebulaSettings& nebula, const toml::table& table,
         " nebula where the scene gives none";
 }
 
+// [nebula.photograph] replaces the volume's other sources and needs the catalogue's row.
+void checkPhotographNebula(SceneValidator& validator, const toml::table& table,
+                           const std::string& path, const NebulaSettings& nebula)
+{
+    const toml::node* photograph = table.get("photograph");
+    if (!photograph) return;
+    if (!table.contains("catalog"))
+        validator.report(placeOf(*photograph), joinPath(path, "photograph"),
+                         "expected `catalog` with [nebula.photograph] (the photograph is fitted "
+                         "at the catalogue's sky position, distance and type), got none");
+    for (const char* other : {"data", "hii_region", "generator"}) {
+        const toml::node* node = table.get(other);
+        if (!node) continue;
+        validator.report(
+            placeOf(*node), joinPath(path, other),
+            std::string("expected no ") +
+                (std::string(other) == "data" ? "`data`" : "[nebula." + std::string(other) + "]") +
+                " with [nebula.photograph] (the photograph gives the volume), got one");
+    }
+    if (nebula.opticsModel != OpticsModel::ReflectionEmission)
+        validator.report(placeOf(*photograph), joinPath(path, "photograph"),
+                         "expected optics_model = \"reflection_emission\" with "
+                         "[nebula.photograph] (the fit separates H-alpha, [OIII] and star light "
+                         "scattered by dust), got \"" +
+                             std::string(opticsModelName(nebula.opticsModel)) + "\"");
+}
+
+// A photograph's nebula, as `nebula reconstruct` writes its scene: facing the Sun, the cube
+// size_factor times the catalogue's bright core, both lines fitted whatever the type (a
+// reflection nebula's photograph is rarely free of H-alpha), the type's dust. Its star, when
+// the scene gives none, is chosen at set-up with the fit (scene/PhotographCache.h).
+void photographFromCatalogue(NebulaSettings& nebula, const toml::table& table,
+                             const CatalogNebula& placed)
+{
+    PhotographSettings& photo = nebula.photograph;
+    photo.entry = placed;
+    photo.sizeGiven = table.contains("size_pc");
+    if (!photo.sizeGiven) nebula.sizePc = placed.majorSizePc() * photo.sizeFactor;
+    if (!table.contains("rotation_deg"))
+        nebula.rotationDegrees = rotationFacingTheSun(placed.raDeg, placed.decDeg);
+    const CatalogMorphology shape = catalogMorphology(placed.type);
+    if (!givenIn(table, "dust", "density_scale")) nebula.dust.densityScale = shape.dustDensityScale;
+    if (!givenIn(table, "emission", "halpha_strength")) {
+        nebula.emission.haStrength = 1.0;
+        nebula.emission.haStrengthDefault = "1: fitted to the photograph's red";
+    }
+    if (!givenIn(table, "emission", "oiii_strength"))
+        nebula.emission.o3Strength = std::max(shape.o3Strength, 1.0);
+    nebula.defaultStar = false;  // set-up gives it the fitted star, or none
+    nebula.catalogShape = "reconstructed from its photograph at set-up (cached)";
+}
+
 // The nebula's place (position, sky or catalogue), its catalogue type and size, and the
 // defaults that depend on them.
 void resolveNebula(SceneValidator& validator, const toml::table& root, const toml::table& table,
@@ -103,6 +157,7 @@ void resolveNebula(SceneValidator& validator, const toml::table& root, const tom
         validator.report(placeOf(table), path, "missing required key 'name' in [[nebula]]");
 
     checkOpticsTables(validator, table, path, nebula.opticsModel);
+    checkPhotographNebula(validator, table, path, nebula);
     const toml::table* emission = table["emission"].as_table();
     nebula.emission.haStrengthDefault =
         emission && emission->contains("halpha_strength") ? "" : "1: the default";
@@ -149,6 +204,7 @@ void resolveNebula(SceneValidator& validator, const toml::table& root, const tom
         nebula.name = found->name;
         validator.noteNebulaName(nebula.name, placeOf(*table.get("catalog")), index);
     }
+    if (nebula.photograph.present) photographFromCatalogue(nebula, table, placed);
     shapeFromCatalogue(nebula, table, *found);
 }
 
@@ -187,7 +243,11 @@ std::vector<SectionLoader> nebulaSectionLoaders()
 
     SectionLoader hiiRegion(SchemaSection::HiiRegion);
     hiiRegion.beginTable = [](Scene&, NebulaSettings& nebula) { nebula.hiiRegion.present = true; };
-    return {nebula, star, hiiRegion};
+    SectionLoader photograph(SchemaSection::Photograph);
+    photograph.beginTable = [](Scene&, NebulaSettings& nebula) {
+        nebula.photograph.present = true;
+    };
+    return {nebula, star, hiiRegion, photograph};
 }
 
 }  // namespace nebula

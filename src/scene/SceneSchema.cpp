@@ -43,6 +43,7 @@ std::vector<SchemaKey> makeKeys()
     addMilkyWayKeys(t);
     addLodKeys(t);
     addHiiRegionKeys(t);
+    addPhotographKeys(t);
     addCatalogKeys(t);
     addOverlayKeys(t);
     // Last: a misplaced key's "it belongs in [...]" keeps naming the sections it always did.
@@ -116,6 +117,15 @@ const std::vector<SchemaSectionInfo>& sceneSchemaSections()
          "the nebula is a time-evolving HII region (an ionisation front expanding in a turbulent "
          "cloud, `nebula gen --time-steps`), generated from these once, cached as a nebula file, "
          "and played on the [clock] like `data`; its size is the nebula's `size_pc`"},
+        {S::Photograph, S::Nebula, "photograph", "[nebula.photograph]", false, false,
+         "the nebula is reconstructed from its photograph (Stellarium's deep-sky images, "
+         "tools/fetch-stellarium-data) as `nebula reconstruct` does, once at set-up, and cached "
+         "as a nebula file; seen from the Sun at exposure 0 with the linear tone curve its "
+         "render gives the photograph back (docs/reconstruction.md). It needs `catalog` (the "
+         "sky position, distance and type); `rotation_deg` defaults to facing the Sun, north "
+         "up; `size_pc` to `size_factor` times the catalogue's major axis, at most the "
+         "photograph's field; without [[nebula.star]], a nebula its type has a star for is lit "
+         "by the invented star `nebula reconstruct` gives it, as bright as the fit found best"},
         {S::Overlay, S::Top, "overlay", "[overlay]", false, false,
          "constellation figures and names of stars, nebulae and constellations drawn over the "
          "display image after tone mapping, so they never touch the HDR (EXR) radiance; seen "

@@ -50,13 +50,14 @@ enum class SchemaSection {
     Stars,
     Star,
     Catalogs,
-    MilkyWay,   // [milky_way]
-    Lod,        // [lod]
-    Clock,      // [clock]
-    HiiRegion,  // [nebula.hii_region]
-    Flight,     // [flight]
-    FlightKey,  // [[flight.key]]
-    Overlay,    // [overlay]
+    MilkyWay,    // [milky_way]
+    Lod,         // [lod]
+    Clock,       // [clock]
+    HiiRegion,   // [nebula.hii_region]
+    Flight,      // [flight]
+    FlightKey,   // [[flight.key]]
+    Overlay,     // [overlay]
+    Photograph,  // [nebula.photograph]
 };
 
 struct SchemaSectionInfo {

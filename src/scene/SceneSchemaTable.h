@@ -159,6 +159,7 @@ void addOverlayKeys(KeyTable& t);     // SceneSchemaStars.cpp: [overlay]
 void addCatalogKeys(KeyTable& t);     // SceneSchemaStars.cpp: [catalogs]
 void addLodKeys(KeyTable& t);         // SceneSchemaLod.cpp: [lod]
 void addHiiRegionKeys(KeyTable& t);   // SceneSchemaHiiRegion.cpp: [nebula.hii_region]
+void addPhotographKeys(KeyTable& t);  // SceneSchemaPhotograph.cpp: [nebula.photograph]
 void addFlightKeys(KeyTable& t);      // SceneSchemaFlight.cpp: [flight], [[flight.key]]
 
 void addCameraRules(std::vector<SchemaRule>& rules);

@@ -92,6 +92,13 @@ std::string describeScene(const Scene& scene)
                 << n.hiiRegion.params.resolution << "^3, " << n.hiiRegion.timeSteps
                 << " time steps over " << n.hiiRegion.timeSpanMyr << " Myr from "
                 << n.hiiRegion.startMyr << " Myr (generated once, cached)";
+        else if (n.photograph.present)
+            out << "reconstructed from "
+                << (n.photograph.image.empty() ? std::string("its photograph")
+                                               : escapeForMessage(n.photograph.image, 80))
+                << " at " << n.photograph.resolution << "^3"
+                << (n.photograph.sizeGiven ? "" : " (size at most the photograph's field)")
+                << " (fitted once at set-up, cached)";
         else if (!n.dataFile.empty())
             out << "data " << escapeForMessage(n.dataFile, 120);
         else
@@ -113,7 +120,10 @@ std::string describeScene(const Scene& scene)
                     ? ""
                     : " (default " + n.emission.haStrengthDefault + ")")
             << ", [OIII] strength " << plain(n.emission.o3Strength) << "\n";
-        if (effectiveIlluminatingStars(n).empty())
+        if (n.photograph.present && n.stars.empty())
+            out << "    lit by the invented star of its type that the fit chooses at set-up "
+                   "(as bright as fits the photograph best), or none for a type without one\n";
+        else if (effectiveIlluminatingStars(n).empty())
             out << "    lit by no star (the scene gives no [[nebula.star]] and its catalogue type "
                    "has none): seen by its own glow and against what lies behind it\n";
         for (const NebulaStarSettings& star : effectiveIlluminatingStars(n))

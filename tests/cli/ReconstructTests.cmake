@@ -18,3 +18,12 @@ add_reconstruct_failure(reconstruct_no_distance "^nebula reconstruct: .*bad-rows
 add_reconstruct_failure(reconstruct_unknown_nebula "^nebula reconstruct: .*nebulae.csv: no nebula M999$" M999 --photographs ${PH})
 add_reconstruct_failure(reconstruct_bad_resolution "^nebula reconstruct: --resolution 48: expected a power of two in 16..256$" M42 --resolution 48 --photographs ${PH})
 add_reconstruct_failure(reconstruct_no_textures "^nebula reconstruct: .*nowhere/textures.json" M42 --photographs ${RC}/nowhere/textures.json)
+
+# A scene's [nebula.photograph] through `nebula render`: fitted once into the cache, the same
+# volume as `nebula reconstruct`'s, reused, re-fitted when damaged (tests/cli/expect_photograph_scene.sh).
+add_test(NAME cli.render_photograph_scene
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_photograph_scene.sh
+                 $<TARGET_FILE:nebula> ${CMAKE_CURRENT_SOURCE_DIR}/.. ${RC}/photograph_scene
+                 ${NEBULA_SYSTEM_PYTHON}
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli.render_photograph_scene PROPERTIES LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77)

@@ -8,6 +8,7 @@
 #include "scene/CameraPath.h"
 #include "scene/EmissionDefaults.h"
 #include "scene/HiiRegionCache.h"
+#include "scene/PhotographCache.h"
 #include "scene/SkyOverlayContent.h"
 
 namespace nebula {
@@ -24,11 +25,12 @@ ScatteringTableSource processTableCache()
     };
 }
 
-// The scene with its [nebula.hii_region] nebulae made (or found) as cached nebula files.
+// The scene with its [nebula.hii_region] and [nebula.photograph] nebulae made (or found) as
+// cached nebula files.
 static Scene withGeneratedData(const Scene& scene)
 {
     try {
-        return withEmissionDefaults(withHiiRegionFiles(scene, false));
+        return withEmissionDefaults(withPhotographFiles(withHiiRegionFiles(scene, false), false));
     } catch (const InputError& e) {
         throw SceneDataError(scene.sourcePath + ": " + e.what());
     }

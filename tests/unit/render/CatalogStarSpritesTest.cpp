@@ -1,7 +1,7 @@
-// The star that lights a nebula is the star drawn in the sky (issue 20): in the default scene
-// each [[nebula.star]] that names a catalogue star has exactly one sprite, the catalogue's, at
-// the place and brightness of its light; no scene sprite doubles it. Reads the real catalogue
-// (catalogs/stars/stars.dat, tools/fetch-star-catalog).
+// The star that lights a nebula is the star drawn in the sky (issue 20): in the shipped Orion
+// scenes each [[nebula.star]] that names a catalogue star has exactly one sprite, the
+// catalogue's, at the place and brightness of its light; no scene sprite doubles it. Reads the
+// real catalogue the scenes name (tools/fetch-stellarium-data).
 
 #include <gtest/gtest.h>
 
@@ -18,13 +18,22 @@
 namespace nebula {
 namespace {
 
-TEST(CatalogStarSprites, EachIlluminatingCatalogueStarIsOneSpriteWhereItsLightIs)
+struct ShippedScene {
+    const char* file;  // relative to the repository
+    int catalogueStars;
+};
+
+void PrintTo(const ShippedScene& scene, std::ostream* out) { *out << scene.file; }
+
+class CatalogStarSprites : public ::testing::TestWithParam<ShippedScene> {};
+
+TEST_P(CatalogStarSprites, EachIlluminatingCatalogueStarIsOneSpriteWhereItsLightIs)
 {
     const std::string repo = std::string(NEBULA_TESTS_DIR) + "/..";
-    if (!std::filesystem::is_regular_file(repo + "/catalogs/stars/stars.dat"))
-        GTEST_SKIP() << "catalogs/stars/stars.dat missing: run tools/fetch-star-catalog";
-    const SceneLoadResult loaded = loadSceneFile(repo + "/scenes/default.toml");
-    ASSERT_TRUE(loaded.ok());
+    if (!std::filesystem::is_directory(repo + "/catalogs/stellarium/stars"))
+        GTEST_SKIP() << "catalogs/stellarium/stars missing: run tools/fetch-stellarium-data";
+    const SceneLoadResult loaded = loadSceneFile(repo + "/" + GetParam().file);
+    ASSERT_TRUE(loaded.ok()) << loaded.errors.front().format();
     const Scene& scene = loaded.scene;
     const std::vector<StarSprite> catalogue = catalogStarSprites(scene);
     const std::vector<StarSprite> own = sceneStarSprites(scene);
@@ -53,8 +62,18 @@ TEST(CatalogStarSprites, EachIlluminatingCatalogueStarIsOneSpriteWhereItsLightIs
             EXPECT_LT(glm::length(sprite->colour - colour), 1e-12) << star.name;
             ++checked;
         }
-    EXPECT_EQ(checked, 5);  // theta1 Ori C, NU Ori, sigma Ori twice, Rigel
+    EXPECT_EQ(checked, GetParam().catalogueStars);
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    Orion, CatalogStarSprites,
+    ::testing::Values(ShippedScene{"scenes/default.toml",
+                                   1},  // theta1 Ori C lighting M42
+                                        // theta1 Ori C, NU Ori, sigma Ori twice, Rigel
+                      ShippedScene{"scenes/orion_generated.toml", 5}),
+    [](const auto& info) {
+        return std::string(info.index == 0 ? "DefaultScene" : "GeneratedOrion");
+    });
 
 }  // namespace
 }  // namespace nebula

@@ -39,6 +39,9 @@ std::string sceneOfDefaults()
     std::string text;
     for (const SchemaSectionInfo& info : sceneSchemaSections()) {
         if (info.section == SchemaSection::Optics) continue;
+        // [nebula.photograph] replaces [nebula.generator] and [nebula.hii_region] and needs a
+        // catalogue nebula: PhotographKeysTest writes its defaults out.
+        if (info.section == SchemaSection::Photograph) continue;
         const int copies = info.section == SchemaSection::FlightKey ? 2 : 1;
         for (int copy = 0; copy < copies; ++copy) {
             text += headerLine(info.section);
@@ -116,6 +119,10 @@ TEST(SceneSchema, EveryKeyRefusesAWrongType)
             // [nebula.optics] is read only with the emission-absorption model.
             if (section == SchemaSection::Optics)
                 text += "optics_model = \"emission_absorption\"\n";
+            // [nebula.photograph] is fitted to a catalogue nebula.
+            if (section == SchemaSection::Photograph)
+                text = "[catalogs]\nnebulae = \"" + std::string(NEBULA_TESTS_DIR) +
+                       "/../catalogs/nebulae.csv\"\n" + text + "catalog = \"M42\"\n";
             keyPath = "nebula[0]." +
                       std::string(section == SchemaSection::Nebula ? ""
                                   : section == SchemaSection::NebulaStar

@@ -1,0 +1,244 @@
+#include "scene/PhotographCache.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "data/InputError.h"
+#include "data/NebulaFile.h"
+#include "data/ScatteringTableCache.h"
+#include "data/TemporaryFiles.h"
+#include "data/TextHash.h"
+#include "scene/NebulaOptics.h"
+#include "scene/PhotoNebula.h"
+#include "scene/ScenePaths.h"
+#include "scene/SceneStarCatalog.h"
+
+namespace nebula {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Bump when the pipeline's output changes for the same inputs (star removal, field, fit).
+constexpr int kPhotoCacheVersion = 1;
+
+constexpr const char* kPhotographsFile = "catalogs/stellarium/nebulae/textures.json";
+constexpr const char* kStellariumStars = "catalogs/stellarium/stars";
+
+std::string contentHash(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    return fnv1aHex(bytes.str());
+}
+
+// What identifies a file or a folder's files without reading them: names, sizes and times.
+// (The photographs and the star catalogue are extracted from a package and never edited in
+// place; a re-fetch that changes a time only costs one fit.)
+std::string listingFingerprint(const std::string& path)
+{
+    std::error_code ec;
+    std::vector<std::string> rows;
+    auto row = [&](const fs::path& p) {
+        const auto size = fs::file_size(p, ec);
+        const auto time = fs::last_write_time(p, ec).time_since_epoch().count();
+        rows.push_back(p.filename().string() + ":" + std::to_string(ec ? 0 : size) + ":" +
+                       std::to_string(ec ? 0 : time));
+    };
+    if (fs::is_directory(path, ec)) {
+        for (const auto& entry : fs::directory_iterator(path, ec))
+            if (entry.is_regular_file(ec)) row(entry.path());
+    } else {
+        row(path);
+    }
+    std::sort(rows.begin(), rows.end());
+    std::string all;
+    for (const std::string& r : rows) all += r + "\n";
+    return fnv1aHex(all);
+}
+
+std::string resolvedPath(const Scene& scene, const std::string& given, const char* fallback,
+                         PathKind kind)
+{
+    if (!given.empty()) {
+        const fs::path p(given);
+        return (p.is_absolute() ? p : fs::path(scene.baseDirectory) / p)
+            .lexically_normal()
+            .string();
+    }
+    return findInFolderOrAbove(scene.baseDirectory, fallback, kind);
+}
+
+struct FitRecord {
+    double sizePc = 0.0;
+    double starLuminosityLsun = 0.0;  // the invented star's; 0: the scene's stars, or none
+};
+
+bool readFitRecord(const std::string& path, FitRecord& out)
+{
+    std::ifstream in(path);
+    if (!in) return false;
+    std::string key, equals;
+    double value = 0.0;
+    bool size = false, star = false;
+    while (in >> key >> equals >> value) {
+        if (equals != "=" || !std::isfinite(value)) return false;
+        if (key == "size_pc") size = (out.sizePc = value) > 0.0;
+        if (key == "star_luminosity_lsun") star = (out.starLuminosityLsun = value) >= 0.0;
+    }
+    return size && star;
+}
+
+// Everything the fit reads, to the last bit.
+std::string fitDescription(const PhotoNebulaInputs& in, const std::string& photographsPath)
+{
+    std::ostringstream d;
+    d << std::setprecision(17) << "photo v" << kPhotoCacheVersion;
+    const CatalogNebula& n = in.nebula;
+    d << " nebula=" << n.name << "," << n.raDeg << "," << n.decDeg << "," << n.distancePc << ","
+      << n.majorArcmin << "," << n.minorArcmin << "," << nebulaTypeName(n.type);
+    d << " photographs=" << contentHash(photographsPath) << ","
+      << listingFingerprint(fs::path(photographsPath).parent_path().string())
+      << " image=" << in.image;
+    d << " stars=" << (in.starsPath.empty() ? "kept" : listingFingerprint(in.starsPath)) << ","
+      << in.magLimit << "," << in.maxStarRadiusPx;
+    d << " fit=" << in.resolution << "," << in.iterations << "," << in.sizePc << ","
+      << in.sizeFactor << "," << in.brightness << "," << in.edgeFade << "," << in.roundFade;
+    const ReflectionEmissionOptics o = reflectionOptics(in.settings);
+    d << " optics=" << o.densityScale << "," << o.albedo << "," << o.g.x << "," << o.g.y << ","
+      << o.g.z << "," << o.R_V << "," << o.haColor.x << "," << o.haColor.y << "," << o.haColor.z
+      << "," << o.haStrength << "," << o.o3Color.x << "," << o.o3Color.y << "," << o.o3Color.z
+      << "," << o.o3Strength << "," << o.bandExposure.x << "," << o.bandExposure.y << ","
+      << o.bandExposure.z;
+    for (const NebulaStarSettings& s : in.settings.stars)
+        d << " star=" << s.offsetPc.x << "," << s.offsetPc.y << "," << s.offsetPc.z << ","
+          << s.temperatureK << "," << s.luminosityLsun;
+    return d.str();
+}
+
+void makePhotographNebula(NebulaSettings& nebula, const Scene& scene, size_t index, bool quiet)
+{
+    const PhotographSettings& photo = nebula.photograph;
+    const std::string key = "nebula[" + std::to_string(index) + "].photograph";
+    PhotoNebulaInputs in;
+    in.nebula = photo.entry;
+    in.photographsPath = resolvedPath(scene, photo.photographs, kPhotographsFile, PathKind::File);
+    if (in.photographsPath.empty())
+        throw InputError(key + ": no photographs found (" + std::string(kPhotographsFile) + " in " +
+                         searchStart(scene.baseDirectory) +
+                         " or a folder above it): run tools/fetch-stellarium-data, or give "
+                         "`photographs`");
+    std::error_code missing;
+    if (!fs::is_regular_file(in.photographsPath, missing))
+        throw InputError(key + ": " + in.photographsPath + ": not a file (" +
+                         (photo.photographs.empty() ? "found by searching upward"
+                                                    : "`photographs` = " + photo.photographs) +
+                         ")");
+    if (photo.removeStars) {
+        // sceneStarCatalogPath is resolved against the scene's folder already.
+        in.starsPath = !photo.stars.empty() ? resolvedPath(scene, photo.stars, "", PathKind::Any)
+                                            : sceneStarCatalogPath(scene);
+        if (in.starsPath.empty())
+            in.starsPath =
+                findInFolderOrAbove(scene.baseDirectory, kStellariumStars, PathKind::Any);
+        if (in.starsPath.empty())
+            throw InputError(key +
+                             ": no star catalogue to remove from the photograph (no [stars] "
+                             "catalog, no " +
+                             std::string(kStellariumStars) + " above " +
+                             searchStart(scene.baseDirectory) +
+                             "): give `stars`, or remove_stars = false");
+    }
+    in.image = photo.image;
+    in.magLimit = photo.magLimit;
+    in.maxStarRadiusPx = photo.maxStarRadiusPx;
+    in.resolution = photo.resolution;
+    in.iterations = photo.iterations;
+    in.sizePc = photo.sizeGiven ? nebula.sizePc : 0.0;
+    in.sizeFactor = photo.sizeFactor;
+    in.brightness = photo.brightness;
+    in.edgeFade = photo.edgeFade;
+    in.roundFade = photo.roundFade;
+    in.settings = nebula;
+
+    const std::string description = fitDescription(in, in.photographsPath);
+    const fs::path folder(ScatteringTableCache::cacheDirectory());
+    const std::string path = (folder / ("photo-" + fnv1aHex(description) + ".h5")).string();
+    const std::string recordPath = path + ".fit";
+    FitRecord record;
+    std::error_code ec;
+    const bool cached = fs::is_regular_file(path, ec) && readNebulaFileInfo(path).ok() &&
+                        readFitRecord(recordPath, record);
+    if (!cached) {
+        fs::create_directories(folder, ec);
+        for (const std::string& stale : removeStaleTemporaries(folder.string()))
+            if (!quiet)
+                std::cerr << "[photo] removed " << stale
+                          << ", left by a process that no longer runs\n";
+        const auto start = std::chrono::steady_clock::now();
+        if (!quiet) {
+            std::cerr << "[photo] " << nebula.name << ": reconstructing from its photograph once ("
+                      << photo.resolution << "^3), cached in " << path << "\n";
+            // Each fit's first and last errors; the iterations between would be 60 lines.
+            in.log = [&](const std::string& line) {
+                if (line.rfind("  iteration", 0) == 0) return;
+                std::cerr << "[photo] " << nebula.name << ": " << line << "\n";
+            };
+        }
+        PhotoNebulaFit fit;
+        try {
+            fit = reconstructFromPhotograph(in);
+        } catch (const InputError& e) {
+            throw InputError(key + ": " + e.what());
+        }
+        NebulaFileMetadata metadata;
+        metadata.creator = std::string("nebula ") + NEBULA_VERSION;
+        metadata.source = fit.provenance();
+        metadata.description = "scene [nebula.photograph] " + nebula.name + " from " +
+                               fit.photograph.imageFile + ": " + fit.report.method + " (" +
+                               description + ")";
+        writeNebulaFile(path, fit.volume, metadata);
+        record.sizePc = fit.sizePc;
+        record.starLuminosityLsun =
+            nebula.stars.empty() && !fit.stars.empty() ? fit.stars.front().luminosityLsun : 0.0;
+        std::ostringstream text;
+        text << std::setprecision(17) << "size_pc = " << record.sizePc
+             << "\nstar_luminosity_lsun = " << record.starLuminosityLsun << "\n";
+        writeTextAtomically(recordPath, text.str());
+        if (!quiet)
+            std::cerr << "[photo] " << nebula.name << ": done in "
+                      << std::round(
+                             std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+                                 .count() *
+                             10.0) /
+                             10.0
+                      << " s\n";
+    }
+    nebula.dataFile = path;
+    nebula.dataLocation = scene.sourcePath + ": " + key + " (cached as)";
+    nebula.sizePc = record.sizePc;
+    if (nebula.stars.empty() && record.starLuminosityLsun > 0.0) {
+        // The invented star the fit chose (scene/PhotoNebula.h), as `nebula reconstruct`
+        // writes it into its scene.
+        nebula.stars = inventedPhotoStar(photo.entry, record.sizePc, record.starLuminosityLsun);
+    }
+}
+
+}  // namespace
+
+Scene withPhotographFiles(Scene scene, bool quiet)
+{
+    for (size_t i = 0; i < scene.nebulae.size(); ++i)
+        if (scene.nebulae[i].photograph.present)
+            makePhotographNebula(scene.nebulae[i], scene, i, quiet);
+    return scene;
+}
+
+}  // namespace nebula

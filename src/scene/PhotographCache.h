@@ -1,0 +1,26 @@
+#pragma once
+// The nebulae scenes reconstruct from photographs ([nebula.photograph], scene/PhotoNebula.h) as
+// nebula files in the cache folder of ScatteringTableCache ($NEBULA_CACHE_DIR, else the XDG
+// cache): fitted once, with progress on stderr (a 128^3 fit takes 5-15 s on two cores), named
+// by a hash of everything the fit reads (the catalogue row, the photographs' folder and
+// textures.json, the star catalogue removed from them, the options, the optics and the stars)
+// and the pipeline's version, written atomically, reused by every later render.
+//
+// Beside each file, PHOTO.h5.fit (key = value lines, written after the volume) keeps what the
+// fit chose and the scene needs at set-up: the cube's edge (the photograph's field can cap it)
+// and the luminosity of the invented star. A file or fit record that is missing or unreadable
+// is made again.
+
+#include <string>
+
+#include "scene/Scene.h"
+
+namespace nebula {
+
+// `scene` with every [nebula.photograph] nebula's `data` set to its cached file, its size to
+// the fitted cube's and, when the scene gave it no star, the invented star it was fitted with.
+// Throws InputError for what the scene can fix (no photograph, files missing or damaged),
+// std::runtime_error when the cache cannot be written.
+Scene withPhotographFiles(Scene scene, bool quiet);
+
+}  // namespace nebula

@@ -1,0 +1,62 @@
+// [nebula.photograph]: a nebula reconstructed from its photograph (scene/PhotoNebula.h), with
+// the options of `nebula reconstruct` under the same names.
+
+#include "scene/SceneSchemaTable.h"
+
+namespace nebula {
+
+template <>
+struct SchemaPart<PhotographSettings> {
+    static constexpr SchemaSection section = SchemaSection::Photograph;
+    static PhotographSettings& of(Scene&, NebulaSettings& nebula) { return nebula.photograph; }
+};
+
+void addPhotographKeys(KeyTable& t)
+{
+    using T = SchemaType;
+    t.add(&PhotographSettings::image, "image", T::String, "",
+          "the photograph by its file name in textures.json (\"m42.png\"); \"\" takes the "
+          "catalogue nebula's own (found by name, else by sky position)");
+    t.add(&PhotographSettings::photographs, "photographs", T::String, "path",
+          "Stellarium's textures.json, relative to the scene file's folder; \"\" searches "
+          "catalogs/stellarium/nebulae/textures.json upward from it");
+    t.add(&PhotographSettings::stars, "stars", T::String, "path",
+          "star catalogue whose stars are removed from the photograph before fitting; \"\" "
+          "takes [stars]'s catalogue, else catalogs/stellarium/stars searched upward");
+    t.add(&PhotographSettings::removeStars, "remove_stars", T::Bool, "",
+          "false fits the photograph as it is, stars and all");
+    between(t.add(&PhotographSettings::magLimit, "mag_limit", T::Number, "mag",
+                  "catalogue stars brighter than this V are masked and inpainted"),
+            -30, 30);
+    between(t.add(&PhotographSettings::maxStarRadiusPx, "max_star_radius_px", T::Number, "px",
+                  "largest disc masked around one star, in photograph pixels (a bright star on a "
+                  "bright nebula would otherwise take the nebula's core with it)"),
+            1, 1000);
+    between(t.add(&PhotographSettings::resolution, "resolution", T::Int, "voxels",
+                  "voxels per cube edge of the reconstruction (a mip pyramid down to 16^3 is "
+                  "built); 128^3 takes seconds, 256^3 a minute or two"),
+            16, 256)
+        .powerOfTwo = true;
+    between(t.add(&PhotographSettings::iterations, "iterations", T::Int, "",
+                  "fit iterations against the project's own CPU render"),
+            0, 50);
+    positive(t.add(&PhotographSettings::sizeFactor, "size_factor", T::Number, "",
+                   "cube edge in units of the catalogue's major axis (its bright core) when "
+                   "`size_pc` is not given"),
+             100);
+    between(t.add(&PhotographSettings::brightness, "brightness", T::Number, "stops",
+                  "stops on the photograph's decoded values before fitting: 2 makes the nebula "
+                  "4 times brighter in HDR, as a scene with exposure = -2 needs to show it as the "
+                  "photograph"),
+            -20, 20);
+    between(t.add(&PhotographSettings::edgeFade, "edge_fade", T::Number, "",
+                  "fraction of the cube's face over which the photograph fades to 0 toward its "
+                  "edge, so that a nebula the frame cuts does not end abruptly"),
+            0, 0.5);
+    t.add(&PhotographSettings::roundFade, "round_fade", T::Bool, "",
+          "fade toward the circle inscribed in the face (its corners dropped) rather than "
+          "toward its square edges: among other nebulae in 3D a square face shows as a square "
+          "(`nebula reconstruct` fades to the square unless --round-fade)");
+}
+
+}  // namespace nebula

@@ -1,0 +1,92 @@
+#!/usr/bin/env bash
+# expect_photograph_scene.sh NEBULA REPO WORK PYTHON: a scene's [nebula.photograph] through `nebula
+# render`, as a user runs it, on a cache folder of its own (scene/PhotographCache.h).
+#   1. The first render fits M78 (its real photograph, tools/fetch-stellarium-data) and caches
+#      it: the cached volume equals, dataset for dataset and bit for bit, the one `nebula
+#      reconstruct` writes with the same options (one pipeline, scene/PhotoNebula.h), and the
+#      invented star the render is lit with is the one reconstruct's scene writes.
+#   2. The second render reuses the cache (no fit) and gives the same PNG bit for bit.
+#   3. A cached file cut short is fitted again, to the same PNG.
+#   4. A scene whose photographs are missing fails with exit 2, naming the scene file and the
+#      key, and writes no frame.
+# Exit 77 (skipped) when the photographs were not fetched.
+set -uo pipefail
+nebula=$1 repo=$2 work=$3 python=${4:-python3}  # PYTHON: one with h5py and NumPy
+photos=$repo/catalogs/stellarium/nebulae/textures.json
+stars=$repo/catalogs/stellarium/stars
+if [ ! -f "$photos" ] || [ ! -e "$stars" ]; then
+    echo "skipped: $photos or $stars missing (tools/fetch-stellarium-data)"; exit 77
+fi
+rm -rf "$work" && mkdir -p "$work/cache" || exit 1
+export NEBULA_CACHE_DIR=$work/cache
+fail() { echo "FAIL: $*"; exit 1; }
+
+# 32^3 and two iterations: seconds; the square fade, as reconstruct's default.
+"$nebula" reconstruct M78 -o "$work/m78.h5" --resolution 32 --iterations 2 \
+    --photographs "$photos" --stars "$stars" -q || fail "reconstruct exited $?"
+
+cat > "$work/scene.toml" <<TOML
+[render]
+width = 64
+height = 64
+tone_map = "linear"
+[catalogs]
+nebulae = "$repo/catalogs/nebulae.csv"
+[camera]
+position = [0.0, 0.0, 0.0]
+look_at_catalog = "M78"
+fov_deg = 0.3
+[[nebula]]
+catalog = "M78"
+[nebula.photograph]
+resolution = 32
+iterations = 2
+round_fade = false
+photographs = "$photos"
+stars = "$stars"
+TOML
+
+"$nebula" render "$work/scene.toml" --out "$work/first" 2> "$work/first.log"
+rc=$?; [ $rc -eq 0 ] || { cat "$work/first.log"; fail "first render exited $rc"; }
+grep -q "^\[photo\] M78: reconstructing from its photograph once (32^3)" "$work/first.log" ||
+    { cat "$work/first.log"; fail "the first render did not fit M78"; }
+cached=$(ls "$work"/cache/photo-*.h5)
+[ "$(echo "$cached" | wc -l)" -eq 1 ] || fail "expected one cached photograph nebula, got: $cached"
+[ -f "$cached.fit" ] || fail "no fit record beside $cached"
+
+"$python" - "$work/m78.h5" "$cached" <<'PY' || fail "the cached volume differs from reconstruct's"
+import sys, h5py, numpy
+a, b = h5py.File(sys.argv[1], "r"), h5py.File(sys.argv[2], "r")
+names = []
+a.visititems(lambda n, o: names.append(n) if isinstance(o, h5py.Dataset) else None)
+bnames = []
+b.visititems(lambda n, o: bnames.append(n) if isinstance(o, h5py.Dataset) else None)
+assert sorted(names) == sorted(bnames), (names, bnames)
+for n in names:
+    x, y = a[n][()], b[n][()]
+    assert x.shape == y.shape and x.dtype == y.dtype, n
+    assert numpy.array_equal(x, y), n + " differs"
+print("ok: %d datasets equal bit for bit" % len(names))
+PY
+lum_reconstruct=$(sed -n 's/^luminosity_lsun = //p' "$work/m78.toml")
+lum_cached=$(sed -n 's/^star_luminosity_lsun = //p' "$cached.fit")
+"$python" -c "import sys; a, b = float('$lum_reconstruct'), float('$lum_cached'); sys.exit(abs(a - b) > 1e-9 * b)" ||
+    fail "invented star: reconstruct's scene says $lum_reconstruct L_sun, the cache $lum_cached"
+
+"$nebula" render "$work/scene.toml" --out "$work/second" 2> "$work/second.log" || fail "second render"
+grep -q "reconstructing" "$work/second.log" && fail "the second render fitted again"
+cmp "$work/first/scene_0000.png" "$work/second/scene_0000.png" || fail "the cached render differs"
+
+head -c 2000 "$cached" > "$cached.cut" && mv "$cached.cut" "$cached"
+"$nebula" render "$work/scene.toml" --out "$work/third" 2> "$work/third.log" || fail "third render"
+grep -q "reconstructing" "$work/third.log" || fail "a cached file cut short was not fitted again"
+cmp "$work/first/scene_0000.png" "$work/third/scene_0000.png" || fail "the re-fitted render differs"
+
+sed "s|^photographs = .*|photographs = \"nowhere/textures.json\"|" "$work/scene.toml" > "$work/bad.toml"
+"$nebula" render "$work/bad.toml" --out "$work/bad" 2> "$work/bad.log"
+rc=$?
+[ $rc -eq 2 ] || { cat "$work/bad.log"; fail "missing photographs: exit $rc, expected 2"; }
+grep -q "bad.toml: nebula\[0\].photograph: .*nowhere/textures.json" "$work/bad.log" ||
+    { cat "$work/bad.log"; fail "the message names neither the scene key nor the file"; }
+[ -z "$(ls -A "$work/bad" 2>/dev/null)" ] || fail "a failed render left files in $work/bad"
+echo "ok: fitted once, cached, reused, re-fitted when damaged, and refused when missing"
