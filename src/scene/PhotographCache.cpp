@@ -1,5 +1,9 @@
 #include "scene/PhotographCache.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -7,6 +11,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "data/InputError.h"
@@ -75,6 +80,33 @@ std::string resolvedPath(const Scene& scene, const std::string& given, const cha
     }
     return findInFolderOrAbove(scene.baseDirectory, fallback, kind);
 }
+
+// One process fits a nebula at a time: a second asking for the same file (ctest -j, two renders,
+// a farm on a shared cache) waits on the first's lock and then finds the file made, instead of
+// fitting it again beside it. The lock file stays (removing it would race with a waiter).
+class FitLock {
+public:
+    FitLock(const std::string& path, const std::string& name, bool quiet)
+    {
+        _fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+        if (_fd < 0) return;  // no lock, no harm: at worst two processes fit the same nebula
+        if (::flock(_fd, LOCK_EX | LOCK_NB) == 0) return;
+        if (!quiet) std::cerr << "[photo] " << name << ": waiting for another process fitting it\n";
+        if (::flock(_fd, LOCK_EX) != 0) {
+            ::close(_fd);
+            _fd = -1;
+        }
+    }
+    ~FitLock()
+    {
+        if (_fd >= 0) ::close(_fd);  // closing releases the lock
+    }
+    FitLock(const FitLock&) = delete;
+    FitLock& operator=(const FitLock&) = delete;
+
+private:
+    int _fd = -1;
+};
 
 struct FitRecord {
     double sizePc = 0.0;
@@ -174,10 +206,16 @@ void makePhotographNebula(NebulaSettings& nebula, const Scene& scene, size_t ind
     const std::string recordPath = path + ".fit";
     FitRecord record;
     std::error_code ec;
-    const bool cached = fs::is_regular_file(path, ec) && readNebulaFileInfo(path).ok() &&
-                        readFitRecord(recordPath, record);
-    if (!cached) {
+    const auto cached = [&] {
+        return fs::is_regular_file(path, ec) && readNebulaFileInfo(path).ok() &&
+               readFitRecord(recordPath, record);
+    };
+    std::unique_ptr<FitLock> lock;
+    if (!cached()) {
         fs::create_directories(folder, ec);
+        lock = std::make_unique<FitLock>(path + ".lock", nebula.name, quiet);
+    }
+    if (lock && !cached()) {
         for (const std::string& stale : removeStaleTemporaries(folder.string()))
             if (!quiet)
                 std::cerr << "[photo] removed " << stale
