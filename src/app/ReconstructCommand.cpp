@@ -60,6 +60,7 @@ struct ReconstructOptions {
     double brightness = 0.0;
     double edgeFade = 0.1;
     bool roundFade = false;
+    std::string depth = "auto";
     bool quiet = false;
 };
 
@@ -264,6 +265,8 @@ int runReconstruct(const ReconstructOptions& o)
         inputs.sizePc = o.sizePc;
         inputs.sizeFactor = o.sizeFactor;
         inputs.brightness = o.brightness;
+        if (!parseDepthModel(o.depth, inputs.depth))
+            throw InputError("--depth " + o.depth + ": expected auto, slab or blister");
         inputs.edgeFade = o.edgeFade;
         inputs.roundFade = o.roundFade;
         inputs.settings = loaded.scene.nebulae.front();
@@ -358,6 +361,11 @@ void addReconstructCommand(CLI::App& app, int& exitCode)
     cmd->add_option("--size-pc", o->sizePc, "Cube edge in pc, instead of --size-factor");
     cmd->add_option("--brightness", o->brightness,
                     "Stops applied to the photograph's decoded values before fitting")
+        ->capture_default_str();
+    cmd->add_option("--depth", o->depth,
+                    "How the depth is invented: auto (spherical for planetary nebulae, else a "
+                    "slab), slab, or blister (a thin skin on a bowl behind the first star, open "
+                    "toward the Sun: M42's geometry)")
         ->capture_default_str();
     cmd->add_option("--edge-fade", o->edgeFade,
                     "Fraction of the cube's face over which the photograph fades to 0 (0..0.5)")

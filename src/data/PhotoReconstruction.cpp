@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
 #include <sstream>
 #include <stdexcept>
 
@@ -21,7 +22,8 @@ namespace nebula {
 namespace {
 
 constexpr double kMinThickness = 0.15, kMaxThickness = 0.8;
-constexpr double kTurbulenceAmplitude = 0.8;  // of fbm / 0.17 (unit rms) in the exponent
+constexpr double kMinSkin = 0.06, kMaxSkin = 0.3;  // the blister's ionised skin, in edges
+constexpr double kTurbulenceAmplitude = 0.8;       // of fbm / 0.17 (unit rms) in the exponent
 constexpr double kMaxLaneTau = 4.0;
 constexpr double kMaxCorrection = 50.0;
 constexpr int kPlanetaryRounds = 4;
@@ -225,7 +227,8 @@ NebulaVolume reconstructNebula(const ReconstructionInput& in, ReconstructionRepo
     const size_t pixels = size_t(n) * n;
     const ReflectionEmissionOptics& op = in.optics;
     const glm::dvec3 relExt = relativeExtinctionRgb(op.R_V);
-    const bool planetary = in.type == NebulaType::Planetary;
+    const bool planetary = in.type == NebulaType::Planetary && in.depth == DepthModel::Auto;
+    const bool blister = in.depth == DepthModel::Blister;
     const bool dark = in.type == NebulaType::Dark;
 
     // The target in voxel-column order (y up), negatives to 0.
@@ -269,15 +272,35 @@ NebulaVolume reconstructNebula(const ReconstructionInput& in, ReconstructionRepo
     const double smoothScale =
         std::max(smoothSorted[size_t(0.99 * (smoothSorted.size() - 1))], 1e-30);
     const Fbm bend(deriveSeed(in.seed, 0xbe9du), {3, 1.5f, 2.0f, 0.5f, 0.25f * n});
+    // The blister's axis: through the first star's image, else the blurred brightness's peak.
+    glm::dvec2 axis(0.5);
+    double floor = 0.3;  // the bowl's deepest point, z in edges
+    if (blister) {
+        const glm::dvec3 star = in.stars.empty() ? glm::dvec3(-1.0) : in.stars.front().positionTex;
+        if (glm::all(glm::greaterThan(star, glm::dvec3(0.1))) &&
+            glm::all(glm::lessThan(star, glm::dvec3(0.9)))) {
+            axis = glm::dvec2(star);
+            floor = std::max(0.1, star.z - 0.03);
+        } else {
+            const size_t peak =
+                size_t(std::max_element(smooth.begin(), smooth.end()) - smooth.begin());
+            axis = glm::dvec2((double(peak % size_t(n)) + 0.5) / n,
+                              (double(peak / size_t(n)) + 0.5) / n);
+        }
+    }
     std::vector<double> thickness(pixels), middle(pixels);
     for (int y = 0; y < n; ++y)
         for (int x = 0; x < n; ++x) {
             const size_t c = size_t(y) * n + x;
-            thickness[c] =
-                std::clamp(kMaxThickness * std::sqrt(std::max(smooth[c], 0.0) / smoothScale),
-                           kMinThickness, kMaxThickness);
+            const double lhat = std::sqrt(std::max(smooth[c], 0.0) / smoothScale);
+            const glm::dvec2 p((x + 0.5) / n, (y + 0.5) / n);
+            thickness[c] = blister ? std::clamp(kMaxSkin * lhat, kMinSkin, kMaxSkin)
+                                   : std::clamp(kMaxThickness * lhat, kMinThickness, kMaxThickness);
+            const double noise = bend(glm::vec3(float(p.x), float(p.y), 0.5f)) / 0.17;
+            // The slab's mid-surface wanders by up to 0.12 edges; the blister's bowl by 0.03.
             const double offset =
-                0.12 / 0.17 * bend(glm::vec3((x + 0.5f) / n, (y + 0.5f) / n, 0.5f));
+                blister ? floor - 0.5 + 0.9 * glm::dot(p - axis, p - axis) + 0.03 * noise
+                        : 0.12 * noise;
             const double room = std::max(0.0, 0.45 - 0.5 * thickness[c]);
             middle[c] = 0.5 + std::clamp(offset, -room, room);
         }
@@ -445,16 +468,44 @@ NebulaVolume reconstructNebula(const ReconstructionInput& in, ReconstructionRepo
       << (enabled[1] ? "" : " (off)") << ", scattered star light" << (enabled[2] ? "" : " (off)")
       << "; depth: "
       << (planetary ? "spherical Abel inversion (least squares, piecewise linear in r) per channel"
-                    : "slab of thickness clamp(0.8 sqrt(Ls/Ls99), 0.15, 0.8) (Ls: L blurred by "
-                      "n/16) about a "
-                      "mid-surface bent by up to 0.12 edges, with log-normal fBm "
-                      "turbulence, columns kept")
+          : blister
+              ? "blister (Wen & O'Dell 1995): a skin of thickness clamp(0.3 sqrt(Ls/Ls99), 0.06, "
+                "0.3) about the bowl z = z_floor + 0.9 r^2 just behind the first star, with "
+                "log-normal fBm "
+                "turbulence, columns kept"
+              : "slab of thickness clamp(0.8 sqrt(Ls/Ls99), 0.15, 0.8) (Ls: L blurred by "
+                "n/16) about a "
+                "mid-surface bent by up to 0.12 edges, with log-normal fBm "
+                "turbulence, columns kept")
       << ", seed " << in.seed << "; dark lanes: " << rep.lanePixels << " px"
       << "; " << rep.iterations << " multiplicative iterations against the CPU forward model ("
       << model.stepsPerUnit << " steps per edge)";
     rep.method = m.str();
     rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return volume;
+}
+
+bool parseDepthModel(const std::string& name, DepthModel& out)
+{
+    for (const DepthModel m : {DepthModel::Auto, DepthModel::Slab, DepthModel::Blister})
+        if (name == depthModelName(m)) {
+            out = m;
+            return true;
+        }
+    return false;
+}
+
+const char* depthModelName(DepthModel model)
+{
+    switch (model) {
+        case DepthModel::Auto:
+            return "auto";
+        case DepthModel::Slab:
+            return "slab";
+        case DepthModel::Blister:
+            return "blister";
+    }
+    return "auto";
 }
 
 }  // namespace nebula

@@ -57,10 +57,21 @@
 //      asymmetric part is spread along the sphere's chord). This is the spherical special case of
 //      Magnor, Kindlmann, Hansen & Duric, "Reconstruction and visualization of planetary nebulae",
 //      IEEE TVCG 11(5) 2005, whose general axisymmetric fit (an axis in the sky and its
-//      inclination) is left for later, as is the blister geometry of M42 (Wen & O'Dell 1995, ApJ
-//      438, 784: a concave ionised skin on the near face of its molecular cloud). The dust's s
+//      inclination) is left for later. The dust's s
 //      needs its profile and its profile needs D: D is found with the emission's profile first,
 //      inverted, and fitted again.
+//    - blister (depth = Blister, asked for by the caller; M42 in the default scene): the geometry
+//      Wen & O'Dell (1995, ApJ 438, 784) derived for the Orion Nebula, a thin ionised skin on
+//      the near face of its molecular cloud, concave toward us, with the ionising star in front
+//      of it. The slab becomes a skin, t = clamp(0.3 sqrt(Lhat), 0.06, 0.3) edges, about a bowl
+//      z0 = z_floor + 0.9 r^2 (r in edges from the bowl's axis, z toward the viewer; within the
+//      cube's margins) whose axis passes through the first star (the Trapezium), its floor
+//      0.03 edges behind it (Wen & O'Dell put theta1 Ori C ~0.3 pc in front of the ionisation
+//      front: 0.02 of M42's 16 pc cube), or, without a star inside the cube, through the blurred
+//      brightness's peak, its floor 0.2 edges behind the centre. Away from the axis the skin
+//      rises toward the viewer: from the side the nebula is a cup opening toward the Sun with
+//      the star in front of its floor. Turbulence and column renormalisation
+//      as the slab. The molecular cloud behind is not modelled (it hides nothing in front).
 // 3. The volume: level N (rho = D w_D + lane dust, e = A w_A / haStrength, e_O3 = B w_B /
 //    o3Strength), and the mip chain below it by buildMipPyramid (NebulaVolume.h, as the
 //    generator and prep make theirs).
@@ -97,6 +108,17 @@
 
 namespace nebula {
 
+// How the third dimension is invented (step 2).
+enum class DepthModel {
+    Auto,     // the type's: spherical for planetary nebulae, else the slab
+    Slab,     // the slab, whatever the type
+    Blister,  // a thin skin on a bowl behind the first star, open toward the viewer
+};
+
+// "auto" | "slab" | "blister"; false for anything else.
+bool parseDepthModel(const std::string& name, DepthModel& out);
+const char* depthModelName(DepthModel model);
+
 struct ReconstructionInput {
     // Target radiance per band (linear R, G, B, in the renderer's unit: L_sun pc^-2 sr^-1 times
     // 2^bandExposure), row 0 the image's top, covering the cube's face as seen from the Sun:
@@ -109,9 +131,10 @@ struct ReconstructionInput {
     std::vector<IlluminatingStar> stars;  // texture space, as the scene gives them (may be empty)
     ReflectionTables tables;  // made for optics.albedo, g and R_V (the integrator checks)
     double sizePc = 1.0;
-    int resolution = 64;         // N, a power of two in [16, 256]
-    uint32_t seed = 1;           // of the invented depth structure
-    int iterations = 6;          // of step 4, [0, 50]
+    int resolution = 64;  // N, a power of two in [16, 256]
+    uint32_t seed = 1;    // of the invented depth structure
+    int iterations = 6;   // of step 4, [0, 50]
+    DepthModel depth = DepthModel::Auto;
     bool darkLanes = false;      // lanes for emission/reflection (always on for dark nebulae)
     double laneThreshold = 0.5;  // L / G below which a lane is dust (0.95 for dark nebulae)
     int stepsPerUnit = 0;        // of the forward renders; 0: max(64, 2 N)

@@ -181,6 +181,7 @@ PhotoNebulaFit reconstructFromPhotograph(const PhotoNebulaInputs& in)
         input.resolution = in.resolution;
         input.seed = catalogSeed(nebula.name);
         input.iterations = in.iterations;
+        input.depth = in.depth;
         input.progress = [&](int it, int total, const glm::dvec3& e) {
             log("  " +
                 (it == 0 ? std::string("first fit")

@@ -42,8 +42,9 @@ struct PhotoNebulaInputs {
     int iterations = 6;
     double sizePc = 0.0;  // > 0: the cube's edge; else sizeFactor * the major axis
     double sizeFactor = 1.5;
-    double brightness = 0.0;  // stops on the photograph's decoded values
-    double edgeFade = 0.1;    // data/PhotoField.h
+    double brightness = 0.0;              // stops on the photograph's decoded values
+    DepthModel depth = DepthModel::Auto;  // data/PhotoReconstruction.h
+    double edgeFade = 0.1;                // data/PhotoField.h
     bool roundFade = false;
     // The optics it is fitted with (dust, emission, band exposure) and its [[nebula.star]]s
     // (offsets in pc); an empty star list: the invented star above, or none.

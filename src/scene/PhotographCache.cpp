@@ -142,7 +142,8 @@ std::string fitDescription(const PhotoNebulaInputs& in, const std::string& photo
     d << " stars=" << (in.starsPath.empty() ? "kept" : listingFingerprint(in.starsPath)) << ","
       << in.magLimit << "," << in.maxStarRadiusPx;
     d << " fit=" << in.resolution << "," << in.iterations << "," << in.sizePc << ","
-      << in.sizeFactor << "," << in.brightness << "," << in.edgeFade << "," << in.roundFade;
+      << in.sizeFactor << "," << in.brightness << "," << in.edgeFade << "," << in.roundFade << ","
+      << depthModelName(in.depth);
     const ReflectionEmissionOptics o = reflectionOptics(in.settings);
     d << " optics=" << o.densityScale << "," << o.albedo << "," << o.g.x << "," << o.g.y << ","
       << o.g.z << "," << o.R_V << "," << o.haColor.x << "," << o.haColor.y << "," << o.haColor.z
@@ -196,6 +197,9 @@ void makePhotographNebula(NebulaSettings& nebula, const Scene& scene, size_t ind
     in.sizePc = photo.sizeGiven ? nebula.sizePc : 0.0;
     in.sizeFactor = photo.sizeFactor;
     in.brightness = photo.brightness;
+    if (!parseDepthModel(photo.depth, in.depth))
+        throw InputError(key + ".depth: expected \"auto\", \"slab\" or \"blister\", got \"" +
+                         photo.depth + "\"");
     in.edgeFade = photo.edgeFade;
     in.roundFade = photo.roundFade;
     in.settings = nebula;

@@ -49,6 +49,12 @@ void addPhotographKeys(KeyTable& t)
                   "4 times brighter in HDR, as a scene with exposure = -2 needs to show it as the "
                   "photograph"),
             -20, 20);
+    t.add(&PhotographSettings::depth, "depth", T::String, "",
+          "how the third dimension is invented: \"auto\" (spherical for a planetary nebula, "
+          "else a slab whose thickness follows the brightness), \"slab\", or \"blister\" (a thin "
+          "ionised skin on a bowl just behind the first [[nebula.star]], open toward the Sun: "
+          "the Orion Nebula's geometry, Wen & O'Dell 1995)")
+        .choices = {"auto", "slab", "blister"};
     between(t.add(&PhotographSettings::edgeFade, "edge_fade", T::Number, "",
                   "fraction of the cube's face over which the photograph fades to 0 toward its "
                   "edge, so that a nebula the frame cuts does not end abruptly"),

@@ -357,6 +357,62 @@ TEST(PhotoReconstruction, InventedDepthKeepsTheFrontView)
     EXPECT_GT(volumeDiff, 0.2);  // the seeds do invent different depth
 }
 
+// The blister (Wen & O'Dell 1995): from the same front view, the emission lies on a cup open
+// toward the viewer (+z) whose floor is just behind the star: its mean depth on the axis is
+// behind the star, and 0.3 edges off the axis it has risen toward the viewer by the bowl's
+// 0.9 r^2 = 0.08 edges (to the voxel and the turbulence: asserted > 0.05). The front view is
+// kept as the slab's is (columns renormalised).
+TEST(PhotoReconstruction, BlisterIsACupOpenTowardTheViewerBehindTheStar)
+{
+    const int n = 32;
+    VolumeLevel orig;
+    orig.density = GridF(n, n, n, 0.0f);
+    orig.emission = GridF(n, n, n);
+    for (int z = 0; z < n; ++z)
+        for (int y = 0; y < n; ++y)
+            for (int x = 0; x < n; ++x) {
+                const glm::dvec3 p = (glm::dvec3(x, y, z) + 0.5) / double(n);
+                orig.emission.at(x, y, z) =
+                    float(std::exp(-std::pow(glm::length(p - glm::dvec3(0.5)) / 0.3, 2)));
+            }
+    ForwardModel model;
+    model.tables = tables().tables();
+    model.stepsPerUnit = 64;
+    OrthographicView front;
+    front.width = front.height = n;
+    const std::vector<glm::dvec3> photo = renderOrthographic(orig, model, front);
+    ReconstructionInput in = inputFrom(photo, n, model, NebulaType::Emission, n);
+    in.iterations = 0;
+    in.depth = DepthModel::Blister;
+    IlluminatingStar star;
+    star.positionTex = glm::dvec3(0.5, 0.5, 0.6);
+    star.luminosityRgb = glm::dvec3(1.0);
+    in.stars = {star};
+    ReconstructionReport report;
+    const NebulaVolume v = reconstructNebula(in, &report);
+    const GridF& e = v.finest().emission;
+    // Emission-weighted mean z of the columns at (x, y).
+    auto meanDepth = [&](int x, int y) {
+        double sum = 0.0, weighted = 0.0;
+        for (int z = 0; z < n; ++z) {
+            sum += e.at(x, y, z);
+            weighted += e.at(x, y, z) * (z + 0.5) / n;
+        }
+        return weighted / sum;
+    };
+    const int c = n / 2, off = int(0.3 * n);
+    const double onAxis = meanDepth(c, c);
+    const double offAxis = 0.25 * (meanDepth(c + off, c) + meanDepth(c - off, c) +
+                                   meanDepth(c, c + off) + meanDepth(c, c - off));
+    std::cout << "[Blister] mean depth on the axis " << onAxis << ", 0.3 edges off " << offAxis
+              << "; front error " << report.frontError[0].r << "\n";
+    EXPECT_LT(onAxis, 0.6);   // behind the star
+    EXPECT_GT(onAxis, 0.45);  // just behind it: the floor is 0.03 edges behind
+    EXPECT_GT(offAxis - onAxis, 0.05);
+    EXPECT_LT(report.frontError[0].r, 0.01);
+    EXPECT_NE(report.method.find("blister (Wen & O'Dell 1995)"), std::string::npos);
+}
+
 // Cost per reconstruction, one core (NEBULA_THREADS=1): run by hand with
 // --gtest_also_run_disabled_tests; prints the seconds at 32^3, 64^3 and 128^3 (N x N images).
 TEST(PhotoReconstruction, DISABLED_Timing)
