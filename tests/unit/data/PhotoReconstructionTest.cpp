@@ -318,26 +318,35 @@ TEST(PhotoReconstruction, GeneratedNebulaRoundTripMatchesTheFrontView)
     }
 }
 
-// The invented depth changes only what the sides see: two seeds, same front view.
-TEST(PhotoReconstruction, InventedDepthKeepsTheFrontView)
+// The front view (orthographic, n^2) of an n^3 Gaussian glow without dust, exp(-(|p - centre| /
+// width)^2), through `model` (set up here: the shared tables, 64 steps per edge).
+std::vector<glm::dvec3> gaussianGlowFrontView(int n, const glm::dvec3& centre, double width,
+                                              ForwardModel& model)
 {
-    const int n = 32;
-    VolumeLevel orig;
-    orig.density = GridF(n, n, n, 0.0f);
-    orig.emission = GridF(n, n, n);
+    VolumeLevel glow;
+    glow.density = GridF(n, n, n, 0.0f);
+    glow.emission = GridF(n, n, n);
     for (int z = 0; z < n; ++z)
         for (int y = 0; y < n; ++y)
             for (int x = 0; x < n; ++x) {
                 const glm::dvec3 p = (glm::dvec3(x, y, z) + 0.5) / double(n);
-                orig.emission.at(x, y, z) = float(
-                    std::exp(-std::pow(glm::length(p - glm::dvec3(0.4, 0.55, 0.5)) / 0.2, 2)));
+                glow.emission.at(x, y, z) =
+                    float(std::exp(-std::pow(glm::length(p - centre) / width, 2)));
             }
-    ForwardModel model;
     model.tables = tables().tables();
     model.stepsPerUnit = 64;
     OrthographicView front;
     front.width = front.height = n;
-    const std::vector<glm::dvec3> photo = renderOrthographic(orig, model, front);
+    return renderOrthographic(glow, model, front);
+}
+
+// The invented depth changes only what the sides see: two seeds, same front view.
+TEST(PhotoReconstruction, InventedDepthKeepsTheFrontView)
+{
+    const int n = 32;
+    ForwardModel model;
+    const std::vector<glm::dvec3> photo =
+        gaussianGlowFrontView(n, glm::dvec3(0.4, 0.55, 0.5), 0.2, model);
     ReconstructionInput in = inputFrom(photo, n, model, NebulaType::Emission, n);
     in.iterations = 0;  // the invention alone, no correction
     in.darkLanes = false;
@@ -365,22 +374,8 @@ TEST(PhotoReconstruction, InventedDepthKeepsTheFrontView)
 TEST(PhotoReconstruction, BlisterIsACupOpenTowardTheViewerBehindTheStar)
 {
     const int n = 32;
-    VolumeLevel orig;
-    orig.density = GridF(n, n, n, 0.0f);
-    orig.emission = GridF(n, n, n);
-    for (int z = 0; z < n; ++z)
-        for (int y = 0; y < n; ++y)
-            for (int x = 0; x < n; ++x) {
-                const glm::dvec3 p = (glm::dvec3(x, y, z) + 0.5) / double(n);
-                orig.emission.at(x, y, z) =
-                    float(std::exp(-std::pow(glm::length(p - glm::dvec3(0.5)) / 0.3, 2)));
-            }
     ForwardModel model;
-    model.tables = tables().tables();
-    model.stepsPerUnit = 64;
-    OrthographicView front;
-    front.width = front.height = n;
-    const std::vector<glm::dvec3> photo = renderOrthographic(orig, model, front);
+    const std::vector<glm::dvec3> photo = gaussianGlowFrontView(n, glm::dvec3(0.5), 0.3, model);
     ReconstructionInput in = inputFrom(photo, n, model, NebulaType::Emission, n);
     in.iterations = 0;
     in.depth = DepthModel::Blister;
