@@ -266,7 +266,8 @@ int runReconstruct(const ReconstructOptions& o)
         inputs.sizeFactor = o.sizeFactor;
         inputs.brightness = o.brightness;
         if (!parseDepthModel(o.depth, inputs.depth))
-            throw InputError("--depth " + o.depth + ": expected auto, slab or blister");
+            throw InputError("--depth " + o.depth +
+                             ": expected auto, slab, blister or axisymmetric");
         inputs.edgeFade = o.edgeFade;
         inputs.roundFade = o.roundFade;
         inputs.settings = loaded.scene.nebulae.front();
@@ -365,7 +366,9 @@ void addReconstructCommand(CLI::App& app, int& exitCode)
     cmd->add_option("--depth", o->depth,
                     "How the depth is invented: auto (spherical for planetary nebulae, else a "
                     "slab), slab, or blister (a thin skin on a bowl behind the first star, open "
-                    "toward the Sun: M42's geometry)")
+                    "toward the Sun: M42's geometry), or axisymmetric (about the photograph's "
+                    "major axis in the "
+                    "sky: bipolar planetary nebulae)")
         ->capture_default_str();
     cmd->add_option("--edge-fade", o->edgeFade,
                     "Fraction of the cube's face over which the photograph fades to 0 (0..0.5)")

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 #include <stdexcept>
 
 namespace nebula {
@@ -109,6 +110,51 @@ glm::dvec3 nonNegativeLeastSquares3(const std::array<glm::dvec3, 3>& columns,
     return best;
 }
 
+namespace {
+
+// Non-negative least squares by projected Gauss-Seidel on the normal equations (a convex
+// quadratic: converges to the constrained optimum; Hildreth 1957).
+std::vector<double> nonNegativeNormalEquations(const std::vector<double>& gram,
+                                               const std::vector<double>& rhs, int m)
+{
+    std::vector<double> v(size_t(m), 0.0);
+    for (int sweep = 0; sweep < 4000; ++sweep) {
+        double change = 0.0, scale = 0.0;
+        for (int a = 0; a < m; ++a) {
+            double g = -rhs[size_t(a)];
+            for (int b = 0; b < m; ++b) g += gram[size_t(a) * m + b] * v[size_t(b)];
+            const double next = std::max(0.0, v[size_t(a)] - g / gram[size_t(a) * m + a]);
+            change = std::max(change, std::fabs(next - v[size_t(a)]));
+            v[size_t(a)] = next;
+            scale = std::max(scale, next);
+        }
+        if (change <= 1e-10 * scale) break;
+    }
+    return v;
+}
+
+// A ridge of 1e-9 of the mean diagonal keeps nodes no pixel sees (the outermost, when n is
+// small) at 0 instead of undetermined; far below the data's own weight.
+void addRidge(std::vector<double>& gram, int m)
+{
+    double trace = 0.0;
+    for (int a = 0; a < m; ++a) trace += gram[size_t(a) * m + a];
+    for (int a = 0; a < m; ++a) gram[size_t(a) * m + a] += 1e-9 * trace / m + 1e-300;
+}
+
+// One pixel's row of the normal equations: the hats at q = dist(z) * n summed along its column.
+void accumulatePixel(std::vector<double>& gram, std::vector<double>& rhs, std::vector<double>& row,
+                     int m, double c)
+{
+    for (int a = 0; a < m; ++a) {
+        if (row[size_t(a)] == 0.0) continue;
+        rhs[size_t(a)] += row[size_t(a)] * c;
+        for (int b = 0; b < m; ++b) gram[size_t(a) * m + b] += row[size_t(a)] * row[size_t(b)];
+    }
+}
+
+}  // namespace
+
 std::vector<double> abelInvertSpherical(const std::vector<double>& column, int n,
                                         const std::vector<float>& weight)
 {
@@ -135,35 +181,90 @@ std::vector<double> abelInvertSpherical(const std::vector<double>& column, int n
                 row[size_t(k)] += (1.0 - f) * w / n;
                 row[size_t(k + 1)] += f * w / n;
             }
-            const double c = column[size_t(j) * n + i];
-            for (int a = 0; a < m; ++a) {
-                if (row[size_t(a)] == 0.0) continue;
-                rhs[size_t(a)] += row[size_t(a)] * c;
-                for (int b = 0; b < m; ++b)
-                    gram[size_t(a) * m + b] += row[size_t(a)] * row[size_t(b)];
+            accumulatePixel(gram, rhs, row, m, column[size_t(j) * n + i]);
+        }
+    addRidge(gram, m);
+    return nonNegativeNormalEquations(gram, rhs, m);
+}
+
+AxisymmetricNodes abelInvertAxisymmetric(const std::vector<double>& column, int n, double axisRad,
+                                         const std::vector<float>& weight)
+{
+    if (n < 2 || column.size() != size_t(n) * n)
+        throw std::invalid_argument(
+            "abelInvertAxisymmetric: the column image must be n x n, n >= 2");
+    const int m = n / 2 + 1;
+    const glm::dvec2 axis(std::cos(axisRad), std::sin(axisRad)), across(-axis.y, axis.x);
+    std::vector<std::vector<double>> gram(size_t(n), std::vector<double>(size_t(m) * m, 0.0));
+    std::vector<std::vector<double>> rhs(size_t(n), std::vector<double>(size_t(m), 0.0));
+    std::vector<double> row(size_t(m), 0.0);
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            const glm::dvec2 p((i + 0.5) / n - 0.5, 0.5 - (j + 0.5) / n);
+            const double h = glm::dot(p, axis), d = glm::dot(p, across);
+            const int slice = int(std::floor((h + 0.5) * n));
+            if (slice < 0 || slice >= n) continue;
+            std::fill(row.begin(), row.end(), 0.0);
+            for (int z = 0; z < n; ++z) {
+                const double zc = (z + 0.5) / n - 0.5;
+                const double q = std::sqrt(d * d + zc * zc) * n;
+                if (q >= m - 1) continue;
+                const int k = int(q);
+                const double f = q - k;
+                const double w =
+                    weight.empty() ? 1.0 : weight[(size_t(z) * n + (n - 1 - j)) * n + i];
+                row[size_t(k)] += (1.0 - f) * w / n;
+                row[size_t(k + 1)] += f * w / n;
             }
+            accumulatePixel(gram[size_t(slice)], rhs[size_t(slice)], row, m,
+                            column[size_t(j) * n + i]);
         }
-    // A ridge of 1e-9 of the mean diagonal keeps nodes no pixel sees (the outermost, when n is
-    // small) at 0 instead of undetermined; far below the data's own weight.
-    double trace = 0.0;
-    for (int a = 0; a < m; ++a) trace += gram[size_t(a) * m + a];
-    for (int a = 0; a < m; ++a) gram[size_t(a) * m + a] += 1e-9 * trace / m + 1e-300;
-    // Non-negative least squares by projected Gauss-Seidel on the normal equations (a convex
-    // quadratic: converges to the constrained optimum; Hildreth 1957).
-    std::vector<double> v(size_t(m), 0.0);
-    for (int sweep = 0; sweep < 4000; ++sweep) {
-        double change = 0.0, scale = 0.0;
-        for (int a = 0; a < m; ++a) {
-            double g = -rhs[size_t(a)];
-            for (int b = 0; b < m; ++b) g += gram[size_t(a) * m + b] * v[size_t(b)];
-            const double next = std::max(0.0, v[size_t(a)] - g / gram[size_t(a) * m + a]);
-            change = std::max(change, std::fabs(next - v[size_t(a)]));
-            v[size_t(a)] = next;
-            scale = std::max(scale, next);
-        }
-        if (change <= 1e-10 * scale) break;
+    AxisymmetricNodes out;
+    out.axisRad = axisRad;
+    out.slices.resize(size_t(n));
+    for (int s = 0; s < n; ++s) {
+        addRidge(gram[size_t(s)], m);
+        out.slices[size_t(s)] = nonNegativeNormalEquations(gram[size_t(s)], rhs[size_t(s)], m);
     }
-    return v;
+    return out;
+}
+
+double AxisymmetricNodes::at(const glm::dvec3& c) const
+{
+    const int n = int(slices.size());
+    if (n == 0) return 0.0;
+    const glm::dvec2 axis(std::cos(axisRad), std::sin(axisRad)), across(-axis.y, axis.x);
+    const glm::dvec2 p(c.x, c.y);
+    const int slice = int(std::floor((glm::dot(p, axis) + 0.5) * n));
+    if (slice < 0 || slice >= n) return 0.0;
+    const double d = glm::dot(p, across);
+    return abelProfileAt(slices[size_t(slice)], std::sqrt(d * d + c.z * c.z));
+}
+
+double principalAxisRad(const std::vector<double>& image, int n)
+{
+    double sum = 0.0, mx = 0.0, my = 0.0;
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            const double v = std::max(0.0, image[size_t(j) * n + i]);
+            const double x = (i + 0.5) / n - 0.5, y = 0.5 - (j + 0.5) / n;
+            sum += v;
+            mx += v * x;
+            my += v * y;
+        }
+    if (!(sum > 0.0)) return 0.0;
+    mx /= sum;
+    my /= sum;
+    double xx = 0.0, yy = 0.0, xy = 0.0;
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            const double v = std::max(0.0, image[size_t(j) * n + i]);
+            const double x = (i + 0.5) / n - 0.5 - mx, y = 0.5 - (j + 0.5) / n - my;
+            xx += v * x * x;
+            yy += v * y * y;
+            xy += v * x * y;
+        }
+    return 0.5 * std::atan2(2.0 * xy, xx - yy);
 }
 
 double abelProfileAt(const std::vector<double>& nodes, double r)

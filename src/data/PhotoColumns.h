@@ -40,6 +40,25 @@ std::vector<double> abelInvertSpherical(const std::vector<double>& column, int n
 // The emissivity at r of such nodes (linear between them, 0 from r = 1/2 on).
 double abelProfileAt(const std::vector<double>& nodes, double r);
 
+// Axisymmetric Abel inversion, the case of Magnor, Kindlmann, Hansen & Duric 2005 with the
+// symmetry axis in the plane of the sky (inclination 90 deg): the emissivity depends on h, the
+// position along the axis (through the cube's centre, at axisRad from the image's x toward its
+// y, up), and rho, the distance from it. A line of sight crosses one h, so each of n slices of h
+// (1/n wide) is an Abel transform in rho of its own, inverted as the spherical one is (the
+// same nodes rho_k = k/n, the same non-negative least squares on the voxel-centre columns) from
+// the pixels whose centre falls in it. Pixels beyond |h| = 1/2 and slices no pixel sees stay 0.
+struct AxisymmetricNodes {
+    double axisRad = 0.0;
+    std::vector<std::vector<double>> slices;  // n, each n/2 + 1 node values
+    // The emissivity at a point, cube coordinates centred (-1/2 .. 1/2, z toward the viewer).
+    double at(const glm::dvec3& centred) const;
+};
+AxisymmetricNodes abelInvertAxisymmetric(const std::vector<double>& column, int n, double axisRad,
+                                         const std::vector<float>& weight = {});
+// The direction of an n x n image's major axis (the luminance's second moments), radians from
+// x toward y (up): a bipolar or prolate nebula's symmetry axis as the sky shows it.
+double principalAxisRad(const std::vector<double>& image, int n);
+
 // Separable Gaussian blur of an n x n image, sigma in pixels, borders mirrored.
 std::vector<double> gaussianBlur2(const std::vector<double>& image, int n, double sigma);
 // Grey dilation and erosion (max, min over a square of half-width radius pixels) and their

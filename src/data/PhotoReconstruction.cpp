@@ -122,18 +122,31 @@ std::vector<float> turbulenceField(uint32_t seed, int n)
     return m;
 }
 
-// The planetary profile of one channel: the Abel inversion of its column image, read along
+// The symmetry a symmetric depth model assumes: spherical about the centre, or about an axis in
+// the sky at axisRad (from the image's x toward its y).
+struct Symmetry {
+    bool axisymmetric = false;
+    double axisRad = 0.0;
+};
+
+// The symmetric profile of one channel: the Abel inversion of its column image, read along
 // each pixel's column; the slab where the inversion leaves a column empty.
 Profile abelProfile(const std::vector<double>& columnImage, const Profile& fallback, int n,
-                    const std::vector<float>& weight = {})
+                    const Symmetry& symmetry, const std::vector<float>& weight = {})
 {
-    const std::vector<double> shells = abelInvertSpherical(columnImage, n, weight);
+    std::vector<double> shells;
+    AxisymmetricNodes slices;
+    if (symmetry.axisymmetric)
+        slices = abelInvertAxisymmetric(columnImage, n, symmetry.axisRad, weight);
+    else
+        shells = abelInvertSpherical(columnImage, n, weight);
     Profile w(size_t(n) * n * n, 0.0f);
     for (int z = 0; z < n; ++z)
         for (int y = 0; y < n; ++y)
             for (int x = 0; x < n; ++x) {
                 const glm::dvec3 c = (glm::dvec3(x, y, z) + 0.5) / double(n) - 0.5;
-                w[(size_t(z) * n + y) * n + x] = float(abelProfileAt(shells, glm::length(c)));
+                w[(size_t(z) * n + y) * n + x] = float(
+                    symmetry.axisymmetric ? slices.at(c) : abelProfileAt(shells, glm::length(c)));
             }
     normaliseColumns(w, n);
     for (int y = 0; y < n; ++y)
@@ -227,7 +240,9 @@ NebulaVolume reconstructNebula(const ReconstructionInput& in, ReconstructionRepo
     const size_t pixels = size_t(n) * n;
     const ReflectionEmissionOptics& op = in.optics;
     const glm::dvec3 relExt = relativeExtinctionRgb(op.R_V);
-    const bool planetary = in.type == NebulaType::Planetary && in.depth == DepthModel::Auto;
+    // "planetary" below: a symmetric inversion, about the centre or about an axis in the sky.
+    const bool planetary = (in.type == NebulaType::Planetary && in.depth == DepthModel::Auto) ||
+                           in.depth == DepthModel::Axisymmetric;
     const bool blister = in.depth == DepthModel::Blister;
     const bool dark = in.type == NebulaType::Dark;
 
@@ -364,10 +379,18 @@ NebulaVolume reconstructNebula(const ReconstructionInput& in, ReconstructionRepo
                 img[size_t(n - 1 - y) * n + x] = cols.amounts[size_t(y) * n + x][k];
         return img;
     };
+    // The axis: the photograph's own major axis (row 0 the top: lum is in image order).
+    Symmetry symmetry;
+    if (in.depth == DepthModel::Axisymmetric) {
+        std::vector<double> image(pixels);
+        for (int y = 0; y < n; ++y)
+            for (int x = 0; x < n; ++x) image[size_t(n - 1 - y) * n + x] = lum[size_t(y) * n + x];
+        symmetry = {true, principalAxisRad(image, n)};
+    }
     auto planetaryProfiles = [&](int rounds) {
         for (int round = 0; round < rounds; ++round) {
-            wA = abelProfile(channel(0), slab, n);
-            wB = abelProfile(channel(1), slab, n);
+            wA = abelProfile(channel(0), slab, n, symmetry);
+            wB = abelProfile(channel(1), slab, n, symmetry);
             // The dust from its scattered light (V band): D s_V is what the pixel scatters,
             // the integral of rho K_V, inverted directly for rho. (The Abel inversion of D
             // itself is not well posed here: D depends on the profile through s, and the fixed
@@ -379,9 +402,9 @@ NebulaVolume reconstructNebula(const ReconstructionInput& in, ReconstructionRepo
                         const size_t c = size_t(y) * n + x;
                         scattered[size_t(n - 1 - y) * n + x] = cols.amounts[c][2] * s[c].g;
                     }
-                wD = abelProfile(scattered, slab, n, kernelV);
+                wD = abelProfile(scattered, slab, n, symmetry, kernelV);
             } else {
-                wD = abelProfile(channel(2), slab, n);
+                wD = abelProfile(channel(2), slab, n, symmetry);
             }
             s = columnScattering(kernel, wD, n);
             fit(s);
@@ -467,7 +490,13 @@ NebulaVolume reconstructNebula(const ReconstructionInput& in, ReconstructionRepo
       << "; colour model: NNLS of H-alpha" << (enabled[0] ? "" : " (off)") << ", [OIII]"
       << (enabled[1] ? "" : " (off)") << ", scattered star light" << (enabled[2] ? "" : " (off)")
       << "; depth: "
-      << (planetary ? "spherical Abel inversion (least squares, piecewise linear in r) per channel"
+      << (in.depth == DepthModel::Axisymmetric
+              ? "axisymmetric Abel inversion about the photograph's major axis, in the sky at " +
+                    std::to_string(int(std::lround(symmetry.axisRad * 180.0 / kPi))) +
+                    " deg (least squares per slice, piecewise linear in the distance from it) "
+                    "per channel"
+          : planetary
+              ? "spherical Abel inversion (least squares, piecewise linear in r) per channel"
           : blister
               ? "blister (Wen & O'Dell 1995): a skin of thickness clamp(0.3 sqrt(Ls/Ls99), 0.06, "
                 "0.3) about the bowl z = z_floor + 0.9 r^2 just behind the first star, with "
@@ -487,7 +516,8 @@ NebulaVolume reconstructNebula(const ReconstructionInput& in, ReconstructionRepo
 
 bool parseDepthModel(const std::string& name, DepthModel& out)
 {
-    for (const DepthModel m : {DepthModel::Auto, DepthModel::Slab, DepthModel::Blister})
+    for (const DepthModel m :
+         {DepthModel::Auto, DepthModel::Slab, DepthModel::Blister, DepthModel::Axisymmetric})
         if (name == depthModelName(m)) {
             out = m;
             return true;
@@ -504,6 +534,8 @@ const char* depthModelName(DepthModel model)
             return "slab";
         case DepthModel::Blister:
             return "blister";
+        case DepthModel::Axisymmetric:
+            return "axisymmetric";
     }
     return "auto";
 }

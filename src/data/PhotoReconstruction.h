@@ -57,7 +57,10 @@
 //      asymmetric part is spread along the sphere's chord). This is the spherical special case of
 //      Magnor, Kindlmann, Hansen & Duric, "Reconstruction and visualization of planetary nebulae",
 //      IEEE TVCG 11(5) 2005, whose general axisymmetric fit (an axis in the sky and its
-//      inclination) is left for later. The dust's s
+//      inclination) is done for the axis in the plane of the sky (depth = Axisymmetric: the
+//      photograph's major axis, from its second moments; each slice across the axis inverted
+//      apart, PhotoColumns.h abelInvertAxisymmetric), its inclination toward us left for later.
+//      The dust's s
 //      needs its profile and its profile needs D: D is found with the emission's profile first,
 //      inverted, and fitted again.
 //    - blister (depth = Blister, asked for by the caller; M42 in the default scene): the geometry
@@ -110,12 +113,13 @@ namespace nebula {
 
 // How the third dimension is invented (step 2).
 enum class DepthModel {
-    Auto,     // the type's: spherical for planetary nebulae, else the slab
-    Slab,     // the slab, whatever the type
-    Blister,  // a thin skin on a bowl behind the first star, open toward the viewer
+    Auto,          // the type's: spherical for planetary nebulae, else the slab
+    Slab,          // the slab, whatever the type
+    Blister,       // a thin skin on a bowl behind the first star, open toward the viewer
+    Axisymmetric,  // symmetric about the photograph's major axis, in the plane of the sky
 };
 
-// "auto" | "slab" | "blister"; false for anything else.
+// "auto" | "slab" | "blister" | "axisymmetric"; false for anything else.
 bool parseDepthModel(const std::string& name, DepthModel& out);
 const char* depthModelName(DepthModel model);
 

@@ -198,8 +198,9 @@ void makePhotographNebula(NebulaSettings& nebula, const Scene& scene, size_t ind
     in.sizeFactor = photo.sizeFactor;
     in.brightness = photo.brightness;
     if (!parseDepthModel(photo.depth, in.depth))
-        throw InputError(key + ".depth: expected \"auto\", \"slab\" or \"blister\", got \"" +
-                         photo.depth + "\"");
+        throw InputError(
+            key + ".depth: expected \"auto\", \"slab\", \"blister\" or \"axisymmetric\", got \"" +
+            photo.depth + "\"");
     in.edgeFade = photo.edgeFade;
     in.roundFade = photo.roundFade;
     in.settings = nebula;

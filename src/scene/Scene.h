@@ -198,11 +198,12 @@ struct PhotographSettings {
     int iterations = 6;             // fit iterations against the CPU render
     double sizeFactor = 1.5;        // cube edge / catalogue major axis, when size_pc is not given
     double brightness = 0.0;        // stops on the photograph's decoded values
-    std::string depth = "auto";     // "auto" | "slab" | "blister" (data/PhotoReconstruction.h)
-    double edgeFade = 0.1;          // fraction of the face faded out (data/PhotoField.h)
-    bool roundFade = true;          // toward the inscribed circle, not the face's square
-    bool sizeGiven = false;         // resolved: the scene gave size_pc
-    CatalogNebula entry;            // resolved: the catalogue row (with a distance_pc override)
+    std::string depth =
+        "auto";              // "auto" | "slab" | "blister" | "axisymmetric" (PhotoReconstruction.h)
+    double edgeFade = 0.1;   // fraction of the face faded out (data/PhotoField.h)
+    bool roundFade = true;   // toward the inscribed circle, not the face's square
+    bool sizeGiven = false;  // resolved: the scene gave size_pc
+    CatalogNebula entry;     // resolved: the catalogue row (with a distance_pc override)
 };
 
 struct NebulaSettings {

@@ -53,8 +53,10 @@ void addPhotographKeys(KeyTable& t)
           "how the third dimension is invented: \"auto\" (spherical for a planetary nebula, "
           "else a slab whose thickness follows the brightness), \"slab\", or \"blister\" (a thin "
           "ionised skin on a bowl just behind the first [[nebula.star]], open toward the Sun: "
-          "the Orion Nebula's geometry, Wen & O'Dell 1995)")
-        .choices = {"auto", "slab", "blister"};
+          "the Orion Nebula's geometry, Wen & O'Dell 1995), or \"axisymmetric\" (symmetric "
+          "about the photograph's major axis in the sky: a bipolar or prolate planetary "
+          "nebula, Magnor et al. 2005)")
+        .choices = {"auto", "slab", "blister", "axisymmetric"};
     between(t.add(&PhotographSettings::edgeFade, "edge_fade", T::Number, "",
                   "fraction of the cube's face over which the photograph fades to 0 toward its "
                   "edge, so that a nebula the frame cuts does not end abruptly"),

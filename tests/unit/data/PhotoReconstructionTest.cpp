@@ -408,6 +408,55 @@ TEST(PhotoReconstruction, BlisterIsACupOpenTowardTheViewerBehindTheStar)
     EXPECT_NE(report.method.find("blister (Wen & O'Dell 1995)"), std::string::npos);
 }
 
+// The axisymmetric inversion (Magnor et al. 2005, the axis in the sky): a prolate glow, its
+// axis 30 deg from the image's x, seen from the front. About the photograph's major axis the
+// volume comes back far closer than a sphere (which must smear the elongated glow over its
+// shells) or the slab can make it; and the axis found is the glow's to a degree.
+TEST(PhotoReconstruction, AxisymmetricRoundTripRecoversAProlateGlow)
+{
+    const int n = 32;
+    const double axisRad = 30.0 * kPi / 180.0;
+    const glm::dvec2 axis(std::cos(axisRad), std::sin(axisRad)), across(-axis.y, axis.x);
+    VolumeLevel orig;
+    orig.density = GridF(n, n, n, 0.0f);
+    orig.emission = GridF(n, n, n);
+    for (int z = 0; z < n; ++z)
+        for (int y = 0; y < n; ++y)
+            for (int x = 0; x < n; ++x) {
+                const glm::dvec3 c = (glm::dvec3(x, y, z) + 0.5) / double(n) - 0.5;
+                const glm::dvec2 p(c.x, c.y);
+                const double h = glm::dot(p, axis), d = glm::dot(p, across);
+                orig.emission.at(x, y, z) =
+                    float(std::exp(-std::pow(h / 0.25, 2) - (d * d + c.z * c.z) / (0.1 * 0.1)));
+            }
+    ForwardModel model;
+    model.tables = tables().tables();
+    model.stepsPerUnit = 64;
+    OrthographicView front;
+    front.width = front.height = n;
+    const std::vector<glm::dvec3> photo = renderOrthographic(orig, model, front);
+    auto errorWith = [&](DepthModel depth, NebulaType type, ReconstructionReport& report) {
+        ReconstructionInput in = inputFrom(photo, n, model, type, n);
+        in.iterations = 0;
+        in.depth = depth;
+        in.optics.o3Strength = 0.0;
+        return relativeL1(reconstructNebula(in, &report).finest().emission, orig.emission);
+    };
+    ReconstructionReport ra, rs, rl;
+    const double axisymmetric = errorWith(DepthModel::Axisymmetric, NebulaType::Planetary, ra);
+    const double spherical = errorWith(DepthModel::Auto, NebulaType::Planetary, rs);
+    const double slab = errorWith(DepthModel::Slab, NebulaType::Emission, rl);
+    std::cout << "[Axisymmetric] L1 axisymmetric " << axisymmetric << ", spherical " << spherical
+              << ", slab " << slab << "; " << ra.method << "\n";
+    // Measured 0.049 (the slices are 1/n wide and the nodes piecewise linear) against 0.52
+    // and 0.79.
+    EXPECT_LT(axisymmetric, 0.1);
+    EXPECT_LT(axisymmetric, 0.5 * spherical);
+    EXPECT_LT(axisymmetric, 0.5 * slab);
+    EXPECT_NE(ra.method.find("in the sky at 30 deg"), std::string::npos) << ra.method;
+    EXPECT_LT(ra.frontError[0].r, 0.01);
+}
+
 // Cost per reconstruction, one core (NEBULA_THREADS=1): run by hand with
 // --gtest_also_run_disabled_tests; prints the seconds at 32^3, 64^3 and 128^3 (N x N images).
 TEST(PhotoReconstruction, DISABLED_Timing)
