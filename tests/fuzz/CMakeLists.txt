@@ -2,7 +2,7 @@
 # The readers' libraries are compiled with -fsanitize=fuzzer-no-link,address,undefined by the
 # top-level CMakeLists, so coverage guides the fuzzer through our code.
 set(NEBULA_FUZZ_TARGETS scene_toml nebula_file raw_import stars_kstars_text stars_kstars_binary
-    stars_stellarium stars_csv nebula_catalog nebula_photographs scattering_exr png)
+    stars_stellarium stars_csv nebula_catalog nebula_photographs scattering_exr png camera_path)
 set(fuzz_scene_toml_SOURCES FuzzSceneToml.cpp)
 set(fuzz_scene_toml_LIBS nebula_scene)
 set(fuzz_nebula_file_SOURCES FuzzNebulaFile.cpp)
@@ -13,6 +13,8 @@ set(fuzz_stars_stellarium_SOURCES FuzzStarsStellarium.cpp)
 set(fuzz_stars_csv_SOURCES FuzzStarsCsv.cpp)
 set(fuzz_nebula_catalog_SOURCES FuzzNebulaCatalog.cpp)
 set(fuzz_nebula_photographs_SOURCES FuzzNebulaPhotographs.cpp)
+set(fuzz_camera_path_SOURCES FuzzCameraPath.cpp)
+set(fuzz_camera_path_LIBS nebula_scene)
 # The app-level image reader, compiled here from its source: linking nebula_app would build the
 # whole renderer with the fuzzer's instrumentation. (The scattering-table file is in nebula_data.)
 set(NEBULA_FUZZ_APP_SOURCES ${PROJECT_SOURCE_DIR}/src/app/ImageWriter.cpp)

@@ -23,6 +23,7 @@ NEBULA_FUZZ_DECLARE(nebula_catalog)
 NEBULA_FUZZ_DECLARE(nebula_photographs)
 NEBULA_FUZZ_DECLARE(scattering_exr)
 NEBULA_FUZZ_DECLARE(png)
+NEBULA_FUZZ_DECLARE(camera_path)
 
 namespace {
 
@@ -65,5 +66,6 @@ NEBULA_FUZZ_TEST(nebula_catalog)
 NEBULA_FUZZ_TEST(nebula_photographs)
 NEBULA_FUZZ_TEST(scattering_exr)
 NEBULA_FUZZ_TEST(png)
+NEBULA_FUZZ_TEST(camera_path)
 
 }  // namespace
