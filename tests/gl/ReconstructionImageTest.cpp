@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -89,12 +90,19 @@ TEST_P(ReconstructionImage, RenderFromTheSunGivesThePhotographBack)
     fs::create_directories(folder);
     const fs::path volume = folder / (stem + ".h5"), scene = folder / (stem + ".toml"),
                    target = folder / (stem + "_target.png"), renders = folder / (stem + "_render");
-    // 128^3 fitted to 128^2, rendered at 128^2: the sizes the figures use, halved (its
-    // 256^2 takes ~30 s a nebula here; the tools/ figures script runs that).
+    // 128^3 fitted to 128^2, rendered at 128^2: the sizes the figures use, halved (256
+    // takes 4-8 times as long: a minute or two a nebula on two cores). The figures at 256 are
+    // this test with NEBULA_RECONSTRUCTION_FIGURE_SIZE=256 (16..256, a power of two).
+    int size = 128;
+    if (const char* given = std::getenv("NEBULA_RECONSTRUCTION_FIGURE_SIZE"))
+        size = std::atoi(given);
+    ASSERT_TRUE(size >= 16 && size <= 256 && (size & (size - 1)) == 0)
+        << "NEBULA_RECONSTRUCTION_FIGURE_SIZE: expected a power of two in 16..256";
     const std::string log = (folder / (stem + ".log")).string();
     ASSERT_EQ(runNebulaLogged(log, "reconstruct '" + id + "' --out '" + volume.string() +
-                                       "' --resolution 128 --render-size 128 --target-png '" +
-                                       target.string() + "' -q"),
+                                       "' --resolution " + std::to_string(size) +
+                                       " --render-size " + std::to_string(size) +
+                                       " --target-png '" + target.string() + "' -q"),
               0);
     ASSERT_EQ(runNebulaLogged(log, "render '" + scene.string() + "' --format png --quiet --out '" +
                                        renders.string() + "'"),
@@ -105,8 +113,8 @@ TEST_P(ReconstructionImage, RenderFromTheSunGivesThePhotographBack)
     ASSERT_EQ(want.height, got.height);
     const double s = ssim(luminance(want), luminance(got), want.width, want.height);
     const glm::dvec3 ratio = linearFlux(got) / linearFlux(want);
-    std::cout << "[RECONSTRUCTION] " << id << ": SSIM " << s << ", flux ratio R " << ratio.x
-              << " G " << ratio.y << " B " << ratio.z << "\n";
+    std::cout << "[RECONSTRUCTION] " << id << " at " << size << "^3, " << size << "^2: SSIM " << s
+              << ", flux ratio R " << ratio.x << " G " << ratio.y << " B " << ratio.z << "\n";
     // The targets: SSIM >= 0.85 on the luminance, colour ratios within 10 %.
     EXPECT_GE(s, 0.85);
     for (int b = 0; b < 3; ++b) EXPECT_NEAR(ratio[b], 1.0, 0.10) << "band " << b;
