@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
 #include <sstream>
 #include <stdexcept>
 
@@ -21,7 +22,8 @@ namespace nebula {
 namespace {
 
 constexpr double kMinThickness = 0.15, kMaxThickness = 0.8;
-constexpr double kTurbulenceAmplitude = 0.8;  // of fbm / 0.17 (unit rms) in the exponent
+constexpr double kMinSkin = 0.06, kMaxSkin = 0.3;  // the blister's ionised skin, in edges
+constexpr double kTurbulenceAmplitude = 0.8;       // of fbm / 0.17 (unit rms) in the exponent
 constexpr double kMaxLaneTau = 4.0;
 constexpr double kMaxCorrection = 50.0;
 constexpr int kPlanetaryRounds = 4;
@@ -120,18 +122,31 @@ std::vector<float> turbulenceField(uint32_t seed, int n)
     return m;
 }
 
-// The planetary profile of one channel: the Abel inversion of its column image, read along
+// The symmetry a symmetric depth model assumes: spherical about the centre, or about an axis in
+// the sky at axisRad (from the image's x toward its y).
+struct Symmetry {
+    bool axisymmetric = false;
+    double axisRad = 0.0;
+};
+
+// The symmetric profile of one channel: the Abel inversion of its column image, read along
 // each pixel's column; the slab where the inversion leaves a column empty.
 Profile abelProfile(const std::vector<double>& columnImage, const Profile& fallback, int n,
-                    const std::vector<float>& weight = {})
+                    const Symmetry& symmetry, const std::vector<float>& weight = {})
 {
-    const std::vector<double> shells = abelInvertSpherical(columnImage, n, weight);
+    std::vector<double> shells;
+    AxisymmetricNodes slices;
+    if (symmetry.axisymmetric)
+        slices = abelInvertAxisymmetric(columnImage, n, symmetry.axisRad, weight);
+    else
+        shells = abelInvertSpherical(columnImage, n, weight);
     Profile w(size_t(n) * n * n, 0.0f);
     for (int z = 0; z < n; ++z)
         for (int y = 0; y < n; ++y)
             for (int x = 0; x < n; ++x) {
                 const glm::dvec3 c = (glm::dvec3(x, y, z) + 0.5) / double(n) - 0.5;
-                w[(size_t(z) * n + y) * n + x] = float(abelProfileAt(shells, glm::length(c)));
+                w[(size_t(z) * n + y) * n + x] = float(
+                    symmetry.axisymmetric ? slices.at(c) : abelProfileAt(shells, glm::length(c)));
             }
     normaliseColumns(w, n);
     for (int y = 0; y < n; ++y)
@@ -225,7 +240,10 @@ NebulaVolume reconstructNebula(const ReconstructionInput& in, ReconstructionRepo
     const size_t pixels = size_t(n) * n;
     const ReflectionEmissionOptics& op = in.optics;
     const glm::dvec3 relExt = relativeExtinctionRgb(op.R_V);
-    const bool planetary = in.type == NebulaType::Planetary;
+    // "planetary" below: a symmetric inversion, about the centre or about an axis in the sky.
+    const bool planetary = (in.type == NebulaType::Planetary && in.depth == DepthModel::Auto) ||
+                           in.depth == DepthModel::Axisymmetric;
+    const bool blister = in.depth == DepthModel::Blister;
     const bool dark = in.type == NebulaType::Dark;
 
     // The target in voxel-column order (y up), negatives to 0.
@@ -269,15 +287,35 @@ NebulaVolume reconstructNebula(const ReconstructionInput& in, ReconstructionRepo
     const double smoothScale =
         std::max(smoothSorted[size_t(0.99 * (smoothSorted.size() - 1))], 1e-30);
     const Fbm bend(deriveSeed(in.seed, 0xbe9du), {3, 1.5f, 2.0f, 0.5f, 0.25f * n});
+    // The blister's axis: through the first star's image, else the blurred brightness's peak.
+    glm::dvec2 axis(0.5);
+    double floor = 0.3;  // the bowl's deepest point, z in edges
+    if (blister) {
+        const glm::dvec3 star = in.stars.empty() ? glm::dvec3(-1.0) : in.stars.front().positionTex;
+        if (glm::all(glm::greaterThan(star, glm::dvec3(0.1))) &&
+            glm::all(glm::lessThan(star, glm::dvec3(0.9)))) {
+            axis = glm::dvec2(star);
+            floor = std::max(0.1, star.z - 0.03);
+        } else {
+            const size_t peak =
+                size_t(std::max_element(smooth.begin(), smooth.end()) - smooth.begin());
+            axis = glm::dvec2((double(peak % size_t(n)) + 0.5) / n,
+                              (double(peak / size_t(n)) + 0.5) / n);
+        }
+    }
     std::vector<double> thickness(pixels), middle(pixels);
     for (int y = 0; y < n; ++y)
         for (int x = 0; x < n; ++x) {
             const size_t c = size_t(y) * n + x;
-            thickness[c] =
-                std::clamp(kMaxThickness * std::sqrt(std::max(smooth[c], 0.0) / smoothScale),
-                           kMinThickness, kMaxThickness);
+            const double lhat = std::sqrt(std::max(smooth[c], 0.0) / smoothScale);
+            const glm::dvec2 p((x + 0.5) / n, (y + 0.5) / n);
+            thickness[c] = blister ? std::clamp(kMaxSkin * lhat, kMinSkin, kMaxSkin)
+                                   : std::clamp(kMaxThickness * lhat, kMinThickness, kMaxThickness);
+            const double noise = bend(glm::vec3(float(p.x), float(p.y), 0.5f)) / 0.17;
+            // The slab's mid-surface wanders by up to 0.12 edges; the blister's bowl by 0.03.
             const double offset =
-                0.12 / 0.17 * bend(glm::vec3((x + 0.5f) / n, (y + 0.5f) / n, 0.5f));
+                blister ? floor - 0.5 + 0.9 * glm::dot(p - axis, p - axis) + 0.03 * noise
+                        : 0.12 * noise;
             const double room = std::max(0.0, 0.45 - 0.5 * thickness[c]);
             middle[c] = 0.5 + std::clamp(offset, -room, room);
         }
@@ -341,10 +379,18 @@ NebulaVolume reconstructNebula(const ReconstructionInput& in, ReconstructionRepo
                 img[size_t(n - 1 - y) * n + x] = cols.amounts[size_t(y) * n + x][k];
         return img;
     };
+    // The axis: the photograph's own major axis (row 0 the top: lum is in image order).
+    Symmetry symmetry;
+    if (in.depth == DepthModel::Axisymmetric) {
+        std::vector<double> image(pixels);
+        for (int y = 0; y < n; ++y)
+            for (int x = 0; x < n; ++x) image[size_t(n - 1 - y) * n + x] = lum[size_t(y) * n + x];
+        symmetry = {true, principalAxisRad(image, n)};
+    }
     auto planetaryProfiles = [&](int rounds) {
         for (int round = 0; round < rounds; ++round) {
-            wA = abelProfile(channel(0), slab, n);
-            wB = abelProfile(channel(1), slab, n);
+            wA = abelProfile(channel(0), slab, n, symmetry);
+            wB = abelProfile(channel(1), slab, n, symmetry);
             // The dust from its scattered light (V band): D s_V is what the pixel scatters,
             // the integral of rho K_V, inverted directly for rho. (The Abel inversion of D
             // itself is not well posed here: D depends on the profile through s, and the fixed
@@ -356,9 +402,9 @@ NebulaVolume reconstructNebula(const ReconstructionInput& in, ReconstructionRepo
                         const size_t c = size_t(y) * n + x;
                         scattered[size_t(n - 1 - y) * n + x] = cols.amounts[c][2] * s[c].g;
                     }
-                wD = abelProfile(scattered, slab, n, kernelV);
+                wD = abelProfile(scattered, slab, n, symmetry, kernelV);
             } else {
-                wD = abelProfile(channel(2), slab, n);
+                wD = abelProfile(channel(2), slab, n, symmetry);
             }
             s = columnScattering(kernel, wD, n);
             fit(s);
@@ -444,17 +490,54 @@ NebulaVolume reconstructNebula(const ReconstructionInput& in, ReconstructionRepo
       << "; colour model: NNLS of H-alpha" << (enabled[0] ? "" : " (off)") << ", [OIII]"
       << (enabled[1] ? "" : " (off)") << ", scattered star light" << (enabled[2] ? "" : " (off)")
       << "; depth: "
-      << (planetary ? "spherical Abel inversion (least squares, piecewise linear in r) per channel"
-                    : "slab of thickness clamp(0.8 sqrt(Ls/Ls99), 0.15, 0.8) (Ls: L blurred by "
-                      "n/16) about a "
-                      "mid-surface bent by up to 0.12 edges, with log-normal fBm "
-                      "turbulence, columns kept")
+      << (in.depth == DepthModel::Axisymmetric
+              ? "axisymmetric Abel inversion about the photograph's major axis, in the sky at " +
+                    std::to_string(int(std::lround(symmetry.axisRad * 180.0 / kPi))) +
+                    " deg (least squares per slice, piecewise linear in the distance from it) "
+                    "per channel"
+          : planetary
+              ? "spherical Abel inversion (least squares, piecewise linear in r) per channel"
+          : blister
+              ? "blister (Wen & O'Dell 1995): a skin of thickness clamp(0.3 sqrt(Ls/Ls99), 0.06, "
+                "0.3) about the bowl z = z_floor + 0.9 r^2 just behind the first star, with "
+                "log-normal fBm "
+                "turbulence, columns kept"
+              : "slab of thickness clamp(0.8 sqrt(Ls/Ls99), 0.15, 0.8) (Ls: L blurred by "
+                "n/16) about a "
+                "mid-surface bent by up to 0.12 edges, with log-normal fBm "
+                "turbulence, columns kept")
       << ", seed " << in.seed << "; dark lanes: " << rep.lanePixels << " px"
       << "; " << rep.iterations << " multiplicative iterations against the CPU forward model ("
       << model.stepsPerUnit << " steps per edge)";
     rep.method = m.str();
     rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return volume;
+}
+
+bool parseDepthModel(const std::string& name, DepthModel& out)
+{
+    for (const DepthModel m :
+         {DepthModel::Auto, DepthModel::Slab, DepthModel::Blister, DepthModel::Axisymmetric})
+        if (name == depthModelName(m)) {
+            out = m;
+            return true;
+        }
+    return false;
+}
+
+const char* depthModelName(DepthModel model)
+{
+    switch (model) {
+        case DepthModel::Auto:
+            return "auto";
+        case DepthModel::Slab:
+            return "slab";
+        case DepthModel::Blister:
+            return "blister";
+        case DepthModel::Axisymmetric:
+            return "axisymmetric";
+    }
+    return "auto";
 }
 
 }  // namespace nebula

@@ -24,6 +24,7 @@ NEBULA_FUZZ_DECLARE(nebula_photographs)
 NEBULA_FUZZ_DECLARE(star_octree)
 NEBULA_FUZZ_DECLARE(scattering_exr)
 NEBULA_FUZZ_DECLARE(png)
+NEBULA_FUZZ_DECLARE(camera_path)
 
 namespace {
 
@@ -67,5 +68,6 @@ NEBULA_FUZZ_TEST(nebula_photographs)
 NEBULA_FUZZ_TEST(star_octree)
 NEBULA_FUZZ_TEST(scattering_exr)
 NEBULA_FUZZ_TEST(png)
+NEBULA_FUZZ_TEST(camera_path)
 
 }  // namespace

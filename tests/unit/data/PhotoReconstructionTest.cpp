@@ -318,26 +318,35 @@ TEST(PhotoReconstruction, GeneratedNebulaRoundTripMatchesTheFrontView)
     }
 }
 
-// The invented depth changes only what the sides see: two seeds, same front view.
-TEST(PhotoReconstruction, InventedDepthKeepsTheFrontView)
+// The front view (orthographic, n^2) of an n^3 Gaussian glow without dust, exp(-(|p - centre| /
+// width)^2), through `model` (set up here: the shared tables, 64 steps per edge).
+std::vector<glm::dvec3> gaussianGlowFrontView(int n, const glm::dvec3& centre, double width,
+                                              ForwardModel& model)
 {
-    const int n = 32;
-    VolumeLevel orig;
-    orig.density = GridF(n, n, n, 0.0f);
-    orig.emission = GridF(n, n, n);
+    VolumeLevel glow;
+    glow.density = GridF(n, n, n, 0.0f);
+    glow.emission = GridF(n, n, n);
     for (int z = 0; z < n; ++z)
         for (int y = 0; y < n; ++y)
             for (int x = 0; x < n; ++x) {
                 const glm::dvec3 p = (glm::dvec3(x, y, z) + 0.5) / double(n);
-                orig.emission.at(x, y, z) = float(
-                    std::exp(-std::pow(glm::length(p - glm::dvec3(0.4, 0.55, 0.5)) / 0.2, 2)));
+                glow.emission.at(x, y, z) =
+                    float(std::exp(-std::pow(glm::length(p - centre) / width, 2)));
             }
-    ForwardModel model;
     model.tables = tables().tables();
     model.stepsPerUnit = 64;
     OrthographicView front;
     front.width = front.height = n;
-    const std::vector<glm::dvec3> photo = renderOrthographic(orig, model, front);
+    return renderOrthographic(glow, model, front);
+}
+
+// The invented depth changes only what the sides see: two seeds, same front view.
+TEST(PhotoReconstruction, InventedDepthKeepsTheFrontView)
+{
+    const int n = 32;
+    ForwardModel model;
+    const std::vector<glm::dvec3> photo =
+        gaussianGlowFrontView(n, glm::dvec3(0.4, 0.55, 0.5), 0.2, model);
     ReconstructionInput in = inputFrom(photo, n, model, NebulaType::Emission, n);
     in.iterations = 0;  // the invention alone, no correction
     in.darkLanes = false;
@@ -355,6 +364,97 @@ TEST(PhotoReconstruction, InventedDepthKeepsTheFrontView)
     EXPECT_LT(r1.frontError[0].r, 0.01);
     EXPECT_LT(r2.frontError[0].r, 0.01);
     EXPECT_GT(volumeDiff, 0.2);  // the seeds do invent different depth
+}
+
+// The blister (Wen & O'Dell 1995): from the same front view, the emission lies on a cup open
+// toward the viewer (+z) whose floor is just behind the star: its mean depth on the axis is
+// behind the star, and 0.3 edges off the axis it has risen toward the viewer by the bowl's
+// 0.9 r^2 = 0.08 edges (to the voxel and the turbulence: asserted > 0.05). The front view is
+// kept as the slab's is (columns renormalised).
+TEST(PhotoReconstruction, BlisterIsACupOpenTowardTheViewerBehindTheStar)
+{
+    const int n = 32;
+    ForwardModel model;
+    const std::vector<glm::dvec3> photo = gaussianGlowFrontView(n, glm::dvec3(0.5), 0.3, model);
+    ReconstructionInput in = inputFrom(photo, n, model, NebulaType::Emission, n);
+    in.iterations = 0;
+    in.depth = DepthModel::Blister;
+    IlluminatingStar star;
+    star.positionTex = glm::dvec3(0.5, 0.5, 0.6);
+    star.luminosityRgb = glm::dvec3(1.0);
+    in.stars = {star};
+    ReconstructionReport report;
+    const NebulaVolume v = reconstructNebula(in, &report);
+    const GridF& e = v.finest().emission;
+    // Emission-weighted mean z of the columns at (x, y).
+    auto meanDepth = [&](int x, int y) {
+        double sum = 0.0, weighted = 0.0;
+        for (int z = 0; z < n; ++z) {
+            sum += e.at(x, y, z);
+            weighted += e.at(x, y, z) * (z + 0.5) / n;
+        }
+        return weighted / sum;
+    };
+    const int c = n / 2, off = int(0.3 * n);
+    const double onAxis = meanDepth(c, c);
+    const double offAxis = 0.25 * (meanDepth(c + off, c) + meanDepth(c - off, c) +
+                                   meanDepth(c, c + off) + meanDepth(c, c - off));
+    std::cout << "[Blister] mean depth on the axis " << onAxis << ", 0.3 edges off " << offAxis
+              << "; front error " << report.frontError[0].r << "\n";
+    EXPECT_LT(onAxis, 0.6);   // behind the star
+    EXPECT_GT(onAxis, 0.45);  // just behind it: the floor is 0.03 edges behind
+    EXPECT_GT(offAxis - onAxis, 0.05);
+    EXPECT_LT(report.frontError[0].r, 0.01);
+    EXPECT_NE(report.method.find("blister (Wen & O'Dell 1995)"), std::string::npos);
+}
+
+// The axisymmetric inversion (Magnor et al. 2005, the axis in the sky): a prolate glow, its
+// axis 30 deg from the image's x, seen from the front. About the photograph's major axis the
+// volume comes back far closer than a sphere (which must smear the elongated glow over its
+// shells) or the slab can make it; and the axis found is the glow's to a degree.
+TEST(PhotoReconstruction, AxisymmetricRoundTripRecoversAProlateGlow)
+{
+    const int n = 32;
+    const double axisRad = 30.0 * kPi / 180.0;
+    const glm::dvec2 axis(std::cos(axisRad), std::sin(axisRad)), across(-axis.y, axis.x);
+    VolumeLevel orig;
+    orig.density = GridF(n, n, n, 0.0f);
+    orig.emission = GridF(n, n, n);
+    for (int z = 0; z < n; ++z)
+        for (int y = 0; y < n; ++y)
+            for (int x = 0; x < n; ++x) {
+                const glm::dvec3 c = (glm::dvec3(x, y, z) + 0.5) / double(n) - 0.5;
+                const glm::dvec2 p(c.x, c.y);
+                const double h = glm::dot(p, axis), d = glm::dot(p, across);
+                orig.emission.at(x, y, z) =
+                    float(std::exp(-std::pow(h / 0.25, 2) - (d * d + c.z * c.z) / (0.1 * 0.1)));
+            }
+    ForwardModel model;
+    model.tables = tables().tables();
+    model.stepsPerUnit = 64;
+    OrthographicView front;
+    front.width = front.height = n;
+    const std::vector<glm::dvec3> photo = renderOrthographic(orig, model, front);
+    auto errorWith = [&](DepthModel depth, NebulaType type, ReconstructionReport& report) {
+        ReconstructionInput in = inputFrom(photo, n, model, type, n);
+        in.iterations = 0;
+        in.depth = depth;
+        in.optics.o3Strength = 0.0;
+        return relativeL1(reconstructNebula(in, &report).finest().emission, orig.emission);
+    };
+    ReconstructionReport ra, rs, rl;
+    const double axisymmetric = errorWith(DepthModel::Axisymmetric, NebulaType::Planetary, ra);
+    const double spherical = errorWith(DepthModel::Auto, NebulaType::Planetary, rs);
+    const double slab = errorWith(DepthModel::Slab, NebulaType::Emission, rl);
+    std::cout << "[Axisymmetric] L1 axisymmetric " << axisymmetric << ", spherical " << spherical
+              << ", slab " << slab << "; " << ra.method << "\n";
+    // Measured 0.049 (the slices are 1/n wide and the nodes piecewise linear) against 0.52
+    // and 0.79.
+    EXPECT_LT(axisymmetric, 0.1);
+    EXPECT_LT(axisymmetric, 0.5 * spherical);
+    EXPECT_LT(axisymmetric, 0.5 * slab);
+    EXPECT_NE(ra.method.find("in the sky at 30 deg"), std::string::npos) << ra.method;
+    EXPECT_LT(ra.frontError[0].r, 0.01);
 }
 
 // Cost per reconstruction, one core (NEBULA_THREADS=1): run by hand with
