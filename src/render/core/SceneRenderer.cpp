@@ -112,6 +112,7 @@ void SceneRenderer::setExactTime(bool exact)
 {
     _exactTime = exact;
     if (_residency) _residency->setWaitForData(exact);
+    if (_built.starOctree) _built.starOctree->setWaitForData(exact);
 }
 
 SceneRenderer::FrameCamera SceneRenderer::cameraOfFrame(int frame) const
@@ -260,6 +261,10 @@ void SceneRenderer::drawFrame(int frame, const FrameCamera& camera)
         }
     }
     _renderer->renderFrame();
+    // An offline frame must not silently lack a damaged node's stars (interactive use warns).
+    if (_exactTime && _built.starOctree)
+        if (const std::string error = _built.starOctree->firstError(); !error.empty())
+            throw SceneDataError(_scene.sourcePath + ": stars.catalog: " + error);
     if (!_checkedPrograms) {
         // Programs are compiled during the first frame; a broken (live-edited) shader must be
         // an error, not a black image.

@@ -43,8 +43,19 @@ constexpr int kStarRenderBin = 20;
 
 }  // namespace
 
+osg::ref_ptr<osg::Program> starSpriteProgram(const ShaderLibrary& shaders)
+{
+    return shaders.program("star_sprite", "star_sprite.vert.glsl", "star_sprite.frag.glsl");
+}
+
 StarField::StarField(const std::vector<StarSprite>& stars, const glm::dvec3& originPc,
                      const ShaderLibrary& shaders)
+    : StarField(stars, originPc, starSpriteProgram(shaders))
+{
+}
+
+StarField::StarField(const std::vector<StarSprite>& stars, const glm::dvec3& originPc,
+                     osg::ref_ptr<osg::Program> program)
     : _origin(originPc), _count(unsigned(stars.size()))
 {
     setName("StarField");
@@ -76,8 +87,7 @@ StarField::StarField(const std::vector<StarSprite>& stars, const glm::dvec3& ori
     addPrimitiveSet(new osg::DrawArrays(GL_POINTS, 0, GLsizei(stars.size())));
 
     osg::StateSet* state = getOrCreateStateSet();
-    state->setAttributeAndModes(
-        shaders.program("star_sprite", "star_sprite.vert.glsl", "star_sprite.frag.glsl"));
+    state->setAttributeAndModes(program.get());
     state->setMode(GL_VERTEX_PROGRAM_POINT_SIZE, osg::StateAttribute::ON);
     state->setTextureAttributeAndModes(0, new osg::PointSprite, osg::StateAttribute::ON);
     state->setAttribute(new osg::Point(1.0f));
@@ -136,13 +146,22 @@ void StarField::drawImplementation(osg::RenderInfo& renderInfo) const
                         float(viewport->width()), float(viewport->height()));
     gl->glUniform1f(location("u_fluxFactor"), float(std::exp2(_brightness) * kStarFluxScale));
     gl->glUniform1i(location("u_bloom"), _bloom ? 1 : 0);
+    // No limit as a finite float the comparison never meets (an infinite uniform is not
+    // portable GLSL).
+    gl->glUniform1f(location("u_magLimit"), std::isfinite(_magLimit)
+                                                ? float(_magLimit)
+                                                : std::numeric_limits<float>::max());
 
-    const std::vector<size_t> chosen = nearestNebulae(_nebulae, eyeWorld, kMaxNebulae);
+    // A star octree's node draws with its octree's shared field's nebulae (useNebulaeOf).
+    const StarField& source = _nebulaSource ? *_nebulaSource : *this;
+    const std::vector<StarFieldNebula>& nebulae = source._nebulae;
+    const double viewOpacity = source._viewOpacity;
+    const std::vector<size_t> chosen = nearestNebulae(nebulae, eyeWorld, kMaxNebulae);
     const int count = int(chosen.size());
     gl->glUniform1i(location("u_nebulaCount"), count);
     const glm::dmat4 worldFromLocal = glm::translate(glm::dmat4(1.0), _origin);
     for (int i = 0; i < count; ++i) {
-        const StarFieldNebula& n = _nebulae[chosen[size_t(i)]];
+        const StarFieldNebula& n = nebulae[chosen[size_t(i)]];
         const glm::dmat4 textureFromWorld = glm::inverse(n.worldFromTexture);
         const glm::mat4 texFromLocal(textureFromWorld * worldFromLocal);
         const glm::dvec3 cameraTex(textureFromWorld * glm::dvec4(eyeWorld, 1.0));
@@ -151,7 +170,7 @@ void StarField::drawImplementation(osg::RenderInfo& renderInfo) const
                                &texFromLocal[0][0]);
         gl->glUniform3f(location("u_cameraTex" + index), float(cameraTex.x), float(cameraTex.y),
                         float(cameraTex.z));
-        gl->glUniform1f(location("u_densityScale" + index), float(_viewOpacity * n.densityScale));
+        gl->glUniform1f(location("u_densityScale" + index), float(viewOpacity * n.densityScale));
         gl->glUniform3f(location("u_extinctionRatio" + index), float(n.extinctionRatio.x),
                         float(n.extinctionRatio.y), float(n.extinctionRatio.z));
         state.applyTextureAttribute(unsigned(i), n.volume.get());

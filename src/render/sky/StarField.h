@@ -15,8 +15,10 @@
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
+#include <limits>
 #include <osg/Geometry>
 #include <osg/MatrixTransform>
+#include <osg/Program>
 #include <osg/Texture3D>
 #include <vector>
 
@@ -54,10 +56,17 @@ public:
 
     StarField(const std::vector<StarSprite>& stars, const glm::dvec3& originPc,
               const ShaderLibrary& shaders);
+    // With the star_sprite program already made (starSpriteProgram): what the star octree's
+    // nodes use, made long after the shader library was at hand.
+    StarField(const std::vector<StarSprite>& stars, const glm::dvec3& originPc,
+              osg::ref_ptr<osg::Program> program);
 
     void setBrightness(double stops);
     // [stars] bloom: bright stars drawn bigger, their flux unchanged (physics/star_sprite.h).
     void setBloom(bool on) { _bloom = on; }
+    // Stars fainter than this apparent V seen from the camera are not drawn (the star octree's
+    // limit, which moves with the camera); +inf (the default) draws every star given.
+    void setMagLimit(double apparentV) { _magLimit = apparentV; }
     // With more than kMaxNebulae, each draw uses the kMaxNebulae whose bounding spheres are
     // nearest the camera: the nebulae that can hide the most sky and whose dust lies in front
     // of the most stars; a far nebula left out leaves its stars undimmed.
@@ -67,6 +76,10 @@ public:
     // The nebulae's opacity control (NebulaDrawable::setViewOpacity): a star behind is dimmed by
     // the column of dust the eye sees.
     void setViewOpacity(double k) { _viewOpacity = k; }
+    // Draw with `source`'s nebulae and view opacity (as they are at each draw) instead of this
+    // field's own: a star octree's nodes share one field that everything updating star fields
+    // (residency, playback, new light) updates (StarOctreeField::shareNebulaeOf).
+    void useNebulaeOf(osg::ref_ptr<const StarField> source) { _nebulaSource = std::move(source); }
 
     const glm::dvec3& origin() const { return _origin; }
     unsigned starCount() const { return _count; }
@@ -78,9 +91,13 @@ private:
     unsigned _count = 0;
     double _brightness = 0.0;
     bool _bloom = false;
+    double _magLimit = std::numeric_limits<double>::infinity();
     std::vector<StarFieldNebula> _nebulae;
     double _viewOpacity = 1.0;
+    osg::ref_ptr<const StarField> _nebulaSource;
 };
+
+osg::ref_ptr<osg::Program> starSpriteProgram(const ShaderLibrary& shaders);
 
 // Indices of the at most `count` nebulae whose bounding spheres are nearest eyeWorld (distance
 // to the sphere, 0 inside it), nearest first; ties keep the given order.
