@@ -26,9 +26,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Named after the running test too: ctest -j runs each test in its own process at once, and
+// the hostile tests' fixture writes the same file names.
 std::string outputPath(const std::string& name)
 {
-    return std::string(NEBULA_TEST_OUTPUT_DIR) + "/star_octree_" + name;
+    const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+    return std::string(NEBULA_TEST_OUTPUT_DIR) + "/star_octree_" +
+           (test ? std::string(test->name()) + "_" : std::string()) + name;
 }
 
 // Stars spread over three scales (near the Sun, a few kpc, "infinity" at 1e6 pc), with
