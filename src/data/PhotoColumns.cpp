@@ -142,6 +142,25 @@ void addRidge(std::vector<double>& gram, int m)
     for (int a = 0; a < m; ++a) gram[size_t(a) * m + a] += 1e-9 * trace / m + 1e-300;
 }
 
+// Pixel (i, j)'s row: each hat (nodes k/n, m of them) summed along its column, at the distance
+// sqrt(across2 + zc^2) from the centre or the axis (across2: the part in the sky), times the
+// voxel's weight and 1/n (the renderer's column).
+void columnRow(std::vector<double>& row, int n, int m, double across2, int i, int j,
+               const std::vector<float>& weight)
+{
+    std::fill(row.begin(), row.end(), 0.0);
+    for (int z = 0; z < n; ++z) {
+        const double zc = (z + 0.5) / n - 0.5;
+        const double q = std::sqrt(across2 + zc * zc) * n;  // node units
+        if (q >= m - 1) continue;
+        const int k = int(q);
+        const double f = q - k;
+        const double w = weight.empty() ? 1.0 : weight[(size_t(z) * n + (n - 1 - j)) * n + i];
+        row[size_t(k)] += (1.0 - f) * w / n;
+        row[size_t(k + 1)] += f * w / n;
+    }
+}
+
 // One pixel's row of the normal equations: the hats at q = dist(z) * n summed along its column.
 void accumulatePixel(std::vector<double>& gram, std::vector<double>& rhs, std::vector<double>& row,
                      int m, double c)
@@ -169,18 +188,7 @@ std::vector<double> abelInvertSpherical(const std::vector<double>& column, int n
         for (int i = 0; i < n; ++i) {
             const double x = (i + 0.5) / n - 0.5, y = 0.5 - (j + 0.5) / n;
             if (x * x + y * y >= 0.25) continue;
-            std::fill(row.begin(), row.end(), 0.0);
-            for (int z = 0; z < n; ++z) {
-                const double zc = (z + 0.5) / n - 0.5;
-                const double q = std::sqrt(x * x + y * y + zc * zc) * n;  // node units
-                if (q >= m - 1) continue;
-                const int k = int(q);
-                const double f = q - k;
-                const double w =
-                    weight.empty() ? 1.0 : weight[(size_t(z) * n + (n - 1 - j)) * n + i];
-                row[size_t(k)] += (1.0 - f) * w / n;
-                row[size_t(k + 1)] += f * w / n;
-            }
+            columnRow(row, n, m, x * x + y * y, i, j, weight);
             accumulatePixel(gram, rhs, row, m, column[size_t(j) * n + i]);
         }
     addRidge(gram, m);
@@ -204,18 +212,7 @@ AxisymmetricNodes abelInvertAxisymmetric(const std::vector<double>& column, int 
             const double h = glm::dot(p, axis), d = glm::dot(p, across);
             const int slice = int(std::floor((h + 0.5) * n));
             if (slice < 0 || slice >= n) continue;
-            std::fill(row.begin(), row.end(), 0.0);
-            for (int z = 0; z < n; ++z) {
-                const double zc = (z + 0.5) / n - 0.5;
-                const double q = std::sqrt(d * d + zc * zc) * n;
-                if (q >= m - 1) continue;
-                const int k = int(q);
-                const double f = q - k;
-                const double w =
-                    weight.empty() ? 1.0 : weight[(size_t(z) * n + (n - 1 - j)) * n + i];
-                row[size_t(k)] += (1.0 - f) * w / n;
-                row[size_t(k + 1)] += f * w / n;
-            }
+            columnRow(row, n, m, d * d, i, j, weight);
             accumulatePixel(gram[size_t(slice)], rhs[size_t(slice)], row, m,
                             column[size_t(j) * n + i]);
         }
