@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #if defined(__linux__)
@@ -36,11 +38,25 @@ TEST(Parallel, AWorkersExceptionReachesTheCaller)
         ParallelOptions options;
         options.threads = threads;
         std::atomic<int> ran{0};
+        std::atomic<bool> thrown{false};
         EXPECT_THROW(parallelFor(
                          10000,
                          [&](int64_t i) {
                              ++ran;
-                             if (i == 37) throw std::runtime_error("index 37");
+                             if (i == 37) {
+                                 thrown = true;
+                                 throw std::runtime_error("index 37");
+                             }
+                             // What is tested is the hand-out, not the scheduler: a worker
+                             // holding index 37 can be descheduled while the others run
+                             // through every index (seen under a loaded ctest -j2: ran =
+                             // 10000). So the later indices wait for the failure (up to a
+                             // second) and then take 10 us each, far longer than the
+                             // exception takes to reach the pool's catch.
+                             if (i < 37) return;
+                             for (int k = 0; k < 1000 && !thrown; ++k)
+                                 std::this_thread::sleep_for(std::chrono::milliseconds(1));
+                             std::this_thread::sleep_for(std::chrono::microseconds(10));
                          },
                          options),
                      std::runtime_error);
