@@ -36,6 +36,8 @@ std::string errorText(const glm::dvec3& e)
     return "R " + percent(e.x) + " %, G " + percent(e.y) + " %, B " + percent(e.z) + " %";
 }
 
+}  // namespace
+
 const Photograph& choosePhotograph(const PhotoNebulaInputs& in, const NebulaPhotographs& set,
                                    const std::function<void(const std::string&)>& log)
 {
@@ -48,10 +50,13 @@ const Photograph& choosePhotograph(const PhotoNebulaInputs& in, const NebulaPhot
     if (match.photographs.empty())
         throw InputError("no photograph of " + in.nebula.name + " in " + in.photographsPath);
     const Photograph& p = set.photographs[match.photographs.front()];
-    log("photograph " + p.imageFile + " (" + photographMatchKindName(match.kind) +
-        "), credit: " + (p.credit.text.empty() ? "-" : p.credit.text));
+    if (log)
+        log("photograph " + p.imageFile + " (" + photographMatchKindName(match.kind) +
+            "), credit: " + (p.credit.text.empty() ? "-" : p.credit.text));
     return p;
 }
+
+namespace {
 
 RgbImage withoutCatalogueStars(const PhotoNebulaInputs& in, const RgbImage& image,
                                const PhotographMapping& mapping, int& removedCount,

@@ -70,6 +70,12 @@ struct PhotoNebulaFit {
     std::string provenance() const;
 };
 
+// The photograph the fit uses: inputs.image when given, else the nebula's own (by name, else by
+// sky position; data/NebulaPhotographs.h photographsOf). `log` (may be empty) says which.
+// Throws InputError when there is none.
+const Photograph& choosePhotograph(const PhotoNebulaInputs& inputs, const NebulaPhotographs& set,
+                                   const std::function<void(const std::string&)>& log = {});
+
 // The invented star of `nebula`'s type for a cube sizePc across, at `luminosityLsun`: 20000 K,
 // not drawn as a sprite (no catalogue has it), where the type puts it; none for a type without
 // one (dark nebulae, supernova remnants).

@@ -11,7 +11,9 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <sstream>
 
 #include "data/InputError.h"
@@ -31,7 +33,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // Bump when the pipeline's output changes for the same inputs (star removal, field, fit).
-constexpr int kPhotoCacheVersion = 1;
+constexpr int kPhotoCacheVersion = 2;  // 2: files named by content, not by times
 
 constexpr const char* kPhotographsFile = "catalogs/stellarium/nebulae/textures.json";
 constexpr const char* kStellariumStars = "catalogs/stellarium/stars";
@@ -44,29 +46,27 @@ std::string contentHash(const std::string& path)
     return fnv1aHex(bytes.str());
 }
 
-// What identifies a file or a folder's files without reading them: names, sizes and times.
-// (The photographs and the star catalogue are extracted from a package and never edited in
-// place; a re-fetch that changes a time only costs one fit.)
-std::string listingFingerprint(const std::string& path)
+// A file's bytes, or a folder's files' names and bytes, as one fingerprint; once per path and
+// process (the star catalogue, 9 MB, is read once however many nebulae name it). Contents, not
+// times: a re-fetch extracts the same files with new times and must not fit everything again.
+std::string contentFingerprint(const std::string& path)
 {
+    static std::mutex mutex;
+    static std::map<std::string, std::string> known;
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (const auto found = known.find(path); found != known.end()) return found->second;
     std::error_code ec;
-    std::vector<std::string> rows;
-    auto row = [&](const fs::path& p) {
-        const auto size = fs::file_size(p, ec);
-        const auto time = fs::last_write_time(p, ec).time_since_epoch().count();
-        rows.push_back(p.filename().string() + ":" + std::to_string(ec ? 0 : size) + ":" +
-                       std::to_string(ec ? 0 : time));
-    };
-    if (fs::is_directory(path, ec)) {
-        for (const auto& entry : fs::directory_iterator(path, ec))
-            if (entry.is_regular_file(ec)) row(entry.path());
-    } else {
-        row(path);
-    }
-    std::sort(rows.begin(), rows.end());
     std::string all;
-    for (const std::string& r : rows) all += r + "\n";
-    return fnv1aHex(all);
+    if (fs::is_directory(path, ec)) {
+        std::vector<fs::path> files;
+        for (const auto& entry : fs::directory_iterator(path, ec))
+            if (entry.is_regular_file(ec)) files.push_back(entry.path());
+        std::sort(files.begin(), files.end());
+        for (const fs::path& f : files) all += f.filename().string() + ":" + contentHash(f) + "\n";
+    } else {
+        all = contentHash(path);
+    }
+    return known[path] = fnv1aHex(all);
 }
 
 std::string resolvedPath(const Scene& scene, const std::string& given, const char* fallback,
@@ -136,10 +136,13 @@ std::string fitDescription(const PhotoNebulaInputs& in, const std::string& photo
     const CatalogNebula& n = in.nebula;
     d << " nebula=" << n.name << "," << n.raDeg << "," << n.decDeg << "," << n.distancePc << ","
       << n.majorArcmin << "," << n.minorArcmin << "," << nebulaTypeName(n.type);
-    d << " photographs=" << contentHash(photographsPath) << ","
-      << listingFingerprint(fs::path(photographsPath).parent_path().string())
-      << " image=" << in.image;
-    d << " stars=" << (in.starsPath.empty() ? "kept" : listingFingerprint(in.starsPath)) << ","
+    // The photograph the fit will use, by content (textures.json says which and where it lies).
+    const NebulaPhotographsLoad photos = loadNebulaPhotographs(photographsPath);
+    if (!photos.ok) throw InputError(photos.error);
+    const Photograph& photo = choosePhotograph(in, photos.set);
+    d << " photographs=" << contentHash(photographsPath) << " image=" << photo.imageFile << ","
+      << contentFingerprint(photos.set.imagePath(photo));
+    d << " stars=" << (in.starsPath.empty() ? "kept" : contentFingerprint(in.starsPath)) << ","
       << in.magLimit << "," << in.maxStarRadiusPx;
     d << " fit=" << in.resolution << "," << in.iterations << "," << in.sizePc << ","
       << in.sizeFactor << "," << in.brightness << "," << in.edgeFade << "," << in.roundFade << ","
@@ -205,7 +208,12 @@ void makePhotographNebula(NebulaSettings& nebula, const Scene& scene, size_t ind
     in.roundFade = photo.roundFade;
     in.settings = nebula;
 
-    const std::string description = fitDescription(in, in.photographsPath);
+    std::string description;
+    try {
+        description = fitDescription(in, in.photographsPath);
+    } catch (const InputError& e) {
+        throw InputError(key + ": " + e.what());
+    }
     const fs::path folder(ScatteringTableCache::cacheDirectory());
     const std::string path = (folder / ("photo-" + fnv1aHex(description) + ".h5")).string();
     const std::string recordPath = path + ".fit";

@@ -2,8 +2,9 @@
 // The nebulae scenes reconstruct from photographs ([nebula.photograph], scene/PhotoNebula.h) as
 // nebula files in the cache folder of ScatteringTableCache ($NEBULA_CACHE_DIR, else the XDG
 // cache): fitted once, with progress on stderr (a 128^3 fit takes 5-15 s on two cores), named
-// by a hash of everything the fit reads (the catalogue row, the photographs' folder and
-// textures.json, the star catalogue removed from them, the options, the optics and the stars)
+// by a hash of everything the fit reads (the catalogue row, textures.json and the photograph's
+// bytes, the bytes of the star catalogue removed from it, the options, the optics and the
+// stars: contents, not file times, so a re-fetch reuses the cache)
 // and the pipeline's version, written atomically, reused by every later render.
 //
 // Beside each file, PHOTO.h5.fit (key = value lines, written after the volume) keeps what the

@@ -6,7 +6,8 @@
 #      reconstruct` writes with the same options (one pipeline, scene/PhotoNebula.h), and the
 #      invented star the render is lit with is the one reconstruct's scene writes.
 #   2. The second render reuses the cache (no fit) and gives the same PNG bit for bit.
-#   3. A cached file cut short is fitted again, to the same PNG.
+#   3. The same photographs and stars copied elsewhere with new file times (a re-fetch) reuse
+#      the cache: it is named by contents. A cached file cut short is fitted again, to the same PNG.
 #   4. A scene whose photographs are missing fails with exit 2, naming the scene file and the
 #      key, and writes no frame.
 # Exit 77 (skipped) when the photographs were not fetched.
@@ -76,6 +77,18 @@ lum_cached=$(sed -n 's/^star_luminosity_lsun = //p' "$cached.fit")
 "$nebula" render "$work/scene.toml" --out "$work/second" 2> "$work/second.log" || fail "second render"
 grep -q "reconstructing" "$work/second.log" && fail "the second render fitted again"
 cmp "$work/first/scene_0000.png" "$work/second/scene_0000.png" || fail "the cached render differs"
+
+# The photographs and the star catalogue fetched again (the same bytes, new file times, as a
+# re-extraction gives them): the cache is named by contents, so nothing is fitted again.
+mkdir -p "$work/refetched" && cp "$photos" "$work/refetched/" &&
+    cp "$(dirname "$photos")/m78.png" "$work/refetched/" && cp -r "$stars" "$work/refetched/stars" &&
+    touch -d '2001-01-01' "$work/refetched"/* "$work/refetched/stars"/* || fail "copying the photographs"
+sed -e "s|^photographs = .*|photographs = \"$work/refetched/textures.json\"|" \
+    -e "s|^stars = .*|stars = \"$work/refetched/stars\"|" "$work/scene.toml" > "$work/refetched.toml"
+"$nebula" render "$work/refetched.toml" --out "$work/refetched_out" 2> "$work/refetched.log" ||
+    { cat "$work/refetched.log"; fail "render with the photographs fetched again"; }
+grep -q "reconstructing" "$work/refetched.log" && fail "the same photographs with new times were fitted again"
+cmp "$work/first/scene_0000.png" "$work/refetched_out/refetched_0000.png" || fail "the re-fetched render differs"
 
 head -c 2000 "$cached" > "$cached.cut" && mv "$cached.cut" "$cached"
 "$nebula" render "$work/scene.toml" --out "$work/third" 2> "$work/third.log" || fail "third render"
