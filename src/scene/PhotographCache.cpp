@@ -140,8 +140,8 @@ std::string fitDescription(const PhotoNebulaInputs& in, const std::string& photo
     const NebulaPhotographsLoad photos = loadNebulaPhotographs(photographsPath);
     if (!photos.ok) throw InputError(photos.error);
     const Photograph& photo = choosePhotograph(in, photos.set);
-    d << " photographs=" << contentHash(photographsPath) << " image=" << photo.imageFile << ","
-      << contentFingerprint(photos.set.imagePath(photo));
+    d << " photographs=" << contentFingerprint(photographsPath) << " image=" << photo.imageFile
+      << "," << contentFingerprint(photos.set.imagePath(photo));
     d << " stars=" << (in.starsPath.empty() ? "kept" : contentFingerprint(in.starsPath)) << ","
       << in.magLimit << "," << in.maxStarRadiusPx;
     d << " fit=" << in.resolution << "," << in.iterations << "," << in.sizePc << ","
