@@ -75,6 +75,12 @@ SceneRenderer::SceneRenderer(const Scene& scene, ScatteringTableSource tables,
         _stereoTargets = navigationTargets(_scene);
 }
 
+void SceneRenderer::setBandExposure(const glm::dvec3& stops)
+{
+    _scene.render.bandExposure = stops;
+    _renderer->setPostGrading(postGradingFrom(_scene.render));
+}
+
 void SceneRenderer::setOpacity(double k)
 {
     // Every caster in the graph (the nebulae, their multiple-scattering passes) and the

@@ -23,6 +23,10 @@
 
 namespace nebula {
 
+// The process-wide scattering-table cache (disk cache, computed when missing) a SceneRenderer
+// uses when given no source; also for the viewer's new dust (IlluminationUpdater).
+ScatteringTableSource processTableCache();
+
 class SceneRenderer {
 public:
     // Tables come from `tables` (a process-wide cache when null).
@@ -72,6 +76,8 @@ public:
     // exposure still replaces the exposure on its frames.
     void setExposure(double stops) { _scene.render.exposure = stops; }
     void setToneMap(ToneMap op) { _scene.render.toneMap = op; }
+    // [render] band_exposure (stops per band, R, V, B) from now on.
+    void setBandExposure(const glm::dvec3& stops);
     // Every frame at this clock time instead of the scene clock's (`nebula render --time`).
     void setFixedClockTime(std::optional<double> clockMyr) { _fixedClockTime = clockMyr; }
     // The scene-clock time frame `frame` is drawn at: the fixed time, else the flight's keyed

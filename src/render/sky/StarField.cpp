@@ -111,6 +111,14 @@ void StarField::setNebulaVolume(size_t index, osg::ref_ptr<osg::Texture3D> volum
     _nebulae[index].volume = std::move(volume);
 }
 
+void StarField::setNebulaExtinction(size_t index, double densityScale, const glm::dvec3& ratio)
+{
+    if (index >= _nebulae.size())
+        throw std::out_of_range("StarField::setNebulaExtinction: no such nebula");
+    _nebulae[index].densityScale = densityScale;
+    _nebulae[index].extinctionRatio = ratio;
+}
+
 void StarField::drawImplementation(osg::RenderInfo& renderInfo) const
 {
     osg::State& state = *renderInfo.getState();

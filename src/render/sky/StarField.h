@@ -73,6 +73,8 @@ public:
     void setNebulae(std::vector<StarFieldNebula> nebulae);
     // Nebula `index` of that list now has this density texture (a time step streamed in).
     void setNebulaVolume(size_t index, osg::ref_ptr<osg::Texture3D> volume);
+    // Nebula `index` now has this dust (the viewer's panel changed its density or R_V).
+    void setNebulaExtinction(size_t index, double densityScale, const glm::dvec3& ratio);
     // The nebulae's opacity control (NebulaDrawable::setViewOpacity): a star behind is dimmed by
     // the column of dust the eye sees.
     void setViewOpacity(double k) { _viewOpacity = k; }

@@ -1,0 +1,151 @@
+#include "app/ViewerEdits.h"
+
+#include "data/ScatteringTableCache.h"
+#include "render/sky/StarField.h"
+#include "render/volume/NebulaDrawable.h"
+#include "scene/NebulaOptics.h"
+
+namespace nebula {
+
+LiveSceneEdits::LiveSceneEdits(SceneRenderer& renderer)
+    : _renderer(renderer),
+      _original(renderer.scene()),
+      _edited(renderer.scene()),
+      _updaters(renderer.scene().nebulae.size()),
+      _pendingSweep(renderer.scene().nebulae.size())
+{
+}
+
+LiveSceneEdits::~LiveSceneEdits() = default;
+
+std::string LiveSceneEdits::whyNotEditable(size_t i) const
+{
+    const NebulaSettings& n = _edited.nebulae.at(i);
+    if (n.opticsModel != OpticsModel::ReflectionEmission)
+        return "emission-absorption optics: edit [nebula.optics] in the scene file";
+    if (_renderer.built().nebulae.at(i).evolves())
+        return "time-evolving: each time step brings its own light";
+    return "";
+}
+
+bool LiveSceneEdits::starMovable(size_t i, size_t j) const
+{
+    const NebulaSettings& n = _edited.nebulae.at(i);
+    return j < n.stars.size() && n.stars[j].catalogStar.empty();
+}
+
+IlluminationUpdater& LiveSceneEdits::updaterOf(size_t i)
+{
+    if (!_updaters[i]) {
+        // As the nebula was built: the original's optics and stars are what its textures hold.
+        const NebulaSettings& built = _original.nebulae[i];
+        NebulaNode& node = const_cast<NebulaNode&>(_renderer.built().nebulae[i]);
+        _updaters[i] = std::make_unique<IlluminationUpdater>(
+            node, reflectionOptics(built), illuminatingStars(built), built.sizePc,
+            preferredVolumeTextureFormat(), processTableCache());
+        if (node.defersFullResolution()) _updaters[i]->setDeferredLight(_renderer.deferredLight(i));
+    }
+    return *_updaters[i];
+}
+
+bool LiveSceneEdits::setNebula(size_t i, const NebulaSettings& settings)
+{
+    if (!whyNotEditable(i).empty()) return false;
+    NebulaSettings& n = _edited.nebulae.at(i);
+    const DustSettings dustBefore = n.dust;
+    n.dust.densityScale = settings.dust.densityScale;
+    n.dust.albedo = settings.dust.albedo;
+    if (settings.dust.g != n.dust.g) n.dust.gPerBand.reset();  // one g for every band now
+    n.dust.g = settings.dust.g;
+    n.dust.R_V = settings.dust.R_V;
+    n.emission = settings.emission;
+    n.bandExposure = settings.bandExposure;
+    for (size_t j = 0; j < n.stars.size() && j < settings.stars.size(); ++j) {
+        n.stars[j].luminosityLsun = settings.stars[j].luminosityLsun;
+        n.stars[j].temperatureK = settings.stars[j].temperatureK;
+        if (starMovable(i, j)) n.stars[j].offsetPc = settings.stars[j].offsetPc;
+    }
+    // The stars behind it see the new dust at once.
+    if (n.dust.densityScale != dustBefore.densityScale || n.dust.R_V != dustBefore.R_V) {
+        const VolumeExtinction extinction = volumeExtinction(n);
+        for (const osg::ref_ptr<StarField>& field : _renderer.built().starFields)
+            field->setNebulaExtinction(i, extinction.densityScale, extinction.ratio);
+    }
+    const bool sweeping = updaterOf(i).request(reflectionOptics(n), illuminatingStars(n));
+    if (sweeping)
+        _pendingSweep[i] = Clock::now();
+    else
+        _pendingUniform.push_back(Clock::now());
+    return sweeping;
+}
+
+void LiveSceneEdits::setExposure(double stops)
+{
+    _edited.render.exposure = stops;
+    _renderer.setExposure(stops);
+    _pendingUniform.push_back(Clock::now());
+}
+
+void LiveSceneEdits::setToneMap(ToneMap op)
+{
+    _edited.render.toneMap = op;
+    _renderer.setToneMap(op);
+    _pendingUniform.push_back(Clock::now());
+}
+
+void LiveSceneEdits::setOpacity(double k)
+{
+    _edited.render.opacity = k;
+    _renderer.setOpacity(k);
+    _pendingUniform.push_back(Clock::now());
+}
+
+void LiveSceneEdits::setBandExposure(const glm::dvec3& stops)
+{
+    _edited.render.bandExposure = stops;
+    _renderer.setBandExposure(stops);
+    _pendingUniform.push_back(Clock::now());
+}
+
+bool LiveSceneEdits::poll()
+{
+    bool swapped = false;
+    for (size_t i = 0; i < _updaters.size(); ++i)
+        if (_updaters[i] && _updaters[i]->poll()) {
+            swapped = true;
+            // Shown by the frame drawn next, unless a newer request is still being swept.
+            if (_pendingSweep[i] && !_updaters[i]->busy()) {
+                _swappedIn.push_back(*_pendingSweep[i]);
+                _pendingSweep[i].reset();
+            }
+        }
+    return swapped;
+}
+
+bool LiveSceneEdits::busy() const
+{
+    for (const auto& updater : _updaters)
+        if (updater && updater->busy()) return true;
+    return false;
+}
+
+void LiveSceneEdits::finish()
+{
+    for (const auto& updater : _updaters)
+        if (updater) updater->finish();
+    poll();
+}
+
+void LiveSceneEdits::frameDrawn()
+{
+    const Clock::time_point now = Clock::now();
+    auto seconds = [&](Clock::time_point t) {
+        return std::chrono::duration<double>(now - t).count();
+    };
+    for (const Clock::time_point t : _pendingUniform) _uniformLatencies.push_back(seconds(t));
+    for (const Clock::time_point t : _swappedIn) _sweepLatencies.push_back(seconds(t));
+    _pendingUniform.clear();
+    _swappedIn.clear();
+}
+
+}  // namespace nebula
