@@ -19,9 +19,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <osg/GL>
 #include <osg/GLExtensions>
@@ -32,12 +34,15 @@
 #include <regex>
 #include <set>
 #include <sstream>
+#include <thread>
 #include <vector>
 
 #include "app/Commands.h"
 #include "app/ExitCodes.h"
 #include "app/ImageWriter.h"
+#include "app/ViewerEdits.h"
 #include "app/ViewerPanel.h"
+#include "app/ViewerPanelSync.h"
 #include "data/TemporaryFiles.h"
 #include "physics/tone_mapping.h"
 #include "render/core/SceneRenderer.h"
@@ -45,8 +50,11 @@
 #include "scene/DynamicQuality.h"
 #include "scene/Navigation.h"
 #include "scene/SceneLoader.h"
+#include "scene/SceneSaving.h"
 #include "scene/SceneSchema.h"
+#include "scene/SceneText.h"
 #include "scene/ViewClock.h"
+#include "scene/ViewScript.h"
 
 // Last: Xlib's macros (Success, None, Status, ...) would break the headers above.
 #include <GL/glx.h>
@@ -69,8 +77,49 @@ struct ViewOptions {
     bool noLabels = false;
     bool vsync = true;
     bool quiet = false;
-    bool panel = false;  // --panel: open with the panel shown
+    bool panel = false;     // --panel: open with the panel shown
+    std::string script;     // --script: timed input events (scene/ViewScript.h)
+    std::string saveStem;   // Ctrl+S writes STEM-0001.toml; "" = beside the scene, NAME-view
+    std::string benchmark;  // --benchmark: a per-frame camera file flown, then figures
 };
+
+// The osgGA key of a script's key name (scene/ViewScript.h checked it).
+int osgKeyOf(const std::string& name)
+{
+    using E = osgGA::GUIEventAdapter;
+    static const std::map<std::string, int> named = {
+        {"space", E::KEY_Space}, {"escape", E::KEY_Escape},       {"return", E::KEY_Return},
+        {"tab", E::KEY_Tab},     {"backspace", E::KEY_BackSpace}, {"f11", E::KEY_F11},
+        {"up", E::KEY_Up},       {"down", E::KEY_Down},           {"left", E::KEY_Left},
+        {"right", E::KEY_Right}, {"page_up", E::KEY_Page_Up},     {"page_down", E::KEY_Page_Down}};
+    if (const auto found = named.find(name); found != named.end()) return found->second;
+    return (unsigned char)name[0];
+}
+
+// The camera of a played-back path at time t: linear between its rows, held after the last.
+CameraSample cameraAt(const std::vector<CameraSample>& path, double t)
+{
+    size_t i = 0;
+    while (i + 1 < path.size() && path[i + 1].timeSeconds <= t) ++i;
+    if (i + 1 >= path.size() || t <= path[i].timeSeconds) return path[i];
+    const CameraSample &a = path[i], &b = path[i + 1];
+    const double u = (t - a.timeSeconds) / (b.timeSeconds - a.timeSeconds);
+    CameraSample c = a;
+    c.timeSeconds = t;
+    c.eye = a.eye + u * (b.eye - a.eye);
+    c.forward = glm::normalize(a.forward + u * (b.forward - a.forward));
+    c.up = glm::normalize(a.up + u * (b.up - a.up));
+    c.fovDegrees = a.fovDegrees + u * (b.fovDegrees - a.fovDegrees);
+    return c;
+}
+
+std::string readWholeFile(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
 
 void applySize(const std::string& text, RenderSettings& render)
 {
@@ -339,7 +388,19 @@ int runView(const ViewOptions& options)
         return kExitBadInput;
     }
     Scene& scene = loaded.scene;
+    const Scene fileScene = scene;  // before --size: what "save scene" compares with
+    const std::string sceneText = readWholeFile(options.scenePath);
     try {
+        // Checked whole before the window opens.
+        const std::vector<ViewScriptEvent> script = options.script.empty()
+                                                        ? std::vector<ViewScriptEvent>{}
+                                                        : readViewScript(options.script);
+        std::vector<CameraSample> benchmarkPath;
+        if (!options.benchmark.empty()) {
+            CameraPathReadResult path = readCameraPathFile(options.benchmark);
+            if (!path.ok()) throw InputError("--benchmark: " + path.error);
+            benchmarkPath = std::move(path.samples);
+        }
         if (!options.size.empty()) applySize(options.size, scene.render);
         if (!options.record.empty()) {
             const std::filesystem::path parent =
@@ -362,6 +423,8 @@ int runView(const ViewOptions& options)
         // Interactive: [lod] carries its state from frame to frame, data streams without waiting.
         renderer.setSequenceMode(false);
         renderer.setExactTime(false);
+        // What the panel and the script change, live, and what "save scene" writes.
+        LiveSceneEdits edits(renderer);
         const FrameView start = renderer.camera().at(0);
         Navigator nav(start.pose, start.fovDegrees, navigationTargets(renderer.scene()));
         if (!options.goTo.empty()) {
@@ -375,7 +438,8 @@ int runView(const ViewOptions& options)
 
         // Dynamic resolution (scene/DynamicQuality.h): steps through the casters' uniform, the
         // resolution through OffscreenRenderer::setResolutionScale; impostors keep theirs.
-        const RenderSettings& full = renderer.scene().render;
+        // The full quality: the scene's, or what the panel set since.
+        const RenderSettings& full = edits.edited().render;
         DynamicQuality dynamic(options.targetMs, full.steps);
         const bool usesHistogram =
             full.histogramNormalization != HistogramNormalization::Off || full.histogramOverlay;
@@ -395,6 +459,14 @@ int runView(const ViewOptions& options)
                 renderer.renderer().setResolutionScale(full.resolutionScale * q.resolutionScale);
             applied = q;
         };
+        // The panel changed the full quality: the dynamic resolution refines to the new one.
+        auto qualityChanged = [&]() {
+            dynamic = DynamicQuality(options.targetMs, full.steps);
+            applied.steps = -1;
+            applied.resolutionScale = -1.0;
+            applyQuality(options.fixedQuality ? FrameQuality{1.0, full.steps, true}
+                                              : dynamic.quality());
+        };
         CameraPose lastPose = nav.pose();
         // Time-evolving nebulae play on the scene clock of the frame shown (Space, [ ], B, , .).
         ViewClock clock(renderer.scene().animation.framesPerSecond);
@@ -408,19 +480,75 @@ int runView(const ViewOptions& options)
         };
         Labels labels = makeLabels(window);
         labels.shown = !options.noLabels;
+        using Clock = std::chrono::steady_clock;
         ViewerPanel panel;
         PanelValues panelValues;
-        panelValues.exposureStops = float(renderer.scene().render.exposure);
-        for (size_t i = 0; i < toneMapChoices().size(); ++i) {
-            ToneMap op = ToneMap::Aces;
-            if (parseToneMap(toneMapChoices()[i], op) && op == renderer.scene().render.toneMap)
-                panelValues.toneMap = int(i);
-        }
-        panelValues.opacity = float(renderer.scene().render.opacity);
+        panelValues.nebula.index = renderer.scene().nebulae.empty() ? -1 : 0;
+        fillPanel(panelValues, edits);
         panelValues.evolving = evolving;
         if (options.panel) panel.toggle();
+        int lastSelected = nav.selected();
+        // A still window draws nothing new: frames are drawn while something changes (and two
+        // more after), so a background sweep gets the cores and an idle viewer no CPU. Not for
+        // what frames themselves advance: [lod] (fades, refreshes, residency), a streamed star
+        // octree, auto exposure.
+        int redrawFrames = 2;
+        const bool frameDriven =
+            renderer.impostors() || renderer.built().starOctree || full.autoExposure;
+        int lastDrawnClockFrame = -1;
+        LdrImage frame;
+        auto logPanel = [&](const std::string& what) {
+            if (!what.empty() && !options.quiet) std::cerr << "[view] panel:" << what << "\n";
+        };
+        auto applyPanelChange = [&](const PanelValues& before) {
+            const int stepsBefore = full.steps;
+            const double scaleBefore = full.resolutionScale;
+            logPanel(applyPanel(before, panelValues, edits));
+            redrawFrames = 2;
+            if (full.steps != stepsBefore || full.resolutionScale != scaleBefore) qualityChanged();
+            labels.shown = panelValues.labels;
+            if (panelValues.playing != before.playing) clock.togglePlay();
+        };
+        // "Save scene" (Ctrl+S, the panel's button, a script's save): STEM-0001.toml, ...
+        const std::filesystem::path scenePath(options.scenePath);
+        const std::string saveStem =
+            !options.saveStem.empty()
+                ? options.saveStem
+                : (scenePath.parent_path() / (scenePath.stem().string() + "-view")).string();
+        int saves = 0;
+        auto saveScene = [&]() {
+            edits.finish();  // what is saved is what the window shows when the light is in
+            char number[32];
+            std::snprintf(number, sizeof number, "-%04d.toml", ++saves);
+            const std::string path = saveStem + number;
+            std::filesystem::path folder = std::filesystem::path(path).parent_path();
+            if (folder.empty()) folder = ".";
+            Scene base = edits.original();
+            base.render.width = fileScene.render.width;  // --size is written as the file's size
+            base.render.height = fileScene.render.height;
+            SavedView view{nav.pose(), nav.fovDegrees(), ""};
+            if (evolving)
+                view.note = "the scene clock's frame " + std::to_string(clock.frame()) +
+                            ": render it with --frames " + std::to_string(clock.frame());
+            writeTextAtomically(
+                path, savedSceneText(sceneText, base, edits.edited(), view, folder.string()));
+            const SceneLoadResult check = loadSceneFile(path);
+            if (!check.ok()) {
+                std::cerr << "[view] saved " << path << ", but it does not load:\n";
+                for (const SceneError& error : check.errors)
+                    std::cerr << "  " << error.format() << "\n";
+            } else if (!options.quiet) {
+                std::cerr << "[view] saved the scene to " << path << "\n";
+            }
+        };
+        size_t nextScriptEvent = 0;
+        double scriptClock = 0.0;
+        bool scriptWaiting = false;
+        // Time to full quality after the camera stops (the benchmark's figure).
+        Clock::time_point stoppedAt{};
+        bool stopped = false;
+        std::vector<double> toFullMs;
 
-        using Clock = std::chrono::steady_clock;
         const Clock::time_point t0 = Clock::now();
         Clock::time_point last = t0, lastTitle = t0;
         std::vector<CameraSample> recorded;
@@ -433,6 +561,21 @@ int runView(const ViewOptions& options)
         double lastFps = 0.0;
         bool fullScreen = false;
         int windowedX = 40, windowedY = 40, windowedW = window.width, windowedH = window.height;
+        // [lod] and residency, for the panel's status.
+        auto lodLine = [&]() {
+            std::ostringstream line;
+            if (const ImpostorManager* lod = renderer.impostors()) {
+                const ImpostorManager::FrameCounts& c = lod->lastFrame();
+                line << "\n"
+                     << c.full << " full, " << c.crossFade << " fading, " << c.impostor
+                     << " impostors";
+            }
+            if (const FullResolutionResidency* residency = renderer.residency())
+                line << "\nresident " << std::setprecision(3)
+                     << residency->stats().residentBytes / 1048576.0 << " MiB, "
+                     << residency->stats().loads << " loads";
+            return line.str();
+        };
         auto status = [&](double fps) {
             std::ostringstream title;
             title << "nebula view " << options.scenePath << " | " << modeName(nav.mode());
@@ -442,12 +585,85 @@ int runView(const ViewOptions& options)
             if (!applied.full)
                 title << " | " << applied.resolutionScale << "x, " << applied.steps << " steps";
             if (evolving) title << " | " << clockLine();
+            if (edits.busy()) title << " | re-illuminating";
             if (typing) title << " | go to: " << typed << "_";
             window.window->setWindowName(title.str());
         };
 
+        // A script event due: keys and the mouse into the window's event queue (handled below as
+        // the X server's are), the rest at once.
+        auto runScriptEvent = [&](const ViewScriptEvent& event) {
+            osgGA::EventQueue& queue = *window.window->getEventQueue();
+            const std::vector<double>& v = event.numbers;
+            switch (event.action) {
+                case ViewScriptAction::Key:
+                    queue.keyPress(osgKeyOf(event.name));
+                    queue.keyRelease(osgKeyOf(event.name));
+                    break;
+                case ViewScriptAction::KeyDown:
+                    queue.keyPress(osgKeyOf(event.name));
+                    break;
+                case ViewScriptAction::KeyUp:
+                    queue.keyRelease(osgKeyOf(event.name));
+                    break;
+                case ViewScriptAction::Click:
+                    queue.mouseMotion(float(v[0]), float(v[1]));
+                    queue.mouseButtonPress(float(v[0]), float(v[1]), 1);
+                    queue.mouseButtonRelease(float(v[0]), float(v[1]), 1);
+                    break;
+                case ViewScriptAction::Drag:
+                    queue.mouseMotion(float(v[0]), float(v[1]));
+                    queue.mouseButtonPress(float(v[0]), float(v[1]), 1);
+                    for (int k = 1; k <= 8; ++k)
+                        queue.mouseMotion(float(v[0] + (v[2] - v[0]) * k / 8.0),
+                                          float(v[1] + (v[3] - v[1]) * k / 8.0));
+                    queue.mouseButtonRelease(float(v[2]), float(v[3]), 1);
+                    break;
+                case ViewScriptAction::Set: {
+                    const PanelValues before = panelValues;
+                    setPanelValue(panelValues, event, options.script);
+                    applyPanelChange(before);
+                    break;
+                }
+                case ViewScriptAction::Select:
+                case ViewScriptAction::GoTo: {
+                    const int target = findTarget(nav.targets(), event.name);
+                    if (target < 0 || (event.action == ViewScriptAction::Select &&
+                                       !nav.targets()[size_t(target)].nebula))
+                        throw InputError(
+                            options.script + ":" + std::to_string(event.line) + ": no " +
+                            (event.action == ViewScriptAction::Select ? "nebula"
+                                                                      : "nebula or star") +
+                            " named " + quoteForMessage(event.name));
+                    if (event.action == ViewScriptAction::GoTo) {
+                        nav.goTo(size_t(target));
+                    } else {
+                        panelValues.nebula.index = target;  // nebulae are the first targets
+                        fillPanel(panelValues, edits);
+                    }
+                    break;
+                }
+                case ViewScriptAction::Wait:
+                    scriptWaiting = true;
+                    break;
+                case ViewScriptAction::Screenshot:
+                    screenshot = true;
+                    break;
+                case ViewScriptAction::Save:
+                    saveScene();
+                    break;
+                case ViewScriptAction::Quit:
+                    quit = true;
+                    break;
+            }
+        };
+
         while (!quit) {
             NavigationInput input;
+            if (scriptWaiting && !edits.busy()) scriptWaiting = false;
+            while (!scriptWaiting && nextScriptEvent < script.size() &&
+                   script[nextScriptEvent].timeSeconds <= scriptClock)
+                runScriptEvent(script[nextScriptEvent++]);
             window.window->checkEvents();
             osgGA::EventQueue::Events events;
             window.window->getEventQueue()->takeEvents(events);
@@ -485,6 +701,12 @@ int runView(const ViewOptions& options)
                             } else if (key >= 32 && key < 127)
                                 typed += char(key);
                             status(lastFps);
+                            break;
+                        }
+                        // Ctrl+S: save the scene (X11 gives Ctrl+S as 19, or as 's' with the mask).
+                        if (key == 19 || ((key == 's' || key == 'S') &&
+                                          (ea->getModKeyMask() & E::MODKEY_CTRL))) {
+                            saveScene();
                             break;
                         }
                         keys.press(key);
@@ -631,12 +853,19 @@ int runView(const ViewOptions& options)
             nav.update(dt, input);
             clock.advance(dt);
             const double t = std::chrono::duration<double>(now - t0).count();
+            if (!scriptWaiting) scriptClock += dt;
+            if (!benchmarkPath.empty()) {
+                // The benchmark's path, then a second and a half still (the refinement), then quit.
+                nav.place(cameraAt(benchmarkPath, t));
+                if (t > benchmarkPath.back().timeSeconds + 1.5) quit = true;
+            }
 
             const CameraPose pose = nav.pose();
             const bool moving = pose.eye != lastPose.eye ||
                                 pose.lookAt - pose.eye != lastPose.lookAt - lastPose.eye ||
                                 pose.up != lastPose.up;
             lastPose = pose;
+            const FrameQuality qualityBefore = applied;
             if (!options.fixedQuality) {
                 FrameQuality q = dynamic.update(frameMs.empty() ? 0.0 : frameMs.back(), moving, t);
                 if (screenshot)
@@ -644,9 +873,28 @@ int runView(const ViewOptions& options)
                 applyQuality(q);
             }
 
+            if (screenshot) edits.finish();  // a screenshot shows the new light, whole
+            if (edits.poll()) redrawFrames = 2;
+            if (moving || screenshot || frameDriven || applied.steps != qualityBefore.steps ||
+                applied.resolutionScale != qualityBefore.resolutionScale ||
+                (evolving && clock.frame() != lastDrawnClockFrame))
+                redrawFrames = std::max(redrawFrames, 2);
+            const bool draw = redrawFrames > 0;
+            // The panel edits the nebula last gone to or clicked (it may pick another itself).
+            if (nav.selected() != lastSelected) {
+                lastSelected = nav.selected();
+                if (lastSelected >= 0 && size_t(lastSelected) < renderer.scene().nebulae.size())
+                    panelValues.nebula.index = lastSelected;
+            }
+            fillPanel(panelValues, edits);
+
             const Clock::time_point drawStart = Clock::now();
-            renderer.renderFrame(clock.frame(), nav.pose());
-            const LdrImage frame = renderer.renderer().readLdr();
+            if (draw) {
+                --redrawFrames;
+                renderer.renderFrame(clock.frame(), nav.pose());
+                frame = renderer.renderer().readLdr();
+                lastDrawnClockFrame = clock.frame();
+            }
             LdrImage shown, shownWithLabels;
             panelValues.labels = labels.shown;
             panelValues.playing = clock.playing();
@@ -658,6 +906,8 @@ int runView(const ViewOptions& options)
             panelStatus << "\nnearest surface " << formatDistance(nav.surfaceDistance()) << "\n"
                         << std::setprecision(3) << lastFps << " fps";
             if (evolving) panelStatus << "\n" << clockLine();
+            panelStatus << lodLine();
+            if (edits.busy()) panelStatus << "\nre-illuminating...";
             bool panelChanged = false;
             present(frame, window, sceneState, screenshot ? &shown : nullptr,
                     screenshot ? &shownWithLabels : nullptr, labels, nav, [&] {
@@ -666,21 +916,8 @@ int runView(const ViewOptions& options)
                     });
             if (panelChanged) {
                 // Applied to the next frame, as the scene file's values would be.
-                if (panelValues.exposureStops != before.exposureStops)
-                    renderer.setExposure(panelValues.exposureStops);
-                if (panelValues.toneMap != before.toneMap) {
-                    ToneMap op = renderer.scene().render.toneMap;
-                    parseToneMap(toneMapChoices()[size_t(panelValues.toneMap)], op);
-                    renderer.setToneMap(op);
-                }
-                if (panelValues.opacity != before.opacity) renderer.setOpacity(panelValues.opacity);
-                labels.shown = panelValues.labels;
-                if (panelValues.playing != before.playing) clock.togglePlay();
-                if (!options.quiet)
-                    std::cerr << "[view] panel: exposure " << panelValues.exposureStops
-                              << " stops, tone curve "
-                              << toneMapChoices()[size_t(panelValues.toneMap)] << ", opacity "
-                              << panelValues.opacity << "\n";
+                applyPanelChange(before);
+                if (panelValues.saveRequested) saveScene();
             }
             if (screenshot) {
                 screenshot = false;
@@ -695,9 +932,25 @@ int runView(const ViewOptions& options)
                 if (!options.quiet) std::cerr << "[view] wrote " << stem << ".png\n";
             }
             window.window->swapBuffers();
-            frameMs.push_back(1e3 *
-                              std::chrono::duration<double>(Clock::now() - drawStart).count());
-            if (moving) movingMs.push_back(frameMs.back());
+            edits.frameDrawn();
+            if (moving) {
+                stopped = false;
+            } else if (!stopped && !movingMs.empty() && !applied.full) {
+                stopped = true;  // the first still frame after moving
+                stoppedAt = drawStart;
+            }
+            if (stopped && applied.full) {
+                toFullMs.push_back(1e3 *
+                                   std::chrono::duration<double>(Clock::now() - stoppedAt).count());
+                stopped = false;
+            }
+            if (!draw) {
+                std::this_thread::sleep_for(std::chrono::milliseconds(15));
+            } else {
+                frameMs.push_back(1e3 *
+                                  std::chrono::duration<double>(Clock::now() - drawStart).count());
+                if (moving) movingMs.push_back(frameMs.back());
+            }
             if (!options.record.empty() && (recorded.empty() || t > recorded.back().timeSeconds))
                 recorded.push_back(nav.sample(t));
             if (now - lastTitle > std::chrono::milliseconds(500)) {
@@ -729,7 +982,20 @@ int runView(const ViewOptions& options)
         if (!options.quiet) {
             summary(frameMs, "frames");
             summary(movingMs, "frames moving");
+            auto figures = [](std::vector<double> values, double scale, const char* what) {
+                if (values.empty()) return;
+                std::sort(values.begin(), values.end());
+                std::cerr << "[view] " << values.size() << " " << what << ": median "
+                          << scale * values[values.size() / 2] << " ms, worst "
+                          << scale * values.back() << " ms\n";
+            };
+            figures(edits.uniformLatencies(), 1e3,
+                    "panel changes applied at once, to the frame showing them");
+            figures(edits.sweepLatencies(), 1e3,
+                    "re-illuminations, from the change to the frame showing it");
+            figures(toFullMs, 1.0, "stops of the camera, to the first full-quality frame");
         }
+        edits.finish();
         window.context->releaseContext();
         return kExitOk;
     } catch (const InputError& e) {
@@ -781,6 +1047,16 @@ void addViewCommand(CLI::App& app, int& exitCode)
     cmd->add_flag("--panel", options->panel,
                   "Open with the panel shown (H shows and hides it): exposure, tone curve, "
                   "opacity, labels, the scene clock");
+    cmd->add_option("--script", options->script,
+                    "Timed input events (keys, clicks, drags, panel values, screenshots, saves): "
+                    "one per line, `SECONDS ACTION ARGS`, see docs/viewer.md");
+    cmd->add_option("--save-scene", options->saveStem,
+                    "Ctrl+S (or the panel's button) writes the scene as it is now to "
+                    "STEM-0001.toml, ... (default: beside the scene file, NAME-view-0001.toml)");
+    cmd->add_option("--benchmark", options->benchmark,
+                    "Fly this per-frame camera file (`nebula flight export`, or --record), hold "
+                    "still 1.5 s, quit, and print the frame times, the panel-change latencies "
+                    "and the time to full quality");
     cmd->add_flag("--no-labels", options->noLabels,
                   "Start with the nebula labels hidden (L toggles them)");
     cmd->add_flag("--fixed-quality", options->fixedQuality,

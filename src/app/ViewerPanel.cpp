@@ -4,6 +4,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cfloat>
 
 #include "scene/SceneSchema.h"
 
@@ -145,6 +146,115 @@ bool ViewerPanel::handle(const osgGA::GUIEventAdapter& event, int windowHeight)
     }
 }
 
+namespace {
+
+// Clamped to what the scene file allows, so the saved scene loads.
+void clampTo(double& v, double lo, double hi) { v = std::max(lo, std::min(hi, v)); }
+void clampTo(glm::dvec3& v, double lo, double hi)
+{
+    for (int c = 0; c < 3; ++c) clampTo(v[c], lo, hi);
+}
+
+bool sliderDouble(const char* label, double& v, double lo, double hi, const char* format,
+                  bool logarithmic = false)
+{
+    const bool changed =
+        ImGui::SliderScalar(label, ImGuiDataType_Double, &v, &lo, &hi, format,
+                            logarithmic ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None);
+    clampTo(v, lo, hi);
+    return changed;
+}
+
+// Typed values apply on Return, not at every keystroke (a sweep each).
+bool inputDouble(const char* label, double& v, double step, const char* format)
+{
+    return ImGui::InputDouble(label, &v, step, step * 10.0, format,
+                              ImGuiInputTextFlags_EnterReturnsTrue);
+}
+
+bool inputVec3(const char* label, glm::dvec3& v, const char* format)
+{
+    return ImGui::InputScalarN(label, ImGuiDataType_Double, &v[0], 3, nullptr, nullptr, format,
+                               ImGuiInputTextFlags_EnterReturnsTrue);
+}
+
+// Linear RGB, not clamped to 1 (the schema allows any colour >= 0).
+bool colourEdit(const char* label, glm::dvec3& v)
+{
+    float rgb[3] = {float(v.x), float(v.y), float(v.z)};
+    if (!ImGui::ColorEdit3(label, rgb, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR))
+        return false;
+    v = {std::max(0.0f, rgb[0]), std::max(0.0f, rgb[1]), std::max(0.0f, rgb[2])};
+    return true;
+}
+
+bool drawQuality(PanelValues& values)
+{
+    bool changed = false;
+    if (!ImGui::CollapsingHeader("quality and band exposure")) return false;
+    changed |=
+        ImGui::SliderInt("steps", &values.steps, 8, 1024, "%d", ImGuiSliderFlags_Logarithmic);
+    values.steps = std::max(1, std::min(4096, values.steps));
+    changed |= sliderDouble("resolution scale", values.resolutionScale, 0.125, 1.0, "%.3f");
+    changed |= inputVec3("band exposure R V B", values.bandExposure, "%.2f");
+    clampTo(values.bandExposure, -20.0, 20.0);
+    return changed;
+}
+
+bool drawNebula(PanelValues& values)
+{
+    if (values.nebulaNames.empty() || !ImGui::CollapsingHeader("nebula")) return false;
+    NebulaPanelValues& n = values.nebula;
+    bool changed = false;
+    const char* current = n.index >= 0 && size_t(n.index) < values.nebulaNames.size()
+                              ? values.nebulaNames[size_t(n.index)].c_str()
+                              : "(none)";
+    if (ImGui::BeginCombo("selected", current)) {
+        for (size_t i = 0; i < values.nebulaNames.size(); ++i)
+            if (ImGui::Selectable((values.nebulaNames[i] + "##" + std::to_string(i)).c_str(),
+                                  int(i) == n.index)) {
+                changed |= n.index != int(i);
+                n.index = int(i);
+            }
+        ImGui::EndCombo();
+    }
+    if (n.index < 0) return changed;
+    if (!n.whyNotEditable.empty()) {
+        ImGui::TextWrapped("%s", n.whyNotEditable.c_str());
+        return changed;
+    }
+    changed |= sliderDouble("density scale", n.densityScale, 0.0, 1e4, "%.3g", true);
+    changed |= sliderDouble("albedo", n.albedo, 0.01, 1.0, "%.3f");
+    changed |= sliderDouble("HG g", n.g, -0.95, 0.95, "%.3f");
+    changed |= sliderDouble("R_V", n.rV, 2.0, 6.0, "%.2f");
+    changed |= inputDouble("H-alpha", n.haStrength, 0.5, "%.3g");
+    clampTo(n.haStrength, 0.0, 1e6);
+    changed |= colourEdit("H-alpha colour", n.haColor);
+    changed |= inputDouble("[OIII]", n.o3Strength, 0.5, "%.3g");
+    clampTo(n.o3Strength, 0.0, 1e6);
+    changed |= colourEdit("[OIII] colour", n.o3Color);
+    changed |= inputVec3("exposure R V B", n.bandExposure, "%.2f");
+    clampTo(n.bandExposure, -20.0, 20.0);
+    if (!n.starsNote.empty()) ImGui::TextWrapped("%s", n.starsNote.c_str());
+    for (size_t j = 0; j < n.stars.size(); ++j) {
+        StarPanelValues& star = n.stars[j];
+        ImGui::PushID(int(j));
+        if (ImGui::TreeNode(star.label.c_str())) {
+            changed |= sliderDouble("L (L_sun)", star.luminosityLsun, 1.0, 1e8, "%.3g", true);
+            changed |= sliderDouble("T (K)", star.temperatureK, 1000.0, 1e5, "%.0f", true);
+            if (star.movable)
+                changed |= inputVec3("offset (pc)", star.offsetPc, "%.3f");
+            else
+                ImGui::TextUnformatted("at its catalogue position");
+            ImGui::TreePop();
+        }
+        ImGui::PopID();
+    }
+    return changed;
+}
+
+}  // namespace
+
 bool ViewerPanel::draw(PanelValues& values, const std::string& status, int windowWidth,
                        int windowHeight, double dtSeconds)
 {
@@ -160,10 +270,12 @@ bool ViewerPanel::draw(PanelValues& values, const std::string& status, int windo
     ImGui::SetNextWindowPos(ImVec2(8.0f, 8.0f), ImGuiCond_Always);
     ImGui::SetNextWindowSize(ImVec2(std::min(300.0f, float(windowWidth) - 16.0f), 0.0f),
                              ImGuiCond_Always);
+    ImGui::SetNextWindowSizeConstraints(ImVec2(0.0f, 0.0f),
+                                        ImVec2(FLT_MAX, std::max(64.0f, windowHeight - 16.0f)));
     ImGui::Begin("nebula view (H hides)", nullptr,
                  ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
     ImGui::PushItemWidth(150.0f);
-    changed |= ImGui::InputFloat("exposure (stops)", &values.exposureStops, 0.5f, 2.0f, "%.2f");
+    changed |= ImGui::InputDouble("exposure (stops)", &values.exposureStops, 0.5, 2.0, "%.2f");
     const std::vector<std::string>& toneMaps = toneMapChoices();
     if (ImGui::BeginCombo("tone curve", toneMaps[size_t(values.toneMap)].c_str())) {
         for (size_t i = 0; i < toneMaps.size(); ++i)
@@ -173,9 +285,12 @@ bool ViewerPanel::draw(PanelValues& values, const std::string& status, int windo
             }
         ImGui::EndCombo();
     }
-    changed |= ImGui::SliderFloat("opacity", &values.opacity, 0.0f, 4.0f, "%.2f");
+    changed |= sliderDouble("opacity", values.opacity, 0.0, 4.0, "%.2f");
     changed |= ImGui::Checkbox("labels", &values.labels);
     if (values.evolving) changed |= ImGui::Checkbox("play the scene clock", &values.playing);
+    changed |= drawQuality(values);
+    changed |= drawNebula(values);
+    values.saveRequested = ImGui::Button("save scene (Ctrl+S)");
     ImGui::PopItemWidth();
     ImGui::Separator();
     ImGui::TextUnformatted(status.c_str());
@@ -187,8 +302,8 @@ bool ViewerPanel::draw(PanelValues& values, const std::string& status, int windo
     if (_releasePending) io.MouseDown[0] = false;
     _pressedThisFrame = _releasePending = false;
     // Clamp what was typed to what the scene file allows.
-    values.exposureStops = std::max(-20.0f, std::min(20.0f, values.exposureStops));
-    return changed;
+    clampTo(values.exposureStops, -20.0, 20.0);
+    return changed || values.saveRequested;
 }
 
 }  // namespace nebula

@@ -5,18 +5,48 @@
 // maintained OSG backend, so the window's osgGA events are fed to ImGui's IO here.
 // The panel only edits PanelValues; ViewCommand applies what changed to the SceneRenderer.
 
+#include <glm/vec3.hpp>
 #include <osgGA/GUIEventAdapter>
 #include <string>
+#include <vector>
 
 namespace nebula {
 
+// One [[nebula.star]] of the selected nebula.
+struct StarPanelValues {
+    std::string label;  // "star 0", "star 1 (theta1 Ori C)"
+    double luminosityLsun = 1.0e4;
+    double temperatureK = 20000.0;
+    glm::dvec3 offsetPc{0.0};
+    bool movable = true;  // false: a catalogue star, at the catalogue's place
+};
+
+// The selected nebula's optics, as the scene file's [nebula.dust], [nebula.emission] and
+// [[nebula.star]] keys say them.
+struct NebulaPanelValues {
+    int index = -1;              // into the scene's nebulae; -1: none
+    std::string whyNotEditable;  // "" = editable
+    double densityScale = 0.0, albedo = 0.0, g = 0.0, rV = 3.1;
+    double haStrength = 0.0, o3Strength = 0.0;
+    glm::dvec3 haColor{1.0}, o3Color{1.0}, bandExposure{0.0};
+    std::vector<StarPanelValues> stars;
+    std::string starsNote;  // why the stars are not listed ("lit by its default star")
+};
+
+// Doubles, so a value typed (or set by a script) is the value saved, not its float.
 struct PanelValues {
-    float exposureStops = 0.0f;  // [render] exposure
-    int toneMap = 2;             // index into toneMapChoices()
-    float opacity = 1.0f;        // [render] opacity (the thesis's opacity correction)
+    double exposureStops = 0.0;    // [render] exposure
+    int toneMap = 2;               // index into toneMapChoices()
+    double opacity = 1.0;          // [render] opacity (the thesis's opacity correction)
+    glm::dvec3 bandExposure{0.0};  // [render] band_exposure
+    int steps = 128;               // [render] steps and resolution_scale: the full quality
+    double resolutionScale = 1.0;
     bool labels = true;
-    bool playing = true;    // time-evolving nebulae
-    bool evolving = false;  // whether the time controls are shown
+    bool playing = true;                   // time-evolving nebulae
+    bool evolving = false;                 // whether the time controls are shown
+    std::vector<std::string> nebulaNames;  // the nebula list to select from
+    NebulaPanelValues nebula;
+    bool saveRequested = false;  // the "save scene" button
 };
 
 class ViewerPanel {

@@ -225,6 +225,17 @@ CameraPose Navigator::pose() const
     return CameraPose{_eye, _eye + _forward, _up};
 }
 
+void Navigator::place(const CameraSample& camera)
+{
+    _eye = camera.eye;
+    _forward = camera.forward;
+    _up = camera.up;
+    _fov = camera.fovDegrees;
+    orthonormalise();
+    _flight.reset();
+    _mode = NavigationMode::Fly;
+}
+
 CameraSample Navigator::sample(double timeSeconds) const
 {
     CameraSample s;

@@ -114,6 +114,8 @@ public:
     int nextNebula() const;
     void orbit(size_t index);  // orbit target `index` from where the camera is
     void fly();                // back to flying from where the camera is
+    // Flying from this camera (a benchmark's played-back path): any go-to is dropped.
+    void place(const CameraSample& camera);
 
     NavigationMode mode() const { return _mode; }
     CameraPose pose() const;

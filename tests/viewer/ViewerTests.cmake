@@ -27,3 +27,17 @@ add_test(NAME viewer.bad_size
          COMMAND env DISPLAY=:0 bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh 2 "--size: expected WIDTHxHEIGHT"
                  $<TARGET_FILE:nebula> view ${CMAKE_CURRENT_SOURCE_DIR}/scenes/two_nebulae.toml --size huge)
 set_tests_properties(viewer.no_display viewer.help viewer.bad_size PROPERTIES LABELS viewer TIMEOUT 60)
+# --script: panel changes of a reflection nebula's optics and a drag, reproducibly; they change
+# the image as the same keys in the scene file do, and the saved scene renders the window's frame.
+add_test(NAME viewer.script_under_xvfb
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/drive_script.sh $<TARGET_FILE:nebula>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/scenes/reflection.toml
+                 ${CMAKE_CURRENT_SOURCE_DIR}/viewer/panel_edits.script ${CMAKE_CURRENT_BINARY_DIR}/viewer/script)
+set_tests_properties(viewer.script_under_xvfb PROPERTIES LABELS viewer TIMEOUT 240)
+# A bad --script is refused before the window opens, naming the file and line.
+add_test(NAME viewer.bad_script
+         COMMAND env DISPLAY=:0 bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh 2
+                 "bad_view_script.txt:3: set nebula.dust.albedo: expected a number from 0.01 to 1, got 1.5"
+                 $<TARGET_FILE:nebula> view ${CMAKE_CURRENT_SOURCE_DIR}/scenes/reflection.toml
+                 --script ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_view_script.txt)
+set_tests_properties(viewer.bad_script PROPERTIES LABELS viewer TIMEOUT 60)

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # drive_panel.sh NEBULA SCENE WORKDIR: the viewer's panel (issue 18) in a real X server with
 # real pointer events: `nebula view --panel`, two clicks on the exposure field's "+" (0.5 stops
-# a step), a screenshot; then checks that the window's frame equals `nebula render` of the same
+# a step), a screenshot, Ctrl+S (save the scene); then checks that the window's frame equals `nebula render` of the same
 # camera with the scene's exposure raised by 1 stop (check_view.py's window-vs-render tolerance)
 # and differs from the render at the scene's own exposure (the comparison can fail), and that
 # the panel is drawn in its rectangle and nowhere else (STEM-labels.png is what the window
-# shows). The clicks land on the "+" button by Dear ImGui 1.86's default layout: the panel at
+# shows), and that the saved scene file renders to the window's frame. The clicks land on the "+" button by Dear ImGui 1.86's default layout: the panel at
 # (8, 8), 300 px wide, items 150 px wide whose last 19 px are the "+" button, the first row's
 # centre 36.5 px below the panel's top (title 19 px, padding 8 px, half a 19 px row).
 set -euo pipefail
@@ -16,7 +16,7 @@ require_tools drive_panel
 rm -rf "$work"; mkdir -p "$work"; cd "$work"
 start_xvfb 800x600
 
-"$nebula" view "$scene" --size 480x384 --panel --screenshot shot --no-vsync --fixed-quality --no-labels >view.log 2>&1 &
+"$nebula" view "$scene" --size 480x384 --panel --screenshot shot --save-scene "$work/saved" --no-vsync --fixed-quality --no-labels >view.log 2>&1 &
 view_pid=$!
 wait_for_window
 xdotool windowfocus --sync "$wid"
@@ -36,6 +36,9 @@ grep -q '^\[view\] clicked' view.log && { echo "a click on the panel went to the
 xdotool key p
 for _ in $(seq 100); do [ -s shot-0001.png ] && [ -s shot-0001-labels.png ] && break; sleep 0.1; done
 [ -s shot-0001.png ] || { echo "no screenshot"; cat view.log; exit 1; }
+xdotool key ctrl+s
+for _ in $(seq 100); do grep -q '^\[view\] saved the scene to' view.log && break; sleep 0.1; done
+grep -q "^\[view\] saved the scene to $work/saved-0001.toml" view.log || { echo "Ctrl+S saved nothing"; cat view.log; exit 1; }
 xdotool key Escape
 for _ in $(seq 100); do kill -0 "$view_pid" 2>/dev/null || break; sleep 0.1; done
 status=0; wait "$view_pid" || status=$?
@@ -52,8 +55,14 @@ if python3 "$here/check_view.py" --compare shot-0001.png render/same_0000.png "s
     echo "the window at +1 stop looks like the scene's own exposure: the panel changed nothing"; exit 1
 fi
 python3 "$here/check_view.py" --compare shot-0001.png render/brighter_0000.png "exposure +1 stop from the panel"
-# The panel: drawn inside its rectangle (8..308 x 8..~180), nowhere else.
-read -r inside outside < <(python3 "$here/check_view.py" --changed-within shot-0001.png shot-0001-labels.png 8 8 308 200)
+# The saved scene (the window's size, camera and exposure) renders to what the window showed.
+grep -q '^exposure = 1.5$' saved-0001.toml || { echo "the saved scene lost the panel's exposure"; cat saved-0001.toml; exit 1; }
+"$nebula" render saved-0001.toml --format png --out render --quiet
+python3 "$here/check_view.py" --compare shot-0001.png render/saved-0001_0000.png "the scene saved by Ctrl+S"
+# The panel: drawn inside its rectangle, nowhere else: 300 px wide at (8, 8); 11 rows (title,
+# exposure, tone curve, opacity, labels, the quality and nebula headers closed, the save button,
+# the status' three lines) end at y ~ 272.
+read -r inside outside < <(python3 "$here/check_view.py" --changed-within shot-0001.png shot-0001-labels.png 8 8 308 280)
 echo "drive_panel: the panel changed $inside pixels inside its rectangle, $outside outside"
 [ "$inside" -gt 2000 ] && [ "$outside" = 0 ] || { echo "the panel is not where it should be"; exit 1; }
 echo "drive_panel: ok"

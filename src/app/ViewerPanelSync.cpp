@@ -1,0 +1,199 @@
+#include "app/ViewerPanelSync.h"
+
+#include <sstream>
+
+#include "data/InputError.h"
+#include "physics/tone_mapping.h"
+#include "scene/SceneSchema.h"
+#include "scene/SceneText.h"
+
+namespace nebula {
+
+namespace {
+
+int toneMapIndex(ToneMap op)
+{
+    for (size_t i = 0; i < toneMapChoices().size(); ++i) {
+        ToneMap parsed = ToneMap::Aces;
+        if (parseToneMap(toneMapChoices()[i], parsed) && parsed == op) return int(i);
+    }
+    return 0;
+}
+
+bool sameNebula(const NebulaPanelValues& a, const NebulaPanelValues& b)
+{
+    if (a.densityScale != b.densityScale || a.albedo != b.albedo || a.g != b.g || a.rV != b.rV ||
+        a.haStrength != b.haStrength || a.o3Strength != b.o3Strength || a.haColor != b.haColor ||
+        a.o3Color != b.o3Color || a.bandExposure != b.bandExposure ||
+        a.stars.size() != b.stars.size())
+        return false;
+    for (size_t j = 0; j < a.stars.size(); ++j)
+        if (a.stars[j].luminosityLsun != b.stars[j].luminosityLsun ||
+            a.stars[j].temperatureK != b.stars[j].temperatureK ||
+            a.stars[j].offsetPc != b.stars[j].offsetPc)
+            return false;
+    return true;
+}
+
+}  // namespace
+
+void fillPanel(PanelValues& values, const LiveSceneEdits& edits)
+{
+    const Scene& scene = edits.edited();
+    values.exposureStops = scene.render.exposure;
+    values.toneMap = toneMapIndex(scene.render.toneMap);
+    values.opacity = scene.render.opacity;
+    values.bandExposure = scene.render.bandExposure;
+    values.steps = scene.render.steps;
+    values.resolutionScale = scene.render.resolutionScale;
+    values.nebulaNames.clear();
+    for (const NebulaSettings& n : scene.nebulae)
+        values.nebulaNames.push_back(n.name.empty() ? n.catalog : n.name);
+    NebulaPanelValues& p = values.nebula;
+    const int index = p.index;
+    p = NebulaPanelValues{};
+    p.index = index;
+    if (index < 0 || size_t(index) >= scene.nebulae.size()) {
+        p.index = -1;
+        return;
+    }
+    const NebulaSettings& n = scene.nebulae[size_t(index)];
+    p.whyNotEditable = edits.whyNotEditable(size_t(index));
+    p.densityScale = n.dust.densityScale;
+    p.albedo = n.dust.albedo;
+    p.g = n.dust.g;
+    p.rV = n.dust.R_V;
+    p.haStrength = n.emission.haStrength;
+    p.o3Strength = n.emission.o3Strength;
+    p.haColor = n.emission.haColor;
+    p.o3Color = n.emission.o3Color;
+    p.bandExposure = n.bandExposure;
+    for (size_t j = 0; j < n.stars.size(); ++j) {
+        StarPanelValues star;
+        const NebulaStarSettings& s = n.stars[j];
+        star.label = "star " + std::to_string(j);
+        if (!s.catalogStar.empty())
+            star.label += " (" + s.catalogStar + ")";
+        else if (!s.name.empty())
+            star.label += " (" + s.name + ")";
+        star.luminosityLsun = s.luminosityLsun;
+        star.temperatureK = s.temperatureK;
+        star.offsetPc = s.offsetPc;
+        star.movable = edits.starMovable(size_t(index), j);
+        p.stars.push_back(star);
+    }
+    if (n.stars.empty())
+        p.starsNote = n.defaultStar ? "lit by its default star (give it [[nebula.star]] entries "
+                                      "to edit the light)"
+                                    : "no star lights it";
+}
+
+std::string applyPanel(const PanelValues& before, const PanelValues& after, LiveSceneEdits& edits)
+{
+    std::ostringstream what;
+    if (after.exposureStops != before.exposureStops) {
+        edits.setExposure(after.exposureStops);
+        what << " exposure " << formatNumber(after.exposureStops) << " stops,";
+    }
+    if (after.toneMap != before.toneMap) {
+        ToneMap op = edits.edited().render.toneMap;
+        parseToneMap(toneMapChoices()[size_t(after.toneMap)], op);
+        edits.setToneMap(op);
+        what << " tone curve " << toneMapChoices()[size_t(after.toneMap)] << ",";
+    }
+    if (after.opacity != before.opacity) {
+        edits.setOpacity(after.opacity);
+        what << " opacity " << formatNumber(after.opacity) << ",";
+    }
+    if (after.bandExposure != before.bandExposure) {
+        edits.setBandExposure(after.bandExposure);
+        what << " band exposure " << formatVec3(after.bandExposure) << ",";
+    }
+    if (after.steps != before.steps) {
+        edits.setSteps(after.steps);
+        what << " steps " << after.steps << ",";
+    }
+    if (after.resolutionScale != before.resolutionScale) {
+        edits.setResolutionScale(after.resolutionScale);
+        what << " resolution scale " << formatNumber(after.resolutionScale) << ",";
+    }
+    const NebulaPanelValues& p = after.nebula;
+    if (p.index >= 0 && p.index == before.nebula.index && p.whyNotEditable.empty() &&
+        !sameNebula(p, before.nebula)) {
+        NebulaSettings n = edits.edited().nebulae[size_t(p.index)];
+        n.dust.densityScale = p.densityScale;
+        n.dust.albedo = p.albedo;
+        n.dust.g = p.g;
+        n.dust.R_V = p.rV;
+        n.emission.haStrength = p.haStrength;
+        n.emission.o3Strength = p.o3Strength;
+        n.emission.haColor = p.haColor;
+        n.emission.o3Color = p.o3Color;
+        n.bandExposure = p.bandExposure;
+        for (size_t j = 0; j < n.stars.size() && j < p.stars.size(); ++j) {
+            n.stars[j].luminosityLsun = p.stars[j].luminosityLsun;
+            n.stars[j].temperatureK = p.stars[j].temperatureK;
+            n.stars[j].offsetPc = p.stars[j].offsetPc;
+        }
+        const bool sweeping = edits.setNebula(size_t(p.index), n);
+        what << " nebula " << quoteForMessage(after.nebulaNames[size_t(p.index)]) << ": albedo "
+             << formatNumber(p.albedo) << ", g " << formatNumber(p.g) << ", R_V "
+             << formatNumber(p.rV) << ", density " << formatNumber(p.densityScale)
+             << (sweeping ? " (re-illuminating)" : " (at once)") << ",";
+    }
+    std::string line = what.str();
+    if (!line.empty()) line.pop_back();  // the last comma
+    return line;
+}
+
+void setPanelValue(PanelValues& values, const ViewScriptEvent& event, const std::string& scriptName)
+{
+    auto fail = [&](const std::string& why) {
+        throw InputError(scriptName + ":" + std::to_string(event.line) + ": set " + event.name +
+                         ": " + why);
+    };
+    const std::string& key = event.name;
+    auto number = [&]() { return event.numbers.at(0); };
+    auto vec3 = [&]() {
+        return glm::dvec3(event.numbers.at(0), event.numbers.at(1), event.numbers.at(2));
+    };
+    if (key == "labels") {
+        values.labels = event.text == "true";
+        return;
+    }
+    if (key == "render.exposure") return void(values.exposureStops = number());
+    if (key == "render.opacity") return void(values.opacity = number());
+    if (key == "render.steps") return void(values.steps = int(number()));
+    if (key == "render.resolution_scale") return void(values.resolutionScale = number());
+    if (key == "render.band_exposure") return void(values.bandExposure = vec3());
+    if (key == "render.tone_map") {
+        for (size_t i = 0; i < toneMapChoices().size(); ++i)
+            if (toneMapChoices()[i] == event.text) values.toneMap = int(i);
+        return;
+    }
+    NebulaPanelValues& n = values.nebula;
+    if (n.index < 0) fail("no nebula is selected (select NAME first)");
+    if (!n.whyNotEditable.empty()) fail("not editable: " + n.whyNotEditable);
+    if (key == "nebula.dust.density_scale") return void(n.densityScale = number());
+    if (key == "nebula.dust.albedo") return void(n.albedo = number());
+    if (key == "nebula.dust.g") return void(n.g = number());
+    if (key == "nebula.dust.r_v") return void(n.rV = number());
+    if (key == "nebula.emission.halpha_strength") return void(n.haStrength = number());
+    if (key == "nebula.emission.oiii_strength") return void(n.o3Strength = number());
+    if (key == "nebula.emission.halpha_color") return void(n.haColor = vec3());
+    if (key == "nebula.emission.oiii_color") return void(n.o3Color = vec3());
+    if (key == "nebula.band_exposure") return void(n.bandExposure = vec3());
+    if (event.starIndex < 0 || size_t(event.starIndex) >= n.stars.size())
+        fail("the nebula has " + std::to_string(n.stars.size()) +
+             " [[nebula.star]] entries, no star " + std::to_string(event.starIndex));
+    StarPanelValues& star = n.stars[size_t(event.starIndex)];
+    if (key == "nebula.star.luminosity_lsun") return void(star.luminosityLsun = number());
+    if (key == "nebula.star.temperature_k") return void(star.temperatureK = number());
+    if (key == "nebula.star.offset_pc") {
+        if (!star.movable) fail("a catalogue star stays at its catalogue position");
+        return void(star.offsetPc = vec3());
+    }
+    fail("not on the panel");
+}
+
+}  // namespace nebula
