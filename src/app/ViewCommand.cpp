@@ -10,8 +10,10 @@
 // looks (orbiting: turns about the centre), N flies to the next nebula, O orbits the selected or
 // nearest nebula (again: back to flying), a click flies to what is under the pointer, G types a
 // name (Tab completes, Return flies there, Escape cancels), L toggles the labels, F11 full screen,
-// P writes a screenshot of the window (the frame, before the labels are drawn over it), Escape
-// quits.
+// P writes a screenshot of the window (the frame, before the labels are drawn over it), H shows
+// the panel (app/ViewerPanel.h), Ctrl+S saves the scene (scene/SceneSaving.h), Escape quits.
+// --script plays timed input (scene/ViewScript.h), --benchmark flies a camera file and prints
+// figures.
 
 #include <algorithm>
 #include <chrono>
@@ -661,9 +663,14 @@ int runView(const ViewOptions& options)
         while (!quit) {
             NavigationInput input;
             if (scriptWaiting && !edits.busy()) scriptWaiting = false;
+            // One click or drag a frame: the panel reads the button once a frame, and two
+            // clicks in one frame's events would merge.
             while (!scriptWaiting && nextScriptEvent < script.size() &&
-                   script[nextScriptEvent].timeSeconds <= scriptClock)
+                   script[nextScriptEvent].timeSeconds <= scriptClock) {
+                const ViewScriptAction action = script[nextScriptEvent].action;
                 runScriptEvent(script[nextScriptEvent++]);
+                if (action == ViewScriptAction::Click || action == ViewScriptAction::Drag) break;
+            }
             window.window->checkEvents();
             osgGA::EventQueue::Events events;
             window.window->getEventQueue()->takeEvents(events);
@@ -855,9 +862,12 @@ int runView(const ViewOptions& options)
             const double t = std::chrono::duration<double>(now - t0).count();
             if (!scriptWaiting) scriptClock += dt;
             if (!benchmarkPath.empty()) {
-                // The benchmark's path, then a second and a half still (the refinement), then quit.
+                // The benchmark's path, then still (the refinement) for at least a second and a
+                // half and until the script is played and its sweeps are in, then quit.
                 nav.place(cameraAt(benchmarkPath, t));
-                if (t > benchmarkPath.back().timeSeconds + 1.5) quit = true;
+                if (t > benchmarkPath.back().timeSeconds + 1.5 &&
+                    nextScriptEvent == script.size() && !scriptWaiting && !edits.busy())
+                    quit = true;
             }
 
             const CameraPose pose = nav.pose();
@@ -1021,7 +1031,7 @@ void addViewCommand(CLI::App& app, int& exitCode)
         "go to the next nebula (N), a clicked one or a named one (G, Tab completes), "
         "labels (L), full screen (F11), screenshot (P), quit (Esc); time-evolving nebulae: "
         "play/pause (Space), slower/faster ([ ]), reverse (B), a frame back/forward (, .); "
-        "the panel (H)");
+        "the panel (H), save the scene (Ctrl+S)");
     cmd->add_option("scene", options->scenePath, "Scene file (TOML); see docs/scene-reference.md")
         ->required();
     cmd->add_option("--size", options->size,
@@ -1055,8 +1065,9 @@ void addViewCommand(CLI::App& app, int& exitCode)
                     "STEM-0001.toml, ... (default: beside the scene file, NAME-view-0001.toml)");
     cmd->add_option("--benchmark", options->benchmark,
                     "Fly this per-frame camera file (`nebula flight export`, or --record), hold "
-                    "still 1.5 s, quit, and print the frame times, the panel-change latencies "
-                    "and the time to full quality");
+                    "still (1.5 s at least, until a --script is played and its sweeps are in), "
+                    "quit, and print the frame times, the panel-change latencies and the time "
+                    "to full quality");
     cmd->add_flag("--no-labels", options->noLabels,
                   "Start with the nebula labels hidden (L toggles them)");
     cmd->add_flag("--fixed-quality", options->fixedQuality,
