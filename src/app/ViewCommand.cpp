@@ -41,6 +41,7 @@
 
 #include "app/Commands.h"
 #include "app/ExitCodes.h"
+#include "app/ExrCamera.h"
 #include "app/ImageWriter.h"
 #include "app/ViewerEdits.h"
 #include "app/ViewerPanel.h"
@@ -936,6 +937,21 @@ int runView(const ViewOptions& options)
                 const std::string stem = options.screenshotStem + name;
                 writePng(stem + ".png", shown, false);
                 writePng(stem + "-labels.png", shownWithLabels, false);
+                // The HDR frame too, with its camera, as `nebula render` writes an EXR.
+                ExrFrameInfo info;
+                info.worldToCamera = exrWorldToCamera(nav.pose());
+                if (renderer.scene().camera.projection == "perspective")
+                    info.worldToNdc = exrWorldToNdc(nav.pose(), nav.fovDegrees(),
+                                                    double(full.width) / full.height, 0.0);
+                info.projection = renderer.scene().camera.projection;
+                info.frame = clock.frame();
+                info.timeSeconds = t;
+                info.framesPerSecond = renderer.scene().animation.framesPerSecond;
+                info.clockMyr = renderer.clockTimeOfFrame(clock.frame());
+                info.exposureStops = full.exposure;
+                info.scene = options.scenePath;
+                info.command = "nebula view " + options.scenePath;
+                writeExr(stem + ".exr", renderer.renderer().readHdr(), &info);
                 writeTextAtomically(
                     stem + ".csv",
                     cameraPathText({nav.sample(0.0)}, "the camera of " + stem + ".png"));
@@ -1043,7 +1059,8 @@ void addViewCommand(CLI::App& app, int& exitCode)
     cmd->add_option(
            "--screenshot", options->screenshotStem,
            "P writes STEM-0001.png (the window's pixels before the labels), STEM-0001-labels.png "
-           "(what the window shows: with the labels and the panel) and STEM-0001.csv (its camera)")
+           "(what the window shows: with the labels and the panel), STEM-0001.exr (the HDR "
+           "frame, with its camera) and STEM-0001.csv (its camera)")
         ->capture_default_str();
     cmd->add_option("--goto", options->goTo,
                     "Fly to this nebula or star (name or catalogue id) at start");
