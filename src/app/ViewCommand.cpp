@@ -48,6 +48,8 @@
 #include "app/ViewerPanelSync.h"
 #include "data/TemporaryFiles.h"
 #include "physics/tone_mapping.h"
+#include "render/core/HistogramCache.h"
+#include "render/core/HistogramOverlay.h"
 #include "render/core/SceneRenderer.h"
 #include "scene/CameraPathFile.h"
 #include "scene/DynamicQuality.h"
@@ -444,9 +446,12 @@ int runView(const ViewOptions& options)
         // The full quality: the scene's, or what the panel set since.
         const RenderSettings& full = edits.edited().render;
         DynamicQuality dynamic(options.targetMs, full.steps);
-        const bool usesHistogram =
-            full.histogramNormalization != HistogramNormalization::Off || full.histogramOverlay;
+        auto usesHistogram = [&]() {
+            return full.histogramNormalization != HistogramNormalization::Off ||
+                   full.histogramOverlay;
+        };
         FrameQuality applied = dynamic.quality();
+        double appliedScale = full.resolutionScale;  // what the renderer was made with
         auto applyQuality = [&](const FrameQuality& q) {
             if (q.steps != applied.steps) {
                 RayCastQuality cast;
@@ -458,8 +463,9 @@ int runView(const ViewOptions& options)
             }
             // The histogram sampler keeps the size it was made for: with a histogram in use only
             // the steps change (OffscreenRenderer::setResolutionScale).
-            if (q.resolutionScale != applied.resolutionScale && !usesHistogram)
-                renderer.renderer().setResolutionScale(full.resolutionScale * q.resolutionScale);
+            const double scale =
+                usesHistogram() ? full.resolutionScale : full.resolutionScale * q.resolutionScale;
+            if (scale != appliedScale) renderer.renderer().setResolutionScale(appliedScale = scale);
             applied = q;
         };
         // The panel changed the full quality: the dynamic resolution refines to the new one.
@@ -506,9 +512,12 @@ int runView(const ViewOptions& options)
         auto applyPanelChange = [&](const PanelValues& before) {
             const int stepsBefore = full.steps;
             const double scaleBefore = full.resolutionScale;
+            const bool histogramBefore = usesHistogram();
             logPanel(applyPanel(before, panelValues, edits));
             redrawFrames = 2;
-            if (full.steps != stepsBefore || full.resolutionScale != scaleBefore) qualityChanged();
+            if (full.steps != stepsBefore || full.resolutionScale != scaleBefore ||
+                usesHistogram() != histogramBefore)
+                qualityChanged();
             labels.shown = panelValues.labels;
             if (panelValues.playing != before.playing) clock.togglePlay();
         };
@@ -807,6 +816,35 @@ int runView(const ViewOptions& options)
                                 const double ndcX = 2.0 * (ea->getX() - x0) / (w * scale) - 1.0;
                                 const double ndcY =
                                     2.0 * (pointerYUp(*ea, window.height) - y0) / (h * scale) - 1.0;
+                                // On the histogram overlay: pick K_min or K_max (the nearer
+                                // marker moves where it was clicked; thesis 3.4.3).
+                                const PixelRect graph = histogramOverlayRect(int(w), int(h));
+                                const int px = int(std::floor(0.5 * (ndcX + 1.0) * w)),
+                                          py = int(std::floor(0.5 * (1.0 - ndcY) * h));
+                                const HistogramCache& histogram =
+                                    renderer.renderer().histogramCache();
+                                if (full.histogramOverlay && histogram.hasRange() &&
+                                    graph.contains(px, py)) {
+                                    const double across = (px + 0.5 - graph.x) / graph.width;
+                                    const OverlayGraph markers = histogramOverlayGraph(
+                                        histogram.histogram(), histogram.range());
+                                    const PanelValues before = panelValues;
+                                    const double percent =
+                                        percentileAtOverlay(histogram.histogram(), across);
+                                    if (std::abs(across - markers.markerMin) <
+                                        std::abs(across - markers.markerMax))
+                                        panelValues.lowPercentile =
+                                            std::min(percent, panelValues.highPercentile - 0.01);
+                                    else
+                                        panelValues.highPercentile =
+                                            std::max(percent, panelValues.lowPercentile + 0.01);
+                                    panelValues.lowPercentile =
+                                        std::max(0.0, panelValues.lowPercentile);
+                                    panelValues.highPercentile =
+                                        std::min(100.0, panelValues.highPercentile);
+                                    applyPanelChange(before);
+                                    break;
+                                }
                                 const int target = pickTarget(nav.targets(), nav.pose(),
                                                               nav.fovDegrees(), w / h, ndcX, ndcY);
                                 if (target >= 0) nav.goTo(size_t(target));

@@ -1,6 +1,7 @@
 #include "app/ViewerEdits.h"
 
 #include "data/ScatteringTableCache.h"
+#include "render/core/HistogramCache.h"
 #include "render/sky/StarField.h"
 #include "render/volume/NebulaDrawable.h"
 #include "scene/NebulaOptics.h"
@@ -104,6 +105,24 @@ void LiveSceneEdits::setBandExposure(const glm::dvec3& stops)
 {
     _edited.render.bandExposure = stops;
     _renderer.setBandExposure(stops);
+    _pendingUniform.push_back(Clock::now());
+}
+
+void LiveSceneEdits::setHistogram(HistogramNormalization mode, double lowPercentile,
+                                  double highPercentile, bool overlay)
+{
+    RenderSettings& r = _edited.render;
+    r.histogramNormalization = mode;
+    r.histogramLowPercentile = lowPercentile;
+    r.histogramHighPercentile = highPercentile;
+    r.histogramOverlay = overlay;
+    _renderer.setHistogram(mode, lowPercentile, highPercentile, overlay);
+    _pendingUniform.push_back(Clock::now());
+}
+
+void LiveSceneEdits::measureHistogramAgain()
+{
+    _renderer.renderer().histogramCache().requestHistogramUpdate();
     _pendingUniform.push_back(Clock::now());
 }
 

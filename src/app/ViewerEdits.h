@@ -42,6 +42,11 @@ public:
     void setToneMap(ToneMap op);
     void setOpacity(double k);
     void setBandExposure(const glm::dvec3& stops);
+    // Histogram normalisation (thesis 3.4.3): mode, K_min / K_max percentiles, the overlay.
+    void setHistogram(HistogramNormalization mode, double lowPercentile, double highPercentile,
+                      bool overlay);
+    // Measure the normalisation range again on the next frame (the thesis's "update").
+    void measureHistogramAgain();
     // The full quality the dynamic resolution refines to ([render] steps, resolution_scale).
     void setSteps(int steps) { _edited.render.steps = steps; }
     void setResolutionScale(double scale) { _edited.render.resolutionScale = scale; }

@@ -201,6 +201,32 @@ bool drawQuality(PanelValues& values)
     return changed;
 }
 
+// Thesis 3.4.3: the normalisation range from the percentiles, kept until measured again; the
+// overlay's markers can be picked by clicking on the graph (ViewCommand).
+bool drawHistogram(PanelValues& values)
+{
+    if (!ImGui::CollapsingHeader("histogram")) return false;
+    bool changed = false;
+    const std::vector<std::string>& modes = histogramNormalizationChoices();
+    if (ImGui::BeginCombo("normalisation", modes[size_t(values.normalization)].c_str())) {
+        for (size_t i = 0; i < modes.size(); ++i)
+            if (ImGui::Selectable(modes[i].c_str(), int(i) == values.normalization)) {
+                changed |= values.normalization != int(i);
+                values.normalization = int(i);
+            }
+        ImGui::EndCombo();
+    }
+    changed |= sliderDouble("K_min (%)", values.lowPercentile, 0.0, 100.0, "%.2f");
+    changed |= sliderDouble("K_max (%)", values.highPercentile, 0.0, 100.0, "%.2f");
+    // K_min below K_max, as the scene file requires.
+    if (values.lowPercentile >= values.highPercentile)
+        values.lowPercentile = std::max(0.0, values.highPercentile - 0.01);
+    changed |=
+        ImGui::Checkbox("overlay (click on it to pick K_min / K_max)", &values.histogramOverlay);
+    values.measureAgain = ImGui::Button("measure again");
+    return changed || values.measureAgain;
+}
+
 bool drawNebula(PanelValues& values)
 {
     if (values.nebulaNames.empty() || !ImGui::CollapsingHeader("nebula")) return false;
@@ -289,6 +315,7 @@ bool ViewerPanel::draw(PanelValues& values, const std::string& status, int windo
     changed |= ImGui::Checkbox("labels", &values.labels);
     if (values.evolving) changed |= ImGui::Checkbox("play the scene clock", &values.playing);
     changed |= drawQuality(values);
+    changed |= drawHistogram(values);
     changed |= drawNebula(values);
     values.saveRequested = ImGui::Button("save scene (Ctrl+S)");
     ImGui::PopItemWidth();

@@ -41,6 +41,12 @@ struct PanelValues {
     glm::dvec3 bandExposure{0.0};  // [render] band_exposure
     int steps = 128;               // [render] steps and resolution_scale: the full quality
     double resolutionScale = 1.0;
+    // [render] histogram_normalization (index into histogramNormalizationChoices()),
+    // histogram_low_percentile, _high_percentile, histogram_overlay (thesis 3.4.3).
+    int normalization = 0;
+    double lowPercentile = 0.1, highPercentile = 99.9;
+    bool histogramOverlay = false;
+    bool measureAgain = false;  // the "measure again" button
     bool labels = true;
     bool playing = true;                   // time-evolving nebulae
     bool evolving = false;                 // whether the time controls are shown

@@ -46,6 +46,13 @@ void fillPanel(PanelValues& values, const LiveSceneEdits& edits)
     values.bandExposure = scene.render.bandExposure;
     values.steps = scene.render.steps;
     values.resolutionScale = scene.render.resolutionScale;
+    const std::vector<std::string> modes = histogramNormalizationChoices();
+    for (size_t i = 0; i < modes.size(); ++i)
+        if (modes[i] == histogramNormalizationName(scene.render.histogramNormalization))
+            values.normalization = int(i);
+    values.lowPercentile = scene.render.histogramLowPercentile;
+    values.highPercentile = scene.render.histogramHighPercentile;
+    values.histogramOverlay = scene.render.histogramOverlay;
     values.nebulaNames.clear();
     for (const NebulaSettings& n : scene.nebulae)
         values.nebulaNames.push_back(n.name.empty() ? n.catalog : n.name);
@@ -117,6 +124,23 @@ std::string applyPanel(const PanelValues& before, const PanelValues& after, Live
         edits.setResolutionScale(after.resolutionScale);
         what << " resolution scale " << formatNumber(after.resolutionScale) << ",";
     }
+    if (after.normalization != before.normalization ||
+        after.lowPercentile != before.lowPercentile ||
+        after.highPercentile != before.highPercentile ||
+        after.histogramOverlay != before.histogramOverlay) {
+        HistogramNormalization mode = HistogramNormalization::Off;
+        parseHistogramNormalization(histogramNormalizationChoices()[size_t(after.normalization)],
+                                    mode);
+        edits.setHistogram(mode, after.lowPercentile, after.highPercentile, after.histogramOverlay);
+        what << " histogram " << histogramNormalizationName(mode) << " K_min "
+             << formatNumber(after.lowPercentile) << " % K_max "
+             << formatNumber(after.highPercentile) << " %"
+             << (after.histogramOverlay ? " overlay" : "") << ",";
+    }
+    if (after.measureAgain) {
+        edits.measureHistogramAgain();
+        what << " histogram measured again,";
+    }
     const NebulaPanelValues& p = after.nebula;
     if (p.index >= 0 && p.index == before.nebula.index && p.whyNotEditable.empty() &&
         !sameNebula(p, before.nebula)) {
@@ -166,6 +190,16 @@ void setPanelValue(PanelValues& values, const ViewScriptEvent& event, const std:
     if (key == "render.steps") return void(values.steps = int(number()));
     if (key == "render.resolution_scale") return void(values.resolutionScale = number());
     if (key == "render.band_exposure") return void(values.bandExposure = vec3());
+    if (key == "render.histogram_low_percentile") return void(values.lowPercentile = number());
+    if (key == "render.histogram_high_percentile") return void(values.highPercentile = number());
+    if (key == "render.histogram_overlay")
+        return void(values.histogramOverlay = event.text == "true");
+    if (key == "render.histogram_normalization") {
+        const std::vector<std::string> modes = histogramNormalizationChoices();
+        for (size_t i = 0; i < modes.size(); ++i)
+            if (modes[i] == event.text) values.normalization = int(i);
+        return;
+    }
     if (key == "render.tone_map") {
         for (size_t i = 0; i < toneMapChoices().size(); ++i)
             if (toneMapChoices()[i] == event.text) values.toneMap = int(i);

@@ -50,6 +50,16 @@ void saveRender(toml::table& root, const RenderSettings& was, const RenderSettin
     setNumber(render, "opacity", was.opacity, now.opacity);
     setNumber(render, "resolution_scale", was.resolutionScale, now.resolutionScale);
     setVec3(render, "band_exposure", was.bandExposure, now.bandExposure);
+    if (was.histogramNormalization != now.histogramNormalization)
+        render.insert_or_assign(
+            "histogram_normalization",
+            std::string(histogramNormalizationName(now.histogramNormalization)));
+    setNumber(render, "histogram_low_percentile", was.histogramLowPercentile,
+              now.histogramLowPercentile);
+    setNumber(render, "histogram_high_percentile", was.histogramHighPercentile,
+              now.histogramHighPercentile);
+    if (was.histogramOverlay != now.histogramOverlay)
+        render.insert_or_assign("histogram_overlay", now.histogramOverlay);
     if (was.steps != now.steps) render.insert_or_assign("steps", int64_t(now.steps));
     if (was.width != now.width) render.insert_or_assign("width", int64_t(now.width));
     if (was.height != now.height) render.insert_or_assign("height", int64_t(now.height));

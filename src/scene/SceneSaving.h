@@ -22,9 +22,9 @@ struct SavedView {
 
 // `sourceText`: the text `original` was loaded from (its sourcePath names it in messages).
 // `edited`: the same scene with the window's changes ([render] exposure, tone_map, opacity,
-// steps, resolution_scale, band_exposure, width, height; per nebula the [nebula.dust] and
-// [nebula.emission] values and each [[nebula.star]]'s luminosity, temperature and offset).
-// `targetFolder`: where the text will be written; paths in the file (keys whose unit is
+// steps, resolution_scale, band_exposure, the histogram_* keys, width, height; per nebula the
+// [nebula.dust] and [nebula.emission] values and each [[nebula.star]]'s luminosity, temperature and
+// offset). `targetFolder`: where the text will be written; paths in the file (keys whose unit is
 // "path") are made absolute when it is not the original's folder, so they still resolve.
 // Throws InputError when the source text is not TOML (it loaded once, so only if it changed).
 std::string savedSceneText(const std::string& sourceText, const Scene& original,

@@ -129,6 +129,8 @@ std::string formatSchemaValue(const SchemaValue& value);
 
 // The accepted values of the `tone_map` key: physics' toneMapName of every ToneMap.
 const std::vector<std::string>& toneMapChoices();
+// The accepted values of `histogram_normalization`; physics owns the names.
+std::vector<std::string> histogramNormalizationChoices();
 // The accepted values of `optics_model`.
 const std::vector<std::string>& opticsModelChoices();
 const char* opticsModelName(OpticsModel model);

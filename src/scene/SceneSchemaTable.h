@@ -56,9 +56,6 @@ void fromSchemaValue(const SchemaValue& v, ClockMode& out);
 void fromSchemaValue(const SchemaValue& v, ToneMap& out);
 void fromSchemaValue(const SchemaValue& v, HistogramNormalization& out);
 
-// The accepted values of `histogram_normalization`; physics owns the names.
-std::vector<std::string> histogramNormalizationChoices();
-
 // ---- building the table ---------------------------------------------------------------------
 
 class KeyTable {

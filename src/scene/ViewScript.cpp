@@ -45,7 +45,8 @@ SetTarget setTarget(const std::string& path)
     for (const SchemaKey& key : sceneSchemaKeys())
         if (schemaSectionPath(key.section) == section && key.name == name) {
             const bool vector = key.type == SchemaType::Vec3 || key.type == SchemaType::Colour;
-            return {&key, key.type == SchemaType::String ? 0 : vector ? 3 : 1};
+            const bool word = key.type == SchemaType::String || key.type == SchemaType::Bool;
+            return {&key, word ? 0 : vector ? 3 : 1};
         }
     return {};
 }
@@ -72,6 +73,10 @@ const std::vector<std::string>& viewScriptSetKeys()
                                                   "render.steps",
                                                   "render.resolution_scale",
                                                   "render.band_exposure",
+                                                  "render.histogram_normalization",
+                                                  "render.histogram_low_percentile",
+                                                  "render.histogram_high_percentile",
+                                                  "render.histogram_overlay",
                                                   "nebula.dust.density_scale",
                                                   "nebula.dust.albedo",
                                                   "nebula.dust.g",
@@ -178,7 +183,8 @@ std::vector<ViewScriptEvent> parseViewScript(const std::string& text, const std:
                 if (!target.key) fail("set: " + path + " is not a scene key");
                 if (target.numbers == 0) {
                     if (values.size() != 1) fail("set " + path + ": expected one word");
-                    const auto& choices = target.key->choices;
+                    std::vector<std::string> choices = target.key->choices;
+                    if (target.key->type == SchemaType::Bool) choices = {"true", "false"};
                     bool ok = choices.empty();
                     for (const std::string& c : choices) ok |= c == values[0];
                     if (!ok)

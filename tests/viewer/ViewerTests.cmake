@@ -41,3 +41,9 @@ add_test(NAME viewer.bad_script
                  $<TARGET_FILE:nebula> view ${CMAKE_CURRENT_SOURCE_DIR}/scenes/reflection.toml
                  --script ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_view_script.txt)
 set_tests_properties(viewer.bad_script PROPERTIES LABELS viewer TIMEOUT 60)
+# Min/max picking on the histogram overlay: a click moves K_max, the saved scene renders it.
+add_test(NAME viewer.histogram_pick_under_xvfb
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/drive_histogram.sh $<TARGET_FILE:nebula>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/scenes/reflection.toml
+                 ${CMAKE_CURRENT_SOURCE_DIR}/viewer/histogram_pick.script ${CMAKE_CURRENT_BINARY_DIR}/viewer/histogram)
+set_tests_properties(viewer.histogram_pick_under_xvfb PROPERTIES LABELS viewer TIMEOUT 240)

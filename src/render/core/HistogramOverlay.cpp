@@ -37,4 +37,20 @@ OverlayGraph histogramOverlayGraph(const ImageHistogram& histogram, const Normal
     return graph;
 }
 
+double percentileAtOverlay(const ImageHistogram& histogram, double across)
+{
+    const auto& counts = histogram.counts[kChannelLuminance];
+    if (counts.size() != size_t(kHistogramBins)) return 0.0;
+    double total = 0.0;
+    for (const uint32_t c : counts) total += c;
+    if (total <= 0.0) return 0.0;
+    // Bins are equal steps across the graph (equal in log2 radiance).
+    const double x = std::clamp(across, 0.0, 1.0) * kHistogramBins;
+    const int whole = std::min(kHistogramBins, int(std::floor(x)));
+    double below = 0.0;
+    for (int b = 0; b < whole; ++b) below += counts[size_t(b)];
+    if (whole < kHistogramBins) below += (x - whole) * counts[size_t(whole)];
+    return 100.0 * below / total;
+}
+
 }  // namespace nebula

@@ -33,4 +33,11 @@ struct OverlayGraph {
 OverlayGraph histogramOverlayGraph(const ImageHistogram& histogram,
                                    const NormalizationRange& range);
 
+// Min/max picking on the graph (the viewer): the percentile of the non-black luminance samples
+// below the radiance at `across` (0 left edge .. 1 right edge, log-spaced as the bars), what
+// [render] histogram_low_percentile or _high_percentile must be for K_min or K_max to land there
+// (within the bin: the counts are spread evenly in log radiance inside it). 0 for an empty
+// histogram.
+double percentileAtOverlay(const ImageHistogram& histogram, double across);
+
 }  // namespace nebula

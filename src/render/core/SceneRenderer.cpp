@@ -81,6 +81,16 @@ void SceneRenderer::setBandExposure(const glm::dvec3& stops)
     _renderer->setPostGrading(postGradingFrom(_scene.render));
 }
 
+void SceneRenderer::setHistogram(HistogramNormalization mode, double lowPercentile,
+                                 double highPercentile, bool overlay)
+{
+    _scene.render.histogramNormalization = mode;
+    _scene.render.histogramLowPercentile = lowPercentile;
+    _scene.render.histogramHighPercentile = highPercentile;
+    _scene.render.histogramOverlay = overlay;
+    _renderer->setPostGrading(postGradingFrom(_scene.render));
+}
+
 void SceneRenderer::setOpacity(double k)
 {
     // Every caster in the graph (the nebulae, their multiple-scattering passes) and the

@@ -78,6 +78,10 @@ public:
     void setToneMap(ToneMap op) { _scene.render.toneMap = op; }
     // [render] band_exposure (stops per band, R, V, B) from now on.
     void setBandExposure(const glm::dvec3& stops);
+    // [render] histogram_normalization, _low_percentile, _high_percentile, _overlay from now on;
+    // new percentiles measure the range again on the next frame (HistogramCache).
+    void setHistogram(HistogramNormalization mode, double lowPercentile, double highPercentile,
+                      bool overlay);
     // Every frame at this clock time instead of the scene clock's (`nebula render --time`).
     void setFixedClockTime(std::optional<double> clockMyr) { _fixedClockTime = clockMyr; }
     // The scene-clock time frame `frame` is drawn at: the fixed time, else the flight's keyed
