@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "data/Hdf5Handle.h"
+#include "data/Hdf5StorageCheck.h"
 #include "data/InputFile.h"
 #include "data/NebulaFile.h"
 
@@ -236,6 +237,9 @@ GridF readHdf5Volume(const std::string& file, const std::string& dataset, int ti
     const hsize_t* first = shape.hasTimeAxis ? start : start + 1;
     if (H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, first, nullptr, count, nullptr) < 0)
         throw VolumeImportError(where + ": cannot select time step " + std::to_string(timeStep));
+    if (const std::string problem = hdf5StorageProblem(data.get(), rank, first, count);
+        !problem.empty())
+        throw VolumeImportError(where + ": " + problem);
     Hdf5Handle memory(H5Screate_simple(rank, count, nullptr), H5Sclose);
     GridF grid(shape.nx, shape.ny, shape.nz);
     if (H5Dread(data.get(), H5T_NATIVE_FLOAT, memory.get(), space.get(), H5P_DEFAULT,

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "data/Hdf5Handle.h"
+#include "data/Hdf5StorageCheck.h"
 #include "data/InputFile.h"
 #include "data/MemoryBudget.h"
 #include "data/TemporaryFiles.h"
@@ -181,6 +182,9 @@ GridF readLevelGrid(hid_t group, const std::string& where, const std::string& da
     const hsize_t start[4] = {hsize_t(step), 0, 0, 0};
     const hsize_t count[4] = {1, hsize_t(n), hsize_t(n), hsize_t(n)};
     H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr);
+    if (const std::string problem = hdf5StorageProblem(dataset.get(), 4, start, count);
+        !problem.empty())
+        throw FileProblem(name + ": " + problem);
     Handle memory(H5Screate_simple(4, count, nullptr), H5Sclose);
     GridF grid(n, n, n);
     // Our own binary16 (what every writer of ours stores) is read as its bits and widened here:
@@ -259,6 +263,10 @@ void readStoredStars(hid_t file, NebulaFileInfo& info)
         throw FileProblem(positions +
                           ": expected floats of shape [S][3] (x, y, z of each star), S in 1.." +
                           std::to_string(kNebulaFileMaxStoredStars));
+    const hsize_t origin[2] = {0, 0};
+    if (const std::string problem = hdf5StorageProblem(dataset.get(), 2, origin, dims);
+        !problem.empty())
+        throw FileProblem(positions + ": " + problem);
     std::vector<double> xyz(size_t(dims[0]) * 3);
     if (H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, xyz.data()) < 0)
         throw FileProblem(positions + ": cannot read");
@@ -332,6 +340,10 @@ std::vector<double> readTimes(hid_t file, int timeSteps)
         H5Sget_simple_extent_dims(space.get(), dims, nullptr) != 1 || dims[0] != hsize_t(timeSteps))
         throw FileProblem("/time_myr: expected floats of shape [" + std::to_string(timeSteps) +
                           "] (one per time step)");
+    const hsize_t origin[1] = {0};
+    if (const std::string problem = hdf5StorageProblem(dataset.get(), 1, origin, dims);
+        !problem.empty())
+        throw FileProblem("/time_myr: " + problem);
     std::vector<double> times(static_cast<size_t>(timeSteps), 0.0);
     if (H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, times.data()) < 0)
         throw FileProblem("/time_myr: cannot read");
