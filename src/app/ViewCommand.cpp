@@ -940,7 +940,11 @@ int runView(const ViewOptions& options)
             const Clock::time_point drawStart = Clock::now();
             if (draw) {
                 --redrawFrames;
+                // A screenshot is the frame `nebula render` writes: time steps and [lod]'s full
+                // resolution waited for, not streamed in later.
+                if (screenshot) renderer.setExactTime(true);
                 renderer.renderFrame(clock.frame(), nav.pose());
+                if (screenshot) renderer.setExactTime(false);
                 frame = renderer.renderer().readLdr();
                 lastDrawnClockFrame = clock.frame();
             }

@@ -120,6 +120,13 @@ void LiveSceneEdits::setHistogram(HistogramNormalization mode, double lowPercent
     _pendingUniform.push_back(Clock::now());
 }
 
+void LiveSceneEdits::setLod(const LodSettings& lod)
+{
+    _renderer.setLod(lod);
+    _edited.lod = _renderer.scene().lod;  // what it took: enabled and the level stay
+    _pendingUniform.push_back(Clock::now());
+}
+
 void LiveSceneEdits::measureHistogramAgain()
 {
     _renderer.renderer().histogramCache().requestHistogramUpdate();

@@ -47,6 +47,8 @@ public:
                       bool overlay);
     // Measure the normalisation range again on the next frame (the thesis's "update").
     void measureHistogramAgain();
+    // [lod] thresholds, impostor size, refresh rules and budget (SceneRenderer::setLod).
+    void setLod(const LodSettings& lod);
     // The full quality the dynamic resolution refines to ([render] steps, resolution_scale).
     void setSteps(int steps) { _edited.render.steps = steps; }
     void setResolutionScale(double scale) { _edited.render.resolutionScale = scale; }

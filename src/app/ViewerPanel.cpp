@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cfloat>
+#include <cmath>
 
 #include "scene/SceneSchema.h"
 
@@ -227,6 +228,27 @@ bool drawHistogram(PanelValues& values)
     return changed || values.measureAgain;
 }
 
+bool drawLod(PanelValues& values)
+{
+    if (!values.lod || !ImGui::CollapsingHeader("level of detail")) return false;
+    bool changed = false;
+    changed |=
+        sliderDouble("impostor below (px)", values.impostorBelowPx, 1.0, 2048.0, "%.0f", true);
+    changed |= sliderDouble("fade (px)", values.fadePx, 0.0, 1024.0, "%.0f");
+    int log2Size = int(std::lround(std::log2(double(values.impostorSize))));
+    if (ImGui::SliderInt("impostor texels", &log2Size, 3, 10,
+                         std::to_string(1 << std::clamp(log2Size, 3, 10)).c_str())) {
+        values.impostorSize = 1 << std::clamp(log2Size, 3, 10);  // a power of two, 8..1024
+        changed = true;
+    }
+    changed |=
+        sliderDouble("refresh angle (deg)", values.refreshAngleDeg, 0.01, 180.0, "%.2f", true);
+    changed |= ImGui::SliderInt("refreshes a frame", &values.refreshesPerFrame, 0, 64);
+    values.refreshesPerFrame = std::max(0, values.refreshesPerFrame);
+    changed |= sliderDouble("budget (MiB)", values.budgetMib, 16.0, 65536.0, "%.0f", true);
+    return changed;
+}
+
 bool drawNebula(PanelValues& values)
 {
     if (values.nebulaNames.empty() || !ImGui::CollapsingHeader("nebula")) return false;
@@ -316,6 +338,7 @@ bool ViewerPanel::draw(PanelValues& values, const std::string& status, int windo
     if (values.evolving) changed |= ImGui::Checkbox("play the scene clock", &values.playing);
     changed |= drawQuality(values);
     changed |= drawHistogram(values);
+    changed |= drawLod(values);
     changed |= drawNebula(values);
     values.saveRequested = ImGui::Button("save scene (Ctrl+S)");
     ImGui::PopItemWidth();

@@ -47,6 +47,11 @@ struct PanelValues {
     double lowPercentile = 0.1, highPercentile = 99.9;
     bool histogramOverlay = false;
     bool measureAgain = false;  // the "measure again" button
+    // [lod] (shown when the scene has one): sizes in projected pixels, the impostor images'
+    // texels, the refresh rules, the full-resolution budget.
+    bool lod = false;
+    double impostorBelowPx = 48.0, fadePx = 32.0, refreshAngleDeg = 1.0, budgetMib = 1024.0;
+    int impostorSize = 64, refreshesPerFrame = 8;
     bool labels = true;
     bool playing = true;                   // time-evolving nebulae
     bool evolving = false;                 // whether the time controls are shown

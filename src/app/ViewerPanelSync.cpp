@@ -53,6 +53,13 @@ void fillPanel(PanelValues& values, const LiveSceneEdits& edits)
     values.lowPercentile = scene.render.histogramLowPercentile;
     values.highPercentile = scene.render.histogramHighPercentile;
     values.histogramOverlay = scene.render.histogramOverlay;
+    values.lod = scene.lod.present && scene.lod.enabled;
+    values.impostorBelowPx = scene.lod.impostorBelowPx;
+    values.fadePx = scene.lod.fadePx;
+    values.impostorSize = scene.lod.impostorSize;
+    values.refreshAngleDeg = scene.lod.refreshAngleDeg;
+    values.refreshesPerFrame = scene.lod.refreshesPerFrame;
+    values.budgetMib = scene.lod.fullResolutionBudgetMib;
     values.nebulaNames.clear();
     for (const NebulaSettings& n : scene.nebulae)
         values.nebulaNames.push_back(n.name.empty() ? n.catalog : n.name);
@@ -137,6 +144,24 @@ std::string applyPanel(const PanelValues& before, const PanelValues& after, Live
              << formatNumber(after.highPercentile) << " %"
              << (after.histogramOverlay ? " overlay" : "") << ",";
     }
+    if (after.lod && (after.impostorBelowPx != before.impostorBelowPx ||
+                      after.fadePx != before.fadePx || after.impostorSize != before.impostorSize ||
+                      after.refreshAngleDeg != before.refreshAngleDeg ||
+                      after.refreshesPerFrame != before.refreshesPerFrame ||
+                      after.budgetMib != before.budgetMib)) {
+        LodSettings lod = edits.edited().lod;
+        lod.impostorBelowPx = after.impostorBelowPx;
+        lod.fadePx = after.fadePx;
+        lod.impostorSize = after.impostorSize;
+        lod.refreshAngleDeg = after.refreshAngleDeg;
+        lod.refreshesPerFrame = after.refreshesPerFrame;
+        lod.fullResolutionBudgetMib = after.budgetMib;
+        edits.setLod(lod);
+        what << " lod: impostors below " << formatNumber(lod.impostorBelowPx) << " px, fade "
+             << formatNumber(lod.fadePx) << " px, " << lod.impostorSize << "^2 texels, refresh "
+             << formatNumber(lod.refreshAngleDeg) << " deg, " << lod.refreshesPerFrame
+             << " a frame, budget " << formatNumber(lod.fullResolutionBudgetMib) << " MiB,";
+    }
     if (after.measureAgain) {
         edits.measureHistogramAgain();
         what << " histogram measured again,";
@@ -199,6 +224,15 @@ void setPanelValue(PanelValues& values, const ViewScriptEvent& event, const std:
         for (size_t i = 0; i < modes.size(); ++i)
             if (modes[i] == event.text) values.normalization = int(i);
         return;
+    }
+    if (key.rfind("lod.", 0) == 0) {
+        if (!values.lod) fail("the scene has no [lod] (or it is not enabled)");
+        if (key == "lod.impostor_below_px") return void(values.impostorBelowPx = number());
+        if (key == "lod.fade_px") return void(values.fadePx = number());
+        if (key == "lod.impostor_size") return void(values.impostorSize = int(number()));
+        if (key == "lod.refresh_angle_deg") return void(values.refreshAngleDeg = number());
+        if (key == "lod.refreshes_per_frame") return void(values.refreshesPerFrame = int(number()));
+        if (key == "lod.full_resolution_budget_mib") return void(values.budgetMib = number());
     }
     if (key == "render.tone_map") {
         for (size_t i = 0; i < toneMapChoices().size(); ++i)

@@ -65,6 +65,21 @@ void saveRender(toml::table& root, const RenderSettings& was, const RenderSettin
     if (was.height != now.height) render.insert_or_assign("height", int64_t(now.height));
 }
 
+void saveLod(toml::table& root, const LodSettings& was, const LodSettings& now)
+{
+    if (!now.present) return;
+    toml::table& lod = tableAt(root, "lod");
+    setNumber(lod, "impostor_below_px", was.impostorBelowPx, now.impostorBelowPx);
+    setNumber(lod, "fade_px", was.fadePx, now.fadePx);
+    if (was.impostorSize != now.impostorSize)
+        lod.insert_or_assign("impostor_size", int64_t(now.impostorSize));
+    setNumber(lod, "refresh_angle_deg", was.refreshAngleDeg, now.refreshAngleDeg);
+    if (was.refreshesPerFrame != now.refreshesPerFrame)
+        lod.insert_or_assign("refreshes_per_frame", int64_t(now.refreshesPerFrame));
+    setNumber(lod, "full_resolution_budget_mib", was.fullResolutionBudgetMib,
+              now.fullResolutionBudgetMib);
+}
+
 // The window's camera, still: the sky placement keys and look_at_catalog would replace
 // position and look_at, a flight or an orbit would move it.
 void saveCamera(toml::table& root, const SavedView& view)
@@ -173,6 +188,7 @@ std::string savedSceneText(const std::string& sourceText, const Scene& original,
     }
     saveRender(root, original.render, edited.render);
     saveCamera(root, view);
+    saveLod(root, original.lod, edited.lod);
     if (toml::array* nebulae = root["nebula"].as_array())
         for (size_t i = 0;
              i < nebulae->size() && i < original.nebulae.size() && i < edited.nebulae.size(); ++i)

@@ -24,9 +24,10 @@ struct SavedView {
 // `edited`: the same scene with the window's changes ([render] exposure, tone_map, opacity,
 // steps, resolution_scale, band_exposure, the histogram_* keys, width, height; per nebula the
 // [nebula.dust] and [nebula.emission] values and each [[nebula.star]]'s luminosity, temperature and
-// offset). `targetFolder`: where the text will be written; paths in the file (keys whose unit is
-// "path") are made absolute when it is not the original's folder, so they still resolve.
-// Throws InputError when the source text is not TOML (it loaded once, so only if it changed).
+// offset; the [lod] thresholds, impostor size, refresh rules and budget). `targetFolder`: where the
+// text will be written; paths in the file (keys whose unit is "path") are made absolute when it is
+// not the original's folder, so they still resolve. Throws InputError when the source text is not
+// TOML (it loaded once, so only if it changed).
 std::string savedSceneText(const std::string& sourceText, const Scene& original,
                            const Scene& edited, const SavedView& view,
                            const std::string& targetFolder);

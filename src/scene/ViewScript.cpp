@@ -60,7 +60,10 @@ std::string outOfBounds(const SchemaKey& key, double value)
         key.max && (key.max->exclusive ? !(value < key.max->value) : !(value <= key.max->value));
     const bool colourNegative = key.type == SchemaType::Colour && value < 0.0;
     const bool notInteger = key.type == SchemaType::Int && value != std::floor(value);
-    return low || high || colourNegative || notInteger ? describeExpectation(key) : "";
+    const bool notPowerOfTwo =
+        key.powerOfTwo && !(value >= 1.0 && std::exp2(std::round(std::log2(value))) == value);
+    return low || high || colourNegative || notInteger || notPowerOfTwo ? describeExpectation(key)
+                                                                        : "";
 }
 
 }  // namespace
@@ -77,6 +80,12 @@ const std::vector<std::string>& viewScriptSetKeys()
                                                   "render.histogram_low_percentile",
                                                   "render.histogram_high_percentile",
                                                   "render.histogram_overlay",
+                                                  "lod.impostor_below_px",
+                                                  "lod.fade_px",
+                                                  "lod.impostor_size",
+                                                  "lod.refresh_angle_deg",
+                                                  "lod.refreshes_per_frame",
+                                                  "lod.full_resolution_budget_mib",
                                                   "nebula.dust.density_scale",
                                                   "nebula.dust.albedo",
                                                   "nebula.dust.g",

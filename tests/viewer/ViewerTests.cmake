@@ -47,3 +47,10 @@ add_test(NAME viewer.histogram_pick_under_xvfb
                  ${CMAKE_CURRENT_SOURCE_DIR}/scenes/reflection.toml
                  ${CMAKE_CURRENT_SOURCE_DIR}/viewer/histogram_pick.script ${CMAKE_CURRENT_BINARY_DIR}/viewer/histogram)
 set_tests_properties(viewer.histogram_pick_under_xvfb PROPERTIES LABELS viewer TIMEOUT 240)
+# [lod] from the panel: new thresholds and impostor size start afresh, as a render does, so the
+# saved scene renders the window's frame.
+add_test(NAME viewer.lod_panel_under_xvfb
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/drive_round_trip.sh $<TARGET_FILE:nebula>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/scenes/lod_impostors.toml
+                 ${CMAKE_CURRENT_SOURCE_DIR}/viewer/lod_panel.script ${CMAKE_CURRENT_BINARY_DIR}/viewer/lod)
+set_tests_properties(viewer.lod_panel_under_xvfb PROPERTIES LABELS viewer TIMEOUT 240)

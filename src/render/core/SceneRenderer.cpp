@@ -91,6 +91,20 @@ void SceneRenderer::setHistogram(HistogramNormalization mode, double lowPercenti
     _renderer->setPostGrading(postGradingFrom(_scene.render));
 }
 
+void SceneRenderer::setLod(const LodSettings& lod)
+{
+    if (!_impostors) return;
+    LodSettings next = lod;
+    next.present = _scene.lod.present;
+    next.enabled = _scene.lod.enabled;
+    next.impostorLevel = _scene.lod.impostorLevel;
+    _scene.lod = next;
+    _impostors->setSettings(next);
+    _replay.reset();  // a sequence replays with the new rules from frame 0
+    if (_residency)
+        _residency->setBudgetBytes(size_t(next.fullResolutionBudgetMib * 1024.0 * 1024.0));
+}
+
 void SceneRenderer::setOpacity(double k)
 {
     // Every caster in the graph (the nebulae, their multiple-scattering passes) and the

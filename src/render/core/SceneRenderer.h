@@ -82,6 +82,9 @@ public:
     // new percentiles measure the range again on the next frame (HistogramCache).
     void setHistogram(HistogramNormalization mode, double lowPercentile, double highPercentile,
                       bool overlay);
+    // [lod] from now on (thresholds, impostor size, refresh rules, the full-resolution budget;
+    // not enabled or impostor_level, which the graph was built with). Without [lod]: nothing.
+    void setLod(const LodSettings& lod);
     // Every frame at this clock time instead of the scene clock's (`nebula render --time`).
     void setFixedClockTime(std::optional<double> clockMyr) { _fixedClockTime = clockMyr; }
     // The scene-clock time frame `frame` is drawn at: the fixed time, else the flight's keyed

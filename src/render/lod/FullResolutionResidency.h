@@ -96,6 +96,9 @@ public:
                       const PreparedTimeStep& full);
     const ResidencyStats& stats() const { return _stats; }
     size_t budgetBytes() const { return _budgetBytes; }
+    // A new budget for what is admitted from the next frame (resident data is dropped to fit
+    // when the next load needs the room).
+    void setBudgetBytes(size_t bytes) { _budgetBytes = bytes; }
     TimeStepUploader* uploader() const { return _uploader.get(); }
 
     // GPU bytes of a nebula's full-resolution textures.

@@ -29,6 +29,16 @@ ImpostorManager::ImpostorManager(const LodSettings& lod, std::vector<Nebula> neb
 {
 }
 
+void ImpostorManager::setSettings(const LodSettings& lod)
+{
+    _policy = ImpostorPolicy(lod);
+    // From a fresh state, as a render of the scene with these settings starts: the hysteresis
+    // of the old thresholds would otherwise keep nebulae where the new ones do not put them
+    // (and captures are made at their size). Every impostor is re-made.
+    _cameras.clear();
+    for (size_t i = 0; i < _nebulae.size(); ++i) invalidate(i);
+}
+
 std::vector<double> ImpostorManager::weights(const osg::Camera* camera) const
 {
     std::vector<double> out;

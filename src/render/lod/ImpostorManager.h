@@ -71,6 +71,10 @@ public:
 
     // The nebula's parameters or time step changed: its impostors are re-made (budgeted).
     void invalidate(size_t nebula) { ++_nebulae.at(nebula).version; }
+    // New [lod] thresholds, refresh rules and impostor size from the next frame (the viewer's
+    // panel), from a fresh state: every impostor is re-made. impostor_level is the built one's.
+    void setSettings(const LodSettings& lod);
+    const LodSettings& settings() const { return _policy.settings(); }
 
     // Requests full resolution from `residency` each frame (attachFullResolutionResidency).
     void setResidency(std::shared_ptr<FullResolutionResidency> residency)
