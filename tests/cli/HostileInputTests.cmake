@@ -60,6 +60,19 @@ add_clean_test(info_hdf5_huge_metadata_size ${H}/out-info-hdf5-huge-metadata-siz
 set_tests_properties(cli.info_hdf5_huge_metadata_size PROPERTIES
                      ENVIRONMENT_MODIFICATION
                      "ASAN_OPTIONS=string_append::allocator_may_return_null=1;LSAN_OPTIONS=string_append::fast_unwind_on_malloc=0")
+# A chunk declared larger than the bytes stored for it: libhdf5 1.10.8 would copy past its own
+# chunk buffer (a heap overflow found by fuzzing); refused before H5Dread, naming the chunk.
+add_clean_test(info_hdf5_chunk_larger_than_stored ${H}/out-info-hdf5-chunk-larger 2
+               "chunk-larger-than-its-stored-bytes.h5: /level_16/emission: the chunk at \\[0, 0, 0, 0\\] stores 8192 bytes, its 1x16x16x66 shape needs 33792"
+               ${NEB} info ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/nebula_file/chunk-larger-than-its-stored-bytes.h5)
+# A damaged root object header over which libhdf5 1.10.8 reads freed memory (found by fuzzing;
+# tests/fuzz/asan.supp): the library still reports it bad, and the file is refused.
+add_clean_test(info_hdf5_freed_object_header ${H}/out-info-hdf5-freed-header 2
+               "attribute-after-freed-object-header.h5: /: missing attribute 'format_version'"
+               ${NEB} info ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/nebula_file/attribute-after-freed-object-header.h5)
+set_tests_properties(cli.info_hdf5_freed_object_header PROPERTIES
+                     ENVIRONMENT_MODIFICATION
+                     "ASAN_OPTIONS=string_append::suppressions=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/asan.supp")
 add_clean_test(info_nebula_file_over_budget ${H}/out-info-nebula-file-over-budget 2
                "lit.h5: reading level 64\\^3 \\(5 volumes of one time step\\) needs [0-9]+ MiB of memory; the budget is 1 MiB \\(NEBULA_MEMORY_BUDGET_MIB\\)"
                env NEBULA_MEMORY_BUDGET_MIB=1 ${NEB} info ${P}/lit.h5)
