@@ -27,9 +27,13 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <osg/BufferObject>
+#include <osg/ContextData>
 #include <osg/GL>
 #include <osg/GLExtensions>
+#include <osg/GLObjects>
 #include <osg/GraphicsContext>
+#include <osg/Texture>
 #include <osgGA/EventQueue>
 #include <osgGA/GUIEventAdapter>
 #include <osgViewer/GraphicsWindow>
@@ -344,6 +348,30 @@ void present(const LdrImage& frame, const Window& window, osg::State& sceneState
     gl->glActiveTexture(GLenum(activeTexture));
 }
 
+// GL objects alive in the context, by name: the drivers here (Mesa) hand out names counting up
+// from 1, so the first 2^16 names of each kind hold every object a session makes.
+struct LiveGlObjects {
+    int textures = 0, buffers = 0, framebuffers = 0, programs = 0, shaders = 0;
+    int total() const { return textures + buffers + framebuffers + programs + shaders; }
+};
+
+LiveGlObjects liveGlObjects(osg::State& state)
+{
+    osg::GLExtensions* gl = osg::GLExtensions::Get(state.getContextID(), true);
+    using IsName = GLboolean(GL_APIENTRY*)(GLuint);
+    const auto isFramebuffer =
+        reinterpret_cast<IsName>(osg::getGLExtensionFuncPtr("glIsFramebuffer"));
+    LiveGlObjects live;
+    for (GLuint name = 1; name < (1u << 16); ++name) {
+        live.textures += glIsTexture(name) == GL_TRUE;
+        live.buffers += gl->glIsBuffer(name) == GL_TRUE;
+        live.framebuffers += isFramebuffer && isFramebuffer(name) == GL_TRUE;
+        live.programs += gl->glIsProgram(name) == GL_TRUE;
+        live.shaders += gl->glIsShader(name) == GL_TRUE;
+    }
+    return live;
+}
+
 // The pointer's y in window pixels from the bottom, as the frame's NDC count it: X11's event
 // queue counts y down from the top (Y_INCREASING_DOWNWARDS), which the code below must not
 // take for up.
@@ -424,12 +452,16 @@ int runView(const ViewOptions& options)
             std::cerr << "[view] OpenGL: " << (const char*)glGetString(GL_RENDERER) << ", window "
                       << window.width << "x" << window.height << "\n";
 
-        SceneRenderer renderer(scene);
+        // Owned here so that it can be destroyed with the window's context still current, and
+        // the GL objects it made counted as released (the quit check below).
+        auto rendererOwner = std::make_unique<SceneRenderer>(scene);
+        SceneRenderer& renderer = *rendererOwner;
         // Interactive: [lod] carries its state from frame to frame, data streams without waiting.
         renderer.setSequenceMode(false);
         renderer.setExactTime(false);
         // What the panel and the script change, live, and what "save scene" writes.
-        LiveSceneEdits edits(renderer);
+        auto editsOwner = std::make_unique<LiveSceneEdits>(renderer);
+        LiveSceneEdits& edits = *editsOwner;
         const FrameView start = renderer.camera().at(0);
         Navigator nav(start.pose, start.fovDegrees, navigationTargets(renderer.scene()));
         if (!options.goTo.empty()) {
@@ -505,6 +537,7 @@ int runView(const ViewOptions& options)
         const bool frameDriven =
             renderer.impostors() || renderer.built().starOctree || full.autoExposure;
         int lastDrawnClockFrame = -1;
+        int glErrors = 0;  // glGetError after each frame (the quit check)
         LdrImage frame;
         auto logPanel = [&](const std::string& what) {
             if (!what.empty() && !options.quiet) std::cerr << "[view] panel:" << what << "\n";
@@ -1000,6 +1033,7 @@ int runView(const ViewOptions& options)
                 if (!options.quiet) std::cerr << "[view] wrote " << stem << ".png\n";
             }
             window.window->swapBuffers();
+            for (int k = 0; k < 16 && glGetError() != GL_NO_ERROR; ++k) ++glErrors;
             edits.frameDrawn();
             if (moving) {
                 stopped = false;
@@ -1064,6 +1098,21 @@ int runView(const ViewOptions& options)
             figures(toFullMs, 1.0, "stops of the camera, to the first full-quality frame");
         }
         edits.finish();
+        // Quit cleanly: every GL object the scene made released with it, no GL error on the way.
+        const unsigned contextId = window.context->getState()->getContextID();
+        editsOwner.reset();
+        if (renderer.impostors())
+            renderer.impostors()->releaseGLObjects(window.context->getState());
+        rendererOwner.reset();
+        panel.releaseGl();
+        osg::flushAllDeletedGLObjects(contextId);
+        const LiveGlObjects left = liveGlObjects(*window.context->getState());
+        for (int k = 0; k < 16 && glGetError() != GL_NO_ERROR; ++k) ++glErrors;
+        if (!options.quiet || glErrors > 0 || left.total() > 0)
+            std::cerr << "[view] quit: " << glErrors << " GL errors in " << frameMs.size()
+                      << " frames; GL objects left: " << left.textures << " textures, "
+                      << left.buffers << " buffers, " << left.framebuffers << " framebuffers, "
+                      << left.programs << " programs, " << left.shaders << " shaders\n";
         window.context->releaseContext();
         return kExitOk;
     } catch (const InputError& e) {

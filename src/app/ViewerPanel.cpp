@@ -88,6 +88,12 @@ ViewerPanel::~ViewerPanel()
     ImGui::DestroyContext();
 }
 
+void ViewerPanel::releaseGl()
+{
+    if (_initialised) ImGui_ImplOpenGL2_Shutdown();
+    _initialised = false;
+}
+
 bool ViewerPanel::covers(float x, float y) const
 {
     return x >= _x0 && x < _x1 && y >= _y0 && y < _y1;

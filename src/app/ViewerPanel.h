@@ -67,6 +67,9 @@ public:
     ViewerPanel(const ViewerPanel&) = delete;
     ViewerPanel& operator=(const ViewerPanel&) = delete;
 
+    // Deletes its GL objects (the font texture) while the window's context is current (quit).
+    void releaseGl();
+
     bool shown() const { return _shown; }
     void toggle() { _shown = !_shown; }
 

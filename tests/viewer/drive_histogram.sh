@@ -18,6 +18,7 @@ timeout 180 "$nebula" view scene.toml --size 256x192 --script "$script" --screen
     --save-scene "$work/saved" --no-vsync --fixed-quality >view.log 2>&1 || status=$?
 [ "$status" = 0 ] || { echo "nebula view exited with $status"; cat view.log; exit 1; }
 cat view.log
+check_clean_quit view.log
 picked=$(sed -n 's/^histogram_high_percentile = //p' saved-0001.toml)
 [ -n "$picked" ] || { echo "the pick did not reach the saved scene"; cat saved-0001.toml; exit 1; }
 python3 -c "import sys; p = float('$picked'); sys.exit(0 if 0.1 < p < 99.9 else 1)" ||

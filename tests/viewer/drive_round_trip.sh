@@ -17,6 +17,7 @@ timeout 180 "$nebula" view scene.toml --script "$script" --screenshot shot --sav
     --no-vsync --fixed-quality >view.log 2>&1 || status=$?
 [ "$status" = 0 ] || { echo "nebula view exited with $status"; cat view.log; exit 1; }
 cat view.log
+check_clean_quit view.log
 [ -s shot-0001.png ] && [ -s saved-0001.toml ] || { echo "no screenshot or no saved scene"; exit 1; }
 printf '\n[flight]\ncamera_file = "shot-0001.csv"\n' >>scene.toml
 "$nebula" render scene.toml --format png --out render --quiet

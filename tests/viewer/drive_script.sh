@@ -23,6 +23,7 @@ timeout 180 "$nebula" view scene.toml --size 256x192 --script "$script" --screen
     --save-scene "$work/saved" --no-vsync --fixed-quality >view.log 2>&1 || status=$?
 [ "$status" = 0 ] || { echo "nebula view exited with $status"; cat view.log; exit 1; }
 cat view.log
+check_clean_quit view.log
 grep -q '(re-illuminating)' view.log || { echo "no background sweep was asked for"; exit 1; }
 [ -s shot-0001.png ] && [ -s shot-0001.csv ] && [ -s shot-0001.exr ] || { echo "no screenshot (PNG, CSV and EXR)"; exit 1; }
 [ -s saved-0001.toml ] || { echo "no saved scene"; exit 1; }

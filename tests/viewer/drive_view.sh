@@ -79,5 +79,6 @@ if kill -0 "$view_pid" 2>/dev/null; then echo "Escape did not quit"; exit 1; fi
 status=0; wait "$view_pid" || status=$?
 view_pid=""
 cat view.log
+check_clean_quit view.log
 [ "$status" = 0 ] || { echo "nebula view exited with $status"; exit 1; }
 python3 "$here/check_view.py" "$nebula" "$scene" "$work"

@@ -37,3 +37,12 @@ wait_for_window() {
     done
     echo "no frame drawn in 120 s"; cat view.log; exit 1
 }
+
+# check_clean_quit LOG: `nebula view` quit cleanly (issue 18): no GL error in any frame, and no
+# GL object (texture, buffer, framebuffer, program, shader) left in the window's context once
+# the scene was destroyed (ViewCommand counts them by name; a scene kept alive leaves ~60).
+check_clean_quit() {
+    grep -qE '^\[view\] quit: 0 GL errors in [0-9]+ frames; GL objects left: 0 textures, 0 buffers, 0 framebuffers, 0 programs, 0 shaders$' "$1" ||
+        { echo "nebula view did not quit cleanly:"; grep '^\[view\] quit' "$1" || echo "(no quit line)"; exit 1; }
+    echo "quit cleanly: $(grep '^\[view\] quit' "$1")"
+}

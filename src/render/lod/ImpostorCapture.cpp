@@ -48,6 +48,14 @@ osg::ref_ptr<osg::Camera> makePass(osg::Texture2D* target, const osg::Vec4& clea
 
 }  // namespace
 
+ImpostorCapture::~ImpostorCapture() { releaseGLObjects(nullptr); }
+
+void ImpostorCapture::releaseGLObjects(osg::State* state) const
+{
+    _radianceCamera->releaseGLObjects(state);
+    _transmittanceCamera->releaseGLObjects(state);
+}
+
 ImpostorCapture::ImpostorCapture(osg::Node* nebula, int size)
     : _radiance(makeImage(size)), _transmittance(makeImage(size))
 {

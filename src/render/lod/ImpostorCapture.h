@@ -20,6 +20,10 @@ public:
     // `nebula`: the coarse drawable under its texture -> world transform (shared by the cameras
     // of every capture of that nebula). `size`: texels per edge.
     ImpostorCapture(osg::Node* nebula, int size);
+    // The cameras' render stages hold their framebuffer objects, which nothing else releases
+    // before the context goes (the viewer's quit check counted them).
+    ~ImpostorCapture() override;
+    void releaseGLObjects(osg::State* state) const;
 
     // Points both cameras from `eye` at the sphere (centre, radius) that holds the nebula's
     // non-zero voxels, in the frame of the node that holds the nebulae (the cameras are

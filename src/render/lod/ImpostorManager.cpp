@@ -39,6 +39,13 @@ void ImpostorManager::setSettings(const LodSettings& lod)
     for (size_t i = 0; i < _nebulae.size(); ++i) invalidate(i);
 }
 
+void ImpostorManager::releaseGLObjects(osg::State* state) const
+{
+    for (const auto& [camera, perCamera] : _cameras)
+        for (const CameraNebula& mine : perCamera.nebulae)
+            if (mine.capture) mine.capture->releaseGLObjects(state);
+}
+
 std::vector<double> ImpostorManager::weights(const osg::Camera* camera) const
 {
     std::vector<double> out;

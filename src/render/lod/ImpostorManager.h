@@ -75,6 +75,8 @@ public:
     // panel), from a fresh state: every impostor is re-made. impostor_level is the built one's.
     void setSettings(const LodSettings& lod);
     const LodSettings& settings() const { return _policy.settings(); }
+    // The captures' framebuffers and textures, in `state`'s context (before it goes).
+    void releaseGLObjects(osg::State* state) const;
 
     // Requests full resolution from `residency` each frame (attachFullResolutionResidency).
     void setResidency(std::shared_ptr<FullResolutionResidency> residency)
