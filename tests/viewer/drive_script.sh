@@ -18,6 +18,11 @@ rm -rf "$work"; mkdir -p "$work"; cd "$work"
 start_xvfb 640x480
 cp "$scene" scene.toml
 
+# The albedo the script sets needs its scattering table; made here, in the foreground, so the
+# window's background sweep (nice 19) does not spend minutes computing it on a loaded machine
+# (76 s measured on an empty cache while a build ran). The sweep itself is what is tested.
+sed -e 's/^density_scale = 5.0$/density_scale = 5.0\nalbedo = 0.8/' "$scene" >warm.toml
+"$nebula" render warm.toml --format png --out warm --quiet
 status=0
 timeout 180 "$nebula" view scene.toml --size 256x192 --script "$script" --screenshot shot \
     --save-scene "$work/saved" --no-vsync --fixed-quality >view.log 2>&1 || status=$?
