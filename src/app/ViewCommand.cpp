@@ -991,6 +991,7 @@ int runView(const ViewOptions& options)
                 panelStatus << " " << nav.targets()[size_t(nav.selected())].name;
             panelStatus << "\nnearest surface " << formatDistance(nav.surfaceDistance()) << "\n"
                         << std::setprecision(3) << lastFps << " fps";
+            if (!frameMs.empty()) panelStatus << ", " << frameMs.back() << " ms a frame";
             if (evolving) panelStatus << "\n" << clockLine();
             panelStatus << lodLine();
             if (edits.busy()) panelStatus << "\nre-illuminating...";
