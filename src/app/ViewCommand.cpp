@@ -1102,8 +1102,6 @@ int runView(const ViewOptions& options)
         // Quit cleanly: every GL object the scene made released with it, no GL error on the way.
         const unsigned contextId = window.context->getState()->getContextID();
         editsOwner.reset();
-        if (renderer.impostors())
-            renderer.impostors()->releaseGLObjects(window.context->getState());
         rendererOwner.reset();
         panel.releaseGl();
         osg::flushAllDeletedGLObjects(contextId);

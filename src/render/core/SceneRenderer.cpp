@@ -91,6 +91,13 @@ void SceneRenderer::setHistogram(HistogramNormalization mode, double lowPercenti
     _renderer->setPostGrading(postGradingFrom(_scene.render));
 }
 
+SceneRenderer::~SceneRenderer()
+{
+    if (_impostors)
+        _impostors->releaseGLObjects(
+            _renderer->viewer()->getCamera()->getGraphicsContext()->getState());
+}
+
 void SceneRenderer::setLod(const LodSettings& lod)
 {
     if (!_impostors) return;

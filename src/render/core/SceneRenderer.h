@@ -32,6 +32,9 @@ public:
     // Tables come from `tables` (a process-wide cache when null).
     explicit SceneRenderer(const Scene& scene, ScatteringTableSource tables = {},
                            const SetUpProgress& progress = {});
+    // Releases, in its context, the GL objects the graph does not release by itself (the
+    // impostor captures' framebuffers); call with that context current, as frames are drawn.
+    ~SceneRenderer();
 
     // Renders animation frame `frame` (camera from cameraPoseAtFrame; nebula time from the
     // scene clock, ScenePlayback) without reading it back. In sequence mode (the default) the

@@ -48,8 +48,6 @@ osg::ref_ptr<osg::Camera> makePass(osg::Texture2D* target, const osg::Vec4& clea
 
 }  // namespace
 
-ImpostorCapture::~ImpostorCapture() { releaseGLObjects(nullptr); }
-
 void ImpostorCapture::releaseGLObjects(osg::State* state) const
 {
     _radianceCamera->releaseGLObjects(state);

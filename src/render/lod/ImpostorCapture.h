@@ -21,8 +21,8 @@ public:
     // of every capture of that nebula). `size`: texels per edge.
     ImpostorCapture(osg::Node* nebula, int size);
     // The cameras' render stages hold their framebuffer objects, which nothing else releases
-    // before the context goes (the viewer's quit check counted them).
-    ~ImpostorCapture() override;
+    // before the context goes (the viewer's quit check counted them). Only with the context's
+    // state: OSG's render-stage cache releases nothing for a null one.
     void releaseGLObjects(osg::State* state) const;
 
     // Points both cameras from `eye` at the sphere (centre, radius) that holds the nebula's
