@@ -312,13 +312,59 @@ bool drawNebula(PanelValues& values)
 bool ViewerPanel::draw(PanelValues& values, const std::string& status, int windowWidth,
                        int windowHeight, double dtSeconds)
 {
-    if (!_shown) return false;
+    if (!_shown && _notice.empty()) return false;
     if (!_initialised) _initialised = ImGui_ImplOpenGL2_Init();
     ImGuiIO& io = ImGui::GetIO();
     io.DisplaySize = ImVec2(float(windowWidth), float(windowHeight));
     io.DeltaTime = dtSeconds > 0.0 ? float(dtSeconds) : 1.0f / 60.0f;
     ImGui_ImplOpenGL2_NewFrame();
     ImGui::NewFrame();
+    bool changed = false;
+    values.saveRequested = false;
+    if (_shown) changed = drawPanelWindow(values, status, windowWidth, windowHeight);
+    drawNotice(windowWidth, windowHeight);
+    if (!_notice.empty() && _noticeSecondsLeft > 0.0 && (_noticeSecondsLeft -= io.DeltaTime) <= 0.0)
+        _notice.clear();
+    ImGui::Render();
+    ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
+    if (_releasePending) io.MouseDown[0] = false;
+    _pressedThisFrame = _releasePending = false;
+    // Clamp what was typed to what the scene file allows.
+    clampTo(values.exposureStops, -20.0, 20.0);
+    return changed || values.saveRequested;
+}
+
+void ViewerPanel::showNotice(const std::string& text, bool error, double seconds)
+{
+    _notice = text;
+    _noticeIsError = error;
+    _noticeSecondsLeft = seconds;
+}
+
+void ViewerPanel::drawNotice(int windowWidth, int windowHeight)
+{
+    if (_notice.empty()) return;
+    // Along the bottom, clear of the panel's fixed place at the top left.
+    ImGui::SetNextWindowPos(ImVec2(8.0f, float(windowHeight) - 8.0f), ImGuiCond_Always,
+                            ImVec2(0.0f, 1.0f));
+    ImGui::SetNextWindowSize(ImVec2(std::max(64.0f, float(windowWidth) - 16.0f), 0.0f),
+                             ImGuiCond_Always);
+    ImGui::SetNextWindowBgAlpha(0.85f);
+    if (_noticeIsError) ImGui::PushStyleColor(ImGuiCol_TitleBg, ImVec4(0.55f, 0.08f, 0.08f, 1.0f));
+    if (_noticeIsError)
+        ImGui::PushStyleColor(ImGuiCol_TitleBgActive, ImVec4(0.55f, 0.08f, 0.08f, 1.0f));
+    ImGui::Begin(_noticeIsError ? "the scene file does not load###notice" : "scene###notice",
+                 nullptr,
+                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                     ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoInputs);
+    ImGui::TextWrapped("%s", _notice.c_str());
+    ImGui::End();
+    if (_noticeIsError) ImGui::PopStyleColor(2);
+}
+
+bool ViewerPanel::drawPanelWindow(PanelValues& values, const std::string& status, int windowWidth,
+                                  int windowHeight)
+{
     bool changed = false;
     // A fixed place and width, so the panel opens where the test (and the user) expects it.
     ImGui::SetNextWindowPos(ImVec2(8.0f, 8.0f), ImGuiCond_Always);
@@ -353,13 +399,7 @@ bool ViewerPanel::draw(PanelValues& values, const std::string& status, int windo
     const ImVec2 at = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
     _x0 = at.x, _y0 = at.y, _x1 = at.x + size.x, _y1 = at.y + size.y;
     ImGui::End();
-    ImGui::Render();
-    ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
-    if (_releasePending) io.MouseDown[0] = false;
-    _pressedThisFrame = _releasePending = false;
-    // Clamp what was typed to what the scene file allows.
-    clampTo(values.exposureStops, -20.0, 20.0);
-    return changed || values.saveRequested;
+    return changed;
 }
 
 }  // namespace nebula

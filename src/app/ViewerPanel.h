@@ -73,12 +73,20 @@ public:
     bool shown() const { return _shown; }
     void toggle() { _shown = !_shown; }
 
+    // A message over the bottom of the frame, shown whether the panel is or not: why the scene
+    // file does not load (an error, until cleared or replaced), or what a reload did (for
+    // `seconds`, then it goes).
+    void showNotice(const std::string& text, bool error, double seconds = 0.0);
+    void clearNotice() { _notice.clear(); }
+    bool hasNotice() const { return !_notice.empty(); }
+
     // Feeds a window event (OSG's y up; windowHeight flips it); true when the panel takes it,
     // so navigation must not (the pointer is over the panel, or a field is being typed in).
     bool handle(const osgGA::GUIEventAdapter& event, int windowHeight);
 
-    // Builds and draws the panel into the current (window's) framebuffer; `status` is shown as
-    // text. Returns true when a value changed. Call with the GL state present() sets up.
+    // Builds and draws the panel (when shown) and the notice into the current (window's)
+    // framebuffer; `status` is shown as text. Returns true when a value changed. Call with the
+    // GL state present() sets up.
     bool draw(PanelValues& values, const std::string& status, int windowWidth, int windowHeight,
               double dtSeconds);
 
@@ -86,11 +94,17 @@ private:
     // Whether window point (x, y from the top) is on the panel as it was last drawn: ImGui's
     // own WantCaptureMouse is a frame late for a click that arrives with its pointer motion.
     bool covers(float x, float y) const;
+    bool drawPanelWindow(PanelValues& values, const std::string& status, int windowWidth,
+                         int windowHeight);
+    void drawNotice(int windowWidth, int windowHeight);
 
     bool _shown = false;
     bool _initialised = false;
     float _x0 = 0, _y0 = 0, _x1 = 0, _y1 = 0;  // the panel's window rectangle, y down
     bool _pressedThisFrame = false, _releasePending = false;  // a click within one frame
+    std::string _notice;
+    bool _noticeIsError = false;
+    double _noticeSecondsLeft = 0.0;  // <= 0 with a notice: until cleared
 };
 
 }  // namespace nebula
