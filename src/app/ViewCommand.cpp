@@ -26,13 +26,11 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <osg/GL>
 #include <osg/GLObjects>
 #include <osgGA/EventQueue>
-#include <sstream>
 #include <thread>
 #include <vector>
 
@@ -48,14 +46,6 @@
 namespace nebula {
 
 namespace {
-
-std::string readWholeFile(const std::string& path)
-{
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
 
 // No scene yet (its file did not load at start): the window shows why until the file is fixed,
 // then returns its scene; null when the window is closed first.
@@ -119,6 +109,9 @@ int runView(const ViewOptions& options)
     // A file that cannot be read at all is refused at once; one that reads but does not load
     // opens the window with its errors (a scene being written is fixed there), except under
     // --script or --benchmark.
+    // The watch first, so that an edit made while the scene is set up is seen as one.
+    SceneFileWatch watch(options.scenePath, "");
+    const std::string text = watch.take().value_or("");
     SceneLoadResult loaded = loadSceneFile(options.scenePath);
     // Scripts and benchmarks are automation: nobody is there to fix the file.
     const bool unreadable =
@@ -161,8 +154,6 @@ int runView(const ViewOptions& options)
         if (options.panel) panel.toggle();
         Labels labels = makeLabels(window);
         labels.shown = !options.noLabels;
-        const std::string text = readWholeFile(options.scenePath);
-        SceneFileWatch watch(options.scenePath, text);
         ViewProgress progress;
 
         // The scene shown, and the next one each time the file is edited; owned here so that
@@ -191,14 +182,7 @@ int runView(const ViewOptions& options)
 
         if (!options.record.empty() && everShown) {
             std::vector<CameraSample>& recorded = progress.recorded;
-            if (recorded.empty()) {
-                CameraSample first;
-                first.eye = progress.pose.eye;
-                first.forward = progress.pose.forward();
-                first.up = progress.pose.trueUp();
-                first.fovDegrees = progress.fovDegrees;
-                recorded.push_back(first);
-            }
+            if (recorded.empty()) recorded.push_back(progress.camera);
             writeTextAtomically(
                 options.record,
                 cameraPathText(recorded, "recorded by nebula view " + options.scenePath));

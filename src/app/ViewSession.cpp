@@ -178,9 +178,8 @@ std::unique_ptr<ViewedScene> runViewSession(ViewedScene& shown, ViewWindow& wind
     // A reloaded scene is seen from where the window was, unless its file's camera changed.
     const FrameView start = renderer.camera().at(0);
     const bool keepCamera = progress.fileCamera && sameCamera(*progress.fileCamera, start);
-    Navigator nav(keepCamera ? progress.pose : start.pose,
-                  keepCamera ? progress.fovDegrees : start.fovDegrees,
-                  navigationTargets(renderer.scene()));
+    Navigator nav(start.pose, start.fovDegrees, navigationTargets(renderer.scene()));
+    if (keepCamera) nav.place(progress.camera);
     progress.fileCamera = start;
     if (!options.goTo.empty() && !progress.goToDone) {
         const int target = findTarget(nav.targets(), options.goTo);
@@ -432,8 +431,7 @@ std::unique_ptr<ViewedScene> runViewSession(ViewedScene& shown, ViewWindow& wind
         edits.finish();
         for (double seconds : edits.uniformLatencies()) progress.uniformMs.push_back(1e3 * seconds);
         for (double seconds : edits.sweepLatencies()) progress.sweepMs.push_back(1e3 * seconds);
-        progress.pose = nav.pose();
-        progress.fovDegrees = nav.fovDegrees();
+        progress.camera = nav.sample(0.0);
         progress.selectedNebula = std::max(0, panelValues.nebula.index);
         progress.clockFrame = clock.frame();
         editsOwner.reset();

@@ -67,8 +67,7 @@ struct ViewProgress {
     // Where the camera is, and the file's camera it started from: a reload keeps the window's
     // camera unless the file's camera is what was edited.
     std::optional<FrameView> fileCamera;
-    CameraPose pose;
-    double fovDegrees = 45.0;
+    CameraSample camera;  // the window's, exactly (eye, forward, up, fov)
     int selectedNebula = 0;
     int clockFrame = 0;
     bool goToDone = false;  // --goto is flown once

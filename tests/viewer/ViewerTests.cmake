@@ -54,3 +54,10 @@ add_test(NAME viewer.lod_panel_under_xvfb
                  ${CMAKE_CURRENT_SOURCE_DIR}/scenes/lod_impostors.toml
                  ${CMAKE_CURRENT_SOURCE_DIR}/viewer/lod_panel.script ${CMAKE_CURRENT_BINARY_DIR}/viewer/lod)
 set_tests_properties(viewer.lod_panel_under_xvfb PROPERTIES LABELS viewer TIMEOUT 240)
+# The scene file edited while the window shows it: broken at start (the window says why), fixed
+# (the scene appears), a broken edit (kept, the error in the window), a good edit (loaded from the
+# same camera, as `nebula render` renders the new file).
+add_test(NAME viewer.reload_under_xvfb
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/drive_reload.sh $<TARGET_FILE:nebula>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/scenes/two_nebulae.toml ${CMAKE_CURRENT_BINARY_DIR}/viewer/reload)
+set_tests_properties(viewer.reload_under_xvfb PROPERTIES LABELS viewer TIMEOUT 240)
