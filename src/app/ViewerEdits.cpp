@@ -72,7 +72,12 @@ bool LiveSceneEdits::setNebula(size_t i, const NebulaSettings& settings)
         for (const osg::ref_ptr<StarField>& field : _renderer.built().starFields)
             field->setNebulaExtinction(i, extinction.densityScale, extinction.ratio);
     }
-    const bool sweeping = updaterOf(i).request(reflectionOptics(n), illuminatingStars(n));
+    bool sweeping = false;
+    if (settings.dust.multipleScattering != n.dust.multipleScattering) {
+        n.dust.multipleScattering = settings.dust.multipleScattering;
+        sweeping = updaterOf(i).setMultipleScattering(n.dust.multipleScattering);
+    }
+    sweeping |= updaterOf(i).request(reflectionOptics(n), illuminatingStars(n));
     if (sweeping)
         _pendingSweep[i] = Clock::now();
     else

@@ -281,6 +281,7 @@ bool drawNebula(PanelValues& values)
     changed |= sliderDouble("albedo", n.albedo, 0.01, 1.0, "%.3f");
     changed |= sliderDouble("HG g", n.g, -0.95, 0.95, "%.3f");
     changed |= sliderDouble("R_V", n.rV, 2.0, 6.0, "%.2f");
+    changed |= ImGui::Checkbox("multiple scattering", &n.multipleScattering);
     changed |= inputDouble("H-alpha", n.haStrength, 0.5, "%.3g");
     clampTo(n.haStrength, 0.0, 1e6);
     changed |= colourEdit("H-alpha colour", n.haColor);

@@ -27,6 +27,7 @@ struct NebulaPanelValues {
     int index = -1;              // into the scene's nebulae; -1: none
     std::string whyNotEditable;  // "" = editable
     double densityScale = 0.0, albedo = 0.0, g = 0.0, rV = 3.1;
+    bool multipleScattering = false;
     double haStrength = 0.0, o3Strength = 0.0;
     glm::dvec3 haColor{1.0}, o3Color{1.0}, bandExposure{0.0};
     std::vector<StarPanelValues> stars;

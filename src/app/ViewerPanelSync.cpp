@@ -23,9 +23,9 @@ int toneMapIndex(ToneMap op)
 bool sameNebula(const NebulaPanelValues& a, const NebulaPanelValues& b)
 {
     if (a.densityScale != b.densityScale || a.albedo != b.albedo || a.g != b.g || a.rV != b.rV ||
-        a.haStrength != b.haStrength || a.o3Strength != b.o3Strength || a.haColor != b.haColor ||
-        a.o3Color != b.o3Color || a.bandExposure != b.bandExposure ||
-        a.stars.size() != b.stars.size())
+        a.multipleScattering != b.multipleScattering || a.haStrength != b.haStrength ||
+        a.o3Strength != b.o3Strength || a.haColor != b.haColor || a.o3Color != b.o3Color ||
+        a.bandExposure != b.bandExposure || a.stars.size() != b.stars.size())
         return false;
     for (size_t j = 0; j < a.stars.size(); ++j)
         if (a.stars[j].luminosityLsun != b.stars[j].luminosityLsun ||
@@ -77,6 +77,7 @@ void fillPanel(PanelValues& values, const LiveSceneEdits& edits)
     p.albedo = n.dust.albedo;
     p.g = n.dust.g;
     p.rV = n.dust.R_V;
+    p.multipleScattering = n.dust.multipleScattering;
     p.haStrength = n.emission.haStrength;
     p.o3Strength = n.emission.o3Strength;
     p.haColor = n.emission.haColor;
@@ -174,6 +175,7 @@ std::string applyPanel(const PanelValues& before, const PanelValues& after, Live
         n.dust.albedo = p.albedo;
         n.dust.g = p.g;
         n.dust.R_V = p.rV;
+        n.dust.multipleScattering = p.multipleScattering;
         n.emission.haStrength = p.haStrength;
         n.emission.o3Strength = p.o3Strength;
         n.emission.haColor = p.haColor;
@@ -188,6 +190,7 @@ std::string applyPanel(const PanelValues& before, const PanelValues& after, Live
         what << " nebula " << quoteForMessage(after.nebulaNames[size_t(p.index)]) << ": albedo "
              << formatNumber(p.albedo) << ", g " << formatNumber(p.g) << ", R_V "
              << formatNumber(p.rV) << ", density " << formatNumber(p.densityScale)
+             << (p.multipleScattering ? ", multiple scattering" : "")
              << (sweeping ? " (re-illuminating)" : " (at once)") << ",";
     }
     std::string line = what.str();
@@ -246,6 +249,8 @@ void setPanelValue(PanelValues& values, const ViewScriptEvent& event, const std:
     if (key == "nebula.dust.albedo") return void(n.albedo = number());
     if (key == "nebula.dust.g") return void(n.g = number());
     if (key == "nebula.dust.r_v") return void(n.rV = number());
+    if (key == "nebula.dust.multiple_scattering")
+        return void(n.multipleScattering = event.text == "true");
     if (key == "nebula.emission.halpha_strength") return void(n.haStrength = number());
     if (key == "nebula.emission.oiii_strength") return void(n.o3Strength = number());
     if (key == "nebula.emission.halpha_color") return void(n.haColor = vec3());

@@ -100,7 +100,7 @@ void saveNebula(toml::table& entry, const NebulaSettings& was, const NebulaSetti
 {
     const DustSettings &d0 = was.dust, &d1 = now.dust;
     if (d0.densityScale != d1.densityScale || d0.albedo != d1.albedo || d0.g != d1.g ||
-        d0.R_V != d1.R_V) {
+        d0.R_V != d1.R_V || d0.multipleScattering != d1.multipleScattering) {
         toml::table& dust = tableAt(entry, "dust");
         setNumber(dust, "density_scale", d0.densityScale, d1.densityScale);
         setNumber(dust, "albedo", d0.albedo, d1.albedo);
@@ -109,6 +109,8 @@ void saveNebula(toml::table& entry, const NebulaSettings& was, const NebulaSetti
             dust.erase("g_per_band");  // one g for every band now
         }
         setNumber(dust, "r_v", d0.R_V, d1.R_V);
+        if (d0.multipleScattering != d1.multipleScattering)
+            dust.insert_or_assign("multiple_scattering", d1.multipleScattering);
     }
     const EmissionLineSettings &e0 = was.emission, &e1 = now.emission;
     if (e0.haStrength != e1.haStrength || e0.o3Strength != e1.o3Strength ||

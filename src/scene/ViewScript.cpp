@@ -90,6 +90,7 @@ const std::vector<std::string>& viewScriptSetKeys()
                                                   "nebula.dust.albedo",
                                                   "nebula.dust.g",
                                                   "nebula.dust.r_v",
+                                                  "nebula.dust.multiple_scattering",
                                                   "nebula.emission.halpha_strength",
                                                   "nebula.emission.oiii_strength",
                                                   "nebula.emission.halpha_color",

@@ -161,3 +161,52 @@ TEST(IlluminationUpdater, LuminosityDuringASweepReachesMultipleScatteringAtOnce)
 
 }  // namespace
 }  // namespace nebula::test
+
+namespace nebula::test {
+namespace {
+
+// Multiple scattering switched on from a scene built without it: single scattering until the
+// solve lands (nothing waits), then exactly a scene built with it; and off again: at once,
+// exactly a scene built without it.
+TEST(IlluminationUpdater, MultipleScatteringSwitchedOnAndOffEqualsScenesBuiltSo)
+{
+    ASSERT_TRUE(haveGlContext());
+    const Scene single = sceneFromText(sceneText(false));
+    const Scene multiple = sceneFromText(sceneText(true));
+    SceneRenderer renderer(single, testTableSource());
+    const HdrImage before = renderer.render(0).hdr;
+    IlluminationUpdater updater = updaterOf(renderer, single);
+
+    EXPECT_TRUE(updater.setMultipleScattering(true));
+    EXPECT_FALSE(updater.setMultipleScattering(true));  // already on: nothing new
+    EXPECT_EQ(maxDifference(renderer.render(0).hdr, before), 0.0);
+    updater.finish();
+    const HdrImage on = renderer.render(0).hdr;
+    EXPECT_GT(maxDifference(on, before), 1e-3);  // the diffuse light is there
+    EXPECT_EQ(maxDifference(on, SceneRenderer(multiple, testTableSource()).render(0).hdr), 0.0);
+
+    EXPECT_FALSE(updater.setMultipleScattering(false));  // at once, no sweep
+    EXPECT_EQ(maxDifference(renderer.render(0).hdr, before), 0.0);
+}
+
+// Switched on while a sweep for a moved star runs (that sweep started without the solve): the
+// light it works for is swept again with the solve, and the result is the scene built so.
+TEST(IlluminationUpdater, MultipleScatteringSwitchedOnDuringASweepIsSolvedAfterIt)
+{
+    ASSERT_TRUE(haveGlContext());
+    const Scene single = sceneFromText(sceneText(false));
+    Scene moved = sceneFromText(sceneText(true));
+    moved.nebulae[0].stars[0].offsetPc = {2.0, -1.5, 1.0};
+    SceneRenderer renderer(single, testTableSource());
+    IlluminationUpdater updater = updaterOf(renderer, single);
+    EXPECT_TRUE(
+        updater.request(reflectionOptics(moved.nebulae[0]), illuminatingStars(moved.nebulae[0])));
+    EXPECT_TRUE(updater.setMultipleScattering(true));
+    updater.finish();
+    EXPECT_EQ(maxDifference(renderer.render(0).hdr,
+                            SceneRenderer(moved, testTableSource()).render(0).hdr),
+              0.0);
+}
+
+}  // namespace
+}  // namespace nebula::test

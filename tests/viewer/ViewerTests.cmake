@@ -61,3 +61,9 @@ add_test(NAME viewer.reload_under_xvfb
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/drive_reload.sh $<TARGET_FILE:nebula>
                  ${CMAKE_CURRENT_SOURCE_DIR}/scenes/two_nebulae.toml ${CMAKE_CURRENT_BINARY_DIR}/viewer/reload)
 set_tests_properties(viewer.reload_under_xvfb PROPERTIES LABELS viewer TIMEOUT 240)
+# Multiple scattering switched on from the panel: solved in the background, saved, rendered.
+add_test(NAME viewer.multiple_scattering_under_xvfb
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/drive_round_trip.sh $<TARGET_FILE:nebula>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/scenes/reflection.toml
+                 ${CMAKE_CURRENT_SOURCE_DIR}/viewer/multiple_scattering.script ${CMAKE_CURRENT_BINARY_DIR}/viewer/multiple)
+set_tests_properties(viewer.multiple_scattering_under_xvfb PROPERTIES LABELS viewer TIMEOUT 240)

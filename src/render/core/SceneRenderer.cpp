@@ -93,9 +93,9 @@ void SceneRenderer::setHistogram(HistogramNormalization mode, double lowPercenti
 
 SceneRenderer::~SceneRenderer()
 {
-    if (_impostors)
-        _impostors->releaseGLObjects(
-            _renderer->viewer()->getCamera()->getGraphicsContext()->getState());
+    osg::State* state = _renderer->viewer()->getCamera()->getGraphicsContext()->getState();
+    if (_impostors) _impostors->releaseGLObjects(state);
+    _shaders.releaseGLObjects(state);
 }
 
 void SceneRenderer::setLod(const LodSettings& lod)

@@ -118,4 +118,10 @@ void ShaderLibrary::requireLinked(const osg::Program& program, osg::State& state
                                       : std::string()));
 }
 
+void ShaderLibrary::releaseGLObjects(osg::State* state) const
+{
+    std::lock_guard<std::mutex> lock(_programsMutex);
+    for (const auto& [key, program] : _programs) program->releaseGLObjects(state);
+}
+
 }  // namespace nebula

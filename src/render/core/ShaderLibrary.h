@@ -35,6 +35,11 @@ public:
     // state's context (OSG only logs it and draws nothing). Call after the first frame.
     static void requireLinked(const osg::Program& program, osg::State& state);
 
+    // Releases every program made so far in the state's context, also those the scene graph no
+    // longer uses (a drawable switched to another variant): the viewer releases only what its
+    // graph holds, and a program deleted later is scheduled for a context nobody flushes again.
+    void releaseGLObjects(osg::State* state) const;
+
 private:
     std::string rawSource(const std::string& name) const;
     std::string expand(const std::string& name, int depth) const;

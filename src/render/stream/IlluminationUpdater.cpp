@@ -116,6 +116,32 @@ bool IlluminationUpdater::request(const ReflectionEmissionOptics& optics,
     return true;
 }
 
+bool IlluminationUpdater::setMultipleScattering(bool on)
+{
+    if (on == bool(_node.multipleScattering)) return false;
+    ReflectionNebulaDrawable* impostor = _deferred ? impostorDrawable() : nullptr;
+    if (!on) {
+        _node.multipleScattering->setFields({}, _current.stars);  // no fields: no diffuse light
+        _node.multipleScattering.reset();
+        if (_deferred) _deferred->impostors->invalidate(_deferred->sceneIndex);
+        return false;
+    }
+    // No fields yet (single scattering, as now) until the solve lands; the drawables made later
+    // (impostors, residency) take it from the node (setMediumOf).
+    _node.multipleScattering = std::make_shared<MultipleScattering>(
+        diffuseLightSourceLevel(*_node.volume), DiffuseLightFields{}, _current.stars);
+    _node.multipleScattering->attach(*_drawable);
+    if (impostor) _node.multipleScattering->attach(*impostor);
+    // The solve comes with a sweep of the light as it is or will be: a sweep under way started
+    // without it, so the light it works for is queued again (unless a newer request is).
+    if (_running.valid()) {
+        if (!_queued) _queued = _runningRequest;
+    } else {
+        start(_current);
+    }
+    return true;
+}
+
 void IlluminationUpdater::start(const Request& request)
 {
     _runningRequest = request;

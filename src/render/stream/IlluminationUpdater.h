@@ -60,6 +60,12 @@ public:
     bool request(const ReflectionEmissionOptics& optics,
                  const std::vector<IlluminatingStar>& stars);
 
+    // Multiple scattering on or off (`multiple_scattering`). Off applies at once: the drawables
+    // drop the diffuse light, a solve under way is dropped when it lands. On starts a sweep with
+    // the transport solve (queued behind one under way); until it lands the nebula shows single
+    // scattering. Returns true when a sweep was started or queued.
+    bool setMultipleScattering(bool on);
+
     // Call once per frame (before drawing): swaps in a finished sweep and starts a queued one.
     // True when new illumination was swapped in this call.
     bool poll();

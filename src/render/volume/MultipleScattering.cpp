@@ -42,10 +42,11 @@ DiffuseLightFields solveNebulaDiffuseLight(const VolumeLevel& source,
 DiffuseLightField combineDiffuseLight(const DiffuseLightFields& fields,
                                       const std::vector<IlluminatingStar>& stars)
 {
-    if (fields.perStar.size() != stars.size())
-        throw std::invalid_argument("combineDiffuseLight: one field per star expected");
+    // No fields at all: no solve (yet, or multiple scattering switched off), no diffuse light.
     DiffuseLightField out;
     if (fields.perStar.empty()) return out;
+    if (fields.perStar.size() != stars.size())
+        throw std::invalid_argument("combineDiffuseLight: one field per star expected");
     out.n = fields.perStar.front().n;
     const size_t voxels = size_t(out.n) * out.n * out.n;
     for (auto* m : {&out.fluence, &out.flux, &out.momentDiagonal, &out.momentOffDiagonal})

@@ -43,8 +43,8 @@ DiffuseLightFields solveNebulaDiffuseLight(const VolumeLevel& source,
                                            const std::vector<IlluminatingStar>& stars,
                                            double sizePc, int threads = 0);
 
-// The fields combined for the stars' luminosities: fluence = sum_s Phi_s,b phi_s,b, flow from
-// the summed V-band flux.
+// The fields combined for the stars' luminosities (no fields: n = 0, no diffuse light): fluence =
+// sum_s Phi_s,b phi_s,b, flow from the summed V-band flux.
 DiffuseLightField combineDiffuseLight(const DiffuseLightFields& fields,
                                       const std::vector<IlluminatingStar>& stars);
 
