@@ -29,10 +29,18 @@ std::string LiveSceneEdits::whyNotEditable(size_t i) const
     return "";
 }
 
-bool LiveSceneEdits::starMovable(size_t i, size_t j) const
+std::vector<NebulaStarSettings> LiveSceneEdits::editableStars(size_t i) const
 {
     const NebulaSettings& n = _edited.nebulae.at(i);
-    return j < n.stars.size() && n.stars[j].catalogStar.empty();
+    // The fit of a photograph chose its invented star; given explicitly it would be fitted again.
+    if (n.stars.empty() && n.photograph.present) return {};
+    return effectiveIlluminatingStars(n);
+}
+
+bool LiveSceneEdits::starMovable(size_t i, size_t j) const
+{
+    const std::vector<NebulaStarSettings> stars = editableStars(i);
+    return j < stars.size() && stars[j].catalogStar.empty();
 }
 
 IlluminationUpdater& LiveSceneEdits::updaterOf(size_t i)
@@ -61,6 +69,15 @@ bool LiveSceneEdits::setNebula(size_t i, const NebulaSettings& settings)
     n.dust.R_V = settings.dust.R_V;
     n.emission = settings.emission;
     n.bandExposure = settings.bandExposure;
+    // The default star edited: from now on a [[nebula.star]] of the edited scene.
+    if (n.stars.empty()) {
+        const std::vector<NebulaStarSettings> implicit = editableStars(i);
+        for (size_t j = 0; j < implicit.size() && j < settings.stars.size(); ++j)
+            if (settings.stars[j].luminosityLsun != implicit[j].luminosityLsun ||
+                settings.stars[j].temperatureK != implicit[j].temperatureK ||
+                settings.stars[j].offsetPc != implicit[j].offsetPc)
+                n.stars = implicit;
+    }
     for (size_t j = 0; j < n.stars.size() && j < settings.stars.size(); ++j) {
         n.stars[j].luminosityLsun = settings.stars[j].luminosityLsun;
         n.stars[j].temperatureK = settings.stars[j].temperatureK;
@@ -72,6 +89,12 @@ bool LiveSceneEdits::setNebula(size_t i, const NebulaSettings& settings)
         for (const osg::ref_ptr<StarField>& field : _renderer.built().starFields)
             field->setNebulaExtinction(i, extinction.densityScale, extinction.ratio);
     }
+    // The visible stars' sprites follow.
+    if (StarField* sprites = _renderer.built().sceneStarField.get())
+        for (size_t j = 0; j < n.stars.size(); ++j)
+            if (const std::optional<StarSprite> sprite = nebulaStarSprite(n, n.stars[j]))
+                if (const int k = sceneStarSpriteIndex(_original, i, j); k >= 0)
+                    sprites->setStar(size_t(k), *sprite);
     bool sweeping = false;
     if (settings.dust.multipleScattering != n.dust.multipleScattering) {
         n.dust.multipleScattering = settings.dust.multipleScattering;

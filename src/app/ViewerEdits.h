@@ -7,10 +7,11 @@
 // luminosity or temperature and the emission apply at once.
 //
 // Editable: reflection/emission nebulae that do not evolve in time (a time step brings its own
-// light: ScenePlayback), and of their stars the [[nebula.star]] entries (the default star of a
-// generated nebula is not in the file; a catalogue star keeps the catalogue's position). Not
-// followed: the sprite of a visible star (its brightness and place are those it was built with
-// until the saved scene is opened again).
+// light: ScenePlayback), and of their stars the [[nebula.star]] entries, or the default star of
+// a nebula without them (an edit makes it a [[nebula.star]] of the edited scene, which "save
+// scene" writes), except where a photograph's fit chose it; a catalogue star keeps the
+// catalogue's position. A visible star's sprite follows (its place, magnitude and colour), except
+// a catalogue star's, which is the catalogue's.
 
 #include <chrono>
 #include <memory>
@@ -32,6 +33,9 @@ public:
 
     // "" when nebula i's optics can be edited, else why not (shown on the panel).
     std::string whyNotEditable(size_t nebula) const;
+    // The stars of nebula i the panel edits: its [[nebula.star]] entries, or its default star
+    // made explicit; none when a photograph's fit chose the star.
+    std::vector<NebulaStarSettings> editableStars(size_t nebula) const;
     // Whether star j of nebula i may be moved (not a catalogue star).
     bool starMovable(size_t nebula, size_t star) const;
 

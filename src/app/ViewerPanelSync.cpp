@@ -83,11 +83,14 @@ void fillPanel(PanelValues& values, const LiveSceneEdits& edits)
     p.haColor = n.emission.haColor;
     p.o3Color = n.emission.o3Color;
     p.bandExposure = n.bandExposure;
-    for (size_t j = 0; j < n.stars.size(); ++j) {
+    const std::vector<NebulaStarSettings> stars = edits.editableStars(size_t(index));
+    for (size_t j = 0; j < stars.size(); ++j) {
         StarPanelValues star;
-        const NebulaStarSettings& s = n.stars[j];
+        const NebulaStarSettings& s = stars[j];
         star.label = "star " + std::to_string(j);
-        if (!s.catalogStar.empty())
+        if (n.stars.empty())
+            star.label = "default star";
+        else if (!s.catalogStar.empty())
             star.label += " (" + s.catalogStar + ")";
         else if (!s.name.empty())
             star.label += " (" + s.name + ")";
@@ -97,10 +100,10 @@ void fillPanel(PanelValues& values, const LiveSceneEdits& edits)
         star.movable = edits.starMovable(size_t(index), j);
         p.stars.push_back(star);
     }
-    if (n.stars.empty())
-        p.starsNote = n.defaultStar ? "lit by its default star (give it [[nebula.star]] entries "
-                                      "to edit the light)"
-                                    : "no star lights it";
+    if (stars.empty())
+        p.starsNote = n.photograph.present ? "lit by the star its photograph's fit chose (give it "
+                                             "[[nebula.star]] entries to edit the light)"
+                                           : "no star lights it";
 }
 
 std::string applyPanel(const PanelValues& before, const PanelValues& after, LiveSceneEdits& edits)
@@ -181,6 +184,7 @@ std::string applyPanel(const PanelValues& before, const PanelValues& after, Live
         n.emission.haColor = p.haColor;
         n.emission.o3Color = p.o3Color;
         n.bandExposure = p.bandExposure;
+        if (n.stars.empty()) n.stars = edits.editableStars(size_t(p.index));  // the default star
         for (size_t j = 0; j < n.stars.size() && j < p.stars.size(); ++j) {
             n.stars[j].luminosityLsun = p.stars[j].luminosityLsun;
             n.stars[j].temperatureK = p.stars[j].temperatureK;

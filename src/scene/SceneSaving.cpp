@@ -122,6 +122,20 @@ void saveNebula(toml::table& entry, const NebulaSettings& was, const NebulaSetti
         setVec3(emission, "oiii_color", e0.o3Color, e1.o3Color);
     }
     setVec3(entry, "band_exposure", was.bandExposure, now.bandExposure);
+    if (was.stars.empty() && !now.stars.empty() && !entry.contains("star")) {
+        // The default star, edited: written whole, as the [[nebula.star]] it has become.
+        toml::array written;
+        for (const NebulaStarSettings& star : now.stars) {
+            toml::table t;
+            if (!star.name.empty()) t.insert_or_assign("name", star.name);
+            t.insert_or_assign("offset_pc", vec3Array(star.offsetPc));
+            t.insert_or_assign("luminosity_lsun", star.luminosityLsun);
+            t.insert_or_assign("temperature_k", star.temperatureK);
+            if (!star.visible) t.insert_or_assign("visible", false);
+            written.push_back(std::move(t));
+        }
+        entry.insert_or_assign("star", std::move(written));
+    }
     toml::array* stars = entry["star"].as_array();
     for (size_t j = 0; stars && j < now.stars.size() && j < was.stars.size() && j < stars->size();
          ++j) {

@@ -67,3 +67,9 @@ add_test(NAME viewer.multiple_scattering_under_xvfb
                  ${CMAKE_CURRENT_SOURCE_DIR}/scenes/reflection.toml
                  ${CMAKE_CURRENT_SOURCE_DIR}/viewer/multiple_scattering.script ${CMAKE_CURRENT_BINARY_DIR}/viewer/multiple)
 set_tests_properties(viewer.multiple_scattering_under_xvfb PROPERTIES LABELS viewer TIMEOUT 240)
+# The default star edited from the panel: the light swept again, the sprite moved with it.
+add_test(NAME viewer.default_star_under_xvfb
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/drive_round_trip.sh $<TARGET_FILE:nebula>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/scenes/default_star.toml
+                 ${CMAKE_CURRENT_SOURCE_DIR}/viewer/default_star.script ${CMAKE_CURRENT_BINARY_DIR}/viewer/default_star)
+set_tests_properties(viewer.default_star_under_xvfb PROPERTIES LABELS viewer TIMEOUT 240)

@@ -55,16 +55,17 @@ std::vector<StarFieldNebula> starFieldNebulae(const BuiltScene& built, const Sce
     return nebulae;
 }
 
-void addStarField(BuiltScene& built, const Scene& scene, const std::vector<StarSprite>& stars,
-                  const glm::dvec3& origin, const ShaderLibrary& shaders)
+StarField* addStarField(BuiltScene& built, const Scene& scene, const std::vector<StarSprite>& stars,
+                        const glm::dvec3& origin, const ShaderLibrary& shaders)
 {
-    if (stars.empty()) return;
+    if (stars.empty()) return nullptr;
     osg::ref_ptr<StarField> field = new StarField(stars, origin, shaders);
     field->setBrightness(scene.stars.brightness);
     field->setBloom(scene.stars.bloom);
     field->setNebulae(starFieldNebulae(built, scene));
     built.root->addChild(makeStarFieldNode(field.get()));
     built.starFields.push_back(field);
+    return field.get();
 }
 
 // The Monte-Carlo tables of a reflection/emission nebula's bands, from the scene's file or
@@ -220,19 +221,39 @@ std::vector<StarSprite> sceneStarSprites(const Scene& scene)
     for (const StarSettings& star : scene.starList)
         sprites.push_back({star.position, star.absMag, starColourFromBv(star.bv)});
     // A reflection nebula's illuminating stars shine where they are, inside or beside it.
-    for (const NebulaSettings& nebula : scene.nebulae) {
-        if (nebula.opticsModel != OpticsModel::ReflectionEmission) continue;
-        const glm::dmat4 toWorld = worldFromTexture(nebula);
-        for (const NebulaStarSettings& star : effectiveIlluminatingStars(nebula)) {
-            // A catalogue star's sprite is the catalogue field's (catalogStarSprites).
-            if (!star.visible || star.catalogIndex >= 0) continue;
-            const glm::dvec3 world =
-                glm::dvec3(toWorld * glm::dvec4(starPositionTex(nebula, star), 1.0));
-            sprites.push_back({world, absoluteMagnitudeFromLuminosity(star.luminosityLsun),
-                               blackbodyLinearSrgb(star.temperatureK)});
+    for (const NebulaSettings& nebula : scene.nebulae)
+        for (const NebulaStarSettings& star : effectiveIlluminatingStars(nebula))
+            if (const std::optional<StarSprite> sprite = nebulaStarSprite(nebula, star))
+                sprites.push_back(*sprite);
+    return sprites;
+}
+
+std::optional<StarSprite> nebulaStarSprite(const NebulaSettings& nebula,
+                                           const NebulaStarSettings& star)
+{
+    // A catalogue star's sprite is the catalogue field's (catalogStarSprites).
+    if (nebula.opticsModel != OpticsModel::ReflectionEmission || !star.visible ||
+        star.catalogIndex >= 0)
+        return std::nullopt;
+    const glm::dvec3 world =
+        glm::dvec3(worldFromTexture(nebula) * glm::dvec4(starPositionTex(nebula, star), 1.0));
+    return StarSprite{world, absoluteMagnitudeFromLuminosity(star.luminosityLsun),
+                      blackbodyLinearSrgb(star.temperatureK)};
+}
+
+int sceneStarSpriteIndex(const Scene& scene, size_t nebula, size_t star)
+{
+    if (scene.stars.present && !scene.stars.enabled) return -1;
+    int index = int(scene.starList.size());
+    for (size_t i = 0; i < scene.nebulae.size(); ++i) {
+        const std::vector<NebulaStarSettings> stars = effectiveIlluminatingStars(scene.nebulae[i]);
+        for (size_t j = 0; j < stars.size(); ++j) {
+            const bool drawn = nebulaStarSprite(scene.nebulae[i], stars[j]).has_value();
+            if (i == nebula && j == star) return drawn ? index : -1;
+            index += drawn;
         }
     }
-    return sprites;
+    return -1;
 }
 
 BuiltScene buildSceneGraph(const Scene& scene, VolumeTextureFormat textureFormat,
@@ -344,7 +365,7 @@ BuiltScene buildSceneGraph(const Scene& scene, VolumeTextureFormat textureFormat
     const std::vector<StarSprite> sceneStars = sceneStarSprites(scene);
     glm::dvec3 mean(0.0);
     for (const StarSprite& s : sceneStars) mean += s.positionPc / double(sceneStars.size());
-    addStarField(built, scene, sceneStars, mean, shaders);
+    built.sceneStarField = addStarField(built, scene, sceneStars, mean, shaders);
     return built;
 }
 

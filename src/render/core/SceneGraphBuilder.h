@@ -7,6 +7,7 @@
 #include <array>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <osg/Group>
 #include <osg/MatrixTransform>
 #include <stdexcept>
@@ -70,6 +71,9 @@ struct BuiltScene {
     // The [stars] catalogue (origin the Sun) and the [[star]] entries (origin their mean), each
     // attenuated by the nebulae; empty without stars or with [stars] enabled = false.
     std::vector<osg::ref_ptr<StarField>> starFields;
+    // The field of the [[star]] entries and the nebulae's own visible stars (sceneStarSprites),
+    // also in starFields; null when there are none.
+    osg::ref_ptr<StarField> sceneStarField;
     // The [stars] catalogue when it is a star octree (streamed; then no catalogue StarField, and
     // starFields holds the empty field whose nebulae the octree's nodes draw with).
     osg::ref_ptr<StarOctreeField> starOctree;
@@ -81,6 +85,12 @@ struct BuiltScene {
 // [[star]] entries. Throws std::runtime_error naming the file when the catalogue cannot be read.
 std::vector<StarSprite> catalogStarSprites(const Scene& scene);
 std::vector<StarSprite> sceneStarSprites(const Scene& scene);
+// The sprite of a reflection nebula's illuminating star (one of effectiveIlluminatingStars):
+// none when it is not visible, or a catalogue star (its sprite is the catalogue's).
+std::optional<StarSprite> nebulaStarSprite(const NebulaSettings& nebula,
+                                           const NebulaStarSettings& star);
+// Its index among sceneStarSprites(scene), or -1.
+int sceneStarSpriteIndex(const Scene& scene, size_t nebula, size_t star);
 
 // A file the scene names (a star catalogue) is missing or wrong: the user's to fix.
 class SceneDataError : public std::runtime_error {

@@ -54,6 +54,23 @@ StarField::StarField(const std::vector<StarSprite>& stars, const glm::dvec3& ori
 {
 }
 
+void StarField::setStar(size_t index, const StarSprite& star)
+{
+    auto* positions = dynamic_cast<osg::Vec3Array*>(getVertexArray());
+    auto* colours = dynamic_cast<osg::Vec3Array*>(getColorArray());
+    auto* magnitudeAndLow = dynamic_cast<osg::Vec4Array*>(getTexCoordArray(0));
+    if (!positions || !colours || !magnitudeAndLow || index >= positions->size())
+        throw std::out_of_range("StarField::setStar: no star " + std::to_string(index));
+    const SplitPosition split = splitPosition(star.positionPc - _origin);
+    (*positions)[index] = split.high;
+    (*colours)[index] = osg::Vec3(float(star.colour.x), float(star.colour.y), float(star.colour.z));
+    (*magnitudeAndLow)[index] =
+        osg::Vec4(float(star.absMag), split.low.x(), split.low.y(), split.low.z());
+    positions->dirty();
+    colours->dirty();
+    magnitudeAndLow->dirty();
+}
+
 StarField::StarField(const std::vector<StarSprite>& stars, const glm::dvec3& originPc,
                      osg::ref_ptr<osg::Program> program)
     : _origin(originPc), _count(unsigned(stars.size()))

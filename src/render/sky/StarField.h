@@ -62,6 +62,9 @@ public:
               osg::ref_ptr<osg::Program> program);
 
     void setBrightness(double stops);
+    // Star `index` (of those it was made with) is now this one: moved, brighter, another colour
+    // (the viewer's panel edits a nebula's star).
+    void setStar(size_t index, const StarSprite& star);
     // [stars] bloom: bright stars drawn bigger, their flux unchanged (physics/star_sprite.h).
     void setBloom(bool on) { _bloom = on; }
     // Stars fainter than this apparent V seen from the camera are not drawn (the star octree's

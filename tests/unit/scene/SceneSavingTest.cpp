@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "SceneTestUtil.h"
+#include "scene/NebulaOptics.h"
 #include "scene/SceneSaving.h"
 
 namespace nebula::test {
@@ -123,6 +124,38 @@ TEST(SceneSaving, UnchangedValuesAreNotWrittenSoDerivedOnesStayDerived)
     const Scene back = loaded(text);
     EXPECT_EQ(back.nebulae[0].stars[1].temperatureK, original.nebulae[0].stars[1].temperatureK);
     EXPECT_EQ(back.nebulae[0].dust.gPerBand, original.nebulae[0].dust.gPerBand);
+}
+
+// The second nebula has no [[nebula.star]]: the panel edits its default star, which the edited
+// scene holds as a star of its own (LiveSceneEdits); saved, it is a [[nebula.star]] that loads
+// to the same star. Multiple scattering switched on is written as its key.
+TEST(SceneSaving, AnEditedDefaultStarIsWrittenAsANebulaStar)
+{
+    const Scene original = loaded(kScene);
+    ASSERT_TRUE(original.nebulae[1].stars.empty());
+    ASSERT_TRUE(original.nebulae[1].defaultStar);
+    Scene edited = original;
+    NebulaSettings& other = edited.nebulae[1];
+    other.stars = effectiveIlluminatingStars(other);
+    ASSERT_EQ(other.stars.size(), 1u);
+    other.stars[0].offsetPc = {1.0, -0.5, 0.25};
+    other.stars[0].luminosityLsun = 6.0e4;
+    other.dust.multipleScattering = true;
+    SavedView view;
+    view.pose.eye = original.camera.position;
+    view.pose.lookAt = original.camera.lookAt;
+    const Scene back = loaded(savedSceneText(kScene, original, edited, view, "."));
+    ASSERT_EQ(back.nebulae[1].stars.size(), 1u);
+    const std::vector<NebulaStarSettings> stars = effectiveIlluminatingStars(back.nebulae[1]);
+    ASSERT_EQ(stars.size(), 1u);
+    EXPECT_EQ(stars[0].offsetPc, glm::dvec3(1.0, -0.5, 0.25));
+    EXPECT_EQ(stars[0].luminosityLsun, 6.0e4);
+    EXPECT_EQ(stars[0].temperatureK,
+              effectiveIlluminatingStars(original.nebulae[1])[0].temperatureK);
+    EXPECT_TRUE(stars[0].visible);
+    EXPECT_TRUE(back.nebulae[1].dust.multipleScattering);
+    EXPECT_FALSE(back.nebulae[0].dust.multipleScattering);
+    EXPECT_EQ(back.nebulae[0].stars.size(), 2u);  // the first nebula's stars as they were
 }
 
 TEST(SceneSaving, PathsResolveFromAnotherFolder)
