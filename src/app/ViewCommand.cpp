@@ -134,6 +134,11 @@ int runView(const ViewOptions& options)
         }
         RenderSettings size = loaded.ok() ? loaded.scene.render : RenderSettings{};
         if (!options.size.empty()) applyViewSize(options.size, size);
+        if (!options.screenshotSize.empty()) {
+            RenderSettings checked;
+            applyViewSize(options.screenshotSize, checked,
+                          "--screenshot-size");  // before the window
+        }
         if (!options.record.empty()) {
             const std::filesystem::path parent =
                 std::filesystem::path(options.record).parent_path();
@@ -272,6 +277,10 @@ void addViewCommand(CLI::App& app, int& exitCode)
            "(what the window shows: with the labels and the panel), STEM-0001.exr (the HDR "
            "frame, with its camera) and STEM-0001.csv (its camera)")
         ->capture_default_str();
+    cmd->add_option("--screenshot-size", options->screenshotSize,
+                    "WIDTHxHEIGHT: P renders STEM-000N.png and .exr at this size (the scene as "
+                    "edited, from the window's camera, as `nebula render` would), not the "
+                    "window's frame; STEM-000N-labels.png stays what the window shows");
     cmd->add_option("--goto", options->goTo,
                     "Fly to this nebula or star (name or catalogue id) at start");
     cmd->add_option("--exit-after", options->exitAfterSeconds,

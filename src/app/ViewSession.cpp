@@ -103,14 +103,14 @@ std::string formatDistance(double pc)
 
 }  // namespace
 
-void applyViewSize(const std::string& text, RenderSettings& render)
+void applyViewSize(const std::string& text, RenderSettings& render, const std::string& option)
 {
     std::smatch m;
     if (!std::regex_match(text, m, std::regex(R"((\d{1,5})[xX](\d{1,5}))")))
-        throw InputError("--size: expected WIDTHxHEIGHT such as 1280x720, got '" + text + "'");
+        throw InputError(option + ": expected WIDTHxHEIGHT such as 1280x720, got '" + text + "'");
     const int w = std::stoi(m[1]), h = std::stoi(m[2]);
     if (w < 16 || h < 16 || w > 8192 || h > 8192)
-        throw InputError("--size: width and height must be in 16..8192, got " + text);
+        throw InputError(option + ": width and height must be in 16..8192, got " + text);
     render.width = w;
     render.height = h;
 }
@@ -767,14 +767,27 @@ std::unique_ptr<ViewedScene> runViewSession(ViewedScene& shown, ViewWindow& wind
             char name[32];
             std::snprintf(name, sizeof name, "-%04d", ++shots);
             const std::string stem = options.screenshotStem + name;
+            HdrImage hdr = renderer.renderer().readHdr();
+            double aspect = double(full.width) / full.height;
+            if (!options.screenshotSize.empty()) {
+                // Another size: the scene as edited, built at that size and drawn from the
+                // window's camera as `nebula render` draws it (a few seconds: its own set-up).
+                Scene sized = edits.edited();
+                applyViewSize(options.screenshotSize, sized.render, "--screenshot-size");
+                SceneRenderer other(sized);
+                other.setExactTime(true);
+                other.renderFrame(clock.frame(), nav.pose());
+                shownImage = other.renderer().readLdr();
+                hdr = other.renderer().readHdr();
+                aspect = double(sized.render.width) / sized.render.height;
+            }
             writePng(stem + ".png", shownImage, false);
             writePng(stem + "-labels.png", shownWithLabels, false);
             // The HDR frame too, with its camera, as `nebula render` writes an EXR.
             ExrFrameInfo info;
             info.worldToCamera = exrWorldToCamera(nav.pose());
             if (renderer.scene().camera.projection == "perspective")
-                info.worldToNdc = exrWorldToNdc(nav.pose(), nav.fovDegrees(),
-                                                double(full.width) / full.height, 0.0);
+                info.worldToNdc = exrWorldToNdc(nav.pose(), nav.fovDegrees(), aspect, 0.0);
             info.projection = renderer.scene().camera.projection;
             info.frame = clock.frame();
             info.timeSeconds = t;
@@ -783,7 +796,7 @@ std::unique_ptr<ViewedScene> runViewSession(ViewedScene& shown, ViewWindow& wind
             info.exposureStops = full.exposure;
             info.scene = options.scenePath;
             info.command = "nebula view " + options.scenePath;
-            writeExr(stem + ".exr", renderer.renderer().readHdr(), &info);
+            writeExr(stem + ".exr", hdr, &info);
             writeTextAtomically(
                 stem + ".csv", cameraPathText({nav.sample(0.0)}, "the camera of " + stem + ".png"));
             if (!options.quiet) std::cerr << "[view] wrote " << stem << ".png\n";

@@ -26,10 +26,11 @@ struct ViewOptions {
     std::string size;                     // "WxH", empty: the scene's
     std::string record;                   // per-frame camera CSV written at exit
     std::string screenshotStem = "view";  // P writes STEM-0001.png (+ STEM-0001.csv, its camera)
-    double exitAfterSeconds = 0.0;        // > 0: quit after that long (benchmarks, tests)
-    std::string goTo;                     // fly to this target at start
-    double targetMs = 80.0;               // dynamic resolution: the frame time held while moving
-    bool fixedQuality = false;            // no dynamic resolution
+    std::string screenshotSize;     // "WxH": screenshots rendered at that size; "": the frame's
+    double exitAfterSeconds = 0.0;  // > 0: quit after that long (benchmarks, tests)
+    std::string goTo;               // fly to this target at start
+    double targetMs = 80.0;         // dynamic resolution: the frame time held while moving
+    bool fixedQuality = false;      // no dynamic resolution
     bool noLabels = false;
     bool vsync = true;
     bool quiet = false;
@@ -53,8 +54,9 @@ struct ViewedScene {
     std::unique_ptr<SceneRenderer> renderer;
 };
 
-// --size WxH into `render` (16..8192 each); InputError otherwise.
-void applyViewSize(const std::string& text, RenderSettings& render);
+// --size WxH into `render` (16..8192 each); InputError naming `option` otherwise.
+void applyViewSize(const std::string& text, RenderSettings& render,
+                   const std::string& option = "--size");
 
 // Makes the renderer (with --size applied) in the window's current context. Throws what
 // SceneRenderer throws (SceneDataError for data that cannot be used).

@@ -73,3 +73,9 @@ add_test(NAME viewer.default_star_under_xvfb
                  ${CMAKE_CURRENT_SOURCE_DIR}/scenes/default_star.toml
                  ${CMAKE_CURRENT_SOURCE_DIR}/viewer/default_star.script ${CMAKE_CURRENT_BINARY_DIR}/viewer/default_star)
 set_tests_properties(viewer.default_star_under_xvfb PROPERTIES LABELS viewer TIMEOUT 240)
+# --screenshot-size: a screenshot at another size than the window's, as `nebula render` draws it.
+add_test(NAME viewer.screenshot_size_under_xvfb
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/drive_screenshot_size.sh $<TARGET_FILE:nebula>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/scenes/two_nebulae.toml
+                 ${CMAKE_CURRENT_SOURCE_DIR}/viewer/screenshot_size.script ${CMAKE_CURRENT_BINARY_DIR}/viewer/screenshot_size)
+set_tests_properties(viewer.screenshot_size_under_xvfb PROPERTIES LABELS viewer TIMEOUT 240)
