@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <glm/geometric.hpp>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -15,9 +14,9 @@
 #include "app/ImageWriter.h"
 #include "app/ProgressLine.h"
 #include "data/StarCatalog.h"
+#include "data/StarOctreeCatalog.h"
 #include "data/StarOctreeFile.h"
 #include "data/SyntheticGalaxy.h"
-#include "physics/photometry_stars.h"
 
 namespace nebula {
 
@@ -63,36 +62,19 @@ int runOctree(const StarsOptions& o)
         if (const std::string skipped = load.catalog.stats().rejectionWarning(o.input);
             !skipped.empty() && !o.quiet)
             std::cerr << "[stars octree] warning: " << skipped << "\n";
-        std::vector<StarOctreeInputStar> stars;
-        const std::vector<Star>& all = load.catalog.stars();
-        stars.reserve(all.size());
-        size_t withoutV = 0;
-        for (size_t i = 0; i < all.size(); ++i) {
-            const Star& s = all[i];
-            const double distance = glm::length(s.positionPc);
-            // As the flat catalogue draws it (drawnCatalogStar): V and the J2000 distance.
-            if (!std::isfinite(s.vMag) || !(distance > 0.0)) {
-                ++withoutV;
-                continue;
-            }
-            StarOctreeInputStar star;
-            star.positionPc = s.positionPc;
-            star.absMag = float(s.vMag - distanceModulus(distance));
-            star.bv = float(s.bMinusV);
-            star.id = i;
-            stars.push_back(star);
-        }
-        if (!o.quiet)
-            std::cerr << "[stars octree] " << stars.size() << " stars (" << withoutV
-                      << " without V or position left out), building the tree ...\n";
-        const size_t count = stars.size();
-        writeStarOctree(o.out, std::move(stars), o.capacity);
+        const CatalogOctreeWrite written = writeCatalogStarOctree(o.out, load.catalog, o.capacity);
+        if (!written.dropped.empty() && !o.quiet)
+            std::cerr << "[stars octree] warning: " << written.dropped.size()
+                      << " fields the octree cannot hold were left out, the first: "
+                      << written.dropped.front() << "\n";
+        const size_t count = written.stars;
         const StarOctreeOpen check = StarOctreeFile::open(o.out);
         if (!check.ok()) throw std::runtime_error("wrote an unreadable file: " + check.error);
         if (!o.quiet)
             std::cerr << "[stars octree] wrote " << o.out << ": " << count << " stars in "
-                      << check.file->nodes().size() << " nodes, " << mib(check.file->fileBytes())
-                      << ", in " << secondsSince(start) << " s\n";
+                      << check.file->nodes().size() << " nodes (" << written.withoutV
+                      << " without V or position left out; " << written.named << " named), "
+                      << mib(check.file->fileBytes()) << ", in " << secondsSince(start) << " s\n";
         return kExitOk;
     } catch (const InputError& e) {
         std::cerr << "nebula stars octree: " << e.what() << "\n";

@@ -19,6 +19,7 @@
 // naming the file. Nothing here throws on bad input or allocates more than the file's size.
 
 #include <cstddef>
+#include <cstdint>
 #include <glm/vec3.hpp>
 #include <limits>
 #include <string>
@@ -48,8 +49,9 @@ struct Star {
     bool atInfinity = true;      // no positive parallax: positionPc = direction * 1e6 pc
     double absoluteMag = kNaN;   // M_V = V + 5 + 5 log10(parallax in arcsec); NaN if unknown
     int hip = 0;                 // Hipparcos number; 0 if none (or the catalogue does not say)
-    double pmRaCosDecMasPerYr = kNaN;  // proper motion at J2000, mu_alpha* = mu_alpha cos(Dec)
-    double pmDecMasPerYr = kNaN;       // NaN if the catalogue gives none
+    double pmRaCosDecMasPerYr = kNaN;    // proper motion at J2000, mu_alpha* = mu_alpha cos(Dec)
+    double pmDecMasPerYr = kNaN;         // NaN if the catalogue gives none
+    double radialVelocityKmPerS = kNaN;  // NaN if unknown (none of the catalogues read gives it)
 
     static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 };
@@ -84,6 +86,9 @@ struct StarCatalogLoad {
     bool ok = false;
     std::string error;  // names the file
     StarCatalog catalog;
+    // For a star octree's named stars (data/StarOctreeCatalog.h): the octree record of each of
+    // catalog.stars(), the sprite that is that star; empty for a flat catalogue.
+    std::vector<uint64_t> octreeRecords;
 };
 
 enum class StarCatalogFormat { Auto, KStarsText, KStarsBinary, Stellarium, Csv };

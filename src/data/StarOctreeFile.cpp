@@ -14,6 +14,7 @@
 #include "data/InputError.h"
 #include "data/InputFile.h"
 #include "data/MemoryBudget.h"
+#include "data/StarOctreeNames.h"
 #include "data/TemporaryFiles.h"
 
 namespace nebula {
@@ -107,23 +108,44 @@ StarOctreeOpen StarOctreeFile::open(const std::string& path)
     if (::fstat(file->_fd, &st) != 0 || !S_ISREG(st.st_mode))
         return fail("cannot open: not a regular file");
     const uint64_t size = uint64_t(st.st_size);
-    if (size < kStarOctreeHeaderBytes)
+    if (size < kStarOctreeHeaderBytesV1)
         return fail("not a star octree: " + std::to_string(size) + " bytes, shorter than its " +
-                    std::to_string(kStarOctreeHeaderBytes) + "-byte header");
-    unsigned char h[kStarOctreeHeaderBytes];
-    if (!readFully(file->_fd, h, sizeof h, 0)) return fail("cannot read the header");
+                    std::to_string(kStarOctreeHeaderBytesV1) + "-byte header");
+    unsigned char h[kStarOctreeHeaderBytes] = {};
+    if (!readFully(file->_fd, h, kStarOctreeHeaderBytesV1, 0))
+        return fail("cannot read the header");
     if (std::memcmp(h, kStarOctreeMagic, 8) != 0)
         return fail("not a star octree (magic: expected \"NSOCTREE\")");
     const uint32_t version = load<uint32_t>(h + 8);
-    if (version != kStarOctreeVersion)
-        return fail("version: " + std::to_string(version) + ", this build reads version " +
+    if (version != 1 && version != 2)
+        return fail("version: " + std::to_string(version) + ", this build reads versions 1 and " +
                     std::to_string(kStarOctreeVersion));
-    if (load<uint32_t>(h + 12) != kStarOctreeHeaderBytes)
-        return fail("headerBytes: expected " + std::to_string(kStarOctreeHeaderBytes));
+    const uint32_t headerBytes = version == 1 ? kStarOctreeHeaderBytesV1 : kStarOctreeHeaderBytes;
+    if (load<uint32_t>(h + 12) != headerBytes)
+        return fail("headerBytes: expected " + std::to_string(headerBytes) + " for version " +
+                    std::to_string(version));
+    if (size < headerBytes)
+        return fail("not a star octree: " + std::to_string(size) + " bytes, shorter than its " +
+                    std::to_string(headerBytes) + "-byte header");
+    if (headerBytes > kStarOctreeHeaderBytesV1 &&
+        !readFully(file->_fd, h + kStarOctreeHeaderBytesV1, headerBytes - kStarOctreeHeaderBytesV1,
+                   kStarOctreeHeaderBytesV1))
+        return fail("cannot read the header");
     if (load<uint32_t>(h + 16) != kStarOctreeNodeBytes)
         return fail("nodeBytes: expected " + std::to_string(kStarOctreeNodeBytes));
-    if (load<uint32_t>(h + 20) != kStarOctreeStarBytes)
-        return fail("starBytes: expected " + std::to_string(kStarOctreeStarBytes));
+    const uint32_t recordBytes = load<uint32_t>(h + 20);
+    if (recordBytes != kStarOctreeStarBytes &&
+        (version == 1 || recordBytes != kStarOctreeIdentityStarBytes))
+        return fail("starBytes: " + std::to_string(recordBytes) + ", expected " +
+                    std::to_string(kStarOctreeStarBytes) +
+                    (version == 1 ? std::string(" in version 1")
+                                  : " or " + std::to_string(kStarOctreeIdentityStarBytes)));
+    // Version 2's name table; a version 1 file has none (an empty table at its end).
+    const uint64_t nameTableOffset = load<uint64_t>(h + 64);
+    const uint32_t nameCount = load<uint32_t>(h + 72);
+    const uint64_t nameTableBytes = load<uint64_t>(h + 80);
+    if (load<uint32_t>(h + 76) != 0 || load<uint64_t>(h + 88) != 0)
+        return fail("reserved header field: expected 0");
     const uint32_t nodeCount = load<uint32_t>(h + 24);
     const uint32_t capacity = load<uint32_t>(h + 28);
     const uint64_t starCount = load<uint64_t>(h + 32);
@@ -138,9 +160,9 @@ StarOctreeOpen StarOctreeFile::open(const std::string& path)
         return fail("nodeCapacity: " + std::to_string(capacity) + ", expected 1.." +
                     std::to_string(kMaxStarOctreeNodeCapacity));
     // Regions: header, stars, node table, in that order, inside the file, not overlapping.
-    const uint64_t starBytes = saturatingMultiply(starCount, kStarOctreeStarBytes);
+    const uint64_t starBytes = saturatingMultiply(starCount, recordBytes);
     const uint64_t tableBytes = saturatingMultiply(nodeCount, kStarOctreeNodeBytes);
-    if (starDataOffset < kStarOctreeHeaderBytes || starDataOffset > size)
+    if (starDataOffset < headerBytes || starDataOffset > size)
         return fail("starDataOffset: " + std::to_string(starDataOffset) + " outside the file");
     if (saturatingAdd(starDataOffset, starBytes) > size)
         return fail("starCount: " + std::to_string(starCount) +
@@ -151,9 +173,25 @@ StarOctreeOpen StarOctreeFile::open(const std::string& path)
     if (saturatingAdd(nodeTableOffset, tableBytes) > size)
         return fail("nodeCount: " + std::to_string(nodeCount) +
                     " nodes do not fit in the file after nodeTableOffset");
-    // The table is no bigger than the file (checked above); also within the memory budget.
+    if (version >= 2) {
+        if (nameTableOffset < nodeTableOffset + tableBytes || nameTableOffset > size)
+            return fail("nameTableOffset: " + std::to_string(nameTableOffset) +
+                        " overlaps the node table or lies outside the file");
+        if (saturatingAdd(nameTableOffset, nameTableBytes) > size)
+            return fail("nameTableBytes: " + std::to_string(nameTableBytes) +
+                        " bytes do not fit in the file after nameTableOffset");
+        if (nameCount > starCount)
+            return fail("nameCount: " + std::to_string(nameCount) + " names for " +
+                        std::to_string(starCount) + " stars");
+    }
+    // The tables are no bigger than the file (checked above); also within the memory budget.
     const uint64_t inMemory = saturatingMultiply(nodeCount, sizeof(StarOctreeNode));
     if (const std::string problem = memoryBudgetProblem(inMemory, "the node table");
+        !problem.empty())
+        return fail(problem);
+    const uint64_t namesInMemory =
+        saturatingAdd(saturatingMultiply(nameCount, sizeof(StarOctreeName)), nameTableBytes);
+    if (const std::string problem = memoryBudgetProblem(namesInMemory, "the name table");
         !problem.empty())
         return fail(problem);
 
@@ -255,9 +293,30 @@ StarOctreeOpen StarOctreeFile::open(const std::string& path)
             return fail(nodeField(byOffset[k], "firstStar") + ": its stars overlap node " +
                         std::to_string(byOffset[k - 1]) + "'s");
     }
+    if (nameCount > 0) {
+        std::vector<unsigned char> names(static_cast<size_t>(nameTableBytes));
+        if (!readFully(file->_fd, names.data(), names.size(), nameTableOffset))
+            return fail("cannot read the name table");
+        if (const std::string problem = decodeStarOctreeNames(names.data(), nameTableBytes,
+                                                              nameCount, starCount, file->_names);
+            !problem.empty())
+            return fail(problem);
+        // Each name's node: the blocks tile the records (checked above), in byOffset's order.
+        for (StarOctreeName& name : file->_names) {
+            const auto holder = std::upper_bound(
+                byOffset.begin(), byOffset.end(), name.record,
+                [&](uint64_t record, uint32_t node) { return record < nodes[node].firstStar; });
+            name.node = *(holder - 1);  // record < starCount, and block 0 starts at record 0
+            name.indexInNode = uint32_t(name.record - nodes[name.node].firstStar);
+        }
+    } else if (nameTableBytes != 0) {
+        return fail("nameTableBytes: " + std::to_string(nameTableBytes) + " bytes for no names");
+    }
     file->_starCount = starCount;
     file->_nodeCapacity = capacity;
     file->_starDataOffset = starDataOffset;
+    file->_version = version;
+    file->_starBytes = recordBytes;
     file->_fileBytes = size;
     result.file = std::move(file);
     return result;
@@ -272,9 +331,8 @@ bool StarOctreeFile::readStars(uint32_t index, std::vector<StarOctreeStar>& star
         return false;
     }
     const StarOctreeNode& n = _nodes[index];
-    std::vector<unsigned char> bytes(size_t(n.starCount) * kStarOctreeStarBytes);
-    if (!readFully(_fd, bytes.data(), bytes.size(),
-                   _starDataOffset + n.firstStar * kStarOctreeStarBytes)) {
+    std::vector<unsigned char> bytes(size_t(n.starCount) * _starBytes);
+    if (!readFully(_fd, bytes.data(), bytes.size(), _starDataOffset + n.firstStar * _starBytes)) {
         error = _path + ": " + nodeField(index, "stars") + ": cannot read them";
         return false;
     }
@@ -283,11 +341,17 @@ bool StarOctreeFile::readStars(uint32_t index, std::vector<StarOctreeStar>& star
     // can put it a hair outside.
     const double extent = n.halfSize * (1.0 + 1e-5) + 1e-6;
     for (uint32_t k = 0; k < n.starCount; ++k) {
-        const unsigned char* r = bytes.data() + size_t(k) * kStarOctreeStarBytes;
+        const unsigned char* r = bytes.data() + size_t(k) * _starBytes;
         StarOctreeStar& s = stars[k];
         s.offsetPc = {load<double>(r), load<double>(r + 8), load<double>(r + 16)};
         s.absMag = load<float>(r + 24);
         s.bv = load<float>(r + 28);
+        if (_starBytes == kStarOctreeIdentityStarBytes) {
+            s.hip = load<uint32_t>(r + 32);
+            s.pmRaCosDecMasPerYr = load<float>(r + 36);
+            s.pmDecMasPerYr = load<float>(r + 40);
+            s.radialVelocityKmPerS = load<float>(r + 44);
+        }
         auto bad = [&](const std::string& what) {
             error = _path + ": " + nodeField(index, "star ") + std::to_string(k) + " " + what;
             stars.clear();
@@ -305,6 +369,17 @@ bool StarOctreeFile::readStars(uint32_t index, std::vector<StarOctreeStar>& star
             return bad("absMag: not the node's faintestAbsMag");
         if (!std::isnan(s.bv) && !(s.bv >= -5.0f && s.bv <= 10.0f))
             return bad("bv: expected NaN (unknown) or -5..10");
+        // A proper motion is both components or neither (the epoch moves a star by both).
+        const bool pmRaKnown = !std::isnan(s.pmRaCosDecMasPerYr);
+        if (pmRaKnown != !std::isnan(s.pmDecMasPerYr))
+            return bad("pmDec: NaN in one proper-motion component only");
+        if (pmRaKnown && !(std::abs(s.pmRaCosDecMasPerYr) <= kMaxStarOctreeProperMotionMasPerYr))
+            return bad("pmRaCosDec: expected NaN or at most 1e5 mas/yr");
+        if (pmRaKnown && !(std::abs(s.pmDecMasPerYr) <= kMaxStarOctreeProperMotionMasPerYr))
+            return bad("pmDec: expected NaN or at most 1e5 mas/yr");
+        if (!std::isnan(s.radialVelocityKmPerS) &&
+            !(std::abs(s.radialVelocityKmPerS) <= kMaxStarOctreeRadialVelocityKmPerS))
+            return bad("radialVelocity: expected NaN or slower than light");
     }
     return true;
 }
@@ -356,8 +431,9 @@ std::vector<SelectedStarNode> selectStarOctreeNodes(const std::vector<StarOctree
 // --- Writing --------------------------------------------------------------------------------
 
 StarOctreeWriter::StarOctreeWriter(const std::string& path, const glm::dvec3& rootCentre,
-                                   double rootHalfSize, uint32_t capacity)
-    : _path(path), _capacity(capacity)
+                                   double rootHalfSize, uint32_t capacity,
+                                   const std::vector<StarOctreeIdentity>* identities)
+    : _path(path), _capacity(capacity), _identities(identities)
 {
     if (capacity < 1 || capacity > kMaxStarOctreeNodeCapacity)
         throw InputError("node capacity " + std::to_string(capacity) + ": expected 1.." +
@@ -411,16 +487,38 @@ void StarOctreeWriter::fillNode(uint32_t index, const StarOctreeInputStar* stars
     if (count == 0) return;
     n.brightestAbsMag = stars[0].absMag;
     n.faintestAbsMag = stars[count - 1].absMag;
-    _buffer.resize(count * kStarOctreeStarBytes);
+    const size_t recordBytes = _identities ? kStarOctreeIdentityStarBytes : kStarOctreeStarBytes;
+    _buffer.resize(count * recordBytes);
     auto* out = reinterpret_cast<unsigned char*>(_buffer.data());
     for (size_t k = 0; k < count; ++k) {
         const glm::dvec3 d = stars[k].positionPc - n.centre;
-        unsigned char* r = out + k * kStarOctreeStarBytes;
+        unsigned char* r = out + k * recordBytes;
         store<double>(r, d.x);
         store<double>(r + 8, d.y);
         store<double>(r + 16, d.z);
         store<float>(r + 24, stars[k].absMag);
         store<float>(r + 28, stars[k].bv);
+        if (!_identities) continue;
+        if (stars[k].id >= _identities->size())
+            throw InputError(_path + ": star " + std::to_string(stars[k].id) +
+                             " has no identity (the writer's input is inconsistent)");
+        const StarOctreeIdentity& identity = (*_identities)[size_t(stars[k].id)];
+        // Nothing readStars would refuse.
+        const bool moves = !std::isnan(identity.pmRaCosDecMasPerYr);
+        if (moves != !std::isnan(identity.pmDecMasPerYr) ||
+            (moves &&
+             !(std::abs(identity.pmRaCosDecMasPerYr) <= kMaxStarOctreeProperMotionMasPerYr &&
+               std::abs(identity.pmDecMasPerYr) <= kMaxStarOctreeProperMotionMasPerYr)) ||
+            (!std::isnan(identity.radialVelocityKmPerS) &&
+             !(std::abs(identity.radialVelocityKmPerS) <= kMaxStarOctreeRadialVelocityKmPerS)))
+            throw InputError(_path + ": star " + std::to_string(stars[k].id) +
+                             ": a proper motion (both components, at most 1e5 mas/yr) or radial "
+                             "velocity (slower than light) the file cannot hold");
+        store<uint32_t>(r + 32, identity.hip);
+        store<float>(r + 36, identity.pmRaCosDecMasPerYr);
+        store<float>(r + 40, identity.pmDecMasPerYr);
+        store<float>(r + 44, identity.radialVelocityKmPerS);
+        if (hasStarOctreeName(identity)) _named.push_back({_starsWritten + k, stars[k].id});
     }
     if (std::fwrite(out, 1, _buffer.size(), _out) != _buffer.size())
         throw InputError(_path + ": cannot write (" + std::strerror(errno) + ")");
@@ -470,7 +568,8 @@ void StarOctreeWriter::finish()
 {
     for (size_t i = 0; i < _nodes.size(); ++i)
         if (!_filled[i]) fillNode(uint32_t(i), nullptr, 0);
-    const uint64_t tableOffset = kStarOctreeHeaderBytes + _starsWritten * kStarOctreeStarBytes;
+    const uint64_t recordBytes = _identities ? kStarOctreeIdentityStarBytes : kStarOctreeStarBytes;
+    const uint64_t tableOffset = kStarOctreeHeaderBytes + _starsWritten * recordBytes;
     std::vector<unsigned char> table(_nodes.size() * kStarOctreeNodeBytes, 0);
     for (size_t i = 0; i < _nodes.size(); ++i) {
         const StarOctreeNode& n = _nodes[i];
@@ -486,19 +585,30 @@ void StarOctreeWriter::finish()
         store<uint32_t>(r + 52, n.firstChild);
         store<uint32_t>(r + 56, n.childMask);
     }
+    // Nodes are filled in any order (SyntheticGalaxy), so the names are sorted here.
+    std::sort(_named.begin(), _named.end());
+    std::vector<std::pair<uint64_t, const StarOctreeIdentity*>> named;
+    named.reserve(_named.size());
+    for (const auto& [record, id] : _named) named.push_back({record, &(*_identities)[size_t(id)]});
+    const std::vector<unsigned char> names = encodeStarOctreeNames(named, _path);
+    const uint64_t namesOffset = tableOffset + table.size();
     unsigned char h[kStarOctreeHeaderBytes] = {};
     std::memcpy(h, kStarOctreeMagic, 8);
     store<uint32_t>(h + 8, kStarOctreeVersion);
     store<uint32_t>(h + 12, kStarOctreeHeaderBytes);
     store<uint32_t>(h + 16, kStarOctreeNodeBytes);
-    store<uint32_t>(h + 20, kStarOctreeStarBytes);
+    store<uint32_t>(h + 20, uint32_t(recordBytes));
     store<uint32_t>(h + 24, uint32_t(_nodes.size()));
     store<uint32_t>(h + 28, _capacity);
     store<uint64_t>(h + 32, _starsWritten);
     store<uint64_t>(h + 40, kStarOctreeHeaderBytes);
     store<uint64_t>(h + 48, tableOffset);
-    store<uint64_t>(h + 56, tableOffset + table.size());
+    store<uint64_t>(h + 56, namesOffset + names.size());
+    store<uint64_t>(h + 64, namesOffset);
+    store<uint32_t>(h + 72, uint32_t(named.size()));
+    store<uint64_t>(h + 80, names.size());
     const bool ok = std::fwrite(table.data(), 1, table.size(), _out) == table.size() &&
+                    std::fwrite(names.data(), 1, names.size(), _out) == names.size() &&
                     std::fseek(_out, 0, SEEK_SET) == 0 &&
                     std::fwrite(h, 1, sizeof h, _out) == sizeof h && std::fflush(_out) == 0 &&
                     ::fsync(fileno(_out)) == 0;
@@ -509,7 +619,7 @@ void StarOctreeWriter::finish()
 }
 
 void writeStarOctree(const std::string& path, std::vector<StarOctreeInputStar> stars,
-                     uint32_t capacity)
+                     uint32_t capacity, const std::vector<StarOctreeIdentity>* identities)
 {
     // About the Sun, so the stars near it (held by deep, small nodes, or by the root when bright)
     // are stored with the precision of their own distance.
@@ -523,7 +633,7 @@ void writeStarOctree(const std::string& path, std::vector<StarOctreeInputStar> s
         }
     half = half > 0.0 ? half * (1.0 + 1e-6) : 1.0;
     writeAtomically(path, [&](const std::string& temporary) {
-        StarOctreeWriter writer(temporary, glm::dvec3(0.0), half, capacity);
+        StarOctreeWriter writer(temporary, glm::dvec3(0.0), half, capacity, identities);
         writer.buildSubtree(0, std::move(stars));
         writer.finish();
     });

@@ -3,16 +3,27 @@
 // renderer streams a node at a time, as Gaia Sky streams Gaia's. docs/stars-octree.md has the
 // model and the measured figures.
 //
-// Layout (little-endian; every offset in bytes from the start of the file):
-//   header, 64 bytes:
+// Layout (little-endian; every offset in bytes from the start of the file). Version 2 (written
+// now) adds star identity; version 1 files (no identity, 64-byte header) are still read, and read
+// as version 2 files without names, HIP numbers or motions.
+//   header, 64 bytes (version 1) or 96 (version 2):
 //     0  char[8] magic "NSOCTREE"        24 u32 nodeCount
-//     8  u32 version (1)                 28 u32 nodeCapacity (most stars one node may hold)
-//     12 u32 headerBytes (64)            32 u64 starCount (all nodes together)
-//     16 u32 nodeBytes (64)              40 u64 starDataOffset (>= 64)
-//     20 u32 starBytes (32)              48 u64 nodeTableOffset
-//                                        56 u64 fileBytes (the file's size: truncation shows)
-//   star records, 32 bytes each, at starDataOffset: f64 x, y, z (pc, relative to the centre of
-//     the node that holds the star), f32 absolute V magnitude, f32 B-V (NaN: unknown);
+//     8  u32 version (1 or 2)            28 u32 nodeCapacity (most stars one node may hold)
+//     12 u32 headerBytes (64; 96 in v2)  32 u64 starCount (all nodes together)
+//     16 u32 nodeBytes (64)              40 u64 starDataOffset (>= headerBytes)
+//     20 u32 starBytes (32; v2: 32 or    48 u64 nodeTableOffset
+//        48, the records with identity)  56 u64 fileBytes (the file's size: truncation shows)
+//     version 2 only:
+//     64 u64 nameTableOffset (>= the node table's end)   80 u64 nameTableBytes
+//     72 u32 nameCount                                   88 u64 reserved (0)
+//     76 u32 reserved (0)
+//   star records, starBytes each, at starDataOffset: f64 x, y, z (pc, relative to the centre of
+//     the node that holds the star), f32 absolute V magnitude, f32 B-V (NaN: unknown); records
+//     of 48 bytes go on with the star's identity, what the epoch and the catalogue's lookups need:
+//     32 u32 Hipparcos number (0: none), 36 f32 proper motion in RA * cos(Dec), 40 f32 in Dec
+//     (mas/yr at J2000; both NaN: none), 44 f32 radial velocity (km/s, receding positive; NaN:
+//     unknown). A catalogue's 600k stars pay 16 bytes each for it; `nebula stars galaxy`
+//     writes 32-byte records (its stars have no identity) and pays nothing;
 //   node table, nodeCount records of 64 bytes at nodeTableOffset:
 //     0 f64 centre x, y, z (pc, ICRS from the Sun)   44 f32 brightest absolute V of the node
 //     24 f64 halfSize (pc; the node is a cube)        48 f32 faintest absolute V of the node
@@ -20,6 +31,14 @@
 //     40 u32 starCount (<= nodeCapacity)              56 u32 childMask (bit o: octant o;
 //                                                        o = (x > c) | (y > c) << 1 | (z > c) << 2)
 //                                                     60 u32 reserved (0)
+//   name table (version 2), nameTableBytes at nameTableOffset: only named stars pay for it
+//     (Stellarium's catalogue: ~4700 of 600k). nameCount entries of 16 bytes, then their text:
+//     0 u64 star (record index; strictly increasing)   12 u8 name bytes (proper name, "" none)
+//     8 u32 textOffset (from the start of the text;     13 u8 designation bytes ("alp CMa")
+//       each entry's text follows the one before)       14 u8 spectral type bytes ("A0")
+//                                                       15 u8 reserved (0)
+//     the entry's strings back to back at textOffset, no terminators; a name or a designation
+//     (or both) not empty; UTF-8 without control characters; the text exactly the entries'.
 // Node 0 is the root. A node's children are the nodes firstChild, firstChild + 1, ... one per set
 // bit of childMask in octant order, each the octant's cube (half the size, centre offset by a
 // quarter of the parent's size).
@@ -37,29 +56,41 @@
 // is the Sun, which put Sirius 0.06 pc (1.3 deg) off. The renderer draws each node about its own
 // centre (StarField's high/low split), so no world coordinate reaches float.
 //
-// Hostile files: open() reads the header and the node table only, and refuses (with the file,
-// the node and the field) counts that do not fit the file, regions outside it or overlapping,
-// star blocks that overlap or leave stars uncounted, non-finite or non-positive geometry, a child
-// that is not its parent's octant, a node with two parents, children before their parent (so
-// there are no cycles), depth > kMaxStarOctreeDepth, a child brighter than its parent.
-// readStars() checks each record of the block it reads (finite, inside the node's cube, sorted,
-// the node's brightest and faintest). Nothing here allocates more than the file's size warrants.
+// Hostile files: open() reads the header, the node table and the name table only, and refuses (with
+// the file, the node and the field) counts that do not fit the file, regions outside it or
+// overlapping, star blocks that overlap or leave stars uncounted, non-finite or non-positive
+// geometry, a child that is not its parent's octant, a node with two parents, children before their
+// parent (so there are no cycles), depth > kMaxStarOctreeDepth, a child brighter than its parent;
+// names outside the table or the records, out of order, overlapping, empty, not UTF-8 or with
+// control characters (StarOctreeNames.cpp). readStars() checks each record of the block it reads
+// (finite, inside the node's cube, sorted, the node's brightest and faintest; a motion finite and
+// bounded, or NaN). Nothing here allocates more than the file's size warrants.
 
 #include <array>
 #include <cstdint>
 #include <cstdio>
 #include <glm/vec3.hpp>
+#include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace nebula {
 
 constexpr char kStarOctreeMagic[8] = {'N', 'S', 'O', 'C', 'T', 'R', 'E', 'E'};
-constexpr uint32_t kStarOctreeVersion = 1;
-constexpr uint32_t kStarOctreeHeaderBytes = 64;
+constexpr uint32_t kStarOctreeVersion = 2;  // written; 1 is read too
+constexpr uint32_t kStarOctreeHeaderBytes = 96;
+constexpr uint32_t kStarOctreeHeaderBytesV1 = 64;
 constexpr uint32_t kStarOctreeNodeBytes = 64;
-constexpr uint32_t kStarOctreeStarBytes = 32;
+constexpr uint32_t kStarOctreeStarBytes = 32;          // position, absolute V, B-V
+constexpr uint32_t kStarOctreeIdentityStarBytes = 48;  // + HIP, proper motion, radial velocity
+constexpr uint32_t kStarOctreeNameEntryBytes = 16;
+// Bounds of a record's motion: 10^5 mas/yr is ten times Barnard's star's; faster than light is
+// no star.
+constexpr float kMaxStarOctreeProperMotionMasPerYr = 1.0e5f;
+constexpr float kMaxStarOctreeRadialVelocityKmPerS = 299792.0f;
+constexpr float kStarOctreeNaN = std::numeric_limits<float>::quiet_NaN();
 constexpr uint32_t kMaxStarOctreeNodeCapacity = 1u << 20;
 constexpr int kMaxStarOctreeDepth = 48;  // 2^-48 of a 1e6 pc root is 4e-9 pc
 
@@ -81,6 +112,21 @@ struct StarOctreeStar {
     glm::dvec3 offsetPc{0.0};  // from the node's centre
     float absMag = 0.0f;
     float bv = 0.0f;  // NaN: unknown
+    // Identity (48-byte records; a file without it reads 0 and NaN):
+    uint32_t hip = 0;                           // Hipparcos number, 0: none
+    float pmRaCosDecMasPerYr = kStarOctreeNaN;  // proper motion at J2000; NaN: none
+    float pmDecMasPerYr = kStarOctreeNaN;
+    float radialVelocityKmPerS = kStarOctreeNaN;  // NaN: unknown
+};
+
+// A named star of the file's name table.
+struct StarOctreeName {
+    uint64_t record = 0;       // its star record: node.firstStar + indexInNode
+    uint32_t node = 0;         // the node that holds it
+    uint32_t indexInNode = 0;  // in readStars' block
+    std::string name;          // proper name ("Sirius"); "" when it has only a designation
+    std::string designation;   // "alp CMa"; may be ""
+    std::string spectralType;  // "A0"; may be ""
 };
 
 // Whether `path` is a regular file that begins with the star octree's magic (what a scene's
@@ -113,6 +159,12 @@ public:
     uint64_t starCount() const { return _starCount; }
     uint32_t nodeCapacity() const { return _nodeCapacity; }
     uint64_t fileBytes() const { return _fileBytes; }
+    uint32_t version() const { return _version; }
+    // Whether the records carry HIP numbers, proper motions and radial velocities.
+    bool hasIdentity() const { return _starBytes == kStarOctreeIdentityStarBytes; }
+    uint32_t starBytes() const { return _starBytes; }
+    // The name table, by record (checked when the file was opened).
+    const std::vector<StarOctreeName>& names() const { return _names; }
 
     // The node's star records, checked; false with `error` (file, node, star, field) when the
     // block is damaged or cannot be read. Thread-safe (pread).
@@ -123,6 +175,9 @@ private:
     std::string _path;
     int _fd = -1;
     std::vector<StarOctreeNode> _nodes;
+    std::vector<StarOctreeName> _names;
+    uint32_t _version = 0;
+    uint32_t _starBytes = kStarOctreeStarBytes;
     uint64_t _starCount = 0;
     uint32_t _nodeCapacity = 0;
     uint64_t _starDataOffset = 0;
@@ -153,6 +208,18 @@ struct StarOctreeInputStar {
     float bv = 0.0f;
     uint64_t id = 0;  // breaks ties of absMag, so the order (and the file) is deterministic
 };
+// What a star octree keeps of a catalogue star beside its light (StarOctreeInputStar stays 40
+// bytes: the galaxy writer holds 10^7 of them), looked up by the input star's id.
+struct StarOctreeIdentity {
+    uint32_t hip = 0;
+    float pmRaCosDecMasPerYr = kStarOctreeNaN;
+    float pmDecMasPerYr = kStarOctreeNaN;
+    float radialVelocityKmPerS = kStarOctreeNaN;
+    std::string name;  // "" when none (a name table entry needs a name or a designation)
+    std::string designation;
+    std::string spectralType;
+};
+
 // The writer's total order: brightest first, then by id.
 inline bool brighterFirst(const StarOctreeInputStar& a, const StarOctreeInputStar& b)
 {
@@ -162,12 +229,17 @@ inline bool brighterFirst(const StarOctreeInputStar& a, const StarOctreeInputSta
 // Writes a star octree to one (temporary) path, a node at a time: the star blocks in the order
 // nodes are filled, then the node table and the header (finish). Nodes are allocated before they
 // are filled, so a caller can lay out the top of the tree first and fill subtrees later
-// (SyntheticGalaxy does, one spatial cell at a time). Throws InputError (naming the path) when it
-// cannot write, and when more than `capacity` stars share a cube at kMaxStarOctreeDepth.
+// (SyntheticGalaxy does, one spatial cell at a time). With `identities` (indexed by the input
+// stars' ids) the records carry identity (48 bytes) and the named stars go to the name table;
+// without, 32-byte records and no names. Throws InputError (naming the path) when it cannot
+// write, when more than `capacity` stars share a cube at kMaxStarOctreeDepth, and when an
+// identity holds what the reader would refuse (a name over 255 bytes, not UTF-8 or with control
+// characters; a motion past its bounds).
 class StarOctreeWriter {
 public:
     StarOctreeWriter(const std::string& path, const glm::dvec3& rootCentre, double rootHalfSize,
-                     uint32_t capacity);
+                     uint32_t capacity,
+                     const std::vector<StarOctreeIdentity>* identities = nullptr);
     ~StarOctreeWriter();
     StarOctreeWriter(const StarOctreeWriter&) = delete;
     StarOctreeWriter& operator=(const StarOctreeWriter&) = delete;
@@ -196,12 +268,15 @@ private:
     std::vector<bool> _filled;
     uint64_t _starsWritten = 0;
     std::vector<char> _buffer;
+    const std::vector<StarOctreeIdentity>* _identities;
+    std::vector<std::pair<uint64_t, uint64_t>> _named;  // (record, input id) of named stars
 };
 
 // `stars` (any order) as a star octree at `path`, written atomically (temporary + rename): the
 // root a cube about the Sun holding every star. What `nebula stars octree` writes for a flat
-// catalogue. Throws InputError.
+// catalogue (with each star's identity, indexed by id). Throws InputError.
 void writeStarOctree(const std::string& path, std::vector<StarOctreeInputStar> stars,
-                     uint32_t capacity);
+                     uint32_t capacity,
+                     const std::vector<StarOctreeIdentity>* identities = nullptr);
 
 }  // namespace nebula

@@ -69,4 +69,14 @@ StellarAstrometry propagateAstrometry(const StellarAstrometry& at, double years)
     return out;
 }
 
+glm::dvec3 positionPcAtEpoch(const StellarAstrometry& j2000, double distanceWithoutParallaxPc,
+                             double epochJulianYear)
+{
+    const StellarAstrometry moved = propagateFromJ2000(j2000, epochJulianYear);
+    const double distance = !(j2000.parallaxMas > 0.0) || !(moved.parallaxMas > 0.0)
+                                ? distanceWithoutParallaxPc
+                                : distancePcFromParallaxMas(moved.parallaxMas);
+    return positionPcFromRaDec(moved.raDeg, moved.decDeg, distance);
+}
+
 }  // namespace nebula

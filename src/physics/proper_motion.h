@@ -12,6 +12,8 @@
 // velocity it is taken as 0 (the catalogues' convention), so the distance still changes, to
 // second order, as the star's transverse motion carries it past the Sun.
 
+#include <glm/vec3.hpp>
+
 namespace nebula {
 
 // The au in km divided by the Julian year in s (IAU 2012 au): 1 au/yr in km/s (the catalogue's A).
@@ -36,5 +38,12 @@ inline StellarAstrometry propagateFromJ2000(const StellarAstrometry& j2000, doub
 {
     return propagateAstrometry(j2000, epochJulianYear - 2000.0);
 }
+
+// Where the star of `j2000` is at `epochJulianYear`, ICRS Cartesian from the Sun (pc): at the
+// distance of its propagated parallax, or, without a positive one, at distanceWithoutParallaxPc
+// along its new direction (a catalogue star at "infinity" stays there). What a flat catalogue's
+// and a star octree's stars are both moved by (scene/SceneStarCatalog.h, data/StarOctreeCatalog.h).
+glm::dvec3 positionPcAtEpoch(const StellarAstrometry& j2000, double distanceWithoutParallaxPc,
+                             double epochJulianYear);
 
 }  // namespace nebula

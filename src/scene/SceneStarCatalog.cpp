@@ -46,11 +46,8 @@ glm::dvec3 starPositionAtEpoch(const Star& star, double epochJulianYear)
     j2000.parallaxMas = star.atInfinity ? 0.0 : star.parallaxMas;
     j2000.pmRaCosDecMasPerYr = star.pmRaCosDecMasPerYr;
     j2000.pmDecMasPerYr = star.pmDecMasPerYr;
-    const StellarAstrometry moved = propagateFromJ2000(j2000, epochJulianYear);
-    const double distance = star.atInfinity || !(moved.parallaxMas > 0.0)
-                                ? glm::length(star.positionPc)
-                                : distancePcFromParallaxMas(moved.parallaxMas);
-    return positionPcFromRaDec(moved.raDeg, moved.decDeg, distance);
+    j2000.radialVelocityKmPerS = star.radialVelocityKmPerS;
+    return positionPcAtEpoch(j2000, glm::length(star.positionPc), epochJulianYear);
 }
 
 DrawnCatalogStar drawnCatalogStar(const Scene& scene, const Star& star, size_t index)

@@ -261,8 +261,11 @@ TEST_F(StarOctreeHostileTest, HeaderFieldsAreChecked)
     b[0] = 'X';
     expectRefused(b, "magic");
     b = _bytes;
-    poke<uint32_t>(b, 8, 2);
+    poke<uint32_t>(b, 8, 3);
     expectRefused(b, "version");
+    b = _bytes;
+    poke<uint32_t>(b, 12, 64);  // a version 2 header is 96 bytes
+    expectRefused(b, "headerBytes");
     b = _bytes;
     poke<uint32_t>(b, 20, 20);
     expectRefused(b, "starBytes");
@@ -293,7 +296,7 @@ TEST_F(StarOctreeHostileTest, TruncatedAndExtendedFilesAreRefused)
 {
     for (size_t size : {size_t(0), size_t(10), size_t(64), _bytes.size() / 2, _bytes.size() - 1}) {
         std::vector<char> b(_bytes.begin(), _bytes.begin() + std::ptrdiff_t(size));
-        expectRefused(b, size < 64 ? "header" : "fileBytes");
+        expectRefused(b, size < kStarOctreeHeaderBytes ? "header" : "fileBytes");
     }
     std::vector<char> b = _bytes;
     b.push_back(0);
@@ -369,7 +372,7 @@ TEST_F(StarOctreeHostileTest, DamagedStarBlocksAreRefusedByReadStars)
     const StarOctreeOpen good = StarOctreeFile::open(_good);
     ASSERT_TRUE(good.ok());
     const StarOctreeNode& root = good.file->nodes()[0];
-    const size_t first = 64 + size_t(root.firstStar) * kStarOctreeStarBytes;
+    const size_t first = kStarOctreeHeaderBytes + size_t(root.firstStar) * kStarOctreeStarBytes;
     struct Damage {
         size_t offset;
         double value;
