@@ -178,9 +178,11 @@ void makePhotographNebula(NebulaSettings& nebula, const Scene& scene, size_t ind
                                                     : "`photographs` = " + photo.photographs) +
                          ")");
     if (photo.removeStars) {
-        // sceneStarCatalogPath is resolved against the scene's folder already.
+        // sceneStarCatalogPath is resolved against the scene's folder already. A star octree's
+        // catalogue is its named stars only, too few to clean a photograph: searched instead.
         in.starsPath = !photo.stars.empty() ? resolvedPath(scene, photo.stars, "", PathKind::Any)
-                                            : sceneStarCatalogPath(scene);
+                       : sceneStarOctreePath(scene).empty() ? sceneStarCatalogPath(scene)
+                                                            : "";
         if (in.starsPath.empty())
             in.starsPath =
                 findInFolderOrAbove(scene.baseDirectory, kStellariumStars, PathKind::Any);

@@ -111,8 +111,7 @@ void resolveCatalogStars(SceneValidator& validator, const toml::table& root)
     if (starPath.empty()) {
         reportAll(
             "expected a [stars] catalog to find the star in; the scene has none (or "
-            "[stars] enabled = false, or a star octree, which has no names): give the star "
-            "offset_pc instead");
+            "[stars] enabled = false): give the star offset_pc instead");
         return;
     }
     const std::shared_ptr<const StarCatalogLoad> load = sharedStarCatalog(starPath);

@@ -15,6 +15,7 @@
 #include "scene/NebulaOptics.h"
 #include "scene/NebulaPlacement.h"
 #include "scene/ScenePaths.h"
+#include "scene/SceneStarCatalog.h"
 #include "scene/SceneText.h"
 #include "scene/SceneValidator.h"
 
@@ -99,8 +100,9 @@ private:
         if (scene.stars.catalog.empty()) return nullptr;
         if (!_starsTried) {
             _starsTried = true;
-            _stars = std::make_unique<StarCatalogLoad>(
-                loadStarCatalog(resolveScenePath(scene, scene.stars.catalog)));
+            // The shared one: the scene's other lookups read it too (and for a star octree, its
+            // named stars).
+            _stars = sharedStarCatalog(resolveScenePath(scene, scene.stars.catalog));
         }
         return _stars && _stars->ok ? _stars->catalog.findByName(name) : nullptr;
     }
@@ -108,7 +110,7 @@ private:
     SceneValidator& _validator;
     const toml::table& _root;
     bool _starsTried = false;
-    std::unique_ptr<StarCatalogLoad> _stars;
+    std::shared_ptr<const StarCatalogLoad> _stars;
 };
 
 FlightSegmentKind segmentKindOf(const std::string& name)

@@ -47,9 +47,9 @@ void addStarKeys(KeyTable& t)
     t.add(&StarFieldSettings::catalog, "catalog", T::String, "path",
           "star catalogue (a folder of Stellarium's catalogues such as catalogs/stellarium/stars, "
           "KStars stars.dat, the CSV format of catalogs/stars/README.md, or a star octree "
-          "written by `nebula stars octree` or `nebula stars galaxy`, streamed from disk: "
-          "docs/stars-octree.md), relative to the scene file's folder; \"\" draws only the "
-          "[[star]] entries");
+          "written by `nebula stars octree` or `nebula stars galaxy`, streamed from disk, whose "
+          "named stars are looked up as a flat catalogue's: docs/stars-octree.md), relative to "
+          "the scene file's folder; \"\" draws only the [[star]] entries");
     between(t.add(&StarFieldSettings::magLimit, "mag_limit", T::Number, "mag",
                   "catalogue stars fainter than this apparent V magnitude (seen from the Sun) "
                   "are left out; for a star octree, seen from the camera"),
@@ -70,10 +70,11 @@ void addStarKeys(KeyTable& t)
           "Rigel and Rigel than a V = 3 star; every star's flux in the HDR (EXR) image is "
           "unchanged");
     between(t.add(&StarFieldSettings::epoch, "epoch", T::Number, "Julian year",
-                  "the date the sky is drawn at: each catalogue star with a proper motion is "
-                  "moved from J2000.0 along its straight line through space (radial velocity 0, "
-                  "as the catalogues give none; physics/proper_motion.h); members of nebulae and "
-                  "the stars [[nebula.star]] names stay at their J2000 directions"),
+                  "the date the sky is drawn at: each catalogue star with a proper motion (a "
+                  "flat catalogue's or a star octree's) is moved from J2000.0 along its straight "
+                  "line through space (its radial velocity where known, else 0, as the "
+                  "catalogues give none; physics/proper_motion.h); members of nebulae and the "
+                  "stars [[nebula.star]] names stay at their J2000 directions"),
             -100000, 100000);
 
     t.add(&StarSettings::name, "name", T::String, "", "names the star in messages");

@@ -8,6 +8,7 @@
 #include <mutex>
 #include <tuple>
 
+#include "data/StarOctreeCatalog.h"
 #include "data/StarOctreeFile.h"
 #include "physics/coordinates.h"
 #include "physics/photometry_stars.h"
@@ -16,6 +17,25 @@
 #include "scene/ScenePaths.h"
 
 namespace nebula {
+
+namespace {
+
+// A flat catalogue whole; a star octree's named stars (its name table, a few thousand stars):
+// what is looked up by name or HIP number. The octree's other stars are only drawn
+// (StarOctreeField).
+StarCatalogLoad readSceneStarCatalog(const std::string& path)
+{
+    if (!isStarOctreeFile(path)) return loadStarCatalog(path);
+    const StarOctreeOpen open = StarOctreeFile::open(path);
+    if (!open.ok()) {
+        StarCatalogLoad failed;
+        failed.error = open.error;
+        return failed;
+    }
+    return readStarOctreeNamedStars(*open.file);
+}
+
+}  // namespace
 
 std::shared_ptr<const StarCatalogLoad> sharedStarCatalog(const std::string& path)
 {
@@ -31,7 +51,7 @@ std::shared_ptr<const StarCatalogLoad> sharedStarCatalog(const std::string& path
     auto& entry = loaded[key];
     // Reading holds the lock: two threads asking for the same catalogue wait for one read
     // rather than both reading it (this runs at scene set-up, never per frame).
-    if (!entry) entry = std::make_shared<const StarCatalogLoad>(loadStarCatalog(path));
+    if (!entry) entry = std::make_shared<const StarCatalogLoad>(readSceneStarCatalog(path));
     return entry;
 }
 
@@ -84,11 +104,7 @@ std::string anyStarCatalogPath(const Scene& scene)
 
 }  // namespace
 
-std::string sceneStarCatalogPath(const Scene& scene)
-{
-    const std::string path = anyStarCatalogPath(scene);
-    return path.empty() || isStarOctreeFile(path) ? "" : path;
-}
+std::string sceneStarCatalogPath(const Scene& scene) { return anyStarCatalogPath(scene); }
 
 std::string sceneStarOctreePath(const Scene& scene)
 {

@@ -1,8 +1,11 @@
 #pragma once
 // The [stars] catalogue of a scene, read once per process and shared: the loader resolves
 // catalogue stars with it ([[nebula.star]] catalog, nebula members), the graph builder draws it,
-// navigation offers its names. Keyed by path, size and modification time, so a file rewritten
-// between two loads (the viewer's reload) is read again.
+// navigation offers its names. For a star octree it is the octree's named stars
+// (data/StarOctreeCatalog.h, with StarCatalogLoad::octreeRecords): looked up as a flat
+// catalogue's, drawn by the octree's field except where Scene::catalogStars places them. Keyed by
+// path, size and modification time, so a file rewritten between two loads (the viewer's reload) is
+// read again.
 
 #include <glm/vec3.hpp>
 #include <limits>
@@ -37,9 +40,9 @@ struct DrawnCatalogStar {
 // `index` is the star's position in the catalogue's stars() (what placements are keyed by).
 DrawnCatalogStar drawnCatalogStar(const Scene& scene, const Star& star, size_t index);
 
-// The scene's [stars] catalog path resolved against its folder; "" when it has none, when
-// [stars] enabled = false, or when it is a star octree (which has no names or Hipparcos numbers
-// to look stars up by: it is drawn, sceneStarOctreePath, and nothing else reads it).
+// The scene's [stars] catalog path resolved against its folder (a flat catalogue or a star
+// octree, whose named stars sharedStarCatalog reads); "" when it has none or when [stars]
+// enabled = false.
 std::string sceneStarCatalogPath(const Scene& scene);
 // The [stars] catalog when it is a star octree (data/StarOctreeFile.h), else "".
 std::string sceneStarOctreePath(const Scene& scene);

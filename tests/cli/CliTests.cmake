@@ -333,3 +333,12 @@ add_cli_test(render_star_octree_truncated 2 "truncated.octree: fileBytes: .*trun
              render ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/cli/bad_star_octree_truncated.toml --out ${O}/octree_truncated)
 add_cli_test(render_star_octree_bad_block 2 "bad-star-block.octree: node 0 star 0 position"
              render ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/cli/bad_star_octree_block.toml --out ${O}/octree_bad_block)
+# Version 2's identity: a catalogue's names, HIP numbers and motions go in, a damaged name table
+# is refused with the entry and field, and a scene finds a named star in the octree.
+add_cli_producer(stars_octree_stellarium star_octree_stellarium ${O}/stellarium_fixture.octree
+                 "wrote .*stellarium_fixture.octree: 16 stars in [0-9]+ nodes \\(0 without V or position left out; 8 named\\)"
+                 stars octree ${CMAKE_CURRENT_SOURCE_DIR}/data/stars/stellarium -o ${O}/stellarium_fixture.octree --capacity 4)
+add_cli_test(render_star_octree_bad_names 2 "bad-name-table.octree: name 1 name: a control character at byte 1"
+             render ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/cli/bad_star_octree_names.toml --out ${O}/octree_bad_names)
+add_cli_test(info_star_octree_names 0 "lit by Rigel: 12300 K.*the catalogue star Rigel, at its parallax, 3.78 mas"
+             info ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/cli/star_octree_names.toml)

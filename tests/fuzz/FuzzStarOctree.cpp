@@ -1,8 +1,11 @@
-// The star octree (data/StarOctreeFile.h): open (header, node table, tree), every node's star
-// block, and the node selection over what was accepted, from several cameras and limits.
+// The star octree (data/StarOctreeFile.h): open (header, node table, tree, name table), every
+// node's star block, the named stars as catalogue stars moved to another epoch
+// (data/StarOctreeCatalog.h), and the node selection over what was accepted, from several
+// cameras and limits.
 #include <vector>
 
 #include "FuzzTarget.h"
+#include "data/StarOctreeCatalog.h"
 #include "data/StarOctreeFile.h"
 
 NEBULA_FUZZ_TARGET(star_octree)
@@ -13,7 +16,11 @@ NEBULA_FUZZ_TARGET(star_octree)
     std::vector<nebula::StarOctreeStar> stars;
     std::string error;
     for (uint32_t i = 0; i < open.file->nodes().size(); ++i)
-        (void)open.file->readStars(i, stars, error);
+        if (open.file->readStars(i, stars, error))
+            for (const nebula::StarOctreeStar& s : stars)
+                (void)nebula::starOctreePositionAtEpoch(open.file->nodes()[i], s, 3000.0);
+    const nebula::StarCatalogLoad named = nebula::readStarOctreeNamedStars(*open.file);
+    if (named.ok) (void)named.catalog.findByName("Sirius");
     for (const glm::dvec3 camera : {glm::dvec3(0.0), glm::dvec3(1e4, -3e3, 2.0)})
         for (double limit : {-30.0, 6.5, 30.0})
             (void)nebula::selectStarOctreeNodes(open.file->nodes(), camera, limit);

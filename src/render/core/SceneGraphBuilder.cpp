@@ -203,14 +203,31 @@ std::vector<StarSprite> catalogStarSprites(const Scene& scene)
     if (const std::string skipped = load->catalog.stats().rejectionWarning(path); !skipped.empty())
         OSG_WARN << "[StarField] warning: " << skipped << std::endl;
     const std::vector<Star>& stars = load->catalog.stars();
+    // A star octree's named stars are drawn by its field (StarOctreeField), but for those the
+    // scene places (a member of a nebula, a star that lights one): drawn here, where the
+    // placement puts them, and hidden there (starOctreeHiddenRecords).
+    const bool octree = !sceneStarOctreePath(scene).empty();
     for (size_t i = 0; i < stars.size(); ++i) {
         const DrawnCatalogStar d = drawnCatalogStar(scene, stars[i], i);
-        if (!d.drawn) continue;
+        if (!d.drawn || (octree && !d.placed)) continue;
         sprites.push_back({d.positionPc, d.absMag,
                            std::isfinite(d.temperatureK) ? blackbodyLinearSrgb(d.temperatureK)
                                                          : starColourFromBv(stars[i].bMinusV)});
     }
     return sprites;
+}
+
+std::vector<uint64_t> starOctreeHiddenRecords(const Scene& scene)
+{
+    std::vector<uint64_t> hidden;
+    const std::string path = sceneStarOctreePath(scene);
+    if (path.empty() || scene.catalogStars.empty()) return hidden;
+    const std::shared_ptr<const StarCatalogLoad> load = sharedStarCatalog(path);
+    if (!load->ok) throw SceneDataError(scene.sourcePath + ": stars.catalog: " + load->error);
+    for (const CatalogStarPlacement& p : scene.catalogStars)
+        if (p.index < load->octreeRecords.size()) hidden.push_back(load->octreeRecords[p.index]);
+    std::sort(hidden.begin(), hidden.end());
+    return hidden;
 }
 
 std::vector<StarSprite> sceneStarSprites(const Scene& scene)
@@ -330,6 +347,8 @@ BuiltScene buildSceneGraph(const Scene& scene, VolumeTextureFormat textureFormat
         settings.brightness = scene.stars.brightness;
         settings.bloom = scene.stars.bloom;
         settings.budgetBytes = uint64_t(scene.stars.memoryBudgetMib * 1024.0 * 1024.0);
+        settings.sprites.epochJulianYear = scene.stars.epoch;
+        settings.sprites.hiddenRecords = starOctreeHiddenRecords(scene);
         built.starOctree = new StarOctreeField(open.file, settings, shaders);
         // A field of no stars that the residency, the playback and the light updater update as
         // any star field; the octree's nodes draw with its nebulae. Drawn (nothing), so its

@@ -70,8 +70,9 @@ struct BuiltScene {
     // The [stars] catalogue (origin the Sun) and the [[star]] entries (origin their mean), each
     // attenuated by the nebulae; empty without stars or with [stars] enabled = false.
     std::vector<osg::ref_ptr<StarField>> starFields;
-    // The [stars] catalogue when it is a star octree (streamed; then no catalogue StarField, and
-    // starFields holds the empty field whose nebulae the octree's nodes draw with).
+    // The [stars] catalogue when it is a star octree (streamed; then the catalogue StarField holds
+    // only the named stars the scene places, and starFields holds the empty field whose nebulae
+    // the octree's nodes draw with).
     osg::ref_ptr<StarOctreeField> starOctree;
     // The [milky_way] background; null without [milky_way] or with enabled = false.
     osg::ref_ptr<MilkyWayBackground> milkyWay;
@@ -79,8 +80,11 @@ struct BuiltScene {
 
 // The sprites of a scene: catalogue stars no fainter than mag_limit (from the Sun), then the
 // [[star]] entries. Throws std::runtime_error naming the file when the catalogue cannot be read.
+// For a star octree, only the named stars Scene::catalogStars places (its field draws the rest).
 std::vector<StarSprite> catalogStarSprites(const Scene& scene);
 std::vector<StarSprite> sceneStarSprites(const Scene& scene);
+// A star octree's records that catalogStarSprites draws (placed), sorted: its field hides them.
+std::vector<uint64_t> starOctreeHiddenRecords(const Scene& scene);
 
 // A file the scene names (a star catalogue) is missing or wrong: the user's to fix.
 class SceneDataError : public std::runtime_error {

@@ -41,8 +41,8 @@ StarOctreeField::StarOctreeField(std::shared_ptr<const StarOctreeFile> file,
     : _file(std::move(file)),
       _settings(settings),
       _program(starSpriteProgram(shaders)),
-      _streamer(
-          std::make_unique<StarOctreeStreamer>(_file, settings.budgetBytes, settings.background))
+      _streamer(std::make_unique<StarOctreeStreamer>(_file, settings.budgetBytes,
+                                                     settings.background, settings.sprites))
 {
     setName("StarOctreeField");
     // Children come and go with the camera; their sprites' extent is in pixels, not bounds.

@@ -35,7 +35,8 @@ struct StarOctreeFieldSettings {
     double brightness = 0.0;
     bool bloom = false;
     uint64_t budgetBytes = uint64_t(512) << 20;
-    bool background = true;  // false: every load on the cull thread (tests)
+    bool background = true;           // false: every load on the cull thread (tests)
+    StarOctreeSpriteOptions sprites;  // the epoch; the records drawn elsewhere
 };
 
 class StarOctreeField : public osg::Group {

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "data/StarOctreeCatalog.h"
 #include "physics/photometry_stars.h"
 
 namespace nebula {
@@ -51,19 +52,29 @@ glm::dvec3 starOctreeColour(double bv)
 }
 
 std::vector<StarSprite> starOctreeSprites(const StarOctreeNode& node,
-                                          const std::vector<StarOctreeStar>& stars)
+                                          const std::vector<StarOctreeStar>& stars,
+                                          const StarOctreeSpriteOptions& options)
 {
     std::vector<StarSprite> sprites;
     sprites.reserve(stars.size());
-    for (const StarOctreeStar& s : stars)
-        sprites.push_back(
-            {node.centre + s.offsetPc, double(s.absMag), starOctreeColour(double(s.bv))});
+    const std::vector<uint64_t>& hidden = options.hiddenRecords;
+    auto nextHidden = std::lower_bound(hidden.begin(), hidden.end(), node.firstStar);
+    for (size_t k = 0; k < stars.size(); ++k) {
+        if (nextHidden != hidden.end() && *nextHidden == node.firstStar + k) {
+            ++nextHidden;
+            continue;
+        }
+        const StarOctreeStar& s = stars[k];
+        sprites.push_back({starOctreePositionAtEpoch(node, s, options.epochJulianYear),
+                           double(s.absMag), starOctreeColour(double(s.bv))});
+    }
     return sprites;
 }
 
 StarOctreeStreamer::StarOctreeStreamer(std::shared_ptr<const StarOctreeFile> file,
-                                       uint64_t budgetBytes, bool background)
-    : _file(std::move(file)), _budget(budgetBytes)
+                                       uint64_t budgetBytes, bool background,
+                                       StarOctreeSpriteOptions sprites)
+    : _file(std::move(file)), _spriteOptions(std::move(sprites)), _budget(budgetBytes)
 {
     _entries.resize(_file->nodes().size());
     _stats.budgetBytes = budgetBytes;
@@ -174,7 +185,7 @@ void StarOctreeStreamer::load(uint32_t node, std::unique_lock<std::mutex>& lock)
     try {
         std::vector<StarOctreeStar> stars;
         ok = _file->readStars(node, stars, error);
-        if (ok) sprites = starOctreeSprites(_file->nodes()[node], stars);
+        if (ok) sprites = starOctreeSprites(_file->nodes()[node], stars, _spriteOptions);
     } catch (const std::exception& e) {
         ok = false;
         error = _file->path() + ": node " + std::to_string(node) + ": " + e.what();

@@ -33,6 +33,15 @@
 
 namespace nebula {
 
+// How a node's records become sprites, as the flat catalogue's stars do (catalogStarSprites):
+// moved to the scene's epoch (data/StarOctreeCatalog.h: the same propagation), and without the
+// records a scene draws elsewhere (the named stars Scene::catalogStars places: the star lighting a
+// nebula is drawn where it lights it, by the flat field).
+struct StarOctreeSpriteOptions {
+    double epochJulianYear = 2000.0;
+    std::vector<uint64_t> hiddenRecords;  // sorted
+};
+
 struct StarOctreeStreamStats {
     uint64_t budgetBytes = 0;
     uint64_t admittedBytes = 0;  // what the budget counts now
@@ -54,7 +63,7 @@ public:
 
     // background false: every load happens in update() (as with wait).
     StarOctreeStreamer(std::shared_ptr<const StarOctreeFile> file, uint64_t budgetBytes,
-                       bool background = true);
+                       bool background = true, StarOctreeSpriteOptions sprites = {});
     ~StarOctreeStreamer();
     StarOctreeStreamer(const StarOctreeStreamer&) = delete;
     StarOctreeStreamer& operator=(const StarOctreeStreamer&) = delete;
@@ -88,6 +97,7 @@ private:
     void release(uint32_t node);  // under the lock: Absent, bytes returned
 
     std::shared_ptr<const StarOctreeFile> _file;
+    const StarOctreeSpriteOptions _spriteOptions;  // read by the worker: never changed
     uint64_t _budget;
     mutable std::mutex _mutex;
     std::condition_variable _wake;  // the worker: work queued or stopping
@@ -106,8 +116,10 @@ private:
 
 // starColourFromBv (as catalogStarSprites) from a table: the same colour to < 1e-7.
 glm::dvec3 starOctreeColour(double bv);
-// A node's stars as sprites: position centre + offset (double), colour from B-V.
+// A node's stars as sprites: position centre + offset (double) moved to the epoch, colour from
+// B-V; hidden records left out.
 std::vector<StarSprite> starOctreeSprites(const StarOctreeNode& node,
-                                          const std::vector<StarOctreeStar>& stars);
+                                          const std::vector<StarOctreeStar>& stars,
+                                          const StarOctreeSpriteOptions& options = {});
 
 }  // namespace nebula

@@ -112,7 +112,8 @@ TEST(StarOctreeStreamer, DamagedBlockIsReportedOnceAndNotRetried)
     std::vector<char> bytes((std::istreambuf_iterator<char>(in)), {});
     const StarOctreeNode& root = good->nodes()[0];
     const double nan = NAN;
-    std::memcpy(bytes.data() + 64 + root.firstStar * kStarOctreeStarBytes, &nan, sizeof nan);
+    std::memcpy(bytes.data() + kStarOctreeHeaderBytes + root.firstStar * kStarOctreeStarBytes, &nan,
+                sizeof nan);
     const std::string path = std::string(NEBULA_TEST_OUTPUT_DIR) + "/streamer_damaged.octree";
     std::ofstream(path, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
     const StarOctreeOpen open = StarOctreeFile::open(path);
