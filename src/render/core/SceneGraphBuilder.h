@@ -74,8 +74,9 @@ struct BuiltScene {
     // The field of the [[star]] entries and the nebulae's own visible stars (sceneStarSprites),
     // also in starFields; null when there are none.
     osg::ref_ptr<StarField> sceneStarField;
-    // The [stars] catalogue when it is a star octree (streamed; then no catalogue StarField, and
-    // starFields holds the empty field whose nebulae the octree's nodes draw with).
+    // The [stars] catalogue when it is a star octree (streamed; then the catalogue StarField holds
+    // only the named stars the scene places, and starFields holds the empty field whose nebulae
+    // the octree's nodes draw with).
     osg::ref_ptr<StarOctreeField> starOctree;
     // The [milky_way] background; null without [milky_way] or with enabled = false.
     osg::ref_ptr<MilkyWayBackground> milkyWay;
@@ -83,6 +84,7 @@ struct BuiltScene {
 
 // The sprites of a scene: catalogue stars no fainter than mag_limit (from the Sun), then the
 // [[star]] entries. Throws std::runtime_error naming the file when the catalogue cannot be read.
+// For a star octree, only the named stars Scene::catalogStars places (its field draws the rest).
 std::vector<StarSprite> catalogStarSprites(const Scene& scene);
 std::vector<StarSprite> sceneStarSprites(const Scene& scene);
 // The sprite of a reflection nebula's illuminating star (one of effectiveIlluminatingStars):
@@ -91,6 +93,8 @@ std::optional<StarSprite> nebulaStarSprite(const NebulaSettings& nebula,
                                            const NebulaStarSettings& star);
 // Its index among sceneStarSprites(scene), or -1.
 int sceneStarSpriteIndex(const Scene& scene, size_t nebula, size_t star);
+// A star octree's records that catalogStarSprites draws (placed), sorted: its field hides them.
+std::vector<uint64_t> starOctreeHiddenRecords(const Scene& scene);
 
 // A file the scene names (a star catalogue) is missing or wrong: the user's to fix.
 class SceneDataError : public std::runtime_error {
