@@ -60,10 +60,7 @@ std::unique_ptr<ViewedScene> waitForScene(ViewWindow& window, ViewerPanel& panel
     bool quit = false;
     while (!scene && !quit) {
         bool again = false;
-        window.window->checkEvents();
-        osgGA::EventQueue::Events events;
-        window.window->getEventQueue()->takeEvents(events);
-        for (const osg::ref_ptr<osgGA::Event>& event : events) {
+        for (const osg::ref_ptr<osgGA::Event>& event : takeWindowEvents(window)) {
             const osgGA::GUIEventAdapter* ea = event->asGUIEventAdapter();
             if (!ea) continue;
             using E = osgGA::GUIEventAdapter;

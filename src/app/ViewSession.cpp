@@ -448,10 +448,7 @@ std::unique_ptr<ViewedScene> runViewSession(ViewedScene& shown, ViewWindow& wind
             runScriptEvent(script[nextScriptEvent++]);
             if (action == ViewScriptAction::Click || action == ViewScriptAction::Drag) break;
         }
-        window.window->checkEvents();
-        osgGA::EventQueue::Events events;
-        window.window->getEventQueue()->takeEvents(events);
-        for (const osg::ref_ptr<osgGA::Event>& event : events) {
+        for (const osg::ref_ptr<osgGA::Event>& event : takeWindowEvents(window)) {
             const osgGA::GUIEventAdapter* ea = event->asGUIEventAdapter();
             if (!ea) continue;
             // The panel first: what it takes (a click on it, typing into a field) is not

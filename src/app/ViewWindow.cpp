@@ -47,6 +47,14 @@ ViewWindow openViewWindow(int width, int height, const std::string& title, bool 
 }
 
 // The window's back buffer as it is now (what the next swap shows), top row first.
+osgGA::EventQueue::Events takeWindowEvents(ViewWindow& window)
+{
+    window.window->checkEvents();
+    osgGA::EventQueue::Events events;
+    window.window->getEventQueue()->takeEvents(events);
+    return events;
+}
+
 LdrImage readWindow(const ViewWindow& window)
 {
     LdrImage image;

@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <osg/GraphicsContext>
+#include <osgGA/EventQueue>
 #include <osgGA/GUIEventAdapter>
 #include <osgViewer/GraphicsWindow>
 #include <string>
@@ -22,6 +23,9 @@ struct ViewWindow {
 
     unsigned contextId() const { return context->getState()->getContextID(); }
 };
+
+// The input events waiting: the X server's, and those a script queued.
+osgGA::EventQueue::Events takeWindowEvents(ViewWindow& window);
 
 // Opens and makes current a double-buffered window; on failure `window` is null and `error`
 // says why.
