@@ -251,6 +251,9 @@ struct StarFieldSettings {
     double epoch = 2000.0;    // Julian year the sky is drawn at: stars moved by proper motion
     bool bloom = false;       // bright stars drawn bigger, flux unchanged (star_sprite.h)
     double memoryBudgetMib = 512.0;  // a star octree's nodes in memory (StarOctreeStreamer.h)
+    // A star octree's limit holds at this vertical field of view and deepens by
+    // 5 log10(this / fov) as the field narrows (starOctreeMagLimit); 0: it does not move.
+    double magLimitFovDeg = 60.0;
 };
 
 // The [milky_way] table: an all-sky panorama drawn behind everything, as HDR radiance that the

@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <random>
 #include <string>
 
@@ -30,9 +31,12 @@ namespace {
 namespace fs = std::filesystem;
 using test::haveGlContext;
 
+// One folder a test: ctest -j runs each test in a process of its own, and two writing the same
+// catalogue and scene files at once raced.
 fs::path workFolder()
 {
-    const fs::path folder = fs::path(NEBULA_TEST_OUTPUT_DIR) / "star_octree_image";
+    const fs::path folder = fs::path(NEBULA_TEST_OUTPUT_DIR) / "star_octree_image" /
+                            ::testing::UnitTest::GetInstance()->current_test_info()->name();
     fs::create_directories(folder);
     return folder;
 }
@@ -107,12 +111,17 @@ Comparison compare(const HdrImage& flat, const HdrImage& octree)
     return c;
 }
 
+// The octree's limit by default does not move with the field of view here: the flat catalogue's
+// (from the Sun, at load) does not. `octreeLimit` / `octreeExtra` test the field's law instead.
 void expectSameImage(const std::string& camera, double magLimit, const char* what,
-                     const std::string& sections = "")
+                     const std::string& sections = "",
+                     std::optional<double> octreeLimit = std::nullopt,
+                     const std::string& octreeExtra = "mag_limit_fov_deg = 0")
 {
     writeCatalogues();
     const Scene flatScene = sceneFor("stars.csv", camera, magLimit, "", sections);
-    const Scene octreeScene = sceneFor("stars.octree", camera, magLimit, "", sections);
+    const Scene octreeScene =
+        sceneFor("stars.octree", camera, octreeLimit.value_or(magLimit), octreeExtra, sections);
     SceneRenderer flat(flatScene);
     SceneRenderer octree(octreeScene);
     ASSERT_TRUE(octree.built().starOctree);
@@ -133,6 +142,26 @@ TEST(StarOctreeImage, SameImageAsTheFlatCatalogueFromTheSun)
 {
     ASSERT_TRUE(haveGlContext());
     expectSameImage("position = [0.0, 0.0, 0.0]\nlook_at = [1.0, 0.3, 0.2]", 6.5, "from the Sun");
+}
+
+// [stars] mag_limit_fov_deg: a limit of 6.5 - 5 log10(2) at a 200-degree reference field is 6.5
+// at the scene's 100 degrees, so from the Sun the octree draws what the flat catalogue cut at 6.5
+// draws; without the law it draws 1.5 magnitudes less (so the comparison can fail).
+TEST(StarOctreeImage, TheLimitDeepensAsTheFieldNarrows)
+{
+    ASSERT_TRUE(haveGlContext());
+    const std::string sun = "position = [0.0, 0.0, 0.0]\nlook_at = [1.0, 0.3, 0.2]";
+    const double shallower = 6.5 - 5.0 * std::log10(2.0);
+    EXPECT_NEAR(starOctreeMagLimit(shallower, 200.0, 100.0), 6.5, 1e-12);
+    EXPECT_EQ(starOctreeMagLimit(6.5, 0.0, 100.0), 6.5);  // off
+    EXPECT_EQ(starOctreeMagLimit(6.5, 60.0, 0.0), 6.5);   // no field (orthographic)
+    expectSameImage(sun, 6.5, "limit 6.5 at a 100 deg field, from 4.995 at 200 deg", "", shallower,
+                    "mag_limit_fov_deg = 200");
+    writeCatalogues();
+    SceneRenderer fixed(sceneFor("stars.octree", sun, shallower, "mag_limit_fov_deg = 0"));
+    SceneRenderer flat(sceneFor("stars.csv", sun, 6.5));
+    EXPECT_GT(compare(flat.render(0).hdr, fixed.render(0).hdr).worst, 0.1)
+        << "without the field's law the octree should draw fewer stars";
 }
 
 TEST(StarOctreeImage, SameImageFromAmongTheStarsWithEveryStarDrawn)

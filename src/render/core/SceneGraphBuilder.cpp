@@ -365,6 +365,7 @@ BuiltScene buildSceneGraph(const Scene& scene, VolumeTextureFormat textureFormat
         if (!open.ok()) throw SceneDataError(scene.sourcePath + ": stars.catalog: " + open.error);
         StarOctreeFieldSettings settings;
         settings.magLimit = scene.stars.magLimit;
+        settings.magLimitFovDeg = scene.stars.magLimitFovDeg;
         settings.brightness = scene.stars.brightness;
         settings.bloom = scene.stars.bloom;
         settings.budgetBytes = uint64_t(scene.stars.memoryBudgetMib * 1024.0 * 1024.0);

@@ -297,6 +297,14 @@ void SceneRenderer::drawFrame(int frame, const FrameCamera& camera)
             throw SceneDataError(e.what());  // a step of a nebula file that cannot be read
         }
     }
+    if (_built.starOctree) {
+        // Its limit moves with the field: the whole field of a dome or a 360 view.
+        const std::string& projection = _scene.camera.projection;
+        _built.starOctree->setFieldOfView(projection == "fisheye" ? _scene.camera.fisheyeFovDeg
+                                          : projection == "equirectangular" ? 180.0
+                                          : projection == "orthographic"    ? 0.0
+                                                                            : camera.fovYDeg);
+    }
     _renderer->renderFrame();
     // An offline frame must not silently lack a damaged node's stars (interactive use warns).
     if (_exactTime && _built.starOctree)

@@ -1,5 +1,6 @@
 #include "render/sky/StarOctreeField.h"
 
+#include <cmath>
 #include <osg/Notify>
 #include <osgUtil/CullVisitor>
 #include <stdexcept>
@@ -50,10 +51,17 @@ StarOctreeField::StarOctreeField(std::shared_ptr<const StarOctreeFile> file,
     setCullCallback(new StarOctreeCull);
 }
 
+double starOctreeMagLimit(double magLimit, double referenceFovDeg, double fovDeg)
+{
+    if (referenceFovDeg <= 0.0 || fovDeg <= 0.0) return magLimit;
+    return magLimit + 5.0 * std::log10(referenceFovDeg / fovDeg);
+}
+
 void StarOctreeField::update(const glm::dvec3& eyeWorld)
 {
+    const double limit = magLimit();
     const std::vector<SelectedStarNode> wanted =
-        selectStarOctreeNodes(_file->nodes(), eyeWorld, _settings.magLimit);
+        selectStarOctreeNodes(_file->nodes(), eyeWorld, limit);
     _streamer->update(wanted, _wait);
     for (const std::string& error : _streamer->takeErrors()) {
         OSG_WARN << "[StarOctreeField] warning: " << error << " (node not drawn)" << std::endl;
@@ -73,7 +81,7 @@ void StarOctreeField::update(const glm::dvec3& eyeWorld)
         field->setBrightness(_settings.brightness);
         field->setBloom(_settings.bloom);
         // The shader's magnitude is float: 1e-4 mag in the star's favour, as the selection.
-        field->setMagLimit(_settings.magLimit + 1e-4);
+        field->setMagLimit(limit + 1e-4);
         if (_shared) field->useNebulaeOf(_shared);
         osg::ref_ptr<osg::MatrixTransform> transform = makeStarFieldNode(field.get());
         addChild(transform.get());
@@ -87,6 +95,9 @@ void StarOctreeField::update(const glm::dvec3& eyeWorld)
     for (auto& [node, transform] : _children) {
         transform->setNodeMask(isWanted[node] ? ~0u : 0u);
         if (isWanted[node]) ++_drawn;
+        // The limit moves with the field of view.
+        if (auto* field = dynamic_cast<StarField*>(transform->getChild(0)))
+            field->setMagLimit(limit + 1e-4);
     }
 }
 

@@ -31,13 +31,19 @@ namespace nebula {
 class ShaderLibrary;
 
 struct StarOctreeFieldSettings {
-    double magLimit = 7.0;  // apparent V from the camera
+    double magLimit = 7.0;        // apparent V from the camera, at a field of magLimitFovDeg
+    double magLimitFovDeg = 0.0;  // 0: the limit does not depend on the field of view
     double brightness = 0.0;
     bool bloom = false;
     uint64_t budgetBytes = uint64_t(512) << 20;
     bool background = true;           // false: every load on the cull thread (tests)
     StarOctreeSpriteOptions sprites;  // the epoch; the records drawn elsewhere
 };
+
+// The limit at a field of view: magLimit + 5 log10(referenceFov / fov) (Stellarium's law; a star
+// at the limit keeps its on-screen brightness, the sprite's radiance being its flux over a pixel's
+// solid angle, which goes as fov^2). referenceFov or fov <= 0: magLimit.
+double starOctreeMagLimit(double magLimit, double referenceFovDeg, double fovDeg);
 
 class StarOctreeField : public osg::Group {
 public:
@@ -51,6 +57,13 @@ public:
     // updates (a time step streamed in, a full resolution made resident, new light).
     void shareNebulaeOf(osg::ref_ptr<const StarField> shared) { _shared = std::move(shared); }
     void setWaitForData(bool wait) { _wait = wait; }
+    // The field of view of the frames drawn next (vertical, degrees; a dome's or a 360 view's
+    // whole field), which moves the limit (starOctreeMagLimit).
+    void setFieldOfView(double degrees) { _fovDeg = degrees; }
+    double magLimit() const
+    {
+        return starOctreeMagLimit(_settings.magLimit, _settings.magLimitFovDeg, _fovDeg);
+    }
 
     // What the cull callback does, with the camera in world coordinates (pc): select, stream,
     // swap children. Public for tests and benchmarks.
@@ -74,6 +87,7 @@ private:
     uint64_t _drawn = 0;
     std::string _firstError;
     unsigned _lastFrame = ~0u;
+    double _fovDeg = 0.0;  // 0: not told (the limit as given)
     friend struct StarOctreeCull;
 };
 
