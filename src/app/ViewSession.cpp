@@ -441,12 +441,16 @@ std::unique_ptr<ViewedScene> runViewSession(ViewedScene& shown, ViewWindow& wind
         NavigationInput input;
         if (scriptWaiting && !edits.busy()) scriptWaiting = false;
         // One click or drag a frame: the panel reads the button once a frame, and two
-        // clicks in one frame's events would merge.
+        // clicks in one frame's events would merge. A screenshot ends the frame's events too:
+        // it is drawn before what comes after it (a quit due in the same frame, when a slow
+        // first frame, e.g. on an empty cache, let the script clock run past both, lost it).
         while (!scriptWaiting && nextScriptEvent < script.size() &&
                script[nextScriptEvent].timeSeconds <= scriptClock) {
             const ViewScriptAction action = script[nextScriptEvent].action;
             runScriptEvent(script[nextScriptEvent++]);
-            if (action == ViewScriptAction::Click || action == ViewScriptAction::Drag) break;
+            if (action == ViewScriptAction::Click || action == ViewScriptAction::Drag ||
+                action == ViewScriptAction::Screenshot)
+                break;
         }
         for (const osg::ref_ptr<osgGA::Event>& event : takeWindowEvents(window)) {
             const osgGA::GUIEventAdapter* ea = event->asGUIEventAdapter();
