@@ -73,7 +73,8 @@ std::unique_ptr<ViewedScene> waitForScene(ViewWindow& window, ViewerPanel& panel
                 window.height = std::max(1, ea->getWindowHeight());
             }
         }
-        if (std::optional<std::string> text = again ? watch.take() : watch.poll())
+        if (std::optional<std::string> text =
+                again ? std::optional<std::string>(watch.take()) : watch.poll())
             scene = tryViewedScene(*text, panel, options);
         LdrImage black;
         black.width = window.width;
@@ -108,7 +109,7 @@ int runView(const ViewOptions& options)
     // --script or --benchmark.
     // The watch first, so that an edit made while the scene is set up is seen as one.
     SceneFileWatch watch(options.scenePath, "");
-    const std::string text = watch.take().value_or("");
+    const std::string text = watch.take();
     SceneLoadResult loaded = loadSceneFile(options.scenePath);
     // Scripts and benchmarks are automation: nobody is there to fix the file.
     const bool unreadable =

@@ -670,7 +670,8 @@ std::unique_ptr<ViewedScene> runViewSession(ViewedScene& shown, ViewWindow& wind
             }
             fileBroken = true;
             redrawFrames = std::max(redrawFrames, 2);
-        } else if (std::optional<std::string> text = reloadAsked ? watch.take() : watch.poll()) {
+        } else if (std::optional<std::string> text =
+                       reloadAsked ? std::optional<std::string>(watch.take()) : watch.poll()) {
             reloadPending = std::move(text);
             panel.showNotice("loading " + options.scenePath + " ...", false);
         }

@@ -13,6 +13,9 @@ constexpr std::streamsize kMaxTextBytes = (16 << 20) + 1;
 
 std::optional<std::string> readCapped(const std::string& path)
 {
+    // Never opened unless a regular file: opening a FIFO blocks until a writer comes.
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(path, error)) return std::nullopt;
     std::ifstream in(path, std::ios::binary);
     if (!in) return std::nullopt;
     std::string text(size_t(kMaxTextBytes), '\0');
@@ -60,12 +63,13 @@ std::optional<std::string> SceneFileWatch::poll(Clock::time_point now)
     return _known;
 }
 
-std::optional<std::string> SceneFileWatch::take()
+std::string SceneFileWatch::take()
 {
     _seen = stamp();
     _pending.reset();
-    std::optional<std::string> text = readCapped(_path);
-    if (text) _known = *text;
+    // Whatever is there: the loader says what is wrong with a special file or a missing one.
+    const std::string text = readCapped(_path).value_or("");
+    _known = text;
     return text;
 }
 

@@ -4,7 +4,8 @@
 // taken. The file is stat'ed at most every `interval` and read only when its time or size
 // changed and then stayed the same for one more interval: an editor that truncates and then
 // writes (or writes a temporary and renames it) is read once it is done, not half-written. A
-// missing file is no change (a rename-over save makes it absent for a moment). The text is
+// missing file, or one that is not a regular file, is no change (a rename-over save makes it
+// absent for a moment). The text is
 // read to 16 MiB and a byte: SceneLoader refuses a larger file, it need not be read whole.
 
 #include <chrono>
@@ -25,8 +26,10 @@ public:
 
     // The file's text when it changed since the text last taken (or given), else nothing.
     std::optional<std::string> poll(Clock::time_point now = Clock::now());
-    // The text now, taken whether it changed or not (a reload asked for by the user).
-    std::optional<std::string> take();
+    // The text now, taken whether it changed or not (a reload asked for by the user): "" for a
+    // missing file or one that is not a regular file (never opened: a FIFO would block), which
+    // the loader then refuses with its message.
+    std::string take();
 
 private:
     struct Stamp {

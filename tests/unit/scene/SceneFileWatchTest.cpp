@@ -2,6 +2,7 @@
 // its time and size held for an interval; a touch, a missing file or unchanged text is no change.
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
@@ -98,13 +99,30 @@ TEST_F(SceneFileWatchTest, AMissingFileIsNoChangeUntilItIsBack)
 TEST_F(SceneFileWatchTest, TakeReadsTheTextNowAndThenPollSeesNoChange)
 {
     SceneFileWatch watch(path.string(), "something else");
-    const std::optional<std::string> text = watch.take();
-    ASSERT_TRUE(text);
-    EXPECT_EQ(*text, "[render]\nexposure = 0.0\n");
+    EXPECT_EQ(watch.take(), "[render]\nexposure = 0.0\n");
     EXPECT_FALSE(watch.poll(later()));
     EXPECT_FALSE(watch.poll(later()));
     fs::remove(path);
-    EXPECT_FALSE(watch.take());
+    EXPECT_EQ(watch.take(), "");  // the loader says the file is missing
+}
+
+// A FIFO (or a folder) put where the scene was is never opened: opening a FIFO blocks until a
+// writer comes, and the viewer must not hang. poll() sees no change; take() gives "" at once,
+// which the loader refuses with its message.
+TEST_F(SceneFileWatchTest, ASpecialFileIsNeverOpened)
+{
+    SceneFileWatch watch(path.string(), "[render]\nexposure = 0.0\n");
+    fs::remove(path);
+    ASSERT_EQ(mkfifo(path.c_str(), 0600), 0);
+    EXPECT_FALSE(watch.poll(later()));
+    EXPECT_FALSE(watch.poll(later()));
+    EXPECT_EQ(watch.take(), "");
+    fs::remove(path);
+    fs::create_directory(path);
+    EXPECT_FALSE(watch.poll(later()));
+    EXPECT_FALSE(watch.poll(later()));
+    EXPECT_EQ(watch.take(), "");
+    fs::remove(path);
 }
 
 }  // namespace
