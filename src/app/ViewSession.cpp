@@ -261,9 +261,11 @@ std::unique_ptr<ViewedScene> runViewSession(ViewedScene& shown, ViewWindow& wind
         const int stepsBefore = full.steps;
         const double scaleBefore = full.resolutionScale;
         const bool histogramBefore = usesHistogram();
-        logPanel(applyPanel(before, panelValues, edits));
+        const std::string changed = applyPanel(before, panelValues, edits);
+        logPanel(changed);
         redrawFrames = 2;
-        panelChanges = true;
+        // What a reload would lose (labels and play are the window's, not the scene's).
+        if (!changed.empty()) panelChanges = true;
         if (full.steps != stepsBefore || full.resolutionScale != scaleBefore ||
             usesHistogram() != histogramBefore)
             qualityChanged();
