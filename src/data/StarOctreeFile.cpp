@@ -607,11 +607,12 @@ void StarOctreeWriter::finish()
     store<uint64_t>(h + 64, namesOffset);
     store<uint32_t>(h + 72, uint32_t(named.size()));
     store<uint64_t>(h + 80, names.size());
-    const bool ok = std::fwrite(table.data(), 1, table.size(), _out) == table.size() &&
-                    std::fwrite(names.data(), 1, names.size(), _out) == names.size() &&
-                    std::fseek(_out, 0, SEEK_SET) == 0 &&
-                    std::fwrite(h, 1, sizeof h, _out) == sizeof h && std::fflush(_out) == 0 &&
-                    ::fsync(fileno(_out)) == 0;
+    // An empty table (no names: a galaxy) is not written: fwrite of its null data() is undefined.
+    const bool ok =
+        std::fwrite(table.data(), 1, table.size(), _out) == table.size() &&
+        (names.empty() || std::fwrite(names.data(), 1, names.size(), _out) == names.size()) &&
+        std::fseek(_out, 0, SEEK_SET) == 0 && std::fwrite(h, 1, sizeof h, _out) == sizeof h &&
+        std::fflush(_out) == 0 && ::fsync(fileno(_out)) == 0;
     const int saved = errno;
     const bool closed = std::fclose(_out) == 0;
     _out = nullptr;

@@ -176,10 +176,14 @@ TEST(Playback, OnAStepMultipleScatteringIsThatStepsToo)
     const HdrImage exact = renderAt(playing, 1.0);
     HdrImage streamed;
     ASSERT_TRUE(streamUntilShown(streaming, 1.0, streamed));
+    // The step's transport solve runs at nice 19 on the cores the frames leave: with a build or
+    // a sanitizer run beside it, 60 s were not enough (it starved; alone it takes a few seconds).
+    // The deadline is longer; what must hold at its end is not.
     waitUntil(
         "the streamed frame equals the exact one",
         [&] { return maxDifference(streamed, exact) <= 1e-6 * peak(exact); },
-        [&] { streamed = streaming.render(0).hdr; }, std::chrono::milliseconds(5));
+        [&] { streamed = streaming.render(0).hdr; }, std::chrono::milliseconds(5),
+        std::chrono::seconds(300));
     EXPECT_LE(maxDifference(streamed, exact), 1e-6 * peak(exact));
 }
 
