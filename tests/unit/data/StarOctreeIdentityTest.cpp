@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "ByteFileTestUtil.h"
 #include "data/InputError.h"
 #include "data/StarCatalog.h"
 #include "data/StarOctreeCatalog.h"
@@ -36,30 +37,10 @@ std::string outputPath(const std::string& name)
            (test ? std::string(test->name()) + "_" : std::string()) + name;
 }
 
-std::vector<char> readBytes(const std::string& path)
-{
-    std::ifstream in(path, std::ios::binary);
-    return std::vector<char>(std::istreambuf_iterator<char>(in), {});
-}
-
-void writeBytes(const std::string& path, const std::vector<char>& bytes)
-{
-    std::ofstream(path, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
-}
-
-template <typename T>
-void poke(std::vector<char>& bytes, size_t offset, T value)
-{
-    std::memcpy(bytes.data() + offset, &value, sizeof value);
-}
-
-template <typename T>
-T peek(const std::vector<char>& bytes, size_t offset)
-{
-    T v;
-    std::memcpy(&v, bytes.data() + offset, sizeof v);
-    return v;
-}
+using test::peek;
+using test::poke;
+using test::readBytes;
+using test::writeBytes;
 
 bool sameFloat(float a, float b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
 
