@@ -492,10 +492,13 @@ TEST(SyntheticGalaxyTest, StreamedWriteMatchesTheInMemoryTree)
     options.cellDepth = 2;
     writeSyntheticGalaxy(outputPath("galaxy_again.octree"), GalaxyModel{}, options);
     EXPECT_EQ(readBytes(streamed), readBytes(outputPath("galaxy_again.octree")));
-    // No spill file is left beside the output.
-    for (const auto& entry : fs::directory_iterator(NEBULA_TEST_OUTPUT_DIR))
-        EXPECT_EQ(entry.path().filename().string().find(".cell"), std::string::npos)
-            << entry.path();
+    // No spill file of these writes is left beside the outputs. Only this test's: under ctest -j
+    // another test writing a galaxy into the same folder has its own spill files there now.
+    for (const std::string& output : {streamed, inMemory, outputPath("galaxy_again.octree")}) {
+        const std::string spillPrefix = "." + fs::path(output).filename().string() + ".cell";
+        for (const auto& entry : fs::directory_iterator(NEBULA_TEST_OUTPUT_DIR))
+            EXPECT_NE(entry.path().filename().string().rfind(spillPrefix, 0), 0u) << entry.path();
+    }
 }
 
 }  // namespace
