@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <glm/geometric.hpp>
 #include <limits>
 #include <sstream>
 
@@ -16,6 +17,7 @@
 #include "data/MemoryBudget.h"
 #include "data/StarOctreeNames.h"
 #include "data/TemporaryFiles.h"
+#include "physics/constants.h"
 
 namespace nebula {
 
@@ -404,18 +406,104 @@ bool nodeMayBeVisible(const StarOctreeNode& node, const glm::dvec3& camera, doub
     return brightestApparentMag(node, camera) <= magLimit + 1e-4;
 }
 
+namespace {
+
+// A cone's test against cubes, set up once per selection. Exact where it matters most: the
+// nodes about a Sun-centred root have the Sun at a corner, so their bounding spheres hold the
+// camera there and a sphere test keeps all of them; their corners say which way they lie.
+class ConeCull {
+public:
+    explicit ConeCull(const StarOctreeViewCone& cone)
+        : _cone(cone), _everything(!(cone.halfAngleRad < kPi))
+    {
+        if (_everything || cone.halfAngleRad >= 0.5 * kPi) return;
+        // Planes through the apex tangent to the cone at kPlanes azimuths, outward normals
+        // cos(alpha) e - sin(alpha) axis (a direction at angle theta toward e gives
+        // sin(theta - alpha)): the pyramid they bound holds the cone, its edges at most
+        // 1 / cos(pi / 16) = 1.02 times the cone's tangent.
+        const glm::dvec3 a = cone.direction;
+        const glm::dvec3 helper = std::abs(a.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+        const glm::dvec3 b1 = glm::normalize(glm::cross(a, helper));
+        const glm::dvec3 b2 = glm::cross(a, b1);
+        const double ca = std::cos(cone.halfAngleRad), sa = std::sin(cone.halfAngleRad);
+        for (int k = 0; k < kPlanes; ++k) {
+            const double phi = 2.0 * kPi * k / kPlanes;
+            _normals[k] = ca * (std::cos(phi) * b1 + std::sin(phi) * b2) - sa * a;
+        }
+    }
+
+    bool mayReach(const StarOctreeNode& node, const glm::dvec3& camera) const
+    {
+        if (_everything) return true;
+        const glm::dvec3 toCentre = node.centre - camera;
+        const double radius = node.halfSize * std::sqrt(3.0);
+        const double distance = glm::length(toCentre);
+        if (distance > radius) {
+            // The bounding sphere first: outside the cone by more than its angular radius.
+            const double cosine =
+                std::clamp(glm::dot(toCentre, _cone.direction) / distance, -1.0, 1.0);
+            if (std::acos(cosine) > _cone.halfAngleRad + std::asin(radius / distance) + 1e-9)
+                return false;
+        }
+        glm::dvec3 corners[8];
+        for (int c = 0; c < 8; ++c)
+            corners[c] = toCentre +
+                         node.halfSize * glm::dvec3(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1);
+        if (_cone.halfAngleRad >= 0.5 * kPi) {
+            // Wider than a half space: its complement is a convex cone, which holds the cube
+            // exactly when it holds every corner (the camera itself counts as in it).
+            const double cosAlpha = std::cos(_cone.halfAngleRad);
+            for (const glm::dvec3& v : corners) {
+                const double length = glm::length(v);
+                if (length > 0.0 &&
+                    glm::dot(v, _cone.direction) >= cosAlpha * length - 1e-12 * length)
+                    return true;
+            }
+            return false;
+        }
+        // Convex: outside when every corner is on the outer side of one tangent plane.
+        for (const glm::dvec3& n : _normals) {
+            bool allOutside = true;
+            for (const glm::dvec3& v : corners)
+                if (glm::dot(n, v) < 1e-12 * glm::length(v)) {
+                    allOutside = false;
+                    break;
+                }
+            if (allOutside) return false;
+        }
+        return true;
+    }
+
+private:
+    static constexpr int kPlanes = 16;
+    StarOctreeViewCone _cone;
+    bool _everything;
+    glm::dvec3 _normals[kPlanes];
+};
+
+}  // namespace
+
+bool nodeMayBeInCone(const StarOctreeNode& node, const glm::dvec3& camera,
+                     const StarOctreeViewCone& cone)
+{
+    return ConeCull(cone).mayReach(node, camera);
+}
+
 std::vector<SelectedStarNode> selectStarOctreeNodes(const std::vector<StarOctreeNode>& nodes,
-                                                    const glm::dvec3& camera, double magLimit)
+                                                    const glm::dvec3& camera, double magLimit,
+                                                    const StarOctreeViewCone& cone)
 {
     std::vector<SelectedStarNode> selected;
     if (nodes.empty()) return selected;
+    const ConeCull inCone(cone);
     std::vector<uint32_t> stack{0};
     while (!stack.empty()) {
         const uint32_t i = stack.back();
         stack.pop_back();
         const StarOctreeNode& n = nodes[i];
         const double m = brightestApparentMag(n, camera);
-        if (!(m <= magLimit + 1e-4)) continue;  // nothing below is visible either
+        if (!(m <= magLimit + 1e-4)) continue;      // nothing below is visible either
+        if (!inCone.mayReach(n, camera)) continue;  // nor in view: children are inside
         selected.push_back({i, m});
         uint32_t c = n.firstChild;
         for (int octant = 0; octant < 8; ++octant)

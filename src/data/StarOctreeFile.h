@@ -190,15 +190,30 @@ private:
 double brightestApparentMag(const StarOctreeNode& node, const glm::dvec3& camera);
 bool nodeMayBeVisible(const StarOctreeNode& node, const glm::dvec3& camera, double magLimit);
 
+// The part of the sky the next frames show, a cone about the view direction from the camera:
+// a node whose cube lies wholly outside it is not selected, nor anything below it (a child's
+// cube is inside its parent's). halfAngleRad >= pi (the default) is the whole sky.
+struct StarOctreeViewCone {
+    glm::dvec3 direction{0.0, 0.0, -1.0};  // unit
+    double halfAngleRad = 3.14159265358979323846;
+};
+// Whether the cube of `node` may reach into `cone` seen from `camera`: conservative, never false
+// for a node with a point inside the cone (its bounding sphere, then its corners against 16
+// planes tangent to the cone, or, for a cone wider than a half space, against its complement).
+bool nodeMayBeInCone(const StarOctreeNode& node, const glm::dvec3& camera,
+                     const StarOctreeViewCone& cone);
+
 struct SelectedStarNode {
     uint32_t node = 0;
     double brightestApparentMag = 0.0;  // brightestApparentMag(node, camera)
 };
-// Every node that may hold a star of apparent V <= magLimit seen from `camera`, brightest first
-// (what a budget should keep when it cannot keep them all). Walks down from the root and stops
-// where nodeMayBeVisible is false (no star below can be visible either: the magnitude order).
+// Every node that may hold a star of apparent V <= magLimit seen from `camera` inside `cone`,
+// brightest first (what a budget should keep when it cannot keep them all). Walks down from the
+// root and stops where nodeMayBeVisible is false (no star below can be visible either: the
+// magnitude order) or the node is outside the cone.
 std::vector<SelectedStarNode> selectStarOctreeNodes(const std::vector<StarOctreeNode>& nodes,
-                                                    const glm::dvec3& camera, double magLimit);
+                                                    const glm::dvec3& camera, double magLimit,
+                                                    const StarOctreeViewCone& cone = {});
 
 // --- Writing --------------------------------------------------------------------------------
 

@@ -254,6 +254,8 @@ struct StarFieldSettings {
     // A star octree's limit holds at this vertical field of view and deepens by
     // 5 log10(this / fov) as the field narrows (starOctreeMagLimit); 0: it does not move.
     double magLimitFovDeg = 60.0;
+    // A star octree's nodes outside the frame's view are not read or drawn (docs/stars-octree.md).
+    bool cullToView = true;
 };
 
 // The [milky_way] table: an all-sky panorama drawn behind everything, as HDR radiance that the

@@ -69,6 +69,11 @@ void addStarKeys(KeyTable& t)
                   "memory and on the GPU); the brightest nodes the camera needs are kept, the "
                   "least recently needed dropped; flat catalogues ignore it"),
             0.01, 1048576);
+    t.add(&StarFieldSettings::cullToView, "cull_to_view", T::Bool, "",
+          "a star octree's nodes wholly outside the frame's view (a cone about the view "
+          "direction: a perspective view's half diagonal, a dome's half field, widened by the "
+          "largest sprite and 2 degrees) are neither read nor drawn; false: every node the "
+          "limit admits, whatever the direction (a 360 or orthographic view never culls)");
     t.add(&StarFieldSettings::enabled, "enabled", T::Bool, "",
           "false hides the catalogue and every [[star]]");
     t.add(&StarFieldSettings::bloom, "bloom", T::Bool, "",

@@ -73,7 +73,8 @@ void writeCatalogues()
 }
 
 Scene sceneFor(const std::string& catalog, const std::string& camera, double magLimit,
-               const std::string& extra = "", const std::string& sections = "")
+               const std::string& extra = "", const std::string& sections = "",
+               double fovDeg = 100.0)
 {
     const fs::path path = workFolder() / ("scene_" + catalog + ".toml");
     std::ofstream toml(path);
@@ -81,7 +82,7 @@ Scene sceneFor(const std::string& catalog, const std::string& camera, double mag
          << "[stars]\ncatalog = \"" << catalog << "\"\nmag_limit = " << magLimit
          << "\nbrightness = 3.0\n"
          << extra << "\n[camera]\n"
-         << camera << "\nfov_deg = 100.0\n"
+         << camera << "\nfov_deg = " << fovDeg << "\n"
          << sections;
     toml.close();
     const SceneLoadResult loaded = loadSceneFile(path.string());
@@ -185,6 +186,30 @@ TEST(StarOctreeImage, SameImageBehindANebulaWhoseFullResolutionStreamsIn)
         "[nebula.generator]\nseed = 5\nresolution = 64\n";
     expectSameImage("position = [0.0, 0.0, 0.0]\nlook_at = [1.0, 0.3, 0.1]", 30.0,
                     "behind a nebula", nebula);
+}
+
+// Culled to the view (the default), a 30-degree view from among the stars draws the image that
+// every node gives (cull_to_view = false) exactly, stars whose sprites reach in from outside the
+// frame included, from fewer nodes. (Every other test here culls too, against the flat
+// catalogue, which is never culled.)
+TEST(StarOctreeImage, CullingToTheViewKeepsTheImageFromFewerNodes)
+{
+    ASSERT_TRUE(haveGlContext());
+    writeCatalogues();
+    const std::string camera = "position = [0.0, 0.0, 0.0]\nlook_at = [1.0, 0.3, 0.2]";
+    SceneRenderer culled(sceneFor("stars.octree", camera, 30.0, "bloom = true", "", 30.0));
+    SceneRenderer every(
+        sceneFor("stars.octree", camera, 30.0, "bloom = true\ncull_to_view = false", "", 30.0));
+    const HdrImage a = culled.render(0).hdr;
+    const HdrImage b = every.render(0).hdr;
+    const Comparison c = compare(b, a);
+    EXPECT_GT(c.litPixels, 100u);
+    EXPECT_EQ(c.worst, 0.0) << "the same stars, drawn the same way";
+    const uint32_t culledNodes = culled.built().starOctree->stats().wantedNodes;
+    const uint32_t everyNode = every.built().starOctree->stats().wantedNodes;
+    EXPECT_LT(culledNodes, everyNode);
+    std::printf("[StarOctreeImage] culled to a 30 deg view: %u of %u nodes, %zu lit values equal\n",
+                culledNodes, everyNode, c.litPixels);
 }
 
 TEST(StarOctreeImage, BudgetKeepsTheBrightestNodesAndNeverMore)

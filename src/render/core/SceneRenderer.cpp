@@ -1,6 +1,9 @@
 #include "render/core/SceneRenderer.h"
 
+#include <algorithm>
+
 #include "data/InputError.h"
+#include "physics/star_sprite.h"
 #include "render/core/HistogramCache.h"
 #include "render/core/PostGrading.h"
 #include "render/lod/ImpostorManager.h"
@@ -304,6 +307,23 @@ void SceneRenderer::drawFrame(int frame, const FrameCamera& camera)
                                           : projection == "equirectangular" ? 180.0
                                           : projection == "orthographic"    ? 0.0
                                                                             : camera.fovYDeg);
+        StarOctreeViewCone cone;  // the whole sky
+        if (_scene.stars.cullToView) {
+            StarOctreeFrameView view;
+            view.projection = projection;
+            view.forward = camera.pose.forward();
+            view.fovYDeg = camera.fovYDeg;
+            view.aspect = double(_scene.render.width) / _scene.render.height;
+            view.ndcShiftX = _stereoEye ? eyeViewOf(camera, *_stereoEye).ndcShiftX : 0.0;
+            view.fisheyeFovDeg = _scene.camera.fisheyeFovDeg;
+            view.tiltDeg = _scene.camera.tiltDeg;
+            view.spriteRadiusPx = _scene.stars.bloom ? kStarBloomMaxRadiusPx : kStarMaxRadiusPx;
+            view.heightPx = projection == "fisheye"
+                                ? std::min(_scene.render.width, _scene.render.height)
+                                : _scene.render.height;
+            cone = starOctreeViewCone(view);
+        }
+        _built.starOctree->setViewCone(cone);
     }
     _renderer->renderFrame();
     // An offline frame must not silently lack a damaged node's stars (interactive use warns).

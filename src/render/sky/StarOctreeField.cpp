@@ -1,10 +1,12 @@
 #include "render/sky/StarOctreeField.h"
 
+#include <algorithm>
 #include <cmath>
 #include <osg/Notify>
 #include <osgUtil/CullVisitor>
 #include <stdexcept>
 
+#include "physics/constants.h"
 #include "render/core/ShaderLibrary.h"
 
 namespace nebula {
@@ -57,11 +59,32 @@ double starOctreeMagLimit(double magLimit, double referenceFovDeg, double fovDeg
     return magLimit + 5.0 * std::log10(referenceFovDeg / fovDeg);
 }
 
+StarOctreeViewCone starOctreeViewCone(const StarOctreeFrameView& view)
+{
+    StarOctreeViewCone cone;
+    cone.direction = view.forward;
+    const double deg = kPi / 180.0;
+    double half = kPi, fieldAcrossHeight = 0.0;
+    if (view.projection == "perspective") {
+        const double tanY = std::tan(0.5 * view.fovYDeg * deg);
+        const double tanX = tanY * view.aspect * (1.0 + std::abs(view.ndcShiftX));
+        half = std::atan(std::sqrt(tanX * tanX + tanY * tanY));
+        fieldAcrossHeight = view.fovYDeg * deg;  // the widest a pixel is: at the centre
+    } else if (view.projection == "fisheye") {
+        half = 0.5 * view.fisheyeFovDeg * deg + std::abs(view.tiltDeg) * deg;
+        fieldAcrossHeight = view.fisheyeFovDeg * deg;
+    }
+    if (!(half < kPi)) return cone;
+    cone.halfAngleRad =
+        half + view.spriteRadiusPx * fieldAcrossHeight / std::max(view.heightPx, 1) + 2.0 * deg;
+    return cone;
+}
+
 void StarOctreeField::update(const glm::dvec3& eyeWorld)
 {
     const double limit = magLimit();
     const std::vector<SelectedStarNode> wanted =
-        selectStarOctreeNodes(_file->nodes(), eyeWorld, limit);
+        selectStarOctreeNodes(_file->nodes(), eyeWorld, limit, _cone);
     _streamer->update(wanted, _wait);
     for (const std::string& error : _streamer->takeErrors()) {
         OSG_WARN << "[StarOctreeField] warning: " << error << " (node not drawn)" << std::endl;

@@ -21,6 +21,7 @@
 #include <memory>
 #include <osg/Group>
 #include <osg/MatrixTransform>
+#include <string>
 
 #include "data/StarOctreeFile.h"
 #include "render/sky/StarField.h"
@@ -45,6 +46,25 @@ struct StarOctreeFieldSettings {
 // solid angle, which goes as fov^2). referenceFov or fov <= 0: magLimit.
 double starOctreeMagLimit(double magLimit, double referenceFovDeg, double fovDeg);
 
+// What a frame shows, for the view cone (StarOctreeViewCone) its nodes are culled to.
+struct StarOctreeFrameView {
+    std::string projection = "perspective";  // as [camera] projection
+    glm::dvec3 forward{0.0, 0.0, -1.0};      // world, unit
+    double fovYDeg = 50.0;                   // perspective: vertical field
+    double aspect = 1.0;                     // width / height
+    double ndcShiftX = 0.0;                  // a stereo eye's off-axis shift
+    double fisheyeFovDeg = 180.0;            // fisheye: the angle across the dome's circle
+    double tiltDeg = 0.0;                    // fisheye: the dome's tilt (the cone widens by it)
+    int heightPx = 1;                        // the image's height (a dome: its circle's diameter)
+    double spriteRadiusPx = 48.0;            // the largest sprite (physics/star_sprite.h)
+};
+// The cone about `forward` holding every direction the frame shows: a perspective view's half
+// diagonal (its off-axis shift included), a fisheye's half field and tilt; widened by the
+// largest sprite (spriteRadiusPx at the frame's widest pixel, so a star just outside the frame
+// whose sprite reaches in is kept) and 2 degrees, so that a turning camera finds the nodes just
+// outside already streamed. The whole sky for a 360 and an orthographic view.
+StarOctreeViewCone starOctreeViewCone(const StarOctreeFrameView& view);
+
 class StarOctreeField : public osg::Group {
 public:
     static constexpr uint64_t kMaxStarsBuiltPerFrame = 1u << 19;
@@ -60,6 +80,8 @@ public:
     // The field of view of the frames drawn next (vertical, degrees; a dome's or a 360 view's
     // whole field), which moves the limit (starOctreeMagLimit).
     void setFieldOfView(double degrees) { _fovDeg = degrees; }
+    // The cone the next frames' nodes are culled to (the default: the whole sky).
+    void setViewCone(const StarOctreeViewCone& cone) { _cone = cone; }
     double magLimit() const
     {
         return starOctreeMagLimit(_settings.magLimit, _settings.magLimitFovDeg, _fovDeg);
@@ -88,6 +110,7 @@ private:
     std::string _firstError;
     unsigned _lastFrame = ~0u;
     double _fovDeg = 0.0;  // 0: not told (the limit as given)
+    StarOctreeViewCone _cone;
     friend struct StarOctreeCull;
 };
 

@@ -184,6 +184,65 @@ TEST(StarOctreeFileTest, SelectionHoldsEveryVisibleStarAgainstBruteForce)
     EXPECT_LT(fromSun.size(), file.nodes().size());
 }
 
+// Culled to a view cone, the selection still holds every star that is both bright enough and
+// inside the cone (from five cameras, six directions, cones from 5 to 200 degrees across), and
+// leaves nodes out: the cull can fail both ways.
+TEST(StarOctreeFileTest, ConeSelectionHoldsEveryVisibleStarInsideTheCone)
+{
+    const std::string path = outputPath("cone.octree");
+    writeStarOctree(path, mixedStars(30000, 5), 128);
+    const StarOctreeOpen open = StarOctreeFile::open(path);
+    ASSERT_TRUE(open.ok()) << open.error;
+    const StarOctreeFile& file = *open.file;
+    std::vector<std::vector<StarOctreeStar>> blocks(file.nodes().size());
+    for (uint32_t i = 0; i < blocks.size(); ++i) {
+        std::string error;
+        ASSERT_TRUE(file.readStars(i, blocks[i], error)) << error;
+    }
+    const std::vector<glm::dvec3> cameras = {glm::dvec3(0.0), glm::dvec3(3.0, -2.0, 1.0),
+                                             glm::dvec3(2500.0, 100.0, -40.0),
+                                             glm::dvec3(-2e4, 3e4, 1e4), glm::dvec3(40.0)};
+    const std::vector<glm::dvec3> directions = {
+        glm::dvec3(1, 0, 0), glm::dvec3(0, -1, 0),    glm::dvec3(0, 0, 1),
+        glm::dvec3(1, 1, 1), glm::dvec3(-2, 0.5, -1), glm::dvec3(0.1, -0.3, 0.9)};
+    size_t inside = 0, nodesLeftOut = 0;
+    for (const glm::dvec3& camera : cameras)
+        for (const glm::dvec3& direction : directions)
+            for (double halfDeg : {2.5, 20.0, 60.0, 100.0}) {
+                StarOctreeViewCone cone;
+                cone.direction = glm::normalize(direction);
+                cone.halfAngleRad = halfDeg * M_PI / 180.0;
+                const double limit = 12.0;
+                const auto culled = selectStarOctreeNodes(file.nodes(), camera, limit, cone);
+                const auto all = selectStarOctreeNodes(file.nodes(), camera, limit);
+                EXPECT_LE(culled.size(), all.size());
+                nodesLeftOut += all.size() - culled.size();
+                std::vector<bool> isSelected(file.nodes().size(), false);
+                for (const SelectedStarNode& s : culled) isSelected[s.node] = true;
+                for (uint32_t i = 0; i < blocks.size(); ++i) {
+                    const StarOctreeNode& n = file.nodes()[i];
+                    for (const StarOctreeStar& s : blocks[i]) {
+                        const glm::dvec3 to = n.centre + s.offsetPc - camera;
+                        const double d = glm::length(to);
+                        if (!(d > 0.0) || apparentMagnitudeAt(s.absMag, d) > limit) continue;
+                        const double angle =
+                            std::acos(std::clamp(glm::dot(to / d, cone.direction), -1.0, 1.0));
+                        if (angle > cone.halfAngleRad) continue;
+                        ++inside;
+                        EXPECT_TRUE(isSelected[i])
+                            << "node " << i << " holds a star " << angle * 180.0 / M_PI
+                            << " deg from the axis of a " << halfDeg << " deg cone";
+                    }
+                }
+            }
+    EXPECT_GT(inside, 20000u);
+    EXPECT_GT(nodesLeftOut, 1000u) << "the cone should leave nodes out";
+    // The whole sky is the default: nothing is culled.
+    EXPECT_EQ(
+        selectStarOctreeNodes(file.nodes(), glm::dvec3(0.0), 12.0).size(),
+        selectStarOctreeNodes(file.nodes(), glm::dvec3(0.0), 12.0, StarOctreeViewCone{}).size());
+}
+
 TEST(StarOctreeFileTest, WriterRefusesMoreDuplicatesThanTheDeepestNodeHolds)
 {
     // Capacity 1: each level keeps one of the copies, and there are more copies than levels.
