@@ -4,6 +4,7 @@
 #include <cmath>
 #include <glm/common.hpp>
 #include <limits>
+#include <vector>
 
 namespace nebula {
 namespace {
@@ -114,6 +115,43 @@ glm::dvec3 starColourFromBv(double bMinusV)
 {
     const double bv = std::isnan(bMinusV) ? kDefaultStarBv : bMinusV;
     return blackbodyLinearSrgb(temperatureFromBv(bv));
+}
+
+namespace {
+
+// Tabulated every kStep of B-V and interpolated linearly: the colour is smooth in B-V except where
+// the gamut clip bends it.
+class StarColourTable {
+public:
+    static constexpr double kStep = 1.0 / 2048.0;
+    StarColourTable()
+    {
+        const int n = int(std::ceil((kBvMax - kBvMin) / kStep));
+        _colours.resize(size_t(n) + 1);
+        for (int k = 0; k <= n; ++k)
+            _colours[size_t(k)] = starColourFromBv(std::min(kBvMin + k * kStep, kBvMax));
+        _default = starColourFromBv(kDefaultStarBv);
+    }
+    glm::dvec3 operator()(double bv) const
+    {
+        if (std::isnan(bv)) return _default;
+        const double x = (std::clamp(bv, kBvMin, kBvMax) - kBvMin) / kStep;
+        const size_t k = std::min(size_t(x), _colours.size() - 2);
+        const double f = std::min(x - double(k), 1.0);
+        return _colours[k] + (_colours[k + 1] - _colours[k]) * f;
+    }
+
+private:
+    std::vector<glm::dvec3> _colours;
+    glm::dvec3 _default{1.0};
+};
+
+}  // namespace
+
+glm::dvec3 tabulatedStarColourFromBv(double bMinusV)
+{
+    static const StarColourTable table;  // immutable once made (thread-safe initialisation)
+    return table(bMinusV);
 }
 
 }  // namespace nebula

@@ -52,4 +52,10 @@ glm::dvec3 blackbodyLinearSrgb(double temperatureK);
 constexpr double kDefaultStarBv = 0.65;  // the Sun's, 0.653 (Ramirez et al. 2012, ApJ 752, 5)
 glm::dvec3 starColourFromBv(double bMinusV);
 
+// starColourFromBv from a table (every 1/2048 mag of B-V over [kBvMin, kBvMax], interpolated):
+// the exact one integrates Planck's law over 471 wavelengths, ~25 us a star, 15 s for a 600k
+// catalogue's sprites. Within 1e-4 relative of it (6e-5 measured, in blue where the gamut clip
+// bends the curve: StarOctreeStreamer.TabulatedColourIsTheExactOne); thread-safe.
+glm::dvec3 tabulatedStarColourFromBv(double bMinusV);
+
 }  // namespace nebula

@@ -48,4 +48,10 @@ double starSpriteRadiusPx(double flux, bool bloom)
     return std::clamp(r, kStarMinRadiusPx, bloom ? kStarBloomMaxRadiusPx : kStarMaxRadiusPx);
 }
 
+double starMagLimitAtField(double magLimit, double referenceFovDeg, double fovDeg)
+{
+    if (referenceFovDeg <= 0.0 || fovDeg <= 0.0) return magLimit;
+    return magLimit + 5.0 * std::log10(referenceFovDeg / fovDeg);
+}
+
 }  // namespace nebula

@@ -54,4 +54,10 @@ double starHaloFraction(double flux, bool bloom);
 // Half-width of the sprite box in pixels for a star of the given flux (see the constants).
 double starSpriteRadiusPx(double flux, bool bloom = false);
 
+// The limiting magnitude at a field of view: magLimit + 5 log10(referenceFov / fov), Stellarium's
+// law, and this renderer's own physics: a sprite's radiance is its flux over a pixel's solid
+// angle, which goes as fov^2, so a star at the limit keeps its on-screen brightness whatever the
+// field. referenceFov or fov <= 0: magLimit.
+double starMagLimitAtField(double magLimit, double referenceFovDeg, double fovDeg);
+
 }  // namespace nebula

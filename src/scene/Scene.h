@@ -252,7 +252,7 @@ struct StarFieldSettings {
     bool bloom = false;       // bright stars drawn bigger, flux unchanged (star_sprite.h)
     double memoryBudgetMib = 512.0;  // a star octree's nodes in memory (StarOctreeStreamer.h)
     // A star octree's limit holds at this vertical field of view and deepens by
-    // 5 log10(this / fov) as the field narrows (starOctreeMagLimit); 0: it does not move.
+    // 5 log10(this / fov) as the field narrows (starMagLimitAtField); 0: it does not move.
     double magLimitFovDeg = 60.0;
     // A star octree's nodes outside the frame's view are not read or drawn (docs/stars-octree.md).
     bool cullToView = true;

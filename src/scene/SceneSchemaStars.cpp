@@ -52,14 +52,16 @@ void addStarKeys(KeyTable& t)
           "the scene file's folder; \"\" draws only the [[star]] entries");
     between(t.add(&StarFieldSettings::magLimit, "mag_limit", T::Number, "mag",
                   "catalogue stars fainter than this apparent V magnitude (seen from the Sun) "
-                  "are left out; for a star octree, seen from the camera"),
+                  "are left out; for a star octree, seen from the camera; at the field of view "
+                  "mag_limit_fov_deg, deeper in a narrower one"),
             -30, 30);
     between(t.add(&StarFieldSettings::magLimitFovDeg, "mag_limit_fov_deg", T::Number, "deg",
-                  "a star octree's mag_limit holds at this vertical field of view and deepens by "
-                  "5 log10(mag_limit_fov_deg / fov) as the field narrows (shallower as it "
-                  "widens; a dome or 360 view counts its whole field), as Stellarium's does: a "
-                  "star at the limit keeps its brightness on screen, since a sprite's radiance is "
-                  "its flux over the pixel's solid angle; 0 keeps the limit whatever the field"),
+                  "mag_limit holds at this vertical field of view and deepens by "
+                  "5 log10(mag_limit_fov_deg / fov) as a perspective view's field narrows "
+                  "(shallower as it widens; a flight's zoom moves it frame by frame), as "
+                  "Stellarium's does: a star at the limit keeps its brightness on screen, since a "
+                  "sprite's radiance is its flux over the pixel's solid angle. A dome, 360 or "
+                  "orthographic view keeps mag_limit; 0 keeps it whatever the field"),
             0, 360);
     between(t.add(&StarFieldSettings::brightness, "brightness", T::Number, "stops",
                   "every star's flux (catalogue and [[star]]) is scaled by 2^brightness"),

@@ -13,6 +13,7 @@
 #include "physics/coordinates.h"
 #include "physics/photometry_stars.h"
 #include "physics/proper_motion.h"
+#include "physics/star_sprite.h"
 #include "scene/Scene.h"
 #include "scene/ScenePaths.h"
 
@@ -70,6 +71,22 @@ glm::dvec3 starPositionAtEpoch(const Star& star, double epochJulianYear)
     return positionPcAtEpoch(j2000, glm::length(star.positionPc), epochJulianYear);
 }
 
+bool starLimitFollowsField(const Scene& scene)
+{
+    return scene.camera.projection == "perspective" && scene.stars.magLimitFovDeg > 0.0;
+}
+
+double starLimitFieldOfView(const Scene& scene, double frameFovYDeg)
+{
+    return scene.camera.projection == "perspective" ? frameFovYDeg : 0.0;
+}
+
+double sceneStarMagLimit(const Scene& scene, double frameFovYDeg)
+{
+    return starMagLimitAtField(scene.stars.magLimit, scene.stars.magLimitFovDeg,
+                               starLimitFieldOfView(scene, frameFovYDeg));
+}
+
 DrawnCatalogStar drawnCatalogStar(const Scene& scene, const Star& star, size_t index)
 {
     DrawnCatalogStar d;
@@ -82,7 +99,9 @@ DrawnCatalogStar drawnCatalogStar(const Scene& scene, const Star& star, size_t i
         d.absMag = placement->absMag;
         d.temperatureK = placement->temperatureK;
         d.placed = true;
-        d.drawn = placement->visible && (placement->forced || star.vMag <= scene.stars.magLimit);
+        d.drawable = placement->visible && (placement->forced || std::isfinite(star.vMag));
+        d.cutMag = placement->forced ? -std::numeric_limits<double>::infinity() : star.vMag;
+        d.drawn = d.drawable && d.cutMag <= scene.stars.magLimit;
         return d;
     }
     // From V and the J2000 distance, so that a star at infinity (no parallax, placed at 1e6 pc)
@@ -90,7 +109,9 @@ DrawnCatalogStar drawnCatalogStar(const Scene& scene, const Star& star, size_t i
     const double distance = glm::length(star.positionPc);
     d.positionPc = starPositionAtEpoch(star, scene.stars.epoch);
     d.absMag = star.vMag - distanceModulus(distance);
-    d.drawn = star.vMag <= scene.stars.magLimit && distance > 0.0;  // also drops stars without V
+    d.drawable = std::isfinite(star.vMag) && distance > 0.0;
+    d.cutMag = star.vMag;
+    d.drawn = d.drawable && star.vMag <= scene.stars.magLimit;
     return d;
 }
 

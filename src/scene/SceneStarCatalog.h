@@ -34,9 +34,23 @@ struct DrawnCatalogStar {
     glm::dvec3 positionPc{0.0};
     double absMag = 0.0;                                             // absolute V at positionPc
     double temperatureK = std::numeric_limits<double>::quiet_NaN();  // NaN: the colour of B-V
-    bool drawn = false;
+    bool drawn = false;     // at the scene's mag_limit (its reference field of view)
+    bool drawable = false;  // at some limit: drawn whenever cutMag is within the frame's limit
+    // The V from the Sun a frame's limit cuts it at; -inf for a placed star that is always drawn.
+    double cutMag = std::numeric_limits<double>::quiet_NaN();
     bool placed = false;  // Scene::catalogStars has it
 };
+// The field of view the [stars] limit follows (mag_limit_fov_deg) in a frame of this vertical
+// fov: the frame's own for a perspective view; 0 (mag_limit as given) for a dome, a 360 and an
+// orthographic view, whose audience sees the sky at its natural scale, not through a window.
+double starLimitFieldOfView(const Scene& scene, double frameFovYDeg);
+// The [stars] limit of a frame of this vertical fov: mag_limit + 5 log10(mag_limit_fov_deg / fov)
+// (physics/star_sprite.h starMagLimitAtField); seen from the Sun for a flat catalogue, from the
+// camera for a star octree.
+double sceneStarMagLimit(const Scene& scene, double frameFovYDeg);
+// Whether the limit moves with the field in this scene (a perspective view, the law on).
+bool starLimitFollowsField(const Scene& scene);
+
 // `index` is the star's position in the catalogue's stars() (what placements are keyed by).
 DrawnCatalogStar drawnCatalogStar(const Scene& scene, const Star& star, size_t index);
 

@@ -4,10 +4,10 @@
 // star drawn; and a budget smaller than the stars keeps the brightest nodes and never more
 // than the budget.
 //
-// Tolerance: per channel |octree - flat| <= 2e-4 * max(flat, peak * 1e-3), measured 6e-5. What
-// differs is (1) the octree's colour table (StarOctreeStreamer.cpp: 6e-5 relative at worst in
-// blue, StarOctreeStreamerTest) and (2) each star's position split about its node's centre
-// instead of the Sun (~1e-7 of the distance, a shift below 1e-4 px). A missing or extra star,
+// Tolerance: per channel |octree - flat| <= 2e-4 * max(flat, peak * 1e-3), measured 5e-5. Both
+// take colours from the same table (tabulatedStarColourFromBv); what differs is each star's
+// position split about its node's centre instead of the Sun (~1e-7 of the distance, a shift
+// below 1e-4 px) and the order stars are added in (float sums). A missing or extra star,
 // or a star in the wrong place, changes pixels by their whole value (relative error 1).
 
 #include <gtest/gtest.h>
@@ -112,15 +112,17 @@ Comparison compare(const HdrImage& flat, const HdrImage& octree)
     return c;
 }
 
-// The octree's limit by default does not move with the field of view here: the flat catalogue's
-// (from the Sun, at load) does not. `octreeLimit` / `octreeExtra` test the field's law instead.
+// Neither limit moves with the field of view here (mag_limit_fov_deg = 0: the comparison is of
+// the stars, not of the law, which FlatCatalogueLimitTest tests for the flat catalogue).
+// `octreeLimit` / `octreeExtra` test the octree's law against the fixed flat limit instead.
 void expectSameImage(const std::string& camera, double magLimit, const char* what,
                      const std::string& sections = "",
                      std::optional<double> octreeLimit = std::nullopt,
                      const std::string& octreeExtra = "mag_limit_fov_deg = 0")
 {
     writeCatalogues();
-    const Scene flatScene = sceneFor("stars.csv", camera, magLimit, "", sections);
+    const Scene flatScene =
+        sceneFor("stars.csv", camera, magLimit, "mag_limit_fov_deg = 0", sections);
     const Scene octreeScene =
         sceneFor("stars.octree", camera, octreeLimit.value_or(magLimit), octreeExtra, sections);
     SceneRenderer flat(flatScene);
@@ -153,14 +155,14 @@ TEST(StarOctreeImage, TheLimitDeepensAsTheFieldNarrows)
     ASSERT_TRUE(haveGlContext());
     const std::string sun = "position = [0.0, 0.0, 0.0]\nlook_at = [1.0, 0.3, 0.2]";
     const double shallower = 6.5 - 5.0 * std::log10(2.0);
-    EXPECT_NEAR(starOctreeMagLimit(shallower, 200.0, 100.0), 6.5, 1e-12);
-    EXPECT_EQ(starOctreeMagLimit(6.5, 0.0, 100.0), 6.5);  // off
-    EXPECT_EQ(starOctreeMagLimit(6.5, 60.0, 0.0), 6.5);   // no field (orthographic)
+    EXPECT_NEAR(starMagLimitAtField(shallower, 200.0, 100.0), 6.5, 1e-12);
+    EXPECT_EQ(starMagLimitAtField(6.5, 0.0, 100.0), 6.5);  // off
+    EXPECT_EQ(starMagLimitAtField(6.5, 60.0, 0.0), 6.5);   // no field (orthographic)
     expectSameImage(sun, 6.5, "limit 6.5 at a 100 deg field, from 4.995 at 200 deg", "", shallower,
                     "mag_limit_fov_deg = 200");
     writeCatalogues();
     SceneRenderer fixed(sceneFor("stars.octree", sun, shallower, "mag_limit_fov_deg = 0"));
-    SceneRenderer flat(sceneFor("stars.csv", sun, 6.5));
+    SceneRenderer flat(sceneFor("stars.csv", sun, 6.5, "mag_limit_fov_deg = 0"));
     EXPECT_GT(compare(flat.render(0).hdr, fixed.render(0).hdr).worst, 0.1)
         << "without the field's law the octree should draw fewer stars";
 }

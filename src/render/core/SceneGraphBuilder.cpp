@@ -207,14 +207,23 @@ std::vector<StarSprite> catalogStarSprites(const Scene& scene)
     // A star octree's named stars are drawn by its field (StarOctreeField), but for those the
     // scene places (a member of a nebula, a star that lights one): drawn here, where the
     // placement puts them, and hidden there (starOctreeHiddenRecords).
+    // Where the limit follows the field of view, every star that some frame's limit may admit,
+    // sorted by the V it is cut at, so that a frame draws a prefix (StarField::setCutLimit);
+    // otherwise only those within mag_limit.
     const bool octree = !sceneStarOctreePath(scene).empty();
+    const bool followsField = starLimitFollowsField(scene);
     for (size_t i = 0; i < stars.size(); ++i) {
         const DrawnCatalogStar d = drawnCatalogStar(scene, stars[i], i);
-        if (!d.drawn || (octree && !d.placed)) continue;
-        sprites.push_back({d.positionPc, d.absMag,
-                           std::isfinite(d.temperatureK) ? blackbodyLinearSrgb(d.temperatureK)
-                                                         : starColourFromBv(stars[i].bMinusV)});
+        if (!(followsField ? d.drawable : d.drawn) || (octree && !d.placed)) continue;
+        StarSprite sprite{d.positionPc, d.absMag,
+                          std::isfinite(d.temperatureK)
+                              ? blackbodyLinearSrgb(d.temperatureK)
+                              : tabulatedStarColourFromBv(stars[i].bMinusV)};
+        sprite.cutMag = d.cutMag;
+        sprites.push_back(sprite);
     }
+    std::stable_sort(sprites.begin(), sprites.end(),
+                     [](const StarSprite& a, const StarSprite& b) { return a.cutMag < b.cutMag; });
     return sprites;
 }
 
@@ -359,7 +368,11 @@ BuiltScene buildSceneGraph(const Scene& scene, VolumeTextureFormat textureFormat
 
     // The catalogue is Sun-centred (StarField.h on precision); scene stars sit near their
     // nebulae, so their own mean is the better origin.
-    addStarField(built, scene, catalogStarSprites(scene), glm::dvec3(0.0), shaders);
+    built.catalogStarField =
+        addStarField(built, scene, catalogStarSprites(scene), glm::dvec3(0.0), shaders);
+    // The scene camera's limit until a frame sets its own (SceneRenderer, per frame).
+    if (built.catalogStarField)
+        built.catalogStarField->setCutLimit(sceneStarMagLimit(scene, scene.camera.fovDegrees));
     if (const std::string octree = sceneStarOctreePath(scene); !octree.empty()) {
         const StarOctreeOpen open = StarOctreeFile::open(octree);
         if (!open.ok()) throw SceneDataError(scene.sourcePath + ": stars.catalog: " + open.error);

@@ -74,6 +74,9 @@ struct BuiltScene {
     // The field of the [[star]] entries and the nebulae's own visible stars (sceneStarSprites),
     // also in starFields; null when there are none.
     osg::ref_ptr<StarField> sceneStarField;
+    // The field of the [stars] catalogue's stars (catalogStarSprites), also in starFields; its
+    // limit follows each frame's field of view (StarField::setCutLimit); null when none.
+    osg::ref_ptr<StarField> catalogStarField;
     // The [stars] catalogue when it is a star octree (streamed; then the catalogue StarField holds
     // only the named stars the scene places, and starFields holds the empty field whose nebulae
     // the octree's nodes draw with).
@@ -85,6 +88,7 @@ struct BuiltScene {
 // The sprites of a scene: catalogue stars no fainter than mag_limit (from the Sun), then the
 // [[star]] entries. Throws std::runtime_error naming the file when the catalogue cannot be read.
 // For a star octree, only the named stars Scene::catalogStars places (its field draws the rest).
+// Sorted by StarSprite::cutMag.
 std::vector<StarSprite> catalogStarSprites(const Scene& scene);
 std::vector<StarSprite> sceneStarSprites(const Scene& scene);
 // The sprite of a reflection nebula's illuminating star (one of effectiveIlluminatingStars):

@@ -12,6 +12,7 @@
 #include "scene/EmissionDefaults.h"
 #include "scene/HiiRegionCache.h"
 #include "scene/PhotographCache.h"
+#include "scene/SceneStarCatalog.h"
 #include "scene/SkyOverlayContent.h"
 
 namespace nebula {
@@ -300,13 +301,12 @@ void SceneRenderer::drawFrame(int frame, const FrameCamera& camera)
             throw SceneDataError(e.what());  // a step of a nebula file that cannot be read
         }
     }
+    // The limit follows a perspective frame's field of view (flights zoom frame by frame).
+    if (_built.catalogStarField)
+        _built.catalogStarField->setCutLimit(sceneStarMagLimit(_scene, camera.fovYDeg));
     if (_built.starOctree) {
-        // Its limit moves with the field: the whole field of a dome or a 360 view.
         const std::string& projection = _scene.camera.projection;
-        _built.starOctree->setFieldOfView(projection == "fisheye" ? _scene.camera.fisheyeFovDeg
-                                          : projection == "equirectangular" ? 180.0
-                                          : projection == "orthographic"    ? 0.0
-                                                                            : camera.fovYDeg);
+        _built.starOctree->setFieldOfView(starLimitFieldOfView(_scene, camera.fovYDeg));
         StarOctreeViewCone cone;  // the whole sky
         if (_scene.stars.cullToView) {
             StarOctreeFrameView view;

@@ -73,7 +73,7 @@ void StarField::setStar(size_t index, const StarSprite& star)
 
 StarField::StarField(const std::vector<StarSprite>& stars, const glm::dvec3& originPc,
                      osg::ref_ptr<osg::Program> program)
-    : _origin(originPc), _count(unsigned(stars.size()))
+    : _origin(originPc), _count(unsigned(stars.size())), _drawnCount(_count)
 {
     setName("StarField");
     setUseDisplayList(false);
@@ -87,6 +87,13 @@ StarField::StarField(const std::vector<StarSprite>& stars, const glm::dvec3& ori
     // (as before this held the magnitude alone): a second array would stay enabled in GL's
     // client state for drawables after the field that know nothing of it.
     osg::ref_ptr<osg::Vec4Array> magnitudeAndLow = new osg::Vec4Array;
+    if (std::any_of(stars.begin(), stars.end(),
+                    [](const StarSprite& s) { return std::isfinite(s.cutMag); })) {
+        _cutMags.reserve(stars.size());
+        for (const StarSprite& s : stars) _cutMags.push_back(s.cutMag);
+        if (!std::is_sorted(_cutMags.begin(), _cutMags.end()))
+            throw std::invalid_argument("StarField: stars must come sorted by cutMag");
+    }
     positions->reserve(stars.size());
     colours->reserve(stars.size());
     magnitudeAndLow->reserve(stars.size());
@@ -118,6 +125,15 @@ StarField::StarField(const std::vector<StarSprite>& stars, const glm::dvec3& ori
 }
 
 void StarField::setBrightness(double stops) { _brightness = stops; }
+
+void StarField::setCutLimit(double limit)
+{
+    _drawnCount = _cutMags.empty()
+                      ? _count
+                      : unsigned(std::upper_bound(_cutMags.begin(), _cutMags.end(), limit) -
+                                 _cutMags.begin());
+    static_cast<osg::DrawArrays*>(getPrimitiveSet(0))->setCount(GLsizei(_drawnCount));
+}
 
 void StarField::setNebulae(std::vector<StarFieldNebula> nebulae) { _nebulae = std::move(nebulae); }
 

@@ -39,6 +39,9 @@ struct StarSprite {
     glm::dvec3 positionPc{0.0};  // world (ICRS, pc)
     double absMag = 0.0;         // absolute V magnitude
     glm::dvec3 colour{1.0};      // linear RGB of unit luminance (photometry_stars.h)
+    // The magnitude a frame's limit cuts the star at (StarField::setCutLimit): a flat
+    // catalogue's V from the Sun; -inf (the default): never cut.
+    double cutMag = -std::numeric_limits<double>::infinity();
 };
 
 // What the star pass needs to know of a nebula to attenuate the stars behind or inside it.
@@ -70,6 +73,11 @@ public:
     // Stars fainter than this apparent V seen from the camera are not drawn (the star octree's
     // limit, which moves with the camera); +inf (the default) draws every star given.
     void setMagLimit(double apparentV) { _magLimit = apparentV; }
+    // Only the stars whose cutMag is at most `limit` are drawn (a flat catalogue's limit, which
+    // moves with the field of view; +inf: all). The field's stars come sorted by cutMag
+    // (catalogStarSprites sorts them; the constructor refuses them otherwise), so this is a
+    // draw count: a star left out costs nothing.
+    void setCutLimit(double limit);
     // With more than kMaxNebulae, each draw uses the kMaxNebulae whose bounding spheres are
     // nearest the camera: the nebulae that can hide the most sky and whose dust lies in front
     // of the most stars; a far nebula left out leaves its stars undimmed.
@@ -88,12 +96,15 @@ public:
 
     const glm::dvec3& origin() const { return _origin; }
     unsigned starCount() const { return _count; }
+    unsigned drawnStarCount() const { return _drawnCount; }
 
     void drawImplementation(osg::RenderInfo& renderInfo) const override;
 
 private:
     glm::dvec3 _origin;
     unsigned _count = 0;
+    unsigned _drawnCount = 0;
+    std::vector<double> _cutMags;  // each star's, non-decreasing; empty when none is ever cut
     double _brightness = 0.0;
     bool _bloom = false;
     double _magLimit = std::numeric_limits<double>::infinity();

@@ -53,12 +53,6 @@ StarOctreeField::StarOctreeField(std::shared_ptr<const StarOctreeFile> file,
     setCullCallback(new StarOctreeCull);
 }
 
-double starOctreeMagLimit(double magLimit, double referenceFovDeg, double fovDeg)
-{
-    if (referenceFovDeg <= 0.0 || fovDeg <= 0.0) return magLimit;
-    return magLimit + 5.0 * std::log10(referenceFovDeg / fovDeg);
-}
-
 StarOctreeViewCone starOctreeViewCone(const StarOctreeFrameView& view)
 {
     StarOctreeViewCone cone;

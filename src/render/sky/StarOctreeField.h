@@ -24,6 +24,7 @@
 #include <string>
 
 #include "data/StarOctreeFile.h"
+#include "physics/star_sprite.h"
 #include "render/sky/StarField.h"
 #include "render/stream/StarOctreeStreamer.h"
 
@@ -40,11 +41,6 @@ struct StarOctreeFieldSettings {
     bool background = true;           // false: every load on the cull thread (tests)
     StarOctreeSpriteOptions sprites;  // the epoch; the records drawn elsewhere
 };
-
-// The limit at a field of view: magLimit + 5 log10(referenceFov / fov) (Stellarium's law; a star
-// at the limit keeps its on-screen brightness, the sprite's radiance being its flux over a pixel's
-// solid angle, which goes as fov^2). referenceFov or fov <= 0: magLimit.
-double starOctreeMagLimit(double magLimit, double referenceFovDeg, double fovDeg);
 
 // What a frame shows, for the view cone (StarOctreeViewCone) its nodes are culled to.
 struct StarOctreeFrameView {
@@ -78,13 +74,13 @@ public:
     void shareNebulaeOf(osg::ref_ptr<const StarField> shared) { _shared = std::move(shared); }
     void setWaitForData(bool wait) { _wait = wait; }
     // The field of view of the frames drawn next (vertical, degrees; a dome's or a 360 view's
-    // whole field), which moves the limit (starOctreeMagLimit).
+    // whole field), which moves the limit (starMagLimitAtField).
     void setFieldOfView(double degrees) { _fovDeg = degrees; }
     // The cone the next frames' nodes are culled to (the default: the whole sky).
     void setViewCone(const StarOctreeViewCone& cone) { _cone = cone; }
     double magLimit() const
     {
-        return starOctreeMagLimit(_settings.magLimit, _settings.magLimitFovDeg, _fovDeg);
+        return starMagLimitAtField(_settings.magLimit, _settings.magLimitFovDeg, _fovDeg);
     }
 
     // What the cull callback does, with the camera in world coordinates (pc): select, stream,

@@ -12,45 +12,6 @@
 
 namespace nebula {
 
-namespace {
-
-// starColourFromBv integrates Planck's law over 471 wavelengths: ~10 us a star, seconds for a
-// node burst. Tabulated every 1/2048 mag of B-V over [kBvMin, kBvMax] and interpolated: the
-// colour is smooth in B-V, so the interpolation error (h^2/8 |c''| ~ 3e-8) is below the float
-// the vertex array stores (measured against the exact colour in StarOctreeStreamerTest).
-class StarColourTable {
-public:
-    static constexpr double kStep = 1.0 / 2048.0;
-    StarColourTable()
-    {
-        const int n = int(std::ceil((kBvMax - kBvMin) / kStep));
-        _colours.resize(size_t(n) + 1);
-        for (int k = 0; k <= n; ++k)
-            _colours[size_t(k)] = starColourFromBv(std::min(kBvMin + k * kStep, kBvMax));
-        _default = starColourFromBv(kDefaultStarBv);
-    }
-    glm::dvec3 operator()(double bv) const
-    {
-        if (std::isnan(bv)) return _default;
-        const double x = (std::clamp(bv, kBvMin, kBvMax) - kBvMin) / kStep;
-        const size_t k = std::min(size_t(x), _colours.size() - 2);
-        const double f = std::min(x - double(k), 1.0);
-        return _colours[k] + (_colours[k + 1] - _colours[k]) * f;
-    }
-
-private:
-    std::vector<glm::dvec3> _colours;
-    glm::dvec3 _default{1.0};
-};
-
-}  // namespace
-
-glm::dvec3 starOctreeColour(double bv)
-{
-    static const StarColourTable table;  // immutable once made (thread-safe initialisation)
-    return table(bv);
-}
-
 std::vector<StarSprite> starOctreeSprites(const StarOctreeNode& node,
                                           const std::vector<StarOctreeStar>& stars,
                                           const StarOctreeSpriteOptions& options)
@@ -66,7 +27,7 @@ std::vector<StarSprite> starOctreeSprites(const StarOctreeNode& node,
         }
         const StarOctreeStar& s = stars[k];
         sprites.push_back({starOctreePositionAtEpoch(node, s, options.epochJulianYear),
-                           double(s.absMag), starOctreeColour(double(s.bv))});
+                           double(s.absMag), tabulatedStarColourFromBv(double(s.bv))});
     }
     return sprites;
 }

@@ -114,8 +114,6 @@ private:
     std::thread _thread;  // last: starts after everything above exists
 };
 
-// starColourFromBv (as catalogStarSprites) from a table: the same colour to < 1e-7.
-glm::dvec3 starOctreeColour(double bv);
 // A node's stars as sprites: position centre + offset (double) moved to the epoch, colour from
 // B-V; hidden records left out.
 std::vector<StarSprite> starOctreeSprites(const StarOctreeNode& node,

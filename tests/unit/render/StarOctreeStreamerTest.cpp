@@ -137,14 +137,14 @@ TEST(StarOctreeStreamer, TabulatedColourIsTheExactOne)
     double worst = 0.0;
     for (double bv = -0.6; bv <= 2.2; bv += 0.000731) {
         const glm::dvec3 exact = starColourFromBv(bv);
-        const glm::dvec3 table = starOctreeColour(bv);
+        const glm::dvec3 table = tabulatedStarColourFromBv(bv);
         for (int c = 0; c < 3; ++c)
             worst = std::max(worst, std::abs(table[c] - exact[c]) / std::max(exact[c], 1e-3));
     }
     // Measured 6e-5 (relative, in blue, where the gamut clip bends the curve); the image test
     // allows 1e-4 of a pixel's value for it.
     EXPECT_LT(worst, 1e-4);
-    EXPECT_EQ(starOctreeColour(NAN), starColourFromBv(NAN));
+    EXPECT_EQ(tabulatedStarColourFromBv(NAN), starColourFromBv(NAN));
 }
 
 }  // namespace
