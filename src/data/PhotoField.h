@@ -5,8 +5,9 @@
 // Geometry. The cube (edge sizePc at distancePc) is placed facing the Sun (scene/NebulaPlacement.h
 // rotationFacingTheSun): north up, west to the right. Pixel (i, j), row 0 at the top, looks along
 // the direction d0 + xi (-east) + eta north, xi = ((i + 1/2) / N - 1/2) w, eta = (1/2 - (j + 1/2)
-// / N) w, w = sizePc / distancePc: the cube's mid-plane seen from the Sun (the reconstruction is
-// orthographic; at 1 pc across 400 pc its near and far faces differ in scale by 0.25 %). Each
+// / N) w, w = sizePc / distancePc: the cube's mid-plane seen from the Sun, as the render's camera
+// at the Sun frames it (the reconstruction fits orthographically and warps its volume for this
+// perspective: data/PerspectiveWarp.h). Each
 // pixel averages supersample^2 points of the photograph (bilinear between its pixels): an area
 // average, since a cube pixel covers many photograph pixels.
 //

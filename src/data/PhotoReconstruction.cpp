@@ -11,6 +11,7 @@
 
 #include "data/Noise.h"
 #include "data/ParallelFor.h"
+#include "data/PerspectiveWarp.h"
 #include "data/PhotoColumns.h"
 #include "data/PhotoForwardModel.h"
 #include "physics/constants.h"
@@ -51,6 +52,9 @@ void validate(const ReconstructionInput& in)
     require(n >= 16 && n <= 256 && (n & (n - 1)) == 0,
             "resolution must be a power of two in [16, 256], got " + std::to_string(n));
     require(in.sizePc > 0.0 && std::isfinite(in.sizePc), "sizePc must be > 0");
+    require(in.viewDistancePc == 0.0 ||
+                (in.viewDistancePc > 0.5 * in.sizePc && std::isfinite(in.viewDistancePc)),
+            "viewDistancePc must be 0 or > sizePc / 2 (the viewer outside the cube)");
     require(int(in.stars.size()) <= kMaxIlluminatingStars,
             "at most " + std::to_string(kMaxIlluminatingStars) + " stars, got " +
                 std::to_string(in.stars.size()));
@@ -480,8 +484,11 @@ NebulaVolume reconstructNebula(const ReconstructionInput& in, ReconstructionRepo
         rep.iterations = it + 1;
     }
 
+    // Step 3's warp: the fit is orthographic, the render from the Sun perspective.
+    const double viewDistanceEdges = in.viewDistancePc / in.sizePc;
     NebulaVolume volume;
-    volume.levels.push_back(std::move(best));
+    volume.levels.push_back(viewDistanceEdges > 0.0 ? perspectiveWarp(best, viewDistanceEdges)
+                                                    : std::move(best));
     buildMipPyramid(volume, 16);
 
     std::ostringstream m;
@@ -509,6 +516,9 @@ NebulaVolume reconstructNebula(const ReconstructionInput& in, ReconstructionRepo
       << ", seed " << in.seed << "; dark lanes: " << rep.lanePixels << " px"
       << "; " << rep.iterations << " multiplicative iterations against the CPU forward model ("
       << model.stepsPerUnit << " steps per edge)";
+    if (viewDistanceEdges > 0.0)
+        m << "; warped for the perspective view from " << viewDistanceEdges
+          << " edges (PerspectiveWarp.h)";
     rep.method = m.str();
     rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return volume;

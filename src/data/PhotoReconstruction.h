@@ -5,8 +5,10 @@
 // photograph, and which looks plausible from elsewhere. Pure: no GL, no files, no star removal
 // (the caller gives a star-free radiance image).
 //
-// The view. The photograph is taken as an orthographic view of the cube along -z, the Sun on
-// the +z side (PhotoForwardModel.h says why orthographic is exact enough at these distances).
+// The view. The photograph is fitted as an orthographic view of the cube along -z, the Sun on
+// the +z side; the render from the Sun is perspective, and for a nebula large for its distance
+// the invented depth then moves edges by pixels (NGC 7000, D = 19 edges: 3 px at 256^2), so the
+// fitted volume is warped for the perspective view at the end (step 3, viewDistancePc).
 // It is first resampled (by area, flux-preserving) to N x N, one pixel per column of voxels:
 // pixel (i, j) is the column x = i, y = N - 1 - j, its ray through the voxel centres.
 //
@@ -77,7 +79,10 @@
 //      as the slab. The molecular cloud behind is not modelled (it hides nothing in front).
 // 3. The volume: level N (rho = D w_D + lane dust, e = A w_A / haStrength, e_O3 = B w_B /
 //    o3Strength), and the mip chain below it by buildMipPyramid (NebulaVolume.h, as the
-//    generator and prep make theirs).
+//    generator and prep make theirs). Given viewDistancePc, the level returned (the best
+//    iterate of step 4) is first warped for the perspective view from there
+//    (data/PerspectiveWarp.h), so that the render from the Sun, in perspective, crosses the
+//    columns the orthographic fit matched.
 // 4. Iteration against the forward model, since extinction (of emission and of star light), the
 //    cell's in-scattering table and the star-light sweep make the render non-linear in the
 //    columns: render the front view with the project's optics (PhotoForwardModel.h: the star
@@ -95,7 +100,8 @@
 //    can move into the emission's colours): see the spherical round-trip test.
 //
 // Errors (std::invalid_argument, naming the field): empty or mismatched image, a non-finite
-// pixel, a resolution that is not a power of two in [16, 256], sizePc not > 0, more than
+// pixel, a resolution that is not a power of two in [16, 256], sizePc not > 0, viewDistancePc
+// neither 0 nor > sizePc / 2, more than
 // kMaxIlluminatingStars stars, missing tables, optics that can make no light at all. Negative
 // pixels (sky subtraction noise) are taken as 0 and counted in the report.
 
@@ -142,6 +148,10 @@ struct ReconstructionInput {
     bool darkLanes = false;      // lanes for emission/reflection (always on for dark nebulae)
     double laneThreshold = 0.5;  // L / G below which a lane is dust (0.95 for dark nebulae)
     int stepsPerUnit = 0;        // of the forward renders; 0: max(64, 2 N)
+    // > 0: the viewer's distance from the cube's centre on its +z side (the nebula's distance
+    // from the Sun): the volume returned is warped for that perspective view
+    // (data/PerspectiveWarp.h; must be > sizePc / 2). 0: returned as fitted, orthographic.
+    double viewDistancePc = 0.0;
     // Called after each front-view render (iteration 0 = the first fit, up to `iterations`)
     // with that render's error per band: progress for a caller (a 256^3 fit takes a minute).
     std::function<void(int iteration, int iterations, const glm::dvec3& frontError)> progress;
@@ -149,7 +159,7 @@ struct ReconstructionInput {
 
 struct ReconstructionReport {
     // Front-view error per band, sum |render - target| / sum target over the N x N pixels, of
-    // the first fit (index 0) and after each iteration.
+    // the first fit (index 0) and after each iteration (orthographic, before the warp).
     std::vector<glm::dvec3> frontError;
     int iterations = 0;
     int bestIteration = 0;  // the one whose volume is returned: the lowest worst-band error

@@ -187,6 +187,9 @@ PhotoNebulaFit reconstructFromPhotograph(const PhotoNebulaInputs& in)
         input.seed = catalogSeed(nebula.name);
         input.iterations = in.iterations;
         input.depth = in.depth;
+        // The render looks from the Sun in perspective, the field being the cube's mid-plane at
+        // the nebula's distance (as fieldDeg and the field above): the volume is warped for it.
+        input.viewDistancePc = nebula.distancePc;
         input.progress = [&](int it, int total, const glm::dvec3& e) {
             log("  " +
                 (it == 0 ? std::string("first fit")

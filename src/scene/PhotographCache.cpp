@@ -33,7 +33,9 @@ namespace {
 namespace fs = std::filesystem;
 
 // Bump when the pipeline's output changes for the same inputs (star removal, field, fit).
-constexpr int kPhotoCacheVersion = 2;  // 2: files named by content, not by times
+// 2: files named by content, not by times; 3: the volume warped for the perspective view from
+// the Sun (data/PerspectiveWarp.h)
+constexpr int kPhotoCacheVersion = 3;
 
 constexpr const char* kPhotographsFile = "catalogs/stellarium/nebulae/textures.json";
 constexpr const char* kStellariumStars = "catalogs/stellarium/stars";

@@ -525,6 +525,11 @@ TEST(PhotoReconstruction, RefusesBadInput)
     in.sizePc = 0.0;
     expectRefused(in, "sizePc");
     in = good;
+    in.viewDistancePc = 0.4 * in.sizePc;  // the viewer inside the cube
+    expectRefused(in, "viewDistancePc");
+    in.viewDistancePc = -1.0;
+    expectRefused(in, "viewDistancePc");
+    in = good;
     in.tables = {};
     expectRefused(in, "tables");
     in = good;
