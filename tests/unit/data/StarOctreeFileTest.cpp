@@ -132,21 +132,33 @@ TEST(StarOctreeFileTest, TheSameStarsInAnyOrderWriteTheSameBytes)
     EXPECT_EQ(readBytes(outputPath("order_a.octree")), readBytes(outputPath("order_b.octree")));
 }
 
+// The octree of `stars` (capacity 128) written to `path` and opened.
+StarOctreeOpen writeAndOpen(const std::string& path, std::vector<StarOctreeInputStar> stars)
+{
+    writeStarOctree(path, std::move(stars), 128);
+    return StarOctreeFile::open(path);
+}
+
+// Every node's stars, checked as read.
+void readEveryBlock(const StarOctreeFile& file, std::vector<std::vector<StarOctreeStar>>& blocks)
+{
+    blocks.assign(file.nodes().size(), {});
+    for (uint32_t i = 0; i < blocks.size(); ++i) {
+        std::string error;
+        ASSERT_TRUE(file.readStars(i, blocks[i], error)) << error;
+    }
+}
+
 // Every star that would be visible (apparent V <= limit from the camera) is in a selected node,
 // for cameras at the Sun, in the crowd, far outside, and limits from bright to deep; and the
 // selection is brightest first.
 TEST(StarOctreeFileTest, SelectionHoldsEveryVisibleStarAgainstBruteForce)
 {
-    const std::string path = outputPath("selection.octree");
-    writeStarOctree(path, mixedStars(30000, 3), 128);
-    const StarOctreeOpen open = StarOctreeFile::open(path);
+    const StarOctreeOpen open = writeAndOpen(outputPath("selection.octree"), mixedStars(30000, 3));
     ASSERT_TRUE(open.ok()) << open.error;
     const StarOctreeFile& file = *open.file;
-    std::vector<std::vector<StarOctreeStar>> blocks(file.nodes().size());
-    for (uint32_t i = 0; i < blocks.size(); ++i) {
-        std::string error;
-        ASSERT_TRUE(file.readStars(i, blocks[i], error)) << error;
-    }
+    std::vector<std::vector<StarOctreeStar>> blocks;
+    ASSERT_NO_FATAL_FAILURE(readEveryBlock(file, blocks));
     const std::vector<glm::dvec3> cameras = {
         glm::dvec3(0.0), glm::dvec3(3.0, -2.0, 1.0), glm::dvec3(2500.0, 100.0, -40.0),
         glm::dvec3(-2e4, 3e4, 1e4), glm::dvec3(9.9e5, 0.0, 0.0)};
@@ -189,16 +201,11 @@ TEST(StarOctreeFileTest, SelectionHoldsEveryVisibleStarAgainstBruteForce)
 // leaves nodes out: the cull can fail both ways.
 TEST(StarOctreeFileTest, ConeSelectionHoldsEveryVisibleStarInsideTheCone)
 {
-    const std::string path = outputPath("cone.octree");
-    writeStarOctree(path, mixedStars(30000, 5), 128);
-    const StarOctreeOpen open = StarOctreeFile::open(path);
+    const StarOctreeOpen open = writeAndOpen(outputPath("cone.octree"), mixedStars(30000, 5));
     ASSERT_TRUE(open.ok()) << open.error;
     const StarOctreeFile& file = *open.file;
-    std::vector<std::vector<StarOctreeStar>> blocks(file.nodes().size());
-    for (uint32_t i = 0; i < blocks.size(); ++i) {
-        std::string error;
-        ASSERT_TRUE(file.readStars(i, blocks[i], error)) << error;
-    }
+    std::vector<std::vector<StarOctreeStar>> blocks;
+    ASSERT_NO_FATAL_FAILURE(readEveryBlock(file, blocks));
     const std::vector<glm::dvec3> cameras = {glm::dvec3(0.0), glm::dvec3(3.0, -2.0, 1.0),
                                              glm::dvec3(2500.0, 100.0, -40.0),
                                              glm::dvec3(-2e4, 3e4, 1e4), glm::dvec3(40.0)};
