@@ -277,6 +277,7 @@ SceneRenderer::EyeView SceneRenderer::eyeViewOf(const FrameCamera& camera, EyeSi
 
 void SceneRenderer::drawFrame(int frame, const FrameCamera& camera)
 {
+    double ndcShiftX = 0.0;  // a stereo eye's off-axis shift, which widens the star cull
     if (_stereoEye && _scene.camera.projection == "equirectangular") {
         // Omni-directional stereo: the eye's rays start on its circle (Projection.h).
         ImmersiveProjection ods = immersiveProjectionOf(_scene.camera);
@@ -286,6 +287,7 @@ void SceneRenderer::drawFrame(int frame, const FrameCamera& camera)
         _renderer->setCamera(camera.pose, camera.fovYDeg, camera.orthoHeightPc);
     } else if (_stereoEye) {
         const EyeView eye = eyeViewOf(camera, *_stereoEye);
+        ndcShiftX = eye.ndcShiftX;
         _renderer->setCamera(eye.pose, camera.fovYDeg, camera.orthoHeightPc, eye.ndcShiftX);
     } else {
         if (_stereo) _renderer->setProjection(immersiveProjectionOf(_scene.camera));  // no eye's
@@ -314,7 +316,7 @@ void SceneRenderer::drawFrame(int frame, const FrameCamera& camera)
             view.forward = camera.pose.forward();
             view.fovYDeg = camera.fovYDeg;
             view.aspect = double(_scene.render.width) / _scene.render.height;
-            view.ndcShiftX = _stereoEye ? eyeViewOf(camera, *_stereoEye).ndcShiftX : 0.0;
+            view.ndcShiftX = ndcShiftX;
             view.fisheyeFovDeg = _scene.camera.fisheyeFovDeg;
             view.tiltDeg = _scene.camera.tiltDeg;
             view.spriteRadiusPx = _scene.stars.bloom ? kStarBloomMaxRadiusPx : kStarMaxRadiusPx;

@@ -73,7 +73,7 @@ void StarField::setStar(size_t index, const StarSprite& star)
 
 StarField::StarField(const std::vector<StarSprite>& stars, const glm::dvec3& originPc,
                      osg::ref_ptr<osg::Program> program)
-    : _origin(originPc), _count(unsigned(stars.size())), _drawnCount(_count)
+    : _origin(originPc), _count(unsigned(stars.size()))
 {
     setName("StarField");
     setUseDisplayList(false);
@@ -128,11 +128,16 @@ void StarField::setBrightness(double stops) { _brightness = stops; }
 
 void StarField::setCutLimit(double limit)
 {
-    _drawnCount = _cutMags.empty()
-                      ? _count
-                      : unsigned(std::upper_bound(_cutMags.begin(), _cutMags.end(), limit) -
-                                 _cutMags.begin());
-    static_cast<osg::DrawArrays*>(getPrimitiveSet(0))->setCount(GLsizei(_drawnCount));
+    const unsigned drawn =
+        _cutMags.empty() ? _count
+                         : unsigned(std::upper_bound(_cutMags.begin(), _cutMags.end(), limit) -
+                                    _cutMags.begin());
+    static_cast<osg::DrawArrays*>(getPrimitiveSet(0))->setCount(GLsizei(drawn));
+}
+
+unsigned StarField::drawnStarCount() const
+{
+    return unsigned(static_cast<const osg::DrawArrays*>(getPrimitiveSet(0))->getCount());
 }
 
 void StarField::setNebulae(std::vector<StarFieldNebula> nebulae) { _nebulae = std::move(nebulae); }

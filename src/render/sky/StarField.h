@@ -96,14 +96,13 @@ public:
 
     const glm::dvec3& origin() const { return _origin; }
     unsigned starCount() const { return _count; }
-    unsigned drawnStarCount() const { return _drawnCount; }
+    unsigned drawnStarCount() const;  // within the cut limit
 
     void drawImplementation(osg::RenderInfo& renderInfo) const override;
 
 private:
     glm::dvec3 _origin;
     unsigned _count = 0;
-    unsigned _drawnCount = 0;
     std::vector<double> _cutMags;  // each star's, non-decreasing; empty when none is ever cut
     double _brightness = 0.0;
     bool _bloom = false;
